@@ -1,0 +1,71 @@
+//! Errors of the solver library.
+//!
+//! Every variant carries the context a user needs to act on it: the bad value and the
+//! allowed range for configuration errors, the particle, the time and the cause for a
+//! failed step. The FMI adapter maps them to `fmi2Error` / `fmi2Discard` in one place.
+
+use thiserror::Error;
+
+/// Everything that can go wrong in the solver library.
+#[derive(Debug, Clone, Error, PartialEq)]
+#[non_exhaustive]
+pub enum SolverError {
+    /// A configuration value is outside its allowed range.
+    #[error("invalid value for {field}: {value} (allowed: {allowed})")]
+    InvalidConfig {
+        /// Name of the parameter, as the user spells it.
+        field: String,
+        /// The value that was given, formatted.
+        value: String,
+        /// The allowed range or set, in words.
+        allowed: String,
+    },
+    /// A particle reached a non-physical state during a step.
+    #[error("non-physical state at particle {particle} (x = {x:.6e}) at t = {time:.9e}: {cause}")]
+    NonPhysicalState {
+        /// Index of the particle (in position order).
+        particle: usize,
+        /// Its position.
+        x: f64,
+        /// Simulation time at the start of the failed step.
+        time: f64,
+        /// What was wrong (e.g. "density is NaN").
+        cause: String,
+    },
+    /// The stable time step collapsed.
+    #[error("time step collapsed to {dt:.3e} at t = {time:.9e} (limit {limit}, particle {particle})")]
+    StepSizeTooSmall {
+        /// Simulation time.
+        time: f64,
+        /// The step the criteria allowed.
+        dt: f64,
+        /// Which criterion limited it.
+        limit: &'static str,
+        /// The particle that set the limit.
+        particle: usize,
+    },
+    /// The requested target time lies before the current time.
+    #[error("target time {target} lies before the current time {time}")]
+    TimeBeforeCurrent {
+        /// Requested time.
+        target: f64,
+        /// Current time.
+        time: f64,
+    },
+    /// A feature that is not available for the chosen combination.
+    #[error("unsupported: {0}")]
+    Unsupported(String),
+    /// A reference solution could not be computed.
+    #[error("reference solution: {0}")]
+    Reference(String),
+}
+
+impl SolverError {
+    /// Shorthand for [`SolverError::InvalidConfig`].
+    pub fn invalid(field: impl Into<String>, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
+        SolverError::InvalidConfig { field: field.into(), value: value.to_string(), allowed: allowed.into() }
+    }
+}
+
+/// Result alias of the library.
+pub type Result<T> = std::result::Result<T, SolverError>;

@@ -1,0 +1,41 @@
+//! # sphblast
+//!
+//! Godunov-type Smoothed Particle Hydrodynamics for gas dynamics with strong shocks, after
+//! Sirotkin & Yoh (2013), "A Smoothed Particle Hydrodynamics method with approximate Riemann
+//! solvers for simulation of strong explosions" (Computers & Fluids). SPH is derived as a
+//! Lagrangian finite-volume scheme: each particle i (mass m_i, volume v_i = m_i/ρ_i) carries
+//! U_i = [1, ρu, ρE] per unit volume and is updated by (SY13 Eq. 11, row by row)
+//!
+//! ```text
+//!   ρ_i^{n+1} = ρ_i^n / (1 + Δt (∇·u)_i)
+//!   u_i^{n+1} = u_i^n − Δt (∇p)_i / ρ_i^n
+//!   E_i^{n+1} = E_i^n − Δt (∇·(pu))_i / ρ_i^n ,        ε = E − |u|²/2,  p = p(ρ, ε)
+//!   x_i^{n+1} = x_i^n + Δt u_i^{n+1}
+//! ```
+//!
+//! with pairwise divergences (METHOD.md §1.2, the factor 2 makes them first-order consistent)
+//!
+//! ```text
+//!   (∇·u)_i    = Σ_j v_j k_ij u*_ij   ,   (∇p)_i = Σ_j v_j k_ij p*_ij e_ij ,
+//!   (∇·(pu))_i = Σ_j v_j k_ij (pu)*_ij ,   k_ij = 2 W'(r_ij, h_ij)   ("paper" mode)
+//!                                          k_ij = (B_i + B_j) W'(r_ij, h_ij)   ("corrected" mode)
+//! ```
+//!
+//! where (u*, p*, (pu)*) is the interface flux of the Riemann problem between j (left) and
+//! i (right) along e_ij = (x_i − x_j)/r_ij, from one of three solvers ([`riemann`]): LLF, HLL or
+//! exact. Each pair flux is computed once and added to both partners with opposite sign, so
+//! mass, momentum and total energy are conserved to round-off.
+//!
+//! The crate is a plain library; the command line (`sphblast`) and the FMI 2.0 FMU
+//! (`src/fmi/`) are thin layers over [`simulation::Simulation`] and [`scenes`].
+
+#![deny(missing_docs)]
+
+pub mod eos;
+pub mod error;
+pub mod kernel;
+pub mod reference;
+pub mod riemann;
+pub mod state;
+
+pub use error::{Result, SolverError};

@@ -1,0 +1,1 @@
+//! Fine-grid Eulerian finite-volume reference solver. (Stub: being written.)

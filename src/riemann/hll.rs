@@ -1,0 +1,44 @@
+//! Sirotkin & Yoh's HLL flux of the Lagrangian system (SY13 Eqs. 32-35, as encoded in
+//! PySPH's `hllsy`; the volume row is our reconstruction, METHOD.md §1.6).
+//!
+//! ```text
+//!   C_K  = sqrt(γ p_K ρ_K) = ρ_K c_K
+//!   C_LR = (sqrt(ρ_L) C_L + sqrt(ρ_R) C_R) / (sqrt(ρ_L) + sqrt(ρ_R))      (Roe-type average)
+//!   b_L  = max(C_L, C_LR),   b_R = max(C_R, C_LR)
+//!   w_L  = b_R/(b_L+b_R),  w_R = b_L/(b_L+b_R),  w_LR = b_L b_R/(b_L+b_R)
+//!   p*    = w_L p_L + w_R p_R − w_LR (u_R − u_L)
+//!   (pu)* = w_L p_L u_L + w_R p_R u_R − w_LR (E_R − E_L)
+//!   u*_V  = w_L u_L + w_R u_R + w_LR (V_R − V_L)
+//! ```
+//!
+//! This is the HLL flux with signal speeds S_L = −b_L, S_R = +b_R in mass coordinates; LLF
+//! is the special case b_L = b_R = C_max. If both sides have zero impedance (vacuum on both
+//! sides) the flux is zero.
+
+use super::{InterfaceFlux, SideState};
+
+/// The HLL interface flux.
+#[inline]
+pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
+    let cl = l.lagrangian_c();
+    let cr = r.lagrangian_c();
+    let sl = l.rho.sqrt();
+    let sr = r.rho.sqrt();
+    let clr = (sl * cl + sr * cr) / (sl + sr);
+    let bl = cl.max(clr);
+    let br = cr.max(clr);
+    let sum = bl + br;
+    if !(sum > 0.0) {
+        return InterfaceFlux { u_v: 0.5 * (l.u + r.u), p: 0.5 * (l.p + r.p), pu: 0.5 * (l.p * l.u + r.p * r.u), dissipation: 0.0 };
+    }
+    let inv = 1.0 / sum;
+    let wl = br * inv;
+    let wr = bl * inv;
+    let wlr = bl * br * inv;
+    InterfaceFlux {
+        u_v: wl * l.u + wr * r.u + wlr * (1.0 / r.rho - 1.0 / l.rho),
+        p: wl * l.p + wr * r.p - wlr * (r.u - l.u),
+        pu: wl * l.p * l.u + wr * r.p * r.u - wlr * (r.e_total - l.e_total),
+        dissipation: wlr,
+    }
+}

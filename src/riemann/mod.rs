@@ -1,0 +1,127 @@
+//! Riemann solvers for the pair interaction, all behind one contract.
+//!
+//! Every solver takes the left and right primitive states projected on the pair axis
+//! (see [`SideState`]) and returns the Lagrangian interface flux triple of the 1D system
+//! in mass coordinates
+//!
+//! ```text
+//!   d/dt [V, u, E] + d/dm [-u, p, p u] = 0,      V = 1/ρ,   wave speeds ±C,  C = ρ c,
+//! ```
+//!
+//! as an [`InterfaceFlux`] `{u_v, p, pu}`: the interface (volume-flux) velocity u*_V, the
+//! interface pressure p* and the energy flux (pu)*. The SPH scheme uses these in the
+//! pairwise divergences of `scheme` (METHOD.md §1.2).
+//!
+//! | solver | p* | (pu)* | u*_V |
+//! |---|---|---|---|
+//! | [`llf`] | ½(p_L+p_R) − ½C_max(u_R−u_L) | ½(p_L u_L+p_R u_R) − ½C_max(E_R−E_L) | ½(u_L+u_R) + ½C_max(V_R−V_L) |
+//! | [`hll`] | w_L p_L + w_R p_R − w_LR(u_R−u_L) | w_L p_L u_L + w_R p_R u_R − w_LR(E_R−E_L) | w_L u_L + w_R u_R + w_LR(V_R−V_L) |
+//! | [`exact`] | Toro's exact p* | p* u* | u* |
+//!
+//! All three are exactly mirror symmetric (swap the sides and flip the axis: p* equal,
+//! u*_V and (pu)* change sign), which is what makes the scheme conservative to round-off.
+//!
+//! Negative interface pressure (strong expansions, METHOD.md §4.4) is not clipped here but
+//! in the scheme, which counts every clip.
+
+pub mod exact;
+pub mod hll;
+pub mod llf;
+
+use serde::{Deserialize, Serialize};
+
+/// One side of a pair Riemann problem, on the pair axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SideState {
+    /// Density ρ.
+    pub rho: f64,
+    /// Normal velocity u·e (along the pair axis, from left to right).
+    pub u: f64,
+    /// Pressure p (≥ 0).
+    pub p: f64,
+    /// Eulerian sound speed c.
+    pub c: f64,
+    /// Specific total energy E = ε + |u|²/2 (full velocity, tangential part included).
+    pub e_total: f64,
+    /// Ideal-gas exponent for the exact solver (NaN if the EOS is not a γ-law gas).
+    pub gamma: f64,
+}
+
+impl SideState {
+    /// Lagrangian sound speed C = ρ c (acoustic impedance).
+    #[inline]
+    pub fn lagrangian_c(&self) -> f64 {
+        self.rho * self.c
+    }
+    /// Build an ideal-gas side state from (ρ, u, p, γ), with E = p/((γ-1)ρ) + u²/2.
+    pub fn ideal(rho: f64, u: f64, p: f64, gamma: f64) -> Self {
+        let c = (gamma * p.max(0.0) / rho).sqrt();
+        SideState { rho, u, p, c, e_total: p / ((gamma - 1.0) * rho) + 0.5 * u * u, gamma }
+    }
+}
+
+/// The interface flux triple of the Lagrangian system, plus the solver's dissipation
+/// coefficient (used by the dissipation-positivity time-step limit).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct InterfaceFlux {
+    /// Interface velocity of the volume flux, u*_V.
+    pub u_v: f64,
+    /// Interface pressure p*.
+    pub p: f64,
+    /// Interface energy flux (pu)*.
+    pub pu: f64,
+    /// Dissipation coefficient w_LR (units of ρc): C_max/2 for LLF, b_L b_R/(b_L+b_R) for HLL,
+    /// the acoustic ½ max(C_L, C_R) for the exact solver.
+    pub dissipation: f64,
+}
+
+/// The Riemann solver used in every pair interaction, chosen at run time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum RiemannSolverKind {
+    /// Local Lax-Friedrichs (Rusanov) with the Lagrangian sound speed.
+    Llf,
+    /// Sirotkin & Yoh's HLL with Roe-averaged Lagrangian wave speeds (their Eqs. 32-35).
+    #[default]
+    Hll,
+    /// Toro's exact solver (adaptive initial guess, Newton, vacuum case).
+    Exact,
+}
+
+impl RiemannSolverKind {
+    /// All solvers, in a fixed order.
+    pub const ALL: [RiemannSolverKind; 3] = [RiemannSolverKind::Llf, RiemannSolverKind::Hll, RiemannSolverKind::Exact];
+
+    /// The name used on the command line and in the FMU (`llf`, `hll`, `exact`).
+    pub fn name(self) -> &'static str {
+        match self {
+            RiemannSolverKind::Llf => "llf",
+            RiemannSolverKind::Hll => "hll",
+            RiemannSolverKind::Exact => "exact",
+        }
+    }
+
+    /// Where the solver comes from.
+    pub fn citation(self) -> &'static str {
+        match self {
+            RiemannSolverKind::Llf => "Local Lax-Friedrichs in Lagrangian form (Sirotkin & Yoh 2013, Sec. 2.2)",
+            RiemannSolverKind::Hll => "HLL with Roe-averaged Lagrangian speeds (Sirotkin & Yoh 2013, Eqs. 32-35)",
+            RiemannSolverKind::Exact => "exact ideal-gas Riemann solver (Toro 2009, Ch. 4)",
+        }
+    }
+
+    /// Parse a name as printed by [`RiemannSolverKind::name`].
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// The interface flux between `left` and `right`.
+    #[inline]
+    pub fn flux(self, left: &SideState, right: &SideState) -> InterfaceFlux {
+        match self {
+            RiemannSolverKind::Llf => llf::flux(left, right),
+            RiemannSolverKind::Hll => hll::flux(left, right),
+            RiemannSolverKind::Exact => exact::flux(left, right),
+        }
+    }
+}
