@@ -31,11 +31,19 @@
 
 #![deny(missing_docs)]
 
+pub mod boundary;
+pub mod config;
+pub mod diagnostics;
 pub mod eos;
 pub mod error;
 pub mod kernel;
+pub mod particles;
+pub mod plot;
 pub mod reference;
 pub mod riemann;
+pub mod scenes;
+mod scheme;
+pub mod simulation;
 pub mod state;
 
 pub use error::{Result, SolverError};

@@ -1,1 +1,940 @@
-//! Fine-grid Eulerian finite-volume reference solver. (Stub: being written.)
+//! Fine-grid Eulerian finite-volume reference solver for the 1D Euler equations of an
+//! ideal gas, used where no closed-form solution exists (Woodward-Colella blast waves).
+//!
+//! The solver is deliberately self-contained: it shares no code with the SPH scheme or
+//! with the Riemann solvers of [`crate::riemann`], so that agreement between the two is
+//! evidence and not an artefact of a shared routine.
+//!
+//! # Equations
+//!
+//! ```text
+//!   ∂U/∂t + ∂F(U)/∂x = 0,   U = [ρ, ρu, E],   F(U) = [ρu, ρu² + p, u(E + p)],
+//!   E = p/(γ − 1) + ρu²/2,   c² = γ p / ρ            (ideal gas, constant γ > 1)
+//! ```
+//!
+//! on a uniform grid of `N` cells `[x_min + i Δx, x_min + (i+1) Δx]`, `Δx = (x_max − x_min)/N`,
+//! with cell averages `U_i`.
+//!
+//! # Scheme: MUSCL-Hancock + HLLC (Toro, *Riemann Solvers and Numerical Methods for Fluid
+//! Dynamics*, 3rd ed., §14.4 and §10.4)
+//!
+//! Each step of size Δt:
+//!
+//! 1. **Reconstruction.** Primitive states `W_i = (ρ, u, p)_i`; one-sided differences
+//!    `Δ⁻ = W_i − W_{i−1}`, `Δ⁺ = W_{i+1} − W_i` are limited to a slope `Δ_i`, either
+//!    component by component in primitive variables ([`LimitedVariables::Primitive`]) or on
+//!    the characteristic amplitudes of the primitive system linearised about `W_i`
+//!    ([`LimitedVariables::Characteristic`], default):
+//!    `α₁ = (δp − ρcδu)/(2c²)` (u−c), `α₂ = δρ − δp/c²` (entropy), `α₃ = (δp + ρcδu)/(2c²)`
+//!    (u+c), back-transformed with `r₁ = (1, −c/ρ, c²)`, `r₂ = (1, 0, 0)`, `r₃ = (1, c/ρ, c²)`.
+//!    Limiters ([`Limiter`]): minmod, van Leer (default) `2ab/(a+b)`, monotonised central
+//!    `minmod(2a, 2b, (a+b)/2)`, all zero where `ab ≤ 0`. Boundary-extrapolated values
+//!    `W^L = W_i − Δ_i/2`, `W^R = W_i + Δ_i/2`.
+//! 2. **Hancock half step** (Toro Eq. 14.35): in conserved variables,
+//!    `Ū^{L,R} = U(W^{L,R}) + ½ (Δt/Δx) [F(U(W^L)) − F(U(W^R))]`.
+//! 3. **Positivity fallback.** If `W^L`, `W^R`, `Ū^L` or `Ū^R` has non-positive (or
+//!    non-finite) density or pressure, the cell falls back to first order
+//!    (`Ū^L = Ū^R = U_i`). If after the update some cell still is non-physical, the step is
+//!    recomputed with that cell and its neighbours forced to first order; if an all-first-
+//!    order step still fails, Δt is halved (never needed for the problems of this crate; the
+//!    counters in [`FvGrid::fallback_cells`] / [`FvGrid::redone_steps`] tell).
+//! 4. **HLLC flux** (Toro §10.4) at every face from `Ū^R_{i}` (left) and `Ū^L_{i+1}` (right),
+//!    with the Einfeldt (HLLE) wave-speed bounds from Roe averages,
+//!    `S_L = min(u_L − c_L, ũ − c̃)`, `S_R = max(u_R + c_R, ũ + c̃)`, which make HLLC
+//!    positively conservative (Batten et al. 1997), and the contact speed (Toro Eq. 10.37)
+//!    `S* = [p_R − p_L + ρ_L u_L (S_L − u_L) − ρ_R u_R (S_R − u_R)] / [ρ_L (S_L − u_L) − ρ_R (S_R − u_R)]`.
+//! 5. **Update** `U_i ← U_i − (Δt/Δx) (F_{i+½} − F_{i−½})`.
+//!
+//! Δt = CFL · Δx / S_max with `S_max = max_i (|u_i| + c_i)` (Toro Eq. 6.17); default CFL 0.8.
+//! The last step is cut to land exactly on the requested time.
+//!
+//! # Boundaries ([`FvBoundary`])
+//!
+//! Ghost states are built per end. At a **reflecting wall** the ghost is the mirror image
+//! `(ρ, −u, p)` of the adjacent interior state (for the slope of the first cell and, at the
+//! face itself, of the evolved boundary-extrapolated state), and the wall flux is set to
+//! `[0, p*, 0]` exactly, so that mass and energy are conserved to round-off.
+//! A **transmissive** end copies the interior state (zero gradient), so the face flux is the
+//! physical flux of the interior face state.
+//!
+//! # Output
+//!
+//! [`FvSolution`] holds the cell centres and the primitive cell values, with point sampling
+//! ([`FvSolution::sample`], linear between centres; [`FvSolution::sample_cell`],
+//! piecewise constant), conservative restriction to a coarser grid, L1 differences and a
+//! CSV round trip. [`woodward_colella_reference`] returns the stored high-resolution
+//! reference of the Woodward-Colella problem (`data/reference/woodward_colella.csv`, made
+//! by `tests/woodward_colella_reference.rs`, see `data/reference/README.md`), embedded in
+//! the library so that no file is needed at run time.
+
+use crate::error::{Result, SolverError};
+use crate::state::Primitive;
+use serde::{Deserialize, Serialize};
+
+/// Boundary condition at one end of the finite-volume grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum FvBoundary {
+    /// Reflecting solid wall: ghost state (ρ, −u, p), flux [0, p*, 0].
+    Wall,
+    /// Transmissive (zero-gradient) end: ghost state equals the interior state.
+    Transmissive,
+}
+
+/// Slope limiter of the MUSCL reconstruction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Limiter {
+    /// Zero slopes: the first-order Godunov scheme with the HLLC flux.
+    FirstOrder,
+    /// minmod(a, b): the most dissipative TVD limiter.
+    Minmod,
+    /// van Leer's harmonic limiter 2ab/(a+b) (default).
+    VanLeer,
+    /// Monotonised central minmod(2a, 2b, (a+b)/2): the least dissipative of the three.
+    MonotonizedCentral,
+}
+
+/// Which variables the slopes are limited in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum LimitedVariables {
+    /// Component-wise on (ρ, u, p).
+    Primitive,
+    /// On the characteristic amplitudes of the primitive system about the cell state
+    /// (default): fewer oscillations behind strong shocks.
+    Characteristic,
+}
+
+/// Numerical options of the finite-volume solver.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FvOptions {
+    /// Courant number in (0, 1]; default 0.8.
+    pub cfl: f64,
+    /// Slope limiter; default van Leer.
+    pub limiter: Limiter,
+    /// Limited variables; default characteristic.
+    pub variables: LimitedVariables,
+    /// Safety bound on the number of steps of one [`FvGrid::advance_to`]; default 10⁸.
+    pub max_steps: usize,
+}
+
+impl Default for FvOptions {
+    fn default() -> Self {
+        FvOptions {
+            cfl: 0.8,
+            limiter: Limiter::VanLeer,
+            variables: LimitedVariables::Characteristic,
+            max_steps: 100_000_000,
+        }
+    }
+}
+
+impl FvOptions {
+    /// Default options with the given Courant number.
+    pub fn with_cfl(cfl: f64) -> Self {
+        FvOptions { cfl, ..FvOptions::default() }
+    }
+}
+
+/// Conserved state [ρ, ρu, E] per unit length.
+type Cons = [f64; 3];
+/// Primitive state [ρ, u, p].
+type Prim = [f64; 3];
+
+#[inline]
+fn to_cons(w: Prim, gamma: f64) -> Cons {
+    [w[0], w[0] * w[1], w[2] / (gamma - 1.0) + 0.5 * w[0] * w[1] * w[1]]
+}
+
+#[inline]
+fn to_prim(q: Cons, gamma: f64) -> Prim {
+    let rho = q[0];
+    let u = q[1] / rho;
+    [rho, u, (gamma - 1.0) * (q[2] - 0.5 * q[1] * u)]
+}
+
+#[inline]
+fn physical(w: Prim) -> bool {
+    // `> 0.0` is false for NaN, so this also rejects non-finite values (bar +inf).
+    w[0] > 0.0 && w[2] > 0.0 && w[0].is_finite() && w[1].is_finite() && w[2].is_finite()
+}
+
+#[inline]
+fn mirror(w: Prim) -> Prim {
+    [w[0], -w[1], w[2]]
+}
+
+#[inline]
+fn phys_flux(w: Prim, gamma: f64) -> Cons {
+    let e = w[2] / (gamma - 1.0) + 0.5 * w[0] * w[1] * w[1];
+    [w[0] * w[1], w[0] * w[1] * w[1] + w[2], w[1] * (e + w[2])]
+}
+
+#[inline]
+fn sound_speed(w: Prim, gamma: f64) -> f64 {
+    (gamma * w[2] / w[0]).sqrt()
+}
+
+/// Einfeldt (HLLE) wave-speed bounds from Roe averages.
+#[inline]
+fn wave_speeds(l: Prim, r: Prim, gamma: f64) -> (f64, f64) {
+    let cl = sound_speed(l, gamma);
+    let cr = sound_speed(r, gamma);
+    let sl = l[0].sqrt();
+    let sr = r[0].sqrt();
+    let hl = gamma / (gamma - 1.0) * l[2] / l[0] + 0.5 * l[1] * l[1];
+    let hr = gamma / (gamma - 1.0) * r[2] / r[0] + 0.5 * r[1] * r[1];
+    let inv = 1.0 / (sl + sr);
+    let u_roe = (sl * l[1] + sr * r[1]) * inv;
+    let h_roe = (sl * hl + sr * hr) * inv;
+    let c_roe = ((gamma - 1.0) * (h_roe - 0.5 * u_roe * u_roe)).max(0.0).sqrt();
+    ((l[1] - cl).min(u_roe - c_roe), (r[1] + cr).max(u_roe + c_roe))
+}
+
+/// HLLC flux (Toro §10.4) between the primitive states `l` and `r`; returns the flux and
+/// the contact speed S*.
+#[inline]
+fn hllc(l: Prim, r: Prim, gamma: f64) -> (Cons, f64) {
+    let (s_l, s_r) = wave_speeds(l, r, gamma);
+    let (rl, ul, pl) = (l[0], l[1], l[2]);
+    let (rr, ur, pr) = (r[0], r[1], r[2]);
+    let ml = rl * (s_l - ul);
+    let mr = rr * (s_r - ur);
+    let s_star = (pr - pl + ml * ul - mr * ur) / (ml - mr);
+    if s_l >= 0.0 {
+        return (phys_flux(l, gamma), s_star);
+    }
+    if s_r <= 0.0 {
+        return (phys_flux(r, gamma), s_star);
+    }
+    // F*_K = F_K + S_K (U*_K − U_K), U*_K = ρ_K (S_K − u_K)/(S_K − S*) [1, S*, E_K/ρ_K +
+    // (S* − u_K)(S* + p_K/(ρ_K (S_K − u_K)))]   (Toro Eqs. 10.38-10.39).
+    let star = |w: Prim, s: f64, m: f64| -> Cons {
+        let (rho, u, p) = (w[0], w[1], w[2]);
+        let mom = rho * u;
+        let e = p / (gamma - 1.0) + 0.5 * mom * u;
+        let factor = m / (s - s_star);
+        let e_star = factor * (e / rho + (s_star - u) * (s_star + p / m));
+        [mom + s * (factor - rho), mom * u + p + s * (factor * s_star - mom), u * (e + p) + s * (e_star - e)]
+    };
+    if s_star >= 0.0 { (star(l, s_l, ml), s_star) } else { (star(r, s_r, mr), s_star) }
+}
+
+#[inline]
+fn limit(limiter: Limiter, a: f64, b: f64) -> f64 {
+    if a * b <= 0.0 {
+        return 0.0;
+    }
+    match limiter {
+        Limiter::FirstOrder => 0.0,
+        Limiter::Minmod => {
+            if a.abs() < b.abs() {
+                a
+            } else {
+                b
+            }
+        }
+        Limiter::VanLeer => 2.0 * a * b / (a + b),
+        Limiter::MonotonizedCentral => {
+            let m = (2.0 * a.abs()).min(2.0 * b.abs()).min(0.5 * (a + b).abs());
+            m.copysign(a)
+        }
+    }
+}
+
+/// The evolving state of the finite-volume solver on a uniform grid.
+///
+/// Use [`FvGrid::new`], then [`FvGrid::advance_to`] (or [`FvGrid::step`]) and
+/// [`FvGrid::solution`]; [`solve`] does all three.
+#[derive(Debug, Clone)]
+pub struct FvGrid {
+    x_min: f64,
+    x_max: f64,
+    dx: f64,
+    gamma: f64,
+    left: FvBoundary,
+    right: FvBoundary,
+    options: FvOptions,
+    time: f64,
+    steps: usize,
+    fallback_cells: usize,
+    redone_steps: usize,
+    /// Conserved cell averages.
+    q: Vec<Cons>,
+    // Scratch, reused every step.
+    w: Vec<Prim>,
+    face_l: Vec<Prim>,
+    face_r: Vec<Prim>,
+    flux: Vec<Cons>,
+    q_new: Vec<Cons>,
+    first_order: Vec<bool>,
+}
+
+/// Number of sub-points per cell used to average the initial condition.
+const INITIAL_SUBPOINTS: usize = 8;
+
+impl FvGrid {
+    /// A grid of `cells` cells on `[x_min, x_max]` with cell averages of `initial` (the
+    /// conserved state is averaged over 8 equally spaced sub-points per cell, so a jump inside
+    /// a cell is represented by its mixture; the `eps` field of `initial` is ignored and ε is
+    /// taken from the ideal-gas law).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        x_min: f64,
+        x_max: f64,
+        cells: usize,
+        initial: impl Fn(f64) -> Primitive,
+        gamma: f64,
+        left: FvBoundary,
+        right: FvBoundary,
+        options: FvOptions,
+    ) -> Result<Self> {
+        if !(x_min.is_finite() && x_max.is_finite() && x_max > x_min) {
+            return Err(SolverError::invalid("x_max", x_max, format!("finite and > x_min = {x_min}")));
+        }
+        if cells < 2 {
+            return Err(SolverError::invalid("cells", cells, ">= 2"));
+        }
+        if !(gamma > 1.0 && gamma.is_finite()) {
+            return Err(SolverError::invalid("gamma", gamma, "> 1"));
+        }
+        if !(options.cfl > 0.0 && options.cfl <= 1.0) {
+            return Err(SolverError::invalid("cfl", options.cfl, "(0, 1]"));
+        }
+        let dx = (x_max - x_min) / cells as f64;
+        let mut q = Vec::with_capacity(cells);
+        for i in 0..cells {
+            let mut acc = [0.0; 3];
+            for k in 0..INITIAL_SUBPOINTS {
+                let x = x_min + (i as f64 + (k as f64 + 0.5) / INITIAL_SUBPOINTS as f64) * dx;
+                let s = initial(x);
+                let w = [s.rho, s.u, s.p];
+                if !physical(w) {
+                    return Err(SolverError::Reference(format!(
+                        "initial state at x = {x} is not physical: rho = {}, u = {}, p = {}",
+                        s.rho, s.u, s.p
+                    )));
+                }
+                let c = to_cons(w, gamma);
+                for m in 0..3 {
+                    acc[m] += c[m];
+                }
+            }
+            q.push(acc.map(|a| a / INITIAL_SUBPOINTS as f64));
+        }
+        Ok(FvGrid {
+            x_min,
+            x_max,
+            dx,
+            gamma,
+            left,
+            right,
+            options,
+            time: 0.0,
+            steps: 0,
+            fallback_cells: 0,
+            redone_steps: 0,
+            q,
+            w: vec![[0.0; 3]; cells + 2],
+            face_l: vec![[0.0; 3]; cells],
+            face_r: vec![[0.0; 3]; cells],
+            flux: vec![[0.0; 3]; cells + 1],
+            q_new: vec![[0.0; 3]; cells],
+            first_order: vec![false; cells],
+        })
+    }
+
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        self.q.len()
+    }
+    /// Cell width Δx.
+    pub fn dx(&self) -> f64 {
+        self.dx
+    }
+    /// Current time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Steps taken so far.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+    /// How many cell reconstructions fell back to first order because a reconstructed or
+    /// half-step state was non-physical (summed over all steps).
+    pub fn fallback_cells(&self) -> usize {
+        self.fallback_cells
+    }
+    /// How many step attempts were recomputed because the update produced a non-physical
+    /// cell (with more first-order cells or a halved Δt).
+    pub fn redone_steps(&self) -> usize {
+        self.redone_steps
+    }
+    /// Centre of cell `i`.
+    pub fn centre(&self, i: usize) -> f64 {
+        self.x_min + (i as f64 + 0.5) * self.dx
+    }
+    /// Totals [mass, momentum, total energy] = Σ U_i Δx.
+    pub fn totals(&self) -> [f64; 3] {
+        let mut t = [0.0; 3];
+        for q in &self.q {
+            for m in 0..3 {
+                t[m] += q[m];
+            }
+        }
+        t.map(|v| v * self.dx)
+    }
+
+    /// Fill `self.w` with the cell primitives and one ghost per end; returns S_max.
+    fn primitives(&mut self) -> Result<f64> {
+        let n = self.cells();
+        let g = self.gamma;
+        let mut s_max: f64 = 0.0;
+        for i in 0..n {
+            let w = to_prim(self.q[i], g);
+            if !physical(w) {
+                return Err(SolverError::Reference(format!(
+                    "non-physical cell {i} (x = {:.6e}) at t = {:.9e}: rho = {}, u = {}, p = {}",
+                    self.centre(i),
+                    self.time,
+                    w[0],
+                    w[1],
+                    w[2]
+                )));
+            }
+            s_max = s_max.max(w[1].abs() + sound_speed(w, g));
+            self.w[i + 1] = w;
+        }
+        self.w[0] = match self.left {
+            FvBoundary::Wall => mirror(self.w[1]),
+            FvBoundary::Transmissive => self.w[1],
+        };
+        self.w[n + 1] = match self.right {
+            FvBoundary::Wall => mirror(self.w[n]),
+            FvBoundary::Transmissive => self.w[n],
+        };
+        Ok(s_max)
+    }
+
+    /// Limited slope of cell `i` (ghosted neighbours `wm`, `wp`).
+    #[inline]
+    fn slope(&self, wm: Prim, w: Prim, wp: Prim) -> Prim {
+        let lim = self.options.limiter;
+        let dm = [w[0] - wm[0], w[1] - wm[1], w[2] - wm[2]];
+        let dp = [wp[0] - w[0], wp[1] - w[1], wp[2] - w[2]];
+        match self.options.variables {
+            LimitedVariables::Primitive => {
+                [limit(lim, dm[0], dp[0]), limit(lim, dm[1], dp[1]), limit(lim, dm[2], dp[2])]
+            }
+            LimitedVariables::Characteristic => {
+                let rho = w[0];
+                let c2 = self.gamma * w[2] / rho;
+                let c = c2.sqrt();
+                let z = rho * c;
+                let amp = |d: Prim| -> Prim {
+                    [(d[2] - z * d[1]) / (2.0 * c2), d[0] - d[2] / c2, (d[2] + z * d[1]) / (2.0 * c2)]
+                };
+                let am = amp(dm);
+                let ap = amp(dp);
+                let a = [limit(lim, am[0], ap[0]), limit(lim, am[1], ap[1]), limit(lim, am[2], ap[2])];
+                [a[0] + a[1] + a[2], (c / rho) * (a[2] - a[0]), c2 * (a[0] + a[2])]
+            }
+        }
+    }
+
+    /// One attempt of a step of size `dt` into `self.q_new`; returns the index of the first
+    /// non-physical updated cell, if any.
+    fn try_step(&mut self, dt: f64) -> Option<usize> {
+        let n = self.cells();
+        let g = self.gamma;
+        let half = 0.5 * dt / self.dx;
+        for i in 0..n {
+            let w = self.w[i + 1];
+            let mut done = false;
+            if self.options.limiter != Limiter::FirstOrder && !self.first_order[i] {
+                let d = self.slope(self.w[i], w, self.w[i + 2]);
+                if d != [0.0; 3] {
+                    let wl = [w[0] - 0.5 * d[0], w[1] - 0.5 * d[1], w[2] - 0.5 * d[2]];
+                    let wr = [w[0] + 0.5 * d[0], w[1] + 0.5 * d[1], w[2] + 0.5 * d[2]];
+                    if physical(wl) && physical(wr) {
+                        let fl = phys_flux(wl, g);
+                        let fr = phys_flux(wr, g);
+                        let du = [half * (fl[0] - fr[0]), half * (fl[1] - fr[1]), half * (fl[2] - fr[2])];
+                        let ql = to_cons(wl, g);
+                        let qr = to_cons(wr, g);
+                        let el = to_prim([ql[0] + du[0], ql[1] + du[1], ql[2] + du[2]], g);
+                        let er = to_prim([qr[0] + du[0], qr[1] + du[1], qr[2] + du[2]], g);
+                        if physical(el) && physical(er) {
+                            self.face_l[i] = el;
+                            self.face_r[i] = er;
+                            done = true;
+                        }
+                    }
+                    if !done {
+                        self.fallback_cells += 1;
+                    }
+                }
+            }
+            if !done {
+                self.face_l[i] = w;
+                self.face_r[i] = w;
+            }
+        }
+        // Faces: face j lies between cell j-1 and cell j.
+        for j in 0..=n {
+            let (l, r, wall) = if j == 0 {
+                let r = self.face_l[0];
+                match self.left {
+                    FvBoundary::Wall => (mirror(r), r, true),
+                    FvBoundary::Transmissive => (r, r, false),
+                }
+            } else if j == n {
+                let l = self.face_r[n - 1];
+                match self.right {
+                    FvBoundary::Wall => (l, mirror(l), true),
+                    FvBoundary::Transmissive => (l, l, false),
+                }
+            } else {
+                (self.face_r[j - 1], self.face_l[j], false)
+            };
+            let (mut f, _) = hllc(l, r, g);
+            if wall {
+                f[0] = 0.0;
+                f[2] = 0.0;
+            }
+            self.flux[j] = f;
+        }
+        let r = dt / self.dx;
+        let mut bad = None;
+        for i in 0..n {
+            let q = self.q[i];
+            let (fm, fp) = (self.flux[i], self.flux[i + 1]);
+            let qn = [q[0] - r * (fp[0] - fm[0]), q[1] - r * (fp[1] - fm[1]), q[2] - r * (fp[2] - fm[2])];
+            if bad.is_none() && !physical(to_prim(qn, g)) {
+                bad = Some(i);
+            }
+            self.q_new[i] = qn;
+        }
+        bad
+    }
+
+    /// Take one step of at most `dt_max` (the CFL step, or less); returns the step taken.
+    pub fn step(&mut self, dt_max: f64) -> Result<f64> {
+        if !(dt_max > 0.0) {
+            return Err(SolverError::Reference(format!("step: dt_max = {dt_max} must be > 0")));
+        }
+        let s_max = self.primitives()?;
+        if !(s_max > 0.0 && s_max.is_finite()) {
+            return Err(SolverError::Reference(format!("signal speed {s_max} at t = {}", self.time)));
+        }
+        let mut dt = (self.options.cfl * self.dx / s_max).min(dt_max);
+        let n = self.cells();
+        self.first_order.iter_mut().for_each(|f| *f = false);
+        let mut attempts = 0usize;
+        loop {
+            match self.try_step(dt) {
+                None => break,
+                Some(_) => {
+                    attempts += 1;
+                    self.redone_steps += 1;
+                    if attempts > 64 {
+                        return Err(SolverError::Reference(format!(
+                            "step at t = {:.9e} stays non-physical after {attempts} attempts (dt = {dt:.3e})",
+                            self.time
+                        )));
+                    }
+                    // Force first order around every bad cell and retry; if that changes
+                    // nothing (all those cells are first order already), halve the step.
+                    let g = self.gamma;
+                    let mut changed = false;
+                    if self.options.limiter != Limiter::FirstOrder {
+                        for i in 0..n {
+                            if !physical(to_prim(self.q_new[i], g)) {
+                                for k in i.saturating_sub(1)..=(i + 1).min(n - 1) {
+                                    changed |= !self.first_order[k];
+                                    self.first_order[k] = true;
+                                }
+                            }
+                        }
+                    }
+                    if !changed {
+                        dt *= 0.5;
+                    }
+                }
+            }
+        }
+        std::mem::swap(&mut self.q, &mut self.q_new);
+        self.time += dt;
+        self.steps += 1;
+        Ok(dt)
+    }
+
+    /// Advance to `t_end` (≥ the current time), landing on it exactly.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<()> {
+        if !(t_end.is_finite() && t_end >= self.time) {
+            return Err(SolverError::TimeBeforeCurrent { target: t_end, time: self.time });
+        }
+        let mut taken = 0usize;
+        while self.time < t_end {
+            if taken >= self.options.max_steps {
+                return Err(SolverError::Reference(format!(
+                    "max_steps = {} reached at t = {:.9e} < t_end = {t_end}",
+                    self.options.max_steps, self.time
+                )));
+            }
+            let remaining = t_end - self.time;
+            let dt = self.step(remaining)?;
+            if dt >= remaining {
+                self.time = t_end;
+            }
+            taken += 1;
+        }
+        Ok(())
+    }
+
+    /// The current state as an [`FvSolution`].
+    pub fn solution(&self) -> FvSolution {
+        let n = self.cells();
+        let mut s = FvSolution {
+            x_min: self.x_min,
+            x_max: self.x_max,
+            gamma: self.gamma,
+            time: self.time,
+            steps: self.steps,
+            x: Vec::with_capacity(n),
+            rho: Vec::with_capacity(n),
+            u: Vec::with_capacity(n),
+            p: Vec::with_capacity(n),
+        };
+        for i in 0..n {
+            let w = to_prim(self.q[i], self.gamma);
+            s.x.push(self.centre(i));
+            s.rho.push(w[0]);
+            s.u.push(w[1]);
+            s.p.push(w[2]);
+        }
+        s
+    }
+}
+
+/// Solve the 1D Euler equations of an ideal gas on `[x_min, x_max]` with `cells` cells from
+/// `initial` to `t_end` with the default options ([`FvOptions::default`]) and Courant number
+/// `cfl`. See the module documentation for the scheme.
+#[allow(clippy::too_many_arguments)]
+pub fn solve(
+    x_min: f64,
+    x_max: f64,
+    cells: usize,
+    initial: impl Fn(f64) -> Primitive,
+    gamma: f64,
+    left_bc: FvBoundary,
+    right_bc: FvBoundary,
+    t_end: f64,
+    cfl: f64,
+) -> Result<FvSolution> {
+    solve_with(x_min, x_max, cells, initial, gamma, left_bc, right_bc, t_end, FvOptions::with_cfl(cfl))
+}
+
+/// [`solve`] with explicit [`FvOptions`] (limiter, limited variables, CFL).
+#[allow(clippy::too_many_arguments)]
+pub fn solve_with(
+    x_min: f64,
+    x_max: f64,
+    cells: usize,
+    initial: impl Fn(f64) -> Primitive,
+    gamma: f64,
+    left_bc: FvBoundary,
+    right_bc: FvBoundary,
+    t_end: f64,
+    options: FvOptions,
+) -> Result<FvSolution> {
+    let mut grid = FvGrid::new(x_min, x_max, cells, initial, gamma, left_bc, right_bc, options)?;
+    grid.advance_to(t_end)?;
+    Ok(grid.solution())
+}
+
+/// Cell-centred primitive solution on a uniform grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FvSolution {
+    /// Left end of the domain.
+    pub x_min: f64,
+    /// Right end of the domain.
+    pub x_max: f64,
+    /// Ratio of specific heats.
+    pub gamma: f64,
+    /// Time of the solution.
+    pub time: f64,
+    /// Steps the solver took (0 for a loaded table).
+    pub steps: usize,
+    /// Cell centres (uniform, increasing).
+    pub x: Vec<f64>,
+    /// Density per cell.
+    pub rho: Vec<f64>,
+    /// Velocity per cell.
+    pub u: Vec<f64>,
+    /// Pressure per cell.
+    pub p: Vec<f64>,
+}
+
+impl FvSolution {
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        self.x.len()
+    }
+    /// Cell width.
+    pub fn dx(&self) -> f64 {
+        (self.x_max - self.x_min) / self.cells() as f64
+    }
+
+    fn primitive_at(&self, i: usize) -> Primitive {
+        let (rho, u, p) = (self.rho[i], self.u[i], self.p[i]);
+        Primitive { rho, u, p, eps: p / ((self.gamma - 1.0) * rho) }
+    }
+
+    /// The state at `x`, linearly interpolated between cell centres (ρ, u and p separately;
+    /// ε from the ideal-gas law); constant beyond the first and last centre.
+    pub fn sample(&self, x: f64) -> Primitive {
+        let n = self.cells();
+        let s = (x - self.x_min) / self.dx() - 0.5;
+        if !(s > 0.0) {
+            return self.primitive_at(0);
+        }
+        let i = s.floor() as usize;
+        if i + 1 >= n {
+            return self.primitive_at(n - 1);
+        }
+        let t = s - i as f64;
+        let lerp = |v: &[f64]| v[i] + t * (v[i + 1] - v[i]);
+        let (rho, u, p) = (lerp(&self.rho), lerp(&self.u), lerp(&self.p));
+        Primitive { rho, u, p, eps: p / ((self.gamma - 1.0) * rho) }
+    }
+
+    /// The value of the cell containing `x` (piecewise constant); the end cells beyond the
+    /// domain.
+    pub fn sample_cell(&self, x: f64) -> Primitive {
+        let n = self.cells();
+        let s = (x - self.x_min) / self.dx();
+        let i = if s > 0.0 { (s.floor() as usize).min(n - 1) } else { 0 };
+        self.primitive_at(i)
+    }
+
+    /// Totals [mass, momentum, total energy] = Σ U_i Δx.
+    pub fn totals(&self) -> [f64; 3] {
+        let mut t = [0.0; 3];
+        for i in 0..self.cells() {
+            let q = to_cons([self.rho[i], self.u[i], self.p[i]], self.gamma);
+            for m in 0..3 {
+                t[m] += q[m];
+            }
+        }
+        t.map(|v| v * self.dx())
+    }
+
+    /// Conservative restriction onto `cells` coarser cells (`cells` must divide the current
+    /// number): the conserved variables are averaged over each group of fine cells and
+    /// converted back to primitives.
+    pub fn restrict(&self, cells: usize) -> Result<FvSolution> {
+        let n = self.cells();
+        if cells == 0 || n % cells != 0 {
+            return Err(SolverError::invalid("cells", cells, format!("a divisor of {n}")));
+        }
+        let k = n / cells;
+        let dx = (self.x_max - self.x_min) / cells as f64;
+        let mut out = FvSolution {
+            x_min: self.x_min,
+            x_max: self.x_max,
+            gamma: self.gamma,
+            time: self.time,
+            steps: self.steps,
+            x: Vec::with_capacity(cells),
+            rho: Vec::with_capacity(cells),
+            u: Vec::with_capacity(cells),
+            p: Vec::with_capacity(cells),
+        };
+        for c in 0..cells {
+            let mut acc = [0.0; 3];
+            for i in c * k..(c + 1) * k {
+                let q = to_cons([self.rho[i], self.u[i], self.p[i]], self.gamma);
+                for m in 0..3 {
+                    acc[m] += q[m];
+                }
+            }
+            let w = to_prim(acc.map(|a| a / k as f64), self.gamma);
+            out.x.push(self.x_min + (c as f64 + 0.5) * dx);
+            out.rho.push(w[0]);
+            out.u.push(w[1]);
+            out.p.push(w[2]);
+        }
+        Ok(out)
+    }
+
+    /// L1 differences `[Σ|Δρ|Δx, Σ|Δu|Δx, Σ|Δp|Δx]` to `other` on the same grid; if `other`
+    /// is finer by an integer factor it is first restricted onto this grid.
+    pub fn l1_difference(&self, other: &FvSolution) -> Result<[f64; 3]> {
+        let n = self.cells();
+        let restricted;
+        let o = if other.cells() == n {
+            other
+        } else {
+            restricted = other.restrict(n)?;
+            &restricted
+        };
+        if (o.x_min - self.x_min).abs() > 1e-12 * self.dx() || (o.x_max - self.x_max).abs() > 1e-12 * self.dx() {
+            return Err(SolverError::Reference(format!(
+                "l1_difference: domains differ ([{}, {}] vs [{}, {}])",
+                self.x_min, self.x_max, o.x_min, o.x_max
+            )));
+        }
+        let mut d = [0.0; 3];
+        for i in 0..n {
+            d[0] += (self.rho[i] - o.rho[i]).abs();
+            d[1] += (self.u[i] - o.u[i]).abs();
+            d[2] += (self.p[i] - o.p[i]).abs();
+        }
+        Ok(d.map(|v| v * self.dx()))
+    }
+
+    /// CSV text: `# key = value` metadata lines (`x_min`, `x_max`, `gamma`, `time`, then the
+    /// lines of `comment`, each prefixed with `# `), the header `x,rho,u,p` and one row per
+    /// cell with 9 significant digits.
+    pub fn to_csv(&self, comment: &str) -> String {
+        let mut s = String::with_capacity(60 * self.cells() + 1024);
+        s.push_str(&format!("# x_min = {:?}\n# x_max = {:?}\n", self.x_min, self.x_max));
+        s.push_str(&format!("# gamma = {:?}\n# time = {:?}\n", self.gamma, self.time));
+        for line in comment.lines() {
+            s.push_str("# ");
+            s.push_str(line);
+            s.push('\n');
+        }
+        s.push_str("x,rho,u,p\n");
+        for i in 0..self.cells() {
+            s.push_str(&format!("{:.8},{:.8e},{:.8e},{:.8e}\n", self.x[i], self.rho[i], self.u[i], self.p[i]));
+        }
+        s
+    }
+
+    /// Parse the output of [`FvSolution::to_csv`]. The metadata lines `x_min`, `x_max`,
+    /// `gamma` and `time` are required; the cell centres must be those of the uniform grid.
+    pub fn from_csv(text: &str) -> Result<FvSolution> {
+        let err = |m: String| SolverError::Reference(format!("reference CSV: {m}"));
+        let (mut x_min, mut x_max, mut gamma, mut time) = (None, None, None, None);
+        let mut s = FvSolution {
+            x_min: 0.0,
+            x_max: 0.0,
+            gamma: 0.0,
+            time: 0.0,
+            steps: 0,
+            x: Vec::new(),
+            rho: Vec::new(),
+            u: Vec::new(),
+            p: Vec::new(),
+        };
+        let mut header_seen = false;
+        for (ln, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() {
+                continue;
+            }
+            if let Some(meta) = line.strip_prefix('#') {
+                if let Some((k, v)) = meta.split_once('=') {
+                    let slot = match k.trim() {
+                        "x_min" => &mut x_min,
+                        "x_max" => &mut x_max,
+                        "gamma" => &mut gamma,
+                        "time" => &mut time,
+                        _ => continue,
+                    };
+                    *slot = Some(v.trim().parse::<f64>().map_err(|e| err(format!("line {}: {e}", ln + 1)))?);
+                }
+                continue;
+            }
+            if !header_seen {
+                if line != "x,rho,u,p" {
+                    return Err(err(format!("line {}: expected header `x,rho,u,p`, got `{line}`", ln + 1)));
+                }
+                header_seen = true;
+                continue;
+            }
+            let mut vals = [0.0; 4];
+            let mut it = line.split(',');
+            for v in vals.iter_mut() {
+                let field = it.next().ok_or_else(|| err(format!("line {}: fewer than 4 fields", ln + 1)))?;
+                *v = field.trim().parse::<f64>().map_err(|e| err(format!("line {}: {e}", ln + 1)))?;
+            }
+            if it.next().is_some() {
+                return Err(err(format!("line {}: more than 4 fields", ln + 1)));
+            }
+            if !(vals[1] > 0.0 && vals[3] > 0.0 && vals[2].is_finite()) {
+                return Err(err(format!("line {}: non-physical state", ln + 1)));
+            }
+            s.x.push(vals[0]);
+            s.rho.push(vals[1]);
+            s.u.push(vals[2]);
+            s.p.push(vals[3]);
+        }
+        let need = |v: Option<f64>, k: &str| v.ok_or_else(|| err(format!("missing `# {k} = ...`")));
+        s.x_min = need(x_min, "x_min")?;
+        s.x_max = need(x_max, "x_max")?;
+        s.gamma = need(gamma, "gamma")?;
+        s.time = need(time, "time")?;
+        if s.cells() < 2 {
+            return Err(err("fewer than 2 rows".into()));
+        }
+        let dx = s.dx();
+        for (i, &x) in s.x.iter().enumerate() {
+            let xc = s.x_min + (i as f64 + 0.5) * dx;
+            if (x - xc).abs() > 1e-6 * dx {
+                return Err(err(format!("row {i}: x = {x} is not the centre {xc} of a uniform grid")));
+            }
+        }
+        Ok(s)
+    }
+}
+
+/// Ratio of specific heats of the Woodward-Colella problem.
+pub const WOODWARD_COLELLA_GAMMA: f64 = 1.4;
+/// Final time of the Woodward-Colella problem.
+pub const WOODWARD_COLELLA_TIME: f64 = 0.038;
+
+/// Initial condition of the Woodward-Colella interacting blast waves on [0, 1]
+/// (reflecting walls at both ends): ρ = 1, u = 0; p = 1000 on [0, 0.1), 0.01 on [0.1, 0.9),
+/// 100 on [0.9, 1].
+pub fn woodward_colella_initial(x: f64) -> Primitive {
+    let p = if x < 0.1 {
+        1000.0
+    } else if x < 0.9 {
+        0.01
+    } else {
+        100.0
+    };
+    Primitive { rho: 1.0, u: 0.0, p, eps: p / ((WOODWARD_COLELLA_GAMMA - 1.0) * 1.0) }
+}
+
+/// Finite-volume solution of the Woodward-Colella problem at t = 0.038 with `cells` cells.
+pub fn solve_woodward_colella(cells: usize, options: FvOptions) -> Result<FvSolution> {
+    solve_with(
+        0.0,
+        1.0,
+        cells,
+        woodward_colella_initial,
+        WOODWARD_COLELLA_GAMMA,
+        FvBoundary::Wall,
+        FvBoundary::Wall,
+        WOODWARD_COLELLA_TIME,
+        options,
+    )
+}
+
+/// The stored high-resolution reference of the Woodward-Colella problem at t = 0.038: cell
+/// averages on 4000 cells of a 64000-cell run of this solver (MUSCL-Hancock + HLLC, van Leer
+/// limiter on characteristic variables, CFL 0.8), embedded from
+/// `data/reference/woodward_colella.csv` (its header and `data/reference/README.md` record
+/// how it was made and the measured convergence). Use [`FvSolution::sample`] to evaluate it
+/// at particle positions.
+pub fn woodward_colella_reference() -> FvSolution {
+    static TABLE: std::sync::OnceLock<FvSolution> = std::sync::OnceLock::new();
+    TABLE
+        .get_or_init(|| {
+            FvSolution::from_csv(include_str!("../../data/reference/woodward_colella.csv"))
+                .expect("embedded data/reference/woodward_colella.csv is valid (checked by tests)")
+        })
+        .clone()
+}

@@ -1,0 +1,70 @@
+//! Value parsers shared by the subcommands. Names come from the library's enums, so the
+//! command line lists exactly what the library offers.
+
+use clap::builder::{PossibleValuesParser, TypedValueParser};
+use sphblast::config::Mode;
+use sphblast::kernel::KernelKind;
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::SceneKind;
+
+pub fn scene_parser() -> impl TypedValueParser<Value = SceneKind> {
+    PossibleValuesParser::new(SceneKind::ALL.map(SceneKind::name)).map(|s| SceneKind::from_name(&s).expect("a possible value"))
+}
+
+pub fn solver_parser() -> impl TypedValueParser<Value = RiemannSolverKind> {
+    PossibleValuesParser::new(RiemannSolverKind::ALL.map(RiemannSolverKind::name))
+        .map(|s| RiemannSolverKind::from_name(&s).expect("a possible value"))
+}
+
+pub fn mode_parser() -> impl TypedValueParser<Value = Mode> {
+    PossibleValuesParser::new(Mode::ALL.map(Mode::name)).map(|s| Mode::from_name(&s).expect("a possible value"))
+}
+
+pub fn kernel_parser() -> impl TypedValueParser<Value = KernelKind> {
+    PossibleValuesParser::new(KernelKind::ALL.map(KernelKind::name)).map(|s| KernelKind::from_name(&s).expect("a possible value"))
+}
+
+/// `rho,u,p`: exactly three comma-separated numbers (range checks are the library's).
+pub fn parse_state(s: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(format!("expected 3 comma-separated numbers rho,u,p, got {} value(s)", parts.len()));
+    }
+    let mut out = [0.0; 3];
+    for (k, (o, p)) in out.iter_mut().zip(&parts).enumerate() {
+        let name = ["rho", "u", "p"][k];
+        *o = p.parse::<f64>().map_err(|_| format!("{name} = '{p}' is not a number (expected rho,u,p)"))?;
+    }
+    Ok(out)
+}
+
+/// A count: a whole number >= 0 (`1e3` is accepted); ranges are checked later, with the
+/// library's messages.
+pub fn parse_count(s: &str) -> Result<usize, String> {
+    let t = s.trim();
+    if let Ok(n) = t.parse::<usize>() {
+        return Ok(n);
+    }
+    match t.parse::<f64>() {
+        Ok(v) if v >= 0.0 && v.fract() == 0.0 && v <= 9.007_199_254_740_992e15 => Ok(v as usize),
+        _ => Err("expected a whole number >= 0".into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn states() {
+        assert_eq!(parse_state("1, -2,0.4"), Ok([1.0, -2.0, 0.4]));
+        assert!(parse_state("1,0").unwrap_err().contains("got 2"));
+        assert!(parse_state("1,x,2").unwrap_err().contains("'x'"));
+        assert!(parse_state("1,nan,2").unwrap()[1].is_nan());
+        assert_eq!(parse_count("400"), Ok(400));
+        assert_eq!(parse_count("1e3"), Ok(1000));
+        assert!(parse_count("-5").is_err());
+        assert!(parse_count("2.5").is_err());
+        assert!(parse_count("nan").is_err());
+    }
+}

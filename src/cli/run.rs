@@ -1,0 +1,386 @@
+//! `sphblast run`: one scene, one solver, one mode.
+
+use super::CliError;
+use super::args::{kernel_parser, mode_parser, parse_count, parse_state, scene_parser, solver_parser};
+use super::output;
+use clap::Args;
+use serde::Serialize;
+use sphblast::SolverError;
+use sphblast::config::{Mode, SchemeConfig};
+use sphblast::diagnostics::{self, L1};
+use sphblast::kernel::KernelKind;
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{self, ChargeSpec, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
+use sphblast::simulation::Simulation;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Default energy of the `charge` scene (J/m²) when `--charge-energy` is not given.
+pub const DEFAULT_CHARGE_ENERGY: f64 = 1.0e6;
+/// Largest `--threads`.
+pub const MAX_THREADS: usize = 1024;
+
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    /// Scene to run (`sphblast scenes` describes them).
+    #[arg(long, value_parser = scene_parser())]
+    pub scene: SceneKind,
+    /// Riemann solver of the pair interaction.
+    #[arg(long, value_parser = solver_parser(), default_value = SchemeConfig::default().solver.name())]
+    pub solver: RiemannSolverKind,
+    /// Resolution: N particles per unit length at the scene's left-state density (equal masses).
+    #[arg(long, value_name = "N", default_value_t = SceneParams::default().particles, value_parser = parse_count, allow_hyphen_values = true)]
+    pub particles: usize,
+    /// Gradient weight: `corrected` (symmetric first-moment renormalisation) or `paper` (factor 2).
+    #[arg(long, value_parser = mode_parser(), default_value = SchemeConfig::default().mode.name())]
+    pub mode: Mode,
+    /// Acoustic Courant number (0 < cfl <= 1).
+    #[arg(long, default_value_t = SchemeConfig::default().cfl, allow_hyphen_values = true)]
+    pub cfl: f64,
+    /// End time [default: the scene's own].
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    pub t_end: Option<f64>,
+    /// Smoothing kernel.
+    #[arg(long, value_parser = kernel_parser(), default_value = SchemeConfig::default().kernel.name())]
+    pub kernel: KernelKind,
+    /// Smoothing-length factor eta in h = eta m / rho (0.8 <= eta <= 4).
+    #[arg(long, default_value_t = SchemeConfig::default().eta, allow_hyphen_values = true)]
+    pub eta: f64,
+    /// Ratio of specific heats of every material (1 < gamma <= 10).
+    #[arg(long, default_value_t = SceneParams::default().gamma, allow_hyphen_values = true)]
+    pub gamma: f64,
+    /// Threads of the pair loop [default: rayon's global pool, one per CPU].
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    pub threads: Option<usize>,
+    /// Write the particles (one row each, with the reference at their positions) as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Write the run summary as JSON.
+    #[arg(long, value_name = "FILE.json")]
+    pub summary_json: Option<PathBuf>,
+    /// Plot rho, u, p, eps against x (particles and reference) as a PNG.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+    /// `riemann` scene: left state [default: 1,0,1].
+    #[arg(long, value_name = "RHO,U,P", value_parser = parse_state, allow_hyphen_values = true, help_heading = "Scene riemann")]
+    pub left: Option<[f64; 3]>,
+    /// `riemann` scene: right state [default: 0.125,0,0.1].
+    #[arg(long, value_name = "RHO,U,P", value_parser = parse_state, allow_hyphen_values = true, help_heading = "Scene riemann")]
+    pub right: Option<[f64; 3]>,
+    /// `riemann` scene: diaphragm position [default: 0.5].
+    #[arg(long, allow_hyphen_values = true, help_heading = "Scene riemann")]
+    pub x0: Option<f64>,
+    /// `charge` scene: width of the charge next to the wall at x = 0, m [default: 0.05].
+    #[arg(long, value_name = "M", allow_hyphen_values = true, help_heading = "Scene charge")]
+    pub charge_width: Option<f64>,
+    /// `charge` scene: ambient density, kg/m3 [default: 1.225].
+    #[arg(long, value_name = "KG_M3", allow_hyphen_values = true, help_heading = "Scene charge")]
+    pub ambient_density: Option<f64>,
+    /// `charge` scene: ambient pressure, Pa [default: 101325].
+    #[arg(long, value_name = "PA", allow_hyphen_values = true, help_heading = "Scene charge")]
+    pub ambient_pressure: Option<f64>,
+    /// `charge` scene: tube length (a wall closes it there), m [default: 2.5].
+    #[arg(long, value_name = "M", allow_hyphen_values = true, help_heading = "Scene charge")]
+    pub tube_length: Option<f64>,
+    /// `charge` scene: energy deposited in the charge at t = 0, J/m2 [default: 1e6].
+    #[arg(long, value_name = "J_M2", allow_hyphen_values = true, help_heading = "Scene charge")]
+    pub charge_energy: Option<f64>,
+}
+
+/// A fully specified run.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    pub kind: SceneKind,
+    pub params: SceneParams,
+    pub config: SchemeConfig,
+    pub threads: Option<usize>,
+    /// Energy deposited into the charge material at t = 0 (charge scene only).
+    pub charge_energy: Option<f64>,
+}
+
+impl RunSpec {
+    /// Defaults of the library for `kind`, with this solver, mode and resolution.
+    pub fn new(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, particles: usize) -> Self {
+        let config = SchemeConfig { solver, mode, ..SchemeConfig::default() };
+        let params = SceneParams { particles, eta: config.eta, ..SceneParams::default() };
+        let charge_energy = (kind == SceneKind::Charge).then_some(DEFAULT_CHARGE_ENERGY);
+        RunSpec { kind, params, config, threads: None, charge_energy }
+    }
+
+    fn from_args(a: &RunArgs) -> Result<Self, CliError> {
+        let used = |flags: &[(&str, bool)], scene: SceneKind| -> Result<(), CliError> {
+            match flags.iter().find(|f| f.1) {
+                Some((f, _)) if a.scene != scene => {
+                    Err(CliError::Usage(format!("{f} applies only to --scene {} (got --scene {})", scene.name(), a.scene.name())))
+                }
+                _ => Ok(()),
+            }
+        };
+        used(&[("--left", a.left.is_some()), ("--right", a.right.is_some()), ("--x0", a.x0.is_some())], SceneKind::Riemann)?;
+        used(
+            &[
+                ("--charge-width", a.charge_width.is_some()),
+                ("--ambient-density", a.ambient_density.is_some()),
+                ("--ambient-pressure", a.ambient_pressure.is_some()),
+                ("--tube-length", a.tube_length.is_some()),
+                ("--charge-energy", a.charge_energy.is_some()),
+            ],
+            SceneKind::Charge,
+        )?;
+        let config = SchemeConfig { solver: a.solver, mode: a.mode, kernel: a.kernel, eta: a.eta, cfl: a.cfl, ..SchemeConfig::default() };
+        let rd = RiemannSpec::default();
+        let cd = ChargeSpec::default();
+        let params = SceneParams {
+            particles: a.particles,
+            gamma: a.gamma,
+            t_end: a.t_end,
+            riemann: RiemannSpec { left: a.left.unwrap_or(rd.left), right: a.right.unwrap_or(rd.right), x0: a.x0.unwrap_or(rd.x0) },
+            charge: ChargeSpec {
+                width: a.charge_width.unwrap_or(cd.width),
+                ambient_density: a.ambient_density.unwrap_or(cd.ambient_density),
+                ambient_pressure: a.ambient_pressure.unwrap_or(cd.ambient_pressure),
+                tube_length: a.tube_length.unwrap_or(cd.tube_length),
+            },
+            eta: a.eta,
+        };
+        let charge_energy = (a.scene == SceneKind::Charge).then(|| a.charge_energy.unwrap_or(DEFAULT_CHARGE_ENERGY));
+        Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, charge_energy })
+    }
+
+    /// Range checks that the library does not do (or does only later).
+    fn validate(&self) -> Result<(), CliError> {
+        if let Some(n) = self.threads
+            && !(1..=MAX_THREADS).contains(&n)
+        {
+            return Err(SolverError::invalid("threads", n, format!("1 <= threads <= {MAX_THREADS}")).into());
+        }
+        if let Some(e) = self.charge_energy
+            && !(e.is_finite() && e >= 0.0)
+        {
+            return Err(SolverError::invalid("charge-energy", e, ">= 0 and finite (J/m2)").into());
+        }
+        self.config.validate().map_err(rename_field)?;
+        Ok(())
+    }
+}
+
+/// Library field names (FMU spelling) to command-line flag names.
+fn rename_field(e: SolverError) -> SolverError {
+    match e {
+        SolverError::InvalidConfig { field, value, allowed } => {
+            let flag = match field.as_str() {
+                "charge.width" => "charge-width".to_string(),
+                "ambient.density" => "ambient-density".to_string(),
+                "ambient.pressure" => "ambient-pressure".to_string(),
+                "tube.length" => "tube-length".to_string(),
+                "diaphragm_position" => "x0".to_string(),
+                "t_end" => "t-end".to_string(),
+                f => match f.split_once('.') {
+                    Some((side @ ("left" | "right"), var)) => {
+                        let short = match var {
+                            "density" => "rho",
+                            "velocity" => "u",
+                            "pressure" => "p",
+                            v => v,
+                        };
+                        format!("{side} ({short})")
+                    }
+                    _ => f.to_string(),
+                },
+            };
+            SolverError::InvalidConfig { field: flag, value, allowed }
+        }
+        e => e,
+    }
+}
+
+/// Everything a run reports (the JSON summary).
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub scene: &'static str,
+    pub solver: &'static str,
+    pub mode: &'static str,
+    pub kernel: &'static str,
+    /// Requested resolution N.
+    pub particles: usize,
+    /// Actual number of particles (active and frozen buffers).
+    pub particle_count: usize,
+    pub active_particles: usize,
+    pub steps: u64,
+    pub t_end: f64,
+    /// Time reached (equals t_end).
+    pub time: f64,
+    /// Wall time of the time integration alone.
+    pub wall_seconds: f64,
+    /// L1 errors over the evaluation window; null without a reference.
+    pub l1: Option<L1>,
+    /// ε overshoot at the contact, max ε_i / max(ε*_L, ε*_R) − 1 near it (≤ 0: no spike); null
+    /// without a Riemann reference.
+    pub eps_overshoot: Option<f64>,
+    pub mass_drift: f64,
+    pub momentum_drift: f64,
+    pub energy_drift: f64,
+    pub clipped_pairs: u64,
+    pub pressure_floors: u64,
+    pub resorts: u64,
+    pub dt_first: f64,
+    pub dt_last: f64,
+    pub interface_positions: Vec<f64>,
+    pub cfl: f64,
+    pub eta: f64,
+    pub volume_limit: f64,
+    pub gamma: f64,
+    pub threads: usize,
+    pub window: (f64, f64),
+    /// "exact_riemann", "table" or "none".
+    pub reference: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub riemann: Option<RiemannSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub charge: Option<ChargeSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub charge_energy: Option<f64>,
+    pub deposited_energy: f64,
+    pub version: &'static str,
+    pub build: &'static str,
+}
+
+/// A finished run.
+pub struct Outcome {
+    pub scene: Scene,
+    pub sim: Simulation,
+    pub summary: Summary,
+}
+
+fn reference_name(r: &Reference) -> &'static str {
+    match r {
+        Reference::Riemann(_) => "exact_riemann",
+        Reference::Table { .. } => "table",
+        Reference::None => "none",
+    }
+}
+
+/// Build, run and score a scene.
+pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
+    spec.validate()?;
+    let scene = scenes::build(spec.kind, &spec.params).map_err(rename_field)?;
+    let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
+    let threads = match spec.threads {
+        Some(n) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| CliError::Failed(format!("cannot start {n} threads: {e}")))?;
+            sim.set_thread_pool(Some(Arc::new(pool)));
+            n
+        }
+        None => rayon::current_num_threads(),
+    };
+    if let Some(e) = spec.charge_energy {
+        let material = scene.charge_material.ok_or_else(|| CliError::Failed(format!("scene {} has no charge", spec.kind.name())))?;
+        sim.deposit_energy(material, e)?;
+    }
+    let start = Instant::now();
+    sim.advance_to(scene.t_end)?;
+    let wall_seconds = start.elapsed().as_secs_f64();
+    let stats = *sim.stats();
+    let drift = sim.drift();
+    let p = sim.particles();
+    let summary = Summary {
+        scene: spec.kind.name(),
+        solver: spec.config.solver.name(),
+        mode: spec.config.mode.name(),
+        kernel: spec.config.kernel.name(),
+        particles: spec.params.particles,
+        particle_count: p.len(),
+        active_particles: p.active_count(),
+        steps: stats.steps,
+        t_end: scene.t_end,
+        time: sim.time(),
+        wall_seconds,
+        l1: diagnostics::l1_errors(&sim, &scene.reference, scene.window),
+        eps_overshoot: diagnostics::contact_eps_overshoot(&sim, &scene.reference),
+        mass_drift: drift.mass,
+        momentum_drift: drift.momentum,
+        energy_drift: drift.energy,
+        clipped_pairs: stats.clipped_pairs,
+        pressure_floors: stats.pressure_floors,
+        resorts: stats.resorts,
+        dt_first: stats.dt_first,
+        dt_last: stats.dt_last,
+        interface_positions: sim.interface_positions(),
+        cfl: spec.config.cfl,
+        eta: spec.config.eta,
+        volume_limit: spec.config.volume_limit,
+        gamma: spec.params.gamma,
+        threads,
+        window: scene.window,
+        reference: reference_name(&scene.reference),
+        riemann: (spec.kind == SceneKind::Riemann).then_some(spec.params.riemann),
+        charge: (spec.kind == SceneKind::Charge).then_some(spec.params.charge),
+        charge_energy: spec.charge_energy,
+        deposited_energy: sim.deposited_energy(),
+        version: env!("CARGO_PKG_VERSION"),
+        build: super::machine::build_profile(),
+    };
+    Ok(Outcome { scene, sim, summary })
+}
+
+/// The human summary printed by `run`.
+pub fn human_summary(s: &Summary) -> String {
+    let mut out = format!(
+        "{} | solver {} | mode {} | kernel {} | N = {} ({} particles, {} active)\n",
+        s.scene, s.solver, s.mode, s.kernel, s.particles, s.particle_count, s.active_particles
+    );
+    out += &format!("t_end = {}: {} steps in {:.3} s wall ({} thread{})\n", s.t_end, s.steps, s.wall_seconds, s.threads, if s.threads == 1 { "" } else { "s" });
+    match &s.l1 {
+        Some(l) => {
+            out += &format!("L1 ({}): rho {:.4e}  u {:.4e}  p {:.4e}  eps {:.4e}", s.reference, l.rho, l.u, l.p, l.eps);
+            if let Some(o) = s.eps_overshoot {
+                out += &format!("  | eps overshoot {:.2} %", 100.0 * o);
+            }
+            out += "\n";
+        }
+        None => out += "L1: no reference for this scene\n",
+    }
+    out += &format!(
+        "drift: mass {:.2e}  momentum {:.2e}  energy {:.2e} | clipped pairs {} | pressure floors {}\n",
+        s.mass_drift, s.momentum_drift, s.energy_drift, s.clipped_pairs, s.pressure_floors
+    );
+    if !s.interface_positions.is_empty() {
+        let xs: Vec<String> = s.interface_positions.iter().map(|x| format!("{x:.6}")).collect();
+        out += &format!("interfaces at x = {}\n", xs.join(", "));
+    }
+    out
+}
+
+pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
+    let spec = RunSpec::from_args(a)?;
+    spec.validate()?;
+    // Fail on unwritable outputs before a possibly long run.
+    for p in [&a.out, &a.summary_json].into_iter().flatten() {
+        output::check_output_path(p)?;
+    }
+    if let Some(p) = &a.plot {
+        output::check_output_path(p)?;
+        if !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+            return Err(CliError::Usage(format!("--plot {}: the file name must end in .png", p.display())));
+        }
+    }
+    let outcome = execute(&spec)?;
+    print!("{}", human_summary(&outcome.summary));
+    if let Some(p) = &a.out {
+        output::write_csv(p, &outcome.sim, &outcome.scene)?;
+        println!("wrote {}", p.display());
+    }
+    if let Some(p) = &a.summary_json {
+        output::write_json(p, &outcome.summary)?;
+        println!("wrote {}", p.display());
+    }
+    if let Some(p) = &a.plot {
+        output::write_plot(p, &outcome)?;
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,157 @@
+//! `sphblast scenes` and `sphblast table`.
+
+use super::CliError;
+use super::args::{mode_parser, parse_count, scene_parser, solver_parser};
+use super::machine;
+use super::run::{RunSpec, execute};
+use clap::Args;
+use sphblast::config::Mode;
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{self, Reference, SceneKind, SceneParams};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+
+#[derive(Debug, Clone, Args)]
+pub struct ScenesArgs {
+    /// Print a markdown table instead of plain text.
+    #[arg(long)]
+    pub markdown: bool,
+}
+
+pub fn scenes(a: &ScenesArgs) -> Result<(), CliError> {
+    let width = SceneKind::ALL.iter().map(|k| k.name().len()).max().unwrap_or(0);
+    if a.markdown {
+        println!("| scene | description |\n|---|---|");
+        for k in SceneKind::ALL {
+            println!("| `{}` | {} |", k.name(), k.description().replace('|', "\\|"));
+        }
+    } else {
+        println!("{:width$}  description", "scene");
+        for k in SceneKind::ALL {
+            println!("{:width$}  {}", k.name(), k.description());
+        }
+    }
+    Ok(())
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct TableArgs {
+    /// Resolution N of every run.
+    #[arg(long, value_name = "N", default_value_t = SceneParams::default().particles, value_parser = parse_count, allow_hyphen_values = true)]
+    pub particles: usize,
+    /// Also write the markdown table to this file.
+    #[arg(long, value_name = "FILE.md")]
+    pub out: Option<PathBuf>,
+    /// Only these scenes (comma-separated or repeated) [default: every scene with a
+    /// reference, except `riemann`, whose default states are `sod`'s].
+    #[arg(long, value_parser = scene_parser(), value_delimiter = ',')]
+    pub scene: Vec<SceneKind>,
+    /// Only these solvers [default: all].
+    #[arg(long, value_parser = solver_parser(), value_delimiter = ',')]
+    pub solver: Vec<RiemannSolverKind>,
+    /// Only these modes [default: both].
+    #[arg(long, value_parser = mode_parser(), value_delimiter = ',')]
+    pub mode: Vec<Mode>,
+    /// Threads of the pair loop [default: rayon's global pool].
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    pub threads: Option<usize>,
+}
+
+/// Scenes that have a reference at their default end time (building them is cheap except
+/// for the Woodward-Colella table, which is computed once and cached).
+fn scenes_with_reference(particles: usize) -> Result<Vec<SceneKind>, CliError> {
+    let mut out = Vec::new();
+    for k in SceneKind::ALL {
+        if k == SceneKind::Riemann {
+            continue;
+        }
+        let params = SceneParams { particles, ..SceneParams::default() };
+        let scene = scenes::build(k, &params)?;
+        if !matches!(scene.reference, Reference::None) {
+            out.push(k);
+        }
+    }
+    Ok(out)
+}
+
+fn panic_message(e: &(dyn std::any::Any + Send)) -> String {
+    e.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| e.downcast_ref::<String>().cloned()).unwrap_or_else(|| "panic".into())
+}
+
+pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
+    if let Some(p) = &a.out {
+        super::output::check_output_path(p)?;
+    }
+    let kinds = if a.scene.is_empty() { scenes_with_reference(a.particles)? } else { a.scene.clone() };
+    let solvers = if a.solver.is_empty() { RiemannSolverKind::ALL.to_vec() } else { a.solver.clone() };
+    let modes = if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() };
+    let command: Vec<String> = std::iter::once("sphblast".to_string()).chain(std::env::args().skip(1)).collect();
+    let mut md = format!(
+        "L1 errors at t_end over each scene's evaluation window (volume-weighted mean of |f − f_ref|), \
+         steps and wall time of the time integration, at N = {} particles per unit length.\n\
+         Produced by `{}` on {}, {} ({} build, {} thread{}).\n\n",
+        a.particles,
+        command.join(" "),
+        machine::utc_now(),
+        machine::machine(),
+        machine::build_profile(),
+        a.threads.unwrap_or_else(rayon::current_num_threads),
+        if a.threads == Some(1) { "" } else { "s" }
+    );
+    md += "| scene | solver | mode | particles | L1 ρ | L1 u | L1 p | L1 ε | steps | wall s |\n";
+    md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    let mut failures = 0;
+    for &kind in &kinds {
+        for &solver in &solvers {
+            for &mode in &modes {
+                let mut spec = RunSpec::new(kind, solver, mode, a.particles);
+                spec.threads = a.threads;
+                eprint!("{} {} {} ... ", kind.name(), solver.name(), mode.name());
+                let result = catch_unwind(AssertUnwindSafe(|| execute(&spec)));
+                let row = match result {
+                    Ok(Ok(o)) => {
+                        let s = &o.summary;
+                        eprintln!("{:.2} s", s.wall_seconds);
+                        let l1 = |f: fn(&sphblast::diagnostics::L1) -> f64| s.l1.as_ref().map_or("–".to_string(), |l| format!("{:.3e}", f(l)));
+                        format!(
+                            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} |",
+                            s.scene,
+                            s.solver,
+                            s.mode,
+                            s.particle_count,
+                            l1(|l| l.rho),
+                            l1(|l| l.u),
+                            l1(|l| l.p),
+                            l1(|l| l.eps),
+                            s.steps,
+                            s.wall_seconds
+                        )
+                    }
+                    Ok(Err(CliError::Solver(e @ sphblast::SolverError::InvalidConfig { .. }))) => return Err(e.into()),
+                    Ok(Err(e)) => {
+                        failures += 1;
+                        eprintln!("failed: {e}");
+                        format!("| {} | {} | {} | – | failed: {} | | | | | |", kind.name(), solver.name(), mode.name(), e.to_string().replace('|', "\\|"))
+                    }
+                    Err(p) => {
+                        failures += 1;
+                        let m = panic_message(p.as_ref());
+                        eprintln!("panicked: {m}");
+                        format!("| {} | {} | {} | – | panicked: {} | | | | | |", kind.name(), solver.name(), mode.name(), m.replace('|', "\\|"))
+                    }
+                };
+                md += &row;
+                md += "\n";
+            }
+        }
+    }
+    print!("{md}");
+    if let Some(p) = &a.out {
+        std::fs::write(p, &md).map_err(|e| CliError::io(p, e))?;
+        eprintln!("wrote {}", p.display());
+    }
+    if failures > 0 {
+        return Err(CliError::Failed(format!("{failures} run(s) failed (see the table)")));
+    }
+    Ok(())
+}

@@ -1,0 +1,89 @@
+//! Error norms and run summaries.
+//!
+//! L1 error of a field f over the evaluation window [a, b] (volume-weighted, i.e. the
+//! particle approximation of ∫_a^b |f − f_ref| dx / (b − a)):
+//!
+//! ```text
+//!   L1(f) = Σ_{i: a ≤ x_i ≤ b} v_i |f_i − f_ref(x_i, t)| / (b − a)
+//! ```
+//!
+//! Gas the scene does not model is undisturbed and exact, so it adds nothing to the sum.
+
+use crate::scenes::Reference;
+use crate::simulation::Simulation;
+use serde::{Deserialize, Serialize};
+
+/// L1 errors per variable.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct L1 {
+    /// Density.
+    pub rho: f64,
+    /// Velocity.
+    pub u: f64,
+    /// Pressure.
+    pub p: f64,
+    /// Specific internal energy.
+    pub eps: f64,
+}
+
+/// L1 errors of the simulation's current state against `reference` over `window`, or
+/// `None` if the reference is not available at this time.
+pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) -> Option<L1> {
+    let t = sim.time();
+    let p = sim.particles();
+    let (a, b) = window;
+    let mut e = L1::default();
+    for i in 0..p.len() {
+        let x = p.x[i][0];
+        if x < a || x > b {
+            continue;
+        }
+        let r = reference.sample(x, t)?;
+        let v = p.volume(i);
+        e.rho += v * (p.rho[i] - r.rho).abs();
+        e.u += v * (p.u[i][0] - r.u).abs();
+        e.p += v * (sim.pressure(i) - r.p).abs();
+        e.eps += v * (p.eps(i) - r.eps).abs();
+    }
+    let len = b - a;
+    Some(L1 { rho: e.rho / len, u: e.u / len, p: e.p / len, eps: e.eps / len })
+}
+
+/// The ε overshoot at the contact of a Riemann problem (the "spike" of SY13):
+///
+/// ```text
+///   max_{i: |x_i − x_c| < w} ε_i / max(ε*_L, ε*_R) − 1
+/// ```
+///
+/// with x_c = x0 + u* t the exact contact, ε*_K the exact star values on its two sides, and w
+/// half the distance from the contact to the nearer of the two other waves (so smeared shocks
+/// and fans stay outside). A smeared but monotone contact gives a value ≤ 0; a spike gives
+/// its relative height. `None` without a Riemann reference, with vacuum, or at t = 0.
+pub fn contact_eps_overshoot(sim: &Simulation, reference: &Reference) -> Option<f64> {
+    let Reference::Riemann(r) = reference else { return None };
+    let t = sim.time();
+    let sol = r.solution();
+    if sol.star.vacuum || t <= 0.0 {
+        return None;
+    }
+    let fronts = sol.wave_fronts();
+    let us = sol.star.u;
+    let below = fronts.iter().copied().filter(|&s| s < us).fold(f64::NEG_INFINITY, f64::max);
+    let above = fronts.iter().copied().filter(|&s| s > us).fold(f64::INFINITY, f64::min);
+    let w = 0.5 * t * (us - below).min(above - us);
+    if !(w > 0.0) {
+        return None;
+    }
+    let xc = r.x0 + us * t;
+    let eps_l = sol.star.p / ((sol.left.gamma - 1.0) * sol.rho_star_left);
+    let eps_r = sol.star.p / ((sol.right.gamma - 1.0) * sol.rho_star_right);
+    let emax = eps_l.max(eps_r);
+    let p = sim.particles();
+    let mut worst = f64::NEG_INFINITY;
+    for i in 0..p.len() {
+        if (p.x[i][0] - xc).abs() < w {
+            worst = worst.max(p.eps(i) / emax - 1.0);
+        }
+    }
+    worst.is_finite().then_some(worst)
+}

@@ -1,0 +1,567 @@
+//! The FMU's model in plain Rust, without any FFI: parameter and input values, the running
+//! simulation with its probes, and the outputs. Only the public solver API is used
+//! ([`crate::scenes::build`], [`Simulation`]); there is no physics here.
+//!
+//! Get/set dispatch is an exhaustive `match` on [`Var`], so every variable of the table is
+//! handled (a new one that is not does not compile).
+
+use super::variables::{self, AUTO_PROBE, BaseType, Causality, Kind, PROBES, ProbeField, Var, VarDef, mode_of, scene_of, solver_of};
+use crate::config::SchemeConfig;
+use crate::error::SolverError;
+use crate::scenes::{self, ChargeSpec, RiemannSpec, SceneKind, SceneParams};
+use crate::simulation::{AdvanceReport, Heating, Simulation};
+use crate::state::Primitive;
+use serde::{Deserialize, Serialize};
+
+/// Values of all parameters and inputs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Values {
+    /// Enumeration value of the scene.
+    pub scene: i32,
+    /// Enumeration value of the Riemann solver.
+    pub riemann_solver: i32,
+    /// Enumeration value of the mode.
+    pub mode: i32,
+    /// Resolution.
+    pub particles: i32,
+    /// Thread count of the instance's pool.
+    pub threads: i32,
+    /// Courant number.
+    pub cfl: f64,
+    /// Ratio of specific heats.
+    pub gamma: f64,
+    /// riemann scene: left (ρ, u, p).
+    pub left: [f64; 3],
+    /// riemann scene: right (ρ, u, p).
+    pub right: [f64; 3],
+    /// riemann scene: diaphragm position.
+    pub diaphragm_position: f64,
+    /// charge scene: width.
+    pub charge_width: f64,
+    /// charge scene: ambient density.
+    pub ambient_density: f64,
+    /// charge scene: ambient pressure.
+    pub ambient_pressure: f64,
+    /// charge scene: tube length.
+    pub tube_length: f64,
+    /// Probe positions (−1 = automatic).
+    pub probe_position: [f64; PROBES],
+    /// Input: cumulative charge energy.
+    pub charge_energy: f64,
+    /// Input: right wall velocity.
+    pub wall_velocity: f64,
+}
+
+impl Values {
+    /// All start values, read from the table.
+    pub fn from_table() -> Self {
+        let mut v = Values {
+            scene: 0,
+            riemann_solver: 0,
+            mode: 0,
+            particles: 0,
+            threads: 0,
+            cfl: 0.0,
+            gamma: 0.0,
+            left: [0.0; 3],
+            right: [0.0; 3],
+            diaphragm_position: 0.0,
+            charge_width: 0.0,
+            ambient_density: 0.0,
+            ambient_pressure: 0.0,
+            tube_length: 0.0,
+            probe_position: [0.0; PROBES],
+            charge_energy: 0.0,
+            wall_velocity: 0.0,
+        };
+        for d in variables::variables() {
+            match d.kind {
+                Kind::Real { start: Some(s), .. } => *v.real_mut(d.var).expect("Real start value of a settable variable") = s,
+                Kind::Integer { start: Some(s), .. } | Kind::Enumeration { start: s, .. } => {
+                    if d.causality != Causality::Output {
+                        *v.int_mut(d.var).expect("Integer start value of a settable variable") = s
+                    }
+                }
+                _ => {}
+            }
+        }
+        v
+    }
+
+    /// The storage of a settable Real (parameters and inputs); None for outputs and Integers.
+    pub fn real_mut(&mut self, var: Var) -> Option<&mut f64> {
+        Some(match var {
+            Var::Cfl => &mut self.cfl,
+            Var::Gamma => &mut self.gamma,
+            Var::LeftDensity => &mut self.left[0],
+            Var::LeftVelocity => &mut self.left[1],
+            Var::LeftPressure => &mut self.left[2],
+            Var::RightDensity => &mut self.right[0],
+            Var::RightVelocity => &mut self.right[1],
+            Var::RightPressure => &mut self.right[2],
+            Var::DiaphragmPosition => &mut self.diaphragm_position,
+            Var::ChargeWidth => &mut self.charge_width,
+            Var::AmbientDensity => &mut self.ambient_density,
+            Var::AmbientPressure => &mut self.ambient_pressure,
+            Var::TubeLength => &mut self.tube_length,
+            Var::ProbePosition(k) => &mut self.probe_position[k],
+            Var::ChargeEnergy => &mut self.charge_energy,
+            Var::WallVelocity => &mut self.wall_velocity,
+            Var::Scene
+            | Var::RiemannSolver
+            | Var::Mode
+            | Var::Particles
+            | Var::Threads
+            | Var::TotalMass
+            | Var::TotalMomentum
+            | Var::TotalEnergy
+            | Var::InterfacePosition
+            | Var::ParticleCount
+            | Var::StepCount
+            | Var::ClippedPairs
+            | Var::WallPressure
+            | Var::Probe(..) => return None,
+        })
+    }
+
+    /// The storage of a settable Integer or Enumeration; None otherwise.
+    pub fn int_mut(&mut self, var: Var) -> Option<&mut i32> {
+        Some(match var {
+            Var::Scene => &mut self.scene,
+            Var::RiemannSolver => &mut self.riemann_solver,
+            Var::Mode => &mut self.mode,
+            Var::Particles => &mut self.particles,
+            Var::Threads => &mut self.threads,
+            Var::Cfl
+            | Var::Gamma
+            | Var::LeftDensity
+            | Var::LeftVelocity
+            | Var::LeftPressure
+            | Var::RightDensity
+            | Var::RightVelocity
+            | Var::RightPressure
+            | Var::DiaphragmPosition
+            | Var::ChargeWidth
+            | Var::AmbientDensity
+            | Var::AmbientPressure
+            | Var::TubeLength
+            | Var::ProbePosition(_)
+            | Var::ChargeEnergy
+            | Var::WallVelocity
+            | Var::TotalMass
+            | Var::TotalMomentum
+            | Var::TotalEnergy
+            | Var::InterfacePosition
+            | Var::ParticleCount
+            | Var::StepCount
+            | Var::ClippedPairs
+            | Var::WallPressure
+            | Var::Probe(..) => return None,
+        })
+    }
+
+    /// The scene.
+    pub fn scene_kind(&self) -> SceneKind {
+        scene_of(self.scene).unwrap_or(SceneKind::Charge)
+    }
+}
+
+/// Check a Real against the table's type and range. The message names the variable, the
+/// value and the allowed range.
+pub fn check_real(d: &VarDef, x: f64) -> Result<(), String> {
+    let Kind::Real { min, min_exclusive, max, .. } = d.kind else {
+        return Err(format!("{} (VR {}) is not a Real; use fmi2SetInteger", d.name, d.vr));
+    };
+    if !x.is_finite() {
+        return Err(format!("{} = {x} is not a finite number", d.name));
+    }
+    let range = || {
+        let lo = match min {
+            Some(m) if min_exclusive => format!("> {m}"),
+            Some(m) => format!(">= {m}"),
+            None => String::new(),
+        };
+        let hi = max.map(|m| format!("<= {m}")).unwrap_or_default();
+        [lo, hi].into_iter().filter(|s| !s.is_empty()).collect::<Vec<_>>().join(" and ")
+    };
+    if let Some(m) = min
+        && (x < m || (min_exclusive && x == m))
+    {
+        return Err(format!("{} = {x} is out of range (allowed: {})", d.name, range()));
+    }
+    if let Some(m) = max
+        && x > m
+    {
+        return Err(format!("{} = {x} is out of range (allowed: {})", d.name, range()));
+    }
+    Ok(())
+}
+
+/// Check an Integer or Enumeration value against the table.
+pub fn check_int(d: &VarDef, x: i32) -> Result<(), String> {
+    match d.kind {
+        Kind::Integer { min, max, .. } => {
+            if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                return Err(format!(
+                    "{} = {x} is out of range (allowed: {} <= {} <= {})",
+                    d.name,
+                    min.map(|m| m.to_string()).unwrap_or("-inf".into()),
+                    d.name,
+                    max.map(|m| m.to_string()).unwrap_or("inf".into())
+                ));
+            }
+            Ok(())
+        }
+        Kind::Enumeration { ty, .. } => {
+            if ty.contains(x) {
+                Ok(())
+            } else {
+                let items: Vec<String> = ty.items().iter().map(|i| format!("{}={}", i.value, i.name)).collect();
+                Err(format!("{} = {x} is not an item of {} ({})", d.name, ty.type_name(), items.join(", ")))
+            }
+        }
+        Kind::Real { .. } => Err(format!("{} (VR {}) is a Real; use fmi2SetReal", d.name, d.vr)),
+    }
+}
+
+/// Outputs of one probe.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct ProbeOutputs {
+    /// Pressure.
+    pub pressure: f64,
+    /// Density.
+    pub density: f64,
+    /// Velocity.
+    pub velocity: f64,
+    /// Peak pressure.
+    pub peak_pressure: f64,
+    /// Impulse.
+    pub impulse: f64,
+    /// Arrival time (−1 before).
+    pub arrival_time: f64,
+}
+
+/// All outputs at a communication point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Outputs {
+    /// Σ m.
+    pub total_mass: f64,
+    /// Σ m u.
+    pub total_momentum: f64,
+    /// Σ m E.
+    pub total_energy: f64,
+    /// First interface, −1 if none.
+    pub interface_position: f64,
+    /// Pressure next to the right end.
+    pub wall_pressure: f64,
+    /// Particle count.
+    pub particle_count: i32,
+    /// Substeps.
+    pub step_count: i32,
+    /// Clipped pairs.
+    pub clipped_pairs: i32,
+    /// Per probe.
+    pub probes: [ProbeOutputs; PROBES],
+}
+
+/// Read any variable: parameters and inputs from `values`, outputs from `outputs`.
+pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
+    Some(match var {
+        Var::Cfl => values.cfl,
+        Var::Gamma => values.gamma,
+        Var::LeftDensity => values.left[0],
+        Var::LeftVelocity => values.left[1],
+        Var::LeftPressure => values.left[2],
+        Var::RightDensity => values.right[0],
+        Var::RightVelocity => values.right[1],
+        Var::RightPressure => values.right[2],
+        Var::DiaphragmPosition => values.diaphragm_position,
+        Var::ChargeWidth => values.charge_width,
+        Var::AmbientDensity => values.ambient_density,
+        Var::AmbientPressure => values.ambient_pressure,
+        Var::TubeLength => values.tube_length,
+        Var::ProbePosition(k) => values.probe_position[k],
+        Var::ChargeEnergy => values.charge_energy,
+        Var::WallVelocity => values.wall_velocity,
+        Var::TotalMass => outputs.total_mass,
+        Var::TotalMomentum => outputs.total_momentum,
+        Var::TotalEnergy => outputs.total_energy,
+        Var::InterfacePosition => outputs.interface_position,
+        Var::WallPressure => outputs.wall_pressure,
+        Var::Probe(k, f) => {
+            let p = &outputs.probes[k];
+            match f {
+                ProbeField::Pressure => p.pressure,
+                ProbeField::Density => p.density,
+                ProbeField::Velocity => p.velocity,
+                ProbeField::PeakPressure => p.peak_pressure,
+                ProbeField::Impulse => p.impulse,
+                ProbeField::ArrivalTime => p.arrival_time,
+            }
+        }
+        Var::Scene | Var::RiemannSolver | Var::Mode | Var::Particles | Var::Threads | Var::ParticleCount | Var::StepCount | Var::ClippedPairs => {
+            return None;
+        }
+    })
+}
+
+/// Read an Integer or Enumeration variable.
+pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
+    Some(match var {
+        Var::Scene => values.scene,
+        Var::RiemannSolver => values.riemann_solver,
+        Var::Mode => values.mode,
+        Var::Particles => values.particles,
+        Var::Threads => values.threads,
+        Var::ParticleCount => outputs.particle_count,
+        Var::StepCount => outputs.step_count,
+        Var::ClippedPairs => outputs.clipped_pairs,
+        Var::Cfl
+        | Var::Gamma
+        | Var::LeftDensity
+        | Var::LeftVelocity
+        | Var::LeftPressure
+        | Var::RightDensity
+        | Var::RightVelocity
+        | Var::RightPressure
+        | Var::DiaphragmPosition
+        | Var::ChargeWidth
+        | Var::AmbientDensity
+        | Var::AmbientPressure
+        | Var::TubeLength
+        | Var::ProbePosition(_)
+        | Var::ChargeEnergy
+        | Var::WallVelocity
+        | Var::TotalMass
+        | Var::TotalMomentum
+        | Var::TotalEnergy
+        | Var::InterfacePosition
+        | Var::WallPressure
+        | Var::Probe(..) => return None,
+    })
+}
+
+/// Base type of a VR's variable, for error messages.
+pub fn base_of(d: &VarDef) -> BaseType {
+    d.kind.base()
+}
+
+// ---------------------------------------------------------------------------------------
+// Sampling helper over the public API (a candidate for the solver library).
+// ---------------------------------------------------------------------------------------
+
+/// The gas state at `x`: kernel interpolation, or, where no particle's kernel reaches
+/// (beyond the modelled part of a shock tube, which is undisturbed gas by construction of the
+/// scenes), the state of the nearest end particle.
+pub fn sample(sim: &Simulation, x: f64) -> Primitive {
+    if let Some(s) = sim.interpolate(x) {
+        return s;
+    }
+    let p = sim.particles();
+    let i = if p.is_empty() || x < p.x[0][0] { 0 } else { p.len() - 1 };
+    Primitive { rho: p.rho[i], u: p.u[i][0], p: sim.pressure(i), eps: p.eps(i) }
+}
+
+/// Peak, impulse and arrival at one probe, tracked at every substep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ProbeTrack {
+    /// Position.
+    pub x: f64,
+    /// State at the last sample.
+    pub last: Primitive,
+    /// Time of the last sample.
+    pub last_time: f64,
+    /// Largest pressure.
+    pub peak: f64,
+    /// ∫ max(p − p_a, 0) dt.
+    pub impulse: f64,
+    /// Arrival time or −1.
+    pub arrival: f64,
+}
+
+/// Arrival threshold, as a fraction of the ambient pressure.
+pub const ARRIVAL_FRACTION: f64 = 0.01;
+
+impl ProbeTrack {
+    fn new(sim: &Simulation, x: f64, ambient: f64) -> Self {
+        let s = sample(sim, x);
+        let t = sim.time();
+        let arrival = if s.p - ambient > ARRIVAL_FRACTION * ambient { t } else { -1.0 };
+        ProbeTrack { x, last: s, last_time: t, peak: s.p, impulse: 0.0, arrival }
+    }
+
+    fn update(&mut self, sim: &Simulation, ambient: f64) {
+        let s = sample(sim, self.x);
+        let t = sim.time();
+        let dt = t - self.last_time;
+        let (d0, d1) = (self.last.p - ambient, s.p - ambient);
+        self.impulse += 0.5 * (d0.max(0.0) + d1.max(0.0)) * dt;
+        self.peak = self.peak.max(s.p);
+        let thr = ARRIVAL_FRACTION * ambient;
+        if self.arrival < 0.0 && d1 > thr {
+            self.arrival = if d0 >= thr { self.last_time } else { self.last_time + dt * (thr - d0) / (d1 - d0) };
+        }
+        self.last = s;
+        self.last_time = t;
+    }
+
+    fn outputs(&self) -> ProbeOutputs {
+        ProbeOutputs {
+            pressure: self.last.p,
+            density: self.last.rho,
+            velocity: self.last.u,
+            peak_pressure: self.peak,
+            impulse: self.impulse,
+            arrival_time: self.arrival,
+        }
+    }
+}
+
+/// A running scene: the simulation, its probes and the energy bookkeeping of the charge.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Run {
+    /// The simulation.
+    pub sim: Simulation,
+    /// Which scene.
+    pub kind: SceneKind,
+    /// Material of the charge (charge scene).
+    pub charge_material: Option<u16>,
+    /// Ambient pressure of the probe overpressures.
+    pub ambient: f64,
+    /// Tube scenes model only the gas their waves reach up to this time.
+    pub modelled_until: Option<f64>,
+    /// Probe trackers.
+    pub probes: [ProbeTrack; PROBES],
+    /// Charge energy released into the gas so far (J/m²).
+    pub released: f64,
+    /// Has the scene a right wall?
+    pub right_wall: bool,
+}
+
+/// Is the scene a free-end shock tube whose particle range is sized by its end time?
+fn sized_by_end_time(kind: SceneKind) -> bool {
+    !matches!(kind, SceneKind::WoodwardColella | SceneKind::Charge)
+}
+
+/// Automatic probe positions over the window (a, b).
+pub fn auto_probe(k: usize, a: f64, b: f64) -> f64 {
+    a + (k as f64 + 0.5) * (b - a) / PROBES as f64
+}
+
+impl Run {
+    /// Build the scene from the parameter values, place the probes, deposit the initial
+    /// charge energy. Errors name the offending parameter.
+    pub fn new(v: &Values, start_time: f64, stop_time: Option<f64>) -> Result<Run, String> {
+        let kind = scene_of(v.scene).ok_or_else(|| format!("scene = {} is not a scene", v.scene))?;
+        let solver = solver_of(v.riemann_solver).ok_or_else(|| format!("riemann_solver = {} is not a solver", v.riemann_solver))?;
+        let mode = mode_of(v.mode).ok_or_else(|| format!("mode = {} is not a mode", v.mode))?;
+        let config = SchemeConfig { solver, mode, cfl: v.cfl, ..Default::default() };
+        config.validate().map_err(|e| e.to_string())?;
+        let duration = stop_time.map(|s| s - start_time);
+        // Tube scenes size their particle range by the end time: give them the experiment's
+        // duration. The others do not depend on it; a t_end that matches no tabulated
+        // reference keeps `build` from preparing a reference the FMU never uses.
+        let t_end = if sized_by_end_time(kind) { duration.filter(|d| *d > 0.0) } else { Some(f64::MAX) };
+        let params = SceneParams {
+            particles: usize::try_from(v.particles).map_err(|_| format!("particles = {} is out of range", v.particles))?,
+            gamma: v.gamma,
+            t_end,
+            riemann: RiemannSpec { left: v.left, right: v.right, x0: v.diaphragm_position },
+            charge: ChargeSpec { width: v.charge_width, ambient_density: v.ambient_density, ambient_pressure: v.ambient_pressure, tube_length: v.tube_length },
+            eta: config.eta,
+        };
+        let mut scene = scenes::build(kind, &params).map_err(|e| e.to_string())?;
+        let (a, b) = if kind == SceneKind::Charge { (v.charge_width, v.tube_length) } else { scene.window };
+        let (lo, hi) = if kind == SceneKind::Charge { (0.0, v.tube_length) } else { scene.window };
+        let mut xs = [0.0; PROBES];
+        for (k, x) in xs.iter_mut().enumerate() {
+            let given = v.probe_position[k];
+            *x = if given == AUTO_PROBE { auto_probe(k, a, b) } else { given };
+            if given != AUTO_PROBE && !(given >= lo && given <= hi) {
+                return Err(format!(
+                    "probe[{}].position = {given} lies outside the {} domain [{lo}, {hi}] (use -1 for automatic placement)",
+                    k + 1,
+                    kind.name()
+                ));
+            }
+        }
+        let right_wall = matches!(scene.setup.boundaries.right, crate::boundary::End::Wall { .. });
+        if v.wall_velocity != 0.0 && !right_wall {
+            return Err(format!("wall_velocity = {} but scene {} has no right wall (it must stay 0)", v.wall_velocity, kind.name()));
+        }
+        scene.setup.time = start_time;
+        let mut sim = Simulation::new(scene.setup, config).map_err(|e| e.to_string())?;
+        if right_wall && v.wall_velocity != 0.0 {
+            sim.set_wall_velocity(false, v.wall_velocity).map_err(|e| e.to_string())?;
+        }
+        if let Some(m) = scene.charge_material
+            && v.charge_energy > 0.0
+        {
+            sim.deposit_energy(m, v.charge_energy).map_err(|e| e.to_string())?;
+        }
+        let ambient = scene.ambient_pressure;
+        let probes = std::array::from_fn(|k| ProbeTrack::new(&sim, xs[k], ambient));
+        Ok(Run {
+            sim,
+            kind,
+            charge_material: scene.charge_material,
+            ambient,
+            modelled_until: if sized_by_end_time(kind) { Some(start_time + scene.t_end) } else { None },
+            probes,
+            released: v.charge_energy,
+            right_wall,
+        })
+    }
+
+    /// Advance to `target`, releasing the charge energy rise up to `charge_energy` uniformly
+    /// over the step and moving the right wall at `wall_velocity`. On error the run is left
+    /// part-way: callers step a clone.
+    pub fn step(&mut self, target: f64, charge_energy: f64, wall_velocity: f64) -> Result<AdvanceReport, SolverError> {
+        let h = target - self.sim.time();
+        let rise = charge_energy - self.released;
+        if let Some(m) = self.charge_material
+            && rise > 0.0
+        {
+            self.sim.set_heating(Some(Heating { material: m, power: rise / h }))?;
+        }
+        if self.right_wall {
+            self.sim.set_wall_velocity(false, wall_velocity)?;
+        }
+        let Run { sim, probes, ambient, .. } = self;
+        let ambient = *ambient;
+        let rep = sim.advance_to_with(target, &mut |s, _| {
+            for p in probes.iter_mut() {
+                p.update(s, ambient);
+            }
+        })?;
+        self.sim.set_heating(None)?;
+        self.released = charge_energy;
+        Ok(rep)
+    }
+
+    /// The outputs now.
+    pub fn outputs(&self) -> Outputs {
+        let sim = &self.sim;
+        let t = sim.totals();
+        let st = sim.stats();
+        let n = sim.particles().len();
+        let clamp = |x: u64| i32::try_from(x).unwrap_or(i32::MAX);
+        let wall_pressure = if n > 0 { sample(sim, sim.particles().x[n - 1][0]).p } else { 0.0 };
+        Outputs {
+            total_mass: t.mass,
+            total_momentum: t.momentum,
+            total_energy: t.energy,
+            interface_position: sim.interface_positions().first().copied().unwrap_or(-1.0),
+            wall_pressure,
+            particle_count: clamp(n as u64),
+            step_count: clamp(st.steps),
+            clipped_pairs: clamp(st.clipped_pairs),
+            probes: std::array::from_fn(|k| self.probes[k].outputs()),
+        }
+    }
+}
+
+/// Is this solver error a failed step (→ fmi2Discard) rather than a usage error?
+pub fn is_step_failure(e: &SolverError) -> bool {
+    matches!(e, SolverError::NonPhysicalState { .. } | SolverError::StepSizeTooSmall { .. })
+}

@@ -1,0 +1,568 @@
+//! THE table of model variables: name, value reference, type, causality, variability,
+//! initial, start, min, max, unit and description of every variable of the FMU.
+//!
+//! Everything else is derived from it: `modelDescription.xml` and the variable table in
+//! `modelDescription/VARIABLES.md` ([`super::model_description`]), the start values of a new
+//! instance ([`super::model::Params::from_table`]), the get/set dispatch (an exhaustive
+//! `match` on [`Var`] in [`super::model`], so a variable that is added here and not handled
+//! there does not compile) and the Python tests (they read value references from the XML).
+//!
+//! Value references are pinned here, never derived from the order of the entries
+//! (STYLE.md §4 rule 6), in one namespace across base types (FMI.md §2.1), so that a
+//! `fmi2SetReal` on an Integer is detected:
+//!
+//! | range | what |
+//! |---|---|
+//! | 0–29 | parameters |
+//! | 31–38 | `probe[k].position`, VR = 30 + k |
+//! | 100–199 | inputs |
+//! | 200–299 | global outputs |
+//! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (field 0..5) |
+
+use crate::config::Mode;
+use crate::riemann::RiemannSolverKind;
+use crate::scenes::SceneKind;
+use std::collections::HashMap;
+use std::sync::OnceLock;
+
+/// Number of probes.
+pub const PROBES: usize = 8;
+
+/// Who sets or reads a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Set before initialisation, fixed afterwards.
+    Parameter,
+    /// Set by the master at any communication point.
+    Input,
+    /// Computed by the FMU.
+    Output,
+}
+
+/// How a variable may change in time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Fixed after initialisation.
+    Fixed,
+    /// Changes only at communication points (Integer outputs).
+    Discrete,
+    /// Real signal.
+    Continuous,
+}
+
+/// FMI `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is used as given.
+    Exact,
+    /// Computed by the FMU during initialisation.
+    Calculated,
+}
+
+/// The enumeration types of the FMU (declared in `<TypeDefinitions>`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EnumType {
+    /// The scenes of [`SceneKind::ALL`].
+    Scene,
+    /// The solvers of [`RiemannSolverKind::ALL`].
+    RiemannSolver,
+    /// The modes of [`Mode::ALL`].
+    Mode,
+}
+
+/// One item of an enumeration type.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnumItem {
+    /// Item name (the command line spelling).
+    pub name: &'static str,
+    /// Integer value (1-based position in the solver's `ALL` list).
+    pub value: i32,
+    /// Description.
+    pub description: String,
+}
+
+impl EnumType {
+    /// All enumeration types, in declaration order.
+    pub const ALL: [EnumType; 3] = [EnumType::Scene, EnumType::RiemannSolver, EnumType::Mode];
+
+    /// Type name in the XML (`declaredType`).
+    pub fn type_name(self) -> &'static str {
+        match self {
+            EnumType::Scene => "Scene",
+            EnumType::RiemannSolver => "RiemannSolver",
+            EnumType::Mode => "Mode",
+        }
+    }
+
+    /// Description of the type.
+    pub fn description(self) -> &'static str {
+        match self {
+            EnumType::Scene => "Initial-value problem to run",
+            EnumType::RiemannSolver => "Riemann solver of the pair interaction",
+            EnumType::Mode => "Pairwise gradient weight: corrected (first-moment renormalised) or as in the paper",
+        }
+    }
+
+    /// The items; value = 1-based position in the solver's `ALL` list.
+    pub fn items(self) -> Vec<EnumItem> {
+        let item = |i: usize, name: &'static str, description: String| EnumItem { name, value: i as i32 + 1, description };
+        match self {
+            EnumType::Scene => SceneKind::ALL.iter().enumerate().map(|(i, k)| item(i, k.name(), k.description().to_string())).collect(),
+            EnumType::RiemannSolver => RiemannSolverKind::ALL.iter().enumerate().map(|(i, k)| item(i, k.name(), k.citation().to_string())).collect(),
+            EnumType::Mode => Mode::ALL
+                .iter()
+                .enumerate()
+                .map(|(i, k)| {
+                    let d = match k {
+                        Mode::Corrected => "k_ij = (B_i + B_j) W'_ij, first-moment renormalised (conservative)",
+                        Mode::Paper => "k_ij = 2 W'_ij as in Sirotkin & Yoh (2013)",
+                    };
+                    item(i, k.name(), d.to_string())
+                })
+                .collect(),
+        }
+    }
+
+    /// Is `v` one of the item values?
+    pub fn contains(self, v: i32) -> bool {
+        self.items().iter().any(|it| it.value == v)
+    }
+}
+
+/// Enumeration value of a scene.
+pub fn scene_value(k: SceneKind) -> i32 {
+    SceneKind::ALL.iter().position(|&s| s == k).expect("scene in ALL") as i32 + 1
+}
+/// Scene of an enumeration value.
+pub fn scene_of(v: i32) -> Option<SceneKind> {
+    usize::try_from(v - 1).ok().and_then(|i| SceneKind::ALL.get(i).copied())
+}
+/// Enumeration value of a Riemann solver.
+pub fn solver_value(k: RiemannSolverKind) -> i32 {
+    RiemannSolverKind::ALL.iter().position(|&s| s == k).expect("solver in ALL") as i32 + 1
+}
+/// Riemann solver of an enumeration value.
+pub fn solver_of(v: i32) -> Option<RiemannSolverKind> {
+    usize::try_from(v - 1).ok().and_then(|i| RiemannSolverKind::ALL.get(i).copied())
+}
+/// Enumeration value of a mode.
+pub fn mode_value(k: Mode) -> i32 {
+    Mode::ALL.iter().position(|&s| s == k).expect("mode in ALL") as i32 + 1
+}
+/// Mode of an enumeration value.
+pub fn mode_of(v: i32) -> Option<Mode> {
+    usize::try_from(v - 1).ok().and_then(|i| Mode::ALL.get(i).copied())
+}
+
+/// Type, start value and range of a variable.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Kind {
+    /// `<Real>`.
+    Real {
+        /// Start value (parameters and inputs).
+        start: Option<f64>,
+        /// Lower bound (inclusive in the XML; exclusive in the code if `min_exclusive`).
+        min: Option<f64>,
+        /// The lower bound itself is not allowed (the XSD's `min` is inclusive, so this is
+        /// enforced in code and stated in the description).
+        min_exclusive: bool,
+        /// Upper bound (inclusive).
+        max: Option<f64>,
+        /// Unit (declared in `<UnitDefinitions>`).
+        unit: Option<&'static str>,
+    },
+    /// `<Integer>`.
+    Integer {
+        /// Start value.
+        start: Option<i32>,
+        /// Lower bound.
+        min: Option<i32>,
+        /// Upper bound.
+        max: Option<i32>,
+    },
+    /// `<Enumeration declaredType=..>`, set and read through the Integer functions.
+    Enumeration {
+        /// The type.
+        ty: EnumType,
+        /// Start value.
+        start: i32,
+    },
+}
+
+/// The two base types of the get/set functions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BaseType {
+    /// `fmi2GetReal`/`fmi2SetReal`.
+    Real,
+    /// `fmi2GetInteger`/`fmi2SetInteger` (Integer and Enumeration).
+    Integer,
+}
+
+impl Kind {
+    /// The base type used by the get/set functions.
+    pub fn base(&self) -> BaseType {
+        match self {
+            Kind::Real { .. } => BaseType::Real,
+            Kind::Integer { .. } | Kind::Enumeration { .. } => BaseType::Integer,
+        }
+    }
+}
+
+/// The per-probe outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ProbeField {
+    /// Kernel-interpolated pressure.
+    Pressure,
+    /// Kernel-interpolated density.
+    Density,
+    /// Kernel-interpolated velocity.
+    Velocity,
+    /// Largest pressure seen at any substep.
+    PeakPressure,
+    /// ∫ max(p − p_ambient, 0) dt.
+    Impulse,
+    /// First time p − p_ambient > 0.01 p_ambient, or −1.
+    ArrivalTime,
+}
+
+impl ProbeField {
+    /// All fields, in VR order (field index = VR offset).
+    pub const ALL: [ProbeField; 6] =
+        [ProbeField::Pressure, ProbeField::Density, ProbeField::Velocity, ProbeField::PeakPressure, ProbeField::Impulse, ProbeField::ArrivalTime];
+}
+
+/// Every variable of the FMU. `usize` payloads are 0-based probe indices (probe k = index + 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[allow(missing_docs)]
+pub enum Var {
+    Scene,
+    RiemannSolver,
+    Mode,
+    Particles,
+    Threads,
+    Cfl,
+    Gamma,
+    LeftDensity,
+    LeftVelocity,
+    LeftPressure,
+    RightDensity,
+    RightVelocity,
+    RightPressure,
+    DiaphragmPosition,
+    ChargeWidth,
+    AmbientDensity,
+    AmbientPressure,
+    TubeLength,
+    ProbePosition(usize),
+    ChargeEnergy,
+    WallVelocity,
+    TotalMass,
+    TotalMomentum,
+    TotalEnergy,
+    InterfacePosition,
+    ParticleCount,
+    StepCount,
+    ClippedPairs,
+    WallPressure,
+    Probe(usize, ProbeField),
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VarDef {
+    /// Which variable (the get/set dispatch matches on it).
+    pub var: Var,
+    /// Value reference (pinned).
+    pub vr: u32,
+    /// Name (FMI structured naming convention).
+    pub name: String,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial` attribute (None for inputs).
+    pub initial: Option<Initial>,
+    /// Type, start, range, unit.
+    pub kind: Kind,
+    /// Description.
+    pub description: String,
+}
+
+/// Units used by the variables: name and SI base-unit exponents (kg, m, s).
+pub const UNITS: [(&str, [i32; 3]); 8] = [
+    ("m", [0, 1, 0]),
+    ("s", [0, 0, 1]),
+    ("m/s", [0, 1, -1]),
+    ("kg/m3", [1, -3, 0]),
+    ("kg/m2", [1, -2, 0]),
+    ("Pa", [1, -1, -2]),
+    ("Pa.s", [1, -1, -1]),
+    ("J/m2", [1, 0, -2]),
+];
+
+/// Default number of particles (per unit length at the left density; per metre for `charge`).
+pub const DEFAULT_PARTICLES: i32 = 400;
+/// Default charge energy (J/m²).
+pub const DEFAULT_CHARGE_ENERGY: f64 = 1.0e8;
+/// Start value of the probe positions meaning "automatic".
+pub const AUTO_PROBE: f64 = -1.0;
+
+fn real(start: Option<f64>, min: Option<f64>, min_exclusive: bool, max: Option<f64>, unit: Option<&'static str>) -> Kind {
+    Kind::Real { start, min, min_exclusive, max, unit }
+}
+
+fn param(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
+    VarDef {
+        var,
+        vr,
+        name: name.to_string(),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind,
+        description: description.to_string(),
+    }
+}
+
+fn input(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
+    VarDef {
+        var,
+        vr,
+        name: name.to_string(),
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        kind,
+        description: description.to_string(),
+    }
+}
+
+fn output(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
+    let variability = if kind.base() == BaseType::Real { Variability::Continuous } else { Variability::Discrete };
+    VarDef { var, vr, name: name.to_string(), causality: Causality::Output, variability, initial: Some(Initial::Calculated), kind, description: description.to_string() }
+}
+
+fn build_table() -> Vec<VarDef> {
+    let pos = Some(0.0);
+    let none = None;
+    let mut v = vec![
+        param(
+            Var::Scene,
+            0,
+            "scene",
+            Kind::Enumeration { ty: EnumType::Scene, start: scene_value(SceneKind::Charge) },
+            "Scene (initial-value problem); the Toro shock tubes are dimensionless, charge is in SI units",
+        ),
+        param(
+            Var::RiemannSolver,
+            1,
+            "riemann_solver",
+            Kind::Enumeration { ty: EnumType::RiemannSolver, start: solver_value(RiemannSolverKind::Hll) },
+            "Riemann solver of the pair interaction",
+        ),
+        param(Var::Mode, 2, "mode", Kind::Enumeration { ty: EnumType::Mode, start: mode_value(Mode::Corrected) }, "Gradient weight mode"),
+        param(
+            Var::Particles,
+            3,
+            "particles",
+            Kind::Integer { start: Some(DEFAULT_PARTICLES), min: Some(2), max: Some(10_000_000) },
+            "Resolution, as on the command line: particles per unit length at the left-state density (per metre for charge)",
+        ),
+        param(
+            Var::Threads,
+            4,
+            "threads",
+            Kind::Integer { start: Some(1), min: Some(1), max: Some(256) },
+            "Worker threads of this instance's own pool (joined in fmi2FreeInstance); outputs are bitwise identical for any value",
+        ),
+        param(Var::Cfl, 5, "cfl", real(Some(0.25), pos, true, Some(1.0), none), "Acoustic Courant number, 0 < cfl <= 1"),
+        param(Var::Gamma, 6, "gamma", real(Some(1.4), Some(1.0), true, Some(10.0), none), "Ratio of specific heats of every gas, 1 < gamma <= 10"),
+        param(Var::LeftDensity, 10, "left.density", real(Some(1.0), pos, true, none, none), "riemann scene: left density (> 0)"),
+        param(Var::LeftVelocity, 11, "left.velocity", real(Some(0.0), none, false, none, none), "riemann scene: left velocity"),
+        param(Var::LeftPressure, 12, "left.pressure", real(Some(1.0), pos, false, none, none), "riemann scene: left pressure (>= 0)"),
+        param(Var::RightDensity, 13, "right.density", real(Some(0.125), pos, true, none, none), "riemann scene: right density (> 0)"),
+        param(Var::RightVelocity, 14, "right.velocity", real(Some(0.0), none, false, none, none), "riemann scene: right velocity"),
+        param(Var::RightPressure, 15, "right.pressure", real(Some(0.1), pos, false, none, none), "riemann scene: right pressure (>= 0)"),
+        param(Var::DiaphragmPosition, 16, "diaphragm_position", real(Some(0.5), none, false, none, none), "riemann scene: initial discontinuity position x0"),
+        param(
+            Var::ChargeWidth,
+            20,
+            "charge.width",
+            real(Some(0.05), pos, true, none, Some("m")),
+            "charge scene: width of the charge next to the reflecting wall at x = 0 (> 0, < tube.length, >= 2 particle spacings)",
+        ),
+        param(Var::AmbientDensity, 21, "ambient.density", real(Some(1.225), pos, true, none, Some("kg/m3")), "charge scene: ambient (and charge) gas density (> 0)"),
+        param(Var::AmbientPressure, 22, "ambient.pressure", real(Some(101325.0), pos, true, none, Some("Pa")), "charge scene: ambient pressure (> 0)"),
+        param(Var::TubeLength, 23, "tube.length", real(Some(2.5), pos, true, none, Some("m")), "charge scene: tube length; a reflecting wall closes the tube there (> 0)"),
+    ];
+    for k in 0..PROBES {
+        v.push(param(
+            Var::ProbePosition(k),
+            31 + k as u32,
+            &format!("probe[{}].position", k + 1),
+            real(Some(AUTO_PROBE), none, false, none, Some("m")),
+            &format!(
+                "Position of probe {n}; -1 = automatic: a + ({n} - 0.5)(b - a)/8 over the scene's window (a, b) \
+                 (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window \
+                 (in [0, tube.length] for charge)",
+                n = k + 1
+            ),
+        ));
+    }
+    v.push(input(
+        Var::ChargeEnergy,
+        100,
+        "charge_energy",
+        real(Some(DEFAULT_CHARGE_ENERGY), pos, false, none, Some("J/m2")),
+        "charge scene: energy per unit cross-section released by the charge so far (cumulative, never falling). \
+         Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas; \
+         a rise during a step is deposited uniformly over that step. Ignored by the other scenes",
+    ));
+    v.push(input(
+        Var::WallVelocity,
+        101,
+        "wall_velocity",
+        real(Some(0.0), none, false, none, Some("m/s")),
+        "Velocity of the right wall (charge and woodward_colella), applied over the next step; must stay 0 for scenes with a free right end",
+    ));
+    let outputs: [(Var, u32, &str, Kind, &str); 8] = [
+        (Var::TotalMass, 200, "total_mass", real(none, none, false, none, Some("kg/m2")), "Total mass of the active particles"),
+        (Var::TotalMomentum, 201, "total_momentum", real(none, none, false, none, Some("Pa.s")), "Total momentum of the active particles"),
+        (
+            Var::TotalEnergy,
+            202,
+            "total_energy",
+            real(none, none, false, none, Some("J/m2")),
+            "Total (internal + kinetic) energy of the active particles; for charge = initial gas energy + charge energy deposited so far + wall work",
+        ),
+        (
+            Var::InterfacePosition,
+            203,
+            "interface_position",
+            real(none, none, false, none, Some("m")),
+            "Position of the first material interface (charge: charge gas | ambient; tubes: the contact), -1 if none",
+        ),
+        (Var::ParticleCount, 204, "particle_count", Kind::Integer { start: None, min: None, max: None }, "Number of particles (active and buffer)"),
+        (Var::StepCount, 205, "step_count", Kind::Integer { start: None, min: None, max: None }, "Solver substeps taken so far"),
+        (Var::ClippedPairs, 206, "clipped_pairs", Kind::Integer { start: None, min: None, max: None }, "Pair interactions whose p* was clipped at 0 so far"),
+        (
+            Var::WallPressure,
+            207,
+            "wall_pressure",
+            real(none, none, false, none, Some("Pa")),
+            "Kernel-interpolated pressure at the last particle next to the right end (the right wall for charge and woodward_colella)",
+        ),
+    ];
+    for (var, vr, name, kind, d) in outputs {
+        v.push(output(var, vr, name, kind, d));
+    }
+    for k in 0..PROBES {
+        for (j, f) in ProbeField::ALL.into_iter().enumerate() {
+            let (field, unit, d) = match f {
+                ProbeField::Pressure => ("pressure", "Pa", "Kernel-interpolated pressure at probe {n}"),
+                ProbeField::Density => ("density", "kg/m3", "Kernel-interpolated density at probe {n}"),
+                ProbeField::Velocity => ("velocity", "m/s", "Kernel-interpolated velocity at probe {n}"),
+                ProbeField::PeakPressure => ("peak_pressure", "Pa", "Largest pressure at probe {n} so far (tracked at every substep)"),
+                ProbeField::Impulse => (
+                    "impulse",
+                    "Pa.s",
+                    "Integral of the positive overpressure max(p - p_ambient, 0) dt at probe {n} (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)",
+                ),
+                ProbeField::ArrivalTime => (
+                    "arrival_time",
+                    "s",
+                    "First time the overpressure at probe {n} exceeds 1 % of p_ambient (interpolated within the substep), -1 before",
+                ),
+            };
+            v.push(output(
+                Var::Probe(k, f),
+                1000 + 10 * (k as u32 + 1) + j as u32,
+                &format!("probe[{}].{field}", k + 1),
+                real(none, none, false, none, Some(unit)),
+                &d.replace("{n}", &(k + 1).to_string()),
+            ));
+        }
+    }
+    v
+}
+
+/// The table (built once; immutable).
+pub fn variables() -> &'static [VarDef] {
+    static TABLE: OnceLock<Vec<VarDef>> = OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
+/// Look a variable up by value reference.
+pub fn by_vr(vr: u32) -> Option<&'static VarDef> {
+    static INDEX: OnceLock<HashMap<u32, usize>> = OnceLock::new();
+    let idx = INDEX.get_or_init(|| variables().iter().enumerate().map(|(i, d)| (d.vr, i)).collect());
+    idx.get(&vr).map(|&i| &variables()[i])
+}
+
+/// Look a variable up by name.
+pub fn by_name(name: &str) -> Option<&'static VarDef> {
+    variables().iter().find(|d| d.name == name)
+}
+
+/// Value reference of a variable.
+pub fn vr_of(var: Var) -> u32 {
+    variables().iter().find(|d| d.var == var).map(|d| d.vr).expect("every Var is in the table")
+}
+
+/// The table as a Markdown table (`modelDescription/VARIABLES.md`).
+pub fn variables_markdown() -> String {
+    let mut s = String::new();
+    s.push_str("# SphBlast.fmu variables\n\n");
+    s.push_str("Generated from `src/fmi/variables.rs` (`cargo fmu -- variables-md`); do not edit by hand.\n\n");
+    s.push_str("| name | VR | type | causality | variability | initial | start | min | max | unit | description |\n");
+    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    let f = |x: Option<f64>| x.map(super::model_description::fmt_real).unwrap_or_default();
+    let fi = |x: Option<i32>| x.map(|v| v.to_string()).unwrap_or_default();
+    for d in variables() {
+        let (ty, start, min, max, unit) = match &d.kind {
+            Kind::Real { start, min, min_exclusive, max, unit } => {
+                let min = match (min, min_exclusive) {
+                    (Some(m), true) => format!("> {}", f(Some(*m))),
+                    (m, _) => f(*m),
+                };
+                ("Real".to_string(), f(*start), min, f(*max), unit.unwrap_or("").to_string())
+            }
+            Kind::Integer { start, min, max } => ("Integer".to_string(), fi(*start), fi(*min), fi(*max), String::new()),
+            Kind::Enumeration { ty, start } => {
+                let items: Vec<String> = ty.items().iter().map(|i| format!("{}={}", i.value, i.name)).collect();
+                let sname = ty.items().iter().find(|i| i.value == *start).map(|i| i.name).unwrap_or("");
+                (format!("Enumeration {} ({})", ty.type_name(), items.join(", ")), format!("{start} ({sname})"), String::new(), String::new(), String::new())
+            }
+        };
+        let causality = match d.causality {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        };
+        let variability = match d.variability {
+            Variability::Fixed => "fixed",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        };
+        let initial = match d.initial {
+            Some(Initial::Exact) => "exact",
+            Some(Initial::Calculated) => "calculated",
+            None => "",
+        };
+        s.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            d.name,
+            d.vr,
+            ty,
+            causality,
+            variability,
+            initial,
+            start,
+            min,
+            max,
+            unit,
+            d.description.replace('|', "\\|")
+        ));
+    }
+    s
+}

@@ -1,0 +1,551 @@
+//! Time integration: [`Simulation`] owns the particles and advances them with the first-order
+//! update of SY13 Eq. 11 (row by row, see the crate docs), with CFL-limited substeps that land
+//! exactly on a requested time ([`Simulation::advance_to`]).
+//!
+//! It also keeps the conservation ledger: the totals of mass, momentum and total energy of the
+//! active particles at the start, plus everything that entered through boundaries (wall force
+//! and work, buffer fluxes) and through energy deposition, so that the drifts it reports are
+//! pure round-off.
+
+use crate::boundary::{Boundaries, End};
+use crate::config::SchemeConfig;
+use crate::eos::Material;
+use crate::error::{Result, SolverError};
+use crate::kernel::SUPPORT;
+use crate::particles::{Particles, Role};
+use crate::scheme::{Slot, Work};
+use crate::state::Primitive;
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// Initial data of a simulation: particles, materials and boundaries.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Setup {
+    /// The particles (sorted by x).
+    pub particles: Particles<1>,
+    /// Material table indexed by `particles.material`.
+    pub materials: Vec<Material>,
+    /// The two ends.
+    pub boundaries: Boundaries,
+    /// Start time.
+    pub time: f64,
+}
+
+/// Totals of the conserved quantities over the active particles.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct Totals {
+    /// Σ m_i.
+    pub mass: f64,
+    /// Σ m_i u_i.
+    pub momentum: f64,
+    /// Σ m_i E_i.
+    pub energy: f64,
+    /// Σ v_i.
+    pub volume: f64,
+}
+
+/// Relative drifts of the conserved quantities, after booking boundary fluxes and sources.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct Drift {
+    /// (M − M0)/M0.
+    pub mass: f64,
+    /// (P − P0 − P_boundary) / Σ m_i sqrt(2 |E_i|).
+    pub momentum: f64,
+    /// (E − E0 − E_boundary − E_deposited) / max(|E|, |E0 + E_deposited|).
+    pub energy: f64,
+}
+
+/// Counters of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct Stats {
+    /// Time steps taken.
+    pub steps: u64,
+    /// Pair interactions whose p* was clipped at 0 (cumulative).
+    pub clipped_pairs: u64,
+    /// Particle pressures floored at 0 because ε < 0 (cumulative).
+    pub pressure_floors: u64,
+    /// Times the particle order changed and was re-sorted.
+    pub resorts: u64,
+    /// The first step's stable Δt (reference for collapse detection).
+    pub dt_first: f64,
+    /// The last step's Δt.
+    pub dt_last: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+struct Ledger {
+    initial: Totals,
+    boundary_momentum: f64,
+    boundary_energy: f64,
+    deposited: f64,
+}
+
+/// Continuous energy source: `power` (energy per unit time, per unit area in planar 1D)
+/// spread over the particles of `material` in proportion to their mass.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Heating {
+    /// Material that receives the energy.
+    pub material: u16,
+    /// Power.
+    pub power: f64,
+}
+
+/// What one [`Simulation::step`] did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepInfo {
+    /// Step taken.
+    pub dt: f64,
+    /// Largest stable step of the criteria.
+    pub dt_stable: f64,
+    /// The criterion that set `dt_stable` ("cfl", "volume", "dissipation").
+    pub limit: &'static str,
+}
+
+/// Summary of an [`Simulation::advance_to`] call.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AdvanceReport {
+    /// Substeps taken.
+    pub substeps: u64,
+    /// Smallest and largest substep.
+    pub dt_min: f64,
+    /// Largest substep.
+    pub dt_max: f64,
+}
+
+/// A running 1D simulation.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Simulation {
+    particles: Particles<1>,
+    materials: Vec<Material>,
+    boundaries: Boundaries,
+    config: SchemeConfig,
+    time: f64,
+    stats: Stats,
+    ledger: Ledger,
+    heating: Option<Heating>,
+    #[serde(skip)]
+    work: Work,
+    #[serde(skip)]
+    pool: Option<Arc<rayon::ThreadPool>>,
+}
+
+impl PartialEq for Simulation {
+    fn eq(&self, o: &Self) -> bool {
+        self.particles == o.particles
+            && self.materials == o.materials
+            && self.boundaries == o.boundaries
+            && self.config == o.config
+            && self.time.to_bits() == o.time.to_bits()
+            && self.stats == o.stats
+            && self.ledger == o.ledger
+            && self.heating == o.heating
+    }
+}
+
+impl Simulation {
+    /// Create a simulation, checking the setup and the configuration.
+    pub fn new(setup: Setup, config: SchemeConfig) -> Result<Self> {
+        config.validate()?;
+        let Setup { mut particles, materials, boundaries, time } = setup;
+        let n = particles.len();
+        if n < 2 {
+            return Err(SolverError::invalid("particle count", n, ">= 2"));
+        }
+        if !time.is_finite() {
+            return Err(SolverError::invalid("start time", time, "finite"));
+        }
+        for i in 0..n {
+            let (x, u, m, rho, e) = (particles.x[i][0], particles.u[i][0], particles.m[i], particles.rho[i], particles.energy[i]);
+            if !(x.is_finite() && u.is_finite() && e.is_finite()) {
+                return Err(SolverError::invalid(format!("particle {i} state"), format!("x={x}, u={u}, E={e}"), "finite values"));
+            }
+            if !(m > 0.0 && m.is_finite()) {
+                return Err(SolverError::invalid(format!("particle {i} mass"), m, "> 0"));
+            }
+            if !(rho > 0.0 && rho.is_finite()) {
+                return Err(SolverError::invalid(format!("particle {i} density"), rho, "> 0"));
+            }
+            if particles.material[i] as usize >= materials.len() {
+                return Err(SolverError::invalid(format!("particle {i} material"), particles.material[i], format!("< {}", materials.len())));
+            }
+        }
+        particles.sort_by_position();
+        let xmin = particles.x[0][0];
+        let xmax = particles.x[n - 1][0];
+        if let End::Wall { position, velocity } = boundaries.left {
+            if !(position.is_finite() && velocity.is_finite() && position < xmin) {
+                return Err(SolverError::invalid("left wall position", position, format!("finite and < first particle at {xmin}")));
+            }
+        }
+        if let End::Wall { position, velocity } = boundaries.right {
+            if !(position.is_finite() && velocity.is_finite() && position > xmax) {
+                return Err(SolverError::invalid("right wall position", position, format!("finite and > last particle at {xmax}")));
+            }
+        }
+        let mut sim = Simulation {
+            particles,
+            materials,
+            boundaries,
+            config,
+            time,
+            stats: Stats::default(),
+            ledger: Ledger::default(),
+            heating: None,
+            work: Work::default(),
+            pool: None,
+        };
+        sim.ledger.initial = sim.totals();
+        Ok(sim)
+    }
+
+    /// Run the pair loop on this thread pool instead of rayon's global one (the FMU gives
+    /// every instance its own pool).
+    pub fn set_thread_pool(&mut self, pool: Option<Arc<rayon::ThreadPool>>) {
+        self.pool = pool;
+    }
+
+    /// Current time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// The particles.
+    pub fn particles(&self) -> &Particles<1> {
+        &self.particles
+    }
+    /// The material table.
+    pub fn materials(&self) -> &[Material] {
+        &self.materials
+    }
+    /// The scheme configuration.
+    pub fn config(&self) -> &SchemeConfig {
+        &self.config
+    }
+    /// Counters.
+    pub fn stats(&self) -> &Stats {
+        &self.stats
+    }
+    /// The boundaries (wall positions move with the walls).
+    pub fn boundaries(&self) -> &Boundaries {
+        &self.boundaries
+    }
+
+    /// Set the velocity of a wall (`left == true` for the left end). Errors if that end is
+    /// not a wall or the value is not finite.
+    pub fn set_wall_velocity(&mut self, left: bool, v: f64) -> Result<()> {
+        if !v.is_finite() {
+            return Err(SolverError::invalid("wall velocity", v, "finite"));
+        }
+        let end = if left { &mut self.boundaries.left } else { &mut self.boundaries.right };
+        match end {
+            End::Wall { velocity, .. } => {
+                *velocity = v;
+                Ok(())
+            }
+            End::Free => Err(SolverError::Unsupported("wall velocity on a free end".into())),
+        }
+    }
+
+    /// Pressure of particle i from its EOS (floored at 0).
+    pub fn pressure(&self, i: usize) -> f64 {
+        let eos = self.materials[self.particles.material[i] as usize].eos.as_dyn();
+        eos.pressure(self.particles.rho[i], self.particles.eps(i)).max(0.0)
+    }
+
+    /// Smoothing length of particle i.
+    pub fn smoothing_length(&self, i: usize) -> f64 {
+        self.config.eta * self.particles.volume(i)
+    }
+
+    /// Totals over the active particles.
+    pub fn totals(&self) -> Totals {
+        let p = &self.particles;
+        let mut t = Totals::default();
+        for i in 0..p.len() {
+            if p.role[i] == Role::Active {
+                t.mass += p.m[i];
+                t.momentum += p.m[i] * p.u[i][0];
+                t.energy += p.m[i] * p.energy[i];
+                t.volume += p.volume(i);
+            }
+        }
+        t
+    }
+
+    /// Totals at the start.
+    pub fn initial_totals(&self) -> Totals {
+        self.ledger.initial
+    }
+
+    /// Energy deposited so far by [`Simulation::deposit_energy`] and heating.
+    pub fn deposited_energy(&self) -> f64 {
+        self.ledger.deposited
+    }
+
+    /// Momentum and energy that entered through the boundaries so far.
+    pub fn boundary_inflow(&self) -> (f64, f64) {
+        (self.ledger.boundary_momentum, self.ledger.boundary_energy)
+    }
+
+    /// Relative drifts of mass, momentum and total energy.
+    pub fn drift(&self) -> Drift {
+        let t = self.totals();
+        let l = &self.ledger;
+        let p = &self.particles;
+        let mut pscale = 0.0;
+        for i in 0..p.len() {
+            if p.role[i] == Role::Active {
+                pscale += p.m[i] * (2.0 * p.energy[i].abs()).sqrt();
+            }
+        }
+        let e_expected = l.initial.energy + l.boundary_energy + l.deposited;
+        Drift {
+            mass: (t.mass - l.initial.mass) / l.initial.mass,
+            momentum: if pscale > 0.0 { (t.momentum - l.initial.momentum - l.boundary_momentum) / pscale } else { 0.0 },
+            energy: (t.energy - e_expected) / t.energy.abs().max(e_expected.abs()).max(f64::MIN_POSITIVE),
+        }
+    }
+
+    /// Add `amount` of energy (per unit area in planar 1D) at once to the particles of
+    /// `material`, as internal energy in proportion to their mass.
+    pub fn deposit_energy(&mut self, material: u16, amount: f64) -> Result<()> {
+        let mass = self.material_mass(material)?;
+        if !amount.is_finite() {
+            return Err(SolverError::invalid("deposited energy", amount, "finite"));
+        }
+        let de = amount / mass;
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            if p.material[i] == material && p.role[i] == Role::Active {
+                p.energy[i] += de;
+            }
+        }
+        self.ledger.deposited += amount;
+        Ok(())
+    }
+
+    /// Set (or clear) a continuous energy source, applied in every substep.
+    pub fn set_heating(&mut self, heating: Option<Heating>) -> Result<()> {
+        if let Some(h) = heating {
+            self.material_mass(h.material)?;
+            if !h.power.is_finite() {
+                return Err(SolverError::invalid("heating power", h.power, "finite"));
+            }
+        }
+        self.heating = heating;
+        Ok(())
+    }
+
+    fn material_mass(&self, material: u16) -> Result<f64> {
+        let p = &self.particles;
+        let mass: f64 = (0..p.len()).filter(|&i| p.material[i] == material && p.role[i] == Role::Active).map(|i| p.m[i]).sum();
+        if mass > 0.0 { Ok(mass) } else { Err(SolverError::invalid("material", material, "a material with active particles")) }
+    }
+
+    /// Positions of material interfaces: the midpoints between neighbouring particles of
+    /// different material, in increasing x.
+    pub fn interface_positions(&self) -> Vec<f64> {
+        let p = &self.particles;
+        (1..p.len()).filter(|&i| p.material[i] != p.material[i - 1]).map(|i| 0.5 * (p.x[i][0] + p.x[i - 1][0])).collect()
+    }
+
+    /// Kernel (Shepard-normalised) interpolation of ρ, u, p, ε at `x` over the real particles:
+    /// f(x) = Σ_j v_j f_j W(x − x_j, h_j) / Σ_j v_j W(x − x_j, h_j). `None` if no particle's
+    /// support covers x.
+    pub fn interpolate(&self, x: f64) -> Option<Primitive> {
+        let p = &self.particles;
+        let n = p.len();
+        if n == 0 || !x.is_finite() {
+            return None;
+        }
+        let kernel = self.config.kernel;
+        // First particle with x_j >= x; scan both ways while within reach of any h.
+        let start = p.x.partition_point(|xj| xj[0] < x);
+        let mut hmax = 0.0f64;
+        for i in 0..n {
+            hmax = hmax.max(self.smoothing_length(i));
+        }
+        let reach = SUPPORT * hmax;
+        let (mut sw, mut srho, mut su, mut sp, mut seps) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let mut add = |j: usize| {
+            let h = self.smoothing_length(j);
+            let w = kernel.w((x - p.x[j][0]).abs(), h, 1) * p.volume(j);
+            if w > 0.0 {
+                sw += w;
+                srho += w * p.rho[j];
+                su += w * p.u[j][0];
+                sp += w * self.pressure(j);
+                seps += w * p.eps(j);
+            }
+        };
+        let mut j = start;
+        while j < n && p.x[j][0] - x < reach {
+            add(j);
+            j += 1;
+        }
+        let mut j = start;
+        while j > 0 && x - p.x[j - 1][0] < reach {
+            add(j - 1);
+            j -= 1;
+        }
+        if sw > 0.0 { Some(Primitive { rho: srho / sw, u: su / sw, p: sp / sw, eps: seps / sw }) } else { None }
+    }
+
+    /// One time step of at most `dt_cap`.
+    pub fn step(&mut self, dt_cap: f64) -> Result<StepInfo> {
+        match self.pool.clone() {
+            Some(pool) => pool.install(|| self.step_inner(dt_cap, false)),
+            None => self.step_inner(dt_cap, false),
+        }
+    }
+
+    fn step_inner(&mut self, dt_cap: f64, halve_if_close: bool) -> Result<StepInfo> {
+        let floors = self.work.load(&self.particles, &self.materials, &self.boundaries, self.config.eta);
+        self.work.find_pairs();
+        let rates = self.work.rates(&self.config);
+        let dt_stable = rates.dt;
+        let culprit = |w: &Work, s: usize| match w.slot[s] {
+            Slot::Active(i) | Slot::Frozen(i) | Slot::Ghost(i) => i as usize,
+        };
+        if !(dt_stable > 0.0) || dt_stable.is_nan() {
+            let i = culprit(&self.work, rates.limit_slot);
+            return Err(SolverError::NonPhysicalState {
+                particle: i,
+                x: self.particles.x[i][0],
+                time: self.time,
+                cause: format!("no valid time step ({} limit gave {dt_stable})", rates.limit),
+            });
+        }
+        if self.stats.steps == 0 || self.stats.dt_first == 0.0 {
+            self.stats.dt_first = dt_stable;
+        } else if dt_stable < 1e-9 * self.stats.dt_first {
+            return Err(SolverError::StepSizeTooSmall {
+                time: self.time,
+                dt: dt_stable,
+                limit: rates.limit,
+                particle: culprit(&self.work, rates.limit_slot),
+            });
+        }
+        let mut dt = dt_stable.min(dt_cap);
+        if halve_if_close && dt_cap > dt_stable && dt_cap < 2.0 * dt_stable {
+            dt = 0.5 * dt_cap;
+        }
+        // Update the active particles (row by row of Eq. 11).
+        let w = &self.work;
+        let parts = &mut self.particles;
+        let heat = self.heating.map(|h| (h.material, h.power));
+        let heat_per_mass = match heat {
+            Some((mat, power)) => {
+                let mass: f64 = (0..parts.len()).filter(|&i| parts.material[i] == mat && parts.role[i] == Role::Active).map(|i| parts.m[i]).sum();
+                Some((mat, dt * power / mass))
+            }
+            None => None,
+        };
+        let mut bnd_p = 0.0;
+        let mut bnd_e = 0.0;
+        for i in 0..parts.len() {
+            let s = w.offset + i;
+            if parts.role[i] != Role::Active {
+                continue;
+            }
+            let rho = parts.rho[i];
+            let v = parts.m[i] / rho;
+            bnd_p -= dt * v * w.bnd_gradp[s];
+            bnd_e -= dt * v * w.bnd_divpu[s];
+            parts.rho[i] = rho / (1.0 + dt * w.divu[s]);
+            parts.u[i][0] -= dt * w.gradp[s] / rho;
+            parts.energy[i] -= dt * w.divpu[s] / rho;
+            if let Some((mat, de)) = heat_per_mass
+                && parts.material[i] == mat
+            {
+                parts.energy[i] += de;
+            }
+        }
+        if let Some((_, power)) = heat {
+            self.ledger.deposited += dt * power;
+        }
+        for i in 0..parts.len() {
+            let ui = parts.u[i][0];
+            parts.x[i][0] += dt * ui;
+        }
+        self.ledger.boundary_momentum += bnd_p;
+        self.ledger.boundary_energy += bnd_e;
+        for end in [&mut self.boundaries.left, &mut self.boundaries.right] {
+            if let End::Wall { position, velocity } = end {
+                *position += dt * *velocity;
+            }
+        }
+        self.stats.clipped_pairs += rates.clipped;
+        self.stats.pressure_floors += floors;
+        self.stats.steps += 1;
+        self.stats.dt_last = dt;
+        self.check_state()?;
+        self.time += dt;
+        if self.particles.sort_by_position() {
+            self.stats.resorts += 1;
+        }
+        Ok(StepInfo { dt, dt_stable, limit: rates.limit })
+    }
+
+    fn check_state(&self) -> Result<()> {
+        let p = &self.particles;
+        let n = p.len();
+        let bad = |i: usize, cause: String| SolverError::NonPhysicalState { particle: i, x: p.x[i][0], time: self.time, cause };
+        for i in 0..n {
+            if p.role[i] != Role::Active {
+                continue;
+            }
+            let (rho, u, e, x) = (p.rho[i], p.u[i][0], p.energy[i], p.x[i][0]);
+            if !(rho > 0.0 && rho.is_finite()) {
+                return Err(bad(i, format!("density {rho}")));
+            }
+            if !(u.is_finite() && e.is_finite() && x.is_finite()) {
+                return Err(bad(i, format!("non-finite state u = {u}, E = {e}, x = {x}")));
+            }
+        }
+        if let End::Wall { position, .. } = self.boundaries.left
+            && p.x[0][0] <= position
+        {
+            return Err(bad(0, format!("particle crossed the left wall at {position}")));
+        }
+        if let End::Wall { position, .. } = self.boundaries.right
+            && p.x[n - 1][0] >= position
+        {
+            return Err(bad(n - 1, format!("particle crossed the right wall at {position}")));
+        }
+        Ok(())
+    }
+
+    /// Advance to time `t` by CFL-limited substeps; the last one is shortened so that the
+    /// simulation lands exactly on `t` (a step that would leave a sliver shorter than the
+    /// stable step is split in two equal halves). `observer` is called after every substep.
+    pub fn advance_to_with(&mut self, t: f64, observer: &mut dyn FnMut(&Simulation, &StepInfo)) -> Result<AdvanceReport> {
+        if !t.is_finite() {
+            return Err(SolverError::invalid("target time", t, "finite"));
+        }
+        if t < self.time {
+            return Err(SolverError::TimeBeforeCurrent { target: t, time: self.time });
+        }
+        let mut rep = AdvanceReport { substeps: 0, dt_min: f64::INFINITY, dt_max: 0.0 };
+        let pool = self.pool.clone();
+        while self.time < t {
+            let remaining = t - self.time;
+            let info = match &pool {
+                Some(p) => p.install(|| self.step_inner(remaining, true))?,
+                None => self.step_inner(remaining, true)?,
+            };
+            if info.dt >= remaining {
+                self.time = t;
+            }
+            rep.substeps += 1;
+            rep.dt_min = rep.dt_min.min(info.dt);
+            rep.dt_max = rep.dt_max.max(info.dt);
+            observer(self, &info);
+        }
+        Ok(rep)
+    }
+
+    /// [`Simulation::advance_to_with`] without an observer.
+    pub fn advance_to(&mut self, t: f64) -> Result<AdvanceReport> {
+        self.advance_to_with(t, &mut |_, _| {})
+    }
+}

@@ -1,0 +1,73 @@
+//! Accuracy against the exact Riemann solution (L1 norms over the window [0, 1]).
+//!
+//! Bounds are the errors measured at N = 400 in the default (corrected) mode, with 25 %
+//! headroom (measured 2026-12-12, see the comments). Convergence: L1(ρ) must fall at every
+//! doubling N = 100, 200, 400, 800.
+
+use sphblast::config::{Mode, SchemeConfig};
+use sphblast::diagnostics::{contact_eps_overshoot, l1_errors};
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{SceneKind, SceneParams, build};
+use sphblast::simulation::Simulation;
+
+fn run(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, n: usize) -> (sphblast::diagnostics::L1, f64) {
+    let scene = build(kind, &SceneParams { particles: n, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, mode, ..Default::default() }).unwrap();
+    sim.advance_to(scene.t_end).unwrap();
+    let l1 = l1_errors(&sim, &scene.reference, scene.window).unwrap();
+    let os = contact_eps_overshoot(&sim, &scene.reference).unwrap();
+    (l1, os)
+}
+
+/// (scene, solver, measured L1(ρ) at N = 400, corrected mode).
+const MEASURED_400: [(SceneKind, RiemannSolverKind, f64); 9] = [
+    (SceneKind::Sod, RiemannSolverKind::Llf, 0.0124),
+    (SceneKind::Sod, RiemannSolverKind::Hll, 0.0126),
+    (SceneKind::Sod, RiemannSolverKind::Exact, 0.0091),
+    (SceneKind::BlastLeft, RiemannSolverKind::Llf, 0.0829),
+    (SceneKind::BlastLeft, RiemannSolverKind::Hll, 0.0845),
+    (SceneKind::BlastLeft, RiemannSolverKind::Exact, 0.0283),
+    (SceneKind::Collision, RiemannSolverKind::Llf, 0.4354),
+    (SceneKind::Collision, RiemannSolverKind::Hll, 0.4177),
+    (SceneKind::Collision, RiemannSolverKind::Exact, 0.3160),
+];
+
+#[test]
+fn l1_density_bounded_at_400_and_converging() {
+    for (kind, solver, measured) in MEASURED_400 {
+        let errs: Vec<f64> = [100, 200, 400, 800].iter().map(|&n| run(kind, solver, Mode::Corrected, n).0.rho).collect();
+        eprintln!("{} {}: L1(rho) at 100..800 = {errs:.4?}", kind.name(), solver.name());
+        assert!(errs[2] <= 1.25 * measured, "{} {}: L1(rho) at N=400 is {} > bound {}", kind.name(), solver.name(), errs[2], 1.25 * measured);
+        for w in errs.windows(2) {
+            assert!(w[1] < w[0], "{} {}: L1(rho) does not fall under refinement: {errs:?}", kind.name(), solver.name());
+        }
+    }
+}
+
+#[test]
+fn other_variables_converge_on_sod() {
+    for solver in RiemannSolverKind::ALL {
+        let a = run(SceneKind::Sod, solver, Mode::Corrected, 200).0;
+        let b = run(SceneKind::Sod, solver, Mode::Corrected, 800).0;
+        for (name, x, y) in [("u", a.u, b.u), ("p", a.p, b.p), ("eps", a.eps, b.eps)] {
+            // Measured ratios 200 -> 800: 0.34-0.42; require at least a 25 % reduction.
+            assert!(y < 0.75 * x, "{}: L1({name}) {x} -> {y}", solver.name());
+        }
+    }
+}
+
+/// SY13's headline finding: the exact solver leaves an internal-energy spike at the contact
+/// that does not shrink with resolution; LLF and HLL do not.
+#[test]
+fn exact_solver_contact_spike_persists_llf_hll_do_not() {
+    for mode in Mode::ALL {
+        for n in [100, 200, 400, 800] {
+            let (_, os_exact) = run(SceneKind::Sod, RiemannSolverKind::Exact, mode, n);
+            assert!(os_exact > 0.05, "exact {mode:?} N={n}: overshoot {os_exact}");
+            for solver in [RiemannSolverKind::Llf, RiemannSolverKind::Hll] {
+                let (_, os) = run(SceneKind::Sod, solver, mode, n);
+                assert!(os < 0.01, "{solver:?} {mode:?} N={n}: overshoot {os}");
+            }
+        }
+    }
+}

@@ -1,0 +1,170 @@
+//! Properties every pair Riemann solver must have (all of `RiemannSolverKind::ALL`):
+//! consistency, exact (bitwise) mirror symmetry, finiteness and the sign of p*.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use sphblast::riemann::exact::{GasSide, star_state};
+use sphblast::riemann::{RiemannSolverKind, SideState};
+
+const SAMPLES: usize = 10_000;
+
+/// A random ideal-gas state: ρ and p log-uniform over 6 and 8 decades, γ one of 1.4, 5/3
+/// or uniform in [1.05, 3].
+fn random_state(rng: &mut ChaCha8Rng) -> (f64, f64, f64) {
+    let rho = 10f64.powf(rng.random_range(-3.0..3.0));
+    let p = 10f64.powf(rng.random_range(-4.0..4.0));
+    let gamma = match rng.random_range(0..3) {
+        0 => 1.4,
+        1 => 5.0 / 3.0,
+        _ => rng.random_range(1.05..3.0),
+    };
+    (rho, p, gamma)
+}
+
+/// A random pair (left, right): velocities scaled by the sound speeds, from weak to
+/// strong compressions and expansions (including vacuum generation).
+fn random_pair(rng: &mut ChaCha8Rng, same_gamma: bool) -> (SideState, SideState) {
+    let (rl, pl, gl) = random_state(rng);
+    let (rr, pr, mut gr) = random_state(rng);
+    if same_gamma {
+        gr = gl;
+    }
+    let c = (gl * pl / rl).sqrt().max((gr * pr / rr).sqrt());
+    let scale = c * 10f64.powf(rng.random_range(-3.0..1.5));
+    let ul = rng.random_range(-1.0..1.0) * scale;
+    let ur = rng.random_range(-1.0..1.0) * scale;
+    (SideState::ideal(rl, ul, pl, gl), SideState::ideal(rr, ur, pr, gr))
+}
+
+fn mirror(s: &SideState) -> SideState {
+    SideState::ideal(s.rho, -s.u, s.p, s.gamma)
+}
+
+fn gas(s: &SideState) -> GasSide {
+    GasSide::new(s.rho, s.u, s.p, s.gamma)
+}
+
+#[test]
+fn consistency_equal_states() {
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    for kind in RiemannSolverKind::ALL {
+        let mut worst: f64 = 0.0;
+        for _ in 0..SAMPLES {
+            let (rho, p, gamma) = random_state(&mut rng);
+            let c = (gamma * p / rho).sqrt();
+            let u = rng.random_range(-3.0..3.0) * c;
+            let s = SideState::ideal(rho, u, p, gamma);
+            let f = kind.flux(&s, &s);
+            let e = [(f.p - p) / p, (f.u_v - u) / u.abs().max(c), (f.pu - p * u) / (p * u.abs().max(c))];
+            for x in e {
+                assert!(x.abs() <= 1e-12, "{}: {s:?} -> {f:?}", kind.name());
+                worst = worst.max(x.abs());
+            }
+        }
+        println!("{}: worst relative consistency error {worst:.2e}", kind.name());
+    }
+}
+
+#[test]
+fn exact_mirror_symmetry_bitwise() {
+    for kind in RiemannSolverKind::ALL {
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        for i in 0..SAMPLES {
+            let (l, r) = random_pair(&mut rng, i % 2 == 0);
+            let f = kind.flux(&l, &r);
+            let m = kind.flux(&mirror(&r), &mirror(&l));
+            assert_eq!(f.p.to_bits(), m.p.to_bits(), "{}: p* {l:?} {r:?}: {f:?} vs {m:?}", kind.name());
+            assert_eq!(f.u_v.to_bits(), (-m.u_v).to_bits(), "{}: u* {l:?} {r:?}: {f:?} vs {m:?}", kind.name());
+            assert_eq!(f.pu.to_bits(), (-m.pu).to_bits(), "{}: pu {l:?} {r:?}: {f:?} vs {m:?}", kind.name());
+            assert_eq!(f.dissipation.to_bits(), m.dissipation.to_bits(), "{}: dissipation", kind.name());
+        }
+    }
+    // The same for the reference-tolerance star state (different γ on each side).
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    for _ in 0..SAMPLES {
+        let (l, r) = random_pair(&mut rng, false);
+        let (l, r) = (gas(&l), gas(&r));
+        let s = star_state(&l, &r, 1e-12);
+        let m = star_state(&r.mirrored(), &l.mirrored(), 1e-12);
+        assert_eq!(s.p.to_bits(), m.p.to_bits(), "{l:?} {r:?}");
+        assert_eq!(s.u.to_bits(), (-m.u).to_bits(), "{l:?} {r:?}");
+        assert_eq!(s.iterations, m.iterations);
+    }
+}
+
+#[test]
+fn positivity_and_finiteness() {
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let mut negative = [0usize; 3];
+    let mut vacuum = 0;
+    let mut max_iter = 0;
+    let mut total_iter = 0u64;
+    let mut worst_pair_vs_ref: f64 = 0.0;
+    for i in 0..SAMPLES {
+        let (l, r) = random_pair(&mut rng, i % 2 == 0);
+        let du = r.u - l.u;
+        for (k, kind) in RiemannSolverKind::ALL.into_iter().enumerate() {
+            let f = kind.flux(&l, &r);
+            assert!(f.p.is_finite() && f.u_v.is_finite() && f.pu.is_finite() && f.dissipation.is_finite(), "{}: {l:?} {r:?} -> {f:?}", kind.name());
+            if f.p < 0.0 {
+                negative[k] += 1;
+                // Negative interface pressure (clipped by the scheme) only in expansions.
+                assert!(du > 0.0, "{}: p* < 0 with u_R − u_L = {du}: {l:?} {r:?}", kind.name());
+            }
+            if kind == RiemannSolverKind::Exact {
+                assert!(f.p >= 0.0, "exact: {l:?} {r:?} -> {f:?}");
+                let s = star_state(&gas(&l), &gas(&r), 1e-12);
+                assert!(s.iterations < sphblast::riemann::exact::MAX_ITERATIONS, "{l:?} {r:?}: {s:?}");
+                max_iter = max_iter.max(s.iterations);
+                total_iter += u64::from(s.iterations);
+                if s.vacuum {
+                    vacuum += 1;
+                    assert_eq!(f.p, 0.0);
+                } else {
+                    // The pair flux (tolerance 1e-10) against the reference star state.
+                    let e = (f.p - s.p).abs() / s.p;
+                    worst_pair_vs_ref = worst_pair_vs_ref.max(e);
+                    assert!(e <= 1e-10, "{l:?} {r:?}: {} vs {}", f.p, s.p);
+                    let vs = l.u.abs() + r.u.abs() + l.c + r.c;
+                    assert!((f.u_v - s.u).abs() <= 1e-10 * vs);
+                }
+            }
+        }
+    }
+    println!(
+        "p* < 0 (clipped by the scheme): llf {} / hll {} / exact {} of {SAMPLES}; exact vacuum cases {vacuum}; \
+         reference solve (tol 1e-12) iterations max {max_iter}, mean {:.2}; worst pair-vs-reference rel. p* {worst_pair_vs_ref:.1e}",
+        negative[0],
+        negative[1],
+        negative[2],
+        total_iter as f64 / SAMPLES as f64
+    );
+    assert_eq!(negative[2], 0);
+    // The random set does contain expansions strong enough to make LLF/HLL negative, and vacuum.
+    assert!(negative[0] > 0 && negative[1] > 0 && vacuum > 0);
+}
+
+#[test]
+fn exact_flux_cold_and_degenerate_states() {
+    let k = RiemannSolverKind::Exact;
+    // Two cold gases colliding: p* from the strong-shock limit, exactly (Δu/(√A_L + √A_R))².
+    let l = SideState::ideal(1.0, 1.0, 0.0, 1.4);
+    let r = SideState::ideal(1.0, -1.0, 0.0, 1.4);
+    let f = k.flux(&l, &r);
+    let a = 2.0 / (2.4 * 1.0);
+    let expect = (2.0 / (2.0 * f64::sqrt(a))).powi(2);
+    assert!((f.p - expect).abs() < 1e-14 * expect, "{f:?} vs {expect}");
+    assert_eq!(f.u_v, 0.0);
+    // Cold gases at rest: p* = 0, u* = u.
+    let s = SideState::ideal(1.0, 0.3, 0.0, 1.4);
+    let f = k.flux(&s, &s);
+    assert_eq!((f.p, f.u_v, f.pu), (0.0, 0.3, 0.0));
+    // Cold gas against hot gas, both directions.
+    for du in [-5.0, -0.1, 0.0, 0.1, 5.0] {
+        let f = k.flux(&SideState::ideal(1.0, 0.0, 0.0, 1.4), &SideState::ideal(0.1, du, 10.0, 5.0 / 3.0));
+        assert!(f.p.is_finite() && f.p >= 0.0 && f.u_v.is_finite(), "{du}: {f:?}");
+    }
+    // Extreme ratios.
+    let f = k.flux(&SideState::ideal(1e-6, 0.0, 1e-10, 1.4), &SideState::ideal(1e6, 0.0, 1e10, 1.4));
+    assert!(f.p > 0.0 && f.p.is_finite() && f.u_v < 0.0, "{f:?}");
+}

@@ -1,0 +1,55 @@
+//! Every scene with every solver runs to its end time with ρ > 0, p ≥ 0 and finite values.
+
+use sphblast::config::SchemeConfig;
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{SceneKind, SceneParams, build};
+use sphblast::simulation::Simulation;
+
+#[test]
+fn every_scene_and_solver_runs_to_the_end() {
+    for kind in SceneKind::ALL {
+        for solver in RiemannSolverKind::ALL {
+            let scene = build(kind, &SceneParams { particles: 150, ..Default::default() }).unwrap();
+            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+            if let Some(m) = scene.charge_material {
+                sim.deposit_energy(m, 1e6).unwrap();
+            }
+            sim.advance_to(scene.t_end).unwrap_or_else(|e| panic!("{} {}: {e}", kind.name(), solver.name()));
+            assert_eq!(sim.time(), scene.t_end, "must land exactly on t_end");
+            let p = sim.particles();
+            for i in 0..p.len() {
+                let pr = sim.pressure(i);
+                assert!(p.rho[i] > 0.0 && p.rho[i].is_finite(), "{} {}: rho[{i}] = {}", kind.name(), solver.name(), p.rho[i]);
+                assert!(pr >= 0.0 && pr.is_finite(), "{} {}: p[{i}] = {pr}", kind.name(), solver.name());
+                assert!(p.u[i][0].is_finite() && p.energy[i].is_finite());
+            }
+            let d = sim.drift();
+            assert!(d.momentum.abs() < 1e-12 && d.energy.abs() < 1e-12, "{} {}: drift {d:?}", kind.name(), solver.name());
+        }
+    }
+}
+
+#[test]
+fn buffers_are_never_reached() {
+    // The active region is sized from the exact wave speeds: the particles next to the
+    // frozen buffers must still hold their initial state at t_end.
+    for kind in [SceneKind::Sod, SceneKind::Sjogreen, SceneKind::BlastLeft, SceneKind::BlastRight, SceneKind::Collision] {
+        for solver in RiemannSolverKind::ALL {
+            let scene = build(kind, &SceneParams { particles: 400, ..Default::default() }).unwrap();
+            let init = scene.setup.particles.clone();
+            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+            sim.advance_to(scene.t_end).unwrap();
+            let p = sim.particles();
+            let n = p.len();
+            let first_active = p.role.iter().position(|r| *r == sphblast::particles::Role::Active).unwrap();
+            let last_active = n - 1 - p.role.iter().rev().position(|r| *r == sphblast::particles::Role::Active).unwrap();
+            for (i, j) in [(first_active, first_active), (last_active, last_active)] {
+                let rel = (p.rho[i] - init.rho[j]).abs() / init.rho[j];
+                // Measured at N = 400: < 1e-7 for every scene but sjogreen, whose fast outer
+                // states carry start-up noise at the fan-head speed (METHOD.md §4.3): 3.0e-3.
+                let bound = if kind == SceneKind::Sjogreen { 1e-2 } else { 1e-6 };
+                assert!(rel < bound, "{} {}: particle {i} next to a buffer disturbed (rel. density change {rel:e})", kind.name(), solver.name());
+            }
+        }
+    }
+}
