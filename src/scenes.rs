@@ -423,6 +423,3 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
     })
 }
 
-fn woodward_colella_reference() -> FvSolution {
-    unimplemented!("TEMPORARY: woodward_colella_reference being written")
-}
