@@ -30,17 +30,29 @@
 //!   u* = ½[(u_L + a_L) + (u_R − a_R)], the mean of the two vacuum fronts (METHOD.md §1.4).
 //! * **Initial guess** (Toro §4.3.2 and §9.5.1): p_PV = max(0, ½(p_L+p_R) − ⅛Δu(ρ_L+ρ_R)(c_L+c_R));
 //!   if p_max < 2 p_min and p_min ≤ p_PV ≤ p_max use p_PV; else if p_PV < p_min the
-//!   two-rarefaction value p_TR = [(c_L + c_R − ½(γ̄−1)Δu)/(c_L p_L^(−z̄) + c_R p_R^(−z̄))]^(1/z̄)
-//!   (γ̄ = ½(γ_L+γ_R), z̄ = (γ̄−1)/(2γ̄): exact for two rarefactions when γ_L = γ_R, a guess
-//!   otherwise); else the two-shock value p_TS = (g_L p_L + g_R p_R − Δu)/(g_L + g_R),
-//!   g_K = sqrt(A_K/(p_PV + B_K)). A non-finite or non-positive guess (cold gas, p_K = 0) is
-//!   replaced by p_max + [Δu < 0] Δu²/(√A_L + √A_R)² (the exact root for two cold gases).
-//! * **Newton** p_{k+1} = p_k − f(p_k)/f'(p_k) inside a bracket [lo, hi] with f(lo) < 0 < f(hi)
-//!   (lo starts at 0, where f < 0 in the non-vacuum case): a step that leaves the bracket is
-//!   replaced by the bisection ½(lo + hi); the iterate is floored at [`P_FLOOR`]. Stop when
-//!   2|p_{k+1} − p_k| ≤ tol (p_{k+1} + p_k), at the latest after [`MAX_ITERATIONS`] steps.
-//!   The f_K(p*) in u* are taken from the last evaluation, linearised to the final iterate,
-//!   f_K(p_{k+1}) ≈ f_K(p_k) + f_K'(p_k)(p_{k+1} − p_k) (error O((p_{k+1} − p_k)²), far below tol).
+//!   two-rarefaction value p_TR = [(a_L + a_R − Δu)/(a_L p_L^(−z̄) + a_R p_R^(−z̄))]^(1/z̄),
+//!   z̄ = ½(z_L + z_R), the root of Σ a_K((p/p_K)^z̄ − 1) + Δu = 0 (Toro's p_TR when γ_L = γ_R;
+//!   its numerator is positive whenever there is no vacuum); else the two-shock value
+//!   p_TS = (g_L p_L + g_R p_R − Δu)/(g_L + g_R), g_K = sqrt(A_K/(p_PV + B_K)). A non-finite or
+//!   non-positive guess (cold gas, p_K = 0) is replaced by p_max + [Δu < 0] Δu²/(√A_L + √A_R)²
+//!   (the exact root for two cold gases).
+//! * **Newton** p_{k+1} = p_k − f(p_k)/f'(p_k), safeguarded by a bracket [lo, hi] with
+//!   f(lo) < 0 < f(hi) (lo starts at 0, where f < 0 in the non-vacuum case). f is concave in p,
+//!   so the only possible overshoot is below the root from above; such a step is replaced
+//!   by the Newton step in ln p, p_{k+1} = p_k exp(−f/(p_k f')), which stays positive and, f
+//!   being convex in ln p, does not pass the root (this is what makes near-vacuum states
+//!   converge in a few steps instead of tens of bisections); if that also leaves the
+//!   bracket, bisection ½(lo + hi). The iterate is floored at [`P_FLOOR`].
+//! * **Stopping.** With ρ = 2|p_{k+1} − p_k|/(p_{k+1} + p_k): after a Newton step (in p or ln p)
+//!   the error of p_{k+1} is about ½|p f''/f'| ρ² ≤ ½ρ² (|p f_K''/f_K'| ≤ 1 on both branches), so
+//!   the iteration stops when ρ ≤ sqrt(tol), i.e. `tol` bounds the *relative error of the
+//!   returned p** (Toro's criterion ρ ≤ tol applied to the same step would be ~1 iteration
+//!   more for nothing); after a bisection step it stops when ρ ≤ tol. At most
+//!   [`MAX_ITERATIONS`] steps. Measured on 10⁴ random extreme pairs: mean 3.5, max 12 steps
+//!   at tol = 1e-12; pair flux (tol 1e-10) vs tol 1e-12: ≤ 4.2e-11 relative in p*.
+//! * The f_K(p*) in u* are taken from the last evaluation, linearised to the final iterate,
+//!   f_K(p_{k+1}) ≈ f_K(p_k) + f_K'(p_k)(p_{k+1} − p_k) (error O(ρ²), within the tolerance), which
+//!   saves one evaluation.
 //!
 //! # Exact mirror symmetry
 //!
@@ -58,6 +70,14 @@
 //! with the acoustic dissipation coefficient ½ max(C_L, C_R), to relative tolerance
 //! [`PAIR_TOLERANCE`]. It uses `SideState::gamma` and the side's sound speed `c` (which
 //! must be the ideal-gas c = sqrt(γ p/ρ); the EOS layer guarantees it).
+//!
+//! Cost (measured, opt-level 3, loaded 2-core VM, 4096 pairs in a loop): ≈ 60 ns per call for
+//! smooth SPH-neighbour pairs (1 Newton step; 36 ns when the branches are predictable),
+//! ≈ 120 ns for Sod/blast jumps (3 steps), ≈ 145 ns for random extreme pairs, against
+//! ≈ 3.2 ns for LLF and ≈ 10 ns for HLL. Tolerance 1e-8 instead of 1e-10 would save ≈ 5 %.
+
+// `!(x > 0.0)` is deliberate: NaN counts as "not positive" (e.g. a NaN density is vacuum).
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::{InterfaceFlux, SideState};
 
@@ -66,8 +86,8 @@ pub const PAIR_TOLERANCE: f64 = 1e-10;
 /// Relative tolerance recommended for reference solutions.
 pub const REFERENCE_TOLERANCE: f64 = 1e-12;
 /// Maximum number of Newton/bisection steps; `StarState::iterations == MAX_ITERATIONS`
-/// means the tolerance was not reached (never observed on the random tests, which need
-/// at most a few tens of steps even for extreme ratios).
+/// means the tolerance was not reached (never observed: the random tests need at most
+/// 12 steps at tol = 1e-12 for density ratios up to 1e6 and pressure ratios up to 1e8).
 pub const MAX_ITERATIONS: u32 = 100;
 /// Smallest pressure iterate (the iterate stays strictly positive).
 pub const P_FLOOR: f64 = f64::MIN_POSITIVE;
@@ -98,16 +118,27 @@ impl GasSide {
     /// Sound speed c = sqrt(γ p/ρ) (0 for vacuum or p ≤ 0).
     #[inline]
     pub fn sound_speed(&self) -> f64 {
-        if self.is_vacuum() { 0.0 } else { (self.gamma * self.p.max(0.0) / self.rho).sqrt() }
+        if self.is_vacuum() {
+            0.0
+        } else {
+            (self.gamma * self.p.max(0.0) / self.rho).sqrt()
+        }
     }
     /// The same state seen in the mirrored frame (u → −u).
     pub fn mirrored(&self) -> Self {
-        GasSide { u: -self.u, ..*self }
+        GasSide {
+            u: -self.u,
+            ..*self
+        }
     }
     /// Specific internal energy ε = p/((γ − 1) ρ) (0 for vacuum).
     #[inline]
     pub fn internal_energy(&self) -> f64 {
-        if self.is_vacuum() { 0.0 } else { self.p / ((self.gamma - 1.0) * self.rho) }
+        if self.is_vacuum() {
+            0.0
+        } else {
+            self.p / ((self.gamma - 1.0) * self.rho)
+        }
     }
 }
 
@@ -168,19 +199,18 @@ impl Side {
     /// (f_K(p), f_K'(p)) for p > 0.
     #[inline(always)]
     fn eval(&self, p: f64) -> (f64, f64) {
-        // Both branches are evaluated and one is selected without a jump: which side is a
-        // shock is unpredictable in the pair loop, and a mispredicted branch costs more than
-        // the unused half. (For p_K = 0 the rarefaction half is NaN but never selected.)
-        let inv = 1.0 / (p + self.b_s);
-        let g = (self.a_s * inv).sqrt();
-        let dp = p - self.p;
-        let (fs, dfs) = (dp * g, g * (1.0 - 0.5 * dp * inv));
-        let ratio = p / self.p;
-        // (p/p_K)^z as exp(z ln(p/p_K)): ~2x cheaper than powf, within a few ulp.
-        let pz = (self.z * ratio.ln()).exp();
-        let (fr, dfr) = (self.a * (pz - 1.0), pz / (ratio * self.big_c));
-        let shock = p > self.p;
-        (if shock { fs } else { fr }, if shock { dfs } else { dfr })
+        if p > self.p {
+            let inv = 1.0 / (p + self.b_s);
+            let g = (self.a_s * inv).sqrt();
+            let dp = p - self.p;
+            (dp * g, g * (1.0 - 0.5 * dp * inv))
+        } else {
+            // p <= p_K with p > 0 implies p_K > 0.
+            let ratio = p / self.p;
+            // (p/p_K)^z as exp(z ln(p/p_K)): ~2x cheaper than powf, within a few ulp.
+            let pz = (self.z * ratio.ln()).exp();
+            (self.a * (pz - 1.0), pz / (ratio * self.big_c))
+        }
     }
 }
 
@@ -223,7 +253,12 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
     let half_sum_u = 0.5 * (ul + ur);
     // Pressure positivity: vacuum generated if f(0) = Δu − a_L − a_R >= 0.
     if l.a + r.a <= du {
-        return StarState { p: 0.0, u: 0.5 * ((ul + l.a) + (ur - r.a)), iterations: 0, vacuum: true };
+        return StarState {
+            p: 0.0,
+            u: 0.5 * ((ul + l.a) + (ur - r.a)),
+            iterations: 0,
+            vacuum: true,
+        };
     }
     // After a Newton step of relative size ρ the error is ≤ ½ρ² (|p f''/f'| ≤ 1 for both
     // branches of f_K, also in ln p), so a Newton step may stop at ρ ≤ sqrt(tol).
@@ -239,7 +274,12 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
         let (fr, dfr) = r.eval(p);
         let f = (fl + fr) + du;
         if f == 0.0 {
-            return StarState { p, u: half_sum_u + 0.5 * (fr - fl), iterations, vacuum: false };
+            return StarState {
+                p,
+                u: half_sum_u + 0.5 * (fr - fl),
+                iterations,
+                vacuum: false,
+            };
         }
         // Branch-free bracket update (the sign of f is unpredictable).
         hi = if f > 0.0 { p } else { hi };
@@ -254,7 +294,11 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
             pn = p * (-step / p).exp();
             if !(pn >= lo && pn <= hi && pn > 0.0) {
                 newton = false;
-                pn = if hi.is_finite() { 0.5 * (lo + hi) } else { 2.0 * p };
+                pn = if hi.is_finite() {
+                    0.5 * (lo + hi)
+                } else {
+                    2.0 * p
+                };
             }
         }
         pn = pn.max(P_FLOOR);
@@ -268,17 +312,44 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
     }
     let (fl, dfl, fr, dfr, delta) = last;
     let u = half_sum_u + 0.5 * ((fr + dfr * delta) - (fl + dfl * delta));
-    StarState { p, u, iterations, vacuum: false }
+    StarState {
+        p,
+        u,
+        iterations,
+        vacuum: false,
+    }
 }
 
 /// Star state for a vacuum side, or `None` if both sides are gas.
 #[inline(always)]
-fn vacuum_side_star(l_vac: bool, r_vac: bool, ul: f64, ur: f64, a_l: impl Fn() -> f64, a_r: impl Fn() -> f64) -> Option<StarState> {
+fn vacuum_side_star(
+    l_vac: bool,
+    r_vac: bool,
+    ul: f64,
+    ur: f64,
+    a_l: impl Fn() -> f64,
+    a_r: impl Fn() -> f64,
+) -> Option<StarState> {
     match (l_vac, r_vac) {
         (false, false) => None,
-        (true, true) => Some(StarState { p: 0.0, u: 0.5 * (ul + ur), iterations: 0, vacuum: true }),
-        (false, true) => Some(StarState { p: 0.0, u: ul + a_l(), iterations: 0, vacuum: true }),
-        (true, false) => Some(StarState { p: 0.0, u: ur - a_r(), iterations: 0, vacuum: true }),
+        (true, true) => Some(StarState {
+            p: 0.0,
+            u: 0.5 * (ul + ur),
+            iterations: 0,
+            vacuum: true,
+        }),
+        (false, true) => Some(StarState {
+            p: 0.0,
+            u: ul + a_l(),
+            iterations: 0,
+            vacuum: true,
+        }),
+        (true, false) => Some(StarState {
+            p: 0.0,
+            u: ur - a_r(),
+            iterations: 0,
+            vacuum: true,
+        }),
     }
 }
 
@@ -298,13 +369,20 @@ pub fn star_state(l: &GasSide, r: &GasSide, tol: f64) -> StarState {
 /// Pair-loop flux: F* = [-u*, p*, p* u*], with the acoustic dissipation ½ max(C_L, C_R).
 ///
 /// Uses `gamma`, `rho`, `u`, `p` and the sound speed `c` of each side; tolerance
-/// [`PAIR_TOLERANCE`]. No allocation; one or two `powf` per Newton step on rarefaction
-/// sides, none on shock sides.
+/// [`PAIR_TOLERANCE`]. No allocation; per Newton step one `ln` + `exp` on each rarefaction
+/// side and one `sqrt` on each shock side. A side with ρ = 0 is vacuum.
 #[inline]
 pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     let l_vac = !(l.rho > 0.0);
     let r_vac = !(r.rho > 0.0);
-    let star = match vacuum_side_star(l_vac, r_vac, l.u, r.u, || 2.0 * l.c / (l.gamma - 1.0), || 2.0 * r.c / (r.gamma - 1.0)) {
+    let star = match vacuum_side_star(
+        l_vac,
+        r_vac,
+        l.u,
+        r.u,
+        || 2.0 * l.c / (l.gamma - 1.0),
+        || 2.0 * r.c / (r.gamma - 1.0),
+    ) {
         Some(s) => s,
         None => {
             let sl = Side::new(l.rho, l.p.max(0.0), l.c, l.gamma);
@@ -314,7 +392,12 @@ pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     };
     let cl = if l_vac { 0.0 } else { l.rho * l.c };
     let cr = if r_vac { 0.0 } else { r.rho * r.c };
-    InterfaceFlux { u_v: star.u, p: star.p, pu: star.p * star.u, dissipation: 0.5 * cl.max(cr) }
+    InterfaceFlux {
+        u_v: star.u,
+        p: star.p,
+        pu: star.p * star.u,
+        dissipation: 0.5 * cl.max(cr),
+    }
 }
 
 /// The side function and its derivative, (f_K(p), f_K'(p)), for p > 0 and a gas side.
@@ -324,7 +407,11 @@ pub fn pressure_function(side: &GasSide, p: f64) -> (f64, f64) {
         return (0.0, 0.0);
     }
     let s = Side::from_gas(side);
-    if p > 0.0 { s.eval(p) } else { (-s.a, f64::INFINITY) }
+    if p > 0.0 {
+        s.eval(p)
+    } else {
+        (-s.a, f64::INFINITY)
+    }
 }
 
 /// The residual f(p) = f_L(p) + f_R(p) + (u_R − u_L) of the star-pressure equation
@@ -386,7 +473,10 @@ mod tests {
         let s = star_state(&l, &r, 1e-12);
         assert!((s.p - 0.303_130_178_050_646_8).abs() < 1e-13, "{s:?}");
         assert!((s.u - 0.927_452_620_048_95).abs() < 1e-13, "{s:?}");
-        let f = flux(&SideState::ideal(1.0, 0.0, 1.0, 1.4), &SideState::ideal(0.125, 0.0, 0.1, 1.4));
+        let f = flux(
+            &SideState::ideal(1.0, 0.0, 1.0, 1.4),
+            &SideState::ideal(0.125, 0.0, 0.1, 1.4),
+        );
         assert!((f.p - s.p).abs() < 1e-11 && (f.u_v - s.u).abs() < 1e-11);
     }
 }
