@@ -36,6 +36,7 @@ pub mod config;
 pub mod diagnostics;
 pub mod eos;
 pub mod error;
+pub mod fmi;
 pub mod kernel;
 pub mod particles;
 pub mod plot;

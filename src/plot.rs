@@ -151,9 +151,8 @@ fn rgb(c: (u8, u8, u8)) -> RGBColor {
 }
 
 /// Draw the four profiles (ρ, u, p, ε against x) of `series` as a 2×2 PNG at `path`,
-/// with `title` above. Each panel has its own
-/// y range (all finite samples of all series, 5 % padding) and a legend. Lines are drawn
-/// first, dots on top.
+/// with `title` and one legend for all panels above them. Each panel has its own y range
+/// (all finite samples of all series, 5 % padding). Lines are drawn first, dots on top.
 pub fn plot_profiles(path: &Path, title: &str, series: &[Series]) -> Result<(), PlotError> {
     check_path(path)?;
     for s in series {
@@ -163,22 +162,48 @@ pub fn plot_profiles(path: &Path, title: &str, series: &[Series]) -> Result<(), 
     }
     let (x0, x1) = padded_range(series.iter().flat_map(|s| s.x.iter().copied()), 0.01).ok_or_else(|| err(path, "no finite data to plot"))?;
     register_font();
+    let colors: Vec<RGBColor> = series.iter().enumerate().map(|(k, s)| rgb(s.color.unwrap_or(PALETTE[k % PALETTE.len()]))).collect();
     let root = BitMapBackend::new(path, PROFILE_SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(path, e))?;
-    let root = root.titled(title, (FONT, 34).into_font().style(FontStyle::Bold)).map_err(|e| err(path, e))?;
-    let panels = root.split_evenly((2, 2));
-    // Draw order: lines (references) under points (data), each group in the given order.
-    let mut order: Vec<usize> = (0..series.len()).collect();
-    order.sort_by_key(|&k| series[k].mark == Mark::Points);
-    for (var, area) in panels.iter().enumerate() {
-        let (y0, y1) = padded_range(series.iter().flat_map(|s| s.y[var].iter().copied()), 0.05).unwrap_or((-1.0, 1.0));
-        draw_profile_panel(area, var, (x0, x1), (y0, y1), series, &order).map_err(|e| err(path, e))?;
-    }
-    root.present().map_err(|e| err(path, e))?;
-    Ok(())
+    let draw = || -> DrawResult<()> {
+        root.fill(&WHITE)?;
+        let (header, body) = root.split_vertically(100);
+        draw_header(&header, title, series, &colors)?;
+        // Draw order: lines (references) under points (data), each group in the given order.
+        let mut order: Vec<usize> = (0..series.len()).collect();
+        order.sort_by_key(|&k| series[k].mark == Mark::Points);
+        for (var, area) in body.split_evenly((2, 2)).iter().enumerate() {
+            let (y0, y1) = padded_range(series.iter().flat_map(|s| s.y[var].iter().copied()), 0.05).unwrap_or((-1.0, 1.0));
+            draw_profile_panel(area, var, (x0, x1), (y0, y1), series, &colors, &order)?;
+        }
+        root.present()?;
+        Ok(())
+    };
+    draw().map_err(|e| err(path, e))
 }
 
 type DrawResult<T> = Result<T, DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>>;
+
+/// Title line and, below it, one centred legend line (marker and label per series).
+fn draw_header(area: &DrawingArea<BitMapBackend<'_>, Shift>, title: &str, series: &[Series], colors: &[RGBColor]) -> DrawResult<()> {
+    let (w, _) = area.dim_in_pixel();
+    let title_style = (FONT, 32).into_font().style(FontStyle::Bold).color(&BLACK);
+    let (tw, _) = area.estimate_text_size(title, &title_style)?;
+    area.draw_text(title, &title_style, ((w as i32 - tw as i32) / 2, 14))?;
+    let style = (FONT, 20).into_font().color(&BLACK);
+    let (gap, marker) = (36, 34);
+    let widths: Vec<i32> = series.iter().map(|s| area.estimate_text_size(&s.label, &style).map(|(w, _)| w as i32)).collect::<Result<_, _>>()?;
+    let total: i32 = widths.iter().map(|w| w + marker).sum::<i32>() + gap * (series.len() as i32 - 1).max(0);
+    let (mut x, y) = ((w as i32 - total) / 2, 70);
+    for ((s, c), tw) in series.iter().zip(colors).zip(widths) {
+        match s.mark {
+            Mark::Points => area.draw(&Circle::new((x + 12, y), 5, c.filled()))?,
+            Mark::Line => area.draw(&PathElement::new(vec![(x, y), (x + 26, y)], c.stroke_width(3)))?,
+        }
+        area.draw_text(&s.label, &style, (x + marker, y - 11))?;
+        x += marker + tw + gap;
+    }
+    Ok(())
+}
 
 fn draw_profile_panel(
     area: &DrawingArea<BitMapBackend<'_>, Shift>,
@@ -186,56 +211,43 @@ fn draw_profile_panel(
     (x0, x1): (f64, f64),
     (y0, y1): (f64, f64),
     series: &[Series],
+    colors: &[RGBColor],
     order: &[usize],
 ) -> DrawResult<()> {
     let name = PROFILE_VARIABLES[var];
-    let mut chart = ChartBuilder::on(area)
-        .margin(14)
-        .caption(name, (FONT, 24))
-        .x_label_area_size(48)
-        .y_label_area_size(86)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
+    let mut chart =
+        ChartBuilder::on(area).margin(14).caption(name, (FONT, 24)).x_label_area_size(48).y_label_area_size(86).build_cartesian_2d(x0..x1, y0..y1)?;
+    let (xs, ys) = (x1 - x0, y1 - y0);
     chart
         .configure_mesh()
-        .light_line_style(RGBColor(235, 235, 235))
+        .light_line_style(RGBColor(244, 244, 244))
+        .bold_line_style(RGBColor(215, 215, 215))
         .x_desc("x")
         .y_desc(name)
         .axis_desc_style((FONT, 20))
         .label_style((FONT, 16))
-        .x_label_formatter(&|v| tick_label(*v))
-        .y_label_formatter(&|v| tick_label(*v))
+        .x_label_formatter(&|v| tick_label(snap(*v, xs)))
+        .y_label_formatter(&|v| tick_label(snap(*v, ys)))
         .draw()?;
     for &k in order {
         let s = &series[k];
-        let color = rgb(s.color.unwrap_or(PALETTE[k % PALETTE.len()]));
+        let color = colors[k];
         let data = s.x.iter().zip(&s.y[var]).map(|(&x, &y)| (x, y)).filter(|(x, y)| x.is_finite() && y.is_finite());
         match s.mark {
             Mark::Points => {
-                let style = color.filled();
-                chart
-                    .draw_series(data.map(|p| Circle::new(p, 2, style)))?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 4, style));
+                chart.draw_series(data.map(|p| Circle::new(p, 2, color.filled())))?;
             }
             Mark::Line => {
-                let style = color.stroke_width(2);
-                chart
-                    .draw_series(LineSeries::new(data, style))?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+                chart.draw_series(LineSeries::new(data, color.stroke_width(2)))?;
             }
         }
     }
-    if !series.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160))
-            .label_font((FONT, 16))
-            .draw()?;
-    }
     Ok(())
+}
+
+/// Tick values within round-off of zero (relative to the axis span) are zero.
+fn snap(v: f64, span: f64) -> f64 {
+    if v.abs() < 1e-9 * span.abs() { 0.0 } else { v }
 }
 
 /// Draw `series` (label, points (x, y)) as lines with markers on log-log axes into a PNG at
@@ -263,7 +275,7 @@ pub fn plot_loglog<S: AsRef<str>>(path: &Path, title: &str, xlabel: &str, ylabel
     let root = BitMapBackend::new(path, LOGLOG_SIZE).into_drawing_area();
     let draw = || -> DrawResult<()> {
         root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
+        let mut chart = ChartBuilder::on(&root.margin(10, 0, 0, 0))
             .margin(20)
             .caption(title, (FONT, 28).into_font().style(FontStyle::Bold))
             .x_label_area_size(56)
@@ -274,7 +286,8 @@ pub fn plot_loglog<S: AsRef<str>>(path: &Path, title: &str, xlabel: &str, ylabel
             )?;
         chart
             .configure_mesh()
-            .light_line_style(RGBColor(235, 235, 235))
+            .light_line_style(RGBColor(240, 240, 240))
+            .bold_line_style(RGBColor(205, 205, 205))
             .x_desc(xlabel)
             .y_desc(ylabel)
             .axis_desc_style((FONT, 22))
@@ -286,10 +299,7 @@ pub fn plot_loglog<S: AsRef<str>>(path: &Path, title: &str, xlabel: &str, ylabel
             let color = rgb(PALETTE[k % PALETTE.len()]);
             let line = color.stroke_width(2);
             let label = if pts.is_empty() { format!("{} (no data)", label.as_ref()) } else { label.as_ref().to_string() };
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), line))?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], line));
+            chart.draw_series(LineSeries::new(pts.iter().copied(), line))?.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], line));
             chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))?;
         }
         if !series.is_empty() {
@@ -390,6 +400,7 @@ mod tests {
         let path = dir.join("profiles.png");
         plot_profiles(&path, "profiles", &[Series::points("dots", x.clone(), y.clone()), Series::line("line", x, y)]).unwrap();
         assert!(std::fs::metadata(&path).unwrap().len() > 10_000);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

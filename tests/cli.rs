@@ -21,11 +21,29 @@ fn stderr(o: &Output) -> String {
 }
 
 /// A fresh scratch directory per test.
-fn scratch(name: &str) -> PathBuf {
+fn scratch(name: &str) -> Scratch {
     let d = std::env::temp_dir().join(format!("sphblast-cli-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
-    d
+    Scratch(d)
+}
+
+/// Removed when the test ends (kept if it fails, for inspection).
+struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = PathBuf;
+    fn deref(&self) -> &PathBuf {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if !std::thread::panicking() {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
 }
 
 fn ok(args: &[&str]) -> Output {
@@ -149,7 +167,25 @@ fn charge_and_riemann_scenes_take_their_parameters() {
     assert!(text.lines().skip(1).all(|l| l.ends_with(",,,,")), "empty reference columns");
 
     let js = d.join("riemann.json");
-    ok(&["run", "--scene", "riemann", "--left", "1,-2,0.4", "--right", "1,2,0.4", "--x0", "0.25", "--gamma", "1.4", "--t-end", "0.05", "--particles", "100", "--summary-json", js.to_str().unwrap()]);
+    ok(&[
+        "run",
+        "--scene",
+        "riemann",
+        "--left",
+        "1,-2,0.4",
+        "--right",
+        "1,2,0.4",
+        "--x0",
+        "0.25",
+        "--gamma",
+        "1.4",
+        "--t-end",
+        "0.05",
+        "--particles",
+        "100",
+        "--summary-json",
+        js.to_str().unwrap(),
+    ]);
     let s = json(&js);
     assert_eq!(s["riemann"]["x0"], 0.25);
     assert!(s["l1"]["rho"].as_f64().unwrap() > 0.0);
@@ -238,7 +274,7 @@ fn table_writes_markdown_rows() {
     let text = std::fs::read_to_string(&md).unwrap();
     assert_eq!(text, stdout(&o));
     assert!(text.contains("UTC") && text.contains("logical CPU"), "{text}");
-    assert!(text.contains("| scene | solver | mode | particles | L1 ρ | L1 u | L1 p | L1 ε | steps | wall s |"));
+    assert!(text.contains("| scene | solver | mode | particles | L1 ρ | L1 u | L1 p | L1 ε | ε overshoot | steps | wall s |"));
     let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("| sod |")).collect();
     assert_eq!(rows.len(), 2, "{text}");
     assert!(rows[0].contains("| llf | corrected |") && rows[1].contains("| hll | corrected |"));

@@ -268,10 +268,7 @@ pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
     let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
     let threads = match spec.threads {
         Some(n) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| CliError::Failed(format!("cannot start {n} threads: {e}")))?;
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().map_err(|e| CliError::Failed(format!("cannot start {n} threads: {e}")))?;
             sim.set_thread_pool(Some(Arc::new(pool)));
             n
         }
@@ -333,7 +330,14 @@ pub fn human_summary(s: &Summary) -> String {
         "{} | solver {} | mode {} | kernel {} | N = {} ({} particles, {} active)\n",
         s.scene, s.solver, s.mode, s.kernel, s.particles, s.particle_count, s.active_particles
     );
-    out += &format!("t_end = {}: {} steps in {:.3} s wall ({} thread{})\n", s.t_end, s.steps, s.wall_seconds, s.threads, if s.threads == 1 { "" } else { "s" });
+    out += &format!(
+        "t_end = {}: {} steps in {:.3} s wall ({} thread{})\n",
+        output::num(s.t_end),
+        s.steps,
+        s.wall_seconds,
+        s.threads,
+        if s.threads == 1 { "" } else { "s" }
+    );
     match &s.l1 {
         Some(l) => {
             out += &format!("L1 ({}): rho {:.4e}  u {:.4e}  p {:.4e}  eps {:.4e}", s.reference, l.rho, l.u, l.p, l.eps);

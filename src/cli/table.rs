@@ -88,7 +88,9 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     let command: Vec<String> = std::iter::once("sphblast".to_string()).chain(std::env::args().skip(1)).collect();
     let mut md = format!(
         "L1 errors at t_end over each scene's evaluation window (volume-weighted mean of |f − f_ref|), \
-         steps and wall time of the time integration, at N = {} particles per unit length.\n\
+         ε overshoot at the contact (max ε_i / max(ε*_L, ε*_R) − 1 near it; ≤ 0: no spike), steps and wall \
+         time of the time integration, at N = {} particles per unit length (`particles`: the actual count, \
+         active and frozen buffers).\n\
          Produced by `{}` on {}, {} ({} build, {} thread{}).\n\n",
         a.particles,
         command.join(" "),
@@ -98,8 +100,8 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
         a.threads.unwrap_or_else(rayon::current_num_threads),
         if a.threads == Some(1) { "" } else { "s" }
     );
-    md += "| scene | solver | mode | particles | L1 ρ | L1 u | L1 p | L1 ε | steps | wall s |\n";
-    md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    md += "| scene | solver | mode | particles | L1 ρ | L1 u | L1 p | L1 ε | ε overshoot | steps | wall s |\n";
+    md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     let mut failures = 0;
     for &kind in &kinds {
         for &solver in &solvers {
@@ -114,7 +116,7 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
                         eprintln!("{:.2} s", s.wall_seconds);
                         let l1 = |f: fn(&sphblast::diagnostics::L1) -> f64| s.l1.as_ref().map_or("–".to_string(), |l| format!("{:.3e}", f(l)));
                         format!(
-                            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} |",
+                            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} |",
                             s.scene,
                             s.solver,
                             s.mode,
@@ -123,6 +125,7 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
                             l1(|l| l.u),
                             l1(|l| l.p),
                             l1(|l| l.eps),
+                            s.eps_overshoot.map_or("–".to_string(), |o| format!("{:.2} %", 100.0 * o)),
                             s.steps,
                             s.wall_seconds
                         )
@@ -131,13 +134,13 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
                     Ok(Err(e)) => {
                         failures += 1;
                         eprintln!("failed: {e}");
-                        format!("| {} | {} | {} | – | failed: {} | | | | | |", kind.name(), solver.name(), mode.name(), e.to_string().replace('|', "\\|"))
+                        format!("| {} | {} | {} | – | failed: {} | | | | | | |", kind.name(), solver.name(), mode.name(), e.to_string().replace('|', "\\|"))
                     }
                     Err(p) => {
                         failures += 1;
                         let m = panic_message(p.as_ref());
                         eprintln!("panicked: {m}");
-                        format!("| {} | {} | {} | – | panicked: {} | | | | | |", kind.name(), solver.name(), mode.name(), m.replace('|', "\\|"))
+                        format!("| {} | {} | {} | – | panicked: {} | | | | | | |", kind.name(), solver.name(), mode.name(), m.replace('|', "\\|"))
                     }
                 };
                 md += &row;
