@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The main job: build SphBlast.fmu, then run its `charge` scene through fmpy and report the
+# probe pressures (table on stdout, histories as CSV and PNG under out/).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+scripts/fmu_env.sh >/dev/null
+export PATH="$root/.venv/bin:$PATH"
+cargo fmu
+python scripts/run_charge.py target/fmu/SphBlast.fmu --out-dir out "$@"

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Every test: the Rust suites (solver, command line, FMI layer in-process and through the
+# packaged .fmu), then the packaged FMU in real masters (fmpy, libcosimpy) with pytest.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+# The Python environment first: `cargo fmu` builds with cargo-zigbuild from it.
+scripts/fmu_env.sh >/dev/null
+export PATH="$root/.venv/bin:$PATH"
+cargo test
+cargo fmu
+python -m pytest -q python_tests
