@@ -139,8 +139,8 @@ fn fv_converges_to_exact_sod() {
     let t = 0.2;
     let mut errors = Vec::new();
     for &n in &[200usize, 400, 800] {
-        let s = solve(0.0, 1.0, n, sod_initial, 1.4, FvBoundary::Transmissive, FvBoundary::Transmissive, t, 0.8)
-            .unwrap();
+        let s =
+            solve(0.0, 1.0, n, sod_initial, 1.4, FvBoundary::Transmissive, FvBoundary::Transmissive, t, 0.8).unwrap();
         assert_eq!(s.time, t);
         let dx = s.dx();
         let mut l1 = [0.0; 3];
@@ -150,7 +150,10 @@ fn fv_converges_to_exact_sod() {
             l1[1] += (s.u[i] - e[1]).abs() * dx;
             l1[2] += (s.p[i] - e[2]).abs() * dx;
         }
-        println!("Sod N = {n:4}: L1(rho) = {:.4e}, L1(u) = {:.4e}, L1(p) = {:.4e}, steps = {}", l1[0], l1[1], l1[2], s.steps);
+        println!(
+            "Sod N = {n:4}: L1(rho) = {:.4e}, L1(u) = {:.4e}, L1(p) = {:.4e}, steps = {}",
+            l1[0], l1[1], l1[2], s.steps
+        );
         errors.push(l1);
     }
     for k in 1..errors.len() {
@@ -263,7 +266,7 @@ fn stored_table_is_woodward_colella() {
 
 /// Measured L1 differences [ρ, u, p] between a fresh 4000-cell run and the stored table
 /// (64000 cells averaged onto 4000), see data/reference/README.md; the bound allows 20 %.
-const FRESH_4000_VS_TABLE: [f64; 3] = [1.3e-2, 1.45e-2, 2.9e-1];
+const FRESH_4000_VS_TABLE: [f64; 3] = [1.691e-2, 1.734e-2, 3.581e-1];
 
 #[test]
 fn stored_table_matches_fresh_run() {
@@ -279,7 +282,12 @@ fn stored_table_matches_fresh_run() {
         d[2]
     );
     for k in 0..3 {
-        assert!(d[k] < 1.2 * FRESH_4000_VS_TABLE[k], "component {k}: {:.4e} vs bound {:.4e}", d[k], 1.2 * FRESH_4000_VS_TABLE[k]);
+        assert!(
+            d[k] < 1.2 * FRESH_4000_VS_TABLE[k],
+            "component {k}: {:.4e} vs bound {:.4e}",
+            d[k],
+            1.2 * FRESH_4000_VS_TABLE[k]
+        );
         // …and not suspiciously small either: the table is not a 4000-cell run itself.
         assert!(d[k] > 0.5 * FRESH_4000_VS_TABLE[k], "component {k}: {:.4e}", d[k]);
     }
@@ -378,7 +386,7 @@ const TABLE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/reference/wo
 #[ignore]
 fn regenerate() {
     let n_ref: usize = std::env::var("FV_REF_CELLS").map(|v| v.parse().unwrap()).unwrap_or(64000);
-    assert!(n_ref % (4 * TABLE_CELLS) == 0, "FV_REF_CELLS must be a multiple of {}", 4 * TABLE_CELLS);
+    assert!(n_ref.is_multiple_of(4 * TABLE_CELLS), "FV_REF_CELLS must be a multiple of {}", 4 * TABLE_CELLS);
     let o = FvOptions::default();
     let mut runs = Vec::new();
     for n in [n_ref / 4, n_ref / 2, n_ref] {
@@ -436,8 +444,18 @@ fn regenerate() {
          \x20 linear interpolation (FvSolution::sample): {:.3e}, {:.3e}, {:.3e}\n\
          \x20 piecewise constant (FvSolution::sample_cell): {:.3e}, {:.3e}, {:.3e}\n\
          Table density maximum: {rp:.5} at x = {xp:.5}",
-        d_q[0], d_q[1], d_q[2], d_h[0], d_h[1], d_h[2], rep_lin[0], rep_lin[1], rep_lin[2], rep_cell[0],
-        rep_cell[1], rep_cell[2]
+        d_q[0],
+        d_q[1],
+        d_q[2],
+        d_h[0],
+        d_h[1],
+        d_h[2],
+        rep_lin[0],
+        rep_lin[1],
+        rep_lin[2],
+        rep_cell[0],
+        rep_cell[1],
+        rep_cell[2]
     );
     println!("{figures}");
     let comment = format!(

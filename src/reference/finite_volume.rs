@@ -518,7 +518,7 @@ impl FvGrid {
 
     /// Take one step of at most `dt_max` (the CFL step, or less); returns the step taken.
     pub fn step(&mut self, dt_max: f64) -> Result<f64> {
-        if !(dt_max > 0.0) {
+        if dt_max.is_nan() || dt_max <= 0.0 {
             return Err(SolverError::Reference(format!("step: dt_max = {dt_max} must be > 0")));
         }
         let s_max = self.primitives()?;
@@ -694,7 +694,7 @@ impl FvSolution {
     pub fn sample(&self, x: f64) -> Primitive {
         let n = self.cells();
         let s = (x - self.x_min) / self.dx() - 0.5;
-        if !(s > 0.0) {
+        if s.is_nan() || s <= 0.0 {
             return self.primitive_at(0);
         }
         let i = s.floor() as usize;
@@ -733,7 +733,7 @@ impl FvSolution {
     /// converted back to primitives.
     pub fn restrict(&self, cells: usize) -> Result<FvSolution> {
         let n = self.cells();
-        if cells == 0 || n % cells != 0 {
+        if cells == 0 || !n.is_multiple_of(cells) {
             return Err(SolverError::invalid("cells", cells, format!("a divisor of {n}")));
         }
         let k = n / cells;
