@@ -71,3 +71,26 @@ fn exact_solver_contact_spike_persists_llf_hll_do_not() {
         }
     }
 }
+
+/// Woodward-Colella against the stored fine-grid reference: L1(ρ) at N = 400 within 25 % of
+/// the measured value (llf 0.201, hll 0.201, exact 0.105) and falling at N = 200, 400, 800.
+#[test]
+fn woodward_colella_converges_to_the_fine_grid_reference() {
+    for (solver, measured) in [(RiemannSolverKind::Llf, 0.201), (RiemannSolverKind::Hll, 0.201), (RiemannSolverKind::Exact, 0.105)] {
+        let errs: Vec<f64> = [200, 400, 800]
+            .iter()
+            .map(|&n| {
+                let scene = build(SceneKind::WoodwardColella, &SceneParams { particles: n, ..Default::default() }).unwrap();
+                let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+                sim.advance_to(scene.t_end).unwrap();
+                let d = sim.drift();
+                // Static walls do no work: energy is conserved to round-off.
+                assert!(d.energy.abs() < 1e-12, "{solver:?}: energy drift {}", d.energy);
+                l1_errors(&sim, &scene.reference, scene.window).unwrap().rho
+            })
+            .collect();
+        eprintln!("woodward_colella {}: L1(rho) at 200, 400, 800 = {errs:.4?}", solver.name());
+        assert!(errs[1] <= 1.25 * measured, "{solver:?}: {errs:?}");
+        assert!(errs[2] < errs[1] && errs[1] < errs[0], "{solver:?}: {errs:?}");
+    }
+}
