@@ -194,6 +194,10 @@ fn err<T>(msg: impl Into<String>) -> Result<T, Fail> {
     Err(Fail::Error(msg.into()))
 }
 
+/// A fall of charge_energy by at most this fraction is round-off of the master's input
+/// interpolation and is ignored (the larger value is kept).
+pub const ROUND_OFF_FALL: f64 = 1e-12;
+
 /// All evolving state of an instance (what an FMU state holds).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Core {
@@ -527,7 +531,13 @@ impl Body {
     // --- values --------------------------------------------------------------------------
 
     /// fmi2GetReal / fmi2GetInteger.
-    pub fn get<T>(&mut self, vrs: &[fmi2ValueReference], out: &mut [T], base: BaseType, read: impl Fn(Var, &Values, &Outputs) -> Option<T>) -> Op {
+    pub fn get<T>(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        out: &mut [T],
+        base: BaseType,
+        read: impl Fn(Var, &Values, &Outputs) -> Option<T>,
+    ) -> Op {
         let needs_outputs = vrs.iter().any(|&vr| by_vr(vr).is_some_and(|d| d.causality == Causality::Output));
         if needs_outputs && self.core.fsm == Fsm::InitializationMode {
             self.ensure_run()?;
@@ -587,6 +597,10 @@ impl Body {
                 let d = me.check_settable(vr, BaseType::Real)?;
                 check_real(d, x).map_err(Fail::Error)?;
                 if me.core.fsm == Fsm::StepComplete {
+                    if d.var == Var::ChargeEnergy && x < v.charge_energy && v.charge_energy - x <= ROUND_OFF_FALL * v.charge_energy {
+                        // Masters interpolating the input may jitter by an ulp: not a fall.
+                        continue;
+                    }
                     if d.var == Var::ChargeEnergy && x < v.charge_energy {
                         return err(format!(
                             "charge_energy must not fall: {x} J/m2 < {} J/m2 given before (it is the cumulative energy released); nothing was applied",
@@ -685,7 +699,7 @@ impl Body {
 
     // --- FMU states ----------------------------------------------------------------------
 
-    fn owned_state(&self, s: fmi2FMUstate) -> Result<&mut SavedState, Fail> {
+    fn owned_state(&mut self, s: fmi2FMUstate) -> Result<&mut SavedState, Fail> {
         if s.is_null() || !self.states.contains(&(s as usize)) {
             return err("FMU state pointer is not a live state of this instance");
         }
@@ -713,7 +727,10 @@ impl Body {
     }
 
     /// fmi2GetFMUstate (a non-null *state of this instance is overwritten in place).
-    pub fn get_state(&mut self, state: *mut fmi2FMUstate) -> Op {
+    ///
+    /// # Safety
+    /// Pointer arguments are NULL or valid for reads and writes, as fmi2Functions.h promises.
+    pub unsafe fn get_state(&mut self, state: *mut fmi2FMUstate) -> Op {
         if state.is_null() {
             return err("FMUstate argument is NULL");
         }
@@ -741,7 +758,10 @@ impl Body {
     }
 
     /// fmi2FreeFMUstate (NULL is a no-op).
-    pub fn free_state(&mut self, state: *mut fmi2FMUstate) -> Op {
+    ///
+    /// # Safety
+    /// Pointer arguments are NULL or valid for reads and writes, as fmi2Functions.h promises.
+    pub unsafe fn free_state(&mut self, state: *mut fmi2FMUstate) -> Op {
         if state.is_null() {
             return Ok(FMI2_OK);
         }
@@ -770,7 +790,10 @@ impl Body {
     }
 
     /// fmi2SerializedFMUstateSize.
-    pub fn serialized_size(&mut self, state: fmi2FMUstate, size: *mut usize) -> Op {
+    ///
+    /// # Safety
+    /// Pointer arguments are NULL or valid for reads and writes, as fmi2Functions.h promises.
+    pub unsafe fn serialized_size(&mut self, state: fmi2FMUstate, size: *mut usize) -> Op {
         if size.is_null() {
             return err("size argument is NULL");
         }
@@ -781,7 +804,10 @@ impl Body {
     }
 
     /// fmi2SerializeFMUstate.
-    pub fn serialize_state(&mut self, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> Op {
+    ///
+    /// # Safety
+    /// Pointer arguments are NULL or valid for reads and writes, as fmi2Functions.h promises.
+    pub unsafe fn serialize_state(&mut self, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> Op {
         if out.is_null() && size > 0 {
             return err("serializedState is NULL");
         }
@@ -797,7 +823,10 @@ impl Body {
     }
 
     /// fmi2DeSerializeFMUstate.
-    pub fn deserialize_state(&mut self, data: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> Op {
+    ///
+    /// # Safety
+    /// Pointer arguments are NULL or valid for reads and writes, as fmi2Functions.h promises.
+    pub unsafe fn deserialize_state(&mut self, data: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> Op {
         if state.is_null() {
             return err("FMUstate argument is NULL");
         }
@@ -844,7 +873,13 @@ impl Body {
 
 impl Instance {
     /// Create an instance (after the arguments of fmi2Instantiate were checked).
-    pub fn new(name: CString, logger: fmi2CallbackLogger, env: fmi2ComponentEnvironment, logging_on: bool, resources: Option<std::path::PathBuf>) -> Box<Self> {
+    pub fn new(
+        name: CString,
+        logger: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        logging_on: bool,
+        resources: Option<std::path::PathBuf>,
+    ) -> Box<Self> {
         Box::new(Instance {
             magic: INSTANCE_MAGIC,
             header: Header {

@@ -77,10 +77,8 @@ impl Values {
         for d in variables::variables() {
             match d.kind {
                 Kind::Real { start: Some(s), .. } => *v.real_mut(d.var).expect("Real start value of a settable variable") = s,
-                Kind::Integer { start: Some(s), .. } | Kind::Enumeration { start: s, .. } => {
-                    if d.causality != Causality::Output {
-                        *v.int_mut(d.var).expect("Integer start value of a settable variable") = s
-                    }
+                Kind::Integer { start: Some(s), .. } | Kind::Enumeration { start: s, .. } if d.causality != Causality::Output => {
+                    *v.int_mut(d.var).expect("Integer start value of a settable variable") = s
                 }
                 _ => {}
             }
@@ -299,7 +297,14 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
                 ProbeField::ArrivalTime => p.arrival_time,
             }
         }
-        Var::Scene | Var::RiemannSolver | Var::Mode | Var::Particles | Var::Threads | Var::ParticleCount | Var::StepCount | Var::ClippedPairs => {
+        Var::Scene
+        | Var::RiemannSolver
+        | Var::Mode
+        | Var::Particles
+        | Var::Threads
+        | Var::ParticleCount
+        | Var::StepCount
+        | Var::ClippedPairs => {
             return None;
         }
     })
@@ -467,7 +472,12 @@ impl Run {
             gamma: v.gamma,
             t_end,
             riemann: RiemannSpec { left: v.left, right: v.right, x0: v.diaphragm_position },
-            charge: ChargeSpec { width: v.charge_width, ambient_density: v.ambient_density, ambient_pressure: v.ambient_pressure, tube_length: v.tube_length },
+            charge: ChargeSpec {
+                width: v.charge_width,
+                ambient_density: v.ambient_density,
+                ambient_pressure: v.ambient_pressure,
+                tube_length: v.tube_length,
+            },
             eta: config.eta,
         };
         let mut scene = scenes::build(kind, &params).map_err(|e| e.to_string())?;

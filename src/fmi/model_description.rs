@@ -17,9 +17,9 @@ pub const MODEL_IDENTIFIER: &str = "SphBlast";
 /// `modelName`.
 pub const MODEL_NAME: &str = "SphBlast";
 
-/// Default experiment of the default `charge` scene: the shock passes the farthest automatic
-/// probe (x = 2.347 m) near t = 0.29 ms and reaches the wall at 2.5 m near 0.32 ms; its
-/// reflection is back at that probe only after 0.36 ms (measured, see `python_tests`).
+/// Default experiment of the default `charge` scene (measured at 400 particles/m): the shock
+/// passes the farthest automatic probe (x = 2.347 m) at t = 0.292 ms and reaches the wall at
+/// 2.5 m near 0.32 ms; its reflection is back at that probe only between 0.375 and 0.40 ms.
 pub const DEFAULT_STOP_TIME: f64 = 3.5e-4;
 /// Default communication step.
 pub const DEFAULT_STEP_SIZE: f64 = 5e-6;
@@ -69,7 +69,9 @@ pub fn render(guid: &str) -> String {
     let _ = writeln!(
         w,
         r#"<fmiModelDescription fmiVersion="2.0" modelName="{MODEL_NAME}" guid="{guid}" description="{}" author="sphblast contributors" version="{}" license="MIT OR Apache-2.0" generationTool="sphblast {} (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
-        esc("Godunov-type SPH (Sirotkin & Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out"),
+        esc(
+            "Godunov-type SPH (Sirotkin & Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out"
+        ),
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_VERSION"),
     );
@@ -104,7 +106,12 @@ pub fn render(guid: &str) -> String {
         let _ = writeln!(w, r#"    <Category name="{n}" description="{}"/>"#, esc(d));
     }
     let _ = writeln!(w, "  </LogCategories>");
-    let _ = writeln!(w, r#"  <DefaultExperiment startTime="0.0" stopTime="{}" stepSize="{}"/>"#, fmt_real(DEFAULT_STOP_TIME), fmt_real(DEFAULT_STEP_SIZE));
+    let _ = writeln!(
+        w,
+        r#"  <DefaultExperiment startTime="0.0" stopTime="{}" stepSize="{}"/>"#,
+        fmt_real(DEFAULT_STOP_TIME),
+        fmt_real(DEFAULT_STEP_SIZE)
+    );
     let _ = writeln!(w, "  <ModelVariables>");
     let mut outputs = Vec::new();
     for (i, d) in variables().iter().enumerate() {

@@ -6,7 +6,7 @@
 //! undefined behaviour (FMI.md gotcha 6). The compile-time check against `fmi-sys` in
 //! `src/fmi/tests.rs` keeps these definitions honest.
 
-#![allow(non_camel_case_types)]
+#![allow(non_camel_case_types, non_snake_case)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 

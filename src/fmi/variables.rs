@@ -108,7 +108,9 @@ impl EnumType {
         let item = |i: usize, name: &'static str, description: String| EnumItem { name, value: i as i32 + 1, description };
         match self {
             EnumType::Scene => SceneKind::ALL.iter().enumerate().map(|(i, k)| item(i, k.name(), k.description().to_string())).collect(),
-            EnumType::RiemannSolver => RiemannSolverKind::ALL.iter().enumerate().map(|(i, k)| item(i, k.name(), k.citation().to_string())).collect(),
+            EnumType::RiemannSolver => {
+                RiemannSolverKind::ALL.iter().enumerate().map(|(i, k)| item(i, k.name(), k.citation().to_string())).collect()
+            }
             EnumType::Mode => Mode::ALL
                 .iter()
                 .enumerate()
@@ -227,8 +229,14 @@ pub enum ProbeField {
 
 impl ProbeField {
     /// All fields, in VR order (field index = VR offset).
-    pub const ALL: [ProbeField; 6] =
-        [ProbeField::Pressure, ProbeField::Density, ProbeField::Velocity, ProbeField::PeakPressure, ProbeField::Impulse, ProbeField::ArrivalTime];
+    pub const ALL: [ProbeField; 6] = [
+        ProbeField::Pressure,
+        ProbeField::Density,
+        ProbeField::Velocity,
+        ProbeField::PeakPressure,
+        ProbeField::Impulse,
+        ProbeField::ArrivalTime,
+    ];
 }
 
 /// Every variable of the FMU. `usize` payloads are 0-based probe indices (probe k = index + 1).
@@ -339,12 +347,22 @@ fn input(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef
 
 fn output(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
     let variability = if kind.base() == BaseType::Real { Variability::Continuous } else { Variability::Discrete };
-    VarDef { var, vr, name: name.to_string(), causality: Causality::Output, variability, initial: Some(Initial::Calculated), kind, description: description.to_string() }
+    VarDef {
+        var,
+        vr,
+        name: name.to_string(),
+        causality: Causality::Output,
+        variability,
+        initial: Some(Initial::Calculated),
+        kind,
+        description: description.to_string(),
+    }
 }
 
 fn build_table() -> Vec<VarDef> {
     let pos = Some(0.0);
-    let none = None;
+    let none: Option<f64> = None;
+    let nu: Option<&'static str> = None;
     let mut v = vec![
         param(
             Var::Scene,
@@ -375,15 +393,27 @@ fn build_table() -> Vec<VarDef> {
             Kind::Integer { start: Some(1), min: Some(1), max: Some(256) },
             "Worker threads of this instance's own pool (joined in fmi2FreeInstance); outputs are bitwise identical for any value",
         ),
-        param(Var::Cfl, 5, "cfl", real(Some(0.25), pos, true, Some(1.0), none), "Acoustic Courant number, 0 < cfl <= 1"),
-        param(Var::Gamma, 6, "gamma", real(Some(1.4), Some(1.0), true, Some(10.0), none), "Ratio of specific heats of every gas, 1 < gamma <= 10"),
-        param(Var::LeftDensity, 10, "left.density", real(Some(1.0), pos, true, none, none), "riemann scene: left density (> 0)"),
-        param(Var::LeftVelocity, 11, "left.velocity", real(Some(0.0), none, false, none, none), "riemann scene: left velocity"),
-        param(Var::LeftPressure, 12, "left.pressure", real(Some(1.0), pos, false, none, none), "riemann scene: left pressure (>= 0)"),
-        param(Var::RightDensity, 13, "right.density", real(Some(0.125), pos, true, none, none), "riemann scene: right density (> 0)"),
-        param(Var::RightVelocity, 14, "right.velocity", real(Some(0.0), none, false, none, none), "riemann scene: right velocity"),
-        param(Var::RightPressure, 15, "right.pressure", real(Some(0.1), pos, false, none, none), "riemann scene: right pressure (>= 0)"),
-        param(Var::DiaphragmPosition, 16, "diaphragm_position", real(Some(0.5), none, false, none, none), "riemann scene: initial discontinuity position x0"),
+        param(Var::Cfl, 5, "cfl", real(Some(0.25), pos, true, Some(1.0), nu), "Acoustic Courant number, 0 < cfl <= 1"),
+        param(
+            Var::Gamma,
+            6,
+            "gamma",
+            real(Some(1.4), Some(1.0), true, Some(10.0), nu),
+            "Ratio of specific heats of every gas, 1 < gamma <= 10",
+        ),
+        param(Var::LeftDensity, 10, "left.density", real(Some(1.0), pos, true, none, nu), "riemann scene: left density (> 0)"),
+        param(Var::LeftVelocity, 11, "left.velocity", real(Some(0.0), none, false, none, nu), "riemann scene: left velocity"),
+        param(Var::LeftPressure, 12, "left.pressure", real(Some(1.0), pos, false, none, nu), "riemann scene: left pressure (>= 0)"),
+        param(Var::RightDensity, 13, "right.density", real(Some(0.125), pos, true, none, nu), "riemann scene: right density (> 0)"),
+        param(Var::RightVelocity, 14, "right.velocity", real(Some(0.0), none, false, none, nu), "riemann scene: right velocity"),
+        param(Var::RightPressure, 15, "right.pressure", real(Some(0.1), pos, false, none, nu), "riemann scene: right pressure (>= 0)"),
+        param(
+            Var::DiaphragmPosition,
+            16,
+            "diaphragm_position",
+            real(Some(0.5), none, false, none, nu),
+            "riemann scene: initial discontinuity position x0",
+        ),
         param(
             Var::ChargeWidth,
             20,
@@ -391,9 +421,27 @@ fn build_table() -> Vec<VarDef> {
             real(Some(0.05), pos, true, none, Some("m")),
             "charge scene: width of the charge next to the reflecting wall at x = 0 (> 0, < tube.length, >= 2 particle spacings)",
         ),
-        param(Var::AmbientDensity, 21, "ambient.density", real(Some(1.225), pos, true, none, Some("kg/m3")), "charge scene: ambient (and charge) gas density (> 0)"),
-        param(Var::AmbientPressure, 22, "ambient.pressure", real(Some(101325.0), pos, true, none, Some("Pa")), "charge scene: ambient pressure (> 0)"),
-        param(Var::TubeLength, 23, "tube.length", real(Some(2.5), pos, true, none, Some("m")), "charge scene: tube length; a reflecting wall closes the tube there (> 0)"),
+        param(
+            Var::AmbientDensity,
+            21,
+            "ambient.density",
+            real(Some(1.225), pos, true, none, Some("kg/m3")),
+            "charge scene: ambient (and charge) gas density (> 0)",
+        ),
+        param(
+            Var::AmbientPressure,
+            22,
+            "ambient.pressure",
+            real(Some(101325.0), pos, true, none, Some("Pa")),
+            "charge scene: ambient pressure (> 0)",
+        ),
+        param(
+            Var::TubeLength,
+            23,
+            "tube.length",
+            real(Some(2.5), pos, true, none, Some("m")),
+            "charge scene: tube length; a reflecting wall closes the tube there (> 0)",
+        ),
     ];
     for k in 0..PROBES {
         v.push(param(
@@ -414,7 +462,8 @@ fn build_table() -> Vec<VarDef> {
         100,
         "charge_energy",
         real(Some(DEFAULT_CHARGE_ENERGY), pos, false, none, Some("J/m2")),
-        "charge scene: energy per unit cross-section released by the charge so far (cumulative, never falling). \
+        "charge scene: energy per unit cross-section released by the charge so far (cumulative; a fall is an error, \
+         except a round-off jitter of at most 1e-12 relative, which is ignored). \
          Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas; \
          a rise during a step is deposited uniformly over that step. Ignored by the other scenes",
     ));
@@ -442,9 +491,21 @@ fn build_table() -> Vec<VarDef> {
             real(none, none, false, none, Some("m")),
             "Position of the first material interface (charge: charge gas | ambient; tubes: the contact), -1 if none",
         ),
-        (Var::ParticleCount, 204, "particle_count", Kind::Integer { start: None, min: None, max: None }, "Number of particles (active and buffer)"),
+        (
+            Var::ParticleCount,
+            204,
+            "particle_count",
+            Kind::Integer { start: None, min: None, max: None },
+            "Number of particles (active and buffer)",
+        ),
         (Var::StepCount, 205, "step_count", Kind::Integer { start: None, min: None, max: None }, "Solver substeps taken so far"),
-        (Var::ClippedPairs, 206, "clipped_pairs", Kind::Integer { start: None, min: None, max: None }, "Pair interactions whose p* was clipped at 0 so far"),
+        (
+            Var::ClippedPairs,
+            206,
+            "clipped_pairs",
+            Kind::Integer { start: None, min: None, max: None },
+            "Pair interactions whose p* was clipped at 0 so far",
+        ),
         (
             Var::WallPressure,
             207,
@@ -531,7 +592,13 @@ pub fn variables_markdown() -> String {
             Kind::Enumeration { ty, start } => {
                 let items: Vec<String> = ty.items().iter().map(|i| format!("{}={}", i.value, i.name)).collect();
                 let sname = ty.items().iter().find(|i| i.value == *start).map(|i| i.name).unwrap_or("");
-                (format!("Enumeration {} ({})", ty.type_name(), items.join(", ")), format!("{start} ({sname})"), String::new(), String::new(), String::new())
+                (
+                    format!("Enumeration {} ({})", ty.type_name(), items.join(", ")),
+                    format!("{start} ({sname})"),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                )
             }
         };
         let causality = match d.causality {

@@ -1,0 +1,152 @@
+//! `cargo fmu` — build `target/fmu/SphBlast.fmu`.
+//!
+//! ```text
+//! cargo fmu                      build the cdylib, render the XML, zip the .fmu
+//! cargo fmu -- --native          skip cargo-zigbuild (the .so then needs this machine's glibc)
+//! cargo fmu -- xml               print modelDescription.xml
+//! cargo fmu -- variables-md      print the variable table (modelDescription/VARIABLES.md)
+//! cargo fmu -- write-docs        rewrite modelDescription/modelDescription.xml and VARIABLES.md
+//! ```
+//!
+//! The shared library is built with `cargo zigbuild --release --lib --target
+//! x86_64-unknown-linux-gnu.2.17` so that it loads on any Linux with glibc >= 2.17
+//! (FMI.md §2.5). cargo-zigbuild and ziglang come from PyPI: the tool looks for
+//! `cargo-zigbuild` on PATH and in `.venv/bin` (made by `scripts/fmu_env.sh`). Without it
+//! the tool falls back to a native `cargo build --release --lib` and says so loudly.
+//! The XML comes from the same table as the binary (`sphblast::fmi`), linked in as a library.
+//! A build record is written next to the .fmu (`SphBlast.build.txt`) for the tests.
+
+mod pack;
+
+use sphblast::fmi::model_description::{MODEL_IDENTIFIER, model_description};
+use sphblast::fmi::variables::variables_markdown;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+const ZIG_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
+const ZIG_TRIPLE: &str = "x86_64-unknown-linux-gnu";
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu/ has a parent").to_path_buf()
+}
+
+fn find_zigbuild(root: &Path) -> Option<PathBuf> {
+    let venv = root.join(".venv/bin/cargo-zigbuild");
+    if venv.is_file() {
+        return Some(venv);
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path).map(|d| d.join("cargo-zigbuild")).find(|p| p.is_file())
+}
+
+fn loud(lines: &[&str]) {
+    eprintln!();
+    eprintln!("{}", "!".repeat(78));
+    for l in lines {
+        eprintln!("!! {l}");
+    }
+    eprintln!("{}", "!".repeat(78));
+    eprintln!();
+}
+
+fn run(cmd: &mut Command) -> Result<(), String> {
+    eprintln!("cargo fmu: running {cmd:?}");
+    let st = cmd.status().map_err(|e| format!("cannot run {cmd:?}: {e}"))?;
+    if st.success() { Ok(()) } else { Err(format!("{cmd:?} failed with {st}")) }
+}
+
+fn build(native: bool) -> Result<(), String> {
+    let root = root();
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let manifest = root.join("Cargo.toml");
+    let zig = if native { None } else { find_zigbuild(&root) };
+    let (lib, builder) = if let Some(zb) = zig {
+        let mut c = Command::new(&zb);
+        c.arg("zigbuild")
+            .args(["--release", "--lib", "--target", ZIG_TARGET, "--manifest-path"])
+            .arg(&manifest)
+            .arg("--target-dir")
+            .arg(&target_dir);
+        // zig comes from the ziglang wheel: put the venv first so `python3 -m ziglang` finds it.
+        if let Some(bin) = zb.parent() {
+            let mut paths = vec![bin.to_path_buf()];
+            paths.extend(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()));
+            c.env("PATH", std::env::join_paths(paths).map_err(|e| e.to_string())?);
+        }
+        // Reproducible across checkouts: no absolute source paths in the binary; no symbol
+        // table beyond the dynamic one.
+        let home = std::env::var("CARGO_HOME").unwrap_or_else(|_| format!("{}/.cargo", std::env::var("HOME").unwrap_or_default()));
+        c.env(
+            format!("CARGO_TARGET_{}_RUSTFLAGS", ZIG_TRIPLE.to_uppercase().replace('-', "_")),
+            format!("--remap-path-prefix={}=/sphblast --remap-path-prefix={home}=/cargo -C strip=symbols", root.display()),
+        );
+        run(&mut c)?;
+        (target_dir.join(ZIG_TRIPLE).join("release").join("libsphblast.so"), format!("zigbuild {ZIG_TARGET}"))
+    } else {
+        if !native {
+            loud(&[
+                "cargo-zigbuild was not found (looked in .venv/bin and on PATH).",
+                "Falling back to a NATIVE build: the .so will need this machine's glibc",
+                "(GLIBC_2.34 on Debian 12) and will NOT load on older Linux distributions.",
+                "Fix: scripts/fmu_env.sh (creates .venv with ziglang and cargo-zigbuild).",
+            ]);
+        }
+        let mut c = Command::new(&cargo);
+        c.args(["build", "--release", "--lib", "--manifest-path"]).arg(&manifest).arg("--target-dir").arg(&target_dir);
+        run(&mut c)?;
+        (target_dir.join("release").join("libsphblast.so"), "native".to_string())
+    };
+    let so = std::fs::read(&lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
+    let xml = model_description();
+    let committed = root.join("modelDescription/modelDescription.xml");
+    if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
+        loud(&[
+            "modelDescription/modelDescription.xml differs from the table in src/fmi/variables.rs.",
+            "The .fmu gets the generated one; update the committed copy with `cargo fmu -- write-docs`",
+            "(or UPDATE_GOLDEN=1 cargo test --test fmi_model_description).",
+        ]);
+    }
+    let bytes = pack::fmu_bytes(&xml, &so, MODEL_IDENTIFIER, &variables_markdown()).map_err(|e| format!("zip: {e}"))?;
+    let out_dir = root.join("target/fmu");
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let out = out_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    std::fs::write(&out, &bytes).map_err(|e| format!("{}: {e}", out.display()))?;
+    let record = format!("builder = {builder}\nlibrary = {}\nlibrary_bytes = {}\nfmu_bytes = {}\n", lib.display(), so.len(), bytes.len());
+    std::fs::write(out_dir.join(format!("{MODEL_IDENTIFIER}.build.txt")), record).map_err(|e| e.to_string())?;
+    println!("{}", out.display());
+    eprintln!("cargo fmu: wrote {} ({} bytes; {builder}; library {} bytes)", out.display(), bytes.len(), so.len());
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let native = args.iter().any(|a| a == "--native");
+    let cmd = args.iter().find(|a| !a.starts_with("--")).map(String::as_str).unwrap_or("build");
+    let r = match cmd {
+        "build" => build(native),
+        "xml" => {
+            print!("{}", model_description());
+            Ok(())
+        }
+        "variables-md" => {
+            print!("{}", variables_markdown());
+            Ok(())
+        }
+        "write-docs" => {
+            let dir = root().join("modelDescription");
+            std::fs::create_dir_all(&dir)
+                .and_then(|_| std::fs::write(dir.join("modelDescription.xml"), model_description()))
+                .and_then(|_| std::fs::write(dir.join("VARIABLES.md"), variables_markdown()))
+                .map_err(|e| e.to_string())
+        }
+        other => Err(format!("unknown command {other:?}: use build (default), xml, variables-md or write-docs")),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("cargo fmu: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,53 @@
+//! Writing the .fmu archive, reproducibly: fixed entry order, fixed timestamps
+//! (1980-01-01, `zip::DateTime::default()`), fixed permissions, forward slashes.
+//! Shared with `tests/fmi_importer.rs` through `#[path]`.
+
+#![allow(dead_code)]
+
+use std::io::{Cursor, Write};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// FMI 2.0 platform folder of this machine.
+pub fn platform_folder() -> &'static str {
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("linux", _) => "linux64",
+        ("windows", _) => "win64",
+        ("macos", _) => "darwin64",
+        _ => "unknown",
+    }
+}
+
+/// Shared-library suffix of this machine.
+pub fn library_suffix() -> &'static str {
+    match std::env::consts::OS {
+        "windows" => "dll",
+        "macos" => "dylib",
+        _ => "so",
+    }
+}
+
+/// The bytes of an .fmu: `modelDescription.xml`, `binaries/<platform>/<id>.<suffix>`,
+/// `resources/` and `documentation/variables.md`.
+pub fn fmu_bytes(xml: &str, library: &[u8], model_identifier: &str, variables_md: &str) -> std::io::Result<Vec<u8>> {
+    let mut z = ZipWriter::new(Cursor::new(Vec::new()));
+    let file = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .compression_level(Some(9))
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644);
+    let exe = file.unix_permissions(0o755);
+    let dir = SimpleFileOptions::default().last_modified_time(DateTime::default()).unix_permissions(0o755);
+    z.start_file("modelDescription.xml", file)?;
+    z.write_all(xml.as_bytes())?;
+    z.add_directory("binaries/", dir)?;
+    let plat = platform_folder();
+    z.add_directory(format!("binaries/{plat}/"), dir)?;
+    z.start_file(format!("binaries/{plat}/{model_identifier}.{}", library_suffix()), exe)?;
+    z.write_all(library)?;
+    z.add_directory("documentation/", dir)?;
+    z.start_file("documentation/variables.md", file)?;
+    z.write_all(variables_md.as_bytes())?;
+    z.add_directory("resources/", dir)?;
+    Ok(z.finish()?.into_inner())
+}

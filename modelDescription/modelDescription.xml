@@ -1,0 +1,505 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{56a1722f-c819-8ce5-eb8c-191ff1be6c8e}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="kg/m2"><BaseUnit kg="1" m="-2"/></Unit>
+    <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
+    <Unit name="Pa.s"><BaseUnit kg="1" m="-1" s="-1"/></Unit>
+    <Unit name="J/m2"><BaseUnit kg="1" s="-2"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Scene" description="Initial-value problem to run">
+      <Enumeration>
+        <Item name="sod" value="1" description="Sod shock tube (Toro test 1): (1, 0, 1) | (0.125, 0, 0.1), x0 = 0.5, t_end = 0.25; exact Riemann reference"/>
+        <Item name="sjogreen" value="2" description="Sjogreen / 123 double rarefaction (Toro test 2): (1, -2, 0.4) | (1, 2, 0.4), x0 = 0.5, t_end = 0.15; exact"/>
+        <Item name="blast_left" value="3" description="blast, left half of Woodward-Colella (Toro test 3): (1, 0, 1000) | (1, 0, 0.01), x0 = 0.5, t_end = 0.012; exact"/>
+        <Item name="blast_right" value="4" description="blast, right half of Woodward-Colella (Toro test 4): (1, 0, 0.01) | (1, 0, 100), x0 = 0.5, t_end = 0.035; exact"/>
+        <Item name="collision" value="5" description="collision of two strong shocks (Toro test 5): (5.99924, 19.5975, 460.894) | (5.99242, -6.19633, 46.0950), x0 = 0.5, t_end = 0.035; exact"/>
+        <Item name="woodward_colella" value="6" description="Woodward-Colella interacting blasts: rho = 1, p = 1000 | 0.01 | 100 on [0,0.1] [0.1,0.9] [0.9,1], walls at 0 and 1, t_end = 0.038; fine-grid MUSCL-Hancock reference"/>
+        <Item name="riemann" value="7" description="any Riemann problem: left/right (rho, u, p), gamma, x0 (default 0.5), t_end (default 0.2); exact"/>
+        <Item name="charge" value="8" description="planar charge: wall at x = 0, charge gas on [0, width] heated by charge_energy, ambient gas to the wall at tube length; planar Sedov law"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RiemannSolver" description="Riemann solver of the pair interaction">
+      <Enumeration>
+        <Item name="llf" value="1" description="Local Lax-Friedrichs in Lagrangian form (Sirotkin &amp; Yoh 2013, Sec. 2.2)"/>
+        <Item name="hll" value="2" description="HLL with Roe-averaged Lagrangian speeds (Sirotkin &amp; Yoh 2013, Eqs. 32-35)"/>
+        <Item name="exact" value="3" description="exact ideal-gas Riemann solver (Toro 2009, Ch. 4)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Mode" description="Pairwise gradient weight: corrected (first-moment renormalised) or as in the paper">
+      <Enumeration>
+        <Item name="corrected" value="1" description="k_ij = (B_i + B_j) W&apos;_ij, first-moment renormalised (conservative)"/>
+        <Item name="paper" value="2" description="k_ij = 2 W&apos;_ij as in Sirotkin &amp; Yoh (2013)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instantiation, initialisation, scene and solver set-up"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Steps that failed and were discarded"/>
+    <Category name="logStatusError" description="Errors (always logged)"/>
+    <Category name="logStep" description="One line per fmi2DoStep: substeps and step sizes"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.00035" stepSize="5e-6"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="scene" valueReference="0" description="Scene (initial-value problem); the Toro shock tubes are dimensionless, charge is in SI units" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Scene" start="8"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="riemann_solver" valueReference="1" description="Riemann solver of the pair interaction" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RiemannSolver" start="2"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="mode" valueReference="2" description="Gradient weight mode" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Mode" start="1"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="particles" valueReference="3" description="Resolution, as on the command line: particles per unit length at the left-state density (per metre for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="2" max="10000000" start="400"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="threads" valueReference="4" description="Worker threads of this instance&apos;s own pool (joined in fmi2FreeInstance); outputs are bitwise identical for any value" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="256" start="1"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="cfl" valueReference="5" description="Acoustic Courant number, 0 &lt; cfl &lt;= 1" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="gamma" valueReference="6" description="Ratio of specific heats of every gas, 1 &lt; gamma &lt;= 10" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1.0" max="10.0" start="1.4"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="left.density" valueReference="10" description="riemann scene: left density (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="left.velocity" valueReference="11" description="riemann scene: left velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="left.pressure" valueReference="12" description="riemann scene: left pressure (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="right.density" valueReference="13" description="riemann scene: right density (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.125"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="right.velocity" valueReference="14" description="riemann scene: right velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="right.pressure" valueReference="15" description="riemann scene: right pressure (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="diaphragm_position" valueReference="16" description="riemann scene: initial discontinuity position x0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="charge.width" valueReference="20" description="charge scene: width of the charge next to the reflecting wall at x = 0 (&gt; 0, &lt; tube.length, &gt;= 2 particle spacings)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="ambient.density" valueReference="21" description="charge scene: ambient (and charge) gas density (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.0" start="1.225"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="ambient.pressure" valueReference="22" description="charge scene: ambient pressure (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" start="101325.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="tube.length" valueReference="23" description="charge scene: tube length; a reflecting wall closes the tube there (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="probe[1].position" valueReference="31" description="Position of probe 1; -1 = automatic: a + (1 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="probe[2].position" valueReference="32" description="Position of probe 2; -1 = automatic: a + (2 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="probe[3].position" valueReference="33" description="Position of probe 3; -1 = automatic: a + (3 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="probe[4].position" valueReference="34" description="Position of probe 4; -1 = automatic: a + (4 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="probe[5].position" valueReference="35" description="Position of probe 5; -1 = automatic: a + (5 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="probe[6].position" valueReference="36" description="Position of probe 6; -1 = automatic: a + (6 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="probe[7].position" valueReference="37" description="Position of probe 7; -1 = automatic: a + (7 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="probe[8].position" valueReference="38" description="Position of probe 8; -1 = automatic: a + (8 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="charge_energy" valueReference="100" description="charge scene: energy per unit cross-section released by the charge so far (cumulative; a fall is an error, except a round-off jitter of at most 1e-12 relative, which is ignored). Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas; a rise during a step is deposited uniformly over that step. Ignored by the other scenes" causality="input" variability="continuous">
+      <Real unit="J/m2" min="0.0" start="100000000.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="wall_velocity" valueReference="101" description="Velocity of the right wall (charge and woodward_colella), applied over the next step; must stay 0 for scenes with a free right end" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="total_mass" valueReference="200" description="Total mass of the active particles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m2"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="total_momentum" valueReference="201" description="Total momentum of the active particles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="total_energy" valueReference="202" description="Total (internal + kinetic) energy of the active particles; for charge = initial gas energy + charge energy deposited so far + wall work" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J/m2"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="interface_position" valueReference="203" description="Position of the first material interface (charge: charge gas | ambient; tubes: the contact), -1 if none" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="particle_count" valueReference="204" description="Number of particles (active and buffer)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="step_count" valueReference="205" description="Solver substeps taken so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="clipped_pairs" valueReference="206" description="Pair interactions whose p* was clipped at 0 so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="wall_pressure" valueReference="207" description="Kernel-interpolated pressure at the last particle next to the right end (the right wall for charge and woodward_colella)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="probe[1].pressure" valueReference="1010" description="Kernel-interpolated pressure at probe 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="probe[1].density" valueReference="1011" description="Kernel-interpolated density at probe 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="probe[1].velocity" valueReference="1012" description="Kernel-interpolated velocity at probe 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="probe[1].peak_pressure" valueReference="1013" description="Largest pressure at probe 1 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="probe[1].impulse" valueReference="1014" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 1 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="probe[1].arrival_time" valueReference="1015" description="First time the overpressure at probe 1 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="probe[2].pressure" valueReference="1020" description="Kernel-interpolated pressure at probe 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="probe[2].density" valueReference="1021" description="Kernel-interpolated density at probe 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="probe[2].velocity" valueReference="1022" description="Kernel-interpolated velocity at probe 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="probe[2].peak_pressure" valueReference="1023" description="Largest pressure at probe 2 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="probe[2].impulse" valueReference="1024" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 2 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="probe[2].arrival_time" valueReference="1025" description="First time the overpressure at probe 2 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="probe[3].pressure" valueReference="1030" description="Kernel-interpolated pressure at probe 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="probe[3].density" valueReference="1031" description="Kernel-interpolated density at probe 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="probe[3].velocity" valueReference="1032" description="Kernel-interpolated velocity at probe 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="probe[3].peak_pressure" valueReference="1033" description="Largest pressure at probe 3 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="probe[3].impulse" valueReference="1034" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 3 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="probe[3].arrival_time" valueReference="1035" description="First time the overpressure at probe 3 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="probe[4].pressure" valueReference="1040" description="Kernel-interpolated pressure at probe 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="probe[4].density" valueReference="1041" description="Kernel-interpolated density at probe 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="probe[4].velocity" valueReference="1042" description="Kernel-interpolated velocity at probe 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="probe[4].peak_pressure" valueReference="1043" description="Largest pressure at probe 4 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="probe[4].impulse" valueReference="1044" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 4 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="probe[4].arrival_time" valueReference="1045" description="First time the overpressure at probe 4 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="probe[5].pressure" valueReference="1050" description="Kernel-interpolated pressure at probe 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="probe[5].density" valueReference="1051" description="Kernel-interpolated density at probe 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="probe[5].velocity" valueReference="1052" description="Kernel-interpolated velocity at probe 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="probe[5].peak_pressure" valueReference="1053" description="Largest pressure at probe 5 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="probe[5].impulse" valueReference="1054" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 5 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="probe[5].arrival_time" valueReference="1055" description="First time the overpressure at probe 5 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="probe[6].pressure" valueReference="1060" description="Kernel-interpolated pressure at probe 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="probe[6].density" valueReference="1061" description="Kernel-interpolated density at probe 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="probe[6].velocity" valueReference="1062" description="Kernel-interpolated velocity at probe 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="probe[6].peak_pressure" valueReference="1063" description="Largest pressure at probe 6 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="probe[6].impulse" valueReference="1064" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 6 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="probe[6].arrival_time" valueReference="1065" description="First time the overpressure at probe 6 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="probe[7].pressure" valueReference="1070" description="Kernel-interpolated pressure at probe 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="probe[7].density" valueReference="1071" description="Kernel-interpolated density at probe 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="probe[7].velocity" valueReference="1072" description="Kernel-interpolated velocity at probe 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="probe[7].peak_pressure" valueReference="1073" description="Largest pressure at probe 7 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="probe[7].impulse" valueReference="1074" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 7 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="probe[7].arrival_time" valueReference="1075" description="First time the overpressure at probe 7 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="probe[8].pressure" valueReference="1080" description="Kernel-interpolated pressure at probe 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="probe[8].density" valueReference="1081" description="Kernel-interpolated density at probe 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="probe[8].velocity" valueReference="1082" description="Kernel-interpolated velocity at probe 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="probe[8].peak_pressure" valueReference="1083" description="Largest pressure at probe 8 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="probe[8].impulse" valueReference="1084" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 8 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="probe[8].arrival_time" valueReference="1085" description="First time the overpressure at probe 8 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

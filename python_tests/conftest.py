@@ -1,0 +1,114 @@
+"""Shared fixtures of the FMU tests: where the .fmu is, its variables, a run helper.
+
+The FMU is built by `cargo fmu` into target/fmu/SphBlast.fmu (or set SPHBLAST_FMU).
+Value references are read from the FMU's own modelDescription.xml, never hard-coded.
+"""
+
+import os
+import pathlib
+import sys
+
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+
+FMU = pathlib.Path(os.environ.get("SPHBLAST_FMU", ROOT / "target" / "fmu" / "SphBlast.fmu"))
+BUILD_RECORD = FMU.with_suffix(".build.txt")
+
+
+def _check():
+    if not FMU.is_file():
+        pytest.exit(f"{FMU} not found: build it first with `cargo fmu`", returncode=1)
+
+
+@pytest.fixture(scope="session")
+def fmu():
+    _check()
+    return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def md():
+    _check()
+    return read_model_description(str(FMU))
+
+
+@pytest.fixture(scope="session")
+def vr(md):
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def enum(md):
+    """Enumeration item values: enum['scene']['sod'] -> int."""
+    out = {}
+    for v in md.modelVariables:
+        if v.type == "Enumeration":
+            out[v.name] = {it.name: int(it.value) for it in v.declaredType.items}
+    return out
+
+
+def probes(kind):
+    return [f"probe[{k}].{kind}" for k in range(1, 9)]
+
+
+def run(fmu, scene=None, solver=None, stop=None, interval=None, outputs=None, **kw):
+    """simulate_fmu with enumerations given by name."""
+    sv = dict(kw.pop("start_values", {}))
+    if scene is not None:
+        sv["scene"] = scene
+    if solver is not None:
+        sv["riemann_solver"] = solver
+    return simulate_fmu(
+        fmu,
+        start_values=sv,
+        stop_time=stop,
+        output_interval=interval,
+        output=outputs,
+        **kw,
+    )
+
+
+class Slave:
+    """An FMU2Slave with a Python logger that records (status, category, message)."""
+
+    def __init__(self, fmu_path, md, name="sph", logging_on=True, unzipdir=None):
+        from ctypes import byref
+        from fmpy import calloc, extract, free
+        from fmpy.fmi2 import (
+            FMU2Slave,
+            fmi2CallbackAllocateMemoryTYPE,
+            fmi2CallbackFreeMemoryTYPE,
+            fmi2CallbackFunctions,
+            fmi2CallbackLoggerTYPE,
+        )
+        from fmpy.logging import addLoggerProxy
+
+        self.log = []
+
+        def logger(env, instance, status, category, message):
+            self.log.append((status, category.decode(), message.decode()))
+
+        self._logger = logger
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))
+        self._cb = cb
+        self.unzipdir = unzipdir or extract(fmu_path)
+        self.s = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.s.instantiate(callbacks=cb, loggingOn=logging_on)
+
+    def errors(self):
+        return [m for (st, _, m) in self.log if st >= 3]
+
+    def __getattr__(self, k):
+        return getattr(self.s, k)

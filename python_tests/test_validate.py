@@ -1,0 +1,102 @@
+"""The .fmu is valid (fmpy's XSD and semantic checks), its interface is the issue's, and its
+binary exports only fmi2* symbols and needs an old enough glibc."""
+
+import re
+import subprocess
+import tempfile
+import zipfile
+
+import pytest
+from fmpy import dump
+from fmpy.validation import validate_fmu
+
+from conftest import BUILD_RECORD
+
+
+def test_validate_fmu_reports_no_problem(fmu):
+    problems = validate_fmu(fmu)
+    assert problems == []
+
+
+def test_dump_and_capabilities(fmu, md, capsys):
+    dump(fmu)
+    assert "SphBlast" in capsys.readouterr().out
+    cs = md.coSimulation
+    assert cs.modelIdentifier == "SphBlast"
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert not cs.needsExecutionTool
+    assert not cs.canBeInstantiatedOnlyOncePerProcess
+    assert md.modelExchange is None
+    assert float(md.defaultExperiment.stopTime) > 0
+
+
+def test_interface_names_and_unique_value_references(md):
+    names = [v.name for v in md.modelVariables]
+    vrs = [v.valueReference for v in md.modelVariables]
+    assert len(set(vrs)) == len(vrs), "validate_fmu does not check duplicate VRs in FMI 2.0"
+    want = [
+        "scene", "riemann_solver", "mode", "particles", "cfl", "gamma",
+        "left.density", "left.velocity", "left.pressure",
+        "right.density", "right.velocity", "right.pressure", "diaphragm_position",
+        "charge.width", "ambient.density", "ambient.pressure", "tube.length",
+        "charge_energy", "total_mass", "total_momentum", "total_energy",
+        "interface_position", "particle_count", "step_count", "clipped_pairs", "threads",
+    ]
+    for k in range(1, 9):
+        want.append(f"probe[{k}].position")
+        want += [f"probe[{k}].{f}" for f in ("pressure", "density", "velocity", "peak_pressure", "impulse", "arrival_time")]
+    missing = [w for w in want if w not in names]
+    assert missing == []
+    by = {v.name: v for v in md.modelVariables}
+    assert by["charge_energy"].causality == "input"
+    assert float(by["charge_energy"].start) == 1e8
+    assert by["scene"].type == "Enumeration"
+    items = [it.name for it in by["scene"].declaredType.items]
+    assert items == ["sod", "sjogreen", "blast_left", "blast_right", "collision", "woodward_colella", "riemann", "charge"]
+    assert [it.name for it in by["riemann_solver"].declaredType.items] == ["llf", "hll", "exact"]
+    assert [it.name for it in by["mode"].declaredType.items] == ["corrected", "paper"]
+    for v in md.modelVariables:
+        if v.causality == "output":
+            assert v.initial == "calculated"
+    outs = [u.variable.name for u in md.outputs]
+    assert len(outs) == sum(v.causality == "output" for v in md.modelVariables)
+    assert all(u.dependencies == [] for u in md.outputs), "no direct feedthrough"
+    assert len(md.initialUnknowns) == len(outs)
+
+
+def _so(fmu, tmp):
+    with zipfile.ZipFile(fmu) as z:
+        names = z.namelist()
+        assert "binaries/linux64/SphBlast.so" in names
+        assert "modelDescription.xml" in names
+        assert all("\\" not in n for n in names)
+        z.extract("binaries/linux64/SphBlast.so", tmp)
+    return f"{tmp}/binaries/linux64/SphBlast.so"
+
+
+def test_only_fmi2_symbols_are_exported(fmu):
+    with tempfile.TemporaryDirectory() as tmp:
+        so = _so(fmu, tmp)
+        out = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout
+    syms = [line.split()[-1] for line in out.splitlines() if line.strip()]
+    others = [s for s in syms if not s.startswith("fmi2")]
+    assert others == []
+    assert len(syms) == 44
+
+
+def test_glibc_requirement(fmu):
+    with tempfile.TemporaryDirectory() as tmp:
+        so = _so(fmu, tmp)
+        out = subprocess.run(["objdump", "-T", so], capture_output=True, text=True, check=True).stdout
+        needed = subprocess.run(["objdump", "-p", so], capture_output=True, text=True, check=True).stdout
+    versions = sorted({tuple(int(x) for x in m.group(1).split(".")) for m in re.finditer(r"GLIBC_([0-9.]+)", out)})
+    highest = versions[-1]
+    libs = sorted(re.findall(r"NEEDED\s+(\S+)", needed))
+    print(f"highest GLIBC symbol version: {'.'.join(map(str, highest))}; NEEDED: {libs}")
+    # Only the C runtime: no libgfortran, libpython, libstdc++ (FMPy#348, PyFMI#222).
+    assert all(re.match(r"(libc|libm|libdl|libpthread|librt|libgcc_s|ld-linux.*)\.so", l) for l in libs), libs
+    record = BUILD_RECORD.read_text() if BUILD_RECORD.is_file() else ""
+    if "zigbuild" not in record:
+        pytest.skip(f"native build (not cargo-zigbuild): needs GLIBC_{'.'.join(map(str, highest))}; run scripts/fmu_env.sh cargo fmu")
+    assert highest <= (2, 17)

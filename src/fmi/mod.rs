@@ -1,0 +1,34 @@
+//! FMI 2.0 Co-Simulation adapter: `SphBlast.fmu`.
+//!
+//! A thin layer over the public solver API ([`crate::scenes`], [`crate::simulation`]); no
+//! physics lives here. One call of `fmi2DoStep(t, h)` goes
+//!
+//! ```text
+//!   exports::fmi2DoStep            C ABI; guard: null/magic check, busy flag, state table,
+//!     └ instance::Body::do_step    catch_unwind, sticky error
+//!         └ model::Run::step       time check, stop time, copy of the run (for fmi2Discard)
+//!             └ Simulation::advance_to_with(t + h, observer)
+//!                                  charge-energy rise as heating over the step; the observer
+//!                                  updates probe peak / impulse / arrival after every substep
+//! ```
+//!
+//! | file | what |
+//! |---|---|
+//! | [`types`] | hand-written FMI 2.0 C types |
+//! | [`variables`] | THE table of variables (names, VRs, types, starts, ranges, units) |
+//! | [`model_description`] | `modelDescription.xml` and the GUID, from the table |
+//! | [`model`] | parameter values, the running scene, probes, outputs (no FFI) |
+//! | [`instance`] | state machine, logger bridge, thread pool, the operations |
+//! | [`state`] | serialized FMU states |
+//! | [`exports`] | the 44 exported `fmi2*` functions |
+
+pub mod exports;
+pub mod instance;
+pub mod model;
+pub mod model_description;
+pub mod state;
+pub mod types;
+pub mod variables;
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,764 @@
+//! In-process tests of the exported C functions (called directly, as a master would).
+
+#![allow(non_upper_case_globals)]
+
+use super::exports::*;
+use super::instance::{Fsm, Func, INSTANCE_MAGIC, Instance, file_uri_to_path};
+use super::model_description::guid;
+use super::types::*;
+use super::variables::{self, ProbeField, Var, vr_of};
+use crate::config::SchemeConfig;
+use crate::riemann::RiemannSolverKind;
+use crate::scenes::{SceneKind, SceneParams};
+use crate::simulation::Simulation;
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::sync::Mutex;
+
+// --- compile-time signature check against the official headers (via fmi-sys) ---------
+
+#[allow(dead_code)]
+mod signatures {
+    use super::*;
+    use fmi_sys::fmi2 as sys;
+    const _: sys::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+    const _: sys::fmi2GetVersionTYPE = Some(fmi2GetVersion);
+    const _: sys::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+    const _: sys::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+    const _: sys::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+    const _: sys::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+    const _: sys::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+    const _: sys::fmi2TerminateTYPE = Some(fmi2Terminate);
+    const _: sys::fmi2ResetTYPE = Some(fmi2Reset);
+    const _: sys::fmi2GetRealTYPE = Some(fmi2GetReal);
+    const _: sys::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+    const _: sys::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+    const _: sys::fmi2GetStringTYPE = Some(fmi2GetString);
+    const _: sys::fmi2SetRealTYPE = Some(fmi2SetReal);
+    const _: sys::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+    const _: sys::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+    const _: sys::fmi2SetStringTYPE = Some(fmi2SetString);
+    const _: sys::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+    const _: sys::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+    const _: sys::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+    const _: sys::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+    const _: sys::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+    const _: sys::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+    const _: sys::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+    const _: sys::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+    const _: sys::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+    const _: sys::fmi2DoStepTYPE = Some(fmi2DoStep);
+    const _: sys::fmi2CancelStepTYPE = Some(fmi2CancelStep);
+    const _: sys::fmi2GetStatusTYPE = Some(fmi2GetStatus);
+    const _: sys::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+    const _: sys::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+    const _: sys::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+    const _: sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+    const _: sys::fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
+    const _: sys::fmi2EnterContinuousTimeModeTYPE = Some(fmi2EnterContinuousTimeMode);
+    const _: sys::fmi2CompletedIntegratorStepTYPE = Some(fmi2CompletedIntegratorStep);
+    const _: sys::fmi2SetTimeTYPE = Some(fmi2SetTime);
+    const _: sys::fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
+    const _: sys::fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
+    const _: sys::fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
+    const _: sys::fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
+    const _: sys::fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
+    // The two functions taking structs fail nominally against our own structs: compare
+    // the layouts instead (FMI.md §1.1).
+    const _: () = assert!(std::mem::size_of::<fmi2CallbackFunctions>() == std::mem::size_of::<sys::fmi2CallbackFunctions>());
+    const _: () = assert!(std::mem::size_of::<fmi2EventInfo>() == std::mem::size_of::<sys::fmi2EventInfo>());
+    const _: () = assert!(std::mem::align_of::<fmi2EventInfo>() == std::mem::align_of::<sys::fmi2EventInfo>());
+    // Our instantiate / new-discrete-states, with the struct types swapped for the headers'.
+    const _: unsafe extern "C" fn(
+        fmi2String,
+        fmi2Type,
+        fmi2String,
+        fmi2String,
+        *const fmi2CallbackFunctions,
+        fmi2Boolean,
+        fmi2Boolean,
+    ) -> fmi2Component = fmi2Instantiate;
+    const _: unsafe extern "C" fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status = fmi2NewDiscreteStates;
+    const _: () = assert!(super::FMI2_CO_SIMULATION == sys::fmi2Type_fmi2CoSimulation);
+    const _: () = assert!(super::FMI2_DISCARD == sys::fmi2Status_fmi2Discard);
+    const _: () = assert!(super::FMI2_LAST_SUCCESSFUL_TIME == sys::fmi2StatusKind_fmi2LastSuccessfulTime);
+    const _: () = assert!(super::FMI2_TERMINATED == sys::fmi2StatusKind_fmi2Terminated);
+}
+
+// --- a test master ---------------------------------------------------------------------
+
+/// What the test logger collects; `reenter` makes it call back into the instance.
+#[derive(Default, Debug)]
+pub(crate) struct Env {
+    pub log: Mutex<Vec<(fmi2Status, String, String)>>,
+    pub reenter: Mutex<Option<(usize, fmi2Status)>>,
+}
+
+unsafe extern "C" fn test_logger(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    fmt: fmi2String,
+    arg: *const c_char,
+) {
+    let env = unsafe { &*(env as *const Env) };
+    assert_eq!(unsafe { CStr::from_ptr(fmt) }, c"%s", "the logger must be called with \"%s\"");
+    let msg = unsafe { CStr::from_ptr(arg) }.to_string_lossy().into_owned();
+    let cat = unsafe { CStr::from_ptr(category) }.to_string_lossy().into_owned();
+    env.log.lock().unwrap().push((status, cat, msg));
+    // Take the request out first: the refused inner call logs too (re-entering this logger).
+    let req = env.reenter.lock().unwrap().take();
+    if let Some((c, 99)) = req {
+        let vr = [vr_of(Var::TotalMass)];
+        let mut v = [0.0];
+        let s = unsafe { fmi2GetReal(c as fmi2Component, vr.as_ptr(), 1, v.as_mut_ptr()) };
+        *env.reenter.lock().unwrap() = Some((c, s));
+    } else if let Some(r) = req {
+        *env.reenter.lock().unwrap() = Some(r);
+    }
+}
+
+fn callbacks(env: &Env) -> fmi2CallbackFunctions {
+    // A Rust test logger cannot be C-variadic; with the fixed (fmt, arg) signature it is
+    // called correctly on x86_64 SysV, which is all this test needs (FMI.md gotcha 2).
+    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+    let f: Fixed = test_logger;
+    fmi2CallbackFunctions {
+        logger: Some(unsafe {
+            std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(
+                f,
+            )
+        }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: env as *const Env as *mut c_void,
+    }
+}
+
+pub(crate) struct Fmu {
+    pub c: fmi2Component,
+    pub env: Box<Env>,
+}
+
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    pub fn new(name: &str) -> Fmu {
+        Self::try_new(name, guid()).expect("instantiate")
+    }
+
+    pub fn try_new(name: &str, g: &str) -> Result<Fmu, Box<Env>> {
+        let env = Box::<Env>::default();
+        let cb = callbacks(&env);
+        let n = CString::new(name).unwrap();
+        let g = CString::new(g).unwrap();
+        let c = unsafe { fmi2Instantiate(n.as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), c"file:///tmp/res%20dir".as_ptr(), &cb, 0, 1) };
+        if c.is_null() { Err(env) } else { Ok(Fmu { c, env }) }
+    }
+
+    pub fn set_real(&self, var: Var, x: f64) -> fmi2Status {
+        let vr = [vr_of(var)];
+        unsafe { fmi2SetReal(self.c, vr.as_ptr(), 1, [x].as_ptr()) }
+    }
+    pub fn set_int(&self, var: Var, x: i32) -> fmi2Status {
+        let vr = [vr_of(var)];
+        unsafe { fmi2SetInteger(self.c, vr.as_ptr(), 1, [x].as_ptr()) }
+    }
+    pub fn real(&self, var: Var) -> f64 {
+        let vr = [vr_of(var)];
+        let mut v = [f64::NAN];
+        assert_eq!(unsafe { fmi2GetReal(self.c, vr.as_ptr(), 1, v.as_mut_ptr()) }, FMI2_OK, "get {var:?}: {:?}", self.messages());
+        v[0]
+    }
+    pub fn int(&self, var: Var) -> i32 {
+        let vr = [vr_of(var)];
+        let mut v = [i32::MIN];
+        assert_eq!(unsafe { fmi2GetInteger(self.c, vr.as_ptr(), 1, v.as_mut_ptr()) }, FMI2_OK);
+        v[0]
+    }
+    /// All Real outputs, as bits.
+    pub fn outputs(&self) -> Vec<u64> {
+        let vrs: Vec<u32> = variables::variables()
+            .iter()
+            .filter(|d| d.causality == variables::Causality::Output && d.kind.base() == variables::BaseType::Real)
+            .map(|d| d.vr)
+            .collect();
+        let mut v = vec![0.0; vrs.len()];
+        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, FMI2_OK);
+        let mut bits: Vec<u64> = v.iter().map(|x| x.to_bits()).collect();
+        bits.push(self.int(Var::StepCount) as u64);
+        bits
+    }
+    pub fn setup(&self, t0: f64, stop: Option<f64>) -> fmi2Status {
+        unsafe { fmi2SetupExperiment(self.c, 0, 0.0, t0, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+    }
+    pub fn init(&self, t0: f64, stop: Option<f64>) {
+        assert_eq!(self.setup(t0, stop), FMI2_OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, FMI2_OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(self.c) }, FMI2_OK, "{:?}", self.messages());
+    }
+    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+    pub fn fsm(&self) -> Fsm {
+        let inst = unsafe { &*(self.c as *const Instance) };
+        unsafe { (*inst.body.get()).core.fsm }
+    }
+    pub fn messages(&self) -> Vec<String> {
+        self.env.log.lock().unwrap().iter().map(|(_, _, m)| m.clone()).collect()
+    }
+    pub fn last_error(&self) -> String {
+        self.env.log.lock().unwrap().iter().rev().find(|(s, _, _)| *s >= FMI2_ERROR).map(|(_, _, m)| m.clone()).unwrap_or_default()
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+/// A small, fast sod run.
+fn sod(f: &Fmu, particles: i32) {
+    assert_eq!(f.set_int(Var::Scene, variables::scene_value(SceneKind::Sod)), FMI2_OK);
+    assert_eq!(f.set_int(Var::Particles, particles), FMI2_OK);
+    assert_eq!(f.set_int(Var::RiemannSolver, variables::solver_value(RiemannSolverKind::Hll)), FMI2_OK);
+}
+
+fn small_charge(f: &Fmu) {
+    assert_eq!(f.set_int(Var::Particles, 100), FMI2_OK);
+    assert_eq!(f.set_real(Var::TubeLength, 1.0), FMI2_OK);
+}
+
+// --- tests -------------------------------------------------------------------------------
+
+#[test]
+fn platform_and_version() {
+    assert_eq!(unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) }, c"default");
+    assert_eq!(unsafe { CStr::from_ptr(fmi2GetVersion()) }, c"2.0");
+}
+
+#[test]
+fn instantiate_refuses_wrong_guid_type_and_name() {
+    let env = Fmu::try_new("a", "{00000000-0000-0000-0000-000000000000}").err().expect("wrong GUID refused");
+    let log = env.log.lock().unwrap();
+    assert!(log.iter().any(|(s, _, m)| *s == FMI2_ERROR && m.contains("wrong GUID") && m.contains(guid())), "{log:?}");
+    drop(log);
+    let env = Box::<Env>::default();
+    let cb = callbacks(&env);
+    let g = CString::new(guid()).unwrap();
+    let c = unsafe { fmi2Instantiate(c"me".as_ptr(), FMI2_MODEL_EXCHANGE, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    assert!(c.is_null());
+    let c = unsafe { fmi2Instantiate(c"".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    assert!(c.is_null());
+    let c = unsafe { fmi2Instantiate(std::ptr::null(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    assert!(c.is_null());
+    let c = unsafe { fmi2Instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) };
+    assert!(c.is_null());
+    let log = env.log.lock().unwrap();
+    assert!(log.iter().any(|(_, _, m)| m.contains("Co-Simulation only")));
+    assert!(log.iter().any(|(_, _, m)| m.contains("instanceName is empty")));
+    assert!(log.iter().any(|(_, _, m)| m.contains("instanceName is NULL")));
+}
+
+#[test]
+fn null_and_foreign_pointers_are_refused() {
+    let vr = [0u32];
+    let mut v = [0.0];
+    assert_eq!(unsafe { fmi2GetReal(std::ptr::null_mut(), vr.as_ptr(), 1, v.as_mut_ptr()) }, FMI2_ERROR);
+    assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1.0, 1) }, FMI2_ERROR);
+    let mut foreign = [0u64; 64];
+    let p = foreign.as_mut_ptr() as fmi2Component;
+    assert_eq!(unsafe { fmi2Reset(p) }, FMI2_ERROR);
+    assert_eq!(unsafe { fmi2DoStep(p, 0.0, 1.0, 1) }, FMI2_ERROR);
+    unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
+    unsafe { fmi2FreeInstance(p) };
+    foreign[0] = 1;
+    assert_ne!(foreign[0], INSTANCE_MAGIC);
+}
+
+#[test]
+fn call_order_is_enforced_and_error_is_sticky_until_reset() {
+    let f = Fmu::new("order");
+    sod(&f, 50);
+    // DoStep before initialisation.
+    assert_eq!(f.step(0.0, 0.01), FMI2_ERROR);
+    assert!(f.last_error().contains("illegal call sequence"), "{}", f.last_error());
+    assert_eq!(f.fsm(), Fsm::Error);
+    // Sticky: even a legal-looking call is refused now.
+    assert_eq!(f.setup(0.0, None), FMI2_ERROR);
+    assert!(f.last_error().contains("fmi2Reset"));
+    // Reset recovers, with start values.
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    assert_eq!(f.fsm(), Fsm::Instantiated);
+    sod(&f, 50);
+    f.init(0.0, Some(0.1));
+    assert_eq!(f.step(0.0, 0.05), FMI2_OK);
+    // ExitInitializationMode again is illegal.
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // Terminate from StepComplete, then DoStep is illegal.
+    sod(&f, 50);
+    f.init(0.0, None);
+    assert_eq!(unsafe { fmi2Terminate(f.c) }, FMI2_OK);
+    assert_eq!(f.step(0.0, 0.01), FMI2_ERROR);
+}
+
+#[test]
+fn unsupported_functions_log_why() {
+    let f = Fmu::new("unsupported");
+    f.init(0.0, None);
+    assert_eq!(unsafe { fmi2CancelStep(f.c) }, FMI2_ERROR);
+    assert!(f.last_error().contains("fmi2CancelStep is not supported"), "{}", f.last_error());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetTime(f.c, 0.0) }, FMI2_ERROR);
+    assert!(f.last_error().contains("Co-Simulation only"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    let mut v = [0.0];
+    assert_eq!(
+        unsafe { fmi2GetDirectionalDerivative(f.c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), v.as_mut_ptr()) },
+        FMI2_ERROR
+    );
+    assert!(f.last_error().contains("providesDirectionalDerivative"));
+}
+
+#[test]
+fn bad_values_are_refused_with_a_message_and_no_side_effect() {
+    let f = Fmu::new("bad");
+    let cases: [(Var, f64, &str); 5] = [
+        (Var::Gamma, 1.0, "gamma = 1 is out of range"),
+        (Var::Gamma, f64::NAN, "gamma = NaN is not a finite number"),
+        (Var::Cfl, 0.0, "cfl = 0 is out of range"),
+        (Var::ChargeEnergy, -1.0, "charge_energy = -1 is out of range"),
+        (Var::LeftDensity, f64::INFINITY, "not a finite number"),
+    ];
+    for (var, x, msg) in cases {
+        let before = super::model::get_real(var, &super::model::Values::from_table(), &Default::default()).unwrap();
+        let vrs = [vr_of(Var::Cfl), vr_of(var)];
+        // All or nothing: the valid first element is not applied either.
+        assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, [0.5, x].as_ptr()) }, FMI2_ERROR);
+        assert!(f.last_error().contains(msg), "{var:?}: {}", f.last_error());
+        assert_eq!(f.fsm(), Fsm::Error);
+        assert_eq!(f.real(var).to_bits(), before.to_bits());
+        assert_eq!(f.real(Var::Cfl), 0.25);
+        assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    }
+    assert_eq!(f.set_int(Var::Particles, 1), FMI2_ERROR);
+    assert!(f.last_error().contains("particles = 1 is out of range"), "{}", f.last_error());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    assert_eq!(f.set_int(Var::Scene, 99), FMI2_ERROR);
+    assert!(f.last_error().contains("not an item of Scene"), "{}", f.last_error());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // Type mismatch, unknown VR, outputs.
+    assert_eq!(f.set_real(Var::Particles, 3.0), FMI2_ERROR);
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetReal(f.c, [9999u32].as_ptr(), 1, [1.0].as_ptr()) }, FMI2_ERROR);
+    assert!(f.last_error().contains("no variable with value reference 9999"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    assert_eq!(f.set_real(Var::TotalMass, 1.0), FMI2_ERROR);
+    assert!(f.last_error().contains("is an output"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // A probe outside the domain is refused at ExitInitializationMode.
+    small_charge(&f);
+    assert_eq!(f.set_real(Var::ProbePosition(2), 1.5), FMI2_OK);
+    assert_eq!(f.setup(0.0, None), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+    assert!(f.last_error().contains("probe[3].position = 1.5 lies outside"), "{}", f.last_error());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // Fixed parameters cannot change after initialisation; a falling charge_energy is an error.
+    small_charge(&f);
+    f.init(0.0, None);
+    assert_eq!(f.set_real(Var::Gamma, 1.3), FMI2_ERROR);
+    assert!(f.last_error().contains("fixed parameter"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    small_charge(&f);
+    f.init(0.0, None);
+    // An ulp-level jitter of an interpolating master is not a fall.
+    assert_eq!(f.set_real(Var::ChargeEnergy, 1e8 * (1.0 - 1e-15)), FMI2_OK);
+    assert_eq!(f.real(Var::ChargeEnergy), 1e8);
+    assert_eq!(f.set_real(Var::ChargeEnergy, 0.5e8), FMI2_ERROR);
+    let m = f.last_error();
+    assert!(m.contains("charge_energy must not fall") && m.contains("50000000") && m.contains("100000000"), "{m}");
+    assert_eq!(f.real(Var::ChargeEnergy), 1e8);
+}
+
+#[test]
+fn null_zero_arrays_are_fine_and_null_nonzero_is_an_error() {
+    let f = Fmu::new("arrays");
+    f.init(0.0, None);
+    let null_vr: *const u32 = std::ptr::null();
+    assert_eq!(unsafe { fmi2GetReal(f.c, null_vr, 0, std::ptr::null_mut()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2GetInteger(f.c, null_vr, 0, std::ptr::null_mut()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2GetBoolean(f.c, null_vr, 0, std::ptr::null_mut()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2GetString(f.c, null_vr, 0, std::ptr::null_mut()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetReal(f.c, null_vr, 0, std::ptr::null()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetInteger(f.c, null_vr, 0, std::ptr::null()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetBoolean(f.c, null_vr, 0, std::ptr::null()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetString(f.c, null_vr, 0, std::ptr::null()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2GetReal(f.c, null_vr, 2, [0.0; 2].as_mut_ptr()) }, FMI2_ERROR);
+    assert!(f.last_error().contains("vr is NULL but nvr = 2"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    f.init(0.0, None);
+    assert_eq!(unsafe { fmi2GetBoolean(f.c, [1u32].as_ptr(), 1, [0; 1].as_mut_ptr()) }, FMI2_ERROR);
+    assert!(f.last_error().contains("no Boolean variables"));
+}
+
+#[test]
+fn debug_logging_categories() {
+    let f = Fmu::new("cats");
+    let cats = [c"logStep".as_ptr(), c"nonsense".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 2, cats.as_ptr()) }, FMI2_WARNING);
+    sod(&f, 50);
+    f.init(0.0, None);
+    f.env.log.lock().unwrap().clear();
+    assert_eq!(f.step(0.0, 0.01), FMI2_OK);
+    let log = f.env.log.lock().unwrap();
+    assert!(!log.is_empty() && log.iter().all(|(_, c, _)| c == "logStep"), "{log:?}");
+}
+
+#[test]
+fn messages_with_percent_signs_are_passed_verbatim() {
+    let f = Fmu::new("50% %s %n name");
+    sod(&f, 50);
+    assert_eq!(f.set_real(Var::ProbePosition(0), 7.0), FMI2_OK);
+    assert_eq!(f.setup(0.0, None), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+    assert!(f.last_error().contains("probe[1].position = 7"));
+    // The name shows up in the instance name argument, not in a format.
+}
+
+#[test]
+fn a_panic_is_an_error_and_the_instance_stays_resettable() {
+    let f = Fmu::new("panic");
+    let s = guard(f.c, Func::Reset, |_, _| panic!("boom 100%"));
+    assert_eq!(s, FMI2_ERROR);
+    assert!(f.last_error().contains("internal panic: boom 100%"), "{}", f.last_error());
+    assert_eq!(f.fsm(), Fsm::Error);
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    sod(&f, 50);
+    f.init(0.0, None);
+    assert_eq!(f.step(0.0, 0.01), FMI2_OK);
+}
+
+#[test]
+fn reentrant_calls_from_the_logger_are_refused() {
+    let f = Fmu::new("reenter");
+    sod(&f, 50);
+    *f.env.reenter.lock().unwrap() = Some((f.c as usize, 99));
+    assert_eq!(f.setup(0.0, None), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    // ExitInitializationMode logs (loggingOn), and the logger calls fmi2GetReal.
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_OK);
+    let (_, s) = f.env.reenter.lock().unwrap().take().unwrap();
+    assert_eq!(s, FMI2_ERROR);
+    assert!(f.messages().iter().any(|m| m.contains("re-entrant")));
+    assert_eq!(f.step(0.0, 0.01), FMI2_OK);
+}
+
+#[test]
+fn resource_uris() {
+    assert_eq!(file_uri_to_path("file:///a/b%20c").unwrap().to_str(), Some("/a/b c"));
+    assert_eq!(file_uri_to_path("file:/a/b").unwrap().to_str(), Some("/a/b"));
+    assert_eq!(file_uri_to_path("file://localhost/a/%7Bx%7D").unwrap().to_str(), Some("/a/{x}"));
+    assert!(file_uri_to_path("file://remote/a").is_err());
+    assert!(file_uri_to_path("http://x/a").is_err());
+    assert!(file_uri_to_path("file:///a%2").is_err());
+}
+
+#[test]
+fn fmu_equals_the_bare_solver_bitwise() {
+    let f = Fmu::new("bare");
+    sod(&f, 100);
+    f.init(0.0, Some(0.2));
+    let n = 20;
+    let h = 0.2 / n as f64;
+    for k in 0..n {
+        assert_eq!(f.step(k as f64 * h, h), FMI2_OK);
+    }
+    let params = SceneParams { particles: 100, t_end: Some(0.2), ..Default::default() };
+    let scene = crate::scenes::build(SceneKind::Sod, &params).unwrap();
+    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..Default::default() }).unwrap();
+    for k in 0..n {
+        sim.advance_to(k as f64 * h + h).unwrap();
+    }
+    assert_eq!(f.real(Var::TotalEnergy).to_bits(), sim.totals().energy.to_bits());
+    assert_eq!(f.int(Var::StepCount) as u64, sim.stats().steps);
+    assert_eq!(f.int(Var::ParticleCount) as usize, sim.particles().len());
+    let x = f.real(Var::ProbePosition(3));
+    assert_eq!(x, -1.0);
+    let p = super::model::sample(&sim, 0.4375).p;
+    assert_eq!(f.real(Var::Probe(3, ProbeField::Pressure)).to_bits(), p.to_bits());
+}
+
+#[test]
+fn communication_points_tolerate_round_off_and_refuse_mismatch() {
+    let f = Fmu::new("time");
+    sod(&f, 50);
+    f.init(0.0, Some(0.1));
+    let mut t = 0.0;
+    for _ in 0..10 {
+        assert_eq!(f.step(t, 0.01), FMI2_OK);
+        t += 0.01; // accumulated: 0.09999999999999999
+    }
+    let mut last = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) }, FMI2_OK);
+    assert!((last - 0.1).abs() < 1e-15);
+    assert_eq!(f.step(t, 0.01), FMI2_ERROR, "past the stop time");
+    assert!(f.last_error().contains("past the stop time"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    sod(&f, 50);
+    f.init(0.0, None);
+    assert_eq!(f.step(0.5, 0.01), FMI2_ERROR);
+    assert!(f.last_error().contains("does not match"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    f.init(0.0, None);
+    assert_eq!(f.step(0.0, -1.0), FMI2_ERROR);
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    f.init(0.0, None);
+    assert_eq!(f.step(0.0, f64::NAN), FMI2_ERROR);
+}
+
+fn save(f: &Fmu) -> fmi2FMUstate {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, FMI2_OK);
+    s
+}
+
+fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
+    let mut n = 0usize;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut n) }, FMI2_OK);
+    let mut buf = vec![0u8; n];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) }, FMI2_OK);
+    buf
+}
+
+#[test]
+fn state_round_trip_is_bitwise_and_serializes_into_another_instance() {
+    let f = Fmu::new("state-a");
+    small_charge(&f);
+    f.init(0.0, None);
+    let h = 2e-6;
+    assert_eq!(f.step(0.0, h), FMI2_OK);
+    let s = save(&f);
+    assert_eq!(f.set_real(Var::ChargeEnergy, 1.5e8), FMI2_OK);
+    for k in 1..4 {
+        assert_eq!(f.step(k as f64 * h, h), FMI2_OK);
+    }
+    let a = f.outputs();
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, FMI2_OK);
+    assert_eq!(f.real(Var::ChargeEnergy), 1e8, "inputs are part of the state");
+    assert_eq!(f.set_real(Var::ChargeEnergy, 1.5e8), FMI2_OK);
+    for k in 1..4 {
+        assert_eq!(f.step(k as f64 * h, h), FMI2_OK);
+    }
+    assert_eq!(f.outputs(), a, "restore + same steps = same bits");
+    // Serialized into a second instance (which was never initialised).
+    let bytes = serialize(&f, s);
+    let g = Fmu::new("state-b");
+    let mut s2: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s2) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s2) }, FMI2_OK);
+    assert_eq!(g.fsm(), Fsm::StepComplete);
+    assert_eq!(g.set_real(Var::ChargeEnergy, 1.5e8), FMI2_OK);
+    for k in 1..4 {
+        assert_eq!(g.step(k as f64 * h, h), FMI2_OK);
+    }
+    assert_eq!(g.outputs(), a);
+    // A state of another instance is refused.
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s2) }, FMI2_ERROR);
+    assert!(f.last_error().contains("not a live state of this instance"));
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // Overwrite in place, free, double free refused.
+    let mut s3 = s;
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s3) }, FMI2_OK);
+    assert_eq!(s3, s);
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s3) }, FMI2_OK);
+    assert!(s3.is_null());
+    let mut stale = s;
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut stale) }, FMI2_ERROR);
+}
+
+#[test]
+fn corrupted_or_foreign_state_buffers_are_refused() {
+    let f = Fmu::new("corrupt");
+    small_charge(&f);
+    f.init(0.0, None);
+    assert_eq!(f.step(0.0, 1e-6), FMI2_OK);
+    let s = save(&f);
+    let good = serialize(&f, s);
+    let mut flips = vec![0, 9, 12, 20, good.len() / 2, good.len() - 1];
+    flips.dedup();
+    for i in flips {
+        let mut bad = good.clone();
+        bad[i] ^= 0x10;
+        let mut s2: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { fmi2DeSerializeFMUstate(f.c, bad.as_ptr() as *const fmi2Byte, bad.len(), &mut s2) }, FMI2_ERROR, "byte {i}");
+        assert!(s2.is_null());
+        assert!(f.last_error().contains("serialized FMU state refused"), "{}", f.last_error());
+        assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, FMI2_OK, "restoring a good state leaves the error state");
+    }
+    let short = &good[..good.len() - 3];
+    let mut s2: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(f.c, short.as_ptr() as *const fmi2Byte, short.len(), &mut s2) }, FMI2_ERROR);
+    // The wrong size for serialize.
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    let mut buf = vec![0u8; 10];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr() as *mut fmi2Byte, 10) }, FMI2_ERROR);
+}
+
+#[test]
+fn a_failed_step_is_discarded_and_the_master_can_roll_back() {
+    let f = Fmu::new("discard");
+    small_charge(&f);
+    f.init(0.0, None);
+    let h = 2e-6;
+    assert_eq!(f.step(0.0, h), FMI2_OK);
+    let before = f.outputs();
+    let s = save(&f);
+    // The right wall rushes into the gas: particles cross it, the step fails.
+    assert_eq!(f.set_real(Var::WallVelocity, -1e6), FMI2_OK);
+    assert_eq!(f.step(h, h), FMI2_DISCARD, "{:?}", f.messages());
+    assert!(f.messages().iter().any(|m| m.contains("discarded")));
+    assert_eq!(f.fsm(), Fsm::StepFailed);
+    assert_eq!(f.outputs(), before, "the instance is unchanged");
+    let mut last = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) }, FMI2_OK);
+    assert_eq!(last, h);
+    let mut term = 7;
+    assert_eq!(unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) }, FMI2_OK);
+    assert_eq!(term, FMI2_FALSE);
+    assert_eq!(f.step(h, h), FMI2_ERROR, "no DoStep in StepFailed");
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, FMI2_OK);
+    assert_eq!(f.fsm(), Fsm::StepComplete);
+    assert_eq!(f.step(h, h), FMI2_OK);
+}
+
+#[test]
+fn charge_energy_bookkeeping_is_exact() {
+    let f = Fmu::new("energy");
+    small_charge(&f);
+    assert_eq!(f.set_real(Var::ChargeEnergy, 0.0), FMI2_OK);
+    assert_eq!(f.setup(0.0, None), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    let e_gas = f.real(Var::TotalEnergy);
+    // 101325 Pa / 0.4 over 1 m of tube.
+    assert!((e_gas - 101325.0 / 0.4).abs() < 1e-6 * e_gas, "{e_gas}");
+    assert_eq!(f.set_real(Var::ChargeEnergy, 4e7), FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_OK);
+    let h = 2e-6;
+    let mut e = 4e7;
+    for k in 0..6 {
+        if k % 2 == 1 {
+            e += 2e7;
+            assert_eq!(f.set_real(Var::ChargeEnergy, e), FMI2_OK);
+        }
+        assert_eq!(f.step(k as f64 * h, h), FMI2_OK);
+        let total = f.real(Var::TotalEnergy);
+        let want = e_gas + e;
+        assert!(((total - want) / want).abs() < 1e-12, "k = {k}: {total} vs {want}");
+    }
+    assert_eq!(e, 1e8);
+    assert!(f.real(Var::Probe(0, ProbeField::PeakPressure)) > 1e6);
+}
+
+#[test]
+fn outputs_do_not_depend_on_the_thread_count() {
+    let run = |threads: i32| {
+        let f = Fmu::new("threads");
+        small_charge(&f);
+        assert_eq!(f.set_int(Var::Threads, threads), FMI2_OK);
+        f.init(0.0, None);
+        for k in 0..3 {
+            assert_eq!(f.step(k as f64 * 2e-6, 2e-6), FMI2_OK);
+        }
+        f.outputs()
+    };
+    let one = run(1);
+    assert_eq!(run(2), one);
+    assert_eq!(run(3), one);
+}
+
+fn sod_outputs(name: &str, particles: i32) -> Vec<u64> {
+    let f = Fmu::new(name);
+    sod(&f, particles);
+    f.init(0.0, Some(0.05));
+    for k in 0..5 {
+        assert_eq!(f.step(k as f64 * 0.01, 0.01), FMI2_OK);
+    }
+    f.outputs()
+}
+
+#[test]
+fn many_instances_on_many_threads_equal_sequential_runs() {
+    let seq: Vec<Vec<u64>> = (0..8).map(|i| sod_outputs(&format!("seq{i}"), 40 + 10 * i)).collect();
+    let par: Vec<Vec<u64>> = std::thread::scope(|s| {
+        let hs: Vec<_> = (0..8).map(|i| s.spawn(move || sod_outputs(&format!("par{i}"), 40 + 10 * i))).collect();
+        hs.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(par, seq);
+    // Instances interleaved on one thread do not influence each other.
+    let a = Fmu::new("a");
+    let b = Fmu::new("b");
+    sod(&a, 40);
+    sod(&b, 50);
+    a.init(0.0, Some(0.05));
+    b.init(0.0, Some(0.05));
+    for k in 0..5 {
+        assert_eq!(a.step(k as f64 * 0.01, 0.01), FMI2_OK);
+        assert_eq!(b.step(k as f64 * 0.01, 0.01), FMI2_OK);
+    }
+    assert_eq!(a.outputs(), seq[0]);
+    assert_eq!(b.outputs(), seq[1]);
+}
+
+#[test]
+fn freeing_joins_the_pool_threads() {
+    fn threads() -> usize {
+        std::fs::read_dir("/proc/self/task").map(|d| d.count()).unwrap_or(0)
+    }
+    // Other tests run in parallel threads; so count only our own named threads.
+    fn ours(tag: &str) -> usize {
+        std::fs::read_dir("/proc/self/task")
+            .map(|d| {
+                d.filter_map(|e| e.ok())
+                    .filter(|e| std::fs::read_to_string(e.path().join("comm")).map(|c| c.trim().contains(tag)).unwrap_or(false))
+                    .count()
+            })
+            .unwrap_or(0)
+    }
+    let _ = threads();
+    for _ in 0..3 {
+        let f = Fmu::new("joinme");
+        sod(&f, 40);
+        assert_eq!(f.set_int(Var::Threads, 4), FMI2_OK);
+        f.init(0.0, None);
+        assert_eq!(f.step(0.0, 0.01), FMI2_OK);
+        // Threads name themselves when they start: wait for all four.
+        let t0 = std::time::Instant::now();
+        while ours("sphblast-joinme") < 4 && t0.elapsed().as_secs() < 5 {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        assert_eq!(ours("sphblast-joinme"), 4);
+        drop(f);
+        assert_eq!(ours("sphblast-joinme"), 0);
+    }
+}
+
+#[test]
+fn initial_outputs_are_available_in_initialization_mode() {
+    let f = Fmu::new("init-outputs");
+    small_charge(&f);
+    assert_eq!(f.setup(0.0, None), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    let m = f.real(Var::TotalMass);
+    assert!((m - 1.225).abs() < 1e-12, "{m}");
+    assert_eq!(f.real(Var::Probe(0, ProbeField::ArrivalTime)), -1.0);
+    assert_eq!(f.int(Var::ParticleCount), 100);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_OK);
+    let x = f.real(Var::InterfacePosition);
+    assert!((x - 0.05).abs() < 1e-12, "{x}");
+}
