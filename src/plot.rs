@@ -160,7 +160,8 @@ pub fn plot_profiles(path: &Path, title: &str, series: &[Series]) -> Result<(), 
             return Err(err(path, format!("series '{}': every y vector must be as long as x ({})", s.label, s.x.len())));
         }
     }
-    let (x0, x1) = padded_range(series.iter().flat_map(|s| s.x.iter().copied()), 0.01).ok_or_else(|| err(path, "no finite data to plot"))?;
+    let (x0, x1) =
+        padded_range(series.iter().flat_map(|s| s.x.iter().copied()), 0.01).ok_or_else(|| err(path, "no finite data to plot"))?;
     register_font();
     let colors: Vec<RGBColor> = series.iter().enumerate().map(|(k, s)| rgb(s.color.unwrap_or(PALETTE[k % PALETTE.len()]))).collect();
     let root = BitMapBackend::new(path, PROFILE_SIZE).into_drawing_area();
@@ -191,7 +192,8 @@ fn draw_header(area: &DrawingArea<BitMapBackend<'_>, Shift>, title: &str, series
     area.draw_text(title, &title_style, ((w as i32 - tw as i32) / 2, 14))?;
     let style = (FONT, 20).into_font().color(&BLACK);
     let (gap, marker) = (36, 34);
-    let widths: Vec<i32> = series.iter().map(|s| area.estimate_text_size(&s.label, &style).map(|(w, _)| w as i32)).collect::<Result<_, _>>()?;
+    let widths: Vec<i32> =
+        series.iter().map(|s| area.estimate_text_size(&s.label, &style).map(|(w, _)| w as i32)).collect::<Result<_, _>>()?;
     let total: i32 = widths.iter().map(|w| w + marker).sum::<i32>() + gap * (series.len() as i32 - 1).max(0);
     let (mut x, y) = ((w as i32 - total) / 2, 70);
     for ((s, c), tw) in series.iter().zip(colors).zip(widths) {
@@ -215,8 +217,12 @@ fn draw_profile_panel(
     order: &[usize],
 ) -> DrawResult<()> {
     let name = PROFILE_VARIABLES[var];
-    let mut chart =
-        ChartBuilder::on(area).margin(14).caption(name, (FONT, 24)).x_label_area_size(48).y_label_area_size(86).build_cartesian_2d(x0..x1, y0..y1)?;
+    let mut chart = ChartBuilder::on(area)
+        .margin(14)
+        .caption(name, (FONT, 24))
+        .x_label_area_size(48)
+        .y_label_area_size(86)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
     let (xs, ys) = (x1 - x0, y1 - y0);
     chart
         .configure_mesh()
@@ -254,7 +260,13 @@ fn snap(v: f64, span: f64) -> f64 {
 /// `path`. Points with x ≤ 0 or y ≤ 0 (or not finite) are left out; the axes span the rest,
 /// widened to at least a factor 10 with some padding. For work-precision diagrams
 /// (x = wall time, y = L1 error) and convergence plots (x = N, y = L1 error).
-pub fn plot_loglog<S: AsRef<str>>(path: &Path, title: &str, xlabel: &str, ylabel: &str, series: &[(S, Vec<(f64, f64)>)]) -> Result<(), PlotError> {
+pub fn plot_loglog<S: AsRef<str>>(
+    path: &Path,
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: &[(S, Vec<(f64, f64)>)],
+) -> Result<(), PlotError> {
     check_path(path)?;
     let ok = |&(x, y): &(f64, f64)| x.is_finite() && y.is_finite() && x > 0.0 && y > 0.0;
     let clean: Vec<Vec<(f64, f64)>> = series.iter().map(|(_, pts)| pts.iter().copied().filter(ok).collect()).collect();
@@ -299,7 +311,10 @@ pub fn plot_loglog<S: AsRef<str>>(path: &Path, title: &str, xlabel: &str, ylabel
             let color = rgb(PALETTE[k % PALETTE.len()]);
             let line = color.stroke_width(2);
             let label = if pts.is_empty() { format!("{} (no data)", label.as_ref()) } else { label.as_ref().to_string() };
-            chart.draw_series(LineSeries::new(pts.iter().copied(), line))?.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], line));
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), line))?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], line));
             chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))?;
         }
         if !series.is_empty() {

@@ -97,9 +97,15 @@ impl SceneKind {
     pub fn description(self) -> &'static str {
         match self {
             SceneKind::Sod => "Sod shock tube (Toro test 1): (1, 0, 1) | (0.125, 0, 0.1), x0 = 0.5, t_end = 0.25; exact Riemann reference",
-            SceneKind::Sjogreen => "Sjogreen / 123 double rarefaction (Toro test 2): (1, -2, 0.4) | (1, 2, 0.4), x0 = 0.5, t_end = 0.15; exact",
-            SceneKind::BlastLeft => "blast, left half of Woodward-Colella (Toro test 3): (1, 0, 1000) | (1, 0, 0.01), x0 = 0.5, t_end = 0.012; exact",
-            SceneKind::BlastRight => "blast, right half of Woodward-Colella (Toro test 4): (1, 0, 0.01) | (1, 0, 100), x0 = 0.5, t_end = 0.035; exact",
+            SceneKind::Sjogreen => {
+                "Sjogreen / 123 double rarefaction (Toro test 2): (1, -2, 0.4) | (1, 2, 0.4), x0 = 0.5, t_end = 0.15; exact"
+            }
+            SceneKind::BlastLeft => {
+                "blast, left half of Woodward-Colella (Toro test 3): (1, 0, 1000) | (1, 0, 0.01), x0 = 0.5, t_end = 0.012; exact"
+            }
+            SceneKind::BlastRight => {
+                "blast, right half of Woodward-Colella (Toro test 4): (1, 0, 0.01) | (1, 0, 100), x0 = 0.5, t_end = 0.035; exact"
+            }
             SceneKind::Collision => {
                 "collision of two strong shocks (Toro test 5): (5.99924, 19.5975, 460.894) | (5.99242, -6.19633, 46.0950), x0 = 0.5, t_end = 0.035; exact"
             }
@@ -226,11 +232,7 @@ pub struct Scene {
 }
 
 fn check_gamma(gamma: f64) -> Result<()> {
-    if gamma.is_finite() && gamma > 1.0 && gamma <= 10.0 {
-        Ok(())
-    } else {
-        Err(SolverError::invalid("gamma", gamma, "1 < gamma <= 10"))
-    }
+    if gamma.is_finite() && gamma > 1.0 && gamma <= 10.0 { Ok(()) } else { Err(SolverError::invalid("gamma", gamma, "1 < gamma <= 10")) }
 }
 
 fn check_state(name: &str, s: [f64; 3]) -> Result<()> {
@@ -313,7 +315,11 @@ fn riemann_tube(kind: SceneKind, l: [f64; 3], r: [f64; 3], gamma: f64, x0: f64, 
     let n_buf_r = (buffer_r / dx_r).ceil() as usize;
     let total = n_act_l + n_act_r + n_buf_l + n_buf_r;
     if total > MAX_PARTICLES {
-        return Err(SolverError::invalid("particles", n, format!("a value giving at most {MAX_PARTICLES} particles (this scene would need {total})")));
+        return Err(SolverError::invalid(
+            "particles",
+            n,
+            format!("a value giving at most {MAX_PARTICLES} particles (this scene would need {total})"),
+        ));
     }
     // Two materials with the same EOS, so that the contact is tracked as an interface.
     let materials = vec![Material::ideal("left", gamma), Material::ideal("right", gamma)];
@@ -394,7 +400,11 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
     }
     let total = (c.tube_length / dx).round();
     if total > MAX_PARTICLES as f64 {
-        return Err(SolverError::invalid("particles", n, format!("a value giving at most {MAX_PARTICLES} particles in the tube (would be {total})")));
+        return Err(SolverError::invalid(
+            "particles",
+            n,
+            format!("a value giving at most {MAX_PARTICLES} particles in the tube (would be {total})"),
+        ));
     }
     let (n_charge, total) = (n_charge as usize, total as usize);
     // Equal spacing; the charge is exactly n_charge particles, the rest ambient.
@@ -422,4 +432,3 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
         ambient_pressure: c.ambient_pressure,
     })
 }
-

@@ -166,7 +166,11 @@ impl Simulation {
                 return Err(SolverError::invalid(format!("particle {i} density"), rho, "> 0"));
             }
             if particles.material[i] as usize >= materials.len() {
-                return Err(SolverError::invalid(format!("particle {i} material"), particles.material[i], format!("< {}", materials.len())));
+                return Err(SolverError::invalid(
+                    format!("particle {i} material"),
+                    particles.material[i],
+                    format!("< {}", materials.len()),
+                ));
             }
         }
         particles.sort_by_position();
@@ -435,7 +439,8 @@ impl Simulation {
         let heat = self.heating.map(|h| (h.material, h.power));
         let heat_per_mass = match heat {
             Some((mat, power)) => {
-                let mass: f64 = (0..parts.len()).filter(|&i| parts.material[i] == mat && parts.role[i] == Role::Active).map(|i| parts.m[i]).sum();
+                let mass: f64 =
+                    (0..parts.len()).filter(|&i| parts.material[i] == mat && parts.role[i] == Role::Active).map(|i| parts.m[i]).sum();
                 Some((mat, dt * power / mass))
             }
             None => None,

@@ -37,7 +37,14 @@ fn l1_density_bounded_at_400_and_converging() {
     for (kind, solver, measured) in MEASURED_400 {
         let errs: Vec<f64> = [100, 200, 400, 800].iter().map(|&n| run(kind, solver, Mode::Corrected, n).0.rho).collect();
         eprintln!("{} {}: L1(rho) at 100..800 = {errs:.4?}", kind.name(), solver.name());
-        assert!(errs[2] <= 1.25 * measured, "{} {}: L1(rho) at N=400 is {} > bound {}", kind.name(), solver.name(), errs[2], 1.25 * measured);
+        assert!(
+            errs[2] <= 1.25 * measured,
+            "{} {}: L1(rho) at N=400 is {} > bound {}",
+            kind.name(),
+            solver.name(),
+            errs[2],
+            1.25 * measured
+        );
         for w in errs.windows(2) {
             assert!(w[1] < w[0], "{} {}: L1(rho) does not fall under refinement: {errs:?}", kind.name(), solver.name());
         }

@@ -60,7 +60,8 @@ fn json(path: &PathBuf) -> serde_json::Value {
 fn scenes_lists_every_scene_with_its_description() {
     let out = stdout(&ok(&["scenes"]));
     for k in SceneKind::ALL {
-        let line = out.lines().find(|l| l.split_whitespace().next() == Some(k.name())).unwrap_or_else(|| panic!("{} missing:\n{out}", k.name()));
+        let line =
+            out.lines().find(|l| l.split_whitespace().next() == Some(k.name())).unwrap_or_else(|| panic!("{} missing:\n{out}", k.name()));
         assert!(line.contains(k.description()), "{line}");
     }
     let md = stdout(&ok(&["scenes", "--markdown"]));
@@ -71,7 +72,19 @@ fn scenes_lists_every_scene_with_its_description() {
 fn run_writes_csv_and_json_summary() {
     let d = scratch("run");
     let (csv, js) = (d.join("sod.csv"), d.join("sod.json"));
-    let o = ok(&["run", "--scene", "sod", "--solver", "llf", "--particles", "100", "--out", csv.to_str().unwrap(), "--summary-json", js.to_str().unwrap()]);
+    let o = ok(&[
+        "run",
+        "--scene",
+        "sod",
+        "--solver",
+        "llf",
+        "--particles",
+        "100",
+        "--out",
+        csv.to_str().unwrap(),
+        "--summary-json",
+        js.to_str().unwrap(),
+    ]);
     let text = stdout(&o);
     for word in ["sod", "llf", "corrected", "steps", "L1", "drift", "clipped pairs"] {
         assert!(text.contains(word), "summary lacks {word}:\n{text}");
@@ -120,7 +133,8 @@ fn run_writes_csv_and_json_summary() {
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some(HEADER));
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap_or_else(|_| panic!("cell '{c}' in {l}"))).collect()).collect();
+    let rows: Vec<Vec<f64>> =
+        lines.map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap_or_else(|_| panic!("cell '{c}' in {l}"))).collect()).collect();
     assert_eq!(rows.len() as u64, s["particle_count"].as_u64().unwrap());
     for r in &rows {
         assert_eq!(r.len(), 12);
@@ -270,7 +284,8 @@ fn one_and_two_threads_give_the_same_csv() {
 fn table_writes_markdown_rows() {
     let d = scratch("table");
     let md = d.join("t.md");
-    let o = ok(&["table", "--particles", "50", "--scene", "sod", "--solver", "llf,hll", "--mode", "corrected", "--out", md.to_str().unwrap()]);
+    let o =
+        ok(&["table", "--particles", "50", "--scene", "sod", "--solver", "llf,hll", "--mode", "corrected", "--out", md.to_str().unwrap()]);
     let text = std::fs::read_to_string(&md).unwrap();
     assert_eq!(text, stdout(&o));
     assert!(text.contains("UTC") && text.contains("logical CPU"), "{text}");

@@ -27,7 +27,12 @@ fn random_cloud(seed: u64, n: usize) -> Setup {
         let mat = if k < n / 2 { 0 } else { 1 };
         p.push(SVector::from([x]), SVector::from([u]), m, rho, eps, mat, Role::Active);
     }
-    Setup { particles: p, materials: vec![Material::ideal("a", 1.4), Material::ideal("b", 5.0 / 3.0)], boundaries: Boundaries::free(), time: 0.0 }
+    Setup {
+        particles: p,
+        materials: vec![Material::ideal("a", 1.4), Material::ideal("b", 5.0 / 3.0)],
+        boundaries: Boundaries::free(),
+        time: 0.0,
+    }
 }
 
 #[test]

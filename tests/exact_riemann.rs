@@ -63,12 +63,7 @@ fn toro_cases() -> Vec<ToroCase> {
             name: "Toro 1 (Sod)",
             l: gs(1.0, 0.0, 1.0),
             r: gs(0.125, 0.0, 0.1),
-            hp: [
-                0.303_130_178_050_646_82,
-                0.927_452_620_048_949_95,
-                0.426_319_428_178_495_19,
-                0.265_573_711_705_307_06,
-            ],
+            hp: [0.303_130_178_050_646_82, 0.927_452_620_048_949_95, 0.426_319_428_178_495_19, 0.265_573_711_705_307_06],
             table: [0.30313, 0.92745, 0.42632, 0.26557],
             units: [0.5; 4],
             ulp: [1e-5; 4],
@@ -77,12 +72,7 @@ fn toro_cases() -> Vec<ToroCase> {
             name: "Toro 2 (123)",
             l: gs(1.0, -2.0, 0.4),
             r: gs(1.0, 2.0, 0.4),
-            hp: [
-                0.001_893_873_420_054_763,
-                0.0,
-                0.021_852_118_206_812_831,
-                0.021_852_118_206_812_831,
-            ],
+            hp: [0.001_893_873_420_054_763, 0.0, 0.021_852_118_206_812_831, 0.021_852_118_206_812_831],
             // METHOD.md §2 gives ρ*L = ρ*R = 0.02185.
             table: [0.00189, 0.0, 0.02185, 0.02185],
             units: [0.5; 4],
@@ -92,12 +82,7 @@ fn toro_cases() -> Vec<ToroCase> {
             name: "Toro 3 (left blast)",
             l: gs(1.0, 0.0, 1000.0),
             r: gs(1.0, 0.0, 0.01),
-            hp: [
-                460.893_787_491_383_54,
-                19.597_451_388_723_052,
-                0.575_062_298_476_555_49,
-                5.999_240_704_796_234,
-            ],
+            hp: [460.893_787_491_383_54, 19.597_451_388_723_052, 0.575_062_298_476_555_49, 5.999_240_704_796_234],
             table: [460.894, 19.5975, 0.57506, 5.99924],
             units: [0.5; 4],
             ulp: [1e-3, 1e-4, 1e-5, 1e-5],
@@ -106,12 +91,7 @@ fn toro_cases() -> Vec<ToroCase> {
             name: "Toro 4 (right blast)",
             l: gs(1.0, 0.0, 0.01),
             r: gs(1.0, 0.0, 100.0),
-            hp: [
-                46.095_044_248_867_966,
-                -6.196_328_249_787_036,
-                5.992_416_863_515_225,
-                0.575_112_789_782_412_3,
-            ],
+            hp: [46.095_044_248_867_966, -6.196_328_249_787_036, 5.992_416_863_515_225, 0.575_112_789_782_412_3],
             table: [46.0950, -6.19633, 5.99242, 0.57511],
             units: [0.5; 4],
             ulp: [1e-4, 1e-5, 1e-5, 1e-5],
@@ -120,12 +100,7 @@ fn toro_cases() -> Vec<ToroCase> {
             name: "Toro 5 (shock collision)",
             l: gs(5.99924, 19.5975, 460.894),
             r: gs(5.99242, -6.19633, 46.0950),
-            hp: [
-                1691.646_955_399_126,
-                8.689_774_411_632_38,
-                14.282_349_951_978_402,
-                31.042_601_641_619_876,
-            ],
+            hp: [1691.646_955_399_126, 8.689_774_411_632_38, 14.282_349_951_978_402, 31.042_601_641_619_876],
             // Toro prints p* = 1691.64 and u* = 8.68975; the converged root (confirmed by the
             // independent 50-digit bisection) is 1691.6470 and 8.689774, i.e. Toro's entries
             // are 0.7 and 2.4 units of their last digit off (his 1e-6 Newton tolerance and
@@ -149,8 +124,7 @@ fn toro_star_states() {
         // relative error of p* (|f|/(p f')), f' by central difference.
         let f = toro_f(&case.l, &case.r, s.p);
         let h = 1e-6 * s.p;
-        let fd =
-            (toro_f(&case.l, &case.r, s.p + h) - toro_f(&case.l, &case.r, s.p - h)) / (2.0 * h);
+        let fd = (toro_f(&case.l, &case.r, s.p + h) - toro_f(&case.l, &case.r, s.p - h)) / (2.0 * h);
         let vs = vscale(&case.l, &case.r);
         println!(
             "{}: p*={:.17e} u*={:.17e} rho*=({:.17e}, {:.17e}) iters={} |f|/vscale={:.2e} |f/(p f')|={:.2e}",
@@ -164,12 +138,7 @@ fn toro_star_states() {
             (f / (s.p * fd)).abs()
         );
         assert!(f.abs() <= 1e-12 * vs, "{}: f(p*) = {f:e}", case.name);
-        assert!(
-            (f / (s.p * fd)).abs() <= 1e-12,
-            "{}: implied rel. error {:e}",
-            case.name,
-            f / (s.p * fd)
-        );
+        assert!((f / (s.p * fd)).abs() <= 1e-12, "{}: implied rel. error {:e}", case.name, f / (s.p * fd));
         // Against the 50-digit values: 1e-12 relative (u* of the symmetric 123 problem exactly 0).
         for k in 0..4 {
             if case.hp[k] == 0.0 {
@@ -186,14 +155,7 @@ fn toro_star_states() {
             }
             // Against Toro's table to its printed precision.
             let d = (got[k] - case.table[k]).abs();
-            assert!(
-                d <= case.units[k] * case.ulp[k],
-                "{} entry {k}: {} vs table {} (diff {:e})",
-                case.name,
-                got[k],
-                case.table[k],
-                d
-            );
+            assert!(d <= case.units[k] * case.ulp[k], "{} entry {k}: {} vs table {} (diff {:e})", case.name, got[k], case.table[k], d);
         }
         // The library's own residual agrees.
         assert!(exact::residual(&case.l, &case.r, s.p).abs() <= 1e-12 * vs);
@@ -210,29 +172,13 @@ fn toro_tolerance_1e6_needs_few_iterations_and_pair_flux_matches() {
     for case in toro_cases() {
         let s6 = star_state(&case.l, &case.r, 1e-6);
         let s12 = star_state(&case.l, &case.r, 1e-12);
-        assert!(
-            s6.iterations <= s12.iterations && s12.iterations <= 8,
-            "{}: {} / {}",
-            case.name,
-            s6.iterations,
-            s12.iterations
-        );
+        assert!(s6.iterations <= s12.iterations && s12.iterations <= 8, "{}: {} / {}", case.name, s6.iterations, s12.iterations);
         assert!(rel(s6.p, s12.p) < 1e-6, "{}", case.name);
         let sl = SideState::ideal(case.l.rho, case.l.u, case.l.p, case.l.gamma);
         let sr = SideState::ideal(case.r.rho, case.r.u, case.r.p, case.r.gamma);
         let fl = flux(&sl, &sr);
-        assert!(
-            rel(fl.p, s12.p) < 1e-10,
-            "{}: {} vs {}",
-            case.name,
-            fl.p,
-            s12.p
-        );
-        assert!(
-            (fl.u_v - s12.u).abs() < 1e-10 * vscale(&case.l, &case.r),
-            "{}",
-            case.name
-        );
+        assert!(rel(fl.p, s12.p) < 1e-10, "{}: {} vs {}", case.name, fl.p, s12.p);
+        assert!((fl.u_v - s12.u).abs() < 1e-10 * vscale(&case.l, &case.r), "{}", case.name);
         assert_eq!(fl.pu, fl.p * fl.u_v);
     }
 }
@@ -262,16 +208,9 @@ fn sod_wave_speeds() {
     // values 23.5175369669032359, 0.789593919264435182, 12.2507781230843397).
     let t3 = ExactRiemann::new(gs(1.0, 0.0, 1000.0), gs(1.0, 0.0, 0.01), 0.5);
     assert!(rel(t3.extreme_wave_speeds().1, 23.517_536_966_903_236) < 1e-12);
-    let t5 = ExactRiemann::new(
-        gs(5.99924, 19.5975, 460.894),
-        gs(5.99242, -6.19633, 46.0950),
-        0.5,
-    );
+    let t5 = ExactRiemann::new(gs(5.99924, 19.5975, 460.894), gs(5.99242, -6.19633, 46.0950), 0.5);
     let (a, b) = t5.extreme_wave_speeds();
-    assert!(
-        rel(a, 0.789_593_919_264_435_2) < 1e-11 && rel(b, 12.250_778_123_084_34) < 1e-12,
-        "{a} {b}"
-    );
+    assert!(rel(a, 0.789_593_919_264_435_2) < 1e-11 && rel(b, 12.250_778_123_084_34) < 1e-12, "{a} {b}");
 }
 
 #[test]
@@ -305,10 +244,7 @@ fn vacuum_generated_123_with_u4() {
     assert!(rel(w.eps, 1.0) < 1e-15);
     // The pair-loop flux: p* = 0, u* = 0, pu = 0.
     use sphblast::riemann::{SideState, exact::flux};
-    let f = flux(
-        &SideState::ideal(1.0, -4.0, 0.4, 1.4),
-        &SideState::ideal(1.0, 4.0, 0.4, 1.4),
-    );
+    let f = flux(&SideState::ideal(1.0, -4.0, 0.4, 1.4), &SideState::ideal(1.0, 4.0, 0.4, 1.4));
     assert_eq!((f.p, f.u_v, f.pu), (0.0, 0.0, 0.0));
 }
 
@@ -347,10 +283,7 @@ fn one_side_vacuum() {
     let t = 0.2;
     let x = 0.9 * a * t;
     let p = e.sample(x, t);
-    assert!(
-        p.rho > 0.0 && p.rho < 1e-4 && p.u > 0.9 * a - 1e-12 && p.u < a,
-        "{p:?}"
-    );
+    assert!(p.rho > 0.0 && p.rho < 1e-4 && p.u > 0.9 * a - 1e-12 && p.u < a, "{p:?}");
     let v = e.sample(1.01 * a * t, t);
     assert_eq!((v.rho, v.p, v.eps), (0.0, 0.0, 0.0));
     assert!((v.u - 1.01 * a).abs() < 1e-14, "{v:?}");
@@ -367,10 +300,7 @@ fn one_side_vacuum() {
     assert!(s2.vacuum && s2.p == 0.0 && s2.u == 0.0);
     // The pair loop with a vacuum neighbour: p* = 0, u* = escape front, finite dissipation.
     use sphblast::riemann::{SideState, exact::flux};
-    let f = flux(
-        &SideState::ideal(1.0, 0.0, 1.0, 1.4),
-        &SideState::ideal(0.0, 0.0, 0.0, 1.4),
-    );
+    let f = flux(&SideState::ideal(1.0, 0.0, 1.0, 1.4), &SideState::ideal(0.0, 0.0, 0.0, 1.4));
     assert_eq!((f.p, f.u_v, f.pu), (0.0, a, 0.0));
     assert_eq!(f.dissipation, 0.5 * 1.4_f64.sqrt());
 }
@@ -457,8 +387,7 @@ fn conservation_defect(e: &ExactRiemann, t: f64) -> f64 {
     for k in 0..3 {
         let init = ul[k] * (e.x0 - xa) + ur[k] * (xb - e.x0);
         let expect = init - t * (fr[k] - fl[k]);
-        let scale =
-            ul[k].abs() * (e.x0 - xa) + ur[k].abs() * (xb - e.x0) + t * (fr[k].abs() + fl[k].abs());
+        let scale = ul[k].abs() * (e.x0 - xa) + ur[k].abs() * (xb - e.x0) + t * (fr[k].abs() + fl[k].abs());
         worst = worst.max((got[k] - expect).abs() / scale);
     }
     worst
@@ -471,48 +400,13 @@ fn sampled_solutions_conserve_mass_momentum_energy() {
         ("123", gs(1.0, -2.0, 0.4), gs(1.0, 2.0, 0.4), 0.15),
         ("Toro 3", gs(1.0, 0.0, 1000.0), gs(1.0, 0.0, 0.01), 0.012),
         ("Toro 4", gs(1.0, 0.0, 0.01), gs(1.0, 0.0, 100.0), 0.035),
-        (
-            "Toro 5",
-            gs(5.99924, 19.5975, 460.894),
-            gs(5.99242, -6.19633, 46.0950),
-            0.035,
-        ),
-        (
-            "vacuum generated",
-            gs(1.0, -4.0, 0.4),
-            gs(1.0, 4.0, 0.4),
-            0.1,
-        ),
-        (
-            "right vacuum",
-            gs(1.0, 0.3, 1.0),
-            GasSide::new(0.0, 0.0, 0.0, 1.4),
-            0.2,
-        ),
-        (
-            "left vacuum",
-            GasSide::new(0.0, 0.0, 0.0, 1.4),
-            gs(1.0, -0.3, 1.0),
-            0.2,
-        ),
-        (
-            "Sod, gamma 1.4 | 1.67",
-            gs(1.0, 0.0, 1.0),
-            GasSide::new(0.125, 0.0, 0.1, 1.67),
-            0.25,
-        ),
-        (
-            "gamma 1.67 | 1.2, moving",
-            GasSide::new(2.0, 0.7, 3.0, 1.67),
-            GasSide::new(0.5, -0.4, 0.2, 1.2),
-            0.3,
-        ),
-        (
-            "gamma 3 | 1.1 rarefactions",
-            GasSide::new(1.0, -0.5, 1.0, 3.0),
-            GasSide::new(0.2, 0.8, 0.5, 1.1),
-            0.3,
-        ),
+        ("Toro 5", gs(5.99924, 19.5975, 460.894), gs(5.99242, -6.19633, 46.0950), 0.035),
+        ("vacuum generated", gs(1.0, -4.0, 0.4), gs(1.0, 4.0, 0.4), 0.1),
+        ("right vacuum", gs(1.0, 0.3, 1.0), GasSide::new(0.0, 0.0, 0.0, 1.4), 0.2),
+        ("left vacuum", GasSide::new(0.0, 0.0, 0.0, 1.4), gs(1.0, -0.3, 1.0), 0.2),
+        ("Sod, gamma 1.4 | 1.67", gs(1.0, 0.0, 1.0), GasSide::new(0.125, 0.0, 0.1, 1.67), 0.25),
+        ("gamma 1.67 | 1.2, moving", GasSide::new(2.0, 0.7, 3.0, 1.67), GasSide::new(0.5, -0.4, 0.2, 1.2), 0.3),
+        ("gamma 3 | 1.1 rarefactions", GasSide::new(1.0, -0.5, 1.0, 3.0), GasSide::new(0.2, 0.8, 0.5, 1.1), 0.3),
     ];
     for (name, l, r, t) in cases {
         let e = ExactRiemann::new(l, r, 0.3);
@@ -550,26 +444,10 @@ fn rankine_hugoniot_at_sampled_shocks() {
         ("Sod", gs(1.0, 0.0, 1.0), gs(0.125, 0.0, 0.1)),
         ("Toro 3", gs(1.0, 0.0, 1000.0), gs(1.0, 0.0, 0.01)),
         ("Toro 4", gs(1.0, 0.0, 0.01), gs(1.0, 0.0, 100.0)),
-        (
-            "Toro 5",
-            gs(5.99924, 19.5975, 460.894),
-            gs(5.99242, -6.19633, 46.0950),
-        ),
-        (
-            "gamma 1.4 | 1.67",
-            gs(1.0, 0.0, 1.0),
-            GasSide::new(0.125, 0.0, 0.1, 1.67),
-        ),
-        (
-            "gamma 1.67 | 1.2 collision",
-            GasSide::new(1.0, 1.0, 1.0, 1.67),
-            GasSide::new(0.3, -2.0, 0.05, 1.2),
-        ),
-        (
-            "cold gas hit",
-            GasSide::new(1.0, 2.0, 0.0, 1.4),
-            GasSide::new(1.0, -2.0, 0.0, 5.0 / 3.0),
-        ),
+        ("Toro 5", gs(5.99924, 19.5975, 460.894), gs(5.99242, -6.19633, 46.0950)),
+        ("gamma 1.4 | 1.67", gs(1.0, 0.0, 1.0), GasSide::new(0.125, 0.0, 0.1, 1.67)),
+        ("gamma 1.67 | 1.2 collision", GasSide::new(1.0, 1.0, 1.0, 1.67), GasSide::new(0.3, -2.0, 0.05, 1.2)),
+        ("cold gas hit", GasSide::new(1.0, 2.0, 0.0, 1.4), GasSide::new(1.0, -2.0, 0.0, 5.0 / 3.0)),
     ];
     let mut shocks = 0;
     for (name, l, r) in cases {
@@ -580,10 +458,7 @@ fn rankine_hugoniot_at_sampled_shocks() {
                 let eps = 1e-7 * (1.0 + speed.abs());
                 let a = e.sample(speed - eps, 1.0);
                 let b = e.sample(speed + eps, 1.0);
-                assert!(
-                    (a.rho - b.rho).abs() > 1e-3 * a.rho.max(b.rho),
-                    "{name}: no jump sampled"
-                );
+                assert!((a.rho - b.rho).abs() > 1e-3 * a.rho.max(b.rho), "{name}: no jump sampled");
                 let d = rankine_hugoniot_defect(&a, &b, speed);
                 println!("{name}: shock at {speed:.6}: RH defect {d:.2e}");
                 assert!(d < 1e-13, "{name}: {d:e}");
@@ -603,21 +478,9 @@ fn contact_and_fan_tail_continuity() {
         ("123", gs(1.0, -2.0, 0.4), gs(1.0, 2.0, 0.4)),
         ("Toro 3", gs(1.0, 0.0, 1000.0), gs(1.0, 0.0, 0.01)),
         ("Toro 4", gs(1.0, 0.0, 0.01), gs(1.0, 0.0, 100.0)),
-        (
-            "Toro 5",
-            gs(5.99924, 19.5975, 460.894),
-            gs(5.99242, -6.19633, 46.0950),
-        ),
-        (
-            "gamma 1.4 | 1.67",
-            gs(1.0, 0.0, 1.0),
-            GasSide::new(0.125, 0.0, 0.1, 1.67),
-        ),
-        (
-            "gamma 3 | 1.1",
-            GasSide::new(1.0, -0.5, 1.0, 3.0),
-            GasSide::new(0.2, 0.8, 0.5, 1.1),
-        ),
+        ("Toro 5", gs(5.99924, 19.5975, 460.894), gs(5.99242, -6.19633, 46.0950)),
+        ("gamma 1.4 | 1.67", gs(1.0, 0.0, 1.0), GasSide::new(0.125, 0.0, 0.1, 1.67)),
+        ("gamma 3 | 1.1", GasSide::new(1.0, -0.5, 1.0, 3.0), GasSide::new(0.2, 0.8, 0.5, 1.1)),
     ];
     for (name, l, r) in cases {
         let e = ExactRiemann::new(l, r, 0.0);
@@ -627,46 +490,26 @@ fn contact_and_fan_tail_continuity() {
         let a = e.sample(u - d, 1.0);
         let b = e.sample(u + d, 1.0);
         // p and u continuous across the contact; ρ and ε jump to the two star densities.
-        assert!(
-            rel(a.p, b.p) < 1e-15 && (a.u - b.u).abs() < 1e-15 * (1.0 + u.abs()),
-            "{name}"
-        );
-        assert_eq!(
-            (a.rho, b.rho),
-            (sol.rho_star_left, sol.rho_star_right),
-            "{name}"
-        );
+        assert!(rel(a.p, b.p) < 1e-15 && (a.u - b.u).abs() < 1e-15 * (1.0 + u.abs()), "{name}");
+        assert_eq!((a.rho, b.rho), (sol.rho_star_left, sol.rho_star_right), "{name}");
         assert!(rel(a.eps, a.p / ((l.gamma - 1.0) * a.rho)) < 1e-15);
         assert!(rel(b.eps, b.p / ((r.gamma - 1.0) * b.rho)) < 1e-15);
         // Fan tails: the fan state at its tail equals the star state (checks the fan
         // formulas against the rarefaction star density ρ_K (p*/p_K)^(1/γ_K)).
-        for (wave, star_rho, side) in [
-            (sol.left_wave, sol.rho_star_left, -1.0),
-            (sol.right_wave, sol.rho_star_right, 1.0),
-        ] {
+        for (wave, star_rho, side) in [(sol.left_wave, sol.rho_star_left, -1.0), (sol.right_wave, sol.rho_star_right, 1.0)] {
             if let Wave::Rarefaction { head, tail } = wave {
                 // side = −1 (left fan: head < s < tail), +1 (right fan: tail < s < head).
                 let inside = e.sample(tail + side * 1e-12 * (1.0 + tail.abs()), 1.0);
                 let star = e.sample(tail - side * 1e-9 * (1.0 + tail.abs()), 1.0);
                 assert_eq!(star.rho, star_rho);
-                for (x, y) in [
-                    (inside.rho, star.rho),
-                    (inside.p, star.p),
-                    (inside.eps, star.eps),
-                ] {
+                for (x, y) in [(inside.rho, star.rho), (inside.p, star.p), (inside.eps, star.eps)] {
                     assert!(rel(x, y) < 1e-10, "{name}: fan tail {x} vs star {y}");
                 }
-                assert!(
-                    (inside.u - star.u).abs() < 1e-10 * (1.0 + u.abs()),
-                    "{name}"
-                );
+                assert!((inside.u - star.u).abs() < 1e-10 * (1.0 + u.abs()), "{name}");
                 // And at the head the fan equals the undisturbed state.
                 let h = e.sample(head - side * 1e-12 * (1.0 + head.abs()), 1.0);
                 let w = if side < 0.0 { l } else { r };
-                assert!(
-                    rel(h.rho, w.rho) < 1e-10 && rel(h.p, w.p) < 1e-10,
-                    "{name}: fan head"
-                );
+                assert!(rel(h.rho, w.rho) < 1e-10 && rel(h.p, w.p) < 1e-10, "{name}: fan head");
             }
         }
     }
@@ -698,18 +541,8 @@ fn different_gamma_per_side() {
     for _ in 0..2000 {
         let gl = 1.05 + 2.0 * next();
         let gr = 1.05 + 2.0 * next();
-        let l = GasSide::new(
-            10f64.powf(4.0 * next() - 2.0),
-            4.0 * next() - 2.0,
-            10f64.powf(6.0 * next() - 3.0),
-            gl,
-        );
-        let r = GasSide::new(
-            10f64.powf(4.0 * next() - 2.0),
-            4.0 * next() - 2.0,
-            10f64.powf(6.0 * next() - 3.0),
-            gr,
-        );
+        let l = GasSide::new(10f64.powf(4.0 * next() - 2.0), 4.0 * next() - 2.0, 10f64.powf(6.0 * next() - 3.0), gl);
+        let r = GasSide::new(10f64.powf(4.0 * next() - 2.0), 4.0 * next() - 2.0, 10f64.powf(6.0 * next() - 3.0), gr);
         let s = star_state(&l, &r, 1e-12);
         let m = star_state(&r.mirrored(), &l.mirrored(), 1e-12);
         assert_eq!(s.p.to_bits(), m.p.to_bits());
@@ -722,10 +555,7 @@ fn different_gamma_per_side() {
         let fd = (toro_f(&l, &r, s.p + h) - toro_f(&l, &r, s.p - h)) / (2.0 * h);
         // Implied relative error of p*, limited by the rounding of f itself.
         let round = 4.0 * f64::EPSILON * vscale(&l, &r) / (s.p * fd);
-        assert!(
-            (f / (s.p * fd)).abs() <= 1e-12 + round,
-            "{l:?} {r:?}: {s:?} f={f:e}"
-        );
+        assert!((f / (s.p * fd)).abs() <= 1e-12 + round, "{l:?} {r:?}: {s:?} f={f:e}");
         checked += 1;
     }
     assert!(checked > 1000, "{checked}");

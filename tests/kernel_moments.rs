@@ -24,7 +24,7 @@ fn lattice_moments() {
             }
             // The lattice sums of these kernels are exact to a few 1e-3 for eta >= 1.2
             // (measured: worst 2.4e-3, cubic spline at eta = 1.2).
-            
+
             assert!(m1.abs() < 1e-12, "{k:?} eta {eta}: first moment {m1}");
             assert!(g0.abs() < 1e-12, "{k:?} eta {eta}: sum grad W = {g0}");
             eprintln!("{k:?} eta {eta}: m0 - 1 = {:.2e}, g1 - 1 = {:.2e}", m0 - 1.0, g1 - 1.0);

@@ -33,10 +33,7 @@ fn random_pair(rng: &mut ChaCha8Rng, same_gamma: bool) -> (SideState, SideState)
     let scale = c * 10f64.powf(rng.random_range(-3.0..1.5));
     let ul = rng.random_range(-1.0..1.0) * scale;
     let ur = rng.random_range(-1.0..1.0) * scale;
-    (
-        SideState::ideal(rl, ul, pl, gl),
-        SideState::ideal(rr, ur, pr, gr),
-    )
+    (SideState::ideal(rl, ul, pl, gl), SideState::ideal(rr, ur, pr, gr))
 }
 
 fn mirror(s: &SideState) -> SideState {
@@ -58,20 +55,13 @@ fn consistency_equal_states() {
             let u = rng.random_range(-3.0..3.0) * c;
             let s = SideState::ideal(rho, u, p, gamma);
             let f = kind.flux(&s, &s);
-            let e = [
-                (f.p - p) / p,
-                (f.u_v - u) / u.abs().max(c),
-                (f.pu - p * u) / (p * u.abs().max(c)),
-            ];
+            let e = [(f.p - p) / p, (f.u_v - u) / u.abs().max(c), (f.pu - p * u) / (p * u.abs().max(c))];
             for x in e {
                 assert!(x.abs() <= 1e-12, "{}: {s:?} -> {f:?}", kind.name());
                 worst = worst.max(x.abs());
             }
         }
-        println!(
-            "{}: worst relative consistency error {worst:.2e}",
-            kind.name()
-        );
+        println!("{}: worst relative consistency error {worst:.2e}", kind.name());
     }
 }
 
@@ -83,30 +73,10 @@ fn exact_mirror_symmetry_bitwise() {
             let (l, r) = random_pair(&mut rng, i % 2 == 0);
             let f = kind.flux(&l, &r);
             let m = kind.flux(&mirror(&r), &mirror(&l));
-            assert_eq!(
-                f.p.to_bits(),
-                m.p.to_bits(),
-                "{}: p* {l:?} {r:?}: {f:?} vs {m:?}",
-                kind.name()
-            );
-            assert_eq!(
-                f.u_v.to_bits(),
-                (-m.u_v).to_bits(),
-                "{}: u* {l:?} {r:?}: {f:?} vs {m:?}",
-                kind.name()
-            );
-            assert_eq!(
-                f.pu.to_bits(),
-                (-m.pu).to_bits(),
-                "{}: pu {l:?} {r:?}: {f:?} vs {m:?}",
-                kind.name()
-            );
-            assert_eq!(
-                f.dissipation.to_bits(),
-                m.dissipation.to_bits(),
-                "{}: dissipation",
-                kind.name()
-            );
+            assert_eq!(f.p.to_bits(), m.p.to_bits(), "{}: p* {l:?} {r:?}: {f:?} vs {m:?}", kind.name());
+            assert_eq!(f.u_v.to_bits(), (-m.u_v).to_bits(), "{}: u* {l:?} {r:?}: {f:?} vs {m:?}", kind.name());
+            assert_eq!(f.pu.to_bits(), (-m.pu).to_bits(), "{}: pu {l:?} {r:?}: {f:?} vs {m:?}", kind.name());
+            assert_eq!(f.dissipation.to_bits(), m.dissipation.to_bits(), "{}: dissipation", kind.name());
         }
     }
     // The same for the reference-tolerance star state (different γ on each side).
@@ -136,29 +106,19 @@ fn positivity_and_finiteness() {
         for (k, kind) in RiemannSolverKind::ALL.into_iter().enumerate() {
             let f = kind.flux(&l, &r);
             assert!(
-                f.p.is_finite()
-                    && f.u_v.is_finite()
-                    && f.pu.is_finite()
-                    && f.dissipation.is_finite(),
+                f.p.is_finite() && f.u_v.is_finite() && f.pu.is_finite() && f.dissipation.is_finite(),
                 "{}: {l:?} {r:?} -> {f:?}",
                 kind.name()
             );
             if f.p < 0.0 {
                 negative[k] += 1;
                 // Negative interface pressure (clipped by the scheme) only in expansions.
-                assert!(
-                    du > 0.0,
-                    "{}: p* < 0 with u_R − u_L = {du}: {l:?} {r:?}",
-                    kind.name()
-                );
+                assert!(du > 0.0, "{}: p* < 0 with u_R − u_L = {du}: {l:?} {r:?}", kind.name());
             }
             if kind == RiemannSolverKind::Exact {
                 assert!(f.p >= 0.0, "exact: {l:?} {r:?} -> {f:?}");
                 let s = star_state(&gas(&l), &gas(&r), 1e-12);
-                assert!(
-                    s.iterations < sphblast::riemann::exact::MAX_ITERATIONS,
-                    "{l:?} {r:?}: {s:?}"
-                );
+                assert!(s.iterations < sphblast::riemann::exact::MAX_ITERATIONS, "{l:?} {r:?}: {s:?}");
                 max_iter = max_iter.max(s.iterations);
                 total_iter += u64::from(s.iterations);
                 if s.vacuum {
@@ -205,19 +165,10 @@ fn exact_flux_cold_and_degenerate_states() {
     assert_eq!((f.p, f.u_v, f.pu), (0.0, 0.3, 0.0));
     // Cold gas against hot gas, both directions.
     for du in [-5.0, -0.1, 0.0, 0.1, 5.0] {
-        let f = k.flux(
-            &SideState::ideal(1.0, 0.0, 0.0, 1.4),
-            &SideState::ideal(0.1, du, 10.0, 5.0 / 3.0),
-        );
-        assert!(
-            f.p.is_finite() && f.p >= 0.0 && f.u_v.is_finite(),
-            "{du}: {f:?}"
-        );
+        let f = k.flux(&SideState::ideal(1.0, 0.0, 0.0, 1.4), &SideState::ideal(0.1, du, 10.0, 5.0 / 3.0));
+        assert!(f.p.is_finite() && f.p >= 0.0 && f.u_v.is_finite(), "{du}: {f:?}");
     }
     // Extreme ratios.
-    let f = k.flux(
-        &SideState::ideal(1e-6, 0.0, 1e-10, 1.4),
-        &SideState::ideal(1e6, 0.0, 1e10, 1.4),
-    );
+    let f = k.flux(&SideState::ideal(1e-6, 0.0, 1e-10, 1.4), &SideState::ideal(1e6, 0.0, 1e10, 1.4));
     assert!(f.p > 0.0 && f.p.is_finite() && f.u_v < 0.0, "{f:?}");
 }

@@ -48,7 +48,12 @@ fn buffers_are_never_reached() {
                 // Measured at N = 400: < 1e-7 for every scene but sjogreen, whose fast outer
                 // states carry start-up noise at the fan-head speed (METHOD.md §4.3): 3.0e-3.
                 let bound = if kind == SceneKind::Sjogreen { 1e-2 } else { 1e-6 };
-                assert!(rel < bound, "{} {}: particle {i} next to a buffer disturbed (rel. density change {rel:e})", kind.name(), solver.name());
+                assert!(
+                    rel < bound,
+                    "{} {}: particle {i} next to a buffer disturbed (rel. density change {rel:e})",
+                    kind.name(),
+                    solver.name()
+                );
             }
         }
     }

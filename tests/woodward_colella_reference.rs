@@ -15,8 +15,8 @@
 //! - `convergence_study`: L1 differences between successive resolutions.
 
 use sphblast::reference::finite_volume::{
-    FvBoundary, FvGrid, FvOptions, FvSolution, LimitedVariables, Limiter, WOODWARD_COLELLA_GAMMA,
-    WOODWARD_COLELLA_TIME, solve, solve_woodward_colella, woodward_colella_initial, woodward_colella_reference,
+    FvBoundary, FvGrid, FvOptions, FvSolution, LimitedVariables, Limiter, WOODWARD_COLELLA_GAMMA, WOODWARD_COLELLA_TIME, solve,
+    solve_woodward_colella, woodward_colella_initial, woodward_colella_reference,
 };
 use sphblast::state::Primitive;
 use std::time::Instant;
@@ -42,10 +42,7 @@ impl ExactSod {
                 ((p - w[2]) * q, q * (1.0 - 0.5 * (p - w[2]) / (p + b)))
             } else {
                 let pr = p / w[2];
-                (
-                    2.0 * c / (g - 1.0) * (pr.powf((g - 1.0) / (2.0 * g)) - 1.0),
-                    1.0 / (w[0] * c) * pr.powf(-(g + 1.0) / (2.0 * g)),
-                )
+                (2.0 * c / (g - 1.0) * (pr.powf((g - 1.0) / (2.0 * g)) - 1.0), 1.0 / (w[0] * c) * pr.powf(-(g + 1.0) / (2.0 * g)))
             }
         };
         let mut p = 0.5 * (l[2] + r[2]);
@@ -100,11 +97,7 @@ impl ExactSod {
 }
 
 fn sod_initial(x: f64) -> Primitive {
-    if x < 0.5 {
-        Primitive { rho: 1.0, u: 0.0, p: 1.0, eps: 2.5 }
-    } else {
-        Primitive { rho: 0.125, u: 0.0, p: 0.1, eps: 2.0 }
-    }
+    if x < 0.5 { Primitive { rho: 1.0, u: 0.0, p: 1.0, eps: 2.5 } } else { Primitive { rho: 0.125, u: 0.0, p: 0.1, eps: 2.0 } }
 }
 
 #[test]
@@ -139,8 +132,7 @@ fn fv_converges_to_exact_sod() {
     let t = 0.2;
     let mut errors = Vec::new();
     for &n in &[200usize, 400, 800] {
-        let s =
-            solve(0.0, 1.0, n, sod_initial, 1.4, FvBoundary::Transmissive, FvBoundary::Transmissive, t, 0.8).unwrap();
+        let s = solve(0.0, 1.0, n, sod_initial, 1.4, FvBoundary::Transmissive, FvBoundary::Transmissive, t, 0.8).unwrap();
         assert_eq!(s.time, t);
         let dx = s.dx();
         let mut l1 = [0.0; 3];
@@ -150,10 +142,7 @@ fn fv_converges_to_exact_sod() {
             l1[1] += (s.u[i] - e[1]).abs() * dx;
             l1[2] += (s.p[i] - e[2]).abs() * dx;
         }
-        println!(
-            "Sod N = {n:4}: L1(rho) = {:.4e}, L1(u) = {:.4e}, L1(p) = {:.4e}, steps = {}",
-            l1[0], l1[1], l1[2], s.steps
-        );
+        println!("Sod N = {n:4}: L1(rho) = {:.4e}, L1(u) = {:.4e}, L1(p) = {:.4e}, steps = {}", l1[0], l1[1], l1[2], s.steps);
         errors.push(l1);
     }
     for k in 1..errors.len() {
@@ -282,12 +271,7 @@ fn stored_table_matches_fresh_run() {
         d[2]
     );
     for k in 0..3 {
-        assert!(
-            d[k] < 1.2 * FRESH_4000_VS_TABLE[k],
-            "component {k}: {:.4e} vs bound {:.4e}",
-            d[k],
-            1.2 * FRESH_4000_VS_TABLE[k]
-        );
+        assert!(d[k] < 1.2 * FRESH_4000_VS_TABLE[k], "component {k}: {:.4e} vs bound {:.4e}", d[k], 1.2 * FRESH_4000_VS_TABLE[k]);
         // …and not suspiciously small either: the table is not a 4000-cell run itself.
         assert!(d[k] > 0.5 * FRESH_4000_VS_TABLE[k], "component {k}: {:.4e}", d[k]);
     }
@@ -341,11 +325,7 @@ fn convergence_study() {
         let t0 = Instant::now();
         let s = solve_woodward_colella(n, o).unwrap();
         let (xp, rp) = density_peak(&s);
-        println!(
-            "N = {n:6}: {:8.2} s, {:7} steps, rho_max = {rp:.5} at x = {xp:.5}",
-            t0.elapsed().as_secs_f64(),
-            s.steps
-        );
+        println!("N = {n:6}: {:8.2} s, {:7} steps, rho_max = {rp:.5} at x = {xp:.5}", t0.elapsed().as_secs_f64(), s.steps);
         if let Some(prev) = sols.last() {
             let prev: &FvSolution = prev;
             let d = prev.l1_difference(&s).unwrap();
@@ -391,17 +371,8 @@ fn regenerate() {
     let mut runs = Vec::new();
     for n in [n_ref / 4, n_ref / 2, n_ref] {
         let t0 = Instant::now();
-        let mut g = FvGrid::new(
-            0.0,
-            1.0,
-            n,
-            woodward_colella_initial,
-            WOODWARD_COLELLA_GAMMA,
-            FvBoundary::Wall,
-            FvBoundary::Wall,
-            o,
-        )
-        .unwrap();
+        let mut g =
+            FvGrid::new(0.0, 1.0, n, woodward_colella_initial, WOODWARD_COLELLA_GAMMA, FvBoundary::Wall, FvBoundary::Wall, o).unwrap();
         let m0 = g.totals();
         g.advance_to(WOODWARD_COLELLA_TIME).unwrap();
         let m1 = g.totals();
@@ -444,18 +415,7 @@ fn regenerate() {
          \x20 linear interpolation (FvSolution::sample): {:.3e}, {:.3e}, {:.3e}\n\
          \x20 piecewise constant (FvSolution::sample_cell): {:.3e}, {:.3e}, {:.3e}\n\
          Table density maximum: {rp:.5} at x = {xp:.5}",
-        d_q[0],
-        d_q[1],
-        d_q[2],
-        d_h[0],
-        d_h[1],
-        d_h[2],
-        rep_lin[0],
-        rep_lin[1],
-        rep_lin[2],
-        rep_cell[0],
-        rep_cell[1],
-        rep_cell[2]
+        d_q[0], d_q[1], d_q[2], d_h[0], d_h[1], d_h[2], rep_lin[0], rep_lin[1], rep_lin[2], rep_cell[0], rep_cell[1], rep_cell[2]
     );
     println!("{figures}");
     let comment = format!(

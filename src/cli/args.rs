@@ -12,7 +12,8 @@ pub fn scene_parser() -> impl TypedValueParser<Value = SceneKind> {
 }
 
 pub fn solver_parser() -> impl TypedValueParser<Value = RiemannSolverKind> {
-    PossibleValuesParser::new(RiemannSolverKind::ALL.map(RiemannSolverKind::name)).map(|s| RiemannSolverKind::from_name(&s).expect("a possible value"))
+    PossibleValuesParser::new(RiemannSolverKind::ALL.map(RiemannSolverKind::name))
+        .map(|s| RiemannSolverKind::from_name(&s).expect("a possible value"))
 }
 
 pub fn mode_parser() -> impl TypedValueParser<Value = Mode> {

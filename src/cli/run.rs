@@ -268,7 +268,10 @@ pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
     let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
     let threads = match spec.threads {
         Some(n) => {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().map_err(|e| CliError::Failed(format!("cannot start {n} threads: {e}")))?;
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| CliError::Failed(format!("cannot start {n} threads: {e}")))?;
             sim.set_thread_pool(Some(Arc::new(pool)));
             n
         }

@@ -114,7 +114,8 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
                     Ok(Ok(o)) => {
                         let s = &o.summary;
                         eprintln!("{:.2} s", s.wall_seconds);
-                        let l1 = |f: fn(&sphblast::diagnostics::L1) -> f64| s.l1.as_ref().map_or("–".to_string(), |l| format!("{:.3e}", f(l)));
+                        let l1 =
+                            |f: fn(&sphblast::diagnostics::L1) -> f64| s.l1.as_ref().map_or("–".to_string(), |l| format!("{:.3e}", f(l)));
                         format!(
                             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} |",
                             s.scene,
@@ -134,13 +135,25 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
                     Ok(Err(e)) => {
                         failures += 1;
                         eprintln!("failed: {e}");
-                        format!("| {} | {} | {} | – | failed: {} | | | | | | |", kind.name(), solver.name(), mode.name(), e.to_string().replace('|', "\\|"))
+                        format!(
+                            "| {} | {} | {} | – | failed: {} | | | | | | |",
+                            kind.name(),
+                            solver.name(),
+                            mode.name(),
+                            e.to_string().replace('|', "\\|")
+                        )
                     }
                     Err(p) => {
                         failures += 1;
                         let m = panic_message(p.as_ref());
                         eprintln!("panicked: {m}");
-                        format!("| {} | {} | {} | – | panicked: {} | | | | | | |", kind.name(), solver.name(), mode.name(), m.replace('|', "\\|"))
+                        format!(
+                            "| {} | {} | {} | – | panicked: {} | | | | | | |",
+                            kind.name(),
+                            solver.name(),
+                            mode.name(),
+                            m.replace('|', "\\|")
+                        )
                     }
                 };
                 md += &row;

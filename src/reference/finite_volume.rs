@@ -118,12 +118,7 @@ pub struct FvOptions {
 
 impl Default for FvOptions {
     fn default() -> Self {
-        FvOptions {
-            cfl: 0.8,
-            limiter: Limiter::VanLeer,
-            variables: LimitedVariables::Characteristic,
-            max_steps: 100_000_000,
-        }
+        FvOptions { cfl: 0.8, limiter: Limiter::VanLeer, variables: LimitedVariables::Characteristic, max_steps: 100_000_000 }
     }
 }
 
@@ -421,17 +416,13 @@ impl FvGrid {
         let dm = [w[0] - wm[0], w[1] - wm[1], w[2] - wm[2]];
         let dp = [wp[0] - w[0], wp[1] - w[1], wp[2] - w[2]];
         match self.options.variables {
-            LimitedVariables::Primitive => {
-                [limit(lim, dm[0], dp[0]), limit(lim, dm[1], dp[1]), limit(lim, dm[2], dp[2])]
-            }
+            LimitedVariables::Primitive => [limit(lim, dm[0], dp[0]), limit(lim, dm[1], dp[1]), limit(lim, dm[2], dp[2])],
             LimitedVariables::Characteristic => {
                 let rho = w[0];
                 let c2 = self.gamma * w[2] / rho;
                 let c = c2.sqrt();
                 let z = rho * c;
-                let amp = |d: Prim| -> Prim {
-                    [(d[2] - z * d[1]) / (2.0 * c2), d[0] - d[2] / c2, (d[2] + z * d[1]) / (2.0 * c2)]
-                };
+                let amp = |d: Prim| -> Prim { [(d[2] - z * d[1]) / (2.0 * c2), d[0] - d[2] / c2, (d[2] + z * d[1]) / (2.0 * c2)] };
                 let am = amp(dm);
                 let ap = amp(dp);
                 let a = [limit(lim, am[0], ap[0]), limit(lim, am[1], ap[1]), limit(lim, am[2], ap[2])];

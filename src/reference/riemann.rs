@@ -43,8 +43,7 @@
 //! deserialisation re-solves.
 
 use crate::riemann::exact::{
-    GasSide, REFERENCE_TOLERANCE, StarState, escape_speed, rarefaction_star_sound_speed,
-    shock_mass_flux, star_density, star_state,
+    GasSide, REFERENCE_TOLERANCE, StarState, escape_speed, rarefaction_star_sound_speed, shock_mass_flux, star_density, star_state,
 };
 use crate::state::Primitive;
 use serde::{Deserialize, Serialize};
@@ -82,23 +81,14 @@ impl From<ExactRiemannData> for ExactRiemann {
 
 impl From<ExactRiemann> for ExactRiemannData {
     fn from(e: ExactRiemann) -> Self {
-        ExactRiemannData {
-            left: e.left,
-            right: e.right,
-            x0: e.x0,
-        }
+        ExactRiemannData { left: e.left, right: e.right, x0: e.x0 }
     }
 }
 
 impl ExactRiemann {
     /// The problem (left | right) with the diaphragm at `x0`; solves the star state.
     pub fn new(left: GasSide, right: GasSide, x0: f64) -> Self {
-        ExactRiemann {
-            left,
-            right,
-            x0,
-            solution: RiemannSolution::new(left, right),
-        }
+        ExactRiemann { left, right, x0, solution: RiemannSolution::new(left, right) }
     }
 
     /// The solved wave pattern (cached; re-solved if `left`/`right` were modified).
@@ -188,58 +178,29 @@ impl RiemannSolution {
         if star.vacuum {
             rho_star_left = 0.0;
             rho_star_right = 0.0;
-            left_wave = if left.is_vacuum() {
-                Wave::None
-            } else {
-                Wave::Rarefaction {
-                    head: left.u - c_left,
-                    tail: left.u + escape_speed(&left),
-                }
-            };
+            left_wave =
+                if left.is_vacuum() { Wave::None } else { Wave::Rarefaction { head: left.u - c_left, tail: left.u + escape_speed(&left) } };
             right_wave = if right.is_vacuum() {
                 Wave::None
             } else {
-                Wave::Rarefaction {
-                    head: right.u + c_right,
-                    tail: right.u - escape_speed(&right),
-                }
+                Wave::Rarefaction { head: right.u + c_right, tail: right.u - escape_speed(&right) }
             };
         } else {
             let p = star.p;
             rho_star_left = star_density(&left, p);
             rho_star_right = star_density(&right, p);
             left_wave = if p > left.p {
-                Wave::Shock {
-                    speed: left.u - shock_mass_flux(&left, p) / left.rho,
-                }
+                Wave::Shock { speed: left.u - shock_mass_flux(&left, p) / left.rho }
             } else {
-                Wave::Rarefaction {
-                    head: left.u - c_left,
-                    tail: star.u - rarefaction_star_sound_speed(&left, p),
-                }
+                Wave::Rarefaction { head: left.u - c_left, tail: star.u - rarefaction_star_sound_speed(&left, p) }
             };
             right_wave = if p > right.p {
-                Wave::Shock {
-                    speed: right.u + shock_mass_flux(&right, p) / right.rho,
-                }
+                Wave::Shock { speed: right.u + shock_mass_flux(&right, p) / right.rho }
             } else {
-                Wave::Rarefaction {
-                    head: right.u + c_right,
-                    tail: star.u + rarefaction_star_sound_speed(&right, p),
-                }
+                Wave::Rarefaction { head: right.u + c_right, tail: star.u + rarefaction_star_sound_speed(&right, p) }
             };
         }
-        RiemannSolution {
-            left,
-            right,
-            star,
-            rho_star_left,
-            rho_star_right,
-            left_wave,
-            right_wave,
-            c_left,
-            c_right,
-        }
+        RiemannSolution { left, right, star, rho_star_left, rho_star_right, left_wave, right_wave, c_left, c_right }
     }
 
     /// Speeds of the leftmost and rightmost wave fronts (see
@@ -298,21 +259,11 @@ impl RiemannSolution {
                     return right_fan(r, self.c_right, s);
                 }
             }
-            return Primitive {
-                rho: 0.0,
-                u: s,
-                p: 0.0,
-                eps: 0.0,
-            };
+            return Primitive { rho: 0.0, u: s, p: 0.0, eps: 0.0 };
         }
         let (p, u) = (self.star.p, self.star.u);
         if s <= u {
-            let star = Primitive {
-                rho: self.rho_star_left,
-                u,
-                p,
-                eps: p / ((l.gamma - 1.0) * self.rho_star_left),
-            };
+            let star = Primitive { rho: self.rho_star_left, u, p, eps: p / ((l.gamma - 1.0) * self.rho_star_left) };
             match self.left_wave {
                 Wave::Shock { speed } => {
                     if s < speed {
@@ -333,12 +284,7 @@ impl RiemannSolution {
                 Wave::None => star,
             }
         } else {
-            let star = Primitive {
-                rho: self.rho_star_right,
-                u,
-                p,
-                eps: p / ((r.gamma - 1.0) * self.rho_star_right),
-            };
+            let star = Primitive { rho: self.rho_star_right, u, p, eps: p / ((r.gamma - 1.0) * self.rho_star_right) };
             match self.right_wave {
                 Wave::Shock { speed } => {
                     if s > speed {
@@ -365,19 +311,9 @@ impl RiemannSolution {
 /// The undisturbed state of one side (vacuum: ρ = p = ε = 0 and the side's own u).
 fn side_primitive(g: &GasSide) -> Primitive {
     if g.is_vacuum() {
-        Primitive {
-            rho: 0.0,
-            u: g.u,
-            p: 0.0,
-            eps: 0.0,
-        }
+        Primitive { rho: 0.0, u: g.u, p: 0.0, eps: 0.0 }
     } else {
-        Primitive {
-            rho: g.rho,
-            u: g.u,
-            p: g.p,
-            eps: g.internal_energy(),
-        }
+        Primitive { rho: g.rho, u: g.u, p: g.p, eps: g.internal_energy() }
     }
 }
 
@@ -389,12 +325,7 @@ fn fan_state(g: &GasSide, c: f64, q: f64, u: f64) -> Primitive {
     let p = g.p * q.powf(2.0 * g.gamma / gm1);
     // ε = c_f²/(γ(γ−1)) in a fan (isentropic), equal to p/((γ−1)ρ).
     let cf = c * q;
-    Primitive {
-        rho,
-        u,
-        p,
-        eps: cf * cf / (g.gamma * gm1),
-    }
+    Primitive { rho, u, p, eps: cf * cf / (g.gamma * gm1) }
 }
 
 fn left_fan(g: &GasSide, c: f64, s: f64) -> Primitive {

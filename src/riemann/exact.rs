@@ -118,27 +118,16 @@ impl GasSide {
     /// Sound speed c = sqrt(γ p/ρ) (0 for vacuum or p ≤ 0).
     #[inline]
     pub fn sound_speed(&self) -> f64 {
-        if self.is_vacuum() {
-            0.0
-        } else {
-            (self.gamma * self.p.max(0.0) / self.rho).sqrt()
-        }
+        if self.is_vacuum() { 0.0 } else { (self.gamma * self.p.max(0.0) / self.rho).sqrt() }
     }
     /// The same state seen in the mirrored frame (u → −u).
     pub fn mirrored(&self) -> Self {
-        GasSide {
-            u: -self.u,
-            ..*self
-        }
+        GasSide { u: -self.u, ..*self }
     }
     /// Specific internal energy ε = p/((γ − 1) ρ) (0 for vacuum).
     #[inline]
     pub fn internal_energy(&self) -> f64 {
-        if self.is_vacuum() {
-            0.0
-        } else {
-            self.p / ((self.gamma - 1.0) * self.rho)
-        }
+        if self.is_vacuum() { 0.0 } else { self.p / ((self.gamma - 1.0) * self.rho) }
     }
 }
 
@@ -178,16 +167,7 @@ impl Side {
     fn new(rho: f64, p: f64, c: f64, gamma: f64) -> Self {
         let gm1 = gamma - 1.0;
         let inv_gp1 = 1.0 / (gamma + 1.0);
-        Side {
-            rho,
-            p,
-            c,
-            big_c: rho * c,
-            a: 2.0 * c / gm1,
-            a_s: 2.0 * inv_gp1 / rho,
-            b_s: p * gm1 * inv_gp1,
-            z: gm1 / (2.0 * gamma),
-        }
+        Side { rho, p, c, big_c: rho * c, a: 2.0 * c / gm1, a_s: 2.0 * inv_gp1 / rho, b_s: p * gm1 * inv_gp1, z: gm1 / (2.0 * gamma) }
     }
 
     #[inline(always)]
@@ -253,12 +233,7 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
     let half_sum_u = 0.5 * (ul + ur);
     // Pressure positivity: vacuum generated if f(0) = Δu − a_L − a_R >= 0.
     if l.a + r.a <= du {
-        return StarState {
-            p: 0.0,
-            u: 0.5 * ((ul + l.a) + (ur - r.a)),
-            iterations: 0,
-            vacuum: true,
-        };
+        return StarState { p: 0.0, u: 0.5 * ((ul + l.a) + (ur - r.a)), iterations: 0, vacuum: true };
     }
     // After a Newton step of relative size ρ the error is ≤ ½ρ² (|p f''/f'| ≤ 1 for both
     // branches of f_K, also in ln p), so a Newton step may stop at ρ ≤ sqrt(tol).
@@ -274,12 +249,7 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
         let (fr, dfr) = r.eval(p);
         let f = (fl + fr) + du;
         if f == 0.0 {
-            return StarState {
-                p,
-                u: half_sum_u + 0.5 * (fr - fl),
-                iterations,
-                vacuum: false,
-            };
+            return StarState { p, u: half_sum_u + 0.5 * (fr - fl), iterations, vacuum: false };
         }
         // Branch-free bracket update (the sign of f is unpredictable).
         hi = if f > 0.0 { p } else { hi };
@@ -294,11 +264,7 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
             pn = p * (-step / p).exp();
             if !(pn >= lo && pn <= hi && pn > 0.0) {
                 newton = false;
-                pn = if hi.is_finite() {
-                    0.5 * (lo + hi)
-                } else {
-                    2.0 * p
-                };
+                pn = if hi.is_finite() { 0.5 * (lo + hi) } else { 2.0 * p };
             }
         }
         pn = pn.max(P_FLOOR);
@@ -312,44 +278,17 @@ fn solve_sides(l: &Side, r: &Side, ul: f64, ur: f64, tol: f64) -> StarState {
     }
     let (fl, dfl, fr, dfr, delta) = last;
     let u = half_sum_u + 0.5 * ((fr + dfr * delta) - (fl + dfl * delta));
-    StarState {
-        p,
-        u,
-        iterations,
-        vacuum: false,
-    }
+    StarState { p, u, iterations, vacuum: false }
 }
 
 /// Star state for a vacuum side, or `None` if both sides are gas.
 #[inline(always)]
-fn vacuum_side_star(
-    l_vac: bool,
-    r_vac: bool,
-    ul: f64,
-    ur: f64,
-    a_l: impl Fn() -> f64,
-    a_r: impl Fn() -> f64,
-) -> Option<StarState> {
+fn vacuum_side_star(l_vac: bool, r_vac: bool, ul: f64, ur: f64, a_l: impl Fn() -> f64, a_r: impl Fn() -> f64) -> Option<StarState> {
     match (l_vac, r_vac) {
         (false, false) => None,
-        (true, true) => Some(StarState {
-            p: 0.0,
-            u: 0.5 * (ul + ur),
-            iterations: 0,
-            vacuum: true,
-        }),
-        (false, true) => Some(StarState {
-            p: 0.0,
-            u: ul + a_l(),
-            iterations: 0,
-            vacuum: true,
-        }),
-        (true, false) => Some(StarState {
-            p: 0.0,
-            u: ur - a_r(),
-            iterations: 0,
-            vacuum: true,
-        }),
+        (true, true) => Some(StarState { p: 0.0, u: 0.5 * (ul + ur), iterations: 0, vacuum: true }),
+        (false, true) => Some(StarState { p: 0.0, u: ul + a_l(), iterations: 0, vacuum: true }),
+        (true, false) => Some(StarState { p: 0.0, u: ur - a_r(), iterations: 0, vacuum: true }),
     }
 }
 
@@ -375,14 +314,7 @@ pub fn star_state(l: &GasSide, r: &GasSide, tol: f64) -> StarState {
 pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     let l_vac = !(l.rho > 0.0);
     let r_vac = !(r.rho > 0.0);
-    let star = match vacuum_side_star(
-        l_vac,
-        r_vac,
-        l.u,
-        r.u,
-        || 2.0 * l.c / (l.gamma - 1.0),
-        || 2.0 * r.c / (r.gamma - 1.0),
-    ) {
+    let star = match vacuum_side_star(l_vac, r_vac, l.u, r.u, || 2.0 * l.c / (l.gamma - 1.0), || 2.0 * r.c / (r.gamma - 1.0)) {
         Some(s) => s,
         None => {
             let sl = Side::new(l.rho, l.p.max(0.0), l.c, l.gamma);
@@ -392,12 +324,7 @@ pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     };
     let cl = if l_vac { 0.0 } else { l.rho * l.c };
     let cr = if r_vac { 0.0 } else { r.rho * r.c };
-    InterfaceFlux {
-        u_v: star.u,
-        p: star.p,
-        pu: star.p * star.u,
-        dissipation: 0.5 * cl.max(cr),
-    }
+    InterfaceFlux { u_v: star.u, p: star.p, pu: star.p * star.u, dissipation: 0.5 * cl.max(cr) }
 }
 
 /// The side function and its derivative, (f_K(p), f_K'(p)), for p > 0 and a gas side.
@@ -407,11 +334,7 @@ pub fn pressure_function(side: &GasSide, p: f64) -> (f64, f64) {
         return (0.0, 0.0);
     }
     let s = Side::from_gas(side);
-    if p > 0.0 {
-        s.eval(p)
-    } else {
-        (-s.a, f64::INFINITY)
-    }
+    if p > 0.0 { s.eval(p) } else { (-s.a, f64::INFINITY) }
 }
 
 /// The residual f(p) = f_L(p) + f_R(p) + (u_R − u_L) of the star-pressure equation
@@ -473,10 +396,7 @@ mod tests {
         let s = star_state(&l, &r, 1e-12);
         assert!((s.p - 0.303_130_178_050_646_8).abs() < 1e-13, "{s:?}");
         assert!((s.u - 0.927_452_620_048_95).abs() < 1e-13, "{s:?}");
-        let f = flux(
-            &SideState::ideal(1.0, 0.0, 1.0, 1.4),
-            &SideState::ideal(0.125, 0.0, 0.1, 1.4),
-        );
+        let f = flux(&SideState::ideal(1.0, 0.0, 1.0, 1.4), &SideState::ideal(0.125, 0.0, 0.1, 1.4));
         assert!((f.p - s.p).abs() < 1e-11 && (f.u_v - s.u).abs() < 1e-11);
     }
 }
