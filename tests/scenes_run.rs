@@ -45,9 +45,15 @@ fn buffers_are_never_reached() {
             let last_active = n - 1 - p.role.iter().rev().position(|r| *r == sphblast::particles::Role::Active).unwrap();
             for (i, j) in [(first_active, first_active), (last_active, last_active)] {
                 let rel = (p.rho[i] - init.rho[j]).abs() / init.rho[j];
-                // Measured at N = 400: < 1e-7 for every scene but sjogreen, whose fast outer
-                // states carry start-up noise at the fan-head speed (METHOD.md §4.3): 3.0e-3.
-                let bound = if kind == SceneKind::Sjogreen { 1e-2 } else { 1e-6 };
+                // Measured at N = 400: < 5e-8 for sod and the blasts. The fast outer states of
+                // sjogreen (|u| = 2) and collision (u = 19.6) carry start-up noise (the volume
+                // equation is not Galilean invariant, METHOD.md §4.3): up to 7.9e-3 and 8.0e-4.
+                // A wave reaching the buffer would change the density by O(1).
+                let bound = match kind {
+                    SceneKind::Sjogreen => 2e-2,
+                    SceneKind::Collision => 2e-3,
+                    _ => 1e-6,
+                };
                 assert!(
                     rel < bound,
                     "{} {}: particle {i} next to a buffer disturbed (rel. density change {rel:e})",
