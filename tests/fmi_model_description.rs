@@ -147,5 +147,8 @@ fn readme_variable_table_is_the_generated_one() {
         std::fs::write(&path, regenerated).unwrap();
         return;
     }
-    assert!(readme == regenerated, "the variable table in README.md is stale: run `UPDATE_GOLDEN=1 cargo test --test fmi_model_description`");
+    assert!(
+        readme == regenerated,
+        "the variable table in README.md is stale: run `UPDATE_GOLDEN=1 cargo test --test fmi_model_description`"
+    );
 }
