@@ -123,6 +123,8 @@ pub struct Simulation {
     stats: Stats,
     ledger: Ledger,
     heating: Option<Heating>,
+    /// Largest smoothing length of the current state (bounds the interpolation scan).
+    h_max: f64,
     #[serde(skip)]
     work: Work,
     #[serde(skip)]
@@ -195,10 +197,12 @@ impl Simulation {
             stats: Stats::default(),
             ledger: Ledger::default(),
             heating: None,
+            h_max: 0.0,
             work: Work::default(),
             pool: None,
         };
         sim.ledger.initial = sim.totals();
+        sim.update_h_max();
         Ok(sim)
     }
 
@@ -364,11 +368,7 @@ impl Simulation {
         let kernel = self.config.kernel;
         // First particle with x_j >= x; scan both ways while within reach of any h.
         let start = p.x.partition_point(|xj| xj[0] < x);
-        let mut hmax = 0.0f64;
-        for i in 0..n {
-            hmax = hmax.max(self.smoothing_length(i));
-        }
-        let reach = SUPPORT * hmax;
+        let reach = SUPPORT * self.h_max;
         let (mut sw, mut srho, mut su, mut sp, mut seps) = (0.0, 0.0, 0.0, 0.0, 0.0);
         let mut add = |j: usize| {
             let h = self.smoothing_length(j);
@@ -433,18 +433,15 @@ impl Simulation {
         if halve_if_close && dt_cap > dt_stable && dt_cap < 2.0 * dt_stable {
             dt = 0.5 * dt_cap;
         }
+        // Heating: the step's energy spread over the charge in proportion to mass.
+        let heat = self.heating.map(|h| (h.material, h.power));
+        let heat_per_mass = match heat {
+            Some((mat, power)) => Some((mat, dt * power / self.material_mass(mat)?)),
+            None => None,
+        };
         // Update the active particles (row by row of Eq. 11).
         let w = &self.work;
         let parts = &mut self.particles;
-        let heat = self.heating.map(|h| (h.material, h.power));
-        let heat_per_mass = match heat {
-            Some((mat, power)) => {
-                let mass: f64 =
-                    (0..parts.len()).filter(|&i| parts.material[i] == mat && parts.role[i] == Role::Active).map(|i| parts.m[i]).sum();
-                Some((mat, dt * power / mass))
-            }
-            None => None,
-        };
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;
         for i in 0..parts.len() {
@@ -488,7 +485,12 @@ impl Simulation {
         if self.particles.sort_by_position() {
             self.stats.resorts += 1;
         }
+        self.update_h_max();
         Ok(StepInfo { dt, dt_stable, limit: rates.limit })
+    }
+
+    fn update_h_max(&mut self) {
+        self.h_max = (0..self.particles.len()).map(|i| self.smoothing_length(i)).fold(0.0, f64::max);
     }
 
     fn check_state(&self) -> Result<()> {
