@@ -37,6 +37,7 @@ pub mod diagnostics;
 pub mod eos;
 pub mod error;
 pub mod fmi;
+pub mod geometry;
 pub mod kernel;
 pub mod particles;
 pub mod plot;

@@ -94,6 +94,16 @@ impl Particles<1> {
     pub fn is_sorted(&self) -> bool {
         self.x.windows(2).all(|w| w[0][0] <= w[1][0])
     }
+    /// Sort by position if the first `min(n, len)` + 1 particles are out of order (the rest
+    /// is known to be sorted and right of them, e.g. the dormant gas of an active front).
+    /// Returns whether the order changed.
+    pub fn sort_prefix_by_position(&mut self, n: usize) -> bool {
+        let k = (n + 1).min(self.len());
+        if self.x[..k].windows(2).all(|w| w[0][0] <= w[1][0]) {
+            return false;
+        }
+        self.sort_by_position()
+    }
     /// Sort by position (stable, so the result is deterministic). Returns whether the
     /// order changed.
     pub fn sort_by_position(&mut self) -> bool {

@@ -53,6 +53,7 @@
 use crate::boundary::{Boundaries, End};
 use crate::eos::Material;
 use crate::error::{Result, SolverError};
+use crate::geometry::Geometry;
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
 use crate::reference::finite_volume::{FvSolution, woodward_colella_reference};
@@ -404,6 +405,8 @@ pub struct Scene {
     pub charge_material: Option<u16>,
     /// Ambient pressure (for overpressure-based probe outputs).
     pub ambient_pressure: f64,
+    /// Probe positions (x or r) of the scene, empty if it defines none.
+    pub probes: Vec<f64>,
 }
 
 fn check_gamma(gamma: f64) -> Result<()> {
@@ -586,12 +589,13 @@ fn riemann_tube(
     let window = if kind == SceneKind::Riemann { (x0 - 0.5, x0 + 0.5) } else { (0.0, 1.0) };
     Ok(Scene {
         kind,
-        setup: Setup { particles: p, materials, boundaries: Boundaries::free(), time: 0.0 },
+        setup: Setup { particles: p, materials, boundaries: Boundaries::free(), time: 0.0, geometry: Geometry::Planar, active_front: None },
         t_end,
         window,
         reference: Reference::Riemann(exact),
         charge_material: None,
         ambient_pressure: right.p.min(left.p),
+        probes: Vec::new(),
     })
 }
 
@@ -619,12 +623,20 @@ fn woodward_colella(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
     };
     Ok(Scene {
         kind: SceneKind::WoodwardColella,
-        setup: Setup { particles: p, materials, boundaries: Boundaries { left: End::wall(0.0), right: End::wall(1.0) }, time: 0.0 },
+        setup: Setup {
+            particles: p,
+            materials,
+            boundaries: Boundaries { left: End::wall(0.0), right: End::wall(1.0) },
+            time: 0.0,
+            geometry: Geometry::Planar,
+            active_front: None,
+        },
         t_end,
         window: (0.0, 1.0),
         reference,
         charge_material: None,
         ambient_pressure: 0.01,
+        probes: Vec::new(),
     })
 }
 
@@ -663,12 +675,20 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
     }
     Ok(Scene {
         kind: SceneKind::Noh,
-        setup: Setup { particles: p, materials, boundaries: Boundaries { left: End::wall(0.0), right: End::Free }, time: 0.0 },
+        setup: Setup {
+            particles: p,
+            materials,
+            boundaries: Boundaries { left: End::wall(0.0), right: End::Free },
+            time: 0.0,
+            geometry: Geometry::Planar,
+            active_front: None,
+        },
         t_end,
         window: (0.0, 1.0),
         reference: Reference::Noh(noh),
         charge_material: None,
         ambient_pressure: noh.p0,
+        probes: Vec::new(),
     })
 }
 
@@ -717,11 +737,14 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
             materials,
             boundaries: Boundaries { left: End::wall(0.0), right: End::wall(c.tube_length) },
             time: 0.0,
+            geometry: Geometry::Planar,
+            active_front: None,
         },
         t_end,
         window: (0.0, c.tube_length),
         reference: Reference::None,
         charge_material: Some(1),
         ambient_pressure: c.ambient_pressure,
+        probes: Vec::new(),
     })
 }

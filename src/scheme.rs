@@ -56,6 +56,7 @@
 use crate::boundary::{Boundaries, End};
 use crate::config::{Mode, SchemeConfig};
 use crate::eos::{Eos, EquationOfState, Material};
+use crate::geometry::Geometry;
 use crate::kernel::{KernelKind, SUPPORT};
 use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
@@ -107,7 +108,10 @@ pub(crate) struct SlotState {
     pub p: f64,
     pub c: f64,
     pub gamma: f64,
+    /// Thickness ℓ (the volume in planar geometry): the weight of the kernel sums.
     pub v: f64,
+    /// Centroid area A = V/ℓ (1 in planar geometry).
+    pub area: f64,
     pub h: f64,
     pub slot: Slot,
 }
@@ -172,11 +176,14 @@ pub(crate) struct SlotRates {
     pub bnd_divpu: f64,
     /// Smallest CFL step of the slot's pairs.
     dt_pair: f64,
+    /// Σ ± ℓ_j k_ij: the divergence of a unit outward field (radial geometry: A'/A, the
+    /// weight of the geometric pressure source).
+    geo: f64,
 }
 
 impl SlotRates {
     const ZERO: SlotRates =
-        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, dt_pair: f64::INFINITY };
+        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, dt_pair: f64::INFINITY, geo: 0.0 };
 
     /// Contribution of pair (j, i) to its right partner i (`other` = the state of j).
     #[inline(always)]
@@ -185,6 +192,7 @@ impl SlotRates {
         self.divu += vk * pf.f.u_v;
         self.gradp += vk * pf.f.p;
         self.divpu += vk * pf.f.pu;
+        self.geo += vk;
         self.diss += other.v * (pf.k.abs() * pf.f.dissipation);
         if !other.slot.is_active() {
             self.bnd_gradp += vk * pf.f.p;
@@ -200,12 +208,27 @@ impl SlotRates {
         self.divu -= vk * pf.f.u_v;
         self.gradp -= vk * pf.f.p;
         self.divpu -= vk * pf.f.pu;
+        self.geo -= vk;
         self.diss += other.v * (pf.k.abs() * pf.f.dissipation);
         if !other.slot.is_active() {
             self.bnd_gradp -= vk * pf.f.p;
             self.bnd_divpu -= vk * pf.f.pu;
         }
         self.dt_pair = self.dt_pair.min(pf.dt_cfl);
+    }
+
+    /// Radial geometry, once all pairs are in: divide the area-weighted sums by the slot's
+    /// centroid area A_i and subtract the geometric source p_i (A'/A)_i from ∇p.
+    #[inline(always)]
+    fn finish_radial(&mut self, own: &SlotState) {
+        let inv = 1.0 / own.area;
+        self.gradp = (self.gradp - own.p * self.geo) * inv;
+        self.divu *= inv;
+        self.divpu *= inv;
+        self.diss *= inv;
+        self.bnd_gradp *= inv;
+        self.bnd_divpu *= inv;
+        self.geo *= inv;
     }
 }
 
@@ -329,13 +352,32 @@ impl Work {
     /// Fill the slot states: left ghosts, real particles, right ghosts, all sorted by x.
     /// `h_max` is the largest smoothing length of the particles. Returns the number of
     /// particles whose pressure had to be floored.
-    pub(crate) fn load(&mut self, parts: &Particles<1>, materials: &[Material], bnd: &Boundaries, eta: f64, h_max: f64) -> u64 {
-        let n = parts.len();
+    ///
+    /// Only the particles `0..live` are loaded (the rest are dormant, see
+    /// [`crate::simulation::ActiveFront`]); those from `frozen_from` on are frozen slots.
+    /// A right wall gets ghosts only when every particle is live.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn load(
+        &mut self,
+        parts: &Particles<1>,
+        materials: &[Material],
+        bnd: &Boundaries,
+        eta: f64,
+        h_max: f64,
+        geometry: Geometry,
+        live: usize,
+        frozen_from: usize,
+    ) -> u64 {
+        let n = live;
+        let radial = geometry.is_radial();
+        let thickness = |k: usize| geometry.thickness(parts.m[k] / parts.rho[k], parts.x[k][0]);
         let derive = |i: usize, slot: Slot, mirror: Option<(f64, f64)>| -> (SlotState, bool) {
             let rho = parts.rho[i];
             let u = parts.u[i][0];
             let eps = parts.energy[i] - 0.5 * u * u;
-            let v = parts.m[i] / rho;
+            let vol = parts.m[i] / rho;
+            let v = geometry.thickness(vol, parts.x[i][0]);
+            let area = if radial { vol / v } else { 1.0 };
             let (mut p, c, gamma) = eos_pc(&materials[parts.material[i] as usize].eos, rho, eps);
             let floored = p < 0.0;
             if floored {
@@ -348,9 +390,9 @@ impl Work {
                     (2.0 * xw - parts.x[i][0], ug, eps + 0.5 * ug * ug)
                 }
             };
-            (SlotState { x, u, rho, e_total, p, c, gamma, v, h: eta * v, slot }, floored)
+            (SlotState { x, u, rho, e_total, p, c, gamma, v, area, h: eta * v, slot }, floored)
         };
-        let near = |k: usize, dist: f64| dist < eta * parts.m[k] / parts.rho[k] + h_max;
+        let near = |k: usize, dist: f64| dist < eta * thickness(k) + h_max;
         let mut n_left = 0;
         if let End::Wall { position: xw, .. } = bnd.left {
             while n_left < n && near(n_left, parts.x[n_left][0] - xw) {
@@ -358,7 +400,9 @@ impl Work {
             }
         }
         let mut k_start = n;
-        if let End::Wall { position: xw, .. } = bnd.right {
+        if let End::Wall { position: xw, .. } = bnd.right
+            && live == parts.len()
+        {
             while k_start > 0 && near(k_start - 1, xw - parts.x[k_start - 1][0]) {
                 k_start -= 1;
             }
@@ -374,7 +418,9 @@ impl Work {
                 self.st[s] = derive(k, Slot::Ghost(k as u32), Some((xw, uw))).0;
             }
         }
-        if let End::Wall { position: xw, velocity: uw } = bnd.right {
+        if let End::Wall { position: xw, velocity: uw } = bnd.right
+            && live == parts.len()
+        {
             for (s, k) in (k_start..n).rev().enumerate() {
                 self.st[n_left + n + s] = derive(k, Slot::Ghost(k as u32), Some((xw, uw))).0;
             }
@@ -388,6 +434,7 @@ impl Work {
             let mut floors = 0;
             for ((o, g), i) in chunk.iter_mut().zip(geo.iter_mut()).zip(start..) {
                 let slot = match parts.role[i] {
+                    _ if i >= frozen_from => Slot::Frozen(i as u32),
                     Role::Active => Slot::Active(i as u32),
                     Role::Frozen => Slot::Frozen(i as u32),
                 };
@@ -513,16 +560,16 @@ impl Work {
     }
 
     /// Evaluate the pair fluxes and the rates; returns the stable time step.
-    pub(crate) fn rates(&mut self, cfg: &SchemeConfig) -> Rates {
+    pub(crate) fn rates(&mut self, cfg: &SchemeConfig, geometry: Geometry) -> Rates {
         match cfg.solver {
-            RiemannSolverKind::Llf => self.rates_with(cfg, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll => self.rates_with(cfg, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact => self.rates_with(cfg, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf => self.rates_with(cfg, geometry, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll => self.rates_with(cfg, geometry, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact => self.rates_with(cfg, geometry, crate::riemann::exact::flux),
         }
     }
 
     #[inline(always)]
-    fn rates_with<F>(&mut self, cfg: &SchemeConfig, solver: F) -> Rates
+    fn rates_with<F>(&mut self, cfg: &SchemeConfig, geometry: Geometry, solver: F) -> Rates
     where
         F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
     {
@@ -531,6 +578,7 @@ impl Work {
         self.rates.resize(n, SlotRates::ZERO);
         let bs = block_len(n);
         let paper = cfg.mode == Mode::Paper;
+        let radial = geometry.is_radial();
         let (st, count, nb, bfac) = (&self.st, &self.count, &self.nb, &self.b);
         // The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
         let solve = |a: usize, e: &Neighbour| -> Option<(PairFlux, bool)> {
@@ -548,6 +596,9 @@ impl Work {
             let sig = sa.c.max(sb.c) - (sb.u - sa.u).min(0.0);
             let dt_cfl = if sig > 0.0 { 0.5 * (sa.h + sb.h) / sig } else { f64::INFINITY };
             let k = if paper { 2.0 * e.dw } else { (bfac[a] + bfac[b]) * e.dw };
+            // Radial geometry: the pair's interface area A(|x_a + x_b|/2) (even in r, so a
+            // ghost across the centre pairs with the even extension).
+            let k = if radial { k * geometry.area(0.5 * (sa.x + sb.x)) } else { k };
             Some((PairFlux { k, f, dt_cfl }, clip))
         };
         // Pairs straddling a block edge, solved once here, in pair order.
@@ -606,6 +657,9 @@ impl Work {
                 }
                 // Slot a has all its contributions now: its time-step limits.
                 if act_a {
+                    if radial {
+                        out[a - start].finish_radial(sa);
+                    }
                     lim = lim.min(slot_limit(cfg, sa, &out[a - start], a));
                 }
             }

@@ -11,6 +11,7 @@ use crate::boundary::{Boundaries, End};
 use crate::config::SchemeConfig;
 use crate::eos::Material;
 use crate::error::{Result, SolverError};
+use crate::geometry::Geometry;
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
 use crate::scheme::{SlotRates, Work, block_len};
@@ -31,6 +32,54 @@ pub struct Setup {
     pub boundaries: Boundaries,
     /// Start time.
     pub time: f64,
+    /// Symmetry: planar slabs, cylindrical rings or spherical shells (x is then the radius
+    /// and the left end must be a wall at rest at r = 0, the centre).
+    #[serde(default)]
+    pub geometry: Geometry,
+    /// Leave the undisturbed gas ahead of the outgoing waves out of the computation.
+    #[serde(default)]
+    pub active_front: Option<ActiveFront>,
+}
+
+/// The part of a scene that the waves have not reached is not computed.
+///
+/// The particles right of the *live end* L are dormant: not loaded, not updated. The last
+/// `buffer` live particles are frozen (a far field for the kernel sums of the others, like
+/// the buffers of a free end) and the `margin` particles before them are computed although
+/// still undisturbed. Before every step, the last disturbed particle d (its ρ, u or ε differ
+/// from `ambient` by more than `tolerance`, relative, u against the ambient sound speed) is
+/// found by scanning down from L, and L grows to d + 1 + margin + buffer. A disturbance
+/// crosses at most one kernel support (2.6 particles at η = 1.3) per step, so a margin of a
+/// few supports keeps the dormant gas exactly what it would have been, up to the round-off
+/// noise that `tolerance` admits.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ActiveFront {
+    /// The undisturbed state (u must be 0: dormant particles do not move).
+    pub ambient: Primitive,
+    /// Ambient sound speed (scale of the velocity test).
+    pub ambient_sound_speed: f64,
+    /// Relative tolerance of "undisturbed".
+    pub tolerance: f64,
+    /// Undisturbed particles computed ahead of the last disturbed one.
+    pub margin: usize,
+    /// Frozen particles at the live end.
+    pub buffer: usize,
+}
+
+impl ActiveFront {
+    /// Defaults for `ambient`: tolerance 1e-9, margin 16, buffer 6 particles.
+    pub fn new(ambient: Primitive, ambient_sound_speed: f64) -> Self {
+        ActiveFront { ambient, ambient_sound_speed, tolerance: 1e-9, margin: 16, buffer: 6 }
+    }
+
+    fn disturbed(&self, p: &Particles<1>, i: usize) -> bool {
+        let a = &self.ambient;
+        let eps = p.eps(i);
+        let tol = self.tolerance;
+        (p.rho[i] - a.rho).abs() > tol * a.rho
+            || p.u[i][0].abs() > tol * self.ambient_sound_speed
+            || (eps - a.eps).abs() > tol * a.eps.abs().max(f64::MIN_POSITIVE)
+    }
 }
 
 /// Totals of the conserved quantities over the active particles.
@@ -72,6 +121,10 @@ pub struct Stats {
     pub dt_first: f64,
     /// The last step's Δt.
     pub dt_last: f64,
+    /// Σ over steps of the particles computed (live, not frozen); equals steps × active
+    /// particles without an active front.
+    #[serde(default)]
+    pub particle_steps: u64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -127,6 +180,13 @@ pub struct Simulation {
     heating: Option<Heating>,
     /// Largest smoothing length of the current state (bounds the interpolation scan).
     h_max: f64,
+    geometry: Geometry,
+    active_front: Option<ActiveFront>,
+    /// Live end: particles 0..live are computed (all of them without an active front).
+    live: usize,
+    /// Suffix maxima of h over the particles (kept for the dormant ones), rebuilt on demand.
+    #[serde(skip)]
+    h_suffix: Vec<f64>,
     #[serde(skip)]
     work: Work,
     #[serde(skip)]
@@ -143,6 +203,9 @@ impl PartialEq for Simulation {
             && self.stats == o.stats
             && self.ledger == o.ledger
             && self.heating == o.heating
+            && self.geometry == o.geometry
+            && self.active_front == o.active_front
+            && self.live == o.live
     }
 }
 
@@ -150,7 +213,7 @@ impl Simulation {
     /// Create a simulation, checking the setup and the configuration.
     pub fn new(setup: Setup, config: SchemeConfig) -> Result<Self> {
         config.validate()?;
-        let Setup { mut particles, materials, boundaries, time } = setup;
+        let Setup { mut particles, materials, boundaries, time, geometry, active_front } = setup;
         let n = particles.len();
         if n < 2 {
             return Err(SolverError::invalid("particle count", n, ">= 2"));
@@ -187,6 +250,28 @@ impl Simulation {
             )));
         }
         particles.sort_by_position();
+        if geometry.is_radial() {
+            if boundaries.left != End::wall(0.0) {
+                return Err(SolverError::invalid(
+                    "left boundary",
+                    format!("{:?}", boundaries.left),
+                    format!("a wall at rest at r = 0 (the centre) in {geometry} geometry"),
+                ));
+            }
+        }
+        if let Some(f) = &active_front {
+            let a = &f.ambient;
+            if !(a.rho > 0.0 && a.rho.is_finite() && a.eps.is_finite() && a.u == 0.0) {
+                return Err(SolverError::invalid("active front ambient", format!("{a:?}"), "rho > 0, finite eps, u = 0"));
+            }
+            if !(f.tolerance > 0.0 && f.tolerance < 1e-3 && f.ambient_sound_speed > 0.0 && f.buffer >= 2 && f.margin >= 4) {
+                return Err(SolverError::invalid(
+                    "active front",
+                    format!("{f:?}"),
+                    "0 < tolerance < 1e-3, sound speed > 0, buffer >= 2, margin >= 4",
+                ));
+            }
+        }
         let xmin = particles.x[0][0];
         let xmax = particles.x[n - 1][0];
         if let End::Wall { position, velocity } = boundaries.left {
@@ -209,9 +294,17 @@ impl Simulation {
             ledger: Ledger::default(),
             heating: None,
             h_max: 0.0,
+            geometry,
+            active_front,
+            live: n,
+            h_suffix: Vec::new(),
             work: Work::default(),
             pool: None,
         };
+        if sim.active_front.is_some() {
+            sim.live = 0;
+            sim.advance_front();
+        }
         sim.ledger.initial = sim.totals();
         sim.update_h_max();
         Ok(sim)
@@ -254,6 +347,12 @@ impl Simulation {
         if !v.is_finite() {
             return Err(SolverError::invalid("wall velocity", v, "finite"));
         }
+        if left && self.geometry.is_radial() {
+            return Err(SolverError::Unsupported(format!(
+                "the left end of a {} simulation is the centre r = 0; it cannot move",
+                self.geometry
+            )));
+        }
         let end = if left { &mut self.boundaries.left } else { &mut self.boundaries.right };
         match end {
             End::Wall { velocity, .. } => {
@@ -270,9 +369,61 @@ impl Simulation {
         eos.pressure(self.particles.rho[i], self.particles.eps(i)).max(0.0)
     }
 
-    /// Smoothing length of particle i.
+    /// Smoothing length of particle i: h = η ℓ_i with ℓ_i its thickness (its volume in
+    /// planar geometry, see [`Geometry::thickness`]).
     pub fn smoothing_length(&self, i: usize) -> f64 {
-        self.config.eta * self.particles.volume(i)
+        self.config.eta * self.thickness(i)
+    }
+
+    /// Thickness ℓ_i of particle i (the length it occupies along x or r).
+    pub fn thickness(&self, i: usize) -> f64 {
+        self.geometry.thickness(self.particles.volume(i), self.particles.x[i][0])
+    }
+
+    /// The symmetry of the simulation.
+    pub fn geometry(&self) -> Geometry {
+        self.geometry
+    }
+
+    /// Number of live particles (computed in the next step): all of them without an active
+    /// front, else the particles up to the live end (see [`ActiveFront`]).
+    pub fn live_particles(&self) -> usize {
+        self.live
+    }
+
+    /// Move the live end of the active front (no-op without one).
+    fn advance_front(&mut self) {
+        let Some(f) = self.active_front else { return };
+        let n = self.particles.len();
+        if self.live >= n {
+            return;
+        }
+        let mut d = None;
+        let mut i = self.live;
+        while i > 0 {
+            i -= 1;
+            if f.disturbed(&self.particles, i) {
+                d = Some(i);
+                break;
+            }
+        }
+        let want = d.map_or(0, |d| d + 1) + f.margin + f.buffer;
+        self.live = self.live.max(want).min(n);
+    }
+
+    /// Largest h of the dormant particles `live..`.
+    fn dormant_h_max(&mut self) -> f64 {
+        let n = self.particles.len();
+        if self.live >= n {
+            return 0.0;
+        }
+        if self.h_suffix.len() != n + 1 {
+            self.h_suffix = vec![0.0; n + 1];
+            for i in (0..n).rev() {
+                self.h_suffix[i] = self.h_suffix[i + 1].max(self.smoothing_length(i));
+            }
+        }
+        self.h_suffix[self.live]
     }
 
     /// Totals over the active particles.
@@ -319,7 +470,14 @@ impl Simulation {
         let e_expected = l.initial.energy + l.boundary_energy + l.deposited;
         Drift {
             mass: (t.mass - l.initial.mass) / l.initial.mass,
-            momentum: if pscale > 0.0 { (t.momentum - l.initial.momentum - l.boundary_momentum) / pscale } else { 0.0 },
+            momentum: if self.geometry.is_radial() {
+                // Radial momentum is not a conserved quantity (the geometric pressure source).
+                0.0
+            } else if pscale > 0.0 {
+                (t.momentum - l.initial.momentum - l.boundary_momentum) / pscale
+            } else {
+                0.0
+            },
             energy: (t.energy - e_expected) / t.energy.abs().max(e_expected.abs()).max(f64::MIN_POSITIVE),
         }
     }
@@ -382,8 +540,8 @@ impl Simulation {
         let reach = SUPPORT * self.h_max;
         let (mut sw, mut srho, mut su, mut sp, mut seps) = (0.0, 0.0, 0.0, 0.0, 0.0);
         let mut add = |j: usize| {
-            let h = self.smoothing_length(j);
-            let w = kernel.w((x - p.x[j][0]).abs(), h, 1) * p.volume(j);
+            let l = self.thickness(j);
+            let w = kernel.w((x - p.x[j][0]).abs(), self.config.eta * l, 1) * l;
             if w > 0.0 {
                 sw += w;
                 srho += w * p.rho[j];
@@ -414,9 +572,24 @@ impl Simulation {
     }
 
     fn step_inner(&mut self, dt_cap: f64, halve_if_close: bool) -> Result<StepInfo> {
-        let floors = self.work.load(&self.particles, &self.materials, &self.boundaries, self.config.eta, self.h_max);
+        self.advance_front();
+        let live = self.live;
+        let frozen_from = match self.active_front {
+            Some(f) if live < self.particles.len() => live.saturating_sub(f.buffer),
+            _ => live,
+        };
+        let floors = self.work.load(
+            &self.particles,
+            &self.materials,
+            &self.boundaries,
+            self.config.eta,
+            self.h_max,
+            self.geometry,
+            live,
+            frozen_from,
+        );
         self.work.find_pairs(&self.config);
-        let rates = self.work.rates(&self.config);
+        let rates = self.work.rates(&self.config, self.geometry);
         let dt_stable = rates.dt;
         let culprit = |w: &Work, s: usize| w.st[s].slot.particle();
         if !(dt_stable > 0.0) || dt_stable.is_nan() {
@@ -453,7 +626,7 @@ impl Simulation {
         let w = &self.work;
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;
-        for (i, r) in w.rates[w.offset..w.offset + self.particles.len()].iter().enumerate() {
+        for (i, r) in w.rates[w.offset..w.offset + live].iter().enumerate() {
             if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
                 let v = self.particles.m[i] / self.particles.rho[i];
                 bnd_p -= dt * v * r.bnd_gradp;
@@ -461,7 +634,7 @@ impl Simulation {
             }
         }
         // Update (row by row of Eq. 11), positions, and the checks, over particle blocks.
-        let bad = update(&mut self.particles, &w.rates[w.offset..], dt, heat_per_mass, self.config.eta);
+        let bad = update(&mut self.particles, live, &w.rates[w.offset..], dt, heat_per_mass, self.config.eta, self.geometry);
         if let Some(h) = heat {
             self.ledger.deposited += dt * h.1;
         }
@@ -476,7 +649,8 @@ impl Simulation {
         self.stats.pressure_floors += floors;
         self.stats.steps += 1;
         self.stats.dt_last = dt;
-        self.h_max = bad.h_max;
+        self.stats.particle_steps += self.particles.role[..frozen_from].iter().filter(|r| **r == Role::Active).count() as u64;
+        self.h_max = bad.h_max.max(self.dormant_h_max());
         if let Some(i) = bad.first_bad {
             let p = &self.particles;
             let (rho, u, e, x) = (p.rho[i], p.u[i][0], p.energy[i], p.x[i][0]);
@@ -489,7 +663,7 @@ impl Simulation {
         }
         self.check_walls()?;
         self.time += dt;
-        if self.particles.sort_by_position() {
+        if self.particles.sort_prefix_by_position(live) {
             self.stats.resorts += 1;
         }
         Ok(StepInfo { dt, dt_stable, limit: rates.limit })
@@ -497,6 +671,7 @@ impl Simulation {
 
     fn update_h_max(&mut self) {
         self.h_max = (0..self.particles.len()).map(|i| self.smoothing_length(i)).fold(0.0, f64::max);
+        self.h_suffix.clear();
     }
 
     fn check_walls(&self) -> Result<()> {
@@ -576,9 +751,19 @@ impl Updated {
 /// i's rates), then x += Δt u for every particle, over particle blocks (in parallel for large
 /// counts). Each particle's update reads only its own data, so the result does not depend on
 /// the blocks.
-fn update(parts: &mut Particles<1>, rates: &[SlotRates], dt: f64, heat: Option<(u16, f64)>, eta: f64) -> Updated {
-    let n = parts.len();
+#[allow(clippy::too_many_arguments)]
+fn update(
+    parts: &mut Particles<1>,
+    live: usize,
+    rates: &[SlotRates],
+    dt: f64,
+    heat: Option<(u16, f64)>,
+    eta: f64,
+    geometry: Geometry,
+) -> Updated {
+    let n = live;
     let Particles { x, u, m, rho, energy, material, role } = parts;
+    let (x, u, rho, energy) = (&mut x[..n], &mut u[..n], &mut rho[..n], &mut energy[..n]);
     let (m, material, role) = (&*m, &*material, &*role);
     let pass = |start: usize, rho: &mut [f64], u: &mut [SVector<f64, 1>], e: &mut [f64], x: &mut [SVector<f64, 1>]| -> Updated {
         let mut out = Updated { first_bad: None, h_max: 0.0 };
@@ -602,7 +787,7 @@ fn update(parts: &mut Particles<1>, rates: &[SlotRates], dt: f64, heat: Option<(
             if !ok && role[i] == Role::Active && out.first_bad.is_none() {
                 out.first_bad = Some(i);
             }
-            out.h_max = out.h_max.max(eta * m[i] / rho[k]);
+            out.h_max = out.h_max.max(eta * geometry.thickness(m[i] / rho[k], x[k][0]));
         }
         out
     };

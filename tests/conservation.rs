@@ -8,6 +8,7 @@ use rand_chacha::ChaCha8Rng;
 use sphblast::boundary::Boundaries;
 use sphblast::config::{Mode, SchemeConfig};
 use sphblast::eos::Material;
+use sphblast::geometry::Geometry;
 use sphblast::particles::{Particles, Role};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::simulation::{Setup, Simulation};
@@ -32,6 +33,8 @@ fn random_cloud(seed: u64, n: usize) -> Setup {
         materials: vec![Material::ideal("a", 1.4), Material::ideal("b", 5.0 / 3.0)],
         boundaries: Boundaries::free(),
         time: 0.0,
+        geometry: Geometry::Planar,
+        active_front: None,
     }
 }
 

@@ -10,6 +10,7 @@ use sphblast::SolverError;
 use sphblast::boundary::Boundaries;
 use sphblast::config::SchemeConfig;
 use sphblast::eos::{Eos, EquationOfState, Jwl, Material};
+use sphblast::geometry::Geometry;
 use sphblast::particles::{Particles, Role};
 use sphblast::reference::kingery_bulmash::TNT_SPECIFIC_ENERGY;
 use sphblast::riemann::{RiemannSolverKind, SideState};
@@ -302,6 +303,8 @@ fn products_and_air(n: usize) -> Setup {
         materials: vec![Material::jwl("products", j), Material::ideal("air", 1.4)],
         boundaries: Boundaries::free(),
         time: 0.0,
+        geometry: Geometry::Planar,
+        active_front: None,
     }
 }
 

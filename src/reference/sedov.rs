@@ -128,63 +128,8 @@
 use crate::error::{Result, SolverError};
 use crate::state::Primitive;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::PI;
 
-/// Symmetry of a blast: planar (j = 1), cylindrical (j = 2) or spherical (j = 3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Geometry {
-    /// Plane symmetry (slab), j = 1; r is the distance from the plane.
-    Planar,
-    /// Line symmetry (cylinder), j = 2; r is the distance from the axis.
-    Cylindrical,
-    /// Point symmetry (sphere), j = 3; r is the distance from the centre.
-    Spherical,
-}
-
-impl Geometry {
-    /// All geometries, in the order of j.
-    pub const ALL: [Geometry; 3] = [Geometry::Planar, Geometry::Cylindrical, Geometry::Spherical];
-
-    /// Name: "planar", "cylindrical", "spherical".
-    pub fn name(self) -> &'static str {
-        match self {
-            Geometry::Planar => "planar",
-            Geometry::Cylindrical => "cylindrical",
-            Geometry::Spherical => "spherical",
-        }
-    }
-
-    /// Parse a name (as given by [`Geometry::name`]).
-    pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|g| g.name() == s)
-    }
-
-    /// The number j = 1, 2, 3 (the volume element is ∝ r^(j−1) dr).
-    pub fn dimension(self) -> u32 {
-        match self {
-            Geometry::Planar => 1,
-            Geometry::Cylindrical => 2,
-            Geometry::Spherical => 3,
-        }
-    }
-
-    /// A_j of the volume element dV = A_j r^(j−1) dr: 1 (planar, per unit area, one side
-    /// x ≥ 0), 2π (per unit length), 4π.
-    pub fn area_factor(self) -> f64 {
-        match self {
-            Geometry::Planar => 1.0,
-            Geometry::Cylindrical => 2.0 * PI,
-            Geometry::Spherical => 4.0 * PI,
-        }
-    }
-}
-
-impl std::fmt::Display for Geometry {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
+pub use crate::geometry::Geometry;
 
 /// The three solution families of Kamm & Timmes for ω = 0 (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
