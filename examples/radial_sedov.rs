@@ -77,6 +77,10 @@ fn main() {
         }
     }
     let d = sim.drift();
+    let half = 0.5 * (ps.rho[imax] + rho0);
+    let k = (imax..ps.len() - 1).find(|&k| ps.rho[k + 1] < half).unwrap();
+    let front = ps.x[k][0] + (ps.x[k + 1][0] - ps.x[k][0]) * (ps.rho[k] - half) / (ps.rho[k] - ps.rho[k + 1]);
+    println!("front (half-peak density) {front:.5}: {:+.3} %", 100.0 * (front / r_shock - 1.0));
     println!(
         "particle_steps {} of {} ({:.3})",
         sim.stats().particle_steps,
@@ -107,7 +111,7 @@ fn main() {
         }
     }
     println!(
-        "{geometry} n={n} {} {}: steps {} cpu {cpu:.3}s  R_peak {:.5} (exact {:.5}, {:+.3}%)  rho_max {:.3} (exact {:.3})  L1 rho {:.4e} u {:.4e} p {:.4e}  drift m {:.1e} E {:.1e}  rho0 {:.4} p_c {:.4e}",
+        "{geometry} n={n} {} {}: steps {} cpu {cpu:.3}s  R_peak {:.5} (exact {:.5}, {:+.3}%)  rho_max {:.3} (exact {:.3})  L1 rho {:.4e} u {:.4e} p {:.4e}  drift m {:.1e} E {:.1e}  rho0 {:.4} p_c {:.4e} (exact {:.4e})",
         solver.name(),
         mode.name(),
         sim.stats().steps,
@@ -123,6 +127,7 @@ fn main() {
         d.energy,
         ps.rho[0],
         sim.pressure(0),
+        exact.sample(ps.x[0][0], t_end).p,
     );
 }
 

@@ -21,6 +21,17 @@
 //! conserved to round-off (METHOD.md §1.3). A negative p* is clipped to 0 together with (pu)*
 //! (METHOD.md §4.4), symmetrically, and counted.
 //!
+//! In cylindrical and spherical geometry (docs/radial.md) x is the radius, the kernel sums
+//! are weighted by the particle thickness ℓ_j instead of v_j, and the volume and energy
+//! fluxes carry the pair's interface area A_ij = A(|x_i + x_j|/2), divided by the
+//! particle's centroid area A_i = V_i/ℓ_i once all its pairs are in:
+//!
+//! ```text
+//!   (∇·u)_i = (1/A_i) Σ_j ± ℓ_j k_ij A_ij u*    (∂p/∂r)_i = Σ_j ± ℓ_j k_ij p*    (∇·pu)_i = (1/A_i) Σ_j ± ℓ_j k_ij A_ij (pu)*
+//! ```
+//!
+//! so that Σ_i V_i (∇·pu)_i telescopes: total energy is conserved to round-off.
+//!
 //! The time step is the minimum of (METHOD.md §1.9)
 //! * the acoustic CFL limit  CFL · h_ij / (max(c_i, c_j) − min(0, u_i − u_j)) over pairs;
 //! * the volume limit        volume_limit / |(∇·u)_i|;

@@ -119,7 +119,8 @@ struct SedovRun {
 }
 
 /// E = 1 in ρ0 = 1, deposited in the two innermost shells, uniform shells over
-/// [0, 1.25 R(1)], run to t = 1. The shock radius is where ρ peaks.
+/// [0, 1.25 R(1)], run to t = 1. The shock radius is the outermost radius where ρ crosses
+/// half-way between its peak and ρ0 (interpolated between particles).
 fn sedov(geometry: Geometry, n: usize, solver: RiemannSolverKind, front: bool) -> SedovRun {
     let (gamma, t_end) = (1.4, 1.0);
     let exact = SedovSolution::new(geometry, gamma, 1.0, 1.0).unwrap();
@@ -148,8 +149,11 @@ fn sedov(geometry: Geometry, n: usize, solver: RiemannSolverKind, front: bool) -
             imax = i;
         }
     }
+    let half = 0.5 * (ps.rho[imax] + 1.0);
+    let k = (imax..ps.len() - 1).find(|&k| ps.rho[k + 1] < half).unwrap();
+    let front = ps.x[k][0] + (ps.x[k + 1][0] - ps.x[k][0]) * (ps.rho[k] - half) / (ps.rho[k] - ps.rho[k + 1]);
     SedovRun {
-        shock_error: ps.x[imax][0] / r_shock - 1.0,
+        shock_error: front / r_shock - 1.0,
         l1_rho,
         l1_p,
         energy_drift: sim.drift().energy,
