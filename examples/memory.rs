@@ -43,6 +43,7 @@ fn main() {
         time: 0.0,
         geometry: Geometry::Planar,
         active_front: None,
+        merge: None,
     };
     let mut sim = Simulation::new(setup, Default::default()).expect("valid setup");
     for _ in 0..3 {

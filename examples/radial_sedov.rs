@@ -46,6 +46,7 @@ fn main() {
         time: 0.0,
         geometry,
         active_front: None,
+        merge: None,
     };
     let mut setup = setup;
     if std::env::var("FRONT").is_ok() {

@@ -73,6 +73,16 @@ impl<const D: usize> Particles<D> {
     pub fn active_count(&self) -> usize {
         self.role.iter().filter(|r| **r == Role::Active).count()
     }
+    /// Remove particle i (the others keep their order).
+    pub fn remove(&mut self, i: usize) {
+        self.x.remove(i);
+        self.u.remove(i);
+        self.m.remove(i);
+        self.rho.remove(i);
+        self.energy.remove(i);
+        self.material.remove(i);
+        self.role.remove(i);
+    }
     /// Apply a permutation: new[k] = old[perm[k]].
     pub fn permute(&mut self, perm: &[usize]) {
         fn apply<T: Clone>(v: &mut Vec<T>, perm: &[usize]) {

@@ -39,6 +39,40 @@ pub struct Setup {
     /// Leave the undisturbed gas ahead of the outgoing waves out of the computation.
     #[serde(default)]
     pub active_front: Option<ActiveFront>,
+    /// Merge shells that have become much thinner than the resolution asked for.
+    #[serde(default)]
+    pub merge: Option<MergeRule>,
+}
+
+/// Merging of over-thin shells.
+///
+/// In a radial blast the air next to the charge is swept outwards into a layer at the
+/// contact: a shell that started at radius r0 with thickness ℓ0 is ℓ0 (r0/r)² (ρ0/ρ) thick at
+/// radius r (spherical), a hundredth of its start at ten charge radii, and it then sets the
+/// time step. Every [`MergeRule::EVERY`] steps, two neighbouring active particles of the same
+/// material whose thicknesses add up to less than `fraction` × the target spacing
+/// Δ(r) = max(dr0, growth · r) are merged into one: masses, volumes, momenta and total
+/// energies add (so mass, momentum and total energy are conserved to round-off; the kinetic
+/// energy of their relative motion becomes internal energy), and the new particle is the
+/// shell from the inner face of the first to the outer face of the second. Counted in
+/// [`Stats::merges`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MergeRule {
+    /// Target spacing near the centre.
+    pub dr0: f64,
+    /// Target spacing relative to the radius far out (Δ = growth · r).
+    pub growth: f64,
+    /// Merge when the two thicknesses add up to less than this fraction of the target.
+    pub fraction: f64,
+}
+
+impl MergeRule {
+    /// Steps between two merge passes.
+    pub const EVERY: u64 = 8;
+    /// The target spacing at radius r.
+    pub fn target(&self, r: f64) -> f64 {
+        self.dr0.max(self.growth * r)
+    }
 }
 
 /// The part of a scene that the waves have not reached is not computed.
@@ -121,6 +155,9 @@ pub struct Stats {
     pub dt_first: f64,
     /// The last step's Δt.
     pub dt_last: f64,
+    /// Pairs of thin particles merged ([`MergeRule`]).
+    #[serde(default)]
+    pub merges: u64,
     /// Σ over steps of the particles computed (live, not frozen); equals steps × active
     /// particles without an active front.
     #[serde(default)]
@@ -182,6 +219,7 @@ pub struct Simulation {
     h_max: f64,
     geometry: Geometry,
     active_front: Option<ActiveFront>,
+    merge: Option<MergeRule>,
     /// Live end: particles 0..live are computed (all of them without an active front).
     live: usize,
     /// Suffix maxima of h over the particles (kept for the dormant ones), rebuilt on demand.
@@ -205,6 +243,7 @@ impl PartialEq for Simulation {
             && self.heating == o.heating
             && self.geometry == o.geometry
             && self.active_front == o.active_front
+            && self.merge == o.merge
             && self.live == o.live
     }
 }
@@ -213,7 +252,12 @@ impl Simulation {
     /// Create a simulation, checking the setup and the configuration.
     pub fn new(setup: Setup, config: SchemeConfig) -> Result<Self> {
         config.validate()?;
-        let Setup { mut particles, materials, boundaries, time, geometry, active_front } = setup;
+        let Setup { mut particles, materials, boundaries, time, geometry, active_front, merge } = setup;
+        if let Some(r) = &merge
+            && !(r.dr0 > 0.0 && r.dr0.is_finite() && r.growth >= 0.0 && r.growth.is_finite() && r.fraction > 0.0 && r.fraction < 1.0)
+        {
+            return Err(SolverError::invalid("merge rule", format!("{r:?}"), "dr0 > 0, growth >= 0, 0 < fraction < 1"));
+        }
         let n = particles.len();
         if n < 2 {
             return Err(SolverError::invalid("particle count", n, ">= 2"));
@@ -296,6 +340,7 @@ impl Simulation {
             h_max: 0.0,
             geometry,
             active_front,
+            merge,
             live: n,
             h_suffix: Vec::new(),
             work: Work::default(),
@@ -409,6 +454,45 @@ impl Simulation {
         }
         let want = d.map_or(0, |d| d + 1) + f.margin + f.buffer;
         self.live = self.live.max(want).min(n);
+    }
+
+    /// Merge thin neighbours among the particles `0..end` (see [`MergeRule`]).
+    fn merge_thin(&mut self, rule: MergeRule, end: usize) {
+        let mut end = end.min(self.particles.len());
+        let mut i = 0;
+        let mut merged = 0;
+        while i + 1 < end {
+            let p = &self.particles;
+            let j = i + 1;
+            let mergeable = p.material[i] == p.material[j] && p.role[i] == Role::Active && p.role[j] == Role::Active;
+            let (li, lj) = (self.thickness(i), self.thickness(j));
+            if mergeable && li + lj < rule.fraction * rule.target(p.x[i][0]) {
+                let r_in = p.x[i][0] - 0.5 * li;
+                let r_out = p.x[j][0] + 0.5 * lj;
+                let (mi, mj) = (p.m[i], p.m[j]);
+                let m = mi + mj;
+                let vol = mi / p.rho[i] + mj / p.rho[j];
+                let u = (mi * p.u[i][0] + mj * p.u[j][0]) / m;
+                let e = (mi * p.energy[i] + mj * p.energy[j]) / m;
+                let p = &mut self.particles;
+                p.x[i][0] = 0.5 * (r_in + r_out);
+                p.u[i][0] = u;
+                p.m[i] = m;
+                p.rho[i] = m / vol;
+                p.energy[i] = e;
+                p.remove(j);
+                end -= 1;
+                merged += 1;
+            } else {
+                i += 1;
+            }
+        }
+        if merged > 0 {
+            self.stats.merges += merged;
+            self.live -= merged as usize;
+            self.h_suffix.clear();
+            self.update_h_max();
+        }
     }
 
     /// Largest h of the dormant particles `live..`.
@@ -665,6 +749,11 @@ impl Simulation {
         self.time += dt;
         if self.particles.sort_prefix_by_position(live) {
             self.stats.resorts += 1;
+        }
+        if let Some(rule) = self.merge
+            && self.stats.steps % MergeRule::EVERY == 0
+        {
+            self.merge_thin(rule, frozen_from);
         }
         Ok(StepInfo { dt, dt_stable, limit: rates.limit })
     }

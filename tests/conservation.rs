@@ -35,6 +35,7 @@ fn random_cloud(seed: u64, n: usize) -> Setup {
         time: 0.0,
         geometry: Geometry::Planar,
         active_front: None,
+        merge: None,
     }
 }
 

@@ -305,6 +305,7 @@ fn products_and_air(n: usize) -> Setup {
         time: 0.0,
         geometry: Geometry::Planar,
         active_front: None,
+        merge: None,
     }
 }
 

@@ -44,6 +44,7 @@ fn closed(geometry: Geometry, particles: Particles<1>, r_out: f64) -> Setup {
         time: 0.0,
         geometry,
         active_front: None,
+        merge: None,
     }
 }
 
@@ -201,4 +202,56 @@ fn active_front_changes_nothing_but_round_off_and_saves_work() {
     }
     // Measured 1.1e-12 (the undisturbed gas differs from the ambient state by round-off).
     assert!(worst < 1e-10, "active front changed the solution by {worst:e}");
+}
+
+/// 1 kg of TNT (JWL products at rest at ρ0 with E0) in air, `nc` uniform shells across the
+/// charge and the same spacing in the air out to `r_out`.
+fn tnt_in_air(nc: usize, r_out: f64, merge: bool) -> Simulation {
+    use sphblast::eos::Jwl;
+    use sphblast::simulation::MergeRule;
+    let g = Geometry::Spherical;
+    let jwl = Jwl::tnt();
+    let rc = (3.0 / (4.0 * std::f64::consts::PI * jwl.rho0)).cbrt();
+    let (rho_a, p_a) = (1.225, 101325.0);
+    let eps_a = p_a / (0.4 * rho_a);
+    let dr = rc / nc as f64;
+    let n = (r_out / dr).round() as usize;
+    let edges: Vec<f64> = (0..=n).map(|k| k as f64 * dr).collect();
+    let mut p = shells(g, &edges, |k, _| if k < nc { (jwl.rho0, 0.0, jwl.initial_specific_energy()) } else { (rho_a, 0.0, eps_a) });
+    for k in 0..nc {
+        p.material[k] = 1;
+    }
+    let setup = Setup {
+        particles: p,
+        materials: vec![Material::ideal("air", 1.4), Material::jwl("tnt", jwl)],
+        boundaries: Boundaries { left: End::wall(0.0), right: End::wall(edges[n]) },
+        time: 0.0,
+        geometry: g,
+        active_front: Some(ActiveFront::new(Primitive { rho: rho_a, u: 0.0, p: p_a, eps: eps_a }, (1.4 * p_a / rho_a).sqrt())),
+        merge: merge.then_some(MergeRule { dr0: dr, growth: 0.0, fraction: 0.25 }),
+    };
+    Simulation::new(setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..Default::default() }).unwrap()
+}
+
+#[test]
+fn merging_thin_shells_conserves_and_saves_steps() {
+    // The air swept outwards from the charge surface thins like 1/r²: without merging, the
+    // first air shells set Δt (measured: 243 502 steps to 0.55 ms with 20 shells across the
+    // charge, 5 225 with merging, peak overpressure at 1 m 877.9 vs 877.4 kPa).
+    let t_end = 6e-5;
+    let mut plain = tnt_in_air(10, 0.4, false);
+    let mut merged = tnt_in_air(10, 0.4, true);
+    plain.advance_to(t_end).unwrap();
+    merged.advance_to(t_end).unwrap();
+    let (sp, sm) = (plain.stats(), merged.stats());
+    assert!(sm.merges > 0, "no merges");
+    assert!(sm.steps * 5 < sp.steps, "steps {} (merging) vs {} (plain)", sm.steps, sp.steps);
+    assert!((merged.totals().mass / plain.totals().mass - 1.0).abs() < 1e-14);
+    assert!(merged.drift().energy.abs() < 1e-13, "energy drift {:e}", merged.drift().energy);
+    assert!(merged.particles().len() + sm.merges as usize == plain.particles().len());
+    // The air shock is where it was without merging: outermost particle with p > 2 p_a.
+    let front =
+        |s: &Simulation| (0..s.particles().len()).rev().find(|&i| s.pressure(i) > 2.0 * 101325.0).map(|i| s.particles().x[i][0]).unwrap();
+    let (fp, fm) = (front(&plain), front(&merged));
+    assert!((fm / fp - 1.0).abs() < 0.02, "shock at {fm} (merging) vs {fp} (plain)");
 }
