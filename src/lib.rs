@@ -30,6 +30,9 @@
 //! (`src/fmi/`) are thin layers over [`simulation::Simulation`] and [`scenes`].
 
 #![deny(missing_docs)]
+// `!(x > 0.0)` is how the code rejects NaN together with the out-of-range values; the
+// lint's `partial_cmp` rewrite would hide that.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod boundary;
 pub mod config;

@@ -294,14 +294,12 @@ impl Simulation {
             )));
         }
         particles.sort_by_position();
-        if geometry.is_radial() {
-            if boundaries.left != End::wall(0.0) {
-                return Err(SolverError::invalid(
-                    "left boundary",
-                    format!("{:?}", boundaries.left),
-                    format!("a wall at rest at r = 0 (the centre) in {geometry} geometry"),
-                ));
-            }
+        if geometry.is_radial() && boundaries.left != End::wall(0.0) {
+            return Err(SolverError::invalid(
+                "left boundary",
+                format!("{:?}", boundaries.left),
+                format!("a wall at rest at r = 0 (the centre) in {geometry} geometry"),
+            ));
         }
         if let Some(f) = &active_front {
             let a = &f.ambient;
@@ -318,15 +316,15 @@ impl Simulation {
         }
         let xmin = particles.x[0][0];
         let xmax = particles.x[n - 1][0];
-        if let End::Wall { position, velocity } = boundaries.left {
-            if !(position.is_finite() && velocity.is_finite() && position < xmin) {
-                return Err(SolverError::invalid("left wall position", position, format!("finite and < first particle at {xmin}")));
-            }
+        if let End::Wall { position, velocity } = boundaries.left
+            && !(position.is_finite() && velocity.is_finite() && position < xmin)
+        {
+            return Err(SolverError::invalid("left wall position", position, format!("finite and < first particle at {xmin}")));
         }
-        if let End::Wall { position, velocity } = boundaries.right {
-            if !(position.is_finite() && velocity.is_finite() && position > xmax) {
-                return Err(SolverError::invalid("right wall position", position, format!("finite and > last particle at {xmax}")));
-            }
+        if let End::Wall { position, velocity } = boundaries.right
+            && !(position.is_finite() && velocity.is_finite() && position > xmax)
+        {
+            return Err(SolverError::invalid("right wall position", position, format!("finite and > last particle at {xmax}")));
         }
         let mut sim = Simulation {
             particles,
@@ -751,7 +749,7 @@ impl Simulation {
             self.stats.resorts += 1;
         }
         if let Some(rule) = self.merge
-            && self.stats.steps % MergeRule::EVERY == 0
+            && self.stats.steps.is_multiple_of(MergeRule::EVERY)
         {
             self.merge_thin(rule, frozen_from);
         }
