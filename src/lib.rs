@@ -41,6 +41,7 @@ pub mod geometry;
 pub mod kernel;
 pub mod particles;
 pub mod plot;
+pub mod probes;
 pub mod reference;
 pub mod riemann;
 pub mod scenes;

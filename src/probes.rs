@@ -1,0 +1,449 @@
+//! Blast probes: the gas sampled at a fixed position (x, or the radius r in cylindrical and
+//! spherical geometry) after every substep, reduced to the quantities blast engineers use.
+//!
+//! A [`BlastProbe`] keeps, in SI units, with overpressure Δp = p − p_a against the scene's
+//! ambient pressure p_a:
+//!
+//! * the peak pressure and the peak overpressure max Δp over the whole run (a later reflection
+//!   counts if it is higher);
+//! * the arrival time t_a: the first time Δp exceeds [`ARRIVAL_FRACTION`] · p_a, linearly
+//!   interpolated between the two samples that bracket the crossing (−1 before);
+//! * the positive-phase duration: the length of the **first** positive phase, from t_a to the
+//!   first later time t_e at which Δp falls to ≤ 0 (interpolated the same way). While that phase
+//!   is still going on it is the time since arrival, t − t_a ([`BlastProbe::phase_ended`] tells
+//!   which); −1 before arrival;
+//! * the positive-phase impulse i_s = ∫ Δp dt over [t_a, t_e] (Kingery-Bulmash definition),
+//!   trapezoidal over the substeps, with the partial substeps at t_a and t_e integrated up to the
+//!   interpolated crossing. While the phase is going on it is the integral up to now. Later
+//!   positive phases (a reflection, a second shock) add nothing. The part of the shock ramp
+//!   below the arrival threshold, before t_a, is not counted (at most 1 % of p_a times the ramp
+//!   time);
+//! * optionally (the `record` flag: the command line writes it, the FMU does not keep it) the
+//!   pressure history (t, p), one sample at the start and one after every substep.
+//!
+//! [`advance_with_probes`] is the one place where probes are run: it advances a
+//! [`Simulation`] and updates every probe after every substep. The command line and the FMU
+//! both call it.
+
+use crate::error::{Result, SolverError};
+use crate::simulation::{AdvanceReport, Simulation};
+use crate::state::Primitive;
+use serde::{Deserialize, Serialize};
+
+/// Arrival threshold, as a fraction of the ambient pressure: the blast has arrived when the
+/// overpressure exceeds `ARRIVAL_FRACTION · p_ambient`.
+pub const ARRIVAL_FRACTION: f64 = 0.01;
+
+/// The gas state at `x` (or r): kernel interpolation ([`Simulation::interpolate`]), or, where no
+/// particle's kernel reaches (beyond the modelled part of a shock tube, which is undisturbed
+/// gas by construction of the scenes), the state of the nearest end particle.
+pub fn sample(sim: &Simulation, x: f64) -> Primitive {
+    if let Some(s) = sim.interpolate(x) {
+        return s;
+    }
+    let p = sim.particles();
+    let i = if p.is_empty() || x < p.x[0][0] { 0 } else { p.len() - 1 };
+    Primitive { rho: p.rho[i], u: p.u[i][0], p: sim.pressure(i), eps: p.eps(i) }
+}
+
+/// The reduced results of one probe (the command line's JSON summary), SI units; −1 for the
+/// arrival time and the positive duration before arrival.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ProbeSummary {
+    /// Probe position x or r, m.
+    pub position: f64,
+    /// max(p − p_ambient), Pa.
+    pub peak_overpressure: f64,
+    /// Arrival time, s (−1: not arrived).
+    pub arrival_time: f64,
+    /// Duration of the first positive phase (time since arrival while it goes on), s.
+    pub positive_duration: f64,
+    /// Positive-phase impulse ∫ (p − p_ambient) dt over the first positive phase, Pa·s.
+    pub impulse: f64,
+}
+
+/// Peak, arrival, positive phase and impulse at one position, tracked at every substep (see
+/// the module docs for the definitions).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BlastProbe {
+    position: f64,
+    ambient: f64,
+    last: Primitive,
+    last_time: f64,
+    peak: f64,
+    arrival: Option<f64>,
+    phase_end: Option<f64>,
+    impulse: f64,
+    record: bool,
+    history: Vec<(f64, f64)>,
+}
+
+impl BlastProbe {
+    /// A probe at `position` in `sim` against the ambient pressure `ambient`, with its first
+    /// sample taken now. `record` keeps the pressure history.
+    pub fn new(sim: &Simulation, position: f64, ambient: f64, record: bool) -> Result<Self> {
+        Self::check(position, ambient)?;
+        Self::start(position, ambient, sim.time(), sample(sim, position), record)
+    }
+
+    fn check(position: f64, ambient: f64) -> Result<()> {
+        if !position.is_finite() {
+            return Err(SolverError::invalid("probe position", position, "finite"));
+        }
+        if !(ambient.is_finite() && ambient >= 0.0) {
+            return Err(SolverError::invalid("probe ambient pressure", ambient, ">= 0 and finite (Pa)"));
+        }
+        Ok(())
+    }
+
+    /// A probe whose first sample is `state` at time `t` (for histories that do not come from
+    /// a [`Simulation`]). If the overpressure already exceeds the threshold, the blast counts
+    /// as arrived at `t`.
+    pub fn start(position: f64, ambient: f64, t: f64, state: Primitive, record: bool) -> Result<Self> {
+        Self::check(position, ambient)?;
+        if !t.is_finite() {
+            return Err(SolverError::invalid("probe start time", t, "finite"));
+        }
+        let arrival = (state.p - ambient > ARRIVAL_FRACTION * ambient).then_some(t);
+        let history = if record { vec![(t, state.p)] } else { Vec::new() };
+        Ok(BlastProbe {
+            position,
+            ambient,
+            last: state,
+            last_time: t,
+            peak: state.p,
+            arrival,
+            phase_end: None,
+            impulse: 0.0,
+            record,
+            history,
+        })
+    }
+
+    /// Sample `sim` now (call after every substep).
+    pub fn update(&mut self, sim: &Simulation) {
+        self.observe(sim.time(), sample(sim, self.position));
+    }
+
+    /// Take the sample `state` at time `t` (t ≥ the previous sample's time).
+    pub fn observe(&mut self, t: f64, state: Primitive) {
+        let (t0, dt) = (self.last_time, t - self.last_time);
+        let a = self.ambient;
+        let thr = ARRIVAL_FRACTION * a;
+        let (d0, d1) = (self.last.p - a, state.p - a);
+        self.peak = self.peak.max(state.p);
+        match (self.arrival, self.phase_end) {
+            (None, _) if d1 > thr => {
+                // d0 <= thr < d1: the threshold is crossed within the substep, where the linear
+                // interpolant of Δp equals thr.
+                let ta = t0 + dt * (thr - d0) / (d1 - d0);
+                self.arrival = Some(ta);
+                self.impulse += 0.5 * (thr + d1) * (t - ta);
+            }
+            (Some(_), None) if d1 > 0.0 => self.impulse += 0.5 * (d0 + d1) * dt,
+            (Some(_), None) => {
+                // d1 <= 0 < d0 (the previous sample was inside the phase): it ends within the
+                // substep, where the interpolant crosses 0.
+                let te = t0 + dt * d0 / (d0 - d1);
+                self.impulse += 0.5 * d0 * (te - t0);
+                self.phase_end = Some(te);
+            }
+            _ => {}
+        }
+        self.last = state;
+        self.last_time = t;
+        if self.record {
+            self.history.push((t, state.p));
+        }
+    }
+
+    /// Probe position (x, or r in radial geometry), m.
+    pub fn position(&self) -> f64 {
+        self.position
+    }
+    /// Ambient pressure of the overpressures, Pa.
+    pub fn ambient(&self) -> f64 {
+        self.ambient
+    }
+    /// The last sample.
+    pub fn last(&self) -> Primitive {
+        self.last
+    }
+    /// Time of the last sample.
+    pub fn time(&self) -> f64 {
+        self.last_time
+    }
+    /// Largest pressure sampled, Pa.
+    pub fn peak_pressure(&self) -> f64 {
+        self.peak
+    }
+    /// max(p − p_ambient), Pa.
+    pub fn peak_overpressure(&self) -> f64 {
+        self.peak - self.ambient
+    }
+    /// Arrival time, or −1 before arrival.
+    pub fn arrival_time(&self) -> f64 {
+        self.arrival.unwrap_or(-1.0)
+    }
+    /// Has the first positive phase ended? (false before arrival)
+    pub fn phase_ended(&self) -> bool {
+        self.phase_end.is_some()
+    }
+    /// Duration of the first positive phase if it has ended, the time since arrival while it
+    /// goes on, −1 before arrival.
+    pub fn positive_duration(&self) -> f64 {
+        match (self.arrival, self.phase_end) {
+            (None, _) => -1.0,
+            (Some(ta), Some(te)) => te - ta,
+            (Some(ta), None) => self.last_time - ta,
+        }
+    }
+    /// Positive-phase impulse ∫ (p − p_ambient) dt from arrival to the end of the first
+    /// positive phase (to now while it goes on; 0 before arrival), Pa·s.
+    pub fn impulse(&self) -> f64 {
+        self.impulse
+    }
+    /// Is the pressure history kept?
+    pub fn records(&self) -> bool {
+        self.record
+    }
+    /// The pressure history (t, p): empty unless recording.
+    pub fn history(&self) -> &[(f64, f64)] {
+        &self.history
+    }
+    /// The reduced results.
+    pub fn summary(&self) -> ProbeSummary {
+        ProbeSummary {
+            position: self.position,
+            peak_overpressure: self.peak_overpressure(),
+            arrival_time: self.arrival_time(),
+            positive_duration: self.positive_duration(),
+            impulse: self.impulse,
+        }
+    }
+}
+
+/// Probes at `positions` in `sim`, first sample now.
+pub fn probes_at(sim: &Simulation, positions: &[f64], ambient: f64, record: bool) -> Result<Vec<BlastProbe>> {
+    positions.iter().map(|&x| BlastProbe::new(sim, x, ambient, record)).collect()
+}
+
+/// Advance `sim` to `t` ([`Simulation::advance_to_with`]), updating every probe after every
+/// substep.
+pub fn advance_with_probes(sim: &mut Simulation, t: f64, probes: &mut [BlastProbe]) -> Result<AdvanceReport> {
+    sim.advance_to_with(t, &mut |s, _| {
+        for p in probes.iter_mut() {
+            p.update(s);
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PA: f64 = 101_325.0;
+
+    fn at(p: f64) -> Primitive {
+        Primitive { rho: 1.0, u: 0.0, p, eps: 1.0 }
+    }
+
+    /// Feed p(t) sampled at t0, t0 + dt, ... up to t1 (the last step shortened to land on t1).
+    fn feed(p: &dyn Fn(f64) -> f64, t0: f64, t1: f64, dt: f64, record: bool) -> BlastProbe {
+        let mut pr = BlastProbe::start(1.0, PA, t0, at(p(t0)), record).unwrap();
+        let mut k = 1u64;
+        loop {
+            let t = (t0 + k as f64 * dt).min(t1);
+            pr.observe(t, at(p(t)));
+            if t >= t1 {
+                return pr;
+            }
+            k += 1;
+        }
+    }
+
+    /// Friedlander waveform arriving at `ts`: p_a + P (1 − τ/T) e^{−b τ/T}, τ = t − ts ≥ 0.
+    struct Friedlander {
+        ts: f64,
+        peak: f64,
+        duration: f64,
+        b: f64,
+    }
+
+    impl Friedlander {
+        fn p(&self, t: f64) -> f64 {
+            let tau = t - self.ts;
+            if tau < 0.0 { PA } else { PA + self.peak * (1.0 - tau / self.duration) * (-self.b * tau / self.duration).exp() }
+        }
+        /// ∫_0^τ of the overpressure.
+        fn impulse_until(&self, tau: f64) -> f64 {
+            // ∫ (1 − s/T) e^{−b s/T} ds = T/b [1 − e^{−bx}] − T/b² [1 − (1 + b x) e^{−b x}], x = τ/T
+            let (p, t, b) = (self.peak, self.duration, self.b);
+            let x = tau / t;
+            let e = (-b * x).exp();
+            p * t * ((1.0 - e) / b - (1.0 - (1.0 + b * x) * e) / (b * b))
+        }
+        fn impulse(&self) -> f64 {
+            let (p, t, b) = (self.peak, self.duration, self.b);
+            p * t * (1.0 / b - (1.0 - (-b).exp()) / (b * b))
+        }
+    }
+
+    const F: Friedlander = Friedlander { ts: 1.0e-3, peak: 5.0e5, duration: 2.0e-3, b: 1.5 };
+
+    #[test]
+    fn friedlander_closed_form_impulse_is_its_integral() {
+        assert!((F.impulse_until(F.duration) - F.impulse()).abs() < 1e-12 * F.impulse());
+        // ... and a fine midpoint rule agrees.
+        let n = 200_000;
+        let h = F.duration / n as f64;
+        let s: f64 = (0..n).map(|i| (F.p(F.ts + (i as f64 + 0.5) * h) - PA) * h).sum();
+        assert!((s - F.impulse()).abs() < 1e-9 * F.impulse(), "{s} vs {}", F.impulse());
+    }
+
+    /// Errors (peak, arrival, duration, impulse), relative to (P, T, T, i_s).
+    fn errors(pr: &BlastProbe) -> [f64; 4] {
+        assert!(pr.phase_ended());
+        [
+            (pr.peak_overpressure() - F.peak).abs() / F.peak,
+            (pr.arrival_time() - F.ts).abs() / F.duration,
+            (pr.positive_duration() - F.duration).abs() / F.duration,
+            (pr.impulse() - F.impulse()).abs() / F.impulse(),
+        ]
+    }
+
+    #[test]
+    fn friedlander_jump_between_samples_converges_first_order() {
+        // The jump at ts falls strictly inside a substep (sampling from 0.37 dt, the jump 0.63 dt
+        // into a substep at every n): the interpolated arrival lies ~0.63 dt before ts, so all
+        // four are first order in dt.
+        let mut prev: Option<[f64; 4]> = None;
+        for n in [50u32, 100, 200, 400, 800, 1600] {
+            let dt = F.duration / n as f64;
+            let pr = feed(&|t| F.p(t), 0.37 * dt, 3.0 * F.duration, dt, false);
+            let e = errors(&pr);
+            // Bounds: twice the measured constants of the leading term e · n (0.92, 0.63, 0.63,
+            // 0.40 for peak, arrival, duration, impulse, the same from n = 50 to 1600).
+            let h = 1.0 / n as f64; // dt / T
+            assert!(e[0] < 2.0 * 0.93 * h, "peak {e:?} at n = {n}");
+            assert!(e[1] < 2.0 * 0.63 * h, "arrival {e:?} at n = {n}");
+            assert!(e[2] < 2.0 * 0.64 * h, "duration {e:?} at n = {n}");
+            assert!(e[3] < 2.0 * 0.41 * h, "impulse {e:?} at n = {n}");
+            if let Some(p) = prev {
+                for k in 0..4 {
+                    let order = (p[k] / e[k]).log2();
+                    assert!(order > 0.8, "field {k}: order {order} at n = {n}: {p:?} -> {e:?}");
+                }
+            }
+            prev = Some(e);
+        }
+    }
+
+    #[test]
+    fn friedlander_sampled_from_the_jump_converges_second_order() {
+        // The first sample is the peak: arrival and peak exact, duration and impulse second
+        // order (dt = T/(n + 0.3), so that the zero crossing at ts + T is not a sample).
+        let mut prev: Option<[f64; 4]> = None;
+        for n in [50u32, 100, 200, 400, 800] {
+            let dt = F.duration / (n as f64 + 0.3);
+            let pr = feed(&|t| F.p(t), F.ts, 3.0 * F.duration, dt, false);
+            let e = errors(&pr);
+            assert_eq!(pr.arrival_time(), F.ts);
+            assert_eq!(pr.peak_overpressure(), F.peak);
+            // Bounds: twice the measured constants e · n² (0.315 duration, 0.59 impulse).
+            let h2 = (1.0 / n as f64).powi(2);
+            assert!(e[2] < 2.0 * 0.315 * h2, "duration {e:?} at n = {n}");
+            assert!(e[3] < 2.0 * 0.59 * h2, "impulse {e:?} at n = {n}");
+            if let Some(p) = prev {
+                for k in [2, 3] {
+                    let order = (p[k] / e[k]).log2();
+                    assert!(order > 1.8, "field {k}: order {order} at n = {n}: {p:?} -> {e:?}");
+                }
+            }
+            prev = Some(e);
+        }
+    }
+
+    #[test]
+    fn no_arrival_below_the_threshold() {
+        let small = |t: f64| PA + 0.5 * ARRIVAL_FRACTION * PA * (t * 1e3).sin().abs();
+        let pr = feed(&small, 0.0, 5e-3, 1e-5, false);
+        assert_eq!(pr.arrival_time(), -1.0);
+        assert_eq!(pr.positive_duration(), -1.0);
+        assert_eq!(pr.impulse(), 0.0);
+        assert!(!pr.phase_ended());
+        assert!(pr.peak_overpressure() > 0.0 && pr.peak_overpressure() <= 0.5 * ARRIVAL_FRACTION * PA);
+    }
+
+    #[test]
+    fn phase_still_going_on() {
+        // Stop at ts + 0.4 T: the duration is the time since arrival, the impulse the integral
+        // so far (second order).
+        let dt = F.duration / 400.0;
+        let stop = F.ts + 0.4 * F.duration;
+        let pr = feed(&|t| F.p(t), F.ts, stop, dt, false);
+        assert!(!pr.phase_ended());
+        assert_eq!(pr.arrival_time(), F.ts);
+        assert!((pr.positive_duration() - 0.4 * F.duration).abs() < 1e-15);
+        let want = F.impulse_until(0.4 * F.duration);
+        // measured relative error 3.1e-6 (trapezoid, O(dt²))
+        assert!((pr.impulse() - want).abs() < 6.2e-6 * want, "{} vs {want}", pr.impulse());
+    }
+
+    #[test]
+    fn substeps_that_jump_over_the_crossings_are_interpolated() {
+        // Samples of Δp: 0 at t = 0, 2 at t = 1, −2 at t = 3 (thr = 1): the piecewise-linear
+        // interpolant crosses thr at 0.5 and 0 at 2; impulse 0.5 (1 + 2) 0.5 + 0.5 · 2 · 1.
+        let a = 100.0;
+        let mut pr = BlastProbe::start(0.0, a, 0.0, at(a), true).unwrap();
+        pr.observe(1.0, at(a + 2.0));
+        assert_eq!((pr.arrival_time(), pr.positive_duration(), pr.impulse()), (0.5, 0.5, 0.75));
+        pr.observe(3.0, at(a - 2.0));
+        assert!(pr.phase_ended());
+        assert_eq!((pr.arrival_time(), pr.positive_duration(), pr.impulse()), (0.5, 1.5, 1.75));
+        // A later positive phase (a reflection) raises the peak but not the first phase.
+        pr.observe(4.0, at(a + 10.0));
+        pr.observe(5.0, at(a - 1.0));
+        assert_eq!((pr.positive_duration(), pr.impulse(), pr.peak_overpressure()), (1.5, 1.75, 10.0));
+        assert_eq!(pr.history(), &[(0.0, a), (1.0, a + 2.0), (3.0, a - 2.0), (4.0, a + 10.0), (5.0, a - 1.0)]);
+        // One substep from an underpressure straight over the threshold.
+        let mut q = BlastProbe::start(0.0, a, 0.0, at(a - 1.0), false).unwrap();
+        q.observe(1.0, at(a + 3.0));
+        assert_eq!(q.arrival_time(), 0.5);
+        assert!(q.history().is_empty());
+        // One substep over the whole positive phase is not seen: no arrival.
+        let mut r = BlastProbe::start(0.0, a, 0.0, at(a), false).unwrap();
+        r.observe(1.0, at(a - 1.0));
+        assert_eq!((r.arrival_time(), r.positive_duration()), (-1.0, -1.0));
+    }
+
+    #[test]
+    fn already_arrived_at_the_start() {
+        let pr = BlastProbe::start(0.0, PA, 2.0, at(2.0 * PA), false).unwrap();
+        assert_eq!((pr.arrival_time(), pr.positive_duration(), pr.impulse()), (2.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn bad_position_or_ambient_is_refused() {
+        let e = BlastProbe::start(f64::NAN, PA, 0.0, at(PA), false).unwrap_err().to_string();
+        assert!(e.contains("probe position") && e.contains("NaN"), "{e}");
+        let e = BlastProbe::start(0.0, -1.0, 0.0, at(PA), false).unwrap_err().to_string();
+        assert!(e.contains("ambient") && e.contains("-1"), "{e}");
+    }
+
+    #[test]
+    fn state_survives_serialisation_bit_for_bit() {
+        let dt = F.duration / 100.0;
+        let pr = feed(&|t| F.p(t), 0.3 * dt, 0.5 * F.duration + F.ts, dt, true);
+        let bytes = postcard::to_stdvec(&pr).unwrap();
+        let back: BlastProbe = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(back, pr);
+        let (mut a, mut b) = (pr.clone(), back);
+        for t in [2.5e-3, 3.5e-3, 6e-3] {
+            a.observe(t, at(F.p(t)));
+            b.observe(t, at(F.p(t)));
+        }
+        assert_eq!(a, b);
+        assert!(a.phase_ended());
+    }
+}
