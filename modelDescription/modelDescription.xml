@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{c8bd0cf2-390e-b7a0-81d4-08a8db39d4cf}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{9fca8870-c9fc-5a4b-875c-4846ca76d648}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -213,7 +213,7 @@
       <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="probe[1].impulse" valueReference="1014" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 1 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[1].impulse" valueReference="1014" description="Positive-phase impulse at probe 1: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 42 -->
@@ -221,171 +221,203 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 43 -->
+    <ScalarVariable name="probe[1].positive_duration" valueReference="1016" description="Duration of the first positive phase at probe 1: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 44 -->
     <ScalarVariable name="probe[2].pressure" valueReference="1020" description="Kernel-interpolated pressure at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="probe[2].density" valueReference="1021" description="Kernel-interpolated density at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="probe[2].velocity" valueReference="1022" description="Kernel-interpolated velocity at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="probe[2].peak_pressure" valueReference="1023" description="Largest pressure at probe 2 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="probe[2].impulse" valueReference="1024" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 2 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 48 -->
+    <ScalarVariable name="probe[2].impulse" valueReference="1024" description="Positive-phase impulse at probe 2: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="probe[2].arrival_time" valueReference="1025" description="First time the overpressure at probe 2 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
+    <ScalarVariable name="probe[2].positive_duration" valueReference="1026" description="Duration of the first positive phase at probe 2: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 51 -->
     <ScalarVariable name="probe[3].pressure" valueReference="1030" description="Kernel-interpolated pressure at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 52 -->
     <ScalarVariable name="probe[3].density" valueReference="1031" description="Kernel-interpolated density at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 53 -->
     <ScalarVariable name="probe[3].velocity" valueReference="1032" description="Kernel-interpolated velocity at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 54 -->
     <ScalarVariable name="probe[3].peak_pressure" valueReference="1033" description="Largest pressure at probe 3 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="probe[3].impulse" valueReference="1034" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 3 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 55 -->
+    <ScalarVariable name="probe[3].impulse" valueReference="1034" description="Positive-phase impulse at probe 3: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 56 -->
     <ScalarVariable name="probe[3].arrival_time" valueReference="1035" description="First time the overpressure at probe 3 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 57 -->
+    <ScalarVariable name="probe[3].positive_duration" valueReference="1036" description="Duration of the first positive phase at probe 3: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
     <ScalarVariable name="probe[4].pressure" valueReference="1040" description="Kernel-interpolated pressure at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 59 -->
     <ScalarVariable name="probe[4].density" valueReference="1041" description="Kernel-interpolated density at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 60 -->
     <ScalarVariable name="probe[4].velocity" valueReference="1042" description="Kernel-interpolated velocity at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 61 -->
     <ScalarVariable name="probe[4].peak_pressure" valueReference="1043" description="Largest pressure at probe 4 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="probe[4].impulse" valueReference="1044" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 4 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 62 -->
+    <ScalarVariable name="probe[4].impulse" valueReference="1044" description="Positive-phase impulse at probe 4: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 63 -->
     <ScalarVariable name="probe[4].arrival_time" valueReference="1045" description="First time the overpressure at probe 4 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 64 -->
+    <ScalarVariable name="probe[4].positive_duration" valueReference="1046" description="Duration of the first positive phase at probe 4: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 65 -->
     <ScalarVariable name="probe[5].pressure" valueReference="1050" description="Kernel-interpolated pressure at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 66 -->
     <ScalarVariable name="probe[5].density" valueReference="1051" description="Kernel-interpolated density at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 67 -->
     <ScalarVariable name="probe[5].velocity" valueReference="1052" description="Kernel-interpolated velocity at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 68 -->
     <ScalarVariable name="probe[5].peak_pressure" valueReference="1053" description="Largest pressure at probe 5 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="probe[5].impulse" valueReference="1054" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 5 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 69 -->
+    <ScalarVariable name="probe[5].impulse" valueReference="1054" description="Positive-phase impulse at probe 5: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 70 -->
     <ScalarVariable name="probe[5].arrival_time" valueReference="1055" description="First time the overpressure at probe 5 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 71 -->
+    <ScalarVariable name="probe[5].positive_duration" valueReference="1056" description="Duration of the first positive phase at probe 5: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 72 -->
     <ScalarVariable name="probe[6].pressure" valueReference="1060" description="Kernel-interpolated pressure at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 73 -->
     <ScalarVariable name="probe[6].density" valueReference="1061" description="Kernel-interpolated density at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 74 -->
     <ScalarVariable name="probe[6].velocity" valueReference="1062" description="Kernel-interpolated velocity at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 75 -->
     <ScalarVariable name="probe[6].peak_pressure" valueReference="1063" description="Largest pressure at probe 6 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="probe[6].impulse" valueReference="1064" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 6 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 76 -->
+    <ScalarVariable name="probe[6].impulse" valueReference="1064" description="Positive-phase impulse at probe 6: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 77 -->
     <ScalarVariable name="probe[6].arrival_time" valueReference="1065" description="First time the overpressure at probe 6 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="probe[7].pressure" valueReference="1070" description="Kernel-interpolated pressure at probe 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="probe[7].density" valueReference="1071" description="Kernel-interpolated density at probe 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/m3"/>
-    </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="probe[7].velocity" valueReference="1072" description="Kernel-interpolated velocity at probe 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="probe[7].peak_pressure" valueReference="1073" description="Largest pressure at probe 7 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <!-- index 77 -->
-    <ScalarVariable name="probe[7].impulse" valueReference="1074" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 7 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa.s"/>
-    </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="probe[7].arrival_time" valueReference="1075" description="First time the overpressure at probe 7 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[6].positive_duration" valueReference="1066" description="Duration of the first positive phase at probe 6: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="probe[8].pressure" valueReference="1080" description="Kernel-interpolated pressure at probe 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[7].pressure" valueReference="1070" description="Kernel-interpolated pressure at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="probe[8].density" valueReference="1081" description="Kernel-interpolated density at probe 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[7].density" valueReference="1071" description="Kernel-interpolated density at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="probe[8].velocity" valueReference="1082" description="Kernel-interpolated velocity at probe 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[7].velocity" valueReference="1072" description="Kernel-interpolated velocity at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="probe[8].peak_pressure" valueReference="1083" description="Largest pressure at probe 8 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[7].peak_pressure" valueReference="1073" description="Largest pressure at probe 7 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="probe[8].impulse" valueReference="1084" description="Integral of the positive overpressure max(p - p_ambient, 0) dt at probe 8 (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[7].impulse" valueReference="1074" description="Positive-phase impulse at probe 7: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 84 -->
+    <ScalarVariable name="probe[7].arrival_time" valueReference="1075" description="First time the overpressure at probe 7 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="probe[7].positive_duration" valueReference="1076" description="Duration of the first positive phase at probe 7: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="probe[8].pressure" valueReference="1080" description="Kernel-interpolated pressure at probe 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="probe[8].density" valueReference="1081" description="Kernel-interpolated density at probe 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="probe[8].velocity" valueReference="1082" description="Kernel-interpolated velocity at probe 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="probe[8].peak_pressure" valueReference="1083" description="Largest pressure at probe 8 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="probe[8].impulse" valueReference="1084" description="Positive-phase impulse at probe 8: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <!-- index 91 -->
     <ScalarVariable name="probe[8].arrival_time" valueReference="1085" description="First time the overpressure at probe 8 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="probe[8].positive_duration" valueReference="1086" description="Duration of the first positive phase at probe 8: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -447,6 +479,14 @@
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -505,6 +545,14 @@
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

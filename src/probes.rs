@@ -185,6 +185,10 @@ impl BlastProbe {
     pub fn arrival_time(&self) -> f64 {
         self.arrival.unwrap_or(-1.0)
     }
+    /// Has the blast arrived?
+    pub fn arrived(&self) -> bool {
+        self.arrival.is_some()
+    }
     /// Has the first positive phase ended? (false before arrival)
     pub fn phase_ended(&self) -> bool {
         self.phase_end.is_some()

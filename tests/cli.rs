@@ -296,3 +296,24 @@ fn table_writes_markdown_rows() {
     let o = sphblast(&["table", "--particles", "1"]);
     assert!(!o.status.success() && stderr(&o).contains("particles: 1"));
 }
+
+#[test]
+fn probe_csv_needs_a_scene_with_probes_and_a_writable_path() {
+    let d = scratch("probe-csv");
+    let csv = d.join("probes.csv");
+    // sod defines no probes: asking for their histories is a usage error (exit 2), before the
+    // run. (The output with probes is tested in src/cli/run.rs on a scene given probes by hand.)
+    let o = sphblast(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", csv.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--probe-csv: scene sod defines no probes"), "{}", stderr(&o));
+    assert!(!csv.exists());
+    let missing = d.join("no-such-dir").join("p.csv");
+    let o = sphblast(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", missing.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
+    // Without probes the summary has no probe list and no probe table is printed.
+    let js = d.join("s.json");
+    let o = ok(&["run", "--scene", "sod", "--particles", "50", "--summary-json", js.to_str().unwrap()]);
+    assert!(!stdout(&o).contains("peak overpressure"));
+    assert!(json(&js).get("probes").is_none());
+}

@@ -2,8 +2,10 @@
 
 use super::CliError;
 use super::run::{Outcome, Summary};
+use sphblast::geometry::Geometry;
 use sphblast::particles::Role;
 use sphblast::plot::{Series, plot_profiles};
+use sphblast::probes::BlastProbe;
 use sphblast::scenes::Scene;
 use sphblast::simulation::Simulation;
 use std::io::Write;
@@ -122,6 +124,64 @@ pub fn write_plot(path: &Path, o: &Outcome) -> Result<(), CliError> {
     Ok(())
 }
 
+/// The probe table printed after a run: one row per probe, SI units in the header.
+pub fn probe_table(probes: &[BlastProbe], geometry: Geometry) -> String {
+    let Some(first) = probes.first() else { return String::new() };
+    let pos = if geometry.is_radial() { "r [m]" } else { "x [m]" };
+    let mut out = format!(
+        "probes (overpressure = p - p_ambient, p_ambient = {} Pa; positive phase: the first one, up to the end time if still going on):\n",
+        num(first.ambient())
+    );
+    out += &format!(
+        "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {}\n",
+        "probe", pos, "peak overpressure [Pa]", "arrival time [s]", "positive duration [s]", "impulse [Pa s]", "positive phase"
+    );
+    let e = |v: f64| format!("{v:.4e}");
+    for (k, p) in probes.iter().enumerate() {
+        let (arrival, duration, impulse, phase) = if p.arrived() {
+            (e(p.arrival_time()), e(p.positive_duration()), e(p.impulse()), if p.phase_ended() { "ended" } else { "running" })
+        } else {
+            ("-".to_string(), "-".to_string(), "-".to_string(), "not arrived")
+        };
+        out += &format!(
+            "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {}\n",
+            k + 1,
+            num(p.position()),
+            e(p.peak_overpressure()),
+            arrival,
+            duration,
+            impulse,
+            phase
+        );
+    }
+    out
+}
+
+/// Header of the probe CSV: `t`, then `p@<position>` per probe (s, Pa).
+pub fn probe_csv_header(probes: &[BlastProbe]) -> String {
+    std::iter::once("t".to_string()).chain(probes.iter().map(|p| format!("p@{}", num(p.position())))).collect::<Vec<_>>().join(",")
+}
+
+/// The pressure histories of the probes, one row per sample time (all probes are sampled at
+/// the same times: the start and after every substep).
+pub fn write_probe_csv(path: &Path, probes: &[BlastProbe]) -> Result<(), CliError> {
+    let n = probes.first().map_or(0, |p| p.history().len());
+    if let Some(p) = probes.iter().find(|p| p.history().len() != n || !p.records()) {
+        return Err(CliError::Failed(format!("probe at {} has no complete pressure history", num(p.position()))));
+    }
+    write_file(path, |w| {
+        writeln!(w, "{}", probe_csv_header(probes))?;
+        for i in 0..n {
+            write!(w, "{}", num(probes[0].history()[i].0))?;
+            for p in probes {
+                write!(w, ",{}", num(p.history()[i].1))?;
+            }
+            writeln!(w)?;
+        }
+        Ok(())
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::num;
@@ -134,5 +194,80 @@ mod tests {
         assert_eq!(num(1e-10), "1e-10");
         assert_eq!(num(-2.5e20), "-2.5e20");
         assert_eq!(num(0.1 + 0.2).parse::<f64>().unwrap(), 0.1 + 0.2);
+    }
+
+    mod probes {
+        use super::super::{probe_csv_header, probe_table, write_probe_csv};
+        use sphblast::geometry::Geometry;
+        use sphblast::probes::BlastProbe;
+        use sphblast::state::Primitive;
+
+        const PA: f64 = 100.0;
+
+        fn at(p: f64) -> Primitive {
+            Primitive { rho: 1.0, u: 0.0, p, eps: 1.0 }
+        }
+
+        /// Three probes sampled at t = 0, 1, 3: one whose phase ends (arrival 0.5, end 2,
+        /// impulse 1.75), one still in it (arrival 0.5, impulse 0.75 + 4), one not reached.
+        fn three() -> Vec<BlastProbe> {
+            let series: [(f64, [f64; 3]); 3] = [(0.5, [0.0, 2.0, -2.0]), (1.0, [0.0, 2.0, 2.0]), (2.5, [0.0, 0.5, 0.25])];
+            series
+                .iter()
+                .map(|(x, d)| {
+                    let mut p = BlastProbe::start(*x, PA, 0.0, at(PA + d[0]), true).unwrap();
+                    p.observe(1.0, at(PA + d[1]));
+                    p.observe(3.0, at(PA + d[2]));
+                    p
+                })
+                .collect()
+        }
+
+        #[test]
+        fn table_has_one_row_per_probe_with_si_units() {
+            let t = probe_table(&three(), Geometry::Spherical);
+            let lines: Vec<&str> = t.lines().collect();
+            assert_eq!(lines.len(), 5, "{t}");
+            assert!(lines[0].contains("p_ambient = 100 Pa"), "{t}");
+            for h in ["r [m]", "peak overpressure [Pa]", "arrival time [s]", "positive duration [s]", "impulse [Pa s]"] {
+                assert!(lines[1].contains(h), "{h} not in {}", lines[1]);
+            }
+            let cells = |l: &str| l.split_whitespace().map(String::from).collect::<Vec<_>>();
+            assert_eq!(cells(lines[2]), ["1", "0.5", "2.0000e0", "5.0000e-1", "1.5000e0", "1.7500e0", "ended"]);
+            assert_eq!(cells(lines[3]), ["2", "1", "2.0000e0", "5.0000e-1", "2.5000e0", "4.7500e0", "running"]);
+            assert_eq!(cells(lines[4]), ["3", "2.5", "5.0000e-1", "-", "-", "-", "not", "arrived"]);
+            assert!(probe_table(&three(), Geometry::Planar).lines().nth(1).unwrap().contains("x [m]"));
+            assert_eq!(probe_table(&[], Geometry::Planar), "");
+        }
+
+        #[test]
+        fn json_has_exactly_the_five_fields() {
+            let v = serde_json::to_value(three().iter().map(BlastProbe::summary).collect::<Vec<_>>()).unwrap();
+            let a = v.as_array().unwrap();
+            assert_eq!(a.len(), 3);
+            let mut keys: Vec<&str> = a[0].as_object().unwrap().keys().map(|k| k.as_str()).collect();
+            keys.sort();
+            assert_eq!(keys, ["arrival_time", "impulse", "peak_overpressure", "position", "positive_duration"]);
+            assert_eq!(a[0]["positive_duration"], 1.5);
+            assert_eq!(a[1]["impulse"], 4.75);
+            assert_eq!(a[2]["arrival_time"], -1.0);
+            assert_eq!(a[2]["positive_duration"], -1.0);
+        }
+
+        #[test]
+        fn probe_csv_holds_every_history() {
+            let d = std::env::temp_dir().join(format!("sphblast-probe-csv-{}", std::process::id()));
+            std::fs::create_dir_all(&d).unwrap();
+            let path = d.join("probes.csv");
+            let pr = three();
+            write_probe_csv(&path, &pr).unwrap();
+            let text = std::fs::read_to_string(&path).unwrap();
+            assert_eq!(probe_csv_header(&pr), "t,p@0.5,p@1,p@2.5");
+            assert_eq!(text, "t,p@0.5,p@1,p@2.5\n0,100,100,100\n1,102,102,100.5\n3,98,102,100.25\n");
+            // Probes without a history cannot be written.
+            let bare = vec![BlastProbe::start(0.5, PA, 0.0, at(PA), false).unwrap()];
+            assert!(write_probe_csv(&path, &bare).unwrap_err().to_string().contains("no complete pressure history"));
+            std::fs::remove_dir_all(&d).unwrap();
+        }
     }
 }

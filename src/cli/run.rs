@@ -9,6 +9,7 @@ use sphblast::SolverError;
 use sphblast::config::{Mode, SchemeConfig};
 use sphblast::diagnostics::{self, L1};
 use sphblast::kernel::KernelKind;
+use sphblast::probes::{self, BlastProbe, ProbeSummary};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{self, ChargeSpec, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
@@ -62,6 +63,10 @@ pub struct RunArgs {
     /// Plot rho, u, p, eps against x (particles and reference) as a PNG.
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
+    /// Write the pressure history at every probe of the scene (columns t, then p at each probe;
+    /// s and Pa; one row at the start and one per substep) as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub probe_csv: Option<PathBuf>,
     /// `riemann` scene: left state [default: 1,0,1].
     #[arg(long, value_name = "RHO,U,P", value_parser = parse_state, allow_hyphen_values = true, help_heading = "Scene riemann")]
     pub left: Option<[f64; 3]>,
@@ -242,6 +247,10 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub charge_energy: Option<f64>,
     pub deposited_energy: f64,
+    /// Per probe of the scene (SI): position, peak_overpressure, arrival_time,
+    /// positive_duration, impulse; absent when the scene defines no probes.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub probes: Vec<ProbeSummary>,
     pub version: &'static str,
     pub build: &'static str,
 }
@@ -251,6 +260,8 @@ pub struct Outcome {
     pub scene: Scene,
     pub sim: Simulation,
     pub summary: Summary,
+    /// The scene's probes after the run (with their histories if asked for).
+    pub probes: Vec<BlastProbe>,
 }
 
 fn reference_name(r: &Reference) -> &'static str {
@@ -264,8 +275,23 @@ fn reference_name(r: &Reference) -> &'static str {
 
 /// Build, run and score a scene.
 pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
+    execute_with(spec, false)
+}
+
+/// [`execute`], keeping the pressure history of every probe if `probe_history` (an error
+/// before the run if the scene has no probes).
+pub fn execute_with(spec: &RunSpec, probe_history: bool) -> Result<Outcome, CliError> {
     spec.validate()?;
     let scene = scenes::build(spec.kind, &spec.params).map_err(rename_field)?;
+    if probe_history && scene.probes.is_empty() {
+        return Err(CliError::Usage(format!("--probe-csv: scene {} defines no probes", spec.kind.name())));
+    }
+    run_scene(spec, scene, probe_history)
+}
+
+/// Run a built scene (`spec` gives the scheme, threads and charge energy), sampling its probes
+/// after every substep.
+pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Outcome, CliError> {
     let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
     let threads = match spec.threads {
         Some(n) => {
@@ -282,8 +308,9 @@ pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
         let material = scene.charge_material.ok_or_else(|| CliError::Failed(format!("scene {} has no charge", spec.kind.name())))?;
         sim.deposit_energy(material, e)?;
     }
+    let mut probes = probes::probes_at(&sim, &scene.probes, scene.ambient_pressure, probe_history)?;
     let start = Instant::now();
-    sim.advance_to(scene.t_end)?;
+    probes::advance_with_probes(&mut sim, scene.t_end, &mut probes)?;
     let wall_seconds = start.elapsed().as_secs_f64();
     let stats = *sim.stats();
     let drift = sim.drift();
@@ -322,10 +349,11 @@ pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
         charge: (spec.kind == SceneKind::Charge).then_some(spec.params.charge),
         charge_energy: spec.charge_energy,
         deposited_energy: sim.deposited_energy(),
+        probes: probes.iter().map(BlastProbe::summary).collect(),
         version: env!("CARGO_PKG_VERSION"),
         build: super::machine::build_profile(),
     };
-    Ok(Outcome { scene, sim, summary })
+    Ok(Outcome { scene, sim, summary, probes })
 }
 
 /// The human summary printed by `run`.
@@ -367,7 +395,7 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     let spec = RunSpec::from_args(a)?;
     spec.validate()?;
     // Fail on unwritable outputs before a possibly long run.
-    for p in [&a.out, &a.summary_json].into_iter().flatten() {
+    for p in [&a.out, &a.summary_json, &a.probe_csv].into_iter().flatten() {
         output::check_output_path(p)?;
     }
     if let Some(p) = &a.plot {
@@ -376,8 +404,15 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
             return Err(CliError::Usage(format!("--plot {}: the file name must end in .png", p.display())));
         }
     }
-    let outcome = execute(&spec)?;
+    let outcome = execute_with(&spec, a.probe_csv.is_some())?;
     print!("{}", human_summary(&outcome.summary));
+    if !outcome.probes.is_empty() {
+        print!("{}", output::probe_table(&outcome.probes, outcome.sim.geometry()));
+    }
+    if let Some(p) = &a.probe_csv {
+        output::write_probe_csv(p, &outcome.probes)?;
+        println!("wrote {}", p.display());
+    }
     if let Some(p) = &a.out {
         output::write_csv(p, &outcome.sim, &outcome.scene)?;
         println!("wrote {}", p.display());
@@ -391,4 +426,50 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
         println!("wrote {}", p.display());
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The run path of the command line on a scene with probes (none of the built-in scenes
+    /// defines any yet): the charge scene with probes at 0.5 and 1.0 m set by hand.
+    #[test]
+    fn a_scene_with_probes_reports_them_in_the_summary_and_the_csv() {
+        let mut spec = RunSpec::new(SceneKind::Charge, RiemannSolverKind::Hll, Mode::Corrected, 200);
+        spec.params.t_end = Some(1.5e-4);
+        spec.charge_energy = Some(1e8);
+        let mut scene = scenes::build(spec.kind, &spec.params).unwrap();
+        scene.probes = vec![0.5, 1.0];
+        let o = run_scene(&spec, scene, true).unwrap();
+        let v = serde_json::to_value(&o.summary).unwrap();
+        let probes = v["probes"].as_array().unwrap();
+        assert_eq!(probes.len(), 2);
+        for (p, x) in probes.iter().zip([0.5, 1.0]) {
+            assert_eq!(p.as_object().unwrap().len(), 5, "{p}");
+            assert_eq!(p["position"], x);
+            // Planar Sedov at 1e8 J/m2 reaches 0.5 m at 28.7 us and 1 m at 81.2 us (this run:
+            // 27.9 and 80.9 us) behind a shock of 1.4e8 and 6.9e7 Pa.
+            let ta = p["arrival_time"].as_f64().unwrap();
+            assert!(ta > 2.0e-5 && ta < 1.0e-4, "{p}");
+            assert_eq!(p["positive_duration"].as_f64().unwrap(), 1.5e-4 - ta);
+            assert!(p["peak_overpressure"].as_f64().unwrap() > 5e7, "{p}");
+            assert!(p["impulse"].as_f64().unwrap() > 1e3, "{p}");
+        }
+        assert!(probes[0]["arrival_time"].as_f64() < probes[1]["arrival_time"].as_f64());
+        assert_eq!(o.probes[0].history().len() as u64, o.summary.steps + 1);
+        let table = output::probe_table(&o.probes, o.sim.geometry());
+        assert_eq!(table.lines().count(), 4, "{table}");
+        assert!(table.contains("running"), "{table}");
+    }
+
+    #[test]
+    fn probe_history_of_a_scene_without_probes_is_a_usage_error() {
+        let spec = RunSpec::new(SceneKind::Sod, RiemannSolverKind::Hll, Mode::Corrected, 50);
+        let e = execute_with(&spec, true).err().expect("an error");
+        assert!(matches!(&e, CliError::Usage(m) if m.contains("--probe-csv") && m.contains("sod")), "{e}");
+        let o = execute(&spec).unwrap();
+        assert!(o.probes.is_empty());
+        assert!(serde_json::to_value(&o.summary).unwrap().get("probes").is_none());
+    }
 }

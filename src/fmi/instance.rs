@@ -509,7 +509,7 @@ impl Body {
                     c.mode.name(),
                     c.cfl,
                     self.core.values.threads,
-                    run.probes.iter().map(|p| p.x).collect::<Vec<_>>()
+                    run.probes.iter().map(|p| p.position()).collect::<Vec<_>>()
                 ),
             );
         }

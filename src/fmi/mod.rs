@@ -7,9 +7,10 @@
 //!   exports::fmi2DoStep            C ABI; guard: null/magic check, busy flag, state table,
 //!     └ instance::Body::do_step    catch_unwind, sticky error
 //!         └ model::Run::step       time check, stop time, copy of the run (for fmi2Discard)
-//!             └ Simulation::advance_to_with(t + h, observer)
-//!                                  charge-energy rise as heating over the step; the observer
-//!                                  updates probe peak / impulse / arrival after every substep
+//!             └ probes::advance_with_probes(sim, t + h, probes)
+//!                                  charge-energy rise as heating over the step; every probe
+//!                                  (peak, arrival, positive phase, impulse) is updated after
+//!                                  every substep (Simulation::advance_to_with's observer)
 //! ```
 //!
 //! | file | what |

@@ -8,9 +8,9 @@
 use super::variables::{self, AUTO_PROBE, BaseType, Causality, Kind, PROBES, ProbeField, Var, VarDef, mode_of, scene_of, solver_of};
 use crate::config::SchemeConfig;
 use crate::error::SolverError;
+use crate::probes::BlastProbe;
 use crate::scenes::{self, ChargeSpec, RiemannSpec, SceneKind, SceneParams};
 use crate::simulation::{AdvanceReport, Heating, Simulation};
-use crate::state::Primitive;
 use serde::{Deserialize, Serialize};
 
 /// Values of all parameters and inputs.
@@ -233,10 +233,12 @@ pub struct ProbeOutputs {
     pub velocity: f64,
     /// Peak pressure.
     pub peak_pressure: f64,
-    /// Impulse.
+    /// Positive-phase impulse.
     pub impulse: f64,
     /// Arrival time (−1 before).
     pub arrival_time: f64,
+    /// First positive phase duration (time since arrival while it goes on, −1 before).
+    pub positive_duration: f64,
 }
 
 /// All outputs at a communication point.
@@ -295,6 +297,7 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
                 ProbeField::PeakPressure => p.peak_pressure,
                 ProbeField::Impulse => p.impulse,
                 ProbeField::ArrivalTime => p.arrival_time,
+                ProbeField::PositiveDuration => p.positive_duration,
             }
         }
         Var::Scene
@@ -352,73 +355,22 @@ pub fn base_of(d: &VarDef) -> BaseType {
 }
 
 // ---------------------------------------------------------------------------------------
-// Sampling helper over the public API (a candidate for the solver library).
+// Probes: the library's (crate::probes); the FMU keeps no history.
 // ---------------------------------------------------------------------------------------
 
-/// The gas state at `x`: kernel interpolation, or, where no particle's kernel reaches
-/// (beyond the modelled part of a shock tube, which is undisturbed gas by construction of the
-/// scenes), the state of the nearest end particle.
-pub fn sample(sim: &Simulation, x: f64) -> Primitive {
-    if let Some(s) = sim.interpolate(x) {
-        return s;
-    }
-    let p = sim.particles();
-    let i = if p.is_empty() || x < p.x[0][0] { 0 } else { p.len() - 1 };
-    Primitive { rho: p.rho[i], u: p.u[i][0], p: sim.pressure(i), eps: p.eps(i) }
-}
+pub use crate::probes::{ARRIVAL_FRACTION, sample};
 
-/// Peak, impulse and arrival at one probe, tracked at every substep.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct ProbeTrack {
-    /// Position.
-    pub x: f64,
-    /// State at the last sample.
-    pub last: Primitive,
-    /// Time of the last sample.
-    pub last_time: f64,
-    /// Largest pressure.
-    pub peak: f64,
-    /// ∫ max(p − p_a, 0) dt.
-    pub impulse: f64,
-    /// Arrival time or −1.
-    pub arrival: f64,
-}
-
-/// Arrival threshold, as a fraction of the ambient pressure.
-pub const ARRIVAL_FRACTION: f64 = 0.01;
-
-impl ProbeTrack {
-    fn new(sim: &Simulation, x: f64, ambient: f64) -> Self {
-        let s = sample(sim, x);
-        let t = sim.time();
-        let arrival = if s.p - ambient > ARRIVAL_FRACTION * ambient { t } else { -1.0 };
-        ProbeTrack { x, last: s, last_time: t, peak: s.p, impulse: 0.0, arrival }
-    }
-
-    fn update(&mut self, sim: &Simulation, ambient: f64) {
-        let s = sample(sim, self.x);
-        let t = sim.time();
-        let dt = t - self.last_time;
-        let (d0, d1) = (self.last.p - ambient, s.p - ambient);
-        self.impulse += 0.5 * (d0.max(0.0) + d1.max(0.0)) * dt;
-        self.peak = self.peak.max(s.p);
-        let thr = ARRIVAL_FRACTION * ambient;
-        if self.arrival < 0.0 && d1 > thr {
-            self.arrival = if d0 >= thr { self.last_time } else { self.last_time + dt * (thr - d0) / (d1 - d0) };
-        }
-        self.last = s;
-        self.last_time = t;
-    }
-
-    fn outputs(&self) -> ProbeOutputs {
-        ProbeOutputs {
-            pressure: self.last.p,
-            density: self.last.rho,
-            velocity: self.last.u,
-            peak_pressure: self.peak,
-            impulse: self.impulse,
-            arrival_time: self.arrival,
-        }
+/// The FMU outputs of one library probe.
+fn probe_outputs(p: &BlastProbe) -> ProbeOutputs {
+    let last = p.last();
+    ProbeOutputs {
+        pressure: last.p,
+        density: last.rho,
+        velocity: last.u,
+        peak_pressure: p.peak_pressure(),
+        impulse: p.impulse(),
+        arrival_time: p.arrival_time(),
+        positive_duration: p.positive_duration(),
     }
 }
 
@@ -435,8 +387,8 @@ pub struct Run {
     pub ambient: f64,
     /// Tube scenes model only the gas their waves reach up to this time.
     pub modelled_until: Option<f64>,
-    /// Probe trackers.
-    pub probes: [ProbeTrack; PROBES],
+    /// The probes (sampled after every substep, no history kept).
+    pub probes: [BlastProbe; PROBES],
     /// Charge energy released into the gas so far (J/m²).
     pub released: f64,
     /// Has the scene a right wall?
@@ -510,7 +462,10 @@ impl Run {
             sim.deposit_energy(m, v.charge_energy).map_err(|e| e.to_string())?;
         }
         let ambient = scene.ambient_pressure;
-        let probes = std::array::from_fn(|k| ProbeTrack::new(&sim, xs[k], ambient));
+        let probes: [BlastProbe; PROBES] = crate::probes::probes_at(&sim, &xs, ambient, false)
+            .map_err(|e| e.to_string())?
+            .try_into()
+            .map_err(|_| "internal error: one probe per position expected".to_string())?;
         Ok(Run {
             sim,
             kind,
@@ -537,13 +492,7 @@ impl Run {
         if self.right_wall {
             self.sim.set_wall_velocity(false, wall_velocity)?;
         }
-        let Run { sim, probes, ambient, .. } = self;
-        let ambient = *ambient;
-        let rep = sim.advance_to_with(target, &mut |s, _| {
-            for p in probes.iter_mut() {
-                p.update(s, ambient);
-            }
-        })?;
+        let rep = crate::probes::advance_with_probes(&mut self.sim, target, &mut self.probes)?;
         self.sim.set_heating(None)?;
         self.released = charge_energy;
         Ok(rep)
@@ -566,7 +515,7 @@ impl Run {
             particle_count: clamp(n as u64),
             step_count: clamp(st.steps),
             clipped_pairs: clamp(st.clipped_pairs),
-            probes: std::array::from_fn(|k| self.probes[k].outputs()),
+            probes: std::array::from_fn(|k| probe_outputs(&self.probes[k])),
         }
     }
 }

@@ -17,7 +17,7 @@
 //! | 31–38 | `probe[k].position`, VR = 30 + k |
 //! | 100–199 | inputs |
 //! | 200–299 | global outputs |
-//! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (field 0..5) |
+//! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (k = 1..8, field 0..6) |
 
 use crate::config::Mode;
 use crate::riemann::RiemannSolverKind;
@@ -221,21 +221,24 @@ pub enum ProbeField {
     Velocity,
     /// Largest pressure seen at any substep.
     PeakPressure,
-    /// ∫ max(p − p_ambient, 0) dt.
+    /// Positive-phase impulse ∫ (p − p_ambient) dt over the first positive phase.
     Impulse,
     /// First time p − p_ambient > 0.01 p_ambient, or −1.
     ArrivalTime,
+    /// Duration of the first positive phase (time since arrival while it goes on), or −1.
+    PositiveDuration,
 }
 
 impl ProbeField {
     /// All fields, in VR order (field index = VR offset).
-    pub const ALL: [ProbeField; 6] = [
+    pub const ALL: [ProbeField; 7] = [
         ProbeField::Pressure,
         ProbeField::Density,
         ProbeField::Velocity,
         ProbeField::PeakPressure,
         ProbeField::Impulse,
         ProbeField::ArrivalTime,
+        ProbeField::PositiveDuration,
     ];
 }
 
@@ -527,12 +530,17 @@ fn build_table() -> Vec<VarDef> {
                 ProbeField::Impulse => (
                     "impulse",
                     "Pa.s",
-                    "Integral of the positive overpressure max(p - p_ambient, 0) dt at probe {n} (trapezoid over substeps; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise)",
+                    "Positive-phase impulse at probe {n}: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to <= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted",
                 ),
                 ProbeField::ArrivalTime => (
                     "arrival_time",
                     "s",
                     "First time the overpressure at probe {n} exceeds 1 % of p_ambient (interpolated within the substep), -1 before",
+                ),
+                ProbeField::PositiveDuration => (
+                    "positive_duration",
+                    "s",
+                    "Duration of the first positive phase at probe {n}: from the arrival time to the first later time p - p_ambient falls to <= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival",
                 ),
             };
             v.push(output(
