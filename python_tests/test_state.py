@@ -6,7 +6,7 @@ from fmpy import simulate_fmu
 
 from conftest import Slave, probes
 
-OUT = probes("pressure") + probes("impulse") + probes("peak_pressure") + ["total_energy"]
+OUT = probes("pressure") + probes("impulse") + probes("peak_pressure") + probes("arrival_time") + probes("positive_duration") + ["total_energy"]
 H = 5e-6
 
 

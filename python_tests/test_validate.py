@@ -45,10 +45,15 @@ def test_interface_names_and_unique_value_references(md):
     ]
     for k in range(1, 9):
         want.append(f"probe[{k}].position")
-        want += [f"probe[{k}].{f}" for f in ("pressure", "density", "velocity", "peak_pressure", "impulse", "arrival_time")]
+        want += [f"probe[{k}].{f}" for f in ("pressure", "density", "velocity", "peak_pressure", "impulse", "arrival_time", "positive_duration")]
     missing = [w for w in want if w not in names]
     assert missing == []
     by = {v.name: v for v in md.modelVariables}
+    # Probe outputs: VR = 1000 + 10 k + field, fields appended (earlier VRs unchanged).
+    fields = ("pressure", "density", "velocity", "peak_pressure", "impulse", "arrival_time", "positive_duration")
+    for k in range(1, 9):
+        assert [by[f"probe[{k}].{f}"].valueReference for f in fields] == [1000 + 10 * k + j for j in range(7)]
+        assert by[f"probe[{k}].positive_duration"].unit == "s"
     assert by["charge_energy"].causality == "input"
     assert float(by["charge_energy"].start) == 1e8
     assert by["scene"].type == "Enumeration"
