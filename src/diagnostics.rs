@@ -26,7 +26,9 @@ pub struct L1 {
     pub eps: f64,
 }
 
-/// L1 errors of the simulation's current state against `reference` over `window`, or
+/// L1 errors of the simulation's current state against `reference` over `window`,
+/// Σ_i ℓ_i |f_i − f_ref(x_i)| / (b − a) with ℓ_i the particle thickness (radial geometry: the
+/// norm along r, not a volume integral), or
 /// `None` if the reference is not available at this time.
 pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) -> Option<L1> {
     let t = sim.time();
@@ -39,7 +41,9 @@ pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) ->
             continue;
         }
         let r = reference.sample(x, t)?;
-        let v = p.volume(i);
+        // Weight: the particle's extent along x or r (its volume in planar geometry), so the
+        // norm is ∫|e| dr / (b − a) in every geometry.
+        let v = sim.thickness(i);
         e.rho += v * (p.rho[i] - r.rho).abs();
         e.u += v * (p.u[i][0] - r.u).abs();
         e.p += v * (sim.pressure(i) - r.p).abs();
