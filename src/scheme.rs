@@ -148,6 +148,8 @@ pub(crate) struct PairFlux {
     pub f: InterfaceFlux,
     /// CFL time step of the pair, h_ij / signal speed.
     pub dt_cfl: f64,
+    /// Interface area A(|x_a + x_b|/2) of the pair (radial geometry; 1 in planar).
+    pub area: f64,
 }
 
 /// A pair whose partners lie in different blocks, solved once before the flux pass.
@@ -176,59 +178,58 @@ pub(crate) struct SlotRates {
     pub bnd_divpu: f64,
     /// Smallest CFL step of the slot's pairs.
     dt_pair: f64,
-    /// Σ ± ℓ_j k_ij: the divergence of a unit outward field (radial geometry: A'/A, the
-    /// weight of the geometric pressure source).
-    geo: f64,
 }
 
 impl SlotRates {
     const ZERO: SlotRates =
-        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, dt_pair: f64::INFINITY, geo: 0.0 };
+        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, dt_pair: f64::INFINITY };
 
-    /// Contribution of pair (j, i) to its right partner i (`other` = the state of j).
+    /// Contribution of pair (j, i) to its right partner i (`other` = the state of j). In
+    /// radial geometry (`RADIAL`) the volume and energy fluxes are weighted by the pair's
+    /// area (divided by the slot's own area in [`SlotRates::finish_radial`]); the pressure
+    /// gradient is the one along r.
     #[inline(always)]
-    fn add_as_right(&mut self, other: &SlotState, pf: &PairFlux) {
+    fn add_as_right<const RADIAL: bool>(&mut self, other: &SlotState, pf: &PairFlux) {
         let vk = other.v * pf.k;
-        self.divu += vk * pf.f.u_v;
+        let vka = if RADIAL { vk * pf.area } else { vk };
+        self.divu += vka * pf.f.u_v;
         self.gradp += vk * pf.f.p;
-        self.divpu += vk * pf.f.pu;
-        self.geo += vk;
-        self.diss += other.v * (pf.k.abs() * pf.f.dissipation);
+        self.divpu += vka * pf.f.pu;
+        let ka = if RADIAL { pf.k.abs() * pf.area } else { pf.k.abs() };
+        self.diss += other.v * (ka * pf.f.dissipation);
         if !other.slot.is_active() {
             self.bnd_gradp += vk * pf.f.p;
-            self.bnd_divpu += vk * pf.f.pu;
+            self.bnd_divpu += vka * pf.f.pu;
         }
         self.dt_pair = self.dt_pair.min(pf.dt_cfl);
     }
 
     /// Contribution of pair (i, b) to its left partner i (`other` = the state of b).
     #[inline(always)]
-    fn add_as_left(&mut self, other: &SlotState, pf: &PairFlux) {
+    fn add_as_left<const RADIAL: bool>(&mut self, other: &SlotState, pf: &PairFlux) {
         let vk = other.v * pf.k;
-        self.divu -= vk * pf.f.u_v;
+        let vka = if RADIAL { vk * pf.area } else { vk };
+        self.divu -= vka * pf.f.u_v;
         self.gradp -= vk * pf.f.p;
-        self.divpu -= vk * pf.f.pu;
-        self.geo -= vk;
-        self.diss += other.v * (pf.k.abs() * pf.f.dissipation);
+        self.divpu -= vka * pf.f.pu;
+        let ka = if RADIAL { pf.k.abs() * pf.area } else { pf.k.abs() };
+        self.diss += other.v * (ka * pf.f.dissipation);
         if !other.slot.is_active() {
             self.bnd_gradp -= vk * pf.f.p;
-            self.bnd_divpu -= vk * pf.f.pu;
+            self.bnd_divpu -= vka * pf.f.pu;
         }
         self.dt_pair = self.dt_pair.min(pf.dt_cfl);
     }
 
     /// Radial geometry, once all pairs are in: divide the area-weighted sums by the slot's
-    /// centroid area A_i and subtract the geometric source p_i (A'/A)_i from ∇p.
+    /// centroid area A_i.
     #[inline(always)]
     fn finish_radial(&mut self, own: &SlotState) {
         let inv = 1.0 / own.area;
-        self.gradp = (self.gradp - own.p * self.geo) * inv;
         self.divu *= inv;
         self.divpu *= inv;
         self.diss *= inv;
-        self.bnd_gradp *= inv;
         self.bnd_divpu *= inv;
-        self.geo *= inv;
     }
 }
 
@@ -262,6 +263,8 @@ pub(crate) struct Work {
     pub offset: usize,
     /// Number of real particles.
     n_real: usize,
+    /// Area of the right wall (radial geometry; pairs with its ghosts use it).
+    right_wall_area: f64,
     h_prefix_max: Vec<f64>,
     h_suffix_max: Vec<f64>,
     /// Entries per slot of `nb`.
@@ -412,6 +415,10 @@ impl Work {
         self.geo.resize(total, Geo::default());
         self.offset = n_left;
         self.n_real = n;
+        self.right_wall_area = match bnd.right {
+            End::Wall { position, .. } => geometry.area(position),
+            End::Free => f64::NAN,
+        };
         // Wall ghosts: mirrors of the particles next to the wall, in increasing x.
         if let End::Wall { position: xw, velocity: uw } = bnd.left {
             for (s, k) in (0..n_left).rev().enumerate() {
@@ -561,15 +568,19 @@ impl Work {
 
     /// Evaluate the pair fluxes and the rates; returns the stable time step.
     pub(crate) fn rates(&mut self, cfg: &SchemeConfig, geometry: Geometry) -> Rates {
+        let radial = geometry.is_radial();
         match cfg.solver {
-            RiemannSolverKind::Llf => self.rates_with(cfg, geometry, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll => self.rates_with(cfg, geometry, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact => self.rates_with(cfg, geometry, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf if radial => self.rates_with::<_, true>(cfg, geometry, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll if radial => self.rates_with::<_, true>(cfg, geometry, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact if radial => self.rates_with::<_, true>(cfg, geometry, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf => self.rates_with::<_, false>(cfg, geometry, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll => self.rates_with::<_, false>(cfg, geometry, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact => self.rates_with::<_, false>(cfg, geometry, crate::riemann::exact::flux),
         }
     }
 
     #[inline(always)]
-    fn rates_with<F>(&mut self, cfg: &SchemeConfig, geometry: Geometry, solver: F) -> Rates
+    fn rates_with<F, const RADIAL: bool>(&mut self, cfg: &SchemeConfig, geometry: Geometry, solver: F) -> Rates
     where
         F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
     {
@@ -578,7 +589,8 @@ impl Work {
         self.rates.resize(n, SlotRates::ZERO);
         let bs = block_len(n);
         let paper = cfg.mode == Mode::Paper;
-        let radial = geometry.is_radial();
+        let right_ghosts = self.offset + self.n_real;
+        let right_wall_area = self.right_wall_area;
         let (st, count, nb, bfac) = (&self.st, &self.count, &self.nb, &self.b);
         // The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
         let solve = |a: usize, e: &Neighbour| -> Option<(PairFlux, bool)> {
@@ -597,9 +609,17 @@ impl Work {
             let dt_cfl = if sig > 0.0 { 0.5 * (sa.h + sb.h) / sig } else { f64::INFINITY };
             let k = if paper { 2.0 * e.dw } else { (bfac[a] + bfac[b]) * e.dw };
             // Radial geometry: the pair's interface area A(|x_a + x_b|/2) (even in r, so a
-            // ghost across the centre pairs with the even extension).
-            let k = if radial { k * geometry.area(0.5 * (sa.x + sb.x)) } else { k };
-            Some((PairFlux { k, f, dt_cfl }, clip))
+            // ghost across the centre pairs with the even extension); a pair with a ghost of
+            // the outer wall uses the wall's area, so that the pairs (i, ghost of k) and
+            // (k, ghost of i) cancel and a wall at rest does no work.
+            let area = if !RADIAL {
+                1.0
+            } else if b >= right_ghosts {
+                right_wall_area
+            } else {
+                geometry.area(0.5 * (sa.x + sb.x))
+            };
+            Some((PairFlux { k, f, dt_cfl, area }, clip))
         };
         // Pairs straddling a block edge, solved once here, in pair order.
         self.edge.clear();
@@ -627,7 +647,7 @@ impl Work {
             for ep in edge.iter().filter(|ep| (start..end).contains(&(ep.b as usize))) {
                 let b = ep.b as usize;
                 if st[b].slot.is_active() {
-                    out[b - start].add_as_right(&st[ep.a as usize], &ep.pf);
+                    out[b - start].add_as_right::<RADIAL>(&st[ep.a as usize], &ep.pf);
                 }
             }
             let mut cursor = edge.partition_point(|ep| (ep.a as usize) < start);
@@ -643,21 +663,21 @@ impl Work {
                         let Some((pf, clip)) = solve(a, e) else { continue };
                         clipped += clip as u64;
                         if act_a {
-                            out[a - start].add_as_left(sb, &pf);
+                            out[a - start].add_as_left::<RADIAL>(sb, &pf);
                         }
                         if sb.slot.is_active() {
-                            out[b - start].add_as_right(sa, &pf);
+                            out[b - start].add_as_right::<RADIAL>(sa, &pf);
                         }
                     } else if cursor < edge.len() && edge[cursor].a as usize == a && edge[cursor].b == e.b {
                         if act_a {
-                            out[a - start].add_as_left(sb, &edge[cursor].pf);
+                            out[a - start].add_as_left::<RADIAL>(sb, &edge[cursor].pf);
                         }
                         cursor += 1;
                     }
                 }
                 // Slot a has all its contributions now: its time-step limits.
                 if act_a {
-                    if radial {
+                    if RADIAL {
                         out[a - start].finish_radial(sa);
                     }
                     lim = lim.min(slot_limit(cfg, sa, &out[a - start], a));

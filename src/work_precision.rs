@@ -399,6 +399,7 @@ fn reference_name(r: &Reference, self_convergence: bool) -> &'static str {
         Reference::Table { .. } if self_convergence => "self_convergence",
         Reference::Table { .. } => "table",
         Reference::Noh(_) => "noh",
+        Reference::Sedov(_) => "sedov",
         Reference::None => "none",
     }
 }

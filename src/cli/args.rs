@@ -3,9 +3,10 @@
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use sphblast::config::Mode;
+use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
 use sphblast::riemann::RiemannSolverKind;
-use sphblast::scenes::SceneKind;
+use sphblast::scenes::{ChargeModel, SceneKind};
 
 pub fn scene_parser() -> impl TypedValueParser<Value = SceneKind> {
     PossibleValuesParser::new(SceneKind::ALL.map(SceneKind::name)).map(|s| SceneKind::from_name(&s).expect("a possible value"))
@@ -22,6 +23,23 @@ pub fn mode_parser() -> impl TypedValueParser<Value = Mode> {
 
 pub fn kernel_parser() -> impl TypedValueParser<Value = KernelKind> {
     PossibleValuesParser::new(KernelKind::ALL.map(KernelKind::name)).map(|s| KernelKind::from_name(&s).expect("a possible value"))
+}
+
+pub fn geometry_parser() -> impl TypedValueParser<Value = Geometry> {
+    PossibleValuesParser::new(Geometry::ALL.map(Geometry::name)).map(|s| Geometry::from_name(&s).expect("a possible value"))
+}
+
+pub fn charge_model_parser() -> impl TypedValueParser<Value = ChargeModel> {
+    PossibleValuesParser::new(ChargeModel::ALL.map(ChargeModel::name)).map(|s| ChargeModel::from_name(&s).expect("a possible value"))
+}
+
+/// `r1,r2,...`: one or more comma-separated numbers (range checks are the library's).
+pub fn parse_list(s: &str) -> Result<Vec<f64>, String> {
+    s.split(',')
+        .map(str::trim)
+        .enumerate()
+        .map(|(k, p)| p.parse::<f64>().map_err(|_| format!("value {} = '{p}' is not a number (expected r1,r2,...)", k + 1)))
+        .collect()
 }
 
 /// `rho,u,p`: exactly three comma-separated numbers (range checks are the library's).
@@ -66,5 +84,7 @@ mod tests {
         assert!(parse_count("-5").is_err());
         assert!(parse_count("2.5").is_err());
         assert!(parse_count("nan").is_err());
+        assert_eq!(parse_list("1, 2,5"), Ok(vec![1.0, 2.0, 5.0]));
+        assert!(parse_list("1,,2").unwrap_err().contains("value 2"));
     }
 }

@@ -1,16 +1,19 @@
 //! `sphblast run`: one scene, one solver, one mode.
 
 use super::CliError;
-use super::args::{kernel_parser, mode_parser, parse_count, parse_state, scene_parser, solver_parser};
+use super::args::{
+    charge_model_parser, geometry_parser, kernel_parser, mode_parser, parse_count, parse_list, parse_state, scene_parser, solver_parser,
+};
 use super::output;
 use clap::Args;
 use serde::Serialize;
 use sphblast::SolverError;
 use sphblast::config::{Mode, SchemeConfig};
 use sphblast::diagnostics::{self, L1};
+use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
 use sphblast::riemann::RiemannSolverKind;
-use sphblast::scenes::{self, ChargeSpec, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
+use sphblast::scenes::{self, BlastSpec, ChargeModel, ChargeSpec, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -74,18 +77,38 @@ pub struct RunArgs {
     /// `charge` scene: width of the charge next to the wall at x = 0, m [default: 0.05].
     #[arg(long, value_name = "M", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub charge_width: Option<f64>,
-    /// `charge` scene: ambient density, kg/m3 [default: 1.225].
+    /// `charge`, `sedov`, `free_air`: ambient density, kg/m3 [default: 1.225; sedov 1].
     #[arg(long, value_name = "KG_M3", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub ambient_density: Option<f64>,
-    /// `charge` scene: ambient pressure, Pa [default: 101325].
+    /// `charge`, `free_air`: ambient pressure, Pa [default: 101325].
     #[arg(long, value_name = "PA", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub ambient_pressure: Option<f64>,
     /// `charge` scene: tube length (a wall closes it there), m [default: 2.5].
     #[arg(long, value_name = "M", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub tube_length: Option<f64>,
-    /// `charge` scene: energy deposited in the charge at t = 0, J/m2 [default: 1e6].
-    #[arg(long, value_name = "J_M2", allow_hyphen_values = true, help_heading = "Scene charge")]
+    /// `charge`, `sedov`, `free_air` balloon: energy deposited in the charge at t = 0, J/m2
+    /// (charge, planar), J/m (cylindrical), J (spherical) [default: charge 1e6; sedov 1;
+    /// balloon charge-mass x 4.184e6].
+    #[arg(long, value_name = "J", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub charge_energy: Option<f64>,
+    /// `sedov`, `free_air`: symmetry; r is the distance from the centre plane, axis or point
+    /// [default: spherical].
+    #[arg(long, value_parser = geometry_parser(), help_heading = "Scenes sedov, free_air")]
+    pub geometry: Option<Geometry>,
+    /// `free_air`: the charge, JWL TNT products or an ideal-gas balloon [default: tnt].
+    #[arg(long, value_parser = charge_model_parser(), help_heading = "Scenes sedov, free_air")]
+    pub charge_model: Option<ChargeModel>,
+    /// `free_air`: charge mass, kg (kg/m cylindrical, kg/m2 planar); a balloon takes its
+    /// default radius and energy from it [default: 1].
+    #[arg(long, value_name = "KG", allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
+    pub charge_mass: Option<f64>,
+    /// `free_air` balloon: charge radius, m [default: radius of a TNT charge of charge-mass].
+    #[arg(long, value_name = "M", allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
+    pub charge_radius: Option<f64>,
+    /// `sedov`, `free_air`: probe radii, m [default: free_air 1,2,5,10 x (W/1 kg)^(1/3);
+    /// sedov 0.25,0.5,0.75,0.9 x the shock radius].
+    #[arg(long, value_name = "R1,R2,..", value_parser = parse_list, allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
+    pub probe_radii: Option<Vec<f64>>,
 }
 
 /// A fully specified run.
@@ -109,25 +132,56 @@ impl RunSpec {
     }
 
     fn from_args(a: &RunArgs) -> Result<Self, CliError> {
-        let used = |flags: &[(&str, bool)], scene: SceneKind| -> Result<(), CliError> {
+        let used = |flags: &[(&str, bool)], scenes: &[SceneKind]| -> Result<(), CliError> {
             match flags.iter().find(|f| f.1) {
-                Some((f, _)) if a.scene != scene => {
-                    Err(CliError::Usage(format!("{f} applies only to --scene {} (got --scene {})", scene.name(), a.scene.name())))
+                Some((f, _)) if !scenes.contains(&a.scene) => {
+                    let names: Vec<String> = scenes.iter().map(|s| format!("--scene {}", s.name())).collect();
+                    Err(CliError::Usage(format!("{f} applies only to {} (got --scene {})", names.join(" or "), a.scene.name())))
                 }
                 _ => Ok(()),
             }
         };
-        used(&[("--left", a.left.is_some()), ("--right", a.right.is_some()), ("--x0", a.x0.is_some())], SceneKind::Riemann)?;
+        use SceneKind::{Charge, FreeAir, Riemann, Sedov};
+        used(&[("--left", a.left.is_some()), ("--right", a.right.is_some()), ("--x0", a.x0.is_some())], &[Riemann])?;
+        used(&[("--charge-width", a.charge_width.is_some()), ("--tube-length", a.tube_length.is_some())], &[Charge])?;
+        used(&[("--ambient-density", a.ambient_density.is_some())], &[Charge, Sedov, FreeAir])?;
+        used(&[("--ambient-pressure", a.ambient_pressure.is_some())], &[Charge, FreeAir])?;
+        used(&[("--charge-energy", a.charge_energy.is_some())], &[Charge, Sedov, FreeAir])?;
+        used(&[("--geometry", a.geometry.is_some()), ("--probe-radii", a.probe_radii.is_some())], &[Sedov, FreeAir])?;
         used(
             &[
-                ("--charge-width", a.charge_width.is_some()),
-                ("--ambient-density", a.ambient_density.is_some()),
-                ("--ambient-pressure", a.ambient_pressure.is_some()),
-                ("--tube-length", a.tube_length.is_some()),
-                ("--charge-energy", a.charge_energy.is_some()),
+                ("--charge-model", a.charge_model.is_some()),
+                ("--charge-mass", a.charge_mass.is_some()),
+                ("--charge-radius", a.charge_radius.is_some()),
             ],
-            SceneKind::Charge,
+            &[FreeAir],
         )?;
+        let bd = BlastSpec::default();
+        let charge_model = a.charge_model.unwrap_or(bd.charge_model);
+        if a.scene == FreeAir && charge_model == ChargeModel::Tnt {
+            if a.charge_radius.is_some() {
+                return Err(CliError::Usage(
+                    "--charge-radius applies only to --charge-model balloon (a tnt charge's radius follows from --charge-mass)".into(),
+                ));
+            }
+            if a.charge_energy.is_some() {
+                return Err(CliError::Usage(
+                    "--charge-energy applies only to --charge-model balloon with --scene free_air (a tnt charge's energy is the JWL E0 of --charge-mass)"
+                        .into(),
+                ));
+            }
+        }
+        let radial = matches!(a.scene, Sedov | FreeAir);
+        let blast = BlastSpec {
+            geometry: a.geometry.unwrap_or(bd.geometry),
+            charge_model,
+            charge_mass: a.charge_mass.unwrap_or(bd.charge_mass),
+            charge_radius: a.charge_radius,
+            charge_energy: if radial { a.charge_energy } else { None },
+            probe_radii: a.probe_radii.clone(),
+            ambient_density: if radial { a.ambient_density } else { None },
+            ambient_pressure: if radial { a.ambient_pressure } else { None },
+        };
         let config = SchemeConfig { solver: a.solver, mode: a.mode, kernel: a.kernel, eta: a.eta, cfl: a.cfl, ..SchemeConfig::default() };
         let rd = RiemannSpec::default();
         let cd = ChargeSpec::default();
@@ -143,6 +197,7 @@ impl RunSpec {
                 tube_length: a.tube_length.unwrap_or(cd.tube_length),
             },
             eta: a.eta,
+            blast,
         };
         let charge_energy = (a.scene == SceneKind::Charge).then(|| a.charge_energy.unwrap_or(DEFAULT_CHARGE_ENERGY));
         Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, charge_energy })
@@ -174,6 +229,10 @@ fn rename_field(e: SolverError) -> SolverError {
                 "ambient.density" => "ambient-density".to_string(),
                 "ambient.pressure" => "ambient-pressure".to_string(),
                 "tube.length" => "tube-length".to_string(),
+                "charge.mass" => "charge-mass".to_string(),
+                "charge.radius" => "charge-radius".to_string(),
+                "charge_energy" => "charge-energy".to_string(),
+                "probe_radii" => "probe-radii".to_string(),
                 "diaphragm_position" => "x0".to_string(),
                 "t_end" => "t-end".to_string(),
                 f => match f.split_once('.') {
@@ -242,6 +301,20 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub charge_energy: Option<f64>,
     pub deposited_energy: f64,
+    /// planar, cylindrical or spherical.
+    pub geometry: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub blast: Option<BlastSpec>,
+    /// sedov: the numerical shock radius at the end time (where p falls through half its
+    /// peak overpressure, outside the peak; [`scenes::measured_shock_radius`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shock_radius: Option<f64>,
+    /// sedov: the exact shock radius at the end time.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shock_radius_exact: Option<f64>,
+    /// Σ over steps of the particles computed (the active front leaves the undisturbed
+    /// gas out); compare with steps × active_particles.
+    pub particle_steps: u64,
     pub version: &'static str,
     pub build: &'static str,
 }
@@ -258,6 +331,7 @@ fn reference_name(r: &Reference) -> &'static str {
         Reference::Riemann(_) => "exact_riemann",
         Reference::Table { .. } => "table",
         Reference::Noh(_) => "noh",
+        Reference::Sedov(_) => "sedov",
         Reference::None => "none",
     }
 }
@@ -278,7 +352,7 @@ pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
         }
         None => rayon::current_num_threads(),
     };
-    if let Some(e) = spec.charge_energy {
+    if let Some(e) = spec.charge_energy.or(scene.charge_energy) {
         let material = scene.charge_material.ok_or_else(|| CliError::Failed(format!("scene {} has no charge", spec.kind.name())))?;
         sim.deposit_energy(material, e)?;
     }
@@ -320,8 +394,19 @@ pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
         reference: reference_name(&scene.reference),
         riemann: (spec.kind == SceneKind::Riemann).then_some(spec.params.riemann),
         charge: (spec.kind == SceneKind::Charge).then_some(spec.params.charge),
-        charge_energy: spec.charge_energy,
+        charge_energy: spec.charge_energy.or(scene.charge_energy),
         deposited_energy: sim.deposited_energy(),
+        geometry: sim.geometry().name(),
+        blast: matches!(spec.kind, SceneKind::Sedov | SceneKind::FreeAir).then(|| spec.params.blast.clone()),
+        shock_radius: match scene.reference {
+            Reference::Sedov(_) => scenes::measured_shock_radius(&sim, scene.ambient_pressure),
+            _ => None,
+        },
+        shock_radius_exact: match &scene.reference {
+            Reference::Sedov(s) => Some(s.shock_radius(sim.time() - scene.setup.time)),
+            _ => None,
+        },
+        particle_steps: stats.particle_steps,
         version: env!("CARGO_PKG_VERSION"),
         build: super::machine::build_profile(),
     };
@@ -356,6 +441,18 @@ pub fn human_summary(s: &Summary) -> String {
         "drift: mass {:.2e}  momentum {:.2e}  energy {:.2e} | clipped pairs {} | pressure floors {}\n",
         s.mass_drift, s.momentum_drift, s.energy_drift, s.clipped_pairs, s.pressure_floors
     );
+    if let (Some(r), Some(re)) = (s.shock_radius, s.shock_radius_exact) {
+        out += &format!("shock radius {} (exact {}, {:+.3} %)\n", output::num(r), output::num(re), 100.0 * (r / re - 1.0));
+    }
+    let full = s.steps * s.active_particles as u64;
+    if s.particle_steps < full {
+        out += &format!(
+            "active front: {} particle-steps computed of {} (steps x particles), {:.1} %\n",
+            s.particle_steps,
+            full,
+            100.0 * s.particle_steps as f64 / full as f64
+        );
+    }
     if !s.interface_positions.is_empty() {
         let xs: Vec<String> = s.interface_positions.iter().map(|x| format!("{x:.6}")).collect();
         out += &format!("interfaces at x = {}\n", xs.join(", "));

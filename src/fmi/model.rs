@@ -479,6 +479,7 @@ impl Run {
                 tube_length: v.tube_length,
             },
             eta: config.eta,
+            blast: Default::default(),
         };
         let mut scene = scenes::build(kind, &params).map_err(|e| e.to_string())?;
         let (a, b) = if kind == SceneKind::Charge { (v.charge_width, v.tube_length) } else { scene.window };

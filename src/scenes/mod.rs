@@ -20,6 +20,10 @@
 //! | `noh` (γ = 5/3) | wall at x = 0 | 1, −1, 1e-6 | 0.6 | wall at 0, free |
 //! | `blast_1e10` | 1, 0, 1e4 | 1, 0, 1e-6 | 0.0038 | free |
 //! | `mach100` (x0 = 0.2) | Rankine-Hugoniot state behind a Mach-100 shock | 1, 0, 1 | 0.005 | free |
+//! | `sedov` (planar, cylindrical, spherical) | E in the 4 innermost shells | ρ0 = 1, u = 0, p0 = 1e-6 E/R^j | 1 (R ≈ 1) | centre, wall at 1.25 R |
+//! | `free_air` (planar, cylindrical, spherical) | tnt (JWL) or balloon charge of radius r_c | air 1.225 kg/m3, 101325 Pa | KB t_a + 2 t_o at the farthest probe | centre, wall beyond the shock |
+//!
+//! The radial scenes `sedov` and `free_air` are described in [`blast`].
 //!
 //! **The hard cases** ([`HARD_CASES`], issue 4) add to Toro 1-5 and Woodward-Colella:
 //!
@@ -65,6 +69,10 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, OnceLock};
 
+pub mod blast;
+use crate::reference::sedov::SedovSolution;
+pub use blast::{BlastSpec, ChargeModel, measured_shock_radius};
+
 /// The scenes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -95,12 +103,16 @@ pub enum SceneKind {
     Blast1e10,
     /// A single Mach-100 shock running into gas at rest.
     Mach100,
+    /// Point blast in a cold gas (planar, cylindrical, spherical), exact Sedov reference.
+    Sedov,
+    /// A TNT or balloon charge in free air (planar, cylindrical, spherical).
+    FreeAir,
 }
 
 impl SceneKind {
     /// All scenes in a fixed order (the FMU's enumeration follows it).
     /// New scenes are appended, so that the FMU's existing enumeration values keep their numbers.
-    pub const ALL: [SceneKind; 13] = [
+    pub const ALL: [SceneKind; 15] = [
         SceneKind::Sod,
         SceneKind::Sjogreen,
         SceneKind::BlastLeft,
@@ -114,6 +126,8 @@ impl SceneKind {
         SceneKind::Noh,
         SceneKind::Blast1e10,
         SceneKind::Mach100,
+        SceneKind::Sedov,
+        SceneKind::FreeAir,
     ];
 
     /// Name as on the command line.
@@ -132,6 +146,8 @@ impl SceneKind {
             SceneKind::Noh => "noh",
             SceneKind::Blast1e10 => "blast_1e10",
             SceneKind::Mach100 => "mach100",
+            SceneKind::Sedov => "sedov",
+            SceneKind::FreeAir => "free_air",
         }
     }
 
@@ -175,6 +191,12 @@ impl SceneKind {
             SceneKind::Blast1e10 => "planar blast, pressure ratio 1e10: (1, 0, 1e4) | (1, 0, 1e-6), x0 = 0.5, t_end = 0.0038; exact",
             SceneKind::Mach100 => {
                 "single Mach-100 shock into (1, 0, 1): left state from Rankine-Hugoniot (rho 5.9970, u 98.591, p 11666.5 at gamma = 1.4), x0 = 0.2, t_end = 0.005; exact (one shock)"
+            }
+            SceneKind::Sedov => {
+                "Sedov point blast (planar/cylindrical/spherical): charge_energy (default 1) in the 4 innermost shells of a cold gas rho0 = 1, p0 = 1e-6 E/R^j, t_end = 1 (shock at R ~ 1), N shells across R, wall at 1.25 R; exact Sedov reference"
+            }
+            SceneKind::FreeAir => {
+                "charge in free air (planar/cylindrical/spherical): tnt (JWL, 1 kg) or balloon at r = 0 in air (1.225 kg/m3, 101325 Pa), N shells across the charge radius, then growing; probes 1, 2, 5, 10 m; t_end = KB t_a + 2 t_o at the farthest probe"
             }
         }
     }
@@ -265,7 +287,7 @@ impl Default for ChargeSpec {
 }
 
 /// Everything a scene builder needs.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SceneParams {
     /// Resolution: N particles per unit length at the left-state density.
     pub particles: usize,
@@ -281,6 +303,10 @@ pub struct SceneParams {
     pub charge: ChargeSpec,
     /// Smoothing-length factor η used to size margins and buffers (kernel supports).
     pub eta: f64,
+    /// Parameters of the `sedov` and `free_air` scenes (N = particles across the shock
+    /// radius at t_end for `sedov`, across the charge radius for `free_air`).
+    #[serde(default)]
+    pub blast: BlastSpec,
 }
 
 impl Default for SceneParams {
@@ -292,6 +318,7 @@ impl Default for SceneParams {
             riemann: RiemannSpec::default(),
             charge: ChargeSpec::default(),
             eta: 1.3,
+            blast: BlastSpec::default(),
         }
     }
 }
@@ -310,6 +337,8 @@ pub enum Reference {
     },
     /// The analytic planar Noh solution.
     Noh(Noh),
+    /// The exact Sedov-Taylor blast (r is the radius).
+    Sedov(SedovSolution),
     /// No reference.
     None,
 }
@@ -320,6 +349,7 @@ impl Reference {
         match self {
             Reference::Riemann(r) => Some(r.sample(x, t)),
             Reference::Noh(n) => Some(n.sample(x, t)),
+            Reference::Sedov(s) => Some(s.sample(x, t)),
             Reference::Table { t: tt, solution } => {
                 if (t - tt).abs() <= 1e-9 * tt.abs().max(1.0) {
                     Some(solution.sample(x))
@@ -403,6 +433,10 @@ pub struct Scene {
     pub reference: Reference,
     /// Material id of the charge (for energy deposition), if the scene has one.
     pub charge_material: Option<u16>,
+    /// Energy the scene is sized for, to be deposited into `charge_material` at the start
+    /// with `Simulation::deposit_energy` (`sedov`, `free_air` balloon); `None` for the others
+    /// (`charge`: the caller chooses the energy).
+    pub charge_energy: Option<f64>,
     /// Ambient pressure (for overpressure-based probe outputs).
     pub ambient_pressure: f64,
     /// Probe positions (x or r) of the scene, empty if it defines none.
@@ -482,6 +516,8 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             tube(behind, ahead, 0.005, 0.2)
         }
         SceneKind::Charge => charge(n, g, &params.charge, params.t_end.unwrap_or(1e-3)),
+        SceneKind::Sedov => blast::sedov(params),
+        SceneKind::FreeAir => blast::free_air(params),
     }
 }
 
@@ -594,6 +630,7 @@ fn riemann_tube(
         window,
         reference: Reference::Riemann(exact),
         charge_material: None,
+        charge_energy: None,
         ambient_pressure: right.p.min(left.p),
         probes: Vec::new(),
     })
@@ -635,6 +672,7 @@ fn woodward_colella(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
         window: (0.0, 1.0),
         reference,
         charge_material: None,
+        charge_energy: None,
         ambient_pressure: 0.01,
         probes: Vec::new(),
     })
@@ -687,6 +725,7 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
         window: (0.0, 1.0),
         reference: Reference::Noh(noh),
         charge_material: None,
+        charge_energy: None,
         ambient_pressure: noh.p0,
         probes: Vec::new(),
     })
@@ -744,6 +783,7 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
         window: (0.0, c.tube_length),
         reference: Reference::None,
         charge_material: Some(1),
+        charge_energy: None,
         ambient_pressure: c.ambient_pressure,
         probes: Vec::new(),
     })

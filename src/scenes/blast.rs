@@ -1,0 +1,427 @@
+//! The radial blast scenes `sedov` and `free_air` (issue 5): a charge at the centre r = 0
+//! (a wall at rest, the centre plane, axis or point) of a planar, cylindrical or spherical
+//! problem, and an outer wall that no wave reaches before the end time.
+//!
+//! # `sedov`
+//!
+//! A point-like release of E = `charge_energy` (default 1; J/m² planar, i.e. the energy in the
+//! half space x ≥ 0 as in [`SedovSolution`], J/m cylindrical, J spherical) in a cold uniform gas
+//! at rest, ρ0 = `ambient_density` (default 1), γ = `gamma`. The gas is not quite cold: p0 =
+//! [`SEDOV_P0_FRACTION`] · E/R^j with R the exact shock radius at t_end (1e-6 of the blast's
+//! energy density scale; at t_end the shock pressure is ~1e5 p0, so the counter-pressure
+//! changes R by less than 1e-5 relative). The default t_end = 1 puts the shock at
+//! R = ξ0 (E/ρ0)^(1/(j+2)) ≈ 1 (ξ0 = 1.033 spherical, 1.004 cylindrical, 1.229 planar at
+//! γ = 1.4). Resolution: `particles` = N equal-width shells across R, Δr = R/N; the outer wall
+//! is at R_out = [`SEDOV_OUTER`] · R = 1.25 R (the shock never reaches it). The energy goes
+//! into the [`SEDOV_CORE_SHELLS`] = 4 innermost shells (material 0, "core"; the rest is
+//! material 1, "gas") as internal energy with a uniform specific energy (the caller deposits
+//! [`Scene::charge_energy`] with `Simulation::deposit_energy`). Reference: the exact Sedov
+//! solution ([`Reference::Sedov`]), L1 window [0, R_out].
+//!
+//! # `free_air`
+//!
+//! A charge of radius r_c at the centre in air (ideal gas γ, default ρ_a = 1.225 kg/m³,
+//! p_a = 101325 Pa), two materials (0 = products or balloon gas, 1 = air) so the interface is
+//! tracked.
+//!
+//! * `tnt`: TNT products at rest with the JWL EOS of the LLNL handbook (`Jwl::tnt`) at
+//!   ρ0 = 1630 kg/m³ and ε0 = E0/ρ0 (instantaneous detonation), radius from the mass:
+//!   m = 4/3 π r_c³ ρ0 (kg), m' = π r_c² ρ0 (kg/m), m'' = r_c ρ0 (kg/m²). The exact Riemann
+//!   solver refuses the JWL material (use llf or hll).
+//! * `balloon`: an ideal gas (γ) sphere, cylinder or slab of radius r_c at the ambient state,
+//!   plus E = `charge_energy` deposited as internal energy (by the caller, like `charge`).
+//!   Defaults: r_c = the radius of a TNT charge of `charge_mass` (0.0527 m for 1 kg), E =
+//!   `charge_mass` × 4.184 MJ/kg (the TNT equivalence).
+//!
+//! **Resolution**: N = `particles` equal shells across r_c (Δ0 = r_c/N), equal width up to
+//! [`UNIFORM_RADII`] r_c = 2 r_c, then every shell is [`GROWTH`] = 1.01 times wider than the
+//! previous one until its width reaches κ r with κ = min(2/N, 0.02) ([`max_relative_width`]);
+//! beyond that Δr/r = κ is kept (ratio from one shell to the next 1 + κ ≤ 1.02).
+//!
+//! **Outer radius.** The shock is bounded by R_b(t) = R_Sedov(E, t) + c0 t, the strong-shock
+//! radius of the charge energy (massless charge, no counter-pressure: faster than the real
+//! shock early) plus the acoustic distance (the real shock never moves slower than c0). The
+//! outer wall is at R_out = [`OUTER_SAFETY`] · max(R_b(t_end), farthest probe) with a safety
+//! factor of 1.25: the shock does not reach the outer end by t_end, so no reflection exists.
+//! Measured for 1 kg TNT at N = 50, t_end = 40.3 ms: numerical shock 14.9 m, R_b 17.8 m,
+//! R_out 22.3 m (`tests/scenes_blast.rs` checks the live end stays below the outer wall).
+//!
+//! **Default t_end**: spherical charges with the farthest probe at Z = r/W^(1/3) in the
+//! Kingery-Bulmash range (W = the TNT mass, or E/4.184 MJ for a balloon): KB t_a + 2 t_o at
+//! that probe, the whole positive phase plus as much again; otherwise 2 r_max/c0 (the shock
+//! arrives before r/c0).
+//!
+//! **Probes** ([`Scene::probes`]): `probe_radii`, default 1, 2, 5, 10 m × (W/1 kg)^(1/3)
+//! (spherical; 1, 2, 5, 10 m in the other geometries); sedov: 0.25, 0.5, 0.75, 0.9 R.
+//!
+//! Both scenes set `Setup::active_front` with the ambient state: the gas ahead of the blast is
+//! not computed until the blast comes near.
+
+use super::{MAX_PARTICLES, Reference, Scene, SceneKind, SceneParams};
+use crate::boundary::{Boundaries, End};
+use crate::eos::{Jwl, Material};
+use crate::error::{Result, SolverError};
+use crate::geometry::Geometry;
+use crate::particles::{Particles, Role};
+use crate::reference::kingery_bulmash::{KingeryBulmash, TNT_SPECIFIC_ENERGY};
+use crate::reference::sedov::SedovSolution;
+use crate::simulation::{ActiveFront, Setup, Simulation};
+use crate::state::Primitive;
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// The charge of the `free_air` scene.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ChargeModel {
+    /// An ideal-gas sphere, cylinder or slab holding `charge_energy`.
+    Balloon,
+    /// TNT detonation products (JWL), instantaneous detonation.
+    #[default]
+    Tnt,
+}
+
+impl ChargeModel {
+    /// All models (the FMU's enumeration follows this order).
+    pub const ALL: [ChargeModel; 2] = [ChargeModel::Balloon, ChargeModel::Tnt];
+
+    /// Name: "balloon", "tnt".
+    pub fn name(self) -> &'static str {
+        match self {
+            ChargeModel::Balloon => "balloon",
+            ChargeModel::Tnt => "tnt",
+        }
+    }
+
+    /// Parse a name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == s)
+    }
+
+    /// One-line description.
+    pub fn description(self) -> &'static str {
+        match self {
+            ChargeModel::Balloon => "ideal-gas sphere/cylinder/slab of radius charge.radius at ambient density holding charge_energy",
+            ChargeModel::Tnt => "TNT products (JWL, LLNL set) at 1630 kg/m3 with E0 = 7 GJ/m3, radius from charge.mass",
+        }
+    }
+}
+
+/// Parameters of the `sedov` and `free_air` scenes (SI units; masses and energies per the
+/// geometry: kg, kg/m, kg/m² and J, J/m, J/m²).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BlastSpec {
+    /// Symmetry (default spherical).
+    pub geometry: Geometry,
+    /// `free_air`: the charge (default tnt).
+    pub charge_model: ChargeModel,
+    /// `free_air`: charge mass (tnt), and the default radius and energy of a balloon
+    /// (default 1 kg).
+    pub charge_mass: f64,
+    /// `free_air` balloon: radius; `None` = the radius of a TNT charge of `charge_mass`.
+    /// Must be `None` for tnt (the radius follows from the mass).
+    pub charge_radius: Option<f64>,
+    /// `sedov`: blast energy (default 1); `free_air` balloon: energy (default
+    /// `charge_mass` × 4.184 MJ/kg). Must be `None` for tnt (the energy is the JWL E0).
+    pub charge_energy: Option<f64>,
+    /// Probe radii; `None` = the scene's default.
+    pub probe_radii: Option<Vec<f64>>,
+    /// Ambient density; `None` = 1 (sedov), 1.225 kg/m³ (free_air).
+    pub ambient_density: Option<f64>,
+    /// `free_air`: ambient pressure; `None` = 101325 Pa. Must be `None` for sedov (p0 is set
+    /// from E, see the module docs).
+    pub ambient_pressure: Option<f64>,
+}
+
+impl Default for BlastSpec {
+    fn default() -> Self {
+        BlastSpec {
+            geometry: Geometry::Spherical,
+            charge_model: ChargeModel::Tnt,
+            charge_mass: 1.0,
+            charge_radius: None,
+            charge_energy: None,
+            probe_radii: None,
+            ambient_density: None,
+            ambient_pressure: None,
+        }
+    }
+}
+
+/// Default blast energy of `sedov`.
+pub const SEDOV_ENERGY: f64 = 1.0;
+/// Default end time of `sedov`.
+pub const SEDOV_T_END: f64 = 1.0;
+/// Ambient pressure of `sedov` as a fraction of E/R^j (R: exact shock radius at t_end).
+pub const SEDOV_P0_FRACTION: f64 = 1e-6;
+/// Innermost shells of `sedov` that receive the energy.
+pub const SEDOV_CORE_SHELLS: usize = 4;
+/// Outer wall of `sedov` in units of the exact shock radius at t_end.
+pub const SEDOV_OUTER: f64 = 1.25;
+/// Default ambient density of `free_air` (kg/m³).
+pub const AIR_DENSITY: f64 = 1.225;
+/// Default ambient pressure of `free_air` (Pa).
+pub const AIR_PRESSURE: f64 = 101_325.0;
+/// `free_air`: equal-width shells up to this multiple of the charge radius.
+pub const UNIFORM_RADII: f64 = 2.0;
+/// `free_air`: width ratio of neighbouring shells in the transition zone.
+pub const GROWTH: f64 = 1.01;
+/// `free_air`: safety factor of the outer radius over the shock bound.
+pub const OUTER_SAFETY: f64 = 1.25;
+/// Largest number of probe radii.
+pub const MAX_PROBE_RADII: usize = 64;
+/// `free_air`: default probe radii for 1 kg (m), scaled by (W/1 kg)^(1/3) in spherical geometry.
+pub const FREE_AIR_PROBES: [f64; 4] = [1.0, 2.0, 5.0, 10.0];
+
+/// Largest relative shell width Δr/r of `free_air` at resolution N: min(2/N, 0.02).
+pub fn max_relative_width(n: usize) -> f64 {
+    (2.0 / n as f64).min(0.02)
+}
+
+/// Radius of a TNT charge (ρ0 = 1630 kg/m³) of mass `m` (kg, kg/m or kg/m²).
+pub fn tnt_radius(geometry: Geometry, m: f64) -> f64 {
+    let rho0 = Jwl::tnt().rho0;
+    match geometry {
+        Geometry::Planar => m / rho0,
+        Geometry::Cylindrical => (m / (PI * rho0)).sqrt(),
+        Geometry::Spherical => (3.0 * m / (4.0 * PI * rho0)).cbrt(),
+    }
+}
+
+fn positive(name: &str, v: f64, unit: &str) -> Result<f64> {
+    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(SolverError::invalid(name, v, format!("> 0 and finite ({unit})"))) }
+}
+
+fn check_probes(probes: &Option<Vec<f64>>) -> Result<()> {
+    if let Some(p) = probes {
+        if p.is_empty() || p.len() > MAX_PROBE_RADII {
+            return Err(SolverError::invalid("probe_radii", format!("{} values", p.len()), format!("1 to {MAX_PROBE_RADII} radii")));
+        }
+        for &r in p {
+            positive("probe_radii", r, "m")?;
+        }
+    }
+    Ok(())
+}
+
+/// Edges 0 = e_0 < e_1 < … of equal shells of width `dr` up to `r_end` (rounded up to a whole
+/// number of shells).
+fn uniform_edges(dr: f64, r_end: f64) -> Vec<f64> {
+    let n = (r_end / dr).round().max(1.0) as usize;
+    (0..=n).map(|k| k as f64 * dr).collect()
+}
+
+/// Fill shells between consecutive edges with the given state; `material_of(k)` for shell k.
+#[allow(clippy::too_many_arguments)]
+fn fill(
+    p: &mut Particles<1>,
+    geometry: Geometry,
+    edges: &[f64],
+    rho: impl Fn(usize) -> f64,
+    eps: impl Fn(usize) -> f64,
+    material: impl Fn(usize) -> u16,
+) {
+    for k in 0..edges.len() - 1 {
+        let (a, b) = (edges[k], edges[k + 1]);
+        let v = geometry.shell_volume(a, b);
+        let r = rho(k);
+        p.push(SVector::from([0.5 * (a + b)]), SVector::from([0.0]), r * v, r, eps(k), material(k), Role::Active);
+    }
+}
+
+fn too_many(n: usize, count: usize) -> SolverError {
+    SolverError::invalid("particles", n, format!("a value giving at most {MAX_PARTICLES} particles (this scene would need {count})"))
+}
+
+/// Build `sedov`.
+pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
+    let b = &params.blast;
+    let n = params.particles;
+    let g = params.gamma;
+    let geometry = b.geometry;
+    if b.ambient_pressure.is_some() {
+        return Err(SolverError::invalid(
+            "ambient.pressure",
+            b.ambient_pressure.unwrap_or_default(),
+            "unset for sedov (p0 = 1e-6 E/R^j, R the exact shock radius at t_end)",
+        ));
+    }
+    let rho0 = positive("ambient.density", b.ambient_density.unwrap_or(1.0), "kg/m3")?;
+    let energy = positive("charge_energy", b.charge_energy.unwrap_or(SEDOV_ENERGY), geometry.energy_unit())?;
+    check_probes(&b.probe_radii)?;
+    let t_end = params.t_end.unwrap_or(SEDOV_T_END);
+    let exact = SedovSolution::new(geometry, g, rho0, energy)?;
+    let r_shock = exact.shock_radius(t_end);
+    let p0 = SEDOV_P0_FRACTION * energy / r_shock.powi(geometry.dimension() as i32);
+    let exact = exact.with_ambient_pressure(p0)?;
+    let count = (SEDOV_OUTER * n as f64).ceil();
+    if count > MAX_PARTICLES as f64 {
+        return Err(too_many(n, count as usize));
+    }
+    let count = count as usize;
+    if count < SEDOV_CORE_SHELLS + 8 {
+        return Err(SolverError::invalid("particles", n, "particles >= 8 for sedov"));
+    }
+    let dr = r_shock / n as f64;
+    let edges: Vec<f64> = (0..=count).map(|k| k as f64 * dr).collect();
+    let r_out = edges[count];
+    let eps0 = p0 / ((g - 1.0) * rho0);
+    let mut p = Particles::<1>::default();
+    fill(&mut p, geometry, &edges, |_| rho0, |_| eps0, |k| if k < SEDOV_CORE_SHELLS { 0 } else { 1 });
+    let ambient = exact.ambient();
+    let probes = match &b.probe_radii {
+        Some(v) => v.clone(),
+        None => [0.25, 0.5, 0.75, 0.9].iter().map(|f| f * r_shock).collect(),
+    };
+    Ok(Scene {
+        kind: SceneKind::Sedov,
+        setup: Setup {
+            particles: p,
+            materials: vec![Material::ideal("core", g), Material::ideal("gas", g)],
+            boundaries: Boundaries { left: End::wall(0.0), right: End::wall(r_out) },
+            time: 0.0,
+            geometry,
+            active_front: Some(ActiveFront::new(ambient, (g * p0 / rho0).sqrt())),
+        },
+        t_end,
+        window: (0.0, r_out),
+        reference: Reference::Sedov(exact),
+        charge_material: Some(0),
+        charge_energy: Some(energy),
+        ambient_pressure: p0,
+        probes,
+    })
+}
+
+/// The shock-radius bound of `free_air` at time t: R_Sedov(E, t) + c0 t.
+pub fn shock_radius_bound(geometry: Geometry, gamma: f64, rho_a: f64, p_a: f64, energy: f64, t: f64) -> Result<f64> {
+    let c0 = (gamma * p_a / rho_a).sqrt();
+    Ok(SedovSolution::new(geometry, gamma, rho_a, energy)?.shock_radius(t) + c0 * t)
+}
+
+/// Default end time of `free_air` for the farthest probe `r_max` (see the module docs).
+pub fn free_air_default_t_end(geometry: Geometry, tnt_mass: f64, r_max: f64, c0: f64) -> f64 {
+    if geometry == Geometry::Spherical
+        && let Ok(kb) = KingeryBulmash::free_air(tnt_mass, r_max)
+    {
+        return kb.arrival_time + 2.0 * kb.positive_duration;
+    }
+    2.0 * r_max / c0
+}
+
+/// Build `free_air`.
+pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
+    let b = &params.blast;
+    let n = params.particles;
+    let g = params.gamma;
+    let geometry = b.geometry;
+    let rho_a = positive("ambient.density", b.ambient_density.unwrap_or(AIR_DENSITY), "kg/m3")?;
+    let p_a = positive("ambient.pressure", b.ambient_pressure.unwrap_or(AIR_PRESSURE), "Pa")?;
+    let mass = positive("charge.mass", b.charge_mass, geometry.mass_unit())?;
+    check_probes(&b.probe_radii)?;
+    let eps_a = p_a / ((g - 1.0) * rho_a);
+    let c0 = (g * p_a / rho_a).sqrt();
+    let jwl = Jwl::tnt();
+    // Charge radius, energy (for the sizing), TNT-equivalent mass (for the defaults).
+    let (r_c, energy, w_tnt) = match b.charge_model {
+        ChargeModel::Tnt => {
+            if let Some(r) = b.charge_radius {
+                return Err(SolverError::invalid("charge.radius", r, "unset for tnt (the radius follows from charge.mass)"));
+            }
+            if let Some(e) = b.charge_energy {
+                return Err(SolverError::invalid("charge_energy", e, "unset for tnt (the energy is the JWL E0 of the products)"));
+            }
+            (tnt_radius(geometry, mass), mass * jwl.initial_specific_energy(), mass)
+        }
+        ChargeModel::Balloon => {
+            let r = positive("charge.radius", b.charge_radius.unwrap_or_else(|| tnt_radius(geometry, mass)), "m")?;
+            let e = positive("charge_energy", b.charge_energy.unwrap_or(mass * TNT_SPECIFIC_ENERGY), geometry.energy_unit())?;
+            (r, e, e / TNT_SPECIFIC_ENERGY)
+        }
+    };
+    let probes = match &b.probe_radii {
+        Some(v) => v.clone(),
+        None => {
+            let s = if geometry == Geometry::Spherical { w_tnt.cbrt() } else { 1.0 };
+            FREE_AIR_PROBES.iter().map(|r| r * s).collect()
+        }
+    };
+    let r_max = probes.iter().copied().fold(0.0, f64::max);
+    let t_end = params.t_end.unwrap_or_else(|| free_air_default_t_end(geometry, w_tnt, r_max, c0));
+    let r_bound = shock_radius_bound(geometry, g, rho_a, p_a, energy, t_end)?;
+    let r_out = OUTER_SAFETY * r_bound.max(r_max).max(UNIFORM_RADII * r_c);
+    // Shell edges: uniform to 2 r_c, then growing by GROWTH up to kappa r.
+    let dr0 = r_c / n as f64;
+    let mut edges = uniform_edges(dr0, UNIFORM_RADII * r_c);
+    let kappa = max_relative_width(n);
+    let mut dr = dr0;
+    while *edges.last().expect("edges") < r_out {
+        let r = *edges.last().expect("edges");
+        dr = (dr * GROWTH).min(kappa * r).max(dr);
+        edges.push(r + dr);
+        if edges.len() > MAX_PARTICLES + 1 {
+            return Err(too_many(n, edges.len()));
+        }
+    }
+    let r_out = *edges.last().expect("edges");
+    let (materials, rho_c, eps_c) = match b.charge_model {
+        ChargeModel::Tnt => (vec![Material::jwl("tnt", jwl), Material::ideal("air", g)], jwl.rho0, jwl.initial_specific_energy()),
+        ChargeModel::Balloon => (vec![Material::ideal("balloon", g), Material::ideal("air", g)], rho_a, eps_a),
+    };
+    let mut p = Particles::<1>::default();
+    fill(
+        &mut p,
+        geometry,
+        &edges,
+        |k| if k < n { rho_c } else { rho_a },
+        |k| if k < n { eps_c } else { eps_a },
+        |k| if k < n { 0 } else { 1 },
+    );
+    let ambient = Primitive { rho: rho_a, u: 0.0, p: p_a, eps: eps_a };
+    Ok(Scene {
+        kind: SceneKind::FreeAir,
+        setup: Setup {
+            particles: p,
+            materials,
+            boundaries: Boundaries { left: End::wall(0.0), right: End::wall(r_out) },
+            time: 0.0,
+            geometry,
+            active_front: Some(ActiveFront::new(ambient, c0)),
+        },
+        t_end,
+        window: (0.0, r_out),
+        reference: Reference::None,
+        charge_material: (b.charge_model == ChargeModel::Balloon).then_some(0),
+        charge_energy: (b.charge_model == ChargeModel::Balloon).then_some(energy),
+        ambient_pressure: p_a,
+        probes,
+    })
+}
+
+/// The numerical shock radius of a blast: the outermost radius, outside the pressure
+/// maximum, where p falls through p_a + (p_max − p_a)/2 (linear between the two particles
+/// that bracket the crossing); `None` if the pressure is nowhere above ambient.
+pub fn measured_shock_radius(sim: &Simulation, p_ambient: f64) -> Option<f64> {
+    let parts = sim.particles();
+    let n = parts.len();
+    let (mut imax, mut pmax) = (0, f64::NEG_INFINITY);
+    for i in 0..n {
+        let pi = sim.pressure(i);
+        if pi > pmax {
+            (imax, pmax) = (i, pi);
+        }
+    }
+    if !(pmax > p_ambient) {
+        return None;
+    }
+    let half = p_ambient + 0.5 * (pmax - p_ambient);
+    for i in imax + 1..n {
+        let (p0, p1) = (sim.pressure(i - 1), sim.pressure(i));
+        if p1 < half {
+            let (x0, x1) = (parts.x[i - 1][0], parts.x[i][0]);
+            return Some(x0 + (x1 - x0) * (p0 - half) / (p0 - p1));
+        }
+    }
+    Some(parts.x[n - 1][0])
+}
