@@ -512,6 +512,9 @@ impl Body {
                     run.probes.iter().map(|p| p.x).collect::<Vec<_>>()
                 ),
             );
+            for note in &run.notes {
+                header.log(FMI2_OK, Cat::Events, note);
+            }
         }
         Ok(FMI2_OK)
     }

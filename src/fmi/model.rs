@@ -5,10 +5,15 @@
 //! Get/set dispatch is an exhaustive `match` on [`Var`], so every variable of the table is
 //! handled (a new one that is not does not compile).
 
-use super::variables::{self, AUTO_PROBE, BaseType, Causality, Kind, PROBES, ProbeField, Var, VarDef, mode_of, scene_of, solver_of};
+use super::variables::{
+    self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, Kind, PROBES, ProbeField, Var, VarDef, charge_model_of, geometry_of, mode_of,
+    scene_of, solver_of,
+};
 use crate::config::SchemeConfig;
 use crate::error::SolverError;
+use crate::geometry::Geometry;
 use crate::scenes::{self, ChargeSpec, RiemannSpec, SceneKind, SceneParams};
+use crate::scenes::{BlastSpec, ChargeModel};
 use crate::simulation::{AdvanceReport, Heating, Simulation};
 use crate::state::Primitive;
 use serde::{Deserialize, Serialize};
@@ -30,6 +35,9 @@ pub struct Values {
     pub cfl: f64,
     /// Ratio of specific heats.
     pub gamma: f64,
+    /// Enumeration value of the geometry.
+    #[serde(default = "planar_value")]
+    pub geometry: i32,
     /// riemann scene: left (ρ, u, p).
     pub left: [f64; 3],
     /// riemann scene: right (ρ, u, p).
@@ -44,12 +52,34 @@ pub struct Values {
     pub ambient_pressure: f64,
     /// charge scene: tube length.
     pub tube_length: f64,
+    /// free_air: enumeration value of the charge model.
+    #[serde(default = "tnt_value")]
+    pub charge_model: i32,
+    /// free_air: charge mass.
+    #[serde(default = "one")]
+    pub charge_mass: f64,
+    /// free_air balloon: charge radius (−1 = automatic).
+    #[serde(default = "auto_radius")]
+    pub charge_radius: f64,
     /// Probe positions (−1 = automatic).
     pub probe_position: [f64; PROBES],
     /// Input: cumulative charge energy.
     pub charge_energy: f64,
     /// Input: right wall velocity.
     pub wall_velocity: f64,
+}
+
+fn planar_value() -> i32 {
+    variables::geometry_value(Geometry::Planar)
+}
+fn tnt_value() -> i32 {
+    variables::charge_model_value(ChargeModel::Tnt)
+}
+fn one() -> f64 {
+    1.0
+}
+fn auto_radius() -> f64 {
+    AUTO_RADIUS
 }
 
 impl Values {
@@ -63,6 +93,7 @@ impl Values {
             threads: 0,
             cfl: 0.0,
             gamma: 0.0,
+            geometry: 0,
             left: [0.0; 3],
             right: [0.0; 3],
             diaphragm_position: 0.0,
@@ -70,6 +101,9 @@ impl Values {
             ambient_density: 0.0,
             ambient_pressure: 0.0,
             tube_length: 0.0,
+            charge_model: 0,
+            charge_mass: 0.0,
+            charge_radius: 0.0,
             probe_position: [0.0; PROBES],
             charge_energy: 0.0,
             wall_velocity: 0.0,
@@ -102,6 +136,8 @@ impl Values {
             Var::AmbientDensity => &mut self.ambient_density,
             Var::AmbientPressure => &mut self.ambient_pressure,
             Var::TubeLength => &mut self.tube_length,
+            Var::ChargeMass => &mut self.charge_mass,
+            Var::ChargeRadius => &mut self.charge_radius,
             Var::ProbePosition(k) => &mut self.probe_position[k],
             Var::ChargeEnergy => &mut self.charge_energy,
             Var::WallVelocity => &mut self.wall_velocity,
@@ -110,6 +146,8 @@ impl Values {
             | Var::Mode
             | Var::Particles
             | Var::Threads
+            | Var::Geometry
+            | Var::ChargeModel
             | Var::TotalMass
             | Var::TotalMomentum
             | Var::TotalEnergy
@@ -130,6 +168,8 @@ impl Values {
             Var::Mode => &mut self.mode,
             Var::Particles => &mut self.particles,
             Var::Threads => &mut self.threads,
+            Var::Geometry => &mut self.geometry,
+            Var::ChargeModel => &mut self.charge_model,
             Var::Cfl
             | Var::Gamma
             | Var::LeftDensity
@@ -143,6 +183,8 @@ impl Values {
             | Var::AmbientDensity
             | Var::AmbientPressure
             | Var::TubeLength
+            | Var::ChargeMass
+            | Var::ChargeRadius
             | Var::ProbePosition(_)
             | Var::ChargeEnergy
             | Var::WallVelocity
@@ -278,6 +320,8 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
         Var::AmbientDensity => values.ambient_density,
         Var::AmbientPressure => values.ambient_pressure,
         Var::TubeLength => values.tube_length,
+        Var::ChargeMass => values.charge_mass,
+        Var::ChargeRadius => values.charge_radius,
         Var::ProbePosition(k) => values.probe_position[k],
         Var::ChargeEnergy => values.charge_energy,
         Var::WallVelocity => values.wall_velocity,
@@ -302,6 +346,8 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
         | Var::Mode
         | Var::Particles
         | Var::Threads
+        | Var::Geometry
+        | Var::ChargeModel
         | Var::ParticleCount
         | Var::StepCount
         | Var::ClippedPairs => {
@@ -318,6 +364,8 @@ pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
         Var::Mode => values.mode,
         Var::Particles => values.particles,
         Var::Threads => values.threads,
+        Var::Geometry => values.geometry,
+        Var::ChargeModel => values.charge_model,
         Var::ParticleCount => outputs.particle_count,
         Var::StepCount => outputs.step_count,
         Var::ClippedPairs => outputs.clipped_pairs,
@@ -334,6 +382,8 @@ pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
         | Var::AmbientDensity
         | Var::AmbientPressure
         | Var::TubeLength
+        | Var::ChargeMass
+        | Var::ChargeRadius
         | Var::ProbePosition(_)
         | Var::ChargeEnergy
         | Var::WallVelocity
@@ -441,9 +491,17 @@ pub struct Run {
     pub released: f64,
     /// Has the scene a right wall?
     pub right_wall: bool,
+    /// Messages for the log at initialisation (info).
+    #[serde(default)]
+    pub notes: Vec<String>,
 }
 
 /// Is the scene a free-end shock tube whose particle range is sized by its end time?
+/// Is the scene one of the radial blasts (x is the radius, geometry any)?
+fn is_blast(kind: SceneKind) -> bool {
+    matches!(kind, SceneKind::Sedov | SceneKind::FreeAir)
+}
+
 fn sized_by_end_time(kind: SceneKind) -> bool {
     !matches!(kind, SceneKind::WoodwardColella | SceneKind::Charge)
 }
@@ -462,6 +520,52 @@ impl Run {
         let mode = mode_of(v.mode).ok_or_else(|| format!("mode = {} is not a mode", v.mode))?;
         let config = SchemeConfig { solver, mode, cfl: v.cfl, ..Default::default() };
         config.validate().map_err(|e| e.to_string())?;
+        let geometry = geometry_of(v.geometry).ok_or_else(|| format!("geometry = {} is not a geometry", v.geometry))?;
+        let charge_model =
+            charge_model_of(v.charge_model).ok_or_else(|| format!("charge.model = {} is not a charge model", v.charge_model))?;
+        if !is_blast(kind) && geometry != Geometry::Planar {
+            return Err(format!(
+                "geometry = {} ({}) but scene {} is planar: set geometry = {} (planar); only sedov and free_air take other geometries",
+                v.geometry,
+                geometry.name(),
+                kind.name(),
+                variables::geometry_value(Geometry::Planar)
+            ));
+        }
+        let mut notes = Vec::new();
+        let blast = if is_blast(kind) {
+            let tnt = kind == SceneKind::FreeAir && charge_model == ChargeModel::Tnt;
+            if tnt {
+                notes.push(format!(
+                    "free_air with charge.model = tnt: the energy comes from the JWL products of charge.mass = {} {}; the charge_energy input ({}) is ignored",
+                    v.charge_mass,
+                    geometry.mass_unit(),
+                    v.charge_energy
+                ));
+            }
+            let free_air = kind == SceneKind::FreeAir;
+            if free_air && !tnt && !(v.charge_radius == AUTO_RADIUS || (v.charge_radius.is_finite() && v.charge_radius > 0.0)) {
+                return Err(format!("charge.radius = {} is out of range (allowed: > 0, or -1 for automatic)", v.charge_radius));
+            }
+            let explicit: Vec<f64> = v.probe_position.iter().copied().filter(|&x| x != AUTO_PROBE).collect();
+            for (k, &x) in v.probe_position.iter().enumerate() {
+                if x != AUTO_PROBE && !(x.is_finite() && x > 0.0) {
+                    return Err(format!("probe[{}].position = {x} is out of range (allowed: a radius > 0, or -1 for automatic)", k + 1));
+                }
+            }
+            BlastSpec {
+                geometry,
+                charge_model,
+                charge_mass: v.charge_mass,
+                charge_radius: (free_air && !tnt && v.charge_radius != AUTO_RADIUS).then_some(v.charge_radius),
+                charge_energy: (!tnt).then_some(v.charge_energy),
+                probe_radii: (!explicit.is_empty()).then_some(explicit),
+                ambient_density: free_air.then_some(v.ambient_density),
+                ambient_pressure: free_air.then_some(v.ambient_pressure),
+            }
+        } else {
+            BlastSpec::default()
+        };
         let duration = stop_time.map(|s| s - start_time);
         // Tube scenes size their particle range by the end time: give them the experiment's
         // duration. The others do not depend on it; a t_end that matches no tabulated
@@ -479,15 +583,24 @@ impl Run {
                 tube_length: v.tube_length,
             },
             eta: config.eta,
-            blast: Default::default(),
+            blast,
         };
         let mut scene = scenes::build(kind, &params).map_err(|e| e.to_string())?;
         let (a, b) = if kind == SceneKind::Charge { (v.charge_width, v.tube_length) } else { scene.window };
         let (lo, hi) = if kind == SceneKind::Charge { (0.0, v.tube_length) } else { scene.window };
+        // Radial scenes: automatic probe k at k/8 of the farthest probe radius of the scene
+        // (the explicit ones if any, else the scene's defaults).
+        let r_far = scene.probes.iter().copied().fold(0.0, f64::max);
         let mut xs = [0.0; PROBES];
         for (k, x) in xs.iter_mut().enumerate() {
             let given = v.probe_position[k];
-            *x = if given == AUTO_PROBE { auto_probe(k, a, b) } else { given };
+            *x = if given != AUTO_PROBE {
+                given
+            } else if is_blast(kind) {
+                r_far * (k + 1) as f64 / PROBES as f64
+            } else {
+                auto_probe(k, a, b)
+            };
             if given != AUTO_PROBE && !(given >= lo && given <= hi) {
                 return Err(format!(
                     "probe[{}].position = {given} lies outside the {} domain [{lo}, {hi}] (use -1 for automatic placement)",
@@ -521,6 +634,7 @@ impl Run {
             probes,
             released: v.charge_energy,
             right_wall,
+            notes,
         })
     }
 

@@ -20,8 +20,9 @@
 //! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (field 0..5) |
 
 use crate::config::Mode;
+use crate::geometry::Geometry;
 use crate::riemann::RiemannSolverKind;
-use crate::scenes::SceneKind;
+use crate::scenes::{ChargeModel, SceneKind};
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
@@ -68,6 +69,10 @@ pub enum EnumType {
     RiemannSolver,
     /// The modes of [`Mode::ALL`].
     Mode,
+    /// The geometries of [`Geometry::ALL`].
+    Geometry,
+    /// The charge models of [`ChargeModel::ALL`].
+    ChargeModel,
 }
 
 /// One item of an enumeration type.
@@ -83,7 +88,7 @@ pub struct EnumItem {
 
 impl EnumType {
     /// All enumeration types, in declaration order.
-    pub const ALL: [EnumType; 3] = [EnumType::Scene, EnumType::RiemannSolver, EnumType::Mode];
+    pub const ALL: [EnumType; 5] = [EnumType::Scene, EnumType::RiemannSolver, EnumType::Mode, EnumType::Geometry, EnumType::ChargeModel];
 
     /// Type name in the XML (`declaredType`).
     pub fn type_name(self) -> &'static str {
@@ -91,6 +96,8 @@ impl EnumType {
             EnumType::Scene => "Scene",
             EnumType::RiemannSolver => "RiemannSolver",
             EnumType::Mode => "Mode",
+            EnumType::Geometry => "Geometry",
+            EnumType::ChargeModel => "ChargeModel",
         }
     }
 
@@ -100,6 +107,8 @@ impl EnumType {
             EnumType::Scene => "Initial-value problem to run",
             EnumType::RiemannSolver => "Riemann solver of the pair interaction",
             EnumType::Mode => "Pairwise gradient weight: corrected (first-moment renormalised) or as in the paper",
+            EnumType::Geometry => "Symmetry of the problem: planar slabs, cylindrical rings or spherical shells",
+            EnumType::ChargeModel => "Charge of the free_air scene",
         }
     }
 
@@ -122,6 +131,21 @@ impl EnumType {
                     item(i, k.name(), d.to_string())
                 })
                 .collect(),
+            EnumType::Geometry => Geometry::ALL
+                .iter()
+                .enumerate()
+                .map(|(i, g)| {
+                    let d = match g {
+                        Geometry::Planar => "plane symmetry (x >= 0 next to a wall or the centre plane); energies J/m2, masses kg/m2",
+                        Geometry::Cylindrical => "line symmetry, r = distance from the axis; energies J/m, masses kg/m",
+                        Geometry::Spherical => "point symmetry, r = distance from the centre; energies J, masses kg",
+                    };
+                    item(i, g.name(), d.to_string())
+                })
+                .collect(),
+            EnumType::ChargeModel => {
+                ChargeModel::ALL.iter().enumerate().map(|(i, m)| item(i, m.name(), m.description().to_string())).collect()
+            }
         }
     }
 
@@ -154,6 +178,23 @@ pub fn mode_value(k: Mode) -> i32 {
 /// Mode of an enumeration value.
 pub fn mode_of(v: i32) -> Option<Mode> {
     usize::try_from(v - 1).ok().and_then(|i| Mode::ALL.get(i).copied())
+}
+
+/// Enumeration value of a geometry.
+pub fn geometry_value(g: Geometry) -> i32 {
+    Geometry::ALL.iter().position(|&s| s == g).expect("geometry in ALL") as i32 + 1
+}
+/// Geometry of an enumeration value.
+pub fn geometry_of(v: i32) -> Option<Geometry> {
+    usize::try_from(v - 1).ok().and_then(|i| Geometry::ALL.get(i).copied())
+}
+/// Enumeration value of a charge model.
+pub fn charge_model_value(m: ChargeModel) -> i32 {
+    ChargeModel::ALL.iter().position(|&s| s == m).expect("charge model in ALL") as i32 + 1
+}
+/// Charge model of an enumeration value.
+pub fn charge_model_of(v: i32) -> Option<ChargeModel> {
+    usize::try_from(v - 1).ok().and_then(|i| ChargeModel::ALL.get(i).copied())
 }
 
 /// Type, start value and range of a variable.
@@ -250,6 +291,7 @@ pub enum Var {
     Threads,
     Cfl,
     Gamma,
+    Geometry,
     LeftDensity,
     LeftVelocity,
     LeftPressure,
@@ -261,6 +303,9 @@ pub enum Var {
     AmbientDensity,
     AmbientPressure,
     TubeLength,
+    ChargeModel,
+    ChargeMass,
+    ChargeRadius,
     ProbePosition(usize),
     ChargeEnergy,
     WallVelocity,
@@ -314,6 +359,8 @@ pub const DEFAULT_PARTICLES: i32 = 400;
 pub const DEFAULT_CHARGE_ENERGY: f64 = 1.0e8;
 /// Start value of the probe positions meaning "automatic".
 pub const AUTO_PROBE: f64 = -1.0;
+/// Start value of `charge.radius` meaning "the radius of a TNT charge of `charge.mass`".
+pub const AUTO_RADIUS: f64 = -1.0;
 
 fn real(start: Option<f64>, min: Option<f64>, min_exclusive: bool, max: Option<f64>, unit: Option<&'static str>) -> Kind {
     Kind::Real { start, min, min_exclusive, max, unit }
@@ -401,6 +448,13 @@ fn build_table() -> Vec<VarDef> {
             real(Some(1.4), Some(1.0), true, Some(10.0), nu),
             "Ratio of specific heats of every gas, 1 < gamma <= 10",
         ),
+        param(
+            Var::Geometry,
+            7,
+            "geometry",
+            Kind::Enumeration { ty: EnumType::Geometry, start: geometry_value(Geometry::Planar) },
+            "Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point); every other scene is planar and requires planar",
+        ),
         param(Var::LeftDensity, 10, "left.density", real(Some(1.0), pos, true, none, nu), "riemann scene: left density (> 0)"),
         param(Var::LeftVelocity, 11, "left.velocity", real(Some(0.0), none, false, none, nu), "riemann scene: left velocity"),
         param(Var::LeftPressure, 12, "left.pressure", real(Some(1.0), pos, false, none, nu), "riemann scene: left pressure (>= 0)"),
@@ -442,6 +496,31 @@ fn build_table() -> Vec<VarDef> {
             real(Some(2.5), pos, true, none, Some("m")),
             "charge scene: tube length; a reflecting wall closes the tube there (> 0)",
         ),
+        param(
+            Var::ChargeModel,
+            24,
+            "charge.model",
+            Kind::Enumeration { ty: EnumType::ChargeModel, start: charge_model_value(ChargeModel::Tnt) },
+            "free_air scene: tnt (JWL products at 1630 kg/m3 with E0 = 7 GJ/m3, energy from charge.mass; the charge_energy input is ignored) \
+             or balloon (ideal gas at ambient density, radius charge.radius, energy from the charge_energy input)",
+        ),
+        param(
+            Var::ChargeMass,
+            25,
+            "charge.mass",
+            real(Some(1.0), pos, true, none, nu),
+            "free_air scene: charge mass in kg (spherical), kg/m (cylindrical), kg/m2 (planar), > 0; tnt: sets the charge radius \
+             (m = 4/3 pi r^3 1630 kg/m3, pi r^2 1630, r 1630) and energy; balloon: sets the automatic charge.radius. \
+             Automatic probes scale with its cube root",
+        ),
+        param(
+            Var::ChargeRadius,
+            26,
+            "charge.radius",
+            real(Some(AUTO_RADIUS), none, false, none, Some("m")),
+            "free_air balloon: charge radius (> 0); -1 = automatic: the radius of a TNT charge of charge.mass \
+             (0.0527 m for 1 kg spherical). Ignored by tnt (its radius follows from charge.mass)",
+        ),
     ];
     for k in 0..PROBES {
         v.push(param(
@@ -452,7 +531,10 @@ fn build_table() -> Vec<VarDef> {
             &format!(
                 "Position of probe {n}; -1 = automatic: a + ({n} - 0.5)(b - a)/8 over the scene's window (a, b) \
                  (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window \
-                 (in [0, tube.length] for charge)",
+                 (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = {n}/8 of the farthest \
+                 explicit probe radius, or without one of the scene's farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), \
+                 W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); \
+                 explicit radii also size the modelled range",
                 n = k + 1
             ),
         ));
@@ -461,11 +543,14 @@ fn build_table() -> Vec<VarDef> {
         Var::ChargeEnergy,
         100,
         "charge_energy",
-        real(Some(DEFAULT_CHARGE_ENERGY), pos, false, none, Some("J/m2")),
-        "charge scene: energy per unit cross-section released by the charge so far (cumulative; a fall is an error, \
+        real(Some(DEFAULT_CHARGE_ENERGY), pos, false, none, nu),
+        "charge, sedov and free_air balloon: energy released by the charge so far, in J (spherical), J/m (cylindrical), \
+         J/m2 (planar, per unit cross-section in x >= 0) (cumulative; a fall is an error, \
          except a round-off jitter of at most 1e-12 relative, which is ignored). \
-         Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas; \
-         a rise during a step is deposited uniformly over that step. Ignored by the other scenes",
+         Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas \
+         (sedov: the 4 innermost shells; it also sizes the scene and its exact reference, so it must be > 0 there); \
+         a rise during a step is deposited uniformly over that step. Ignored by the other scenes and by free_air tnt \
+         (the energy comes from the JWL products; logged at initialisation)",
     ));
     v.push(input(
         Var::WallVelocity,
