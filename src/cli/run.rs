@@ -24,6 +24,9 @@ pub use sphblast::scenes::DEFAULT_CHARGE_ENERGY;
 /// Largest `--threads`.
 pub const MAX_THREADS: usize = 1024;
 
+/// A list of radii (an alias, so that clap takes the whole list as one value).
+pub type Radii = Vec<f64>;
+
 #[derive(Debug, Clone, Args)]
 pub struct RunArgs {
     /// Scene to run (`sphblast scenes` describes them).
@@ -108,7 +111,7 @@ pub struct RunArgs {
     /// `sedov`, `free_air`: probe radii, m [default: free_air 1,2,5,10 x (W/1 kg)^(1/3);
     /// sedov 0.25,0.5,0.75,0.9 x the shock radius].
     #[arg(long, value_name = "R1,R2,..", value_parser = parse_list, allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
-    pub probe_radii: Option<Vec<f64>>,
+    pub probe_radii: Option<Radii>,
 }
 
 /// A fully specified run.

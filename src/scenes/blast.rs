@@ -43,8 +43,9 @@
 //! shock early) plus the acoustic distance (the real shock never moves slower than c0). The
 //! outer wall is at R_out = [`OUTER_SAFETY`] · max(R_b(t_end), farthest probe) with a safety
 //! factor of 1.25: the shock does not reach the outer end by t_end, so no reflection exists.
-//! Measured for 1 kg TNT at N = 50, t_end = 40.3 ms: numerical shock 14.9 m, R_b 17.8 m,
-//! R_out 22.3 m (`tests/scenes_blast.rs` checks the live end stays below the outer wall).
+//! Measured for 1 kg TNT, probe at 2 m, N = 10, t_end = 5.64 ms: numerical shock 3.56 m,
+//! R_b 4.57 m, R_out 5.71 m (`tests/scenes_blast.rs`). With the default probes (farthest
+//! 10 m) t_end = 31.1 ms and R_out = 19.9 m.
 //!
 //! **Default t_end**: spherical charges with the farthest probe at Z = r/W^(1/3) in the
 //! Kingery-Bulmash range (W = the TNT mass, or E/4.184 MJ for a balloon): KB t_a + 2 t_o at
