@@ -296,3 +296,129 @@ fn table_writes_markdown_rows() {
     let o = sphblast(&["table", "--particles", "1"]);
     assert!(!o.status.success() && stderr(&o).contains("particles: 1"));
 }
+
+/// Each blast flag with a scene it does not apply to, and bad blast values: exit 2, naming
+/// the flag and what is allowed.
+#[test]
+fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["--scene", "sod", "--geometry", "spherical"],
+            &["--geometry applies only to --scene sedov or --scene free_air", "got --scene sod"],
+        ),
+        (&["--scene", "charge", "--probe-radii", "1,2"], &["--probe-radii applies only to --scene sedov or --scene free_air"]),
+        (&["--scene", "sedov", "--charge-model", "tnt"], &["--charge-model applies only to --scene free_air", "got --scene sedov"]),
+        (&["--scene", "sedov", "--charge-mass", "2"], &["--charge-mass applies only to --scene free_air"]),
+        (&["--scene", "charge", "--charge-radius", "0.1"], &["--charge-radius applies only to --scene free_air"]),
+        (&["--scene", "sedov", "--ambient-pressure", "1"], &["--ambient-pressure applies only to --scene charge or --scene free_air"]),
+        (
+            &["--scene", "sod", "--ambient-density", "1"],
+            &["--ambient-density applies only to --scene charge or --scene sedov or --scene free_air"],
+        ),
+        (&["--scene", "free_air", "--charge-radius", "0.1"], &["--charge-radius applies only to --charge-model balloon"]),
+        (&["--scene", "free_air", "--charge-energy", "1e6"], &["--charge-energy applies only to --charge-model balloon"]),
+        (&["--scene", "free_air", "--geometry", "conical"], &["conical", "planar", "cylindrical", "spherical"]),
+        (&["--scene", "free_air", "--charge-model", "c4"], &["c4", "balloon", "tnt"]),
+        (&["--scene", "free_air", "--charge-mass", "-1"], &["charge-mass: -1", "> 0 and finite (kg)"]),
+        (&["--scene", "free_air", "--geometry", "cylindrical", "--charge-mass", "0"], &["charge-mass: 0", "(kg/m)"]),
+        (&["--scene", "free_air", "--charge-model", "balloon", "--charge-radius", "-0.1"], &["charge-radius: -0.1", "> 0"]),
+        (&["--scene", "free_air", "--probe-radii", "1,x"], &["--probe-radii", "'x'"]),
+        (&["--scene", "free_air", "--probe-radii", "1,-2"], &["probe-radii: -2", "> 0"]),
+        (&["--scene", "sedov", "--charge-energy", "0"], &["charge-energy: 0", "> 0 and finite (J)"]),
+        (&["--scene", "sedov", "--geometry", "planar", "--charge-energy", "nan"], &["charge-energy: NaN", "(J/m2)"]),
+        (&["--scene", "sedov", "--ambient-density", "0"], &["ambient-density: 0", "> 0"]),
+    ];
+    for (extra, expect) in cases {
+        let mut args = vec!["run", "--particles", "20"];
+        args.extend_from_slice(extra);
+        let o = sphblast(&args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        for e in *expect {
+            assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
+        }
+    }
+    // The exact solver cannot take the JWL products: a clear refusal (exit 1), not numbers.
+    let o = sphblast(&["run", "--scene", "free_air", "--particles", "10", "--solver", "exact"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("exact Riemann solver needs ideal-gas") && stderr(&o).contains("use llf or hll"), "{}", stderr(&o));
+}
+
+/// A small spherical Sedov run: the JSON has the numerical and exact shock radius, within 2 %
+/// at N = 100 (measured +0.89 % with hll; +0.45 % at N = 200, +0.11 % at N = 800).
+#[test]
+fn sedov_reports_its_shock_radius() {
+    let d = scratch("sedov");
+    let js = d.join("sedov.json");
+    let o = ok(&["run", "--scene", "sedov", "--solver", "hll", "--particles", "100", "--summary-json", js.to_str().unwrap()]);
+    let s = json(&js);
+    let (r, re) = (s["shock_radius"].as_f64().unwrap(), s["shock_radius_exact"].as_f64().unwrap());
+    assert!((re - 1.0327775).abs() < 1e-6, "exact spherical R at E = rho0 = t = 1 is xi0 = 1.0327775: {re}");
+    assert!((r / re - 1.0).abs() < 0.02, "shock radius {r} vs {re}");
+    assert_eq!(s["geometry"], "spherical");
+    assert_eq!(s["reference"], "sedov");
+    assert_eq!(s["deposited_energy"].as_f64(), Some(1.0));
+    assert!(s["energy_drift"].as_f64().unwrap().abs() < 1e-12);
+    assert!(s["particle_steps"].as_u64().unwrap() < s["steps"].as_u64().unwrap() * s["particle_count"].as_u64().unwrap());
+    let out = stdout(&o);
+    assert!(out.contains("shock radius") && out.contains("exact 1.03277"), "{out}");
+    // Planar and cylindrical through the same flags.
+    for (g, xi0) in [("planar", 1.2289650), ("cylindrical", 1.0040216)] {
+        ok(&["run", "--scene", "sedov", "--geometry", g, "--particles", "50", "--summary-json", js.to_str().unwrap()]);
+        let s = json(&js);
+        assert!((s["shock_radius_exact"].as_f64().unwrap() - xi0).abs() < 1e-6, "{g}");
+        assert!((s["shock_radius"].as_f64().unwrap() / xi0 - 1.0).abs() < 0.03, "{g}");
+    }
+}
+
+/// A free_air tnt run finishes (short end time; the products/air interface is tracked).
+#[test]
+fn free_air_tnt_runs() {
+    let d = scratch("free_air");
+    let js = d.join("fa.json");
+    ok(&[
+        "run",
+        "--scene",
+        "free_air",
+        "--charge-mass",
+        "1",
+        "--particles",
+        "10",
+        "--t-end",
+        "2e-4",
+        "--summary-json",
+        js.to_str().unwrap(),
+    ]);
+    let s = json(&js);
+    assert_eq!(s["time"].as_f64(), Some(2e-4));
+    assert_eq!(s["blast"]["charge_model"], "tnt");
+    assert_eq!(s["interface_positions"].as_array().unwrap().len(), 1);
+    let x = s["interface_positions"][0].as_f64().unwrap();
+    assert!(x > 0.0527 && x < 1.0, "the products expand: interface at {x}");
+    assert!(s["energy_drift"].as_f64().unwrap().abs() < 1e-12);
+    // A balloon, cylindrical, with its own radius and energy.
+    ok(&[
+        "run",
+        "--scene",
+        "free_air",
+        "--charge-model",
+        "balloon",
+        "--geometry",
+        "cylindrical",
+        "--charge-radius",
+        "0.1",
+        "--charge-energy",
+        "1e6",
+        "--probe-radii",
+        "0.5,1",
+        "--particles",
+        "10",
+        "--t-end",
+        "2e-4",
+        "--summary-json",
+        js.to_str().unwrap(),
+    ]);
+    let s = json(&js);
+    assert_eq!(s["deposited_energy"].as_f64(), Some(1e6));
+    assert_eq!(s["geometry"], "cylindrical");
+}

@@ -9,7 +9,9 @@ use sphblast::simulation::Simulation;
 
 #[test]
 fn every_scene_and_solver_runs_to_the_end() {
-    for kind in SceneKind::ALL {
+    // The radial blasts (their own energy, JWL products that the exact solver refuses, long
+    // default end times) are run by tests/scenes_blast.rs.
+    for kind in SceneKind::ALL.into_iter().filter(|k| !matches!(k, SceneKind::Sedov | SceneKind::FreeAir)) {
         for solver in RiemannSolverKind::ALL {
             let scene = build(kind, &SceneParams { particles: 150, ..Default::default() }).unwrap();
             let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
