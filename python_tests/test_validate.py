@@ -42,6 +42,7 @@ def test_interface_names_and_unique_value_references(md):
         "charge.width", "ambient.density", "ambient.pressure", "tube.length",
         "charge_energy", "total_mass", "total_momentum", "total_energy",
         "interface_position", "particle_count", "step_count", "clipped_pairs", "threads",
+        "geometry", "charge.model", "charge.mass", "charge.radius",
     ]
     for k in range(1, 9):
         want.append(f"probe[{k}].position")
@@ -56,10 +57,14 @@ def test_interface_names_and_unique_value_references(md):
     # New scenes are appended, so the values of the earlier ones never change.
     assert items == [
         "sod", "sjogreen", "blast_left", "blast_right", "collision", "woodward_colella", "riemann", "charge",
-        "leblanc", "vacuum", "noh", "blast_1e10", "mach100",
+        "leblanc", "vacuum", "noh", "blast_1e10", "mach100", "sedov", "free_air",
     ]
     assert [it.name for it in by["riemann_solver"].declaredType.items] == ["llf", "hll", "exact"]
     assert [it.name for it in by["mode"].declaredType.items] == ["corrected", "paper"]
+    assert [it.name for it in by["geometry"].declaredType.items] == ["planar", "cylindrical", "spherical"]
+    assert by["geometry"].start == "1", "planar, so that the default charge scene runs"
+    assert [it.name for it in by["charge.model"].declaredType.items] == ["balloon", "tnt"]
+    assert "J (spherical), J/m (cylindrical), J/m2 (planar" in by["charge_energy"].description
     for v in md.modelVariables:
         if v.causality == "output":
             assert v.initial == "calculated"

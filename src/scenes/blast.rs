@@ -413,7 +413,7 @@ pub fn measured_shock_radius(sim: &Simulation, p_ambient: f64) -> Option<f64> {
             (imax, pmax) = (i, pi);
         }
     }
-    if !(pmax > p_ambient) {
+    if pmax.partial_cmp(&p_ambient) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
     let half = p_ambient + 0.5 * (pmax - p_ambient);

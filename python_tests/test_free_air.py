@@ -1,0 +1,65 @@
+"""The radial blast scenes through the FMU with fmpy: a 1 kg TNT charge in free air
+(spherical, JWL products) reaches the probes in order of radius, the charge_energy input is
+ignored by tnt (logged), a Sedov blast runs in each geometry, and the planar scenes refuse a
+radial geometry."""
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
+
+from conftest import run
+
+P0 = 101325.0
+
+
+def test_free_air_tnt_probes_rise_in_order_of_radius(fmu, enum):
+    log = []
+
+    def logger(env, instance, status, category, message):
+        log.append((status, message.decode()))
+
+    names = [f"probe[{k}].{f}" for k in (1, 2) for f in ("pressure", "peak_pressure", "arrival_time")]
+    # KB for 1 kg TNT: t_a = 0.6 ms at 1 m and 1.9 ms at 2 m (Z = 1, 2 m/kg^(1/3)); stop at 2.5 ms.
+    r = run(fmu, scene=enum["scene"]["free_air"], solver=enum["riemann_solver"]["hll"], stop=2.5e-3, interval=5e-5,
+            outputs=names + ["particle_count", "total_energy"],
+            start_values={"geometry": enum["geometry"]["spherical"], "charge.model": enum["charge.model"]["tnt"],
+                          "charge.mass": 1.0, "probe[1].position": 1.0, "probe[2].position": 2.0, "particles": 10},
+            logger=logger, debug_logging=True)
+    assert r["time"][-1] == pytest.approx(2.5e-3)
+    t1, t2 = r["probe[1].arrival_time"][-1], r["probe[2].arrival_time"][-1]
+    assert 0 < t1 < t2 < 2.5e-3, (t1, t2)
+    peak1, peak2 = r["probe[1].peak_pressure"][-1], r["probe[2].peak_pressure"][-1]
+    assert peak1 > peak2 > 1.1 * P0, (peak1, peak2)
+    # Before its arrival time each probe sees ambient air.
+    before = r["time"] < 0.9 * t1
+    assert np.allclose(r["probe[1].pressure"][before], P0, rtol=1e-3)
+    assert np.allclose(r["probe[2].pressure"][r["time"] < 0.9 * t2], P0, rtol=1e-3)
+    assert np.all(np.isfinite(r["total_energy"]))
+    assert any("charge_energy input" in m and "ignored" in m for s, m in log), log
+
+
+@pytest.mark.parametrize("geometry", ["planar", "cylindrical", "spherical"])
+def test_sedov_runs_in_every_geometry(fmu, enum, geometry):
+    # E = 1 at rho0 = 1: the shock is at R = xi0 t^(2/(j+2)) (1.03 spherical at t = 1).
+    r = run(fmu, scene=enum["scene"]["sedov"], solver=enum["riemann_solver"]["hll"], stop=1.0, interval=0.1,
+            outputs=["total_energy", "probe[8].arrival_time", "probe[1].peak_pressure", "step_count"],
+            start_values={"geometry": enum["geometry"][geometry], "charge_energy": 1.0, "particles": 100})
+    # Automatic probes at k/8 of 0.9 R: the shock passed probe 8 before t = 1.
+    assert 0 < r["probe[8].arrival_time"][-1] < 1.0
+    assert r["total_energy"][0] >= 1.0, "the charge energy is deposited at initialisation"
+    assert r["total_energy"][-1] == pytest.approx(r["total_energy"][0], rel=1e-12)
+    assert r["probe[1].peak_pressure"][-1] > 0
+
+
+def test_planar_scenes_refuse_a_radial_geometry(fmu, enum):
+    log = []
+
+    def logger(env, instance, status, category, message):
+        log.append((status, message.decode()))
+
+    with pytest.raises(FMICallException) as e:
+        simulate_fmu(fmu, start_values={"geometry": enum["geometry"]["spherical"]}, stop_time=2e-5, output_interval=1e-5,
+                     logger=logger)
+    assert e.value.status == 3
+    assert any("geometry = 3 (spherical) but scene charge is planar" in m for s, m in log if s >= 3), log
