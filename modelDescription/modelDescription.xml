@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{3e430b42-9e2a-0feb-e1ae-030e6d66815c}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{85ad3d05-94dd-9141-f020-37d769233c0c}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -196,16 +196,16 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="total_mass" valueReference="200" description="Total mass of the active particles" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/m2"/>
+    <ScalarVariable name="total_mass" valueReference="200" description="Total mass of the active particles: kg/m2 (planar), kg/m (cylindrical), kg (spherical)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="total_momentum" valueReference="201" description="Total momentum of the active particles" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa.s"/>
+    <ScalarVariable name="total_momentum" valueReference="201" description="Total momentum of the active particles: Pa.s (planar); in radial geometry the sum of m u along r (not a conserved quantity)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="total_energy" valueReference="202" description="Total (internal + kinetic) energy of the active particles; for charge = initial gas energy + charge energy deposited so far + wall work" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J/m2"/>
+    <ScalarVariable name="total_energy" valueReference="202" description="Total (internal + kinetic) energy of the active particles: J/m2 (planar), J/m (cylindrical), J (spherical); for charge = initial gas energy + charge energy deposited so far + wall work" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="interface_position" valueReference="203" description="Position of the first material interface (charge: charge gas | ambient; tubes: the contact), -1 if none" causality="output" variability="continuous" initial="calculated">

@@ -344,6 +344,8 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
         (&["--scene", "free_air", "--geometry", "cylindrical", "--charge-mass", "0"], &["charge-mass: 0", "(kg/m)"]),
         (&["--scene", "free_air", "--charge-model", "balloon", "--charge-radius", "-0.1"], &["charge-radius: -0.1", "> 0"]),
         (&["--scene", "free_air", "--probe-radii", "1,x"], &["--probe-radii", "'x'"]),
+        (&["--scene", "sedov", "--far-spacing", "0.01"], &["--far-spacing applies only to --scene free_air", "got --scene sedov"]),
+        (&["--scene", "free_air", "--far-spacing", "0.2"], &["far-spacing: 0.2", "0 < far_spacing <= 0.05"]),
         (&["--scene", "free_air", "--probe-radii", "1,-2"], &["probe-radii: -2", "> 0"]),
         (&["--scene", "sedov", "--charge-energy", "0"], &["charge-energy: 0", "> 0 and finite (J)"]),
         (&["--scene", "sedov", "--geometry", "planar", "--charge-energy", "nan"], &["charge-energy: NaN", "(J/m2)"]),

@@ -117,6 +117,10 @@ pub struct RunArgs {
     /// sedov 0.25,0.5,0.75,0.9 x the shock radius].
     #[arg(long, value_name = "R1,R2,..", value_parser = parse_list, allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
     pub probe_radii: Option<Radii>,
+    /// `free_air`: largest relative shell width Δr/r far from the charge, 0 < K <= 0.05
+    /// [default: min(0.1/N, 0.02)]; smaller resolves the weak far-field shock better.
+    #[arg(long, value_name = "K", allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
+    pub far_spacing: Option<f64>,
 }
 
 /// A fully specified run.
@@ -156,6 +160,7 @@ impl RunSpec {
         used(&[("--ambient-pressure", a.ambient_pressure.is_some())], &[Charge, FreeAir])?;
         used(&[("--charge-energy", a.charge_energy.is_some())], &[Charge, Sedov, FreeAir])?;
         used(&[("--geometry", a.geometry.is_some()), ("--probe-radii", a.probe_radii.is_some())], &[Sedov, FreeAir])?;
+        used(&[("--far-spacing", a.far_spacing.is_some())], &[FreeAir])?;
         used(
             &[
                 ("--charge-model", a.charge_model.is_some()),
@@ -189,6 +194,7 @@ impl RunSpec {
             probe_radii: a.probe_radii.clone(),
             ambient_density: if radial { a.ambient_density } else { None },
             ambient_pressure: if radial { a.ambient_pressure } else { None },
+            far_spacing: a.far_spacing,
         };
         let config = SchemeConfig { solver: a.solver, mode: a.mode, kernel: a.kernel, eta: a.eta, cfl: a.cfl, ..SchemeConfig::default() };
         let rd = RiemannSpec::default();
@@ -241,6 +247,7 @@ fn rename_field(e: SolverError) -> SolverError {
                 "charge.radius" => "charge-radius".to_string(),
                 "charge_energy" => "charge-energy".to_string(),
                 "probe_radii" => "probe-radii".to_string(),
+                "far_spacing" => "far-spacing".to_string(),
                 "diaphragm_position" => "x0".to_string(),
                 "t_end" => "t-end".to_string(),
                 f => match f.split_once('.') {

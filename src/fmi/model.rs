@@ -514,6 +514,7 @@ impl Run {
                 probe_radii: (!explicit.is_empty()).then_some(explicit),
                 ambient_density: free_air.then_some(v.ambient_density),
                 ambient_pressure: free_air.then_some(v.ambient_pressure),
+                far_spacing: None,
             }
         } else {
             BlastSpec::default()

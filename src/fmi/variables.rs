@@ -563,14 +563,26 @@ fn build_table() -> Vec<VarDef> {
         "Velocity of the right wall (charge and woodward_colella), applied over the next step; must stay 0 for scenes with a free right end",
     ));
     let outputs: [(Var, u32, &str, Kind, &str); 8] = [
-        (Var::TotalMass, 200, "total_mass", real(none, none, false, none, Some("kg/m2")), "Total mass of the active particles"),
-        (Var::TotalMomentum, 201, "total_momentum", real(none, none, false, none, Some("Pa.s")), "Total momentum of the active particles"),
+        (
+            Var::TotalMass,
+            200,
+            "total_mass",
+            real(none, none, false, none, nu),
+            "Total mass of the active particles: kg/m2 (planar), kg/m (cylindrical), kg (spherical)",
+        ),
+        (
+            Var::TotalMomentum,
+            201,
+            "total_momentum",
+            real(none, none, false, none, nu),
+            "Total momentum of the active particles: Pa.s (planar); in radial geometry the sum of m u along r (not a conserved quantity)",
+        ),
         (
             Var::TotalEnergy,
             202,
             "total_energy",
-            real(none, none, false, none, Some("J/m2")),
-            "Total (internal + kinetic) energy of the active particles; for charge = initial gas energy + charge energy deposited so far + wall work",
+            real(none, none, false, none, nu),
+            "Total (internal + kinetic) energy of the active particles: J/m2 (planar), J/m (cylindrical), J (spherical); for charge = initial gas energy + charge energy deposited so far + wall work",
         ),
         (
             Var::InterfacePosition,

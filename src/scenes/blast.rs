@@ -35,7 +35,7 @@
 //!
 //! **Resolution**: N = `particles` equal shells across r_c (Δ0 = r_c/N), equal width up to
 //! [`UNIFORM_RADII`] r_c = 2 r_c, then every shell is [`GROWTH`] = 1.01 times wider than the
-//! previous one until its width reaches κ r with κ = min(2/N, 0.02) ([`max_relative_width`]);
+//! previous one until its width reaches κ r with κ = min(0.1/N, 0.02) ([`max_relative_width`]);
 //! beyond that Δr/r = κ is kept (ratio from one shell to the next 1 + κ ≤ 1.02).
 //!
 //! **Outer radius.** The shock is bounded by R_b(t) = R_Sedov(E, t) + c0 t, the strong-shock
@@ -133,6 +133,10 @@ pub struct BlastSpec {
     /// `free_air`: ambient pressure; `None` = 101325 Pa. Must be `None` for sedov (p0 is set
     /// from E, see the module docs).
     pub ambient_pressure: Option<f64>,
+    /// `free_air`: largest relative shell width Δr/r far from the charge (0 < κ ≤ 0.05);
+    /// `None` = [`max_relative_width`] of N. The far-field peak overpressure converges with it.
+    #[serde(default)]
+    pub far_spacing: Option<f64>,
 }
 
 impl Default for BlastSpec {
@@ -146,6 +150,7 @@ impl Default for BlastSpec {
             probe_radii: None,
             ambient_density: None,
             ambient_pressure: None,
+            far_spacing: None,
         }
     }
 }
@@ -179,9 +184,11 @@ pub const MAX_PROBE_RADII: usize = 64;
 /// `free_air`: default probe radii for 1 kg (m), scaled by (W/1 kg)^(1/3) in spherical geometry.
 pub const FREE_AIR_PROBES: [f64; 4] = [1.0, 2.0, 5.0, 10.0];
 
-/// Largest relative shell width Δr/r of `free_air` at resolution N: min(2/N, 0.02).
+/// Largest relative shell width Δr/r of `free_air` at resolution N: min(0.1/N, 0.02) (the
+/// weak far-field shock loses its peak to the first-order dissipation: at N = 20, κ = 0.005,
+/// 0.0025 gave 5.3 / 6.6 kPa at 10 m from 1 kg of TNT, Kingery-Bulmash 11.1 kPa).
 pub fn max_relative_width(n: usize) -> f64 {
-    (2.0 / n as f64).min(0.02)
+    (0.1 / n as f64).min(0.02)
 }
 
 /// Radius of a TNT charge (ρ0 = 1630 kg/m³) of mass `m` (kg, kg/m or kg/m²).
@@ -360,7 +367,11 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
     // Shell edges: uniform to 2 r_c, then growing by GROWTH up to kappa r.
     let dr0 = r_c / n as f64;
     let mut edges = uniform_edges(dr0, UNIFORM_RADII * r_c);
-    let kappa = max_relative_width(n);
+    let kappa = match b.far_spacing {
+        Some(k) if k.is_finite() && k > 0.0 && k <= 0.05 => k,
+        Some(k) => return Err(SolverError::invalid("far_spacing", k, "0 < far_spacing <= 0.05 (largest shell width / radius)")),
+        None => max_relative_width(n),
+    };
     let mut dr = dr0;
     while *edges.last().expect("edges") < r_out {
         let r = *edges.last().expect("edges");
