@@ -6,6 +6,11 @@
 //! High-precision reference values were computed independently with mpmath (50 digits,
 //! 400-step bisection on Toro's f(p), same formulas as METHOD.md §3), not with this crate.
 
+// The reference values keep the digits they were computed with (more than an f64 holds).
+#![allow(clippy::excessive_precision, clippy::inconsistent_digit_grouping)]
+// Three parallel tables (computed, 50-digit, Toro's) are compared entry by entry.
+#![allow(clippy::needless_range_loop)]
+
 use sphblast::reference::riemann::{ExactRiemann, RiemannSolution, Wave};
 use sphblast::riemann::exact::{self, GasSide, star_state};
 use sphblast::state::Primitive;
