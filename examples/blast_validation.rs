@@ -11,7 +11,7 @@
 //!   Kingery-Bulmash free-air curves (`reference::kingery_bulmash`), per probe, with CPU
 //!   seconds per run.
 //!
-//! `cargo run --release --example blast_validation` (about N minutes on the project's 2-core VM;
+//! `cargo run --release --example blast_validation` (about 20 minutes on the project's 2-core VM;
 //! `-- --quick` runs the two coarsest resolutions only and writes nothing).
 
 use sphblast::config::SchemeConfig;
@@ -207,31 +207,35 @@ fn main() {
             writeln!(md).unwrap();
             writeln!(summary, "| {} | {n} | {:.1} % | {:.1} |", solver.name(), 100.0 * worst, r.cpu).unwrap();
             eprintln!("free_air {} {n}: worst peak deviation {:.1} %, {:.1} s", solver.name(), 100.0 * worst, r.cpu);
-            let dashed = solver == RiemannSolverKind::Llf;
-            peak_series.push(LogLogSeries { label: format!("{} N = {n}", solver.name()), points: pts, color: None, dashed });
-            ratio_series.push(LogLogSeries { label: format!("{} N = {n}", solver.name()), points: rpts, color: None, dashed });
+            // LLF and HLL agree to a few per cent here: plot HLL only, one colour per N.
+            if solver == RiemannSolverKind::Hll {
+                let color = Some([(31, 119, 180), (214, 39, 40), (44, 160, 44)][nc.iter().position(|&m| m == n).unwrap_or(0) % 3]);
+                peak_series.push(LogLogSeries { label: format!("hll N = {n}"), points: pts, color, dashed: false });
+                ratio_series.push(LogLogSeries { label: format!("hll N = {n}"), points: rpts, color, dashed: false });
+            }
         }
     }
     writeln!(md, "### Summary: largest |P_so / KB − 1| over Z = 1 … 20\n\n| solver | N | worst peak deviation | CPU s |\n|---|---|---|---|\n{summary}").unwrap();
 
     // Far-field spacing study: N = 20 across the charge, κ = Δr/r far out halved each time.
-    let kappas: &[f64] = if quick { &[0.005] } else { &[0.005, 0.0025, 0.00125, 0.000625] };
-    writeln!(md, "### Far-field spacing (HLL, N = 20, `--far-spacing κ`): P_so / KB\n").unwrap();
-    let mut head = String::from("| κ | CPU s | particles |");
-    let mut sep = String::from("|---|---|---|");
+    let kappas: &[(usize, f64)] =
+        if quick { &[(20, 0.005)] } else { &[(20, 0.005), (20, 0.0025), (20, 0.00125), (20, 0.000625), (40, 0.0003)] };
+    writeln!(md, "### Far-field spacing (HLL, `--far-spacing κ`): P_so / KB\n").unwrap();
+    let mut head = String::from("| N | κ | CPU s | particles |");
+    let mut sep = String::from("|---|---|---|---|");
     for z in Z {
         head += &format!(" Z = {z} |");
         sep += "---|";
     }
     writeln!(md, "{head}\n{sep}").unwrap();
-    for &kappa in kappas {
+    for &(n, kappa) in kappas {
         let params = SceneParams {
-            particles: 20,
+            particles: n,
             blast: BlastSpec { probe_radii: Some(Z.to_vec()), far_spacing: Some(kappa), ..BlastSpec::default() },
             ..SceneParams::default()
         };
         let r = run(SceneKind::FreeAir, &params, RiemannSolverKind::Hll);
-        let mut row = format!("| {kappa} | {:.1} | {} |", r.cpu, r.sim.particles().len());
+        let mut row = format!("| {n} | {kappa} | {:.1} | {} |", r.cpu, r.sim.particles().len());
         let mut rpts = Vec::new();
         for (k, &z) in Z.iter().enumerate() {
             let ratio = r.probes[k].summary().peak_overpressure / kb[k].peak_overpressure;
@@ -240,7 +244,9 @@ fn main() {
         }
         writeln!(md, "{row}").unwrap();
         eprintln!("far spacing {kappa}: {:.1} s", r.cpu);
-        ratio_series.push(LogLogSeries { label: format!("hll N = 20, κ = {kappa}"), points: rpts, color: None, dashed: true });
+        let palette = [(148, 103, 189), (255, 127, 14), (140, 86, 75), (23, 190, 207), (0, 0, 0)];
+        let color = Some(palette[kappas.iter().position(|&(m, k)| m == n && k == kappa).unwrap_or(0) % palette.len()]);
+        ratio_series.push(LogLogSeries { label: format!("hll N = {n}, κ = {kappa}"), points: rpts, color, dashed: true });
     }
     writeln!(md).unwrap();
     writeln!(md, "![peak overpressure](blast_kb_peak.png)\n\n![ratio](blast_kb_ratio.png)\n").unwrap();
