@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{85ad3d05-94dd-9141-f020-37d769233c0c}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{75d1dde8-6b4a-891b-b379-0392101804b2}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -132,11 +132,11 @@
       <Real unit="m" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="ambient.density" valueReference="21" description="charge scene: ambient (and charge) gas density (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ambient.density" valueReference="21" description="charge scene: ambient (and charge) gas density; free_air: air density (&gt; 0). Not used by sedov (rho0 = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0.0" start="1.225"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="ambient.pressure" valueReference="22" description="charge scene: ambient pressure (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ambient.pressure" valueReference="22" description="charge and free_air scenes: ambient pressure (&gt; 0). Not used by sedov (p0 = 1e-6 E/R^j)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" start="101325.0"/>
     </ScalarVariable>
     <!-- index 19 -->

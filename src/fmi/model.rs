@@ -496,6 +496,12 @@ impl Run {
                 ));
             }
             let free_air = kind == SceneKind::FreeAir;
+            if !free_air {
+                notes.push(format!(
+                    "sedov: the gas is rho0 = 1 with p0 = 1e-6 E/R^j; ambient.density ({}) and ambient.pressure ({}) are not used",
+                    v.ambient_density, v.ambient_pressure
+                ));
+            }
             if free_air && !tnt && !(v.charge_radius == AUTO_RADIUS || (v.charge_radius.is_finite() && v.charge_radius > 0.0)) {
                 return Err(format!("charge.radius = {} is out of range (allowed: > 0, or -1 for automatic)", v.charge_radius));
             }

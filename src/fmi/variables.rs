@@ -483,14 +483,14 @@ fn build_table() -> Vec<VarDef> {
             21,
             "ambient.density",
             real(Some(1.225), pos, true, none, Some("kg/m3")),
-            "charge scene: ambient (and charge) gas density (> 0)",
+            "charge scene: ambient (and charge) gas density; free_air: air density (> 0). Not used by sedov (rho0 = 1)",
         ),
         param(
             Var::AmbientPressure,
             22,
             "ambient.pressure",
             real(Some(101325.0), pos, true, none, Some("Pa")),
-            "charge scene: ambient pressure (> 0)",
+            "charge and free_air scenes: ambient pressure (> 0). Not used by sedov (p0 = 1e-6 E/R^j)",
         ),
         param(
             Var::TubeLength,
