@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{75d1dde8-6b4a-891b-b379-0392101804b2}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{df9b00ad-e0cb-f62c-4398-a0312f9d7dff}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -80,7 +80,7 @@
       <Enumeration declaredType="Mode" start="1"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="particles" valueReference="3" description="Resolution, as on the command line: particles per unit length at the left-state density (per metre for charge)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="particles" valueReference="3" description="Resolution, as on the command line: particles per unit length at the left-state density (per metre for charge); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="2" max="10000000" start="400"/>
     </ScalarVariable>
     <!-- index 5 -->

@@ -445,3 +445,13 @@ fn free_air_tnt_runs() {
     assert_eq!(s["deposited_energy"].as_f64(), Some(1e6));
     assert_eq!(s["geometry"], "cylindrical");
 }
+
+/// free_air counts shells across the charge radius: its default resolution is 20, not the
+/// tubes' 400 (which would cost 400x as much).
+#[test]
+fn free_air_default_resolution_is_twenty_shells_across_the_charge() {
+    let o = ok(&["run", "--scene", "free_air", "--t-end", "2e-4", "--probe-radii", "0.3"]);
+    assert!(stdout(&o).contains("N = 20 ("), "{}", stdout(&o));
+    let o = ok(&["run", "--scene", "sedov", "--t-end", "0.05"]);
+    assert!(stdout(&o).contains("N = 400 ("), "{}", stdout(&o));
+}

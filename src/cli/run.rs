@@ -14,6 +14,7 @@ use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
 use sphblast::probes::{self, BlastProbe, ProbeSummary};
 use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::blast::FREE_AIR_PARTICLES;
 use sphblast::scenes::{self, BlastSpec, ChargeModel, ChargeSpec, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
 use std::path::PathBuf;
@@ -36,9 +37,11 @@ pub struct RunArgs {
     /// Riemann solver of the pair interaction.
     #[arg(long, value_parser = solver_parser(), default_value = SchemeConfig::default().solver.name())]
     pub solver: RiemannSolverKind,
-    /// Resolution: N particles per unit length at the scene's left-state density (equal masses).
-    #[arg(long, value_name = "N", default_value_t = SceneParams::default().particles, value_parser = parse_count, allow_hyphen_values = true)]
-    pub particles: usize,
+    /// Resolution: N particles per unit length at the scene's left-state density (equal
+    /// masses); sedov: shells across the shock radius; free_air: shells across the charge
+    /// radius (the cost grows like N²) [default: 400; free_air: 20].
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    pub particles: Option<usize>,
     /// Gradient weight: `corrected` (symmetric first-moment renormalisation) or `paper` (factor 2).
     #[arg(long, value_parser = mode_parser(), default_value = SchemeConfig::default().mode.name())]
     pub mode: Mode,
@@ -200,7 +203,7 @@ impl RunSpec {
         let rd = RiemannSpec::default();
         let cd = ChargeSpec::default();
         let params = SceneParams {
-            particles: a.particles,
+            particles: a.particles.unwrap_or(if a.scene == FreeAir { FREE_AIR_PARTICLES } else { SceneParams::default().particles }),
             gamma: a.gamma,
             t_end: a.t_end,
             riemann: RiemannSpec { left: a.left.unwrap_or(rd.left), right: a.right.unwrap_or(rd.right), x0: a.x0.unwrap_or(rd.x0) },

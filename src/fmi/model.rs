@@ -496,6 +496,12 @@ impl Run {
                 ));
             }
             let free_air = kind == SceneKind::FreeAir;
+            if free_air && v.particles > 100 {
+                notes.push(format!(
+                    "free_air with particles = {}: that many shells across the charge radius; the cost grows like N^2 (1 kg TNT to Z = 20 takes 17 CPU s at 20 and 75 s at 40)",
+                    v.particles
+                ));
+            }
             if !free_air {
                 notes.push(format!(
                     "sedov: the gas is rho0 = 1 with p0 = 1e-6 E/R^j; ambient.density ({}) and ambient.pressure ({}) are not used",

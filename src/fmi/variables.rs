@@ -434,7 +434,7 @@ fn build_table() -> Vec<VarDef> {
             3,
             "particles",
             Kind::Integer { start: Some(DEFAULT_PARTICLES), min: Some(2), max: Some(10_000_000) },
-            "Resolution, as on the command line: particles per unit length at the left-state density (per metre for charge)",
+            "Resolution, as on the command line: particles per unit length at the left-state density (per metre for charge); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2)",
         ),
         param(
             Var::Threads,

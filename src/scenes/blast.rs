@@ -177,6 +177,9 @@ pub const GROWTH: f64 = 1.01;
 /// of the target spacing max(Δ0, κ r) ([`MergeRule`]): shock-compressed air (1/6 of its
 /// width at γ = 1.4, two shells 1/3) is left alone.
 pub const MERGE_FRACTION: f64 = 0.25;
+/// `free_air`: default resolution of the command line, shells across the charge radius (1 kg
+/// TNT to Z = 20: 17 CPU s, peak overpressure 0.92 of Kingery-Bulmash at Z = 1).
+pub const FREE_AIR_PARTICLES: usize = 20;
 /// `free_air`: safety factor of the outer radius over the shock bound.
 pub const OUTER_SAFETY: f64 = 1.25;
 /// Largest number of probe radii.
