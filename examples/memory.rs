@@ -12,7 +12,6 @@
 use nalgebra::SVector;
 use sphblast::boundary::Boundaries;
 use sphblast::eos::Material;
-use sphblast::geometry::Geometry;
 use sphblast::particles::{Particles, Role};
 use sphblast::simulation::{Setup, Simulation};
 
@@ -36,15 +35,7 @@ fn main() {
         let u = 0.01 * (std::f64::consts::TAU * x).sin();
         particles.push(SVector::from([x]), SVector::from([u]), dx, 1.0, 2.5, 0, Role::Active);
     }
-    let setup = Setup {
-        particles,
-        materials: vec![Material::ideal("gas", 1.4)],
-        boundaries: Boundaries::free(),
-        time: 0.0,
-        geometry: Geometry::Planar,
-        active_front: None,
-        merge: None,
-    };
+    let setup = Setup::planar(particles, vec![Material::ideal("gas", 1.4)], Boundaries::free());
     let mut sim = Simulation::new(setup, Default::default()).expect("valid setup");
     for _ in 0..3 {
         sim.step(f64::INFINITY).expect("a step");

@@ -75,6 +75,13 @@ impl MergeRule {
     }
 }
 
+impl Setup {
+    /// A planar setup at t = 0 without an active front or merging (the shock tubes).
+    pub fn planar(particles: Particles<1>, materials: Vec<Material>, boundaries: Boundaries) -> Self {
+        Setup { particles, materials, boundaries, time: 0.0, geometry: Geometry::Planar, active_front: None, merge: None }
+    }
+}
+
 /// The part of a scene that the waves have not reached is not computed.
 ///
 /// The particles right of the *live end* L are dormant: not loaded, not updated. The last

@@ -8,7 +8,6 @@ use rand_chacha::ChaCha8Rng;
 use sphblast::boundary::Boundaries;
 use sphblast::config::{Mode, SchemeConfig};
 use sphblast::eos::Material;
-use sphblast::geometry::Geometry;
 use sphblast::particles::{Particles, Role};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::simulation::{Setup, Simulation};
@@ -28,15 +27,7 @@ fn random_cloud(seed: u64, n: usize) -> Setup {
         let mat = if k < n / 2 { 0 } else { 1 };
         p.push(SVector::from([x]), SVector::from([u]), m, rho, eps, mat, Role::Active);
     }
-    Setup {
-        particles: p,
-        materials: vec![Material::ideal("a", 1.4), Material::ideal("b", 5.0 / 3.0)],
-        boundaries: Boundaries::free(),
-        time: 0.0,
-        geometry: Geometry::Planar,
-        active_front: None,
-        merge: None,
-    }
+    Setup::planar(p, vec![Material::ideal("a", 1.4), Material::ideal("b", 5.0 / 3.0)], Boundaries::free())
 }
 
 #[test]

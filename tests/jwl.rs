@@ -10,7 +10,6 @@ use sphblast::SolverError;
 use sphblast::boundary::Boundaries;
 use sphblast::config::SchemeConfig;
 use sphblast::eos::{Eos, EquationOfState, Jwl, Material};
-use sphblast::geometry::Geometry;
 use sphblast::particles::{Particles, Role};
 use sphblast::reference::kingery_bulmash::TNT_SPECIFIC_ENERGY;
 use sphblast::riemann::{RiemannSolverKind, SideState};
@@ -298,15 +297,7 @@ fn products_and_air(n: usize) -> Setup {
         };
         p.push(SVector::from([x]), SVector::from([rng.random_range(-50.0..50.0)]), rho * dx, rho, eps, mat, Role::Active);
     }
-    Setup {
-        particles: p,
-        materials: vec![Material::jwl("products", j), Material::ideal("air", 1.4)],
-        boundaries: Boundaries::free(),
-        time: 0.0,
-        geometry: Geometry::Planar,
-        active_front: None,
-        merge: None,
-    }
+    Setup::planar(p, vec![Material::jwl("products", j), Material::ideal("air", 1.4)], Boundaries::free())
 }
 
 #[test]

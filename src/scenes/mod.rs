@@ -57,7 +57,6 @@
 use crate::boundary::{Boundaries, End};
 use crate::eos::Material;
 use crate::error::{Result, SolverError};
-use crate::geometry::Geometry;
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
 use crate::reference::finite_volume::{FvSolution, woodward_colella_reference};
@@ -625,15 +624,7 @@ fn riemann_tube(
     let window = if kind == SceneKind::Riemann { (x0 - 0.5, x0 + 0.5) } else { (0.0, 1.0) };
     Ok(Scene {
         kind,
-        setup: Setup {
-            particles: p,
-            materials,
-            boundaries: Boundaries::free(),
-            time: 0.0,
-            geometry: Geometry::Planar,
-            active_front: None,
-            merge: None,
-        },
+        setup: Setup::planar(p, materials, Boundaries::free()),
         t_end,
         window,
         reference: Reference::Riemann(exact),
@@ -668,15 +659,7 @@ fn woodward_colella(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
     };
     Ok(Scene {
         kind: SceneKind::WoodwardColella,
-        setup: Setup {
-            particles: p,
-            materials,
-            boundaries: Boundaries { left: End::wall(0.0), right: End::wall(1.0) },
-            time: 0.0,
-            geometry: Geometry::Planar,
-            active_front: None,
-            merge: None,
-        },
+        setup: Setup::planar(p, materials, Boundaries { left: End::wall(0.0), right: End::wall(1.0) }),
         t_end,
         window: (0.0, 1.0),
         reference,
@@ -722,15 +705,7 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
     }
     Ok(Scene {
         kind: SceneKind::Noh,
-        setup: Setup {
-            particles: p,
-            materials,
-            boundaries: Boundaries { left: End::wall(0.0), right: End::Free },
-            time: 0.0,
-            geometry: Geometry::Planar,
-            active_front: None,
-            merge: None,
-        },
+        setup: Setup::planar(p, materials, Boundaries { left: End::wall(0.0), right: End::Free }),
         t_end,
         window: (0.0, 1.0),
         reference: Reference::Noh(noh),
@@ -781,15 +756,7 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
     }
     Ok(Scene {
         kind: SceneKind::Charge,
-        setup: Setup {
-            particles: p,
-            materials,
-            boundaries: Boundaries { left: End::wall(0.0), right: End::wall(c.tube_length) },
-            time: 0.0,
-            geometry: Geometry::Planar,
-            active_front: None,
-            merge: None,
-        },
+        setup: Setup::planar(p, materials, Boundaries { left: End::wall(0.0), right: End::wall(c.tube_length) }),
         t_end,
         window: (0.0, c.tube_length),
         reference: Reference::None,
