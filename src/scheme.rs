@@ -60,7 +60,7 @@
 //! sequential loop, bitwise, for any number of threads; the minimum of Δt (earliest slot wins
 //! ties) and the integer counts are exact. Nothing is allocated once the tables have grown.
 //!
-//! Memory per slot: 80 B of state, 16 B of neighbour count and B, 64 B of rates, and 16 B per
+//! Memory per slot: 88 B of state (with the centroid area of radial geometry), 16 B of neighbour count and B, 64 B of rates, and 16 B per
 //! neighbour table entry (`stride` per slot: 4 for uniform 1D spacing with η = 1.3 and the M4
 //! kernel); plus the particles' own 50 B (x, u, m, ρ, E, material, role).
 

@@ -560,7 +560,7 @@ impl Simulation {
         Drift {
             mass: (t.mass - l.initial.mass) / l.initial.mass,
             momentum: if self.geometry.is_radial() {
-                // Radial momentum is not a conserved quantity (the geometric pressure source).
+                // Radial momentum is not a conserved quantity (the side faces of a shell push).
                 0.0
             } else if pscale > 0.0 {
                 (t.momentum - l.initial.momentum - l.boundary_momentum) / pscale
@@ -723,7 +723,7 @@ impl Simulation {
             }
         }
         // Update (row by row of Eq. 11), positions, and the checks, over particle blocks.
-        let bad = update(&mut self.particles, live, &w.rates[w.offset..], dt, heat_per_mass, self.config.eta, self.geometry);
+        let bad = update(&mut self.particles, live, frozen_from, &w.rates[w.offset..], dt, heat_per_mass, self.config.eta, self.geometry);
         if let Some(h) = heat {
             self.ledger.deposited += dt * h.1;
         }
@@ -738,7 +738,7 @@ impl Simulation {
         self.stats.pressure_floors += floors;
         self.stats.steps += 1;
         self.stats.dt_last = dt;
-        self.stats.particle_steps += self.particles.role[..frozen_from].iter().filter(|r| **r == Role::Active).count() as u64;
+        self.stats.particle_steps += bad.computed;
         self.h_max = bad.h_max.max(self.dormant_h_max());
         if let Some(i) = bad.first_bad {
             let p = &self.particles;
@@ -833,11 +833,13 @@ impl Simulation {
 struct Updated {
     first_bad: Option<usize>,
     h_max: f64,
+    /// Active particles updated (not frozen by the active front).
+    computed: u64,
 }
 
 impl Updated {
     fn join(a: Updated, b: Updated) -> Updated {
-        Updated { first_bad: a.first_bad.or(b.first_bad), h_max: a.h_max.max(b.h_max) }
+        Updated { first_bad: a.first_bad.or(b.first_bad), h_max: a.h_max.max(b.h_max), computed: a.computed + b.computed }
     }
 }
 
@@ -849,6 +851,7 @@ impl Updated {
 fn update(
     parts: &mut Particles<1>,
     live: usize,
+    frozen_from: usize,
     rates: &[SlotRates],
     dt: f64,
     heat: Option<(u16, f64)>,
@@ -860,10 +863,11 @@ fn update(
     let (x, u, rho, energy) = (&mut x[..n], &mut u[..n], &mut rho[..n], &mut energy[..n]);
     let (m, material, role) = (&*m, &*material, &*role);
     let pass = |start: usize, rho: &mut [f64], u: &mut [SVector<f64, 1>], e: &mut [f64], x: &mut [SVector<f64, 1>]| -> Updated {
-        let mut out = Updated { first_bad: None, h_max: 0.0 };
+        let mut out = Updated { first_bad: None, h_max: 0.0, computed: 0 };
         for k in 0..rho.len() {
             let i = start + k;
             if role[i] == Role::Active {
+                out.computed += (i < frozen_from) as u64;
                 let r = &rates[i];
                 let inv_rho0 = 1.0 / rho[k];
                 let expansion = 1.0 + dt * r.divu;
@@ -895,6 +899,6 @@ fn update(
             .zip(x.par_chunks_mut(bs))
             .enumerate()
             .map(|(k, (((r, u), e), x))| pass(k * bs, r, u, e, x))
-            .reduce(|| Updated { first_bad: None, h_max: 0.0 }, Updated::join)
+            .reduce(|| Updated { first_bad: None, h_max: 0.0, computed: 0 }, Updated::join)
     }
 }

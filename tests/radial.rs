@@ -8,18 +8,20 @@
 //!   within 1 %, L1 errors of ρ that fall with resolution;
 //! * the active front changes the result by round-off only and saves work.
 //!
-//! Bounds are 1.5x the values measured with `examples/radial_sedov` (2026-12-12).
+//! Bounds are 1.5x the measured values (2026-12-12; the Sedov figures are those of
+//! docs/blast_validation.md, `cargo run --release --example blast_validation`).
 
 use nalgebra::SVector;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use sphblast::boundary::{Boundaries, End};
 use sphblast::config::{Mode, SchemeConfig};
+use sphblast::diagnostics;
 use sphblast::eos::Material;
 use sphblast::geometry::Geometry;
 use sphblast::particles::{Particles, Role};
-use sphblast::reference::sedov::SedovSolution;
 use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{self, BlastSpec, Reference, SceneKind, SceneParams, measured_shock_radius};
 use sphblast::simulation::{ActiveFront, Setup, Simulation};
 use sphblast::state::Primitive;
 
@@ -119,44 +121,26 @@ struct SedovRun {
     state: Vec<[f64; 4]>,
 }
 
-/// E = 1 in ρ0 = 1, deposited in the two innermost shells, uniform shells over
-/// [0, 1.25 R(1)], run to t = 1. The shock radius is the outermost radius where ρ crosses
-/// half-way between its peak and ρ0 (interpolated between particles).
+/// The `sedov` scene (E = 1, ρ0 = 1, N shells across R(1), wall at 1.25 R), with or without
+/// its active front, run to t = 1; shock radius from `scenes::measured_shock_radius`, L1 from
+/// `diagnostics::l1_errors` over [0, 1.25 R].
 fn sedov(geometry: Geometry, n: usize, solver: RiemannSolverKind, front: bool) -> SedovRun {
-    let (gamma, t_end) = (1.4, 1.0);
-    let exact = SedovSolution::new(geometry, gamma, 1.0, 1.0).unwrap();
-    let r_shock = exact.shock_radius(t_end);
-    let r_out = 1.25 * r_shock;
-    let p0 = 1e-6 / r_shock.powi(geometry.dimension() as i32);
-    let eps0 = p0 / (gamma - 1.0);
-    let edges: Vec<f64> = (0..=n).map(|k| k as f64 * r_out / n as f64).collect();
-    let mut p = shells(geometry, &edges, |_, _| (1.0, 0.0, eps0));
-    p.material[0] = 1;
-    p.material[1] = 1;
-    let mut setup = closed(geometry, p, r_out);
-    if front {
-        setup.active_front = Some(ActiveFront::new(Primitive { rho: 1.0, u: 0.0, p: p0, eps: eps0 }, (gamma * p0).sqrt()));
+    let params = SceneParams { particles: n, blast: BlastSpec { geometry, ..BlastSpec::default() }, ..SceneParams::default() };
+    let mut scene = scenes::build(SceneKind::Sedov, &params).unwrap();
+    if !front {
+        scene.setup.active_front = None;
     }
-    let mut sim = Simulation::new(setup, SchemeConfig { solver, ..Default::default() }).unwrap();
-    sim.deposit_energy(1, 1.0).unwrap();
-    sim.advance_to(t_end).unwrap();
+    let Reference::Sedov(exact) = &scene.reference else { panic!("sedov has the exact Sedov reference") };
+    let r_shock = exact.shock_radius(scene.t_end);
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+    sim.deposit_energy(scene.charge_material.unwrap(), scene.charge_energy.unwrap()).unwrap();
+    sim.advance_to(scene.t_end).unwrap();
+    let l1 = diagnostics::l1_errors(&sim, &scene.reference, scene.window).unwrap();
     let ps = sim.particles();
-    let (mut l1_rho, mut l1_p, mut imax) = (0.0, 0.0, 0);
-    for i in 0..ps.len() {
-        let ex = exact.sample(ps.x[i][0], t_end);
-        l1_rho += sim.thickness(i) * (ps.rho[i] - ex.rho).abs() / r_out;
-        l1_p += sim.thickness(i) * (sim.pressure(i) - ex.p).abs() / r_out;
-        if ps.rho[i] > ps.rho[imax] {
-            imax = i;
-        }
-    }
-    let half = 0.5 * (ps.rho[imax] + 1.0);
-    let k = (imax..ps.len() - 1).find(|&k| ps.rho[k + 1] < half).unwrap();
-    let front = ps.x[k][0] + (ps.x[k + 1][0] - ps.x[k][0]) * (ps.rho[k] - half) / (ps.rho[k] - ps.rho[k + 1]);
     SedovRun {
-        shock_error: front / r_shock - 1.0,
-        l1_rho,
-        l1_p,
+        shock_error: measured_shock_radius(&sim, scene.ambient_pressure).unwrap() / r_shock - 1.0,
+        l1_rho: l1.rho,
+        l1_p: l1.p,
         energy_drift: sim.drift().energy,
         particle_steps: sim.stats().particle_steps,
         full_steps: sim.stats().steps * ps.len() as u64,
@@ -166,19 +150,19 @@ fn sedov(geometry: Geometry, n: usize, solver: RiemannSolverKind, front: bool) -
 
 #[test]
 fn sedov_shock_radius_and_convergence() {
-    // Measured (shock radius error at N = 200; L1 rho at 100 / 200):
-    //   cylindrical llf +0.07 %, 0.115 / 0.060; spherical llf +0.24 %, 0.121 / 0.066;
-    //   spherical exact −0.17 %, L1 rho 0.0106 at 200.
+    // Measured (docs/blast_validation.md; shock radius error at N = 200; L1 rho at 100 / 200):
+    //   cylindrical llf +0.32 %, 0.0928 / 0.0489; spherical llf +0.49 %, 0.102 / 0.0537;
+    //   spherical hll +0.45 %, 0.0927 / 0.0485.
     for (geometry, solver, l1_200) in [
-        (Geometry::Cylindrical, RiemannSolverKind::Llf, 0.060),
-        (Geometry::Spherical, RiemannSolverKind::Llf, 0.066),
-        (Geometry::Spherical, RiemannSolverKind::Hll, 0.060),
+        (Geometry::Cylindrical, RiemannSolverKind::Llf, 0.0489),
+        (Geometry::Spherical, RiemannSolverKind::Llf, 0.0537),
+        (Geometry::Spherical, RiemannSolverKind::Hll, 0.0485),
     ] {
         let coarse = sedov(geometry, 100, solver, false);
         let fine = sedov(geometry, 200, solver, false);
         assert!(fine.shock_error.abs() < 0.01, "{geometry} {solver:?}: shock radius off by {:+.3} %", 100.0 * fine.shock_error);
         assert!(fine.l1_rho < 1.5 * l1_200, "{geometry} {solver:?}: L1 rho {:.4e}", fine.l1_rho);
-        // Measured ratio 1.8-1.9 for one doubling.
+        // Measured ratio 1.9 for one doubling.
         assert!(coarse.l1_rho > 1.5 * fine.l1_rho, "{geometry} {solver:?}: L1 rho {:.4e} -> {:.4e}", coarse.l1_rho, fine.l1_rho);
         assert!(fine.l1_p < coarse.l1_p, "{geometry} {solver:?}: L1 p {:.4e} -> {:.4e}", coarse.l1_p, fine.l1_p);
         assert!(fine.energy_drift.abs() < 1e-13, "{geometry} {solver:?}: energy drift {:e}", fine.energy_drift);
@@ -190,7 +174,7 @@ fn active_front_changes_nothing_but_round_off_and_saves_work() {
     let full = sedov(Geometry::Spherical, 200, RiemannSolverKind::Llf, false);
     let front = sedov(Geometry::Spherical, 200, RiemannSolverKind::Llf, true);
     assert_eq!(full.full_steps, full.particle_steps);
-    // Measured at N = 400: 49 % of the particle-steps (the domain is only 1.25 R).
+    // Measured at N = 200: 53 % of the particle-steps (the domain is only 1.25 R).
     let share = front.particle_steps as f64 / front.full_steps as f64;
     assert!(share < 0.6, "active front computed {:.1} % of the particle-steps", 100.0 * share);
     let mut worst = 0.0f64;
