@@ -52,6 +52,7 @@ mod scheme;
 pub mod simulation;
 pub mod stability;
 pub mod state;
+mod team;
 pub mod work_precision;
 
 pub use error::{Result, SolverError};

@@ -71,7 +71,7 @@ use crate::geometry::Geometry;
 use crate::kernel::{KernelKind, SUPPORT};
 use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
-use rayon::prelude::*;
+use crate::team::{Blocks, Team};
 
 /// What a slot of the work arrays holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -254,11 +254,18 @@ struct Limit {
 
 impl Limit {
     const NONE: Limit = Limit { dt: f64::INFINITY, limit: "cfl", slot: usize::MAX };
-    /// The smaller of two limits; on a tie the first (earlier slot) wins, so the result does
-    /// not depend on how the slots were split into blocks.
+    /// The smaller of two limits in a total order: a number before NaN, then the smaller
+    /// step, then the earlier slot. Commutative and associative, so the result does not
+    /// depend on how the slots were split into blocks nor on the order blocks finish.
     #[inline]
     fn min(self, o: Limit) -> Limit {
-        if o.dt < self.dt || (self.dt.is_nan() && !o.dt.is_nan()) { o } else { self }
+        let first = match (self.dt.is_nan(), o.dt.is_nan()) {
+            (false, true) => true,
+            (true, false) => false,
+            _ if self.dt != o.dt && !self.dt.is_nan() => self.dt < o.dt,
+            _ => self.slot <= o.slot,
+        };
+        if first { self } else { o }
     }
 }
 
@@ -276,8 +283,19 @@ pub(crate) struct Work {
     n_real: usize,
     /// Area of the right wall (radial geometry; pairs with its ghosts use it).
     right_wall_area: f64,
-    h_prefix_max: Vec<f64>,
-    h_suffix_max: Vec<f64>,
+    /// Suffix minima within each block of the left reach L_c = x_c − ½·SUPPORT·h_c
+    /// (`min_{c ≥ s, c in the block of s} L_c`): no slot c ≥ s reaches left of it.
+    l_suffix_min: Vec<f64>,
+    /// Largest h and smallest left reach of each block.
+    block_ext: Vec<(f64, f64)>,
+    /// Largest h of the slots before each block (0 for the first).
+    carry_pre: Vec<f64>,
+    /// Smallest left reach of the slots after each block (+∞ for the last).
+    carry_suf: Vec<f64>,
+    /// Block length of the step's passes over the slots.
+    bs: usize,
+    /// Per block, the first and one past the last slot with boundary fluxes (empty if none).
+    bnd_range: Vec<(usize, usize)>,
     /// Entries per slot of `nb`.
     stride: usize,
     /// Right-neighbour count per slot.
@@ -303,18 +321,7 @@ pub(crate) struct Rates {
     pub clipped: u64,
 }
 
-/// Fewest slots for which the passes run in parallel. Each parallel pass costs a fork-join
-/// (waking the other workers); on the project's 2-core VM two threads only pay off above about
-/// 4000 slots (docs/benchmarks/throughput.md gives the measurements and their commands).
-pub(crate) const PAR_MIN: usize = 4096;
 const HALF_SUPPORT: f64 = 0.5 * SUPPORT;
-
-/// Block length for `n` slots: one block per thread of the current pool, or one block.
-#[inline]
-pub(crate) fn block_len(n: usize) -> usize {
-    let t = rayon::current_num_threads();
-    if t <= 1 || n < PAR_MIN { n.max(1) } else { n.div_ceil(t) }
-}
 
 /// Pressure, sound speed and ideal-gas γ (NaN if none) of a particle: ideal gas inline,
 /// other equations of state through the trait.
@@ -351,12 +358,21 @@ fn pair_dw(kernel: KernelKind, sa: &Geo, sb: &Geo, d: f64) -> f64 {
     kernel.dw_1d(d, 0.5 * (sa.h + sb.h))
 }
 
-/// The lowest slot j < `edge` that may interact with a slot ≥ `edge` whose smoothing length
-/// is at most `h_right` and position at least `x_right`.
+/// Rounding allowance of the scan bounds at position x and smoothing length h: a scan stops
+/// only when a bound is passed by more than this, so that a pair that [`interacts`] (which
+/// compares the distance with the summed reach, rounded differently) is never cut off.
+#[inline(always)]
+fn slack(x: f64, h: f64) -> f64 {
+    1e-13 * (x.abs() + h)
+}
+
+/// The lowest slot j < `edge` that may interact with a slot ≥ `edge`, when no slot before
+/// `edge` has a smoothing length above `h_left` and no slot from `edge` on reaches left of
+/// `l_right` (pair (j, c) interacts iff L_c < x_j + ½·SUPPORT·h_j).
 #[inline]
-fn lowest_partner(st: &[Geo], hpre: &[f64], edge: usize, x_right: f64, h_right: f64) -> usize {
+fn lowest_partner(st: &[Geo], edge: usize, l_right: f64, h_left: f64) -> usize {
     let mut j = edge;
-    while j > 0 && x_right - st[j - 1].x < HALF_SUPPORT * (hpre[j - 1] + h_right) {
+    while j > 0 && st[j - 1].x + HALF_SUPPORT * h_left + slack(st[j - 1].x, h_left) >= l_right {
         j -= 1;
     }
     j
@@ -381,6 +397,7 @@ impl Work {
         geometry: Geometry,
         live: usize,
         frozen_from: usize,
+        team: &Team,
     ) -> u64 {
         let n = live;
         let radial = geometry.is_radial();
@@ -424,69 +441,98 @@ impl Work {
         let total = n_left + n + (n - k_start);
         self.st.resize(total, SlotState::default());
         self.geo.resize(total, Geo::default());
+        self.l_suffix_min.resize(total, 0.0);
         self.offset = n_left;
         self.n_real = n;
         self.right_wall_area = match bnd.right {
             End::Wall { position, .. } => geometry.area(position),
             End::Free => f64::NAN,
         };
-        // Wall ghosts: mirrors of the particles next to the wall, in increasing x.
-        if let End::Wall { position: xw, velocity: uw } = bnd.left {
-            for (s, k) in (0..n_left).rev().enumerate() {
-                self.st[s] = derive(k, Slot::Ghost(k as u32), Some((xw, uw))).0;
-            }
-        }
-        if let End::Wall { position: xw, velocity: uw } = bnd.right
-            && live == parts.len()
-        {
-            for (s, k) in (k_start..n).rev().enumerate() {
-                self.st[n_left + n + s] = derive(k, Slot::Ghost(k as u32), Some((xw, uw))).0;
-            }
-        }
-        for s in (0..n_left).chain(n_left + n..total) {
-            self.geo[s] = Geo::of(&self.st[s]);
-        }
-        let real = &mut self.st[n_left..n_left + n];
-        let geo = &mut self.geo[n_left..n_left + n];
-        let fill = |start: usize, chunk: &mut [SlotState], geo: &mut [Geo]| -> u64 {
-            let mut floors = 0;
-            for ((o, g), i) in chunk.iter_mut().zip(geo.iter_mut()).zip(start..) {
-                let slot = match parts.role[i] {
-                    _ if i >= frozen_from => Slot::Frozen(i as u32),
-                    Role::Active => Slot::Active(i as u32),
-                    Role::Frozen => Slot::Frozen(i as u32),
-                };
-                let (s, floored) = derive(i, slot, None);
-                *o = s;
-                *g = Geo::of(&s);
-                floors += floored as u64;
-            }
-            floors
+        let wall = |e: End| match e {
+            End::Wall { position, velocity } => Some((position, velocity)),
+            End::Free => None,
         };
-        let bs = block_len(n);
-        if bs >= n {
-            fill(0, real, geo)
+        let (left, right) = (wall(bnd.left), wall(bnd.right));
+        // One block of slots: left-wall ghosts (mirrors of the particles next to the wall, in
+        // increasing x), real particles, right-wall ghosts; then the block's suffix minima of
+        // the left reach, its largest h and its smallest left reach.
+        let fill = |start: usize, st: &mut [SlotState], geo: &mut [Geo], lsuf: &mut [f64]| -> (u64, (f64, f64)) {
+            let mut floors = 0;
+            for ((o, g), s) in st.iter_mut().zip(geo.iter_mut()).zip(start..) {
+                let state = if s < n_left {
+                    let k = n_left - 1 - s;
+                    derive(k, Slot::Ghost(k as u32), left).0
+                } else if s < n_left + n {
+                    let i = s - n_left;
+                    let slot = match parts.role[i] {
+                        _ if i >= frozen_from => Slot::Frozen(i as u32),
+                        Role::Active => Slot::Active(i as u32),
+                        Role::Frozen => Slot::Frozen(i as u32),
+                    };
+                    let (state, floored) = derive(i, slot, None);
+                    floors += floored as u64;
+                    state
+                } else {
+                    let k = n - 1 - (s - n_left - n);
+                    derive(k, Slot::Ghost(k as u32), right).0
+                };
+                *o = state;
+                *g = Geo::of(&state);
+            }
+            let (mut hmax, mut lmin) = (0.0f64, f64::INFINITY);
+            for (o, g) in lsuf.iter_mut().zip(geo.iter()).rev() {
+                hmax = hmax.max(g.h);
+                lmin = lmin.min(g.x - HALF_SUPPORT * g.h);
+                *o = lmin;
+            }
+            (floors, (hmax, lmin))
+        };
+        let bs = team.block_len(total);
+        let blocks = total.div_ceil(bs);
+        self.bs = bs;
+        self.block_ext.resize(blocks, (0.0, 0.0));
+        let floors = if blocks <= 1 {
+            let (f, ext) = fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min);
+            self.block_ext[0] = ext;
+            f
         } else {
-            real.par_chunks_mut(bs).zip(geo.par_chunks_mut(bs)).enumerate().map(|(k, (c, g))| fill(k * bs, c, g)).sum()
+            let st = Blocks::new(&mut self.st, bs);
+            let geo = Blocks::new(&mut self.geo, bs);
+            let lsuf = Blocks::new(&mut self.l_suffix_min, bs);
+            let ext = Blocks::new(&mut self.block_ext, 1);
+            team.run_reduce(
+                blocks,
+                0,
+                // SAFETY: `run_reduce` takes every block index once.
+                |k| unsafe {
+                    let (f, e) = fill(k * bs, st.get(k), geo.get(k), lsuf.get(k));
+                    ext.get(k)[0] = e;
+                    f
+                },
+                |a, b| a + b,
+            )
+        };
+        // The largest h before and the smallest left reach after each block.
+        self.carry_pre.resize(blocks, 0.0);
+        self.carry_suf.resize(blocks, 0.0);
+        let mut m = 0.0f64;
+        for (c, &(h, _)) in self.carry_pre.iter_mut().zip(&self.block_ext) {
+            *c = m;
+            m = m.max(h);
         }
+        let mut m = f64::INFINITY;
+        for (c, &(_, l)) in self.carry_suf.iter_mut().zip(&self.block_ext).rev() {
+            *c = m;
+            m = m.min(l);
+        }
+        floors
     }
 
     /// Find the interacting pairs (a < b in x order, r < SUPPORT · h_ab, not two ghosts),
     /// W' of each, and the renormalisation factors B (corrected mode; 1 in paper mode).
-    pub(crate) fn find_pairs(&mut self, cfg: &SchemeConfig) {
+    pub(crate) fn find_pairs(&mut self, cfg: &SchemeConfig, team: &Team) {
         let n = self.st.len();
-        self.h_prefix_max.resize(n, 0.0);
-        self.h_suffix_max.resize(n, 0.0);
-        let mut m = 0.0f64;
-        for (o, s) in self.h_prefix_max.iter_mut().zip(&self.geo) {
-            m = m.max(s.h);
-            *o = m;
-        }
-        let mut m = 0.0f64;
-        for (o, s) in self.h_suffix_max.iter_mut().zip(&self.geo).rev() {
-            m = m.max(s.h);
-            *o = m;
-        }
+        let bs = self.bs;
         if self.stride == 0 {
             self.stride = 4;
         }
@@ -497,16 +543,23 @@ impl Work {
         loop {
             let stride = self.stride;
             self.nb.resize(n * stride, Neighbour::default());
-            let (st, hpre, hsuf) = (&self.geo, &self.h_prefix_max, &self.h_suffix_max);
+            let (st, lsuf, cpre, csuf) = (&self.geo, &self.l_suffix_min, &self.carry_pre, &self.carry_suf);
             // One block: owners start..start + count.len(); `bsum` holds the block's B sums.
+            // No slot from b on reaches left of `l_from(b)` (exact inside the block, a lower
+            // bound past it); no slot before the block has h above `cpre`. These bound the
+            // scans only: the pairs themselves are decided by `interacts`.
             let pass = |start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
                 let end = start + count.len();
+                let (cpre, csuf) = (cpre[start / bs], csuf[start / bs]);
+                let l_from = |b: usize| if b < end { lsuf[b].min(csuf) } else { csuf };
                 bsum.fill(0.0);
                 if corrected && start > 0 {
                     // Seeds: pairs (j, b) with j < start <= b, ascending j for every b.
-                    let lo = lowest_partner(st, hpre, start, st[start].x, hsuf[start]);
+                    let lo = lowest_partner(st, start, l_from(start), cpre);
+                    let x_left = st[start - 1].x;
+                    let r_left = x_left + HALF_SUPPORT * cpre + slack(x_left, cpre);
                     let mut b = start;
-                    while b < end && st[b].x - st[start - 1].x < HALF_SUPPORT * (hsuf[b] + hpre[start - 1]) {
+                    while b < end && l_from(b) <= r_left {
                         let sb = &st[b];
                         for sj in &st[lo..start] {
                             if let Some(d) = interacts(sj, sb) {
@@ -521,9 +574,10 @@ impl Work {
                     let a = start + k;
                     let sa = &st[a];
                     let mut cnt = 0usize;
-                    for (b, (sb, &hs)) in st[a + 1..].iter().zip(&hsuf[a + 1..]).enumerate().map(|(o, v)| (a + 1 + o, v)) {
-                        let d = sb.x - sa.x;
-                        if d >= HALF_SUPPORT * (sa.h + hs) {
+                    // Right partners b > a: L_b < R_a = x_a + ½·SUPPORT·h_a.
+                    let r_a = sa.x + HALF_SUPPORT * sa.h + slack(sa.x, sa.h);
+                    for (b, sb) in st.iter().enumerate().skip(a + 1) {
+                        if l_from(b) > r_a {
                             break;
                         }
                         if let Some(d) = interacts(sa, sb) {
@@ -550,18 +604,14 @@ impl Work {
                 }
                 need
             };
-            let bs = block_len(n);
             let need = if bs >= n {
                 pass(0, &mut self.count, &mut self.nb, &mut self.b)
             } else {
-                self.count
-                    .par_chunks_mut(bs)
-                    .zip(self.nb.par_chunks_mut(bs * stride))
-                    .zip(self.b.par_chunks_mut(bs))
-                    .enumerate()
-                    .map(|(k, ((c, nb), b))| pass(k * bs, c, nb, b))
-                    .max()
-                    .unwrap_or(0)
+                let count = Blocks::new(&mut self.count, bs);
+                let nb = Blocks::new(&mut self.nb, bs * stride);
+                let b = Blocks::new(&mut self.b, bs);
+                // SAFETY: `run_reduce` takes every block index once.
+                team.run_reduce(n.div_ceil(bs), 0, |k| unsafe { pass(k * bs, count.get(k), nb.get(k), b.get(k)) }, usize::max)
             };
             if need <= stride {
                 break;
@@ -578,27 +628,27 @@ impl Work {
     }
 
     /// Evaluate the pair fluxes and the rates; returns the stable time step.
-    pub(crate) fn rates(&mut self, cfg: &SchemeConfig, geometry: Geometry) -> Rates {
+    pub(crate) fn rates(&mut self, cfg: &SchemeConfig, geometry: Geometry, team: &Team) -> Rates {
         let radial = geometry.is_radial();
         match cfg.solver {
-            RiemannSolverKind::Llf if radial => self.rates_with::<_, true>(cfg, geometry, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll if radial => self.rates_with::<_, true>(cfg, geometry, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact if radial => self.rates_with::<_, true>(cfg, geometry, crate::riemann::exact::flux),
-            RiemannSolverKind::Llf => self.rates_with::<_, false>(cfg, geometry, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll => self.rates_with::<_, false>(cfg, geometry, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact => self.rates_with::<_, false>(cfg, geometry, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf if radial => self.rates_with::<_, true>(cfg, geometry, team, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll if radial => self.rates_with::<_, true>(cfg, geometry, team, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact if radial => self.rates_with::<_, true>(cfg, geometry, team, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf => self.rates_with::<_, false>(cfg, geometry, team, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll => self.rates_with::<_, false>(cfg, geometry, team, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact => self.rates_with::<_, false>(cfg, geometry, team, crate::riemann::exact::flux),
         }
     }
 
     #[inline(always)]
-    fn rates_with<F, const RADIAL: bool>(&mut self, cfg: &SchemeConfig, geometry: Geometry, solver: F) -> Rates
+    fn rates_with<F, const RADIAL: bool>(&mut self, cfg: &SchemeConfig, geometry: Geometry, team: &Team, solver: F) -> Rates
     where
         F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
     {
         let n = self.st.len();
         let stride = self.stride;
         self.rates.resize(n, SlotRates::ZERO);
-        let bs = block_len(n);
+        let bs = self.bs;
         let paper = cfg.mode == Mode::Paper;
         let right_ghosts = self.offset + self.n_real;
         let right_wall_area = self.right_wall_area;
@@ -637,7 +687,9 @@ impl Work {
         let mut clipped = 0u64;
         let mut start = bs;
         while start < n {
-            let lo = lowest_partner(&self.geo, &self.h_prefix_max, start, st[start].x, self.h_suffix_max[start]).max(start - bs);
+            let k = start / bs;
+            let l_right = self.l_suffix_min[start].min(self.carry_suf[k]);
+            let lo = lowest_partner(&self.geo, start, l_right, self.carry_pre[k]).max(start - bs);
             for a in lo..start {
                 for e in &nb[a * stride..a * stride + count[a] as usize] {
                     if e.b as usize >= start
@@ -651,7 +703,7 @@ impl Work {
             start += bs;
         }
         let edge = &self.edge;
-        let pass = |start: usize, out: &mut [SlotRates]| -> (Limit, u64) {
+        let pass = |start: usize, out: &mut [SlotRates]| -> (Limit, u64, (usize, usize)) {
             let end = start + out.len();
             out.fill(SlotRates::ZERO);
             // Seeds: straddling pairs into this block's slots.
@@ -664,6 +716,7 @@ impl Work {
             let mut cursor = edge.partition_point(|ep| (ep.a as usize) < start);
             let mut clipped = 0u64;
             let mut lim = Limit::NONE;
+            let mut bnd = (usize::MAX, usize::MAX);
             for a in start..end {
                 let sa = &st[a];
                 let act_a = sa.slot.is_active();
@@ -691,23 +744,48 @@ impl Work {
                     if RADIAL {
                         out[a - start].finish_radial(sa);
                     }
-                    lim = lim.min(slot_limit(cfg, sa, &out[a - start], a));
+                    let r = &out[a - start];
+                    lim = lim.min(slot_limit(cfg, sa, r, a));
+                    if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
+                        bnd = (bnd.0.min(a), a + 1);
+                    }
                 }
             }
-            (lim, clipped)
+            (lim, clipped, bnd)
         };
-        let (lim, c) = if bs >= n {
-            pass(0, &mut self.rates)
+        let blocks = n.div_ceil(bs);
+        self.bnd_range.resize(blocks, (0, 0));
+        let (lim, c) = if blocks <= 1 {
+            let (lim, c, bnd) = pass(0, &mut self.rates);
+            self.bnd_range[0] = bnd;
+            (lim, c)
         } else {
-            self.rates
-                .par_chunks_mut(bs)
-                .enumerate()
-                .map(|(k, c)| pass(k * bs, c))
-                .reduce(|| (Limit::NONE, 0), |x, y| (x.0.min(y.0), x.1 + y.1))
+            let rates = Blocks::new(&mut self.rates, bs);
+            let ranges = Blocks::new(&mut self.bnd_range, 1);
+            team.run_reduce(
+                blocks,
+                (Limit::NONE, 0),
+                // SAFETY: `run_reduce` takes every block index once.
+                |k| unsafe {
+                    let (lim, c, bnd) = pass(k * bs, rates.get(k));
+                    ranges.get(k)[0] = bnd;
+                    (lim, c)
+                },
+                |x, y| (x.0.min(y.0), x.1 + y.1),
+            )
         };
         clipped += c;
         let limit_slot = if lim.slot == usize::MAX { self.offset } else { lim.slot };
         Rates { dt: lim.dt, limit: lim.limit, limit_slot, clipped }
+    }
+}
+
+impl Work {
+    /// The real particles with boundary fluxes (a partner that is a ghost or frozen), as
+    /// ranges of particle indices in increasing order: every other particle has
+    /// `bnd_gradp == bnd_divpu == 0`.
+    pub(crate) fn boundary_ranges(&self) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
+        self.bnd_range.iter().filter(|r| r.0 < r.1).map(|r| r.0 - self.offset..r.1 - self.offset)
     }
 }
 

@@ -14,10 +14,10 @@ use crate::error::{Result, SolverError};
 use crate::geometry::Geometry;
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
-use crate::scheme::{SlotRates, Work, block_len};
+use crate::scheme::{SlotRates, Work};
 use crate::state::Primitive;
+use crate::team::{Blocks, PAR_MIN, Team, with_team};
 use nalgebra::SVector;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -654,13 +654,12 @@ impl Simulation {
 
     /// One time step of at most `dt_cap`.
     pub fn step(&mut self, dt_cap: f64) -> Result<StepInfo> {
-        match self.pool.clone() {
-            Some(pool) => pool.install(|| self.step_inner(dt_cap, false)),
-            None => self.step_inner(dt_cap, false),
-        }
+        let pool = self.pool.clone();
+        let solo = self.particles.len() < PAR_MIN;
+        with_team(pool.as_deref(), solo, |team| self.step_inner(dt_cap, false, team))
     }
 
-    fn step_inner(&mut self, dt_cap: f64, halve_if_close: bool) -> Result<StepInfo> {
+    fn step_inner(&mut self, dt_cap: f64, halve_if_close: bool, team: &Team) -> Result<StepInfo> {
         self.advance_front();
         let live = self.live;
         let frozen_from = match self.active_front {
@@ -676,9 +675,10 @@ impl Simulation {
             self.geometry,
             live,
             frozen_from,
+            team,
         );
-        self.work.find_pairs(&self.config);
-        let rates = self.work.rates(&self.config, self.geometry);
+        self.work.find_pairs(&self.config, team);
+        let rates = self.work.rates(&self.config, self.geometry, team);
         let dt_stable = rates.dt;
         let culprit = |w: &Work, s: usize| w.st[s].slot.particle();
         if !(dt_stable > 0.0) || dt_stable.is_nan() {
@@ -715,7 +715,8 @@ impl Simulation {
         let w = &self.work;
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;
-        for (i, r) in w.rates[w.offset..w.offset + live].iter().enumerate() {
+        for i in w.boundary_ranges().flatten() {
+            let r = &w.rates[w.offset + i];
             if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
                 let v = self.particles.m[i] / self.particles.rho[i];
                 bnd_p -= dt * v * r.bnd_gradp;
@@ -723,7 +724,8 @@ impl Simulation {
             }
         }
         // Update (row by row of Eq. 11), positions, and the checks, over particle blocks.
-        let bad = update(&mut self.particles, live, frozen_from, &w.rates[w.offset..], dt, heat_per_mass, self.config.eta, self.geometry);
+        let bad =
+            update(&mut self.particles, live, frozen_from, &w.rates[w.offset..], dt, heat_per_mass, self.config.eta, self.geometry, team);
         if let Some(h) = heat {
             self.ledger.deposited += dt * h.1;
         }
@@ -752,7 +754,7 @@ impl Simulation {
         }
         self.check_walls()?;
         self.time += dt;
-        if self.particles.sort_prefix_by_position(live) {
+        if !bad.sorted && self.particles.sort_prefix_by_position(live) {
             self.stats.resorts += 1;
         }
         if let Some(rule) = self.merge
@@ -799,17 +801,16 @@ impl Simulation {
         if t < self.time {
             return Err(SolverError::TimeBeforeCurrent { target: t, time: self.time });
         }
-        match self.pool.clone() {
-            Some(p) => p.install(|| self.advance_loop(t, observer)),
-            None => rayon::scope(|_| self.advance_loop(t, observer)),
-        }
+        let pool = self.pool.clone();
+        let solo = self.particles.len() < PAR_MIN;
+        with_team(pool.as_deref(), solo, |team| self.advance_loop(t, observer, team))
     }
 
-    fn advance_loop(&mut self, t: f64, observer: &mut (dyn FnMut(&Simulation, &StepInfo) + Send)) -> Result<AdvanceReport> {
+    fn advance_loop(&mut self, t: f64, observer: &mut (dyn FnMut(&Simulation, &StepInfo) + Send), team: &Team) -> Result<AdvanceReport> {
         let mut rep = AdvanceReport { substeps: 0, dt_min: f64::INFINITY, dt_max: 0.0 };
         while self.time < t {
             let remaining = t - self.time;
-            let info = self.step_inner(remaining, true)?;
+            let info = self.step_inner(remaining, true, team)?;
             if info.dt >= remaining {
                 self.time = t;
             }
@@ -835,11 +836,18 @@ struct Updated {
     h_max: f64,
     /// Active particles updated (not frozen by the active front).
     computed: u64,
+    /// Whether the particles `0..=live` (the first dormant one included) are still in x order.
+    sorted: bool,
 }
 
 impl Updated {
     fn join(a: Updated, b: Updated) -> Updated {
-        Updated { first_bad: a.first_bad.or(b.first_bad), h_max: a.h_max.max(b.h_max), computed: a.computed + b.computed }
+        // The first bad particle is the lowest index: the combination is commutative.
+        let first_bad = match (a.first_bad, b.first_bad) {
+            (Some(i), Some(j)) => Some(i.min(j)),
+            (i, j) => i.or(j),
+        };
+        Updated { first_bad, h_max: a.h_max.max(b.h_max), computed: a.computed + b.computed, sorted: a.sorted && b.sorted }
     }
 }
 
@@ -857,13 +865,14 @@ fn update(
     heat: Option<(u16, f64)>,
     eta: f64,
     geometry: Geometry,
+    team: &Team,
 ) -> Updated {
     let n = live;
     let Particles { x, u, m, rho, energy, material, role } = parts;
     let (x, u, rho, energy) = (&mut x[..n], &mut u[..n], &mut rho[..n], &mut energy[..n]);
     let (m, material, role) = (&*m, &*material, &*role);
     let pass = |start: usize, rho: &mut [f64], u: &mut [SVector<f64, 1>], e: &mut [f64], x: &mut [SVector<f64, 1>]| -> Updated {
-        let mut out = Updated { first_bad: None, h_max: 0.0, computed: 0 };
+        let mut out = Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true };
         for k in 0..rho.len() {
             let i = start + k;
             if role[i] == Role::Active {
@@ -887,18 +896,24 @@ fn update(
             }
             out.h_max = out.h_max.max(eta * geometry.thickness(m[i] / rho[k], x[k][0]));
         }
+        out.sorted = x.windows(2).all(|w| w[0][0] <= w[1][0]);
         out
     };
-    let bs = block_len(n);
-    if bs >= n {
+    let bs = team.block_len(n);
+    let mut out = if bs >= n {
         pass(0, rho, u, energy, x)
     } else {
-        rho.par_chunks_mut(bs)
-            .zip(u.par_chunks_mut(bs))
-            .zip(energy.par_chunks_mut(bs))
-            .zip(x.par_chunks_mut(bs))
-            .enumerate()
-            .map(|(k, (((r, u), e), x))| pass(k * bs, r, u, e, x))
-            .reduce(|| Updated { first_bad: None, h_max: 0.0, computed: 0 }, Updated::join)
-    }
+        let (rho, u, e, x) = (Blocks::new(rho, bs), Blocks::new(u, bs), Blocks::new(energy, bs), Blocks::new(x, bs));
+        team.run_reduce(
+            n.div_ceil(bs),
+            Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true },
+            // SAFETY: `run_reduce` takes every block index once.
+            |k| unsafe { pass(k * bs, rho.get(k), u.get(k), e.get(k), x.get(k)) },
+            Updated::join,
+        )
+    };
+    // The order across the block edges and at the first dormant particle.
+    let x = &parts.x;
+    out.sorted &= (bs..n).step_by(bs).all(|e| x[e - 1][0] <= x[e][0]) && (n >= x.len() || n == 0 || x[n - 1][0] <= x[n][0]);
+    out
 }

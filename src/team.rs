@@ -1,0 +1,332 @@
+//! A team of threads that stays in one parallel region for a whole advance.
+//!
+//! A step of the scheme makes four parallel passes (load, neighbours, fluxes, update) of
+//! 50-300 µs in all at the sizes the scenes use. Handing each pass to a thread pool as a
+//! fork-join wakes the sleeping workers every time, which costs tens of microseconds on a
+//! virtual machine and ate the gain of a second thread (docs/benchmarks/throughput.md). Here
+//! the workers enter one region per [`crate::simulation::Simulation::advance_to`] (a rayon
+//! broadcast on the simulation's pool) and wait for work by spinning on an atomic
+//! generation counter; the leader (the thread that advances the simulation) publishes a job,
+//! runs block 0 itself and waits for the others. A hand-over costs two cache-line transfers
+//! instead of a wake-up.
+//!
+//! * Each job is `Fn(block)`; block `k` runs on thread `k`, every block index exactly once
+//!   per [`Team::run`] (the contract [`Blocks::get`] relies on).
+//! * Reductions ([`Team::run_reduce`]) combine the blocks' results in the order they finish,
+//!   so the combination must be commutative and associative (minimum with a total order,
+//!   integer sums, maxima): the result is then the same for any thread count and timing.
+//! * A worker spins with `spin_loop` for a short while and then yields its core at every
+//!   check, so a team larger than the machine, or a leader busy with sequential work (an
+//!   observer writing a file), does not starve other threads.
+//! * A panic in a block is caught on its thread and resumed on the leader once every block
+//!   has finished; a panic of the leader outside a job stops the workers (a drop guard), so
+//!   nothing hangs and rayon carries the panic to the caller.
+
+use std::any::Any;
+use std::cell::UnsafeCell;
+use std::marker::PhantomData;
+use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+type Job<'a> = &'a (dyn Fn(usize) + Sync);
+
+/// State shared by the leader and the workers of one region.
+struct Shared {
+    threads: usize,
+    /// Bumped by the leader for every job; a worker runs a job when it differs from the
+    /// count of jobs it has seen.
+    generation: AtomicUsize,
+    /// Workers that finished the current job.
+    done: AtomicUsize,
+    /// Set when the leader leaves the region.
+    stop: AtomicBool,
+    /// Blocks of the current job.
+    blocks: AtomicUsize,
+    /// The current job, with its lifetime erased (see [`Team::run`]).
+    job: UnsafeCell<Option<Job<'static>>>,
+    /// First panic of a worker in the current job.
+    panic: Mutex<Option<Box<dyn Any + Send>>>,
+}
+
+// SAFETY: `job` is written only by the leader while no worker reads it (before the
+// generation bump that publishes it with Release ordering, and after every worker has
+// reported `done` with Release ordering); workers read it only in between.
+unsafe impl Sync for Shared {}
+
+/// Busy-wait with a bounded number of spins, then yield at every check.
+struct Spin(u32);
+
+impl Spin {
+    const SPINS: u32 = 1 << 12;
+    #[inline]
+    fn wait(&mut self) {
+        if self.0 < Self::SPINS {
+            self.0 += 1;
+            std::hint::spin_loop();
+        } else {
+            std::thread::yield_now();
+        }
+    }
+}
+
+/// Handle of a team for the leader: the thread count and [`Team::run`].
+pub(crate) struct Team<'a> {
+    shared: Option<&'a Shared>,
+    threads: usize,
+}
+
+/// Fewest slots for which a pass is split into blocks over the threads of a team (below it
+/// a block per thread is too short to pay for the hand-over; docs/benchmarks/throughput.md).
+pub(crate) const PAR_MIN: usize = 512;
+
+impl Team<'static> {
+    /// One thread: jobs run inline.
+    pub(crate) const SOLO: Team<'static> = Team { shared: None, threads: 1 };
+}
+
+impl Team<'_> {
+    /// Threads of the team (the leader included).
+    #[inline]
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(crate) fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// Block length for `n` items: one block per thread, or a single block for one thread or
+    /// fewer than [`PAR_MIN`] items.
+    #[inline]
+    pub(crate) fn block_len(&self, n: usize) -> usize {
+        if self.threads <= 1 || n < PAR_MIN { n.max(1) } else { n.div_ceil(self.threads) }
+    }
+
+    /// Run `job(k)` for every block k < `blocks` (at most the thread count), block k on
+    /// thread k, and return when all have finished.
+    pub(crate) fn run(&self, blocks: usize, job: &(dyn Fn(usize) + Sync)) {
+        let s = match self.shared {
+            Some(s) if blocks > 1 => s,
+            _ => {
+                (0..blocks).for_each(job);
+                return;
+            }
+        };
+        assert!(blocks <= s.threads, "a team of {} threads cannot run {blocks} blocks", s.threads);
+        // SAFETY: no worker reads `job` now (all finished the previous job). The erased
+        // lifetime does not outlive `job`: we wait below until every worker has finished
+        // with it and clear it before returning, also when a block panicked.
+        unsafe {
+            *s.job.get() = Some(std::mem::transmute::<Job<'_>, Job<'static>>(job));
+        }
+        s.blocks.store(blocks, Ordering::Relaxed);
+        s.done.store(0, Ordering::Relaxed);
+        s.generation.fetch_add(1, Ordering::Release);
+        let mine = catch_unwind(AssertUnwindSafe(|| job(0)));
+        let mut spin = Spin(0);
+        while s.done.load(Ordering::Acquire) < s.threads - 1 {
+            spin.wait();
+        }
+        // SAFETY: every worker has finished with the job (Acquire above).
+        unsafe {
+            *s.job.get() = None;
+        }
+        if let Err(p) = mine {
+            resume_unwind(p);
+        }
+        if let Some(p) = s.panic.lock().unwrap_or_else(|e| e.into_inner()).take() {
+            resume_unwind(p);
+        }
+    }
+
+    /// [`Team::run`] with a result per block, combined with `combine` in completion order:
+    /// `combine` must be commutative and associative for the result to be deterministic.
+    pub(crate) fn run_reduce<R: Send>(
+        &self,
+        blocks: usize,
+        identity: R,
+        job: impl Fn(usize) -> R + Sync,
+        combine: impl Fn(R, R) -> R + Sync,
+    ) -> R {
+        if self.shared.is_none() || blocks <= 1 {
+            return (0..blocks).map(job).fold(identity, combine);
+        }
+        let acc = Mutex::new(Some(identity));
+        self.run(blocks, &|k| {
+            let r = job(k);
+            let mut g = acc.lock().unwrap_or_else(|e| e.into_inner());
+            if let Some(a) = g.take() {
+                *g = Some(combine(a, r));
+            }
+        });
+        acc.into_inner().unwrap_or_else(|e| e.into_inner()).expect("every block combined its result")
+    }
+}
+
+/// The loop of a worker: run the blocks of each published job until the leader leaves.
+fn work(s: &Shared, index: usize) {
+    let mut seen = 0usize;
+    loop {
+        let mut spin = Spin(0);
+        while s.generation.load(Ordering::Acquire) == seen {
+            if s.stop.load(Ordering::Acquire) {
+                return;
+            }
+            spin.wait();
+        }
+        seen += 1;
+        // SAFETY: published by the leader before the generation bump (Acquire above); it
+        // stays valid until we report `done`.
+        let job = unsafe { *s.job.get() };
+        if index < s.blocks.load(Ordering::Relaxed)
+            && let Some(job) = job
+            && let Err(p) = catch_unwind(AssertUnwindSafe(|| job(index)))
+        {
+            let mut g = s.panic.lock().unwrap_or_else(|e| e.into_inner());
+            if g.is_none() {
+                *g = Some(p);
+            }
+        }
+        s.done.fetch_add(1, Ordering::Release);
+    }
+}
+
+/// Sets the stop flag when the leader leaves the region, also by a panic.
+struct StopOnDrop<'a>(&'a Shared);
+
+impl Drop for StopOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.stop.store(true, Ordering::Release);
+    }
+}
+
+/// Run `body` as the leader of a team made of the threads of `pool` (rayon's global pool if
+/// `None`); with one thread, or `solo`, the body runs on the calling thread with
+/// [`Team::SOLO`].
+pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, body: impl FnOnce(&Team) -> R + Send) -> R {
+    let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+    if solo || threads <= 1 {
+        return body(&Team::SOLO);
+    }
+    let shared = Shared {
+        threads,
+        generation: AtomicUsize::new(0),
+        done: AtomicUsize::new(0),
+        stop: AtomicBool::new(false),
+        blocks: AtomicUsize::new(0),
+        job: UnsafeCell::new(None),
+        panic: Mutex::new(None),
+    };
+    let body = Mutex::new(Some(body));
+    let out = Mutex::new(None);
+    let region = |ctx: rayon::BroadcastContext<'_>| {
+        if ctx.index() == 0 {
+            let _stop = StopOnDrop(&shared);
+            let b = body.lock().unwrap_or_else(|e| e.into_inner()).take();
+            if let Some(b) = b {
+                let r = b(&Team { shared: Some(&shared), threads });
+                *out.lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
+            }
+        } else {
+            work(&shared, ctx.index());
+        }
+    };
+    match pool {
+        Some(p) => p.broadcast(region),
+        None => rayon::broadcast(region),
+    };
+    out.into_inner().unwrap_or_else(|e| e.into_inner()).expect("the leader of the team returned")
+}
+
+/// Disjoint mutable blocks of a slice for the blocks of a [`Team::run`].
+pub(crate) struct Blocks<'a, T> {
+    ptr: *mut T,
+    len: usize,
+    bs: usize,
+    _slice: PhantomData<&'a mut [T]>,
+}
+
+// SAFETY: a `Blocks` hands out disjoint sub-slices to different threads (see `get`).
+unsafe impl<T: Send> Sync for Blocks<'_, T> {}
+
+impl<'a, T> Blocks<'a, T> {
+    /// Blocks of `bs` items of `s` (the last one shorter).
+    pub(crate) fn new(s: &'a mut [T], bs: usize) -> Self {
+        Blocks { ptr: s.as_mut_ptr(), len: s.len(), bs: bs.max(1), _slice: PhantomData }
+    }
+
+    /// Block `k` (empty past the end).
+    ///
+    /// # Safety
+    /// Each `k` is taken at most once while the `Blocks` lives; [`Team::run`] calls every
+    /// block index exactly once.
+    #[inline]
+    #[allow(clippy::mut_from_ref)]
+    pub(crate) unsafe fn get(&self, k: usize) -> &'a mut [T] {
+        let start = (k * self.bs).min(self.len);
+        let end = ((k + 1) * self.bs).min(self.len);
+        // SAFETY: in bounds, and disjoint from every other block by the caller's contract.
+        unsafe { std::slice::from_raw_parts_mut(self.ptr.add(start), end - start) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pool(n: usize) -> rayon::ThreadPool {
+        rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap()
+    }
+
+    #[test]
+    fn every_block_runs_once_and_reductions_are_exact() {
+        for threads in [1, 2, 3, 5] {
+            let p = pool(threads);
+            let total = with_team(Some(&p), false, |team| {
+                assert_eq!(team.threads(), threads);
+                let mut sum = 0u64;
+                for round in 0..200u64 {
+                    let mut data = vec![0u64; 1000];
+                    let bs = data.len().div_ceil(team.threads());
+                    let blocks = Blocks::new(&mut data, bs);
+                    let nb = 1000usize.div_ceil(bs);
+                    let s = team.run_reduce(
+                        nb,
+                        0u64,
+                        |k| {
+                            // SAFETY: each block index once per run.
+                            let b = unsafe { blocks.get(k) };
+                            for (i, v) in b.iter_mut().enumerate() {
+                                *v = (k * bs + i) as u64 + round;
+                            }
+                            b.iter().sum::<u64>()
+                        },
+                        |a, b| a + b,
+                    );
+                    assert_eq!(s, (0..1000u64).map(|i| i + round).sum::<u64>());
+                    assert!(data.iter().enumerate().all(|(i, &v)| v == i as u64 + round));
+                    sum += s;
+                }
+                sum
+            });
+            assert_eq!(total, (0..200u64).map(|r| 499_500 + 1000 * r).sum::<u64>());
+        }
+    }
+
+    #[test]
+    fn a_panicking_block_reaches_the_caller_and_nothing_hangs() {
+        let p = pool(2);
+        let r = catch_unwind(AssertUnwindSafe(|| {
+            with_team(Some(&p), false, |team| {
+                team.run(2, &|k| {
+                    if k == 1 {
+                        panic!("block 1 failed");
+                    }
+                });
+            })
+        }));
+        assert!(r.is_err());
+        // The pool is still usable afterwards.
+        assert_eq!(with_team(Some(&p), false, |team| team.run_reduce(2, 0, |k| k + 1, |a, b| a + b)), 3);
+        let r = catch_unwind(AssertUnwindSafe(|| with_team(Some(&p), false, |_| panic!("leader failed"))));
+        assert!(r.is_err());
+    }
+}
