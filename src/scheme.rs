@@ -112,13 +112,9 @@ impl Default for Slot {
 /// State of one slot for one step.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct SlotState {
+    /// ρ, 1/ρ, u, p, c, E, γ: what the Riemann solvers read (by reference, no copy).
+    pub side: SideState,
     pub x: f64,
-    pub u: f64,
-    pub rho: f64,
-    pub e_total: f64,
-    pub p: f64,
-    pub c: f64,
-    pub gamma: f64,
     /// Thickness ℓ (the volume in planar geometry): the weight of the kernel sums.
     pub v: f64,
     /// Centroid area A = V/ℓ (1 in planar geometry).
@@ -157,8 +153,10 @@ pub(crate) struct PairFlux {
     pub k: f64,
     /// Interface flux (already clipped).
     pub f: InterfaceFlux,
-    /// CFL time step of the pair, h_ij / signal speed.
-    pub dt_cfl: f64,
+    /// Mean smoothing length h_ij of the pair.
+    pub h: f64,
+    /// Signal speed max(c_i, c_j) − min(0, u_i − u_j) of the pair (CFL step h_ij / sig).
+    pub sig: f64,
     /// Interface area A(|x_a + x_b|/2) of the pair (radial geometry; 1 in planar).
     pub area: f64,
 }
@@ -187,13 +185,16 @@ pub(crate) struct SlotRates {
     pub bnd_gradp: f64,
     /// See `bnd_gradp`.
     pub bnd_divpu: f64,
-    /// Smallest CFL step of the slot's pairs.
-    dt_pair: f64,
+    /// Smallest CFL step of the slot's pairs, as the ratio cfl_h / cfl_sig (kept as a ratio
+    /// so that a pair costs two products instead of a division; 1/0 = no limit).
+    cfl_h: f64,
+    /// See `cfl_h`.
+    cfl_sig: f64,
 }
 
 impl SlotRates {
     const ZERO: SlotRates =
-        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, dt_pair: f64::INFINITY };
+        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, cfl_h: 1.0, cfl_sig: 0.0 };
 
     /// Contribution of pair (j, i) to its right partner i (`other` = the state of j). In
     /// radial geometry (`RADIAL`) the volume and energy fluxes are weighted by the pair's
@@ -212,7 +213,7 @@ impl SlotRates {
             self.bnd_gradp += vk * pf.f.p;
             self.bnd_divpu += vka * pf.f.pu;
         }
-        self.dt_pair = self.dt_pair.min(pf.dt_cfl);
+        self.cfl_pair(pf);
     }
 
     /// Contribution of pair (i, b) to its left partner i (`other` = the state of b).
@@ -229,7 +230,17 @@ impl SlotRates {
             self.bnd_gradp -= vk * pf.f.p;
             self.bnd_divpu -= vka * pf.f.pu;
         }
-        self.dt_pair = self.dt_pair.min(pf.dt_cfl);
+        self.cfl_pair(pf);
+    }
+
+    /// Keep the pair's CFL step h/sig if it is the smallest so far (h/sig < cfl_h/cfl_sig
+    /// with positive denominators; a pair with sig ≤ 0 or NaN sets no limit).
+    #[inline(always)]
+    fn cfl_pair(&mut self, pf: &PairFlux) {
+        if pf.h * self.cfl_sig < self.cfl_h * pf.sig {
+            self.cfl_h = pf.h;
+            self.cfl_sig = pf.sig;
+        }
     }
 
     /// Radial geometry, once all pairs are in: divide the area-weighted sums by the slot's
@@ -338,13 +349,6 @@ fn eos_pc(eos: &Eos, rho: f64, eps: f64) -> (f64, f64, f64) {
     }
 }
 
-impl SlotState {
-    #[inline(always)]
-    fn side(&self) -> SideState {
-        SideState { rho: self.rho, u: self.u, p: self.p, c: self.c, e_total: self.e_total, gamma: self.gamma }
-    }
-}
-
 /// Whether slots a < b interact, and the distance: r < ½·SUPPORT·(h_a + h_b), not two ghosts.
 #[inline(always)]
 fn interacts(sa: &Geo, sb: &Geo) -> Option<f64> {
@@ -404,9 +408,10 @@ impl Work {
         let thickness = |k: usize| geometry.thickness(parts.m[k] / parts.rho[k], parts.x[k][0]);
         let derive = |i: usize, slot: Slot, mirror: Option<(f64, f64)>| -> (SlotState, bool) {
             let rho = parts.rho[i];
+            let tau = 1.0 / rho;
             let u = parts.u[i][0];
             let eps = parts.energy[i] - 0.5 * u * u;
-            let vol = parts.m[i] / rho;
+            let vol = parts.m[i] * tau;
             let v = geometry.thickness(vol, parts.x[i][0]);
             let area = if radial { vol / v } else { 1.0 };
             let (mut p, c, gamma) = eos_pc(&materials[parts.material[i] as usize].eos, rho, eps);
@@ -421,7 +426,7 @@ impl Work {
                     (2.0 * xw - parts.x[i][0], ug, eps + 0.5 * ug * ug)
                 }
             };
-            (SlotState { x, u, rho, e_total, p, c, gamma, v, area, h: eta * v, slot }, floored)
+            (SlotState { side: SideState { rho, tau, u, p, c, e_total, gamma }, x, v, area, h: eta * v, slot }, floored)
         };
         let near = |k: usize, dist: f64| dist < eta * thickness(k) + h_max;
         let mut n_left = 0;
@@ -574,6 +579,8 @@ impl Work {
                     let a = start + k;
                     let sa = &st[a];
                     let mut cnt = 0usize;
+                    // B sum of a in a register (its left partners are in; b > a).
+                    let mut ba = bsum[k];
                     // Right partners b > a: L_b < R_a = x_a + ½·SUPPORT·h_a.
                     let r_a = sa.x + HALF_SUPPORT * sa.h + slack(sa.x, sa.h);
                     for (b, sb) in st.iter().enumerate().skip(a + 1) {
@@ -588,13 +595,14 @@ impl Work {
                             cnt += 1;
                             if corrected {
                                 let g = -dw * d;
-                                bsum[k] += sb.v * g;
+                                ba += sb.v * g;
                                 if b < end {
                                     bsum[b - start] += sa.v * g;
                                 }
                             }
                         }
                     }
+                    bsum[k] = ba;
                     need = need.max(cnt);
                     count[k] = cnt.min(stride) as u32;
                 }
@@ -654,20 +662,21 @@ impl Work {
         let right_wall_area = self.right_wall_area;
         let (st, count, nb, bfac) = (&self.st, &self.count, &self.nb, &self.b);
         // The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
+        // The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
         let solve = |a: usize, e: &Neighbour| -> Option<(PairFlux, bool)> {
             let b = e.b as usize;
             let (sa, sb) = (&st[a], &st[b]);
             if !(sa.slot.is_active() || sb.slot.is_active()) {
                 return None;
             }
-            let mut f = solver(&sa.side(), &sb.side());
+            let mut f = solver(&sa.side, &sb.side);
             let clip = f.p < 0.0;
             if clip {
                 f.p = 0.0;
                 f.pu = 0.0;
             }
-            let sig = sa.c.max(sb.c) - (sb.u - sa.u).min(0.0);
-            let dt_cfl = if sig > 0.0 { 0.5 * (sa.h + sb.h) / sig } else { f64::INFINITY };
+            let sig = sa.side.c.max(sb.side.c) - (sb.side.u - sa.side.u).min(0.0);
+            let h = 0.5 * (sa.h + sb.h);
             let k = if paper { 2.0 * e.dw } else { (bfac[a] + bfac[b]) * e.dw };
             // Radial geometry: the pair's interface area A(|x_a + x_b|/2) (even in r, so a
             // ghost across the centre pairs with the even extension); a pair with a ghost of
@@ -680,7 +689,7 @@ impl Work {
             } else {
                 geometry.area(0.5 * (sa.x + sb.x))
             };
-            Some((PairFlux { k, f, dt_cfl, area }, clip))
+            Some((PairFlux { k, f, h, sig, area }, clip))
         };
         // Pairs straddling a block edge, solved once here, in pair order.
         self.edge.clear();
@@ -790,19 +799,19 @@ impl Work {
 }
 
 /// The time-step limit of active slot `i`: CFL of its pairs, acoustic CFL on its own h (an
-/// isolated particle), volume change and dissipation positivity, in this order.
+/// isolated particle), volume change and dissipation positivity, in this order (the first
+/// wins a tie). The candidates are compared as ratios num/den (den > 0) by cross products
+/// and only the smallest is divided out.
 #[inline(always)]
 fn slot_limit(cfg: &SchemeConfig, si: &SlotState, r: &SlotRates, i: usize) -> Limit {
-    let mut lim = Limit { dt: cfg.cfl * r.dt_pair, limit: "cfl", slot: i };
-    if si.c > 0.0 {
-        lim = lim.min(Limit { dt: cfg.cfl * si.h / si.c, limit: "cfl", slot: i });
-    }
-    let dv = r.divu.abs();
-    if dv > 0.0 {
-        lim = lim.min(Limit { dt: cfg.volume_limit / dv, limit: "volume", slot: i });
-    }
-    if r.diss > 0.0 {
-        lim = lim.min(Limit { dt: si.rho / r.diss, limit: "dissipation", slot: i });
-    }
-    lim
+    let (mut num, mut den, mut limit) = (cfg.cfl * r.cfl_h, r.cfl_sig, "cfl");
+    let mut take = |n: f64, d: f64, name: &'static str| {
+        if d > 0.0 && n * den < num * d {
+            (num, den, limit) = (n, d, name);
+        }
+    };
+    take(cfg.cfl * si.h, si.side.c, "cfl");
+    take(cfg.volume_limit, r.divu.abs(), "volume");
+    take(si.side.rho, r.diss, "dissipation");
+    Limit { dt: num / den, limit, slot: i }
 }

@@ -875,12 +875,15 @@ fn update(
         let mut out = Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true };
         for k in 0..rho.len() {
             let i = start + k;
+            let inv_rho0 = 1.0 / rho[k];
+            // The new volume m/ρ' = (m/ρ)(1 + Δt ∇·u) without a second division.
+            let mut vol = m[i] * inv_rho0;
             if role[i] == Role::Active {
                 out.computed += (i < frozen_from) as u64;
                 let r = &rates[i];
-                let inv_rho0 = 1.0 / rho[k];
                 let expansion = 1.0 + dt * r.divu;
                 rho[k] /= expansion;
+                vol *= expansion;
                 u[k][0] -= dt * r.gradp * inv_rho0;
                 e[k] -= dt * r.divpu * inv_rho0;
                 if let Some((mat, de)) = heat
@@ -890,11 +893,13 @@ fn update(
                 }
             }
             x[k][0] += dt * u[k][0];
-            let ok = rho[k] > 0.0 && rho[k].is_finite() && u[k][0].is_finite() && e[k].is_finite() && x[k][0].is_finite();
+            // z − z is 0 for a finite z and NaN otherwise: one test for all four values.
+            let (r, uu, ee, xx) = (rho[k], u[k][0], e[k], x[k][0]);
+            let ok = r > 0.0 && (r - r) + (uu - uu) + (ee - ee) + (xx - xx) == 0.0;
             if !ok && role[i] == Role::Active && out.first_bad.is_none() {
                 out.first_bad = Some(i);
             }
-            out.h_max = out.h_max.max(eta * geometry.thickness(m[i] / rho[k], x[k][0]));
+            out.h_max = out.h_max.max(eta * geometry.thickness(vol, x[k][0]));
         }
         out.sorted = x.windows(2).all(|w| w[0][0] <= w[1][0]);
         out

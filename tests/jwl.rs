@@ -253,7 +253,7 @@ fn material_dispatch_and_serialisation() {
 /// A side state of JWL products as the scheme builds it (γ = NaN: not an ideal gas).
 fn jwl_side(j: &Jwl, rho: f64, u: f64, eps: f64) -> SideState {
     let p = j.pressure(rho, eps);
-    SideState { rho, u, p, c: j.sound_speed(rho, eps, p), e_total: eps + 0.5 * u * u, gamma: j.ideal_gamma().unwrap_or(f64::NAN) }
+    SideState::new(rho, u, p, j.sound_speed(rho, eps, p), eps + 0.5 * u * u, j.ideal_gamma().unwrap_or(f64::NAN))
 }
 
 #[test]

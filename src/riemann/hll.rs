@@ -37,7 +37,7 @@ pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     let wr = bl * inv;
     let wlr = bl * br * inv;
     InterfaceFlux {
-        u_v: wl * l.u + wr * r.u + wlr * (1.0 / r.rho - 1.0 / l.rho),
+        u_v: wl * l.u + wr * r.u + wlr * (r.tau - l.tau),
         p: wl * l.p + wr * r.p - wlr * (r.u - l.u),
         pu: wl * l.p * l.u + wr * r.p * r.u - wlr * (r.e_total - l.e_total),
         dissipation: wlr,

@@ -22,7 +22,7 @@ pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     let cmax = l.wave_impedance(compression).max(r.wave_impedance(compression));
     let half_c = 0.5 * cmax;
     InterfaceFlux {
-        u_v: 0.5 * (l.u + r.u) + half_c * (1.0 / r.rho - 1.0 / l.rho),
+        u_v: 0.5 * (l.u + r.u) + half_c * (r.tau - l.tau),
         p: 0.5 * (l.p + r.p) - half_c * (r.u - l.u),
         pu: 0.5 * (l.p * l.u + r.p * r.u) - half_c * (r.e_total - l.e_total),
         dissipation: half_c,

@@ -31,10 +31,13 @@ pub mod llf;
 use serde::{Deserialize, Serialize};
 
 /// One side of a pair Riemann problem, on the pair axis.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SideState {
     /// Density ρ.
     pub rho: f64,
+    /// Specific volume 1/ρ (kept with ρ so that a pair flux does not divide by it: the pair
+    /// loop computes it once per particle; [`SideState::ideal`] and [`SideState::new`] fill it).
+    pub tau: f64,
     /// Normal velocity u·e (along the pair axis, from left to right).
     pub u: f64,
     /// Pressure p (≥ 0).
@@ -78,7 +81,12 @@ impl SideState {
     /// Build an ideal-gas side state from (ρ, u, p, γ), with E = p/((γ-1)ρ) + u²/2.
     pub fn ideal(rho: f64, u: f64, p: f64, gamma: f64) -> Self {
         let c = (gamma * p.max(0.0) / rho).sqrt();
-        SideState { rho, u, p, c, e_total: p / ((gamma - 1.0) * rho) + 0.5 * u * u, gamma }
+        SideState::new(rho, u, p, c, p / ((gamma - 1.0) * rho) + 0.5 * u * u, gamma)
+    }
+
+    /// A side state from ρ, u, p, c, E and γ (NaN if the EOS is not a γ-law gas), with τ = 1/ρ.
+    pub fn new(rho: f64, u: f64, p: f64, c: f64, e_total: f64, gamma: f64) -> Self {
+        SideState { rho, tau: 1.0 / rho, u, p, c, e_total, gamma }
     }
 }
 
