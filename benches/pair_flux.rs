@@ -8,12 +8,19 @@
 //!   their t_end with the exact solver, in the pair-loop order (sorted by x).
 //!
 //! Per pair = time per iteration / number of pairs (printed at start-up).
+//!
+//! * `pair_interaction/*`: the whole pair interaction as the scheme does it, one time step
+//!   of a mid-run Sod state (N = 3200: 1403 particles, advanced to t = 0.1 with the exact
+//!   solver, then continued with each solver from the same state) on one thread: load and
+//!   EOS, neighbour search and W', B, the Riemann flux, the scatter to both partners, the
+//!   time-step limits and the update. Per pair = time per step / interacting pairs.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use sphblast::config::SchemeConfig;
 use sphblast::riemann::{RiemannSolverKind, SideState};
 use sphblast::scenes::{SceneKind, SceneParams, build};
-use sphblast::simulation::Simulation;
+use sphblast::simulation::{Setup, Simulation};
+use std::sync::Arc;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -75,6 +82,42 @@ fn run_group(c: &mut Criterion, name: &str, s: &[(SideState, SideState)]) {
     g.finish();
 }
 
+/// One step of the scheme from the same mid-run Sod state per solver (one thread).
+fn run_interaction(c: &mut Criterion) {
+    let params = SceneParams { particles: 3200, ..Default::default() };
+    let scene = build(SceneKind::Sod, &params).expect("scene");
+    let cfg = SchemeConfig { solver: RiemannSolverKind::Exact, ..Default::default() };
+    let mut sim = Simulation::new(scene.setup.clone(), cfg).expect("simulation");
+    sim.advance_to(0.5 * scene.t_end).expect("advance");
+    let pt = sim.particles();
+    let n = pt.len();
+    let pairs: usize = (0..n)
+        .map(|a| (a + 1..n).take_while(|&b| pt.x[b][0] - pt.x[a][0] < sim.smoothing_length(a) + sim.smoothing_length(b)).count())
+        .sum();
+    eprintln!("pair_interaction: {n} particles, {pairs} interacting pairs (walls' ghosts not counted)");
+    let one = Arc::new(rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("pool"));
+    let mut g = c.benchmark_group("pair_interaction");
+    for solver in RiemannSolverKind::ALL {
+        let setup = Setup {
+            particles: pt.clone(),
+            materials: sim.materials().to_vec(),
+            boundaries: *sim.boundaries(),
+            time: sim.time(),
+            geometry: sim.geometry(),
+            active_front: None,
+            merge: None,
+        };
+        let mut s = Simulation::new(setup, SchemeConfig { solver, ..Default::default() }).expect("simulation");
+        s.set_thread_pool(Some(one.clone()));
+        // One step first, so that the scratch tables have grown (a step allocates nothing after).
+        s.step(f64::INFINITY).expect("step");
+        g.bench_function(solver.name(), |b| {
+            b.iter_batched(|| s.clone(), |mut t| black_box(t.step(f64::INFINITY).expect("step").dt), BatchSize::SmallInput)
+        });
+    }
+    g.finish();
+}
+
 fn bench(c: &mut Criterion) {
     let synthetic = synthetic_states();
     let mut sph = sph_states(SceneKind::Sod, 400);
@@ -83,6 +126,7 @@ fn bench(c: &mut Criterion) {
     eprintln!("pair_flux: {} pairs; sph_pairs: {} pairs ({} Sod + {} blast_left)", synthetic.len(), sph.len(), n_sod, sph.len() - n_sod);
     run_group(c, "pair_flux", &synthetic);
     run_group(c, "sph_pairs", &sph);
+    run_interaction(c);
 }
 
 criterion_group! {
