@@ -20,8 +20,8 @@ use sphblast::config::SchemeConfig;
 use sphblast::riemann::{RiemannSolverKind, SideState};
 use sphblast::scenes::{SceneKind, SceneParams, build};
 use sphblast::simulation::{Setup, Simulation};
-use std::sync::Arc;
 use std::hint::black_box;
+use std::sync::Arc;
 use std::time::Duration;
 
 fn synthetic_states() -> Vec<(SideState, SideState)> {

@@ -40,16 +40,21 @@
 //! # How the loop is organised
 //!
 //! A step makes three passes over the *slots* (ghosts behind walls, then the real particles in
-//! x order, then ghosts), each over contiguous blocks of slots, one block per thread:
+//! x order, then ghosts), each over contiguous blocks of slots, one block per thread of the
+//! step's [`Team`] (one `Team::run` per pass; the threads stay in one parallel region for the
+//! whole advance, see [`crate::team`]):
 //!
-//! 1. [`Work::load`]: per slot, the state and the EOS (p, c), once per particle, not per pair.
-//! 2. [`Work::find_pairs`]: per owner slot a, its right neighbours b > a with W'_ab (the
-//!    particles are sorted, so the scan from a stops at the first b with
-//!    x_b − x_a ≥ ½·SUPPORT·(h_a + max_{c≥b} h_c)); stored in a fixed-stride table (`stride`
-//!    entries per slot, grown when a slot needs more). The sums of B are scattered to both
-//!    partners in pair order.
+//! 1. [`Work::load`]: per slot, the state and the EOS (p, c, 1/ρ), once per particle, not per
+//!    pair; per block the suffix minima of the left reach L_c = x_c − ½·SUPPORT·h_c, and the
+//!    block's largest h and smallest L, carried to the other blocks.
+//! 2. [`Work::find_pairs`]: per owner slot a, its right neighbours b > a with W'_ab. Pair
+//!    (a, b) interacts iff L_b < R_a = x_a + ½·SUPPORT·h_a, so the scan from a stops at the
+//!    first b with min_{c≥b} L_c > R_a (exact: a dense gas next to a dilute one scans only its
+//!    own neighbours); stored in a fixed-stride table (`stride` entries per slot, grown when a
+//!    slot needs more). The sums of B are scattered to both partners in pair order.
 //! 3. [`Work::rates`]: per pair, the Riemann flux, once per pair, scattered to both partners
-//!    in pair order; then each slot's time-step limits.
+//!    in pair order; then each slot's time-step limits (the pairs' CFL steps are kept as a
+//!    ratio h/sig, compared by cross products, and divided once per slot).
 //!
 //! The pair order is (a, b) lexicographic, so every slot receives its contributions in the
 //! same order whatever the blocks are: first from its left partners j (ascending), then from
@@ -60,7 +65,9 @@
 //! sequential loop, bitwise, for any number of threads; the minimum of Δt (earliest slot wins
 //! ties) and the integer counts are exact. Nothing is allocated once the tables have grown.
 //!
-//! Memory per slot: 88 B of state (with the centroid area of radial geometry), 16 B of neighbour count and B, 64 B of rates, and 16 B per
+//! Memory per slot: 96 B of state (the solvers' side state with 1/ρ, and the centroid area of
+//! radial geometry), 32 B of search copy, 8 B of reach bound, 16 B of neighbour count and B,
+//! 72 B of rates, and 16 B per
 //! neighbour table entry (`stride` per slot: 4 for uniform 1D spacing with η = 1.3 and the M4
 //! kernel); plus the particles' own 50 B (x, u, m, ρ, E, material, role).
 
@@ -303,8 +310,13 @@ pub(crate) struct Work {
     carry_pre: Vec<f64>,
     /// Smallest left reach of the slots after each block (+∞ for the last).
     carry_suf: Vec<f64>,
-    /// Block length of the step's passes over the slots.
-    bs: usize,
+    /// Block k of the step's passes over the slots is `bounds[k]..bounds[k + 1]`.
+    bounds: Vec<usize>,
+    /// Share of the slots per block, balanced on the measured cost of the passes (any
+    /// split gives the same bits, so the balance may follow the timings).
+    share: Vec<f64>,
+    /// Seconds per block of the last step's load, neighbour and flux passes.
+    cost: Vec<f64>,
     /// Per block, the first and one past the last slot with boundary fluxes (empty if none).
     bnd_range: Vec<(usize, usize)>,
     /// Entries per slot of `nb`.
@@ -492,26 +504,30 @@ impl Work {
             }
             (floors, (hmax, lmin))
         };
-        let bs = team.block_len(total);
-        let blocks = total.div_ceil(bs);
-        self.bs = bs;
+        let blocks = total.div_ceil(team.block_len(total));
+        self.partition(total, blocks);
+        let bounds = &self.bounds;
         self.block_ext.resize(blocks, (0.0, 0.0));
         let floors = if blocks <= 1 {
             let (f, ext) = fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min);
             self.block_ext[0] = ext;
             f
         } else {
-            let st = Blocks::new(&mut self.st, bs);
-            let geo = Blocks::new(&mut self.geo, bs);
-            let lsuf = Blocks::new(&mut self.l_suffix_min, bs);
+            let st = Blocks::split(&mut self.st, bounds, 1);
+            let geo = Blocks::split(&mut self.geo, bounds, 1);
+            let lsuf = Blocks::split(&mut self.l_suffix_min, bounds, 1);
             let ext = Blocks::new(&mut self.block_ext, 1);
+            self.cost.resize(blocks, 0.0);
+            let cost = Blocks::new(&mut self.cost, 1);
             team.run_reduce(
                 blocks,
                 0,
                 // SAFETY: `run_reduce` takes every block index once.
                 |k| unsafe {
-                    let (f, e) = fill(k * bs, st.get(k), geo.get(k), lsuf.get(k));
+                    let t0 = std::time::Instant::now();
+                    let (f, e) = fill(bounds[k], st.get(k), geo.get(k), lsuf.get(k));
                     ext.get(k)[0] = e;
+                    cost.get(k)[0] = t0.elapsed().as_secs_f64();
                     f
                 },
                 |a, b| a + b,
@@ -537,7 +553,7 @@ impl Work {
     /// W' of each, and the renormalisation factors B (corrected mode; 1 in paper mode).
     pub(crate) fn find_pairs(&mut self, cfg: &SchemeConfig, team: &Team) {
         let n = self.st.len();
-        let bs = self.bs;
+        let blocks = self.bounds.len() - 1;
         if self.stride == 0 {
             self.stride = 4;
         }
@@ -553,9 +569,9 @@ impl Work {
             // No slot from b on reaches left of `l_from(b)` (exact inside the block, a lower
             // bound past it); no slot before the block has h above `cpre`. These bound the
             // scans only: the pairs themselves are decided by `interacts`.
-            let pass = |start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
+            let pass = |blk: usize, start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
                 let end = start + count.len();
-                let (cpre, csuf) = (cpre[start / bs], csuf[start / bs]);
+                let (cpre, csuf) = (cpre[blk], csuf[blk]);
                 let l_from = |b: usize| if b < end { lsuf[b].min(csuf) } else { csuf };
                 bsum.fill(0.0);
                 if corrected && start > 0 {
@@ -612,14 +628,26 @@ impl Work {
                 }
                 need
             };
-            let need = if bs >= n {
-                pass(0, &mut self.count, &mut self.nb, &mut self.b)
+            let need = if blocks <= 1 {
+                pass(0, 0, &mut self.count, &mut self.nb, &mut self.b)
             } else {
-                let count = Blocks::new(&mut self.count, bs);
-                let nb = Blocks::new(&mut self.nb, bs * stride);
-                let b = Blocks::new(&mut self.b, bs);
-                // SAFETY: `run_reduce` takes every block index once.
-                team.run_reduce(n.div_ceil(bs), 0, |k| unsafe { pass(k * bs, count.get(k), nb.get(k), b.get(k)) }, usize::max)
+                let bounds = &self.bounds;
+                let count = Blocks::split(&mut self.count, bounds, 1);
+                let nb = Blocks::split(&mut self.nb, bounds, stride);
+                let b = Blocks::split(&mut self.b, bounds, 1);
+                let cost = Blocks::new(&mut self.cost, 1);
+                team.run_reduce(
+                    blocks,
+                    0,
+                    // SAFETY: `run_reduce` takes every block index once.
+                    |k| unsafe {
+                        let t0 = std::time::Instant::now();
+                        let need = pass(k, bounds[k], count.get(k), nb.get(k), b.get(k));
+                        cost.get(k)[0] += t0.elapsed().as_secs_f64();
+                        need
+                    },
+                    usize::max,
+                )
             };
             if need <= stride {
                 break;
@@ -656,7 +684,7 @@ impl Work {
         let n = self.st.len();
         let stride = self.stride;
         self.rates.resize(n, SlotRates::ZERO);
-        let bs = self.bs;
+        let blocks = self.bounds.len() - 1;
         let paper = cfg.mode == Mode::Paper;
         let right_ghosts = self.offset + self.n_real;
         let right_wall_area = self.right_wall_area;
@@ -694,11 +722,10 @@ impl Work {
         // Pairs straddling a block edge, solved once here, in pair order.
         self.edge.clear();
         let mut clipped = 0u64;
-        let mut start = bs;
-        while start < n {
-            let k = start / bs;
+        for k in 1..blocks {
+            let start = self.bounds[k];
             let l_right = self.l_suffix_min[start].min(self.carry_suf[k]);
-            let lo = lowest_partner(&self.geo, start, l_right, self.carry_pre[k]).max(start - bs);
+            let lo = lowest_partner(&self.geo, start, l_right, self.carry_pre[k]).max(self.bounds[k - 1]);
             for a in lo..start {
                 for e in &nb[a * stride..a * stride + count[a] as usize] {
                     if e.b as usize >= start
@@ -709,7 +736,6 @@ impl Work {
                     }
                 }
             }
-            start += bs;
         }
         let edge = &self.edge;
         let pass = |start: usize, out: &mut [SlotRates]| -> (Limit, u64, (usize, usize)) {
@@ -762,26 +788,31 @@ impl Work {
             }
             (lim, clipped, bnd)
         };
-        let blocks = n.div_ceil(bs);
         self.bnd_range.resize(blocks, (0, 0));
         let (lim, c) = if blocks <= 1 {
             let (lim, c, bnd) = pass(0, &mut self.rates);
             self.bnd_range[0] = bnd;
             (lim, c)
         } else {
-            let rates = Blocks::new(&mut self.rates, bs);
+            let bounds = &self.bounds;
+            let rates = Blocks::split(&mut self.rates, bounds, 1);
             let ranges = Blocks::new(&mut self.bnd_range, 1);
-            team.run_reduce(
+            let cost = Blocks::new(&mut self.cost, 1);
+            let r = team.run_reduce(
                 blocks,
                 (Limit::NONE, 0),
                 // SAFETY: `run_reduce` takes every block index once.
                 |k| unsafe {
-                    let (lim, c, bnd) = pass(k * bs, rates.get(k));
+                    let t0 = std::time::Instant::now();
+                    let (lim, c, bnd) = pass(bounds[k], rates.get(k));
                     ranges.get(k)[0] = bnd;
+                    cost.get(k)[0] += t0.elapsed().as_secs_f64();
                     (lim, c)
                 },
                 |x, y| (x.0.min(y.0), x.1 + y.1),
-            )
+            );
+            self.rebalance();
+            r
         };
         clipped += c;
         let limit_slot = if lim.slot == usize::MAX { self.offset } else { lim.slot };
@@ -790,6 +821,48 @@ impl Work {
 }
 
 impl Work {
+    /// Force the block shares of the next step (tests: any split must give the same bits).
+    #[cfg(test)]
+    pub(crate) fn set_shares(&mut self, s: &[f64]) {
+        self.share = s.to_vec();
+    }
+
+    /// Split `total` slots into `blocks` blocks by the current shares.
+    fn partition(&mut self, total: usize, blocks: usize) {
+        if self.share.len() != blocks {
+            self.share = vec![1.0 / blocks as f64; blocks];
+        }
+        self.bounds.clear();
+        self.bounds.push(0);
+        let mut acc = 0.0;
+        for s in &self.share[..blocks - 1] {
+            acc += s;
+            let prev = *self.bounds.last().unwrap_or(&0);
+            self.bounds.push(((acc * total as f64).round() as usize).clamp(prev, total));
+        }
+        self.bounds.push(total);
+    }
+
+    /// Move the shares towards equal block times: block k's cost per slot d_k = t_k/n_k
+    /// asks for shares ∝ 1/d_k; a step moves a fifth of the way (the timings are noisy), and
+    /// no block falls below a quarter of an equal share.
+    fn rebalance(&mut self) {
+        let blocks = self.share.len();
+        let (bounds, cost) = (&self.bounds, &self.cost);
+        let speed = |k: usize| (bounds[k + 1] - bounds[k]).max(1) as f64 / cost[k];
+        if (0..blocks).any(|k| !(speed(k) > 0.0 && speed(k).is_finite())) {
+            return;
+        }
+        let speed_sum: f64 = (0..blocks).map(speed).sum();
+        let floor = 0.25 / blocks as f64;
+        let mut sum = 0.0;
+        for (k, s) in self.share.iter_mut().enumerate() {
+            *s = (0.8 * *s + 0.2 * speed(k) / speed_sum).max(floor);
+            sum += *s;
+        }
+        self.share.iter_mut().for_each(|s| *s /= sum);
+    }
+
     /// The real particles with boundary fluxes (a partner that is a ghost or frozen), as
     /// ranges of particle indices in increasing order: every other particle has
     /// `bnd_gradp == bnd_divpu == 0`.

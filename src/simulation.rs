@@ -893,9 +893,9 @@ fn update(
                 }
             }
             x[k][0] += dt * u[k][0];
-            // z − z is 0 for a finite z and NaN otherwise: one test for all four values.
+            // 0·z is ±0 for a finite z and NaN otherwise: one test for all four values.
             let (r, uu, ee, xx) = (rho[k], u[k][0], e[k], x[k][0]);
-            let ok = r > 0.0 && (r - r) + (uu - uu) + (ee - ee) + (xx - xx) == 0.0;
+            let ok = r > 0.0 && 0.0 * r + 0.0 * uu + 0.0 * ee + 0.0 * xx == 0.0;
             if !ok && role[i] == Role::Active && out.first_bad.is_none() {
                 out.first_bad = Some(i);
             }
@@ -921,4 +921,45 @@ fn update(
     let x = &parts.x;
     out.sorted &= (bs..n).step_by(bs).all(|e| x[e - 1][0] <= x[e][0]) && (n >= x.len() || n == 0 || x[n - 1][0] <= x[n][0]);
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::SchemeConfig;
+    use crate::riemann::RiemannSolverKind;
+    use crate::scenes::{SceneKind, SceneParams, build};
+
+    /// The balancing of the blocks may follow noisy timings, so every split of the slots must
+    /// give the same bits: skewed random splits on three threads against one thread.
+    #[test]
+    fn any_block_split_gives_identical_bits() {
+        let params = SceneParams { particles: 6400, ..Default::default() };
+        for solver in RiemannSolverKind::ALL {
+            let scene = build(SceneKind::WoodwardColella, &params).unwrap();
+            let cfg = SchemeConfig { solver, ..Default::default() };
+            let mut one = Simulation::new(scene.setup.clone(), cfg).unwrap();
+            let mut three = Simulation::new(scene.setup, cfg).unwrap();
+            one.set_thread_pool(Some(Arc::new(rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap())));
+            three.set_thread_pool(Some(Arc::new(rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap())));
+            assert!(three.particles().len() > 2 * PAR_MIN);
+            let mut seed = 0x2545_f491_4f6c_dd1du64;
+            for step in 0..300 {
+                // Shares from 1 % to 98 % of the slots per block.
+                let mut w = [0.0; 3];
+                for v in &mut w {
+                    seed ^= seed << 13;
+                    seed ^= seed >> 7;
+                    seed ^= seed << 17;
+                    *v = 0.01 + (seed % 1000) as f64 / 1000.0;
+                }
+                let sum: f64 = w.iter().sum();
+                three.work.set_shares(&w.map(|v| v / sum));
+                let a = one.step(f64::INFINITY).unwrap();
+                let b = three.step(f64::INFINITY).unwrap();
+                assert_eq!(a.dt.to_bits(), b.dt.to_bits(), "{solver:?} step {step}: dt");
+            }
+            assert!(one == three, "{solver:?}: states differ after skewed splits");
+        }
+    }
 }

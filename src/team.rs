@@ -241,6 +241,8 @@ pub(crate) struct Blocks<'a, T> {
     ptr: *mut T,
     len: usize,
     bs: usize,
+    /// Block k is `bounds[k]·bs .. bounds[k+1]·bs` when given, else `k·bs .. (k+1)·bs`.
+    bounds: Option<&'a [usize]>,
     _slice: PhantomData<&'a mut [T]>,
 }
 
@@ -250,7 +252,12 @@ unsafe impl<T: Send> Sync for Blocks<'_, T> {}
 impl<'a, T> Blocks<'a, T> {
     /// Blocks of `bs` items of `s` (the last one shorter).
     pub(crate) fn new(s: &'a mut [T], bs: usize) -> Self {
-        Blocks { ptr: s.as_mut_ptr(), len: s.len(), bs: bs.max(1), _slice: PhantomData }
+        Blocks { ptr: s.as_mut_ptr(), len: s.len(), bs: bs.max(1), bounds: None, _slice: PhantomData }
+    }
+
+    /// Blocks of `s` between the increasing `bounds` (in units of `scale` items).
+    pub(crate) fn split(s: &'a mut [T], bounds: &'a [usize], scale: usize) -> Self {
+        Blocks { ptr: s.as_mut_ptr(), len: s.len(), bs: scale.max(1), bounds: Some(bounds), _slice: PhantomData }
     }
 
     /// Block `k` (empty past the end).
@@ -261,8 +268,12 @@ impl<'a, T> Blocks<'a, T> {
     #[inline]
     #[allow(clippy::mut_from_ref)]
     pub(crate) unsafe fn get(&self, k: usize) -> &'a mut [T] {
-        let start = (k * self.bs).min(self.len);
-        let end = ((k + 1) * self.bs).min(self.len);
+        let (lo, hi) = match self.bounds {
+            Some(b) => (b[k], b[k + 1]),
+            None => (k, k + 1),
+        };
+        let start = (lo * self.bs).min(self.len);
+        let end = (hi * self.bs).min(self.len).max(start);
         // SAFETY: in bounds, and disjoint from every other block by the caller's contract.
         unsafe { std::slice::from_raw_parts_mut(self.ptr.add(start), end - start) }
     }
