@@ -10,12 +10,12 @@
 //! Per pair = time per iteration / number of pairs (printed at start-up).
 //!
 //! * `pair_interaction/*`: the whole pair interaction as the scheme does it, one time step
-//!   of a mid-run Sod state (N = 3200: 1403 particles, advanced to t = 0.1 with the exact
+//!   of a mid-run Sod state (N = 3200: 1403 particles, advanced to t = 0.125 (half its t_end) with the exact
 //!   solver, then continued with each solver from the same state) on one thread: load and
 //!   EOS, neighbour search and W', B, the Riemann flux, the scatter to both partners, the
 //!   time-step limits and the update. Per pair = time per step / interacting pairs.
 
-use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use sphblast::config::SchemeConfig;
 use sphblast::riemann::{RiemannSolverKind, SideState};
 use sphblast::scenes::{SceneKind, SceneParams, build};
@@ -67,6 +67,7 @@ fn sph_states(kind: SceneKind, particles: usize) -> Vec<(SideState, SideState)> 
 
 fn run_group(c: &mut Criterion, name: &str, s: &[(SideState, SideState)]) {
     let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(s.len() as u64));
     for solver in RiemannSolverKind::ALL {
         g.bench_function(solver.name(), |b| {
             b.iter(|| {
@@ -97,6 +98,7 @@ fn run_interaction(c: &mut Criterion) {
     eprintln!("pair_interaction: {n} particles, {pairs} interacting pairs (walls' ghosts not counted)");
     let one = Arc::new(rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("pool"));
     let mut g = c.benchmark_group("pair_interaction");
+    g.throughput(Throughput::Elements(pairs as u64));
     for solver in RiemannSolverKind::ALL {
         let setup = Setup {
             particles: pt.clone(),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{df9b00ad-e0cb-f62c-4398-a0312f9d7dff}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{c6283979-c048-6f02-5238-9d92af95f035}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -84,7 +84,7 @@
       <Integer min="2" max="10000000" start="400"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="threads" valueReference="4" description="Worker threads of this instance&apos;s own pool (joined in fmi2FreeInstance); outputs are bitwise identical for any value" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="threads" valueReference="4" description="Worker threads of this instance&apos;s own pool (joined in fmi2FreeInstance; at most the machine&apos;s logical CPUs share the pair loop, from 512 particles on); outputs are bitwise identical for any value" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <!-- index 6 -->

@@ -931,9 +931,11 @@ mod tests {
     use crate::scenes::{SceneKind, SceneParams, build};
 
     /// The balancing of the blocks may follow noisy timings, so every split of the slots must
-    /// give the same bits: skewed random splits on three threads against one thread.
+    /// give the same bits: skewed random splits into three blocks against one thread (the team
+    /// may be larger than the machine here).
     #[test]
     fn any_block_split_gives_identical_bits() {
+        crate::team::OVERSUBSCRIBE.store(true, std::sync::atomic::Ordering::Relaxed);
         let params = SceneParams { particles: 6400, ..Default::default() };
         for solver in RiemannSolverKind::ALL {
             let scene = build(SceneKind::WoodwardColella, &params).unwrap();

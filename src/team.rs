@@ -199,11 +199,21 @@ impl Drop for StopOnDrop<'_> {
 }
 
 /// Run `body` as the leader of a team made of the threads of `pool` (rayon's global pool if
-/// `None`); with one thread, or `solo`, the body runs on the calling thread with
-/// [`Team::SOLO`].
+/// `None`), at most as many as the machine has logical CPUs (spinning threads beyond that
+/// would only take turns on the cores; the extra pool threads leave the region at once);
+/// with one thread, or `solo`, the body runs on the calling thread with [`Team::SOLO`].
+///
+/// The body also runs alone when the caller is itself a worker of that pool (for the global
+/// pool: of any pool), e.g. simulations advanced in a `par_iter`, or one advanced from the
+/// observer of another: the region needs every thread of the pool, and threads busy in
+/// another region (or waiting for this caller) would never join it.
 pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, body: impl FnOnce(&Team) -> R + Send) -> R {
-    let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
-    if solo || threads <= 1 {
+    let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads()).min(cpu_cap());
+    let inside = match pool {
+        Some(p) => p.current_thread_index().is_some(),
+        None => rayon::current_thread_index().is_some(),
+    };
+    if solo || inside || threads <= 1 {
         return body(&Team::SOLO);
     }
     let shared = Shared {
@@ -225,7 +235,7 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
                 let r = b(&Team { shared: Some(&shared), threads });
                 *out.lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
             }
-        } else {
+        } else if ctx.index() < threads {
             work(&shared, ctx.index());
         }
     };
@@ -234,6 +244,19 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
         None => rayon::broadcast(region),
     };
     out.into_inner().unwrap_or_else(|e| e.into_inner()).expect("the leader of the team returned")
+}
+
+/// Unit tests may run a team larger than the machine (many small blocks on a 2-core machine).
+#[cfg(test)]
+pub(crate) static OVERSUBSCRIBE: AtomicBool = AtomicBool::new(false);
+
+/// The largest team: the logical CPUs of the machine.
+fn cpu_cap() -> usize {
+    #[cfg(test)]
+    if OVERSUBSCRIBE.load(Ordering::Relaxed) {
+        return usize::MAX;
+    }
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 /// Disjoint mutable blocks of a slice for the blocks of a [`Team::run`].
@@ -292,7 +315,7 @@ mod tests {
         for threads in [1, 2, 3, 5] {
             let p = pool(threads);
             let total = with_team(Some(&p), false, |team| {
-                assert_eq!(team.threads(), threads);
+                assert!(team.threads() <= threads);
                 let mut sum = 0u64;
                 for round in 0..200u64 {
                     let mut data = vec![0u64; 1000];
@@ -320,6 +343,28 @@ mod tests {
             });
             assert_eq!(total, (0..200u64).map(|r| 499_500 + 1000 * r).sum::<u64>());
         }
+    }
+
+    /// Teams requested from inside the pool (nested, or from parallel tasks) run alone
+    /// instead of waiting for threads that are busy elsewhere.
+    #[test]
+    fn teams_from_inside_the_pool_do_not_wait_for_busy_threads() {
+        let p = pool(2);
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let nested = with_team(Some(&p), false, |outer| {
+                let inner = p.install(|| with_team(Some(&p), false, |team| team.run_reduce(2, 0, |k| k + 10, |a, b| a + b)));
+                inner + outer.run_reduce(2, 0, |k| k + 1, |a, b| a + b)
+            });
+            let parallel: Vec<usize> = p.install(|| {
+                use rayon::prelude::*;
+                (0..8usize).into_par_iter().map(|i| with_team(None, false, |team| team.run_reduce(2, i, |k| k, |a, b| a + b))).collect()
+            });
+            let _ = tx.send((nested, parallel));
+        });
+        let (nested, parallel) = rx.recv_timeout(std::time::Duration::from_secs(60)).expect("teams inside the pool hung");
+        assert_eq!(nested, 21 + 3);
+        assert_eq!(parallel, (0..8).map(|i| i + 1).collect::<Vec<_>>());
     }
 
     #[test]

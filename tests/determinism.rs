@@ -3,7 +3,10 @@
 //! The pair loop splits the slots into one block per thread and seeds every block with the
 //! pairs that straddle its left edge (src/scheme.rs); these runs make blocks meet inside
 //! smooth flow, at walls (ghosts) and where the smoothing length jumps by a factor of 1000
-//! (pairs that reach across many slots).
+//! (pairs that reach across many slots). A team has at most as many threads as the machine
+//! has logical CPUs (src/team.rs), so on a 2-core machine the larger pools split into two
+//! blocks; `simulation::tests::any_block_split_gives_identical_bits` (a unit test) runs three
+//! blocks with random splits on any machine.
 
 use sphblast::config::{Mode, SchemeConfig};
 use sphblast::riemann::RiemannSolverKind;

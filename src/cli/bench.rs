@@ -16,6 +16,7 @@ use sphblast::config::Mode;
 use sphblast::plot::{LogLogSeries, Series, plot_loglog_styled, plot_profiles};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{self, SceneKind};
+use sphblast::simulation::Simulation;
 use sphblast::work_precision::{self as wp, ChargeReference, Headline, LadderResult, LadderSpec, Reach, RssMeasure, RunRecord, Variable};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -189,10 +190,34 @@ struct PairCost {
     measured: Option<String>,
 }
 
-fn read_pair_costs(dir: &Path) -> Result<Vec<PairCost>, String> {
+/// The criterion groups of `benches/pair_flux.rs`: name and what one iteration does.
+const PAIR_GROUPS: [(&str, &str); 3] = [
+    ("pair_flux", "the Riemann flux of synthetic pair states (neighbour-like jumps and the Sod, Toro 3, Toro 5 and 123 jumps)"),
+    ("sph_pairs", "the Riemann flux of every interacting pair of real SPH states (Sod and Toro 3, N = 400, at their end times)"),
+    (
+        "pair_interaction",
+        "one whole time step (load and EOS, neighbours and W', B, Riemann flux, scatter to both partners, time-step limits, \
+         update) of a mid-run Sod state, N = 3200, one thread; per pair = step time / interacting pairs",
+    ),
+];
+
+/// The costs of every group found: `pair_flux` must be there, the others are optional.
+fn read_pair_costs(dir: &Path) -> Result<Vec<(&'static str, &'static str, Vec<PairCost>)>, String> {
+    let mut out = Vec::new();
+    for (group, what) in PAIR_GROUPS {
+        match read_group_costs(dir, group) {
+            Ok(c) => out.push((group, what, c)),
+            Err(e) if group == "pair_flux" => return Err(e),
+            Err(_) => {}
+        }
+    }
+    Ok(out)
+}
+
+fn read_group_costs(dir: &Path, group: &str) -> Result<Vec<PairCost>, String> {
     let mut out = Vec::new();
     for solver in RiemannSolverKind::ALL {
-        let base = dir.join("pair_flux").join(solver.name()).join("new");
+        let base = dir.join(group).join(solver.name()).join("new");
         let est_path = base.join("estimates.json");
         let text = std::fs::read_to_string(&est_path).map_err(|e| format!("{}: {e}", est_path.display()))?;
         let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", est_path.display()))?;
@@ -205,6 +230,9 @@ fn read_pair_costs(dir: &Path) -> Result<Vec<PairCost>, String> {
             .ok()
             .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
             .and_then(|b| b["throughput"]["Elements"].as_u64());
+        if throughput.is_none() && group != "pair_flux" {
+            return Err(format!("{}: no pair count recorded", base.display()));
+        }
         let measured = std::fs::metadata(&est_path)
             .and_then(|m| m.modified())
             .ok()
@@ -288,7 +316,8 @@ fn thread_scaling(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Re
     let Some(base) = ladder
         .records
         .iter()
-        .filter(|r| r.ok() && r.particles == finest && r.cpu_seconds <= SCALING_MAX_SECONDS)
+        // charge is scored against the ladder's refined run, which a single run does not have.
+        .filter(|r| r.ok() && r.particles == finest && r.cpu_seconds <= SCALING_MAX_SECONDS && r.scene != SceneKind::Charge)
         .max_by(|x, y| x.cpu_seconds.total_cmp(&y.cpu_seconds))
     else {
         return Ok(None);
@@ -299,9 +328,17 @@ fn thread_scaling(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Re
     }
     threads.dedup();
     let mut runs = Vec::new();
+    let mut first: Option<Simulation> = None;
     for t in threads {
-        let (r, _) = wp::run_single(base.scene, base.solver, base.mode, base.particles, t, spec.charge_energy)?;
-        let identical = r.l1 == base.l1 && r.steps == base.steps && r.drift == base.drift && r.error == base.error;
+        let (r, sim) = wp::run_single(base.scene, base.solver, base.mode, base.particles, t, spec.charge_energy)?;
+        // The same L1, steps and drifts as the ladder's run, and the same final state, bit for
+        // bit, as the first thread count's run.
+        let identical = r.l1 == base.l1
+            && r.steps == base.steps
+            && r.drift == base.drift
+            && r.error == base.error
+            && first.as_ref().is_none_or(|f| *f == sim);
+        first.get_or_insert(sim);
         eprintln!("thread scaling {} threads={t}: wall {:.2} s, cpu {:.2} s", r.label(), r.wall_seconds, r.cpu_seconds);
         runs.push((t, r, identical));
     }
@@ -374,7 +411,7 @@ struct Context<'a> {
     load_start: Option<String>,
     load_end: Option<String>,
     ladder: &'a LadderResult,
-    costs: Result<Vec<PairCost>, String>,
+    costs: Result<Vec<(&'static str, &'static str, Vec<PairCost>)>, String>,
     pair_dir: &'a Path,
     hard: Option<HardCases>,
     scaling: Option<Scaling>,
@@ -654,33 +691,33 @@ fn claims_section(md: &mut String, c: &Context) {
 fn pair_cost_section(md: &mut String, c: &Context) {
     md.push_str("## Cost of one pair interaction\n\n");
     match &c.costs {
-        Ok(costs) => {
-            let llf = costs.iter().find(|p| p.solver == RiemannSolverKind::Llf).map(|p| p.median_ns / p.pairs as f64);
+        Ok(groups) => {
             let _ = writeln!(
                 md,
-                "From `cargo bench --bench pair_flux` (criterion; `benches/pair_flux.rs`): one iteration evaluates the Riemann \
-                 flux of {} pair states (neighbour pairs and the Sod, Toro 3, Toro 5 and 123 jumps); per pair = median / {}{}. \
-                 Measured {}.\n",
-                costs[0].pairs,
-                costs[0].pairs,
-                if costs[0].pairs_from_criterion { " (criterion's recorded throughput)" } else { " (the bench's state count)" },
-                costs[0].measured.as_deref().unwrap_or("at an unknown date")
+                "From `cargo bench --bench pair_flux` (criterion; `benches/pair_flux.rs`); per pair = median / pairs per \
+                 iteration{}. Measured {}.\n",
+                if groups[0].2[0].pairs_from_criterion { " (criterion's recorded throughput)" } else { " (the bench's state count)" },
+                groups[0].2[0].measured.as_deref().unwrap_or("at an unknown date")
             );
-            md.push_str("| solver | median per iteration | 95 % interval | per pair | vs LLF |\n|---|---:|---:|---:|---:|\n");
-            for p in costs {
-                let per = p.median_ns / p.pairs as f64;
-                let _ = writeln!(
-                    md,
-                    "| {} | {:.1} ns | {:.1} – {:.1} ns | {:.1} ns | {} |",
-                    p.solver.name(),
-                    p.median_ns,
-                    p.lower_ns,
-                    p.upper_ns,
-                    per,
-                    llf.map_or(DASH.into(), |l| format!("{:.1}", per / l))
-                );
+            for (group, what, costs) in groups {
+                let llf = costs.iter().find(|p| p.solver == RiemannSolverKind::Llf).map(|p| p.median_ns / p.pairs as f64);
+                let _ = writeln!(md, "`{group}`: {what}; {} pairs per iteration.\n", costs[0].pairs);
+                md.push_str("| solver | median per iteration | 95 % interval | per pair | vs LLF |\n|---|---:|---:|---:|---:|\n");
+                for p in costs {
+                    let per = p.median_ns / p.pairs as f64;
+                    let _ = writeln!(
+                        md,
+                        "| {} | {:.1} ns | {:.1} – {:.1} ns | {:.1} ns | {} |",
+                        p.solver.name(),
+                        p.median_ns,
+                        p.lower_ns,
+                        p.upper_ns,
+                        per,
+                        llf.map_or(DASH.into(), |l| format!("{:.1}", per / l))
+                    );
+                }
+                md.push('\n');
             }
-            md.push('\n');
         }
         Err(e) => {
             let _ = writeln!(
@@ -805,7 +842,7 @@ fn throughput_section(md: &mut String, c: &Context) {
                     secs(r.cpu_seconds),
                     r.cpu_seconds / r.wall_seconds,
                     w0 / r.wall_seconds,
-                    if *same { "yes (bitwise L1, steps, drifts)" } else { "NO" }
+                    if *same { "yes (bitwise L1, steps, drifts; final state bitwise equal across thread counts)" } else { "NO" }
                 );
             }
             md.push('\n');

@@ -441,7 +441,7 @@ fn build_table() -> Vec<VarDef> {
             4,
             "threads",
             Kind::Integer { start: Some(1), min: Some(1), max: Some(256) },
-            "Worker threads of this instance's own pool (joined in fmi2FreeInstance); outputs are bitwise identical for any value",
+            "Worker threads of this instance's own pool (joined in fmi2FreeInstance; at most the machine's logical CPUs share the pair loop, from 512 particles on); outputs are bitwise identical for any value",
         ),
         param(Var::Cfl, 5, "cfl", real(Some(0.25), pos, true, Some(1.0), nu), "Acoustic Courant number, 0 < cfl <= 1"),
         param(
