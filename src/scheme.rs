@@ -374,6 +374,14 @@ fn pair_dw(kernel: KernelKind, sa: &Geo, sb: &Geo, d: f64) -> f64 {
     kernel.dw_1d(d, 0.5 * (sa.h + sb.h))
 }
 
+/// `f()` and the seconds it took: a block's share of the load balance (see `Work::rebalance`).
+#[inline]
+fn timed<R>(f: impl FnOnce() -> R) -> (R, f64) {
+    let t0 = std::time::Instant::now();
+    let r = f();
+    (r, t0.elapsed().as_secs_f64())
+}
+
 /// Rounding allowance of the scan bounds at position x and smoothing length h: a scan stops
 /// only when a bound is passed by more than this, so that a pair that [`interacts`] (which
 /// compares the distance with the summed reach, rounded differently) is never cut off.
@@ -524,10 +532,9 @@ impl Work {
                 0,
                 // SAFETY: `run_reduce` takes every block index once.
                 |k| unsafe {
-                    let t0 = std::time::Instant::now();
-                    let (f, e) = fill(bounds[k], st.get(k), geo.get(k), lsuf.get(k));
+                    let ((f, e), secs) = timed(|| fill(bounds[k], st.get(k), geo.get(k), lsuf.get(k)));
                     ext.get(k)[0] = e;
-                    cost.get(k)[0] = t0.elapsed().as_secs_f64();
+                    cost.get(k)[0] = secs;
                     f
                 },
                 |a, b| a + b,
@@ -641,9 +648,8 @@ impl Work {
                     0,
                     // SAFETY: `run_reduce` takes every block index once.
                     |k| unsafe {
-                        let t0 = std::time::Instant::now();
-                        let need = pass(k, bounds[k], count.get(k), nb.get(k), b.get(k));
-                        cost.get(k)[0] += t0.elapsed().as_secs_f64();
+                        let (need, secs) = timed(|| pass(k, bounds[k], count.get(k), nb.get(k), b.get(k)));
+                        cost.get(k)[0] += secs;
                         need
                     },
                     usize::max,
@@ -803,10 +809,9 @@ impl Work {
                 (Limit::NONE, 0),
                 // SAFETY: `run_reduce` takes every block index once.
                 |k| unsafe {
-                    let t0 = std::time::Instant::now();
-                    let (lim, c, bnd) = pass(bounds[k], rates.get(k));
+                    let ((lim, c, bnd), secs) = timed(|| pass(bounds[k], rates.get(k)));
                     ranges.get(k)[0] = bnd;
-                    cost.get(k)[0] += t0.elapsed().as_secs_f64();
+                    cost.get(k)[0] += secs;
                     (lim, c)
                 },
                 |x, y| (x.0.min(y.0), x.1 + y.1),

@@ -201,8 +201,11 @@ const PAIR_GROUPS: [(&str, &str); 3] = [
     ),
 ];
 
+/// One criterion group: its name, what an iteration does, the cost per solver.
+type GroupCosts = (&'static str, &'static str, Vec<PairCost>);
+
 /// The costs of every group found: `pair_flux` must be there, the others are optional.
-fn read_pair_costs(dir: &Path) -> Result<Vec<(&'static str, &'static str, Vec<PairCost>)>, String> {
+fn read_pair_costs(dir: &Path) -> Result<Vec<GroupCosts>, String> {
     let mut out = Vec::new();
     for (group, what) in PAIR_GROUPS {
         match read_group_costs(dir, group) {
@@ -411,7 +414,7 @@ struct Context<'a> {
     load_start: Option<String>,
     load_end: Option<String>,
     ladder: &'a LadderResult,
-    costs: Result<Vec<(&'static str, &'static str, Vec<PairCost>)>, String>,
+    costs: Result<Vec<GroupCosts>, String>,
     pair_dir: &'a Path,
     hard: Option<HardCases>,
     scaling: Option<Scaling>,
