@@ -73,15 +73,27 @@ impl<const D: usize> Particles<D> {
     pub fn active_count(&self) -> usize {
         self.role.iter().filter(|r| **r == Role::Active).count()
     }
-    /// Remove particle i (the others keep their order).
-    pub fn remove(&mut self, i: usize) {
-        self.x.remove(i);
-        self.u.remove(i);
-        self.m.remove(i);
-        self.rho.remove(i);
-        self.energy.remove(i);
-        self.material.remove(i);
-        self.role.remove(i);
+    /// Copy particle `from` over particle `to` (compaction passes).
+    pub fn move_within(&mut self, from: usize, to: usize) {
+        if from != to {
+            self.x[to] = self.x[from];
+            self.u[to] = self.u[from];
+            self.m[to] = self.m[from];
+            self.rho[to] = self.rho[from];
+            self.energy[to] = self.energy[from];
+            self.material[to] = self.material[from];
+            self.role[to] = self.role[from];
+        }
+    }
+    /// Remove the particles of `range` (the others keep their order), in one pass.
+    pub fn remove_range(&mut self, range: std::ops::Range<usize>) {
+        self.x.drain(range.clone());
+        self.u.drain(range.clone());
+        self.m.drain(range.clone());
+        self.rho.drain(range.clone());
+        self.energy.drain(range.clone());
+        self.material.drain(range.clone());
+        self.role.drain(range);
     }
     /// Apply a permutation: new[k] = old[perm[k]].
     pub fn permute(&mut self, perm: &[usize]) {

@@ -512,7 +512,7 @@ impl Work {
             }
             (floors, (hmax, lmin))
         };
-        let blocks = total.div_ceil(team.block_len(total));
+        let blocks = team.blocks(total);
         self.partition(total, blocks);
         let bounds = &self.bounds;
         self.block_ext.resize(blocks, (0.0, 0.0));

@@ -462,15 +462,21 @@ impl Simulation {
     }
 
     /// Merge thin neighbours among the particles `0..end` (see [`MergeRule`]).
+    ///
+    /// One pass that compacts as it goes: particle `i` (the last one kept) absorbs its right
+    /// neighbour `j` while they qualify, else the neighbour is kept next to it; the particles
+    /// from `end` on then move down once.
     fn merge_thin(&mut self, rule: MergeRule, end: usize) {
-        let mut end = end.min(self.particles.len());
+        let end = end.min(self.particles.len());
+        if end < 2 {
+            return;
+        }
         let mut i = 0;
-        let mut merged = 0;
-        while i + 1 < end {
+        for j in 1..end {
             let p = &self.particles;
-            let j = i + 1;
             let mergeable = p.material[i] == p.material[j] && p.role[i] == Role::Active && p.role[j] == Role::Active;
             let (li, lj) = (self.thickness(i), self.thickness(j));
+            let p = &mut self.particles;
             if mergeable && li + lj < rule.fraction * rule.target(p.x[i][0]) {
                 let r_in = p.x[i][0] - 0.5 * li;
                 let r_out = p.x[j][0] + 0.5 * lj;
@@ -479,19 +485,18 @@ impl Simulation {
                 let vol = mi / p.rho[i] + mj / p.rho[j];
                 let u = (mi * p.u[i][0] + mj * p.u[j][0]) / m;
                 let e = (mi * p.energy[i] + mj * p.energy[j]) / m;
-                let p = &mut self.particles;
                 p.x[i][0] = 0.5 * (r_in + r_out);
                 p.u[i][0] = u;
                 p.m[i] = m;
                 p.rho[i] = m / vol;
                 p.energy[i] = e;
-                p.remove(j);
-                end -= 1;
-                merged += 1;
             } else {
                 i += 1;
+                p.move_within(j, i);
             }
         }
+        let merged = (end - 1 - i) as u64;
+        self.particles.remove_range(i + 1..end);
         if merged > 0 {
             self.stats.merges += merged;
             self.live -= merged as usize;

@@ -100,6 +100,12 @@ impl Team<'_> {
         if self.threads <= 1 || n < PAR_MIN { n.max(1) } else { n.div_ceil(self.threads) }
     }
 
+    /// Blocks of a pass over `n` items: one per thread, or one (see [`Team::block_len`]).
+    #[inline]
+    pub(crate) fn blocks(&self, n: usize) -> usize {
+        n.div_ceil(self.block_len(n))
+    }
+
     /// Run `job(k)` for every block k < `blocks` (at most the thread count), block k on
     /// thread k, and return when all have finished.
     pub(crate) fn run(&self, blocks: usize, job: &(dyn Fn(usize) + Sync)) {
