@@ -58,7 +58,7 @@ impl IdealGas {
     /// division; the pair loop's per-particle pass uses it).
     #[inline]
     pub fn sound_speed_of_eps(&self, eps: f64) -> f64 {
-        (self.gamma * (self.gamma - 1.0) * eps.max(0.0)).sqrt()
+        (self.gamma * (self.gamma - 1.0) * crate::num::fmax(eps, 0.0)).sqrt()
     }
 }
 

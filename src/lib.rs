@@ -42,6 +42,7 @@ pub mod error;
 pub mod fmi;
 pub mod geometry;
 pub mod kernel;
+pub(crate) mod num;
 pub mod particles;
 pub mod plot;
 pub mod probes;

@@ -76,6 +76,7 @@ use crate::config::{Mode, SchemeConfig};
 use crate::eos::{Eos, EquationOfState, Material};
 use crate::geometry::Geometry;
 use crate::kernel::{KernelKind, SUPPORT};
+use crate::num::{fmax, fmin};
 use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
 use crate::team::{Blocks, Team};
@@ -317,8 +318,9 @@ pub(crate) struct Work {
     share: Vec<f64>,
     /// Seconds per block of the last step's load, neighbour and flux passes.
     cost: Vec<f64>,
-    /// Per block, the first and one past the last slot with boundary fluxes (empty if none).
-    bnd_range: Vec<(usize, usize)>,
+    /// Per block, the runs of consecutive slots with boundary fluxes (start, one past the
+    /// end), in increasing order.
+    bnd_runs: Vec<Vec<(usize, usize)>>,
     /// Entries per slot of `nb`.
     stride: usize,
     /// Right-neighbour count per slot.
@@ -402,6 +404,106 @@ fn lowest_partner(st: &[Geo], edge: usize, l_right: f64, h_left: f64) -> usize {
     j
 }
 
+/// Solves the pairs of one flux pass (see [`PairSolver::solve`]).
+struct PairSolver<'a, F> {
+    st: &'a [SlotState],
+    bfac: &'a [f64],
+    paper: bool,
+    right_ghosts: usize,
+    right_wall_area: f64,
+    geometry: Geometry,
+    solver: F,
+}
+
+impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
+    /// The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
+    #[inline(always)]
+    fn solve<const RADIAL: bool>(&self, a: usize, e: &Neighbour) -> Option<(PairFlux, bool)> {
+        let b = e.b as usize;
+        let (sa, sb) = (&self.st[a], &self.st[b]);
+        if !(sa.slot.is_active() || sb.slot.is_active()) {
+            return None;
+        }
+        let mut f = (self.solver)(&sa.side, &sb.side);
+        let clip = f.p < 0.0;
+        if clip {
+            f.p = 0.0;
+            f.pu = 0.0;
+        }
+        let sig = fmax(sa.side.c, sb.side.c) - fmin(sb.side.u - sa.side.u, 0.0);
+        let h = 0.5 * (sa.h + sb.h);
+        let k = if self.paper { 2.0 * e.dw } else { (self.bfac[a] + self.bfac[b]) * e.dw };
+        // Radial geometry: the pair's interface area A(|x_a + x_b|/2) (even in r, so a
+        // ghost across the centre pairs with the even extension); a pair with a ghost of
+        // the outer wall uses the wall's area, so that the pairs (i, ghost of k) and
+        // (k, ghost of i) cancel and a wall at rest does no work.
+        let area = if !RADIAL {
+            1.0
+        } else if b >= self.right_ghosts {
+            self.right_wall_area
+        } else {
+            self.geometry.area(0.5 * (sa.x + sb.x))
+        };
+        Some((PairFlux { k, f, h, sig, area }, clip))
+    }
+}
+
+/// One particle's values that a slot state is derived from.
+#[derive(Clone, Copy)]
+struct Source {
+    rho: f64,
+    u: f64,
+    energy: f64,
+    m: f64,
+    x: f64,
+    material: u16,
+}
+
+/// What [`Work::load`] derives a slot state from.
+struct LoadCtx<'a> {
+    parts: &'a Particles<1>,
+    materials: &'a [Material],
+    geometry: Geometry,
+    radial: bool,
+    eta: f64,
+}
+
+impl LoadCtx<'_> {
+    /// The state of slot `o` from particle `i` (mirrored across a wall at x_w moving with
+    /// u_w if `mirror` is `Some((x_w, u_w))`); whether its pressure had to be floored.
+    #[inline(always)]
+    fn derive(&self, o: &mut SlotState, i: usize, slot: Slot, mirror: Option<(f64, f64)>) -> bool {
+        let p = self.parts;
+        let src = Source { rho: p.rho[i], u: p.u[i][0], energy: p.energy[i], m: p.m[i], x: p.x[i][0], material: p.material[i] };
+        self.derive_from(o, src, slot, mirror)
+    }
+
+    /// [`LoadCtx::derive`] from the particle's values.
+    #[inline(always)]
+    fn derive_from(&self, o: &mut SlotState, src: Source, slot: Slot, mirror: Option<(f64, f64)>) -> bool {
+        let Source { rho, u, energy, m, x, material } = src;
+        let tau = 1.0 / rho;
+        let eps = energy - 0.5 * u * u;
+        let vol = m * tau;
+        let v = self.geometry.thickness(vol, x);
+        let area = if self.radial { vol / v } else { 1.0 };
+        let (mut p, c, gamma) = eos_pc(&self.materials[material as usize].eos, rho, eps);
+        let floored = p < 0.0;
+        if floored {
+            p = 0.0;
+        }
+        let (x, u, e_total) = match mirror {
+            None => (x, u, energy),
+            Some((xw, uw)) => {
+                let ug = 2.0 * uw - u;
+                (2.0 * xw - x, ug, eps + 0.5 * ug * ug)
+            }
+        };
+        *o = SlotState { side: SideState { rho, tau, u, p, c, e_total, gamma }, x, v, area, h: self.eta * v, slot };
+        floored
+    }
+}
+
 impl Work {
     /// Fill the slot states: left ghosts, real particles, right ghosts, all sorted by x.
     /// `h_max` is the largest smoothing length of the particles. Returns the number of
@@ -426,28 +528,7 @@ impl Work {
         let n = live;
         let radial = geometry.is_radial();
         let thickness = |k: usize| geometry.thickness(parts.m[k] / parts.rho[k], parts.x[k][0]);
-        let derive = |i: usize, slot: Slot, mirror: Option<(f64, f64)>| -> (SlotState, bool) {
-            let rho = parts.rho[i];
-            let tau = 1.0 / rho;
-            let u = parts.u[i][0];
-            let eps = parts.energy[i] - 0.5 * u * u;
-            let vol = parts.m[i] * tau;
-            let v = geometry.thickness(vol, parts.x[i][0]);
-            let area = if radial { vol / v } else { 1.0 };
-            let (mut p, c, gamma) = eos_pc(&materials[parts.material[i] as usize].eos, rho, eps);
-            let floored = p < 0.0;
-            if floored {
-                p = 0.0;
-            }
-            let (x, u, e_total) = match mirror {
-                None => (parts.x[i][0], u, parts.energy[i]),
-                Some((xw, uw)) => {
-                    let ug = 2.0 * uw - u;
-                    (2.0 * xw - parts.x[i][0], ug, eps + 0.5 * ug * ug)
-                }
-            };
-            (SlotState { side: SideState { rho, tau, u, p, c, e_total, gamma }, x, v, area, h: eta * v, slot }, floored)
-        };
+        let ctx = LoadCtx { parts, materials, geometry, radial, eta };
         let near = |k: usize, dist: f64| dist < eta * thickness(k) + h_max;
         let mut n_left = 0;
         if let End::Wall { position: xw, .. } = bnd.left {
@@ -483,26 +564,41 @@ impl Work {
         // the left reach, its largest h and its smallest left reach.
         let fill = |start: usize, st: &mut [SlotState], geo: &mut [Geo], lsuf: &mut [f64]| -> (u64, (f64, f64)) {
             let mut floors = 0;
-            for ((o, g), s) in st.iter_mut().zip(geo.iter_mut()).zip(start..) {
-                let state = if s < n_left {
-                    let k = n_left - 1 - s;
-                    derive(k, Slot::Ghost(k as u32), left).0
-                } else if s < n_left + n {
-                    let i = s - n_left;
-                    let slot = match parts.role[i] {
-                        _ if i >= frozen_from => Slot::Frozen(i as u32),
-                        Role::Active => Slot::Active(i as u32),
-                        Role::Frozen => Slot::Frozen(i as u32),
-                    };
-                    let (state, floored) = derive(i, slot, None);
-                    floors += floored as u64;
-                    state
-                } else {
-                    let k = n - 1 - (s - n_left - n);
-                    derive(k, Slot::Ghost(k as u32), right).0
+            let end = start + st.len();
+            // The block's slots in the three ranges (left ghosts, real particles, right
+            // ghosts), each filled by its own loop.
+            let (r0, r1) = (n_left.clamp(start, end), (n_left + n).clamp(start, end));
+            let (st_l, rest) = st.split_at_mut(r0 - start);
+            let (st_r, st_g) = rest.split_at_mut(r1 - r0);
+            for (o, s) in st_l.iter_mut().zip(start..) {
+                let k = n_left - 1 - s;
+                ctx.derive(o, k, Slot::Ghost(k as u32), left);
+            }
+            let reals = r0 - n_left..r1 - n_left;
+            let p = parts;
+            let fields = p.rho[reals.clone()]
+                .iter()
+                .zip(&p.u[reals.clone()])
+                .zip(&p.energy[reals.clone()])
+                .zip(&p.m[reals.clone()])
+                .zip(&p.x[reals.clone()])
+                .zip(&p.material[reals.clone()])
+                .zip(&p.role[reals.clone()]);
+            for ((o, i), ((((((&rho, u), &energy), &m), x), &material), &role)) in st_r.iter_mut().zip(reals).zip(fields) {
+                let slot = match role {
+                    _ if i >= frozen_from => Slot::Frozen(i as u32),
+                    Role::Active => Slot::Active(i as u32),
+                    Role::Frozen => Slot::Frozen(i as u32),
                 };
-                *o = state;
-                *g = Geo::of(&state);
+                let src = Source { rho, u: u[0], energy, m, x: x[0], material };
+                floors += ctx.derive_from(o, src, slot, None) as u64;
+            }
+            for (o, s) in st_g.iter_mut().zip(r1..) {
+                let k = n - 1 - (s - n_left - n);
+                ctx.derive(o, k, Slot::Ghost(k as u32), right);
+            }
+            for (g, o) in geo.iter_mut().zip(st.iter()) {
+                *g = Geo::of(o);
             }
             let (mut hmax, mut lmin) = (0.0f64, f64::INFINITY);
             for (o, g) in lsuf.iter_mut().zip(geo.iter()).rev() {
@@ -579,7 +675,7 @@ impl Work {
             let pass = |blk: usize, start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
                 let end = start + count.len();
                 let (cpre, csuf) = (cpre[blk], csuf[blk]);
-                let l_from = |b: usize| if b < end { lsuf[b].min(csuf) } else { csuf };
+                let l_from = |b: usize| if b < end { fmin(lsuf[b], csuf) } else { csuf };
                 bsum.fill(0.0);
                 if corrected && start > 0 {
                     // Seeds: pairs (j, b) with j < start <= b, ascending j for every b.
@@ -695,36 +791,8 @@ impl Work {
         let right_ghosts = self.offset + self.n_real;
         let right_wall_area = self.right_wall_area;
         let (st, count, nb, bfac) = (&self.st, &self.count, &self.nb, &self.b);
-        // The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
-        // The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
-        let solve = |a: usize, e: &Neighbour| -> Option<(PairFlux, bool)> {
-            let b = e.b as usize;
-            let (sa, sb) = (&st[a], &st[b]);
-            if !(sa.slot.is_active() || sb.slot.is_active()) {
-                return None;
-            }
-            let mut f = solver(&sa.side, &sb.side);
-            let clip = f.p < 0.0;
-            if clip {
-                f.p = 0.0;
-                f.pu = 0.0;
-            }
-            let sig = sa.side.c.max(sb.side.c) - (sb.side.u - sa.side.u).min(0.0);
-            let h = 0.5 * (sa.h + sb.h);
-            let k = if paper { 2.0 * e.dw } else { (bfac[a] + bfac[b]) * e.dw };
-            // Radial geometry: the pair's interface area A(|x_a + x_b|/2) (even in r, so a
-            // ghost across the centre pairs with the even extension); a pair with a ghost of
-            // the outer wall uses the wall's area, so that the pairs (i, ghost of k) and
-            // (k, ghost of i) cancel and a wall at rest does no work.
-            let area = if !RADIAL {
-                1.0
-            } else if b >= right_ghosts {
-                right_wall_area
-            } else {
-                geometry.area(0.5 * (sa.x + sb.x))
-            };
-            Some((PairFlux { k, f, h, sig, area }, clip))
-        };
+        let solve = PairSolver { st, bfac, paper, right_ghosts, right_wall_area, geometry, solver };
+        let solve = |a: usize, e: &Neighbour| solve.solve::<RADIAL>(a, e);
         // Pairs straddling a block edge, solved once here, in pair order.
         self.edge.clear();
         let mut clipped = 0u64;
@@ -744,7 +812,7 @@ impl Work {
             }
         }
         let edge = &self.edge;
-        let pass = |start: usize, out: &mut [SlotRates]| -> (Limit, u64, (usize, usize)) {
+        let pass = |start: usize, out: &mut [SlotRates], runs: &mut Vec<(usize, usize)>| -> (Limit, u64) {
             let end = start + out.len();
             out.fill(SlotRates::ZERO);
             // Seeds: straddling pairs into this block's slots.
@@ -757,7 +825,7 @@ impl Work {
             let mut cursor = edge.partition_point(|ep| (ep.a as usize) < start);
             let mut clipped = 0u64;
             let mut lim = Limit::NONE;
-            let mut bnd = (usize::MAX, usize::MAX);
+            runs.clear();
             for a in start..end {
                 let sa = &st[a];
                 let act_a = sa.slot.is_active();
@@ -788,31 +856,31 @@ impl Work {
                     let r = &out[a - start];
                     lim = lim.min(slot_limit(cfg, sa, r, a));
                     if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
-                        bnd = (bnd.0.min(a), a + 1);
+                        match runs.last_mut() {
+                            Some(run) if run.1 == a => run.1 = a + 1,
+                            _ => runs.push((a, a + 1)),
+                        }
                     }
                 }
             }
-            (lim, clipped, bnd)
+            (lim, clipped)
         };
-        self.bnd_range.resize(blocks, (0, 0));
+        self.bnd_runs.resize_with(blocks, Vec::new);
         let (lim, c) = if blocks <= 1 {
-            let (lim, c, bnd) = pass(0, &mut self.rates);
-            self.bnd_range[0] = bnd;
-            (lim, c)
+            pass(0, &mut self.rates, &mut self.bnd_runs[0])
         } else {
             let bounds = &self.bounds;
             let rates = Blocks::split(&mut self.rates, bounds, 1);
-            let ranges = Blocks::new(&mut self.bnd_range, 1);
+            let runs = Blocks::new(&mut self.bnd_runs, 1);
             let cost = Blocks::new(&mut self.cost, 1);
             let r = team.run_reduce(
                 blocks,
                 (Limit::NONE, 0),
                 // SAFETY: `run_reduce` takes every block index once.
                 |k| unsafe {
-                    let ((lim, c, bnd), secs) = timed(|| pass(bounds[k], rates.get(k)));
-                    ranges.get(k)[0] = bnd;
+                    let (r, secs) = timed(|| pass(bounds[k], rates.get(k), &mut runs.get(k)[0]));
                     cost.get(k)[0] += secs;
-                    (lim, c)
+                    r
                 },
                 |x, y| (x.0.min(y.0), x.1 + y.1),
             );
@@ -872,7 +940,7 @@ impl Work {
     /// ranges of particle indices in increasing order: every other particle has
     /// `bnd_gradp == bnd_divpu == 0`.
     pub(crate) fn boundary_ranges(&self) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
-        self.bnd_range.iter().filter(|r| r.0 < r.1).map(|r| r.0 - self.offset..r.1 - self.offset)
+        self.bnd_runs.iter().flatten().map(|r| r.0 - self.offset..r.1 - self.offset)
     }
 }
 

@@ -878,33 +878,36 @@ fn update(
     let (m, material, role) = (&*m, &*material, &*role);
     let pass = |start: usize, rho: &mut [f64], u: &mut [SVector<f64, 1>], e: &mut [f64], x: &mut [SVector<f64, 1>]| -> Updated {
         let mut out = Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true };
-        for k in 0..rho.len() {
-            let i = start + k;
-            let inv_rho0 = 1.0 / rho[k];
+        let own = start..start + rho.len();
+        let fixed = m[own.clone()].iter().zip(&role[own.clone()]).zip(&material[own.clone()]).zip(&rates[own.clone()]);
+        let state = rho.iter_mut().zip(u.iter_mut()).zip(e.iter_mut()).zip(x.iter_mut());
+        for ((i, (((rho, u), e), x)), (((&m, &role), &mat), r)) in own.zip(state).zip(fixed) {
+            let u = &mut u[0];
+            let x = &mut x[0];
+            let inv_rho0 = 1.0 / *rho;
             // The new volume m/ρ' = (m/ρ)(1 + Δt ∇·u) without a second division.
-            let mut vol = m[i] * inv_rho0;
-            if role[i] == Role::Active {
+            let mut vol = m * inv_rho0;
+            let active = role == Role::Active;
+            if active {
                 out.computed += (i < frozen_from) as u64;
-                let r = &rates[i];
                 let expansion = 1.0 + dt * r.divu;
-                rho[k] /= expansion;
+                *rho /= expansion;
                 vol *= expansion;
-                u[k][0] -= dt * r.gradp * inv_rho0;
-                e[k] -= dt * r.divpu * inv_rho0;
-                if let Some((mat, de)) = heat
-                    && material[i] == mat
+                *u -= dt * r.gradp * inv_rho0;
+                *e -= dt * r.divpu * inv_rho0;
+                if let Some((hm, de)) = heat
+                    && mat == hm
                 {
-                    e[k] += de;
+                    *e += de;
                 }
             }
-            x[k][0] += dt * u[k][0];
+            *x += dt * *u;
             // 0·z is ±0 for a finite z and NaN otherwise: one test for all four values.
-            let (r, uu, ee, xx) = (rho[k], u[k][0], e[k], x[k][0]);
-            let ok = r > 0.0 && 0.0 * r + 0.0 * uu + 0.0 * ee + 0.0 * xx == 0.0;
-            if !ok && role[i] == Role::Active && out.first_bad.is_none() {
+            let ok = *rho > 0.0 && 0.0 * *rho + 0.0 * *u + 0.0 * *e + 0.0 * *x == 0.0;
+            if !ok && active && out.first_bad.is_none() {
                 out.first_bad = Some(i);
             }
-            out.h_max = out.h_max.max(eta * geometry.thickness(vol, x[k][0]));
+            out.h_max = out.h_max.max(eta * geometry.thickness(vol, *x));
         }
         out.sorted = x.windows(2).all(|w| w[0][0] <= w[1][0]);
         out

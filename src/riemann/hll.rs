@@ -16,18 +16,19 @@
 //! sides) the flux is zero.
 
 use super::{InterfaceFlux, SideState};
+use crate::num::fmax;
 
 /// The HLL interface flux.
 #[inline]
 pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
-    let compression = (l.u - r.u).max(0.0);
+    let compression = fmax(l.u - r.u, 0.0);
     let cl = l.wave_impedance(compression);
     let cr = r.wave_impedance(compression);
     let sl = l.rho.sqrt();
     let sr = r.rho.sqrt();
     let clr = (sl * cl + sr * cr) / (sl + sr);
-    let bl = cl.max(clr);
-    let br = cr.max(clr);
+    let bl = fmax(cl, clr);
+    let br = fmax(cr, clr);
     let sum = bl + br;
     if !(sum > 0.0) {
         return InterfaceFlux { u_v: 0.5 * (l.u + r.u), p: 0.5 * (l.p + r.p), pu: 0.5 * (l.p * l.u + r.p * r.u), dissipation: 0.0 };

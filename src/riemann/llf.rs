@@ -14,12 +14,13 @@
 //! to the volume equation dV/dt − du/dm = 0. No iteration, no square root beyond C.
 
 use super::{InterfaceFlux, SideState};
+use crate::num::fmax;
 
 /// The LLF interface flux.
 #[inline]
 pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
-    let compression = (l.u - r.u).max(0.0);
-    let cmax = l.wave_impedance(compression).max(r.wave_impedance(compression));
+    let compression = fmax(l.u - r.u, 0.0);
+    let cmax = fmax(l.wave_impedance(compression), r.wave_impedance(compression));
     let half_c = 0.5 * cmax;
     InterfaceFlux {
         u_v: 0.5 * (l.u + r.u) + half_c * (r.tau - l.tau),
