@@ -426,10 +426,10 @@ impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
         }
         let mut f = (self.solver)(&sa.side, &sb.side);
         let clip = f.p < 0.0;
-        if clip {
-            f.p = 0.0;
-            f.pu = 0.0;
-        }
+        // Clipped: p* = 0 and (pu)* = 0 (written as selects on the comparison, not on `clip`,
+        // which the compiler would turn into a mask by way of an integer register).
+        f.pu = if f.p < 0.0 { 0.0 } else { f.pu };
+        f.p = fmax(f.p, 0.0);
         let sig = fmax(sa.side.c, sb.side.c) - fmin(sb.side.u - sa.side.u, 0.0);
         let h = 0.5 * (sa.h + sb.h);
         let k = if self.paper { 2.0 * e.dw } else { (self.bfac[a] + self.bfac[b]) * e.dw };
