@@ -499,7 +499,7 @@ impl LoadCtx<'_> {
                 (2.0 * xw - x, ug, eps + 0.5 * ug * ug)
             }
         };
-        *o = SlotState { side: SideState { rho, tau, u, p, c, e_total, gamma }, x, v, area, h: self.eta * v, slot };
+        *o = SlotState { side: SideState::new(rho, u, p, c, e_total, gamma), x, v, area, h: self.eta * v, slot };
         floored
     }
 }
@@ -602,8 +602,8 @@ impl Work {
             }
             let (mut hmax, mut lmin) = (0.0f64, f64::INFINITY);
             for (o, g) in lsuf.iter_mut().zip(geo.iter()).rev() {
-                hmax = hmax.max(g.h);
-                lmin = lmin.min(g.x - HALF_SUPPORT * g.h);
+                hmax = fmax(g.h, hmax);
+                lmin = fmin(g.x - HALF_SUPPORT * g.h, lmin);
                 *o = lmin;
             }
             (floors, (hmax, lmin))

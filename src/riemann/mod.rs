@@ -48,6 +48,10 @@ pub struct SideState {
     pub e_total: f64,
     /// Ideal-gas exponent for the exact solver (NaN if the EOS is not a γ-law gas).
     pub gamma: f64,
+    /// ¼(Γ + 1), the slope of [`SideState::wave_impedance`] per unit ρ and compression
+    /// (Γ = γ for an ideal gas, else ρc²/p, 1.4 where p = 0): a property of the particle,
+    /// computed once by [`SideState::new`] instead of in every pair.
+    pub shock: f64,
 }
 
 impl SideState {
@@ -68,14 +72,7 @@ impl SideState {
     /// no dissipation and the particles run through each other (the Noh problem).
     #[inline]
     pub fn wave_impedance(&self, compression: f64) -> f64 {
-        let big_gamma = if self.gamma.is_finite() {
-            self.gamma
-        } else if self.p > 0.0 {
-            self.rho * self.c * self.c / self.p
-        } else {
-            1.4
-        };
-        self.rho * (self.c + 0.25 * (big_gamma + 1.0) * compression)
+        self.rho * (self.c + self.shock * compression)
     }
 
     /// Build an ideal-gas side state from (ρ, u, p, γ), with E = p/((γ-1)ρ) + u²/2.
@@ -84,9 +81,18 @@ impl SideState {
         SideState::new(rho, u, p, c, p / ((gamma - 1.0) * rho) + 0.5 * u * u, gamma)
     }
 
-    /// A side state from ρ, u, p, c, E and γ (NaN if the EOS is not a γ-law gas), with τ = 1/ρ.
+    /// A side state from ρ, u, p, c, E and γ (NaN if the EOS is not a γ-law gas), with τ = 1/ρ
+    /// and the shock slope ¼(Γ + 1).
+    #[inline(always)]
     pub fn new(rho: f64, u: f64, p: f64, c: f64, e_total: f64, gamma: f64) -> Self {
-        SideState { rho, tau: 1.0 / rho, u, p, c, e_total, gamma }
+        let big_gamma = if gamma.is_finite() {
+            gamma
+        } else if p > 0.0 {
+            rho * c * c / p
+        } else {
+            1.4
+        };
+        SideState { rho, tau: 1.0 / rho, u, p, c, e_total, gamma, shock: 0.25 * (big_gamma + 1.0) }
     }
 }
 
