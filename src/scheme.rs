@@ -53,8 +53,8 @@
 //!    own neighbours); stored in a fixed-stride table (`stride` entries per slot, grown when a
 //!    slot needs more). The sums of B are scattered to both partners in pair order.
 //! 3. [`Work::rates`]: per pair, the Riemann flux, once per pair, scattered to both partners
-//!    in pair order; then each slot's time-step limits (the pairs' CFL steps are kept as a
-//!    ratio h/sig, compared by cross products, and divided once per slot).
+//!    in pair order; then each slot's time-step limits (a pair's CFL step h/sig is one
+//!    division per pair, its minimum per slot one `minsd`: no data-dependent branch).
 //!
 //! The pair order is (a, b) lexicographic, so every slot receives its contributions in the
 //! same order whatever the blocks are: first from its left partners j (ascending), then from
@@ -161,10 +161,9 @@ pub(crate) struct PairFlux {
     pub k: f64,
     /// Interface flux (already clipped).
     pub f: InterfaceFlux,
-    /// Mean smoothing length h_ij of the pair.
-    pub h: f64,
-    /// Signal speed max(c_i, c_j) − min(0, u_i − u_j) of the pair (CFL step h_ij / sig).
-    pub sig: f64,
+    /// CFL step of the pair (before the CFL number): h_ij / sig with h_ij = ½(h_i + h_j) and
+    /// the signal speed sig = max(c_i, c_j) − min(0, u_i − u_j) ≥ 0 (+∞ if sig = 0).
+    pub dt: f64,
     /// Interface area A(|x_a + x_b|/2) of the pair (radial geometry; 1 in planar).
     pub area: f64,
 }
@@ -193,16 +192,13 @@ pub(crate) struct SlotRates {
     pub bnd_gradp: f64,
     /// See `bnd_gradp`.
     pub bnd_divpu: f64,
-    /// Smallest CFL step of the slot's pairs, as the ratio cfl_h / cfl_sig (kept as a ratio
-    /// so that a pair costs two products instead of a division; 1/0 = no limit).
-    cfl_h: f64,
-    /// See `cfl_h`.
-    cfl_sig: f64,
+    /// Smallest CFL step h_ij / sig of the slot's pairs (+∞: none).
+    cfl_dt: f64,
 }
 
 impl SlotRates {
     const ZERO: SlotRates =
-        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, cfl_h: 1.0, cfl_sig: 0.0 };
+        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, cfl_dt: f64::INFINITY };
 
     /// Contribution of pair (j, i) to its right partner i (`other` = the state of j). In
     /// radial geometry (`RADIAL`) the volume and energy fluxes are weighted by the pair's
@@ -241,14 +237,12 @@ impl SlotRates {
         self.cfl_pair(pf);
     }
 
-    /// Keep the pair's CFL step h/sig if it is the smallest so far (h/sig < cfl_h/cfl_sig
-    /// with positive denominators; a pair with sig ≤ 0 or NaN sets no limit).
+    /// Keep the pair's CFL step if it is the smallest so far (a NaN step sets no limit). One
+    /// `minsd`: the pair that sets the step is data, and the branch of a compare-and-keep
+    /// was mispredicted about once per particle-step (cachegrind's branch simulation).
     #[inline(always)]
     fn cfl_pair(&mut self, pf: &PairFlux) {
-        if pf.h * self.cfl_sig < self.cfl_h * pf.sig {
-            self.cfl_h = pf.h;
-            self.cfl_sig = pf.sig;
-        }
+        self.cfl_dt = fmin(pf.dt, self.cfl_dt);
     }
 
     /// Radial geometry, once all pairs are in: divide the area-weighted sums by the slot's
@@ -431,7 +425,8 @@ impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
         f.pu = if f.p < 0.0 { 0.0 } else { f.pu };
         f.p = fmax(f.p, 0.0);
         let sig = fmax(sa.side.c, sb.side.c) - fmin(sb.side.u - sa.side.u, 0.0);
-        let h = 0.5 * (sa.h + sb.h);
+        // One division per pair, off the flux's dependency chain (see `SlotRates::cfl_pair`).
+        let dt = 0.5 * (sa.h + sb.h) / sig;
         let k = if self.paper { 2.0 * e.dw } else { (self.bfac[a] + self.bfac[b]) * e.dw };
         // Radial geometry: the pair's interface area A(|x_a + x_b|/2) (even in r, so a
         // ghost across the centre pairs with the even extension); a pair with a ghost of
@@ -444,7 +439,7 @@ impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
         } else {
             self.geometry.area(0.5 * (sa.x + sb.x))
         };
-        Some((PairFlux { k, f, h, sig, area }, clip))
+        Some((PairFlux { k, f, dt, area }, clip))
     }
 }
 
@@ -947,10 +942,10 @@ impl Work {
 /// The time-step limit of active slot `i`: CFL of its pairs, acoustic CFL on its own h (an
 /// isolated particle), volume change and dissipation positivity, in this order (the first
 /// wins a tie). The candidates are compared as ratios num/den (den > 0) by cross products
-/// and only the smallest is divided out.
+/// and only the smallest is divided out (the pairs' CFL step is already a quotient).
 #[inline(always)]
 fn slot_limit(cfg: &SchemeConfig, si: &SlotState, r: &SlotRates, i: usize) -> Limit {
-    let (mut num, mut den, mut limit) = (cfg.cfl * r.cfl_h, r.cfl_sig, "cfl");
+    let (mut num, mut den, mut limit) = (cfg.cfl * r.cfl_dt, 1.0, "cfl");
     let mut take = |n: f64, d: f64, name: &'static str| {
         if d > 0.0 && n * den < num * d {
             (num, den, limit) = (n, d, name);
