@@ -663,14 +663,24 @@ impl Work {
             let stride = self.stride;
             self.nb.resize(n * stride, Neighbour::default());
             let (st, lsuf, cpre, csuf) = (&self.geo, &self.l_suffix_min, &self.carry_pre, &self.carry_suf);
+            let block_bounds = &self.bounds;
             // One block: owners start..start + count.len(); `bsum` holds the block's B sums.
             // No slot from b on reaches left of `l_from(b)` (exact inside the block, a lower
             // bound past it); no slot before the block has h above `cpre`. These bound the
             // scans only: the pairs themselves are decided by `interacts`.
             let pass = |blk: usize, start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
                 let end = start + count.len();
+                let carry_suf = csuf;
                 let (cpre, csuf) = (cpre[blk], csuf[blk]);
-                let l_from = |b: usize| if b < end { fmin(lsuf[b], csuf) } else { csuf };
+                // Past the block, the suffix minimum of b's own block and that block's carry
+                // (a scan from near the edge stops there too, instead of running to the end).
+                let l_from = |b: usize| {
+                    if b < end {
+                        fmin(lsuf[b], csuf)
+                    } else {
+                        fmin(lsuf[b], carry_suf[block_bounds.partition_point(|&e| e <= b) - 1])
+                    }
+                };
                 bsum.fill(0.0);
                 if corrected && start > 0 {
                     // Seeds: pairs (j, b) with j < start <= b, ascending j for every b.
