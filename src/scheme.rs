@@ -675,11 +675,7 @@ impl Work {
                 // Past the block, the suffix minimum of b's own block and that block's carry
                 // (a scan from near the edge stops there too, instead of running to the end).
                 let l_from = |b: usize| {
-                    if b < end {
-                        fmin(lsuf[b], csuf)
-                    } else {
-                        fmin(lsuf[b], carry_suf[block_bounds.partition_point(|&e| e <= b) - 1])
-                    }
+                    if b < end { fmin(lsuf[b], csuf) } else { fmin(lsuf[b], carry_suf[block_bounds.partition_point(|&e| e <= b) - 1]) }
                 };
                 bsum.fill(0.0);
                 if corrected && start > 0 {

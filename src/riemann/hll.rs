@@ -24,8 +24,7 @@ pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     let compression = fmax(l.u - r.u, 0.0);
     let cl = l.wave_impedance(compression);
     let cr = r.wave_impedance(compression);
-    let sl = l.rho.sqrt();
-    let sr = r.rho.sqrt();
+    let (sl, sr) = (l.sqrt_rho, r.sqrt_rho);
     let clr = (sl * cl + sr * cr) / (sl + sr);
     let bl = fmax(cl, clr);
     let br = fmax(cr, clr);

@@ -52,6 +52,8 @@ pub struct SideState {
     /// (Γ = γ for an ideal gas, else ρc²/p, 1.4 where p = 0): a property of the particle,
     /// computed once by [`SideState::new`] instead of in every pair.
     pub shock: f64,
+    /// √ρ, the weight of the Roe average of [`hll`] (per particle, not per pair).
+    pub sqrt_rho: f64,
 }
 
 impl SideState {
@@ -81,8 +83,8 @@ impl SideState {
         SideState::new(rho, u, p, c, p / ((gamma - 1.0) * rho) + 0.5 * u * u, gamma)
     }
 
-    /// A side state from ρ, u, p, c, E and γ (NaN if the EOS is not a γ-law gas), with τ = 1/ρ
-    /// and the shock slope ¼(Γ + 1).
+    /// A side state from ρ, u, p, c, E and γ (NaN if the EOS is not a γ-law gas), with τ = 1/ρ,
+    /// the shock slope ¼(Γ + 1) and √ρ.
     #[inline(always)]
     pub fn new(rho: f64, u: f64, p: f64, c: f64, e_total: f64, gamma: f64) -> Self {
         let big_gamma = if gamma.is_finite() {
@@ -92,7 +94,7 @@ impl SideState {
         } else {
             1.4
         };
-        SideState { rho, tau: 1.0 / rho, u, p, c, e_total, gamma, shock: 0.25 * (big_gamma + 1.0) }
+        SideState { rho, tau: 1.0 / rho, u, p, c, e_total, gamma, shock: 0.25 * (big_gamma + 1.0), sqrt_rho: rho.sqrt() }
     }
 }
 
