@@ -65,11 +65,11 @@
 //! sequential loop, bitwise, for any number of threads; the minimum of Δt (earliest slot wins
 //! ties) and the integer counts are exact. Nothing is allocated once the tables have grown.
 //!
-//! Memory per slot: 96 B of state (the solvers' side state with 1/ρ, and the centroid area of
-//! radial geometry), 32 B of search copy, 8 B of reach bound, 16 B of neighbour count and B,
-//! 72 B of rates, and 16 B per
-//! neighbour table entry (`stride` per slot: 4 for uniform 1D spacing with η = 1.3 and the M4
-//! kernel); plus the particles' own 50 B (x, u, m, ρ, E, material, role).
+//! Memory per slot: 112 B of state (the solvers' side state with 1/ρ, the shock slope and √ρ,
+//! and the centroid area of radial geometry), 32 B of search copy, 8 B of reach bound, 12 B
+//! of neighbour count and B, 56 B of rates, and 16 B per neighbour table entry (`stride` per
+//! slot: 4 for uniform 1D spacing with η = 1.3 and the M4 kernel); plus the particles' own
+//! 50 B (x, u, m, ρ, E, material, role).
 
 use crate::boundary::{Boundaries, End};
 use crate::config::{Mode, SchemeConfig};
