@@ -200,12 +200,14 @@ impl SlotRates {
     const ZERO: SlotRates =
         SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, cfl_dt: f64::INFINITY };
 
-    /// Contribution of pair (j, i) to its right partner i (`other` = the state of j). In
+    /// Contribution of pair (j, i) to its right partner i (`other` = the state of j); `BND`:
+    /// whether `other` may be a ghost or frozen (then the part is also booked as a boundary
+    /// flux; `false` when the caller knows that both partners are active). In
     /// radial geometry (`RADIAL`) the volume and energy fluxes are weighted by the pair's
     /// area (divided by the slot's own area in [`SlotRates::finish_radial`]); the pressure
     /// gradient is the one along r.
     #[inline(always)]
-    fn add_as_right<const RADIAL: bool>(&mut self, other: &SlotState, pf: &PairFlux) {
+    fn add_as_right<const RADIAL: bool, const BND: bool>(&mut self, other: &SlotState, pf: &PairFlux) {
         let vk = other.v * pf.k;
         let vka = if RADIAL { vk * pf.area } else { vk };
         self.divu += vka * pf.f.u_v;
@@ -213,7 +215,7 @@ impl SlotRates {
         self.divpu += vka * pf.f.pu;
         let ka = if RADIAL { pf.k.abs() * pf.area } else { pf.k.abs() };
         self.diss += other.v * (ka * pf.f.dissipation);
-        if !other.slot.is_active() {
+        if BND && !other.slot.is_active() {
             self.bnd_gradp += vk * pf.f.p;
             self.bnd_divpu += vka * pf.f.pu;
         }
@@ -222,7 +224,7 @@ impl SlotRates {
 
     /// Contribution of pair (i, b) to its left partner i (`other` = the state of b).
     #[inline(always)]
-    fn add_as_left<const RADIAL: bool>(&mut self, other: &SlotState, pf: &PairFlux) {
+    fn add_as_left<const RADIAL: bool, const BND: bool>(&mut self, other: &SlotState, pf: &PairFlux) {
         let vk = other.v * pf.k;
         let vka = if RADIAL { vk * pf.area } else { vk };
         self.divu -= vka * pf.f.u_v;
@@ -230,7 +232,7 @@ impl SlotRates {
         self.divpu -= vka * pf.f.pu;
         let ka = if RADIAL { pf.k.abs() * pf.area } else { pf.k.abs() };
         self.diss += other.v * (ka * pf.f.dissipation);
-        if !other.slot.is_active() {
+        if BND && !other.slot.is_active() {
             self.bnd_gradp -= vk * pf.f.p;
             self.bnd_divpu -= vka * pf.f.pu;
         }
@@ -820,7 +822,7 @@ impl Work {
             for ep in edge.iter().filter(|ep| (start..end).contains(&(ep.b as usize))) {
                 let b = ep.b as usize;
                 if st[b].slot.is_active() {
-                    out[b - start].add_as_right::<RADIAL>(&st[ep.a as usize], &ep.pf);
+                    out[b - start].add_as_right::<RADIAL, true>(&st[ep.a as usize], &ep.pf);
                 }
             }
             let mut cursor = edge.partition_point(|ep| (ep.a as usize) < start);
@@ -836,15 +838,18 @@ impl Work {
                     if b < end {
                         let Some((pf, clip)) = solve(a, e) else { continue };
                         clipped += clip as u64;
-                        if act_a {
-                            out[a - start].add_as_left::<RADIAL>(sb, &pf);
-                        }
-                        if sb.slot.is_active() {
-                            out[b - start].add_as_right::<RADIAL>(sa, &pf);
+                        let act_b = sb.slot.is_active();
+                        if act_a && act_b {
+                            out[a - start].add_as_left::<RADIAL, false>(sb, &pf);
+                            out[b - start].add_as_right::<RADIAL, false>(sa, &pf);
+                        } else if act_a {
+                            out[a - start].add_as_left::<RADIAL, true>(sb, &pf);
+                        } else if act_b {
+                            out[b - start].add_as_right::<RADIAL, true>(sa, &pf);
                         }
                     } else if cursor < edge.len() && edge[cursor].a as usize == a && edge[cursor].b == e.b {
                         if act_a {
-                            out[a - start].add_as_left::<RADIAL>(sb, &edge[cursor].pf);
+                            out[a - start].add_as_left::<RADIAL, true>(sb, &edge[cursor].pf);
                         }
                         cursor += 1;
                     }
