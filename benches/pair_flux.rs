@@ -13,16 +13,18 @@
 //!   of a mid-run Sod state (N = 3200: 1403 particles, advanced to t = 0.125 (half its t_end) with the exact
 //!   solver, then continued with each solver from the same state) on one thread: load and
 //!   EOS, neighbour search and W', B, the Riemann flux, the scatter to both partners, the
-//!   time-step limits and the update. Per pair = time per step / interacting pairs.
+//!   time-step limits and the update. Timed over one `advance_to` of 20 steps (the steady
+//!   state of a run; a single `step` per iteration also timed the entry into the thread pool
+//!   and the first touch of a fresh clone). Per pair = time per step / interacting pairs.
 
-use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use sphblast::config::SchemeConfig;
 use sphblast::riemann::{RiemannSolverKind, SideState};
 use sphblast::scenes::{SceneKind, SceneParams, build};
 use sphblast::simulation::{Setup, Simulation};
 use std::hint::black_box;
 use std::sync::Arc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 fn synthetic_states() -> Vec<(SideState, SideState)> {
     let g = 1.4;
@@ -83,7 +85,10 @@ fn run_group(c: &mut Criterion, name: &str, s: &[(SideState, SideState)]) {
     g.finish();
 }
 
-/// One step of the scheme from the same mid-run Sod state per solver (one thread).
+/// Steps per timed advance of `pair_interaction`.
+const STEPS: usize = 20;
+
+/// Steps of the scheme from the same mid-run Sod state per solver (one thread).
 fn run_interaction(c: &mut Criterion) {
     let params = SceneParams { particles: 3200, ..Default::default() };
     let scene = build(SceneKind::Sod, &params).expect("scene");
@@ -113,8 +118,29 @@ fn run_interaction(c: &mut Criterion) {
         s.set_thread_pool(Some(one.clone()));
         // One step first, so that the scratch tables have grown (a step allocates nothing after).
         s.step(f64::INFINITY).expect("step");
+        // The time of STEPS steps of size cap, and how many steps one advance there takes
+        // (the same every time: the scheme is deterministic).
+        let mut probe = s.clone();
+        for _ in 0..STEPS {
+            probe.step(f64::INFINITY).expect("step");
+        }
+        let t_target = probe.time();
+        let mut probe = s.clone();
+        probe.advance_to(t_target).expect("advance");
+        let steps = (probe.stats().steps - s.stats().steps) as u32;
+        // Steady-state steps inside one advance (one entry into the thread pool per advance,
+        // as the CLI and the FMU step), per step; the clone is not timed.
         g.bench_function(solver.name(), |b| {
-            b.iter_batched(|| s.clone(), |mut t| black_box(t.step(f64::INFINITY).expect("step").dt), BatchSize::SmallInput)
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    let mut t = s.clone();
+                    let t0 = Instant::now();
+                    black_box(t.advance_to(t_target).expect("advance"));
+                    total += t0.elapsed();
+                }
+                total / steps
+            })
         });
     }
     g.finish();

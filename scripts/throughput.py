@@ -61,10 +61,11 @@ def main():
     if a.repeats < 1:
         sys.exit(f"error: --repeats {a.repeats}: must be >= 1")
     rows = []
-    # sod's own t_end (0.25) at N = 3200 (about 1400 particles); at higher N shorter end times
-    # keep the runs short while the particle count grows (about 2700, 4200 and, averaged over
-    # the run, 5400: the scene models only the gas the waves have reached).
-    cases = [(3200, None), (25600, 0.0625), (204800, 0.0125), (819200, 0.004)]
+    # sod's own t_end (0.25) at N = 3200 (about 1400 particles: the scene models only the gas
+    # the waves have reached) and N = 8000 (about 3300 particles); at higher N shorter end
+    # times keep the runs short while the particle count grows (about 2700, 4200 and, averaged
+    # over the run, 5400).
+    cases = [(3200, None), (8000, None), (25600, 0.0625), (204800, 0.0125), (819200, 0.004)]
     for solver in ["llf", "hll", "exact"]:
         for n, t_end in cases:
             best = {}
