@@ -422,8 +422,10 @@ impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
         }
         let mut f = (self.solver)(&sa.side, &sb.side);
         let clip = f.p < 0.0;
-        // Clipped: p* = 0 and (pu)* = 0 (written as selects on the comparison, not on `clip`,
-        // which the compiler would turn into a mask by way of an integer register).
+        // Clipped: p* = 0 and (pu)* = 0, as selects (with `if clip`, or with the same
+        // comparison for p*, the compiler builds a vector mask through an integer register
+        // on every pair). fmax(p, 0) turns a NaN p* into 0, but then u*_V or (pu)* is NaN too
+        // (tests/riemann_properties.rs), so the update still stops on the state.
         f.pu = if f.p < 0.0 { 0.0 } else { f.pu };
         f.p = fmax(f.p, 0.0);
         let sig = fmax(sa.side.c, sb.side.c) - fmin(sb.side.u - sa.side.u, 0.0);
@@ -672,12 +674,12 @@ impl Work {
             // scans only: the pairs themselves are decided by `interacts`.
             let pass = |blk: usize, start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
                 let end = start + count.len();
-                let carry_suf = csuf;
+                let carries = csuf;
                 let (cpre, csuf) = (cpre[blk], csuf[blk]);
                 // Past the block, the suffix minimum of b's own block and that block's carry
                 // (a scan from near the edge stops there too, instead of running to the end).
                 let l_from = |b: usize| {
-                    if b < end { fmin(lsuf[b], csuf) } else { fmin(lsuf[b], carry_suf[block_bounds.partition_point(|&e| e <= b) - 1]) }
+                    if b < end { fmin(lsuf[b], csuf) } else { fmin(lsuf[b], carries[block_bounds.partition_point(|&e| e <= b) - 1]) }
                 };
                 bsum.fill(0.0);
                 if corrected && start > 0 {

@@ -172,3 +172,35 @@ fn exact_flux_cold_and_degenerate_states() {
     let f = k.flux(&SideState::ideal(1e-6, 0.0, 1e-10, 1.4), &SideState::ideal(1e6, 0.0, 1e10, 1.4));
     assert!(f.p > 0.0 && f.p.is_finite() && f.u_v < 0.0, "{f:?}");
 }
+
+/// Whenever a NaN in a side's ρ, u, p, c or E makes p* NaN, u*_V or (pu)* is NaN too: the
+/// pair loop clips p* with `fmax(p*, 0)`, which turns a NaN p* into 0, and relies on the
+/// other two components to carry the NaN to the update's finiteness check (src/scheme.rs,
+/// `PairSolver::solve`).
+#[test]
+fn a_nan_pressure_flux_never_travels_alone() {
+    let good = SideState::ideal(1.0, 0.1, 1.0, 1.4);
+    let other = SideState::ideal(0.5, -0.2, 0.4, 1.4);
+    let nan = f64::NAN;
+    let bad = [
+        ("rho", SideState::new(nan, good.u, good.p, good.c, good.e_total, good.gamma)),
+        ("u", SideState::new(good.rho, nan, good.p, good.c, good.e_total, good.gamma)),
+        ("p", SideState::new(good.rho, good.u, nan, good.c, good.e_total, good.gamma)),
+        ("c", SideState::new(good.rho, good.u, good.p, nan, good.e_total, good.gamma)),
+        ("E", SideState::new(good.rho, good.u, good.p, good.c, nan, good.gamma)),
+    ];
+    let mut nan_p = 0;
+    for solver in RiemannSolverKind::ALL {
+        for (name, b) in &bad {
+            for (l, r) in [(b, &other), (&other, b)] {
+                let f = solver.flux(l, r);
+                if f.p.is_nan() {
+                    nan_p += 1;
+                    assert!(f.u_v.is_nan() || f.pu.is_nan(), "{solver:?}, NaN {name}: u*_V = {}, (pu)* = {}", f.u_v, f.pu);
+                }
+            }
+        }
+    }
+    // The cases do produce NaN pressure fluxes (10 of the 30; the test is not vacuous).
+    assert!(nan_p >= 10, "{nan_p} NaN p* in all");
+}
