@@ -8,5 +8,7 @@ cd "$root"
 scripts/fmu_env.sh >/dev/null
 export PATH="$root/.venv/bin:$PATH"
 cargo test
+# The hand-over timing build (docs/benchmarks/throughput.md) still compiles and passes the team's tests.
+cargo test --features team-stats --lib team::
 cargo fmu
 python -m pytest -q python_tests

@@ -622,6 +622,7 @@ impl Work {
             let ext = Blocks::new(&mut self.block_ext, 1);
             self.cost.resize(blocks, 0.0);
             let cost = Blocks::new(&mut self.cost, 1);
+            crate::team::stats::pass(0);
             team.run_reduce(
                 blocks,
                 0,
@@ -744,6 +745,7 @@ impl Work {
                 let nb = Blocks::split(&mut self.nb, bounds, stride);
                 let b = Blocks::split(&mut self.b, bounds, 1);
                 let cost = Blocks::new(&mut self.cost, 1);
+                crate::team::stats::pass(1);
                 team.run_reduce(
                     blocks,
                     0,
@@ -881,6 +883,7 @@ impl Work {
             let rates = Blocks::split(&mut self.rates, bounds, 1);
             let runs = Blocks::new(&mut self.bnd_runs, 1);
             let cost = Blocks::new(&mut self.cost, 1);
+            crate::team::stats::pass(2);
             let r = team.run_reduce(
                 blocks,
                 (Limit::NONE, 0),

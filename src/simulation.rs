@@ -917,6 +917,7 @@ fn update(
         pass(0, rho, u, energy, x)
     } else {
         let (rho, u, e, x) = (Blocks::new(rho, bs), Blocks::new(u, bs), Blocks::new(energy, bs), Blocks::new(x, bs));
+        crate::team::stats::pass(3);
         team.run_reduce(
             n.div_ceil(bs),
             Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true },

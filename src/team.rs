@@ -126,11 +126,17 @@ impl Team<'_> {
         s.blocks.store(blocks, Ordering::Relaxed);
         s.done.store(0, Ordering::Relaxed);
         s.generation.fetch_add(1, Ordering::Release);
+        #[cfg(feature = "team-stats")]
+        let t0 = std::time::Instant::now();
         let mine = catch_unwind(AssertUnwindSafe(|| job(0)));
+        #[cfg(feature = "team-stats")]
+        let t1 = std::time::Instant::now();
         let mut spin = Spin(0);
         while s.done.load(Ordering::Acquire) < s.threads - 1 {
             spin.wait();
         }
+        #[cfg(feature = "team-stats")]
+        stats::lead(t1 - t0, t1.elapsed());
         // SAFETY: every worker has finished with the job (Acquire above).
         unsafe {
             *s.job.get() = None;
@@ -182,10 +188,15 @@ fn work(s: &Shared, index: usize) {
         // SAFETY: published by the leader before the generation bump (Acquire above); it
         // stays valid until we report `done`.
         let job = unsafe { *s.job.get() };
-        if index < s.blocks.load(Ordering::Relaxed)
-            && let Some(job) = job
-            && let Err(p) = catch_unwind(AssertUnwindSafe(|| job(index)))
-        {
+        #[cfg(feature = "team-stats")]
+        let t0 = std::time::Instant::now();
+        let result = match job {
+            Some(job) if index < s.blocks.load(Ordering::Relaxed) => catch_unwind(AssertUnwindSafe(|| job(index))),
+            _ => Ok(()),
+        };
+        #[cfg(feature = "team-stats")]
+        stats::worker(t0.elapsed());
+        if let Err(p) = result {
             let mut g = s.panic.lock().unwrap_or_else(|e| e.into_inner());
             if g.is_none() {
                 *g = Some(p);
@@ -249,10 +260,83 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
         Some(p) => p.broadcast(region),
         None => rayon::broadcast(region),
     };
+    #[cfg(feature = "team-stats")]
+    stats::report();
     out.into_inner().unwrap_or_else(|e| e.into_inner()).expect("the leader of the team returned")
 }
 
 /// Unit tests may run a team larger than the machine (many small blocks on a 2-core machine).
+/// Hand-over timings of the team (feature `team-stats`; without it `pass` does nothing).
+///
+/// Per pass of the step (load, neighbours, fluxes, update; the caller names it with
+/// [`stats::pass`] before its `Team::run`): the leader's time in its own block, its wait for
+/// the other blocks, the other threads' time in their blocks, and the waits of the leader
+/// longer than 20 µs (a stalled thread). [`stats::report`] prints the averages per hand-over
+/// to stderr at the end of a parallel region when TEAMSTATS is set, and starts again.
+#[cfg(feature = "team-stats")]
+pub(crate) mod stats {
+    use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
+    use std::time::Duration;
+
+    const NAMES: [&str; 4] = ["load", "neighbours", "fluxes", "update"];
+    #[allow(clippy::declare_interior_mutable_const)] // only to initialise the arrays below
+    const ZERO: AtomicU64 = AtomicU64::new(0);
+    static CURRENT: AtomicUsize = AtomicUsize::new(0);
+    static RUNS: [AtomicU64; 4] = [ZERO; 4];
+    static LEAD_WORK: [AtomicU64; 4] = [ZERO; 4];
+    static LEAD_WAIT: [AtomicU64; 4] = [ZERO; 4];
+    static WORKER_WORK: [AtomicU64; 4] = [ZERO; 4];
+    static LONG_WAITS: [AtomicU64; 4] = [ZERO; 4];
+    static LONG_WAIT: [AtomicU64; 4] = [ZERO; 4];
+
+    /// The pass the next `Team::run` belongs to (0 load, 1 neighbours, 2 fluxes, 3 update).
+    pub(crate) fn pass(k: usize) {
+        CURRENT.store(k.min(3), Relaxed);
+    }
+
+    pub(super) fn lead(work: Duration, wait: Duration) {
+        let k = CURRENT.load(Relaxed);
+        RUNS[k].fetch_add(1, Relaxed);
+        LEAD_WORK[k].fetch_add(work.as_nanos() as u64, Relaxed);
+        LEAD_WAIT[k].fetch_add(wait.as_nanos() as u64, Relaxed);
+        if wait > Duration::from_micros(20) {
+            LONG_WAITS[k].fetch_add(1, Relaxed);
+            LONG_WAIT[k].fetch_add(wait.as_nanos() as u64, Relaxed);
+        }
+    }
+
+    pub(super) fn worker(work: Duration) {
+        WORKER_WORK[CURRENT.load(Relaxed)].fetch_add(work.as_nanos() as u64, Relaxed);
+    }
+
+    pub(super) fn report() {
+        let take = |a: &AtomicU64| a.swap(0, Relaxed) as f64;
+        let print = std::env::var_os("TEAMSTATS").is_some();
+        for (k, name) in NAMES.iter().enumerate() {
+            let runs = take(&RUNS[k]);
+            let (lw, lwait, ww, long_n, long_t) =
+                (take(&LEAD_WORK[k]), take(&LEAD_WAIT[k]), take(&WORKER_WORK[k]), take(&LONG_WAITS[k]), take(&LONG_WAIT[k]));
+            if print && runs > 0.0 {
+                let us = |ns: f64| ns / runs / 1e3;
+                eprintln!(
+                    "team {name}: {runs} hand-overs; per hand-over leader block {:.2} µs, leader wait {:.2} µs, other blocks {:.2} µs; {long_n} waits > 20 µs, {:.2} µs per hand-over",
+                    us(lw),
+                    us(lwait),
+                    us(ww),
+                    us(long_t)
+                );
+            }
+        }
+    }
+}
+
+#[cfg(not(feature = "team-stats"))]
+pub(crate) mod stats {
+    /// Names the pass of the next `Team::run` (a no-op without the feature `team-stats`).
+    #[inline(always)]
+    pub(crate) fn pass(_k: usize) {}
+}
+
 #[cfg(test)]
 pub(crate) static OVERSUBSCRIBE: AtomicBool = AtomicBool::new(false);
 
