@@ -612,7 +612,7 @@ impl Work {
         let bounds = &self.bounds;
         self.block_ext.resize(blocks, (0.0, 0.0));
         let floors = if blocks <= 1 {
-            let (f, ext) = fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min);
+            let (f, ext) = crate::team::stats::solo(0, || fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min));
             self.block_ext[0] = ext;
             f
         } else {
@@ -738,7 +738,7 @@ impl Work {
                 need
             };
             let need = if blocks <= 1 {
-                pass(0, 0, &mut self.count, &mut self.nb, &mut self.b)
+                crate::team::stats::solo(1, || pass(0, 0, &mut self.count, &mut self.nb, &mut self.b))
             } else {
                 let bounds = &self.bounds;
                 let count = Blocks::split(&mut self.count, bounds, 1);
@@ -877,7 +877,7 @@ impl Work {
         };
         self.bnd_runs.resize_with(blocks, Vec::new);
         let (lim, c) = if blocks <= 1 {
-            pass(0, &mut self.rates, &mut self.bnd_runs[0])
+            crate::team::stats::solo(2, || pass(0, &mut self.rates, &mut self.bnd_runs[0]))
         } else {
             let bounds = &self.bounds;
             let rates = Blocks::split(&mut self.rates, bounds, 1);

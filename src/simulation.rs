@@ -914,7 +914,7 @@ fn update(
     };
     let bs = team.block_len(n);
     let mut out = if bs >= n {
-        pass(0, rho, u, energy, x)
+        crate::team::stats::solo(3, || pass(0, rho, u, energy, x))
     } else {
         let (rho, u, e, x) = (Blocks::new(rho, bs), Blocks::new(u, bs), Blocks::new(energy, bs), Blocks::new(x, bs));
         crate::team::stats::pass(3);

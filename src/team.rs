@@ -231,7 +231,10 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
         None => rayon::current_thread_index().is_some(),
     };
     if solo || inside || threads <= 1 {
-        return body(&Team::SOLO);
+        let r = body(&Team::SOLO);
+        #[cfg(feature = "team-stats")]
+        stats::report();
+        return r;
     }
     let shared = Shared {
         threads,
@@ -271,8 +274,9 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
 /// Per pass of the step (load, neighbours, fluxes, update; the caller names it with
 /// [`stats::pass`] before its `Team::run`): the leader's time in its own block, its wait for
 /// the other blocks, the other threads' time in their blocks, and the waits of the leader
-/// longer than 20 µs (a stalled thread). [`stats::report`] prints the averages per hand-over
-/// to stderr at the end of a parallel region when TEAMSTATS is set, and starts again.
+/// longer than 20 µs (a stalled thread); a pass run on one thread ([`stats::solo`]) counts as
+/// the leader's block. [`stats::report`] prints the averages per hand-over to stderr at the end
+/// of each `with_team` when TEAMSTATS is set, and starts again.
 #[cfg(feature = "team-stats")]
 pub(crate) mod stats {
     use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
@@ -292,6 +296,16 @@ pub(crate) mod stats {
     /// The pass the next `Team::run` belongs to (0 load, 1 neighbours, 2 fluxes, 3 update).
     pub(crate) fn pass(k: usize) {
         CURRENT.store(k.min(3), Relaxed);
+    }
+
+    /// Pass `k` run on one thread (no team): timed as the leader's block, with no wait, so
+    /// that a one-thread run prints the whole passes to compare with the blocks.
+    pub(crate) fn solo<R>(k: usize, f: impl FnOnce() -> R) -> R {
+        pass(k);
+        let t0 = std::time::Instant::now();
+        let r = f();
+        lead(t0.elapsed(), Duration::ZERO);
+        r
     }
 
     pub(super) fn lead(work: Duration, wait: Duration) {
@@ -335,6 +349,12 @@ pub(crate) mod stats {
     /// Names the pass of the next `Team::run` (a no-op without the feature `team-stats`).
     #[inline(always)]
     pub(crate) fn pass(_k: usize) {}
+
+    /// Runs pass `k` on one thread (timed with the feature `team-stats`).
+    #[inline(always)]
+    pub(crate) fn solo<R>(_k: usize, f: impl FnOnce() -> R) -> R {
+        f()
+    }
 }
 
 #[cfg(test)]
