@@ -8,6 +8,9 @@ speed-up and the peak resident memory per particle (from the growth of the peak 
 particle count).
 
 Usage: cargo build --release --example memory && scripts/throughput.py [path/to/sphblast] [--repeats K] [--out FILE]
+
+The hand-written notes of an existing FILE (from a line starting with "Notes (" on) are kept
+below the new table.
 """
 import argparse
 import datetime
@@ -49,6 +52,20 @@ def peak_rss_kib(memory_bin, n):
     """Peak resident set (KiB) of `examples/memory` with n particles (its own process)."""
     out = subprocess.run([memory_bin, str(n)], check=True, capture_output=True, text=True).stdout.split()
     return int(out[3])
+
+
+def kept_notes(path):
+    """The hand-written notes of an existing report (from a line starting with "Notes (" on),
+    kept when the table is regenerated; they may then need updating."""
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        old = f.read().split("\n")
+    start = next((k for k, line in enumerate(old) if line.startswith("Notes (")), None)
+    if start is None:
+        return []
+    print(f"kept the notes of {path} (from line {start + 1}); check them against the new table", file=sys.stderr)
+    return old[start:]
 
 
 def main():
@@ -106,9 +123,10 @@ def main():
         f"**{per_particle:.0f} bytes per particle** (particle data, per-step scratch tables and the neighbour table).",
         "",
     ]
+    notes = kept_notes(a.out)
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     with open(a.out, "w") as f:
-        f.write("\n".join(lines))
+        f.write("\n".join(lines + notes))
     print("\n".join(lines))
 
 

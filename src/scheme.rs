@@ -79,7 +79,7 @@ use crate::kernel::{KernelKind, SUPPORT};
 use crate::num::{fmax, fmin};
 use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
-use crate::team::{Blocks, Team};
+use crate::team::{Blocks, Pass, Team, stats};
 
 /// What a slot of the work arrays holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -388,6 +388,14 @@ fn slack(x: f64, h: f64) -> f64 {
     1e-13 * (x.abs() + h)
 }
 
+/// A floor of the left reach of the slots from `b` on, exact: no slot c ≥ b has
+/// L_c = x_c − ½·SUPPORT·h_c below it (`lsuf[b]`, the suffix minimum within b's block `k`,
+/// and `carry_suf[k]`, the minimum over the blocks after it).
+#[inline(always)]
+fn reach_floor(lsuf: &[f64], carry_suf: &[f64], b: usize, k: usize) -> f64 {
+    fmin(lsuf[b], carry_suf[k])
+}
+
 /// The lowest slot j < `edge` that may interact with a slot ≥ `edge`, when no slot before
 /// `edge` has a smoothing length above `h_left` and no slot from `edge` on reaches left of
 /// `l_right` (pair (j, c) interacts iff L_c < x_j + ½·SUPPORT·h_j).
@@ -612,7 +620,7 @@ impl Work {
         let bounds = &self.bounds;
         self.block_ext.resize(blocks, (0.0, 0.0));
         let floors = if blocks <= 1 {
-            let (f, ext) = crate::team::stats::solo(0, || fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min));
+            let (f, ext) = stats::solo(Pass::Load, || fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min));
             self.block_ext[0] = ext;
             f
         } else {
@@ -622,7 +630,7 @@ impl Work {
             let ext = Blocks::new(&mut self.block_ext, 1);
             self.cost.resize(blocks, 0.0);
             let cost = Blocks::new(&mut self.cost, 1);
-            crate::team::stats::pass(0);
+            stats::pass(Pass::Load);
             team.run_reduce(
                 blocks,
                 0,
@@ -675,12 +683,12 @@ impl Work {
             // scans only: the pairs themselves are decided by `interacts`.
             let pass = |blk: usize, start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
                 let end = start + count.len();
-                let carries = csuf;
-                let (cpre, csuf) = (cpre[blk], csuf[blk]);
-                // Past the block, the suffix minimum of b's own block and that block's carry
-                // (a scan from near the edge stops there too, instead of running to the end).
+                let (cpre, own) = (cpre[blk], csuf[blk]);
+                // `reach_floor` of b with the carry of the block b is in: this block's (hoisted)
+                // or, past it, the next ones' (a scan from near the edge stops there too,
+                // instead of running to the end).
                 let l_from = |b: usize| {
-                    if b < end { fmin(lsuf[b], csuf) } else { fmin(lsuf[b], carries[block_bounds.partition_point(|&e| e <= b) - 1]) }
+                    if b < end { fmin(lsuf[b], own) } else { reach_floor(lsuf, csuf, b, block_bounds.partition_point(|&e| e <= b) - 1) }
                 };
                 bsum.fill(0.0);
                 if corrected && start > 0 {
@@ -738,14 +746,14 @@ impl Work {
                 need
             };
             let need = if blocks <= 1 {
-                crate::team::stats::solo(1, || pass(0, 0, &mut self.count, &mut self.nb, &mut self.b))
+                stats::solo(Pass::Neighbours, || pass(0, 0, &mut self.count, &mut self.nb, &mut self.b))
             } else {
                 let bounds = &self.bounds;
                 let count = Blocks::split(&mut self.count, bounds, 1);
                 let nb = Blocks::split(&mut self.nb, bounds, stride);
                 let b = Blocks::split(&mut self.b, bounds, 1);
                 let cost = Blocks::new(&mut self.cost, 1);
-                crate::team::stats::pass(1);
+                stats::pass(Pass::Neighbours);
                 team.run_reduce(
                     blocks,
                     0,
@@ -805,7 +813,7 @@ impl Work {
         let mut clipped = 0u64;
         for k in 1..blocks {
             let start = self.bounds[k];
-            let l_right = self.l_suffix_min[start].min(self.carry_suf[k]);
+            let l_right = reach_floor(&self.l_suffix_min, &self.carry_suf, start, k);
             let lo = lowest_partner(&self.geo, start, l_right, self.carry_pre[k]).max(self.bounds[k - 1]);
             for a in lo..start {
                 for e in &nb[a * stride..a * stride + count[a] as usize] {
@@ -877,13 +885,13 @@ impl Work {
         };
         self.bnd_runs.resize_with(blocks, Vec::new);
         let (lim, c) = if blocks <= 1 {
-            crate::team::stats::solo(2, || pass(0, &mut self.rates, &mut self.bnd_runs[0]))
+            stats::solo(Pass::Fluxes, || pass(0, &mut self.rates, &mut self.bnd_runs[0]))
         } else {
             let bounds = &self.bounds;
             let rates = Blocks::split(&mut self.rates, bounds, 1);
             let runs = Blocks::new(&mut self.bnd_runs, 1);
             let cost = Blocks::new(&mut self.cost, 1);
-            crate::team::stats::pass(2);
+            stats::pass(Pass::Fluxes);
             let r = team.run_reduce(
                 blocks,
                 (Limit::NONE, 0),

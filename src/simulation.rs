@@ -914,12 +914,12 @@ fn update(
     };
     let bs = team.block_len(n);
     let mut out = if bs >= n {
-        crate::team::stats::solo(3, || pass(0, rho, u, energy, x))
+        crate::team::stats::solo(crate::team::Pass::Update, || pass(0, rho, u, energy, x))
     } else {
         let (rho, u, e, x) = (Blocks::new(rho, bs), Blocks::new(u, bs), Blocks::new(energy, bs), Blocks::new(x, bs));
-        crate::team::stats::pass(3);
+        crate::team::stats::pass(crate::team::Pass::Update);
         team.run_reduce(
-            n.div_ceil(bs),
+            team.blocks(n),
             Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true },
             // SAFETY: `run_reduce` takes every block index once.
             |k| unsafe { pass(k * bs, rho.get(k), u.get(k), e.get(k), x.get(k)) },

@@ -268,7 +268,15 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
     out.into_inner().unwrap_or_else(|e| e.into_inner()).expect("the leader of the team returned")
 }
 
-/// Unit tests may run a team larger than the machine (many small blocks on a 2-core machine).
+/// The passes of a step, as [`stats`] names them.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Pass {
+    Load,
+    Neighbours,
+    Fluxes,
+    Update,
+}
+
 /// Hand-over timings of the team (feature `team-stats`; without it `pass` does nothing).
 ///
 /// Per pass of the step (load, neighbours, fluxes, update; the caller names it with
@@ -279,6 +287,7 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
 /// of each `with_team` when TEAMSTATS is set, and starts again.
 #[cfg(feature = "team-stats")]
 pub(crate) mod stats {
+    use super::Pass;
     use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
     use std::time::Duration;
 
@@ -293,15 +302,15 @@ pub(crate) mod stats {
     static LONG_WAITS: [AtomicU64; 4] = [ZERO; 4];
     static LONG_WAIT: [AtomicU64; 4] = [ZERO; 4];
 
-    /// The pass the next `Team::run` belongs to (0 load, 1 neighbours, 2 fluxes, 3 update).
-    pub(crate) fn pass(k: usize) {
-        CURRENT.store(k.min(3), Relaxed);
+    /// The pass the next `Team::run` belongs to.
+    pub(crate) fn pass(p: Pass) {
+        CURRENT.store(p as usize, Relaxed);
     }
 
     /// Pass `k` run on one thread (no team): timed as the leader's block, with no wait, so
     /// that a one-thread run prints the whole passes to compare with the blocks.
-    pub(crate) fn solo<R>(k: usize, f: impl FnOnce() -> R) -> R {
-        pass(k);
+    pub(crate) fn solo<R>(p: Pass, f: impl FnOnce() -> R) -> R {
+        pass(p);
         let t0 = std::time::Instant::now();
         let r = f();
         lead(t0.elapsed(), Duration::ZERO);
@@ -346,17 +355,20 @@ pub(crate) mod stats {
 
 #[cfg(not(feature = "team-stats"))]
 pub(crate) mod stats {
+    use super::Pass;
+
     /// Names the pass of the next `Team::run` (a no-op without the feature `team-stats`).
     #[inline(always)]
-    pub(crate) fn pass(_k: usize) {}
+    pub(crate) fn pass(_p: Pass) {}
 
-    /// Runs pass `k` on one thread (timed with the feature `team-stats`).
+    /// Runs pass `p` on one thread (timed with the feature `team-stats`).
     #[inline(always)]
-    pub(crate) fn solo<R>(_k: usize, f: impl FnOnce() -> R) -> R {
+    pub(crate) fn solo<R>(_p: Pass, f: impl FnOnce() -> R) -> R {
         f()
     }
 }
 
+/// Unit tests may run a team larger than the machine (many small blocks on a 2-core machine).
 #[cfg(test)]
 pub(crate) static OVERSUBSCRIBE: AtomicBool = AtomicBool::new(false);
 
