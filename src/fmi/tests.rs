@@ -213,6 +213,16 @@ impl Fmu {
     }
 }
 
+impl Fmu {
+    /// fmi2FreeInstance, keeping the environment (and so the log) for inspection.
+    pub fn free(self) -> Box<Env> {
+        let me = std::mem::ManuallyDrop::new(self);
+        unsafe { fmi2FreeInstance(me.c) };
+        // SAFETY: `me` is never used or dropped again; the Box is moved out exactly once.
+        unsafe { std::ptr::read(&me.env) }
+    }
+}
+
 impl Drop for Fmu {
     fn drop(&mut self) {
         unsafe { fmi2FreeInstance(self.c) };
@@ -743,7 +753,16 @@ fn freeing_joins_the_pool_threads() {
             std::thread::sleep(std::time::Duration::from_millis(5));
         }
         assert_eq!(ours("sphblast-joinme"), 4);
-        drop(f);
+        let env = f.free();
+        // fmi2FreeInstance took the join path: it warns when it could not join the threads.
+        let log = env.log.lock().unwrap();
+        assert!(!log.iter().any(|(_, _, m)| m.contains("not joined")), "{log:?}");
+        // A joined thread has left its code; the kernel drops its task entry a moment later
+        // (the join returns once the thread cleared its id, before it is reaped).
+        let t0 = std::time::Instant::now();
+        while ours("sphblast-joinme") > 0 && t0.elapsed().as_secs() < 5 {
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
         assert_eq!(ours("sphblast-joinme"), 0);
     }
 }
