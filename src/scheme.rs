@@ -309,6 +309,9 @@ pub(crate) struct Work {
     carry_suf: Vec<f64>,
     /// Block k of the step's passes over the slots is `bounds[k]..bounds[k + 1]`.
     bounds: Vec<usize>,
+    /// Block k's real particles, `particle_bounds[k]..particle_bounds[k + 1]`: those of its
+    /// slots (see [`Work::particle_blocks`]).
+    particle_bounds: Vec<usize>,
     /// Share of the slots per block, balanced on the measured cost of the passes (any
     /// split gives the same bits, so the balance may follow the timings).
     share: Vec<f64>,
@@ -953,6 +956,22 @@ impl Work {
             sum += *s;
         }
         self.share.iter_mut().for_each(|s| *s /= sum);
+    }
+
+    /// The real particles of each block of slots, as bounds (0 first, the particle count
+    /// last): the update runs on these blocks, so that each thread updates the particles whose
+    /// slots it loaded and whose rates it summed, and loads them again at the next step (the
+    /// data stays in that core's cache instead of crossing to the other core at a shifted
+    /// edge).
+    pub(crate) fn particle_blocks(&mut self) {
+        let (off, n) = (self.offset, self.n_real);
+        self.particle_bounds.clear();
+        self.particle_bounds.extend(self.bounds.iter().map(|&b| b.saturating_sub(off).min(n)));
+    }
+
+    /// The bounds set by the last [`Work::particle_blocks`].
+    pub(crate) fn particle_bounds(&self) -> &[usize] {
+        &self.particle_bounds
     }
 
     /// The real particles with boundary fluxes (a partner that is a ghost or frozen), as

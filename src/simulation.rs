@@ -717,6 +717,7 @@ impl Simulation {
         };
         // Boundary fluxes into the ledger, in particle order (only particles next to a
         // boundary contribute).
+        self.work.particle_blocks();
         let w = &self.work;
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;
@@ -729,8 +730,10 @@ impl Simulation {
             }
         }
         // Update (row by row of Eq. 11), positions, and the checks, over particle blocks.
+        let blocks = w.particle_bounds();
+        let slot_rates = &w.rates[w.offset..];
         let bad =
-            update(&mut self.particles, live, frozen_from, &w.rates[w.offset..], dt, heat_per_mass, self.config.eta, self.geometry, team);
+            update(&mut self.particles, live, frozen_from, slot_rates, blocks, dt, heat_per_mass, self.config.eta, self.geometry, team);
         if let Some(h) = heat {
             self.ledger.deposited += dt * h.1;
         }
@@ -857,15 +860,17 @@ impl Updated {
 }
 
 /// The update of SY13 Eq. 11, row by row, for the active particles (`rates[i]` are particle
-/// i's rates), then x += Δt u for every particle, over particle blocks (in parallel for large
-/// counts). Each particle's update reads only its own data, so the result does not depend on
-/// the blocks.
+/// i's rates), then x += Δt u for every particle, over the particle blocks
+/// `bounds[k]..bounds[k + 1]` (those of the slot passes; in parallel when there are several).
+/// Each particle's update reads only its own data, so the result does not depend on the
+/// blocks.
 #[allow(clippy::too_many_arguments)]
 fn update(
     parts: &mut Particles<1>,
     live: usize,
     frozen_from: usize,
     rates: &[SlotRates],
+    bounds: &[usize],
     dt: f64,
     heat: Option<(u16, f64)>,
     eta: f64,
@@ -912,23 +917,26 @@ fn update(
         out.sorted = x.windows(2).all(|w| w[0][0] <= w[1][0]);
         out
     };
-    let bs = team.block_len(n);
-    let mut out = if bs >= n {
+    let blocks = bounds.len() - 1;
+    debug_assert!(bounds[0] == 0 && bounds[blocks] == n && bounds.is_sorted());
+    let mut out = if blocks <= 1 {
         crate::team::stats::solo(crate::team::Pass::Update, || pass(0, rho, u, energy, x))
     } else {
-        let (rho, u, e, x) = (Blocks::new(rho, bs), Blocks::new(u, bs), Blocks::new(energy, bs), Blocks::new(x, bs));
+        let (rho, u, e, x) =
+            (Blocks::split(rho, bounds, 1), Blocks::split(u, bounds, 1), Blocks::split(energy, bounds, 1), Blocks::split(x, bounds, 1));
         crate::team::stats::pass(crate::team::Pass::Update);
         team.run_reduce(
-            team.blocks(n),
+            blocks,
             Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true },
             // SAFETY: `run_reduce` takes every block index once.
-            |k| unsafe { pass(k * bs, rho.get(k), u.get(k), e.get(k), x.get(k)) },
+            |k| unsafe { pass(bounds[k], rho.get(k), u.get(k), e.get(k), x.get(k)) },
             Updated::join,
         )
     };
     // The order across the block edges and at the first dormant particle.
     let x = &parts.x;
-    out.sorted &= (bs..n).step_by(bs).all(|e| x[e - 1][0] <= x[e][0]) && (n >= x.len() || n == 0 || x[n - 1][0] <= x[n][0]);
+    let inner = &bounds[1..blocks];
+    out.sorted &= inner.iter().all(|&e| e == 0 || e >= n || x[e - 1][0] <= x[e][0]) && (n >= x.len() || n == 0 || x[n - 1][0] <= x[n][0]);
     out
 }
 

@@ -125,6 +125,8 @@ impl Team<'_> {
         }
         s.blocks.store(blocks, Ordering::Relaxed);
         s.done.store(0, Ordering::Relaxed);
+        #[cfg(feature = "team-stats")]
+        stats::start();
         s.generation.fetch_add(1, Ordering::Release);
         #[cfg(feature = "team-stats")]
         let t0 = std::time::Instant::now();
@@ -136,7 +138,10 @@ impl Team<'_> {
             spin.wait();
         }
         #[cfg(feature = "team-stats")]
-        stats::lead(t1 - t0, t1.elapsed());
+        {
+            stats::lead(t1 - t0, t1.elapsed());
+            stats::end();
+        }
         // SAFETY: every worker has finished with the job (Acquire above).
         unsafe {
             *s.job.get() = None;
@@ -283,7 +288,8 @@ pub(crate) enum Pass {
 /// [`stats::pass`] before its `Team::run`): the leader's time in its own block, its wait for
 /// the other blocks, the other threads' time in their blocks, and the waits of the leader
 /// longer than 20 µs (a stalled thread); a pass run on one thread ([`stats::solo`]) counts as
-/// the leader's block. [`stats::report`] prints the averages per hand-over to stderr at the end
+/// the leader's block. Also the leader's sequential work between the end of one pass and the
+/// start of the next, charged to the next. [`stats::report`] prints the averages per hand-over to stderr at the end
 /// of each `with_team` when TEAMSTATS is set, and starts again.
 #[cfg(feature = "team-stats")]
 pub(crate) mod stats {
@@ -301,6 +307,32 @@ pub(crate) mod stats {
     static WORKER_WORK: [AtomicU64; 4] = [ZERO; 4];
     static LONG_WAITS: [AtomicU64; 4] = [ZERO; 4];
     static LONG_WAIT: [AtomicU64; 4] = [ZERO; 4];
+    /// The leader's time from the end of the previous pass to the start of this one (its
+    /// sequential work in between), and the count of such gaps; `LAST_END` is the end of
+    /// the last pass in ns since `EPOCH` (+1), or 0 at the start of a report.
+    static GAP: [AtomicU64; 4] = [ZERO; 4];
+    static GAPS: [AtomicU64; 4] = [ZERO; 4];
+    static LAST_END: AtomicU64 = ZERO;
+    static EPOCH: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+
+    fn now_ns() -> u64 {
+        EPOCH.get_or_init(std::time::Instant::now).elapsed().as_nanos() as u64 + 1
+    }
+
+    /// The leader starts a pass: count the gap since the last one ended.
+    pub(super) fn start() {
+        let last = LAST_END.load(Relaxed);
+        if last != 0 {
+            let k = CURRENT.load(Relaxed);
+            GAP[k].fetch_add(now_ns() - last, Relaxed);
+            GAPS[k].fetch_add(1, Relaxed);
+        }
+    }
+
+    /// Every block of a pass has finished.
+    pub(super) fn end() {
+        LAST_END.store(now_ns(), Relaxed);
+    }
 
     /// The pass the next `Team::run` belongs to.
     pub(crate) fn pass(p: Pass) {
@@ -311,9 +343,11 @@ pub(crate) mod stats {
     /// that a one-thread run prints the whole passes to compare with the blocks.
     pub(crate) fn solo<R>(p: Pass, f: impl FnOnce() -> R) -> R {
         pass(p);
+        start();
         let t0 = std::time::Instant::now();
         let r = f();
         lead(t0.elapsed(), Duration::ZERO);
+        end();
         r
     }
 
@@ -335,18 +369,21 @@ pub(crate) mod stats {
     pub(super) fn report() {
         let take = |a: &AtomicU64| a.swap(0, Relaxed) as f64;
         let print = std::env::var_os("TEAMSTATS").is_some();
+        LAST_END.store(0, Relaxed);
         for (k, name) in NAMES.iter().enumerate() {
             let runs = take(&RUNS[k]);
+            let (gap, gaps) = (take(&GAP[k]), take(&GAPS[k]));
             let (lw, lwait, ww, long_n, long_t) =
                 (take(&LEAD_WORK[k]), take(&LEAD_WAIT[k]), take(&WORKER_WORK[k]), take(&LONG_WAITS[k]), take(&LONG_WAIT[k]));
             if print && runs > 0.0 {
                 let us = |ns: f64| ns / runs / 1e3;
                 eprintln!(
-                    "team {name}: {runs} hand-overs; per hand-over leader block {:.2} µs, leader wait {:.2} µs, other blocks {:.2} µs; {long_n} waits > 20 µs, {:.2} µs per hand-over",
+                    "team {name}: {runs} hand-overs; per hand-over leader block {:.2} µs, leader wait {:.2} µs, other blocks {:.2} µs; {long_n} waits > 20 µs, {:.2} µs per hand-over; leader's sequential work before the pass {:.2} µs",
                     us(lw),
                     us(lwait),
                     us(ww),
-                    us(long_t)
+                    us(long_t),
+                    if gaps > 0.0 { gap / gaps / 1e3 } else { 0.0 }
                 );
             }
         }
