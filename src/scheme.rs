@@ -284,6 +284,21 @@ impl Limit {
     }
 }
 
+/// What one block of the passes writes besides its slots, alone on its cache lines (the
+/// threads of a team would otherwise write to one line, which then moves between their cores
+/// at every write; the leader reads it after the pass).
+#[derive(Debug, Clone, Default)]
+#[repr(align(128))]
+struct BlockOut {
+    /// Seconds of the block's load, neighbour and flux passes in the last step.
+    cost: f64,
+    /// Largest h and smallest left reach of the block's slots.
+    ext: (f64, f64),
+    /// The runs of consecutive slots with boundary fluxes (start, one past the end), in
+    /// increasing order.
+    runs: Vec<(usize, usize)>,
+}
+
 /// Scratch arrays of one step (not part of the simulation state). Reused between steps so
 /// that a step allocates nothing once the buffers have grown.
 #[derive(Debug, Clone, Default)]
@@ -301,8 +316,8 @@ pub(crate) struct Work {
     /// Suffix minima within each block of the left reach L_c = x_c − ½·SUPPORT·h_c
     /// (`min_{c ≥ s, c in the block of s} L_c`): no slot c ≥ s reaches left of it.
     l_suffix_min: Vec<f64>,
-    /// Largest h and smallest left reach of each block.
-    block_ext: Vec<(f64, f64)>,
+    /// What each block writes besides its slots.
+    block_out: Vec<BlockOut>,
     /// Largest h of the slots before each block (0 for the first).
     carry_pre: Vec<f64>,
     /// Smallest left reach of the slots after each block (+∞ for the last).
@@ -315,11 +330,6 @@ pub(crate) struct Work {
     /// Share of the slots per block, balanced on the measured cost of the passes (any
     /// split gives the same bits, so the balance may follow the timings).
     share: Vec<f64>,
-    /// Seconds per block of the last step's load, neighbour and flux passes.
-    cost: Vec<f64>,
-    /// Per block, the runs of consecutive slots with boundary fluxes (start, one past the
-    /// end), in increasing order.
-    bnd_runs: Vec<Vec<(usize, usize)>>,
     /// Entries per slot of `nb`.
     stride: usize,
     /// Right-neighbour count per slot.
@@ -621,18 +631,16 @@ impl Work {
         let blocks = team.blocks(total);
         self.partition(total, blocks);
         let bounds = &self.bounds;
-        self.block_ext.resize(blocks, (0.0, 0.0));
+        self.block_out.resize_with(blocks, BlockOut::default);
         let floors = if blocks <= 1 {
             let (f, ext) = stats::solo(Pass::Load, || fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min));
-            self.block_ext[0] = ext;
+            self.block_out[0].ext = ext;
             f
         } else {
             let st = Blocks::split(&mut self.st, bounds, 1);
             let geo = Blocks::split(&mut self.geo, bounds, 1);
             let lsuf = Blocks::split(&mut self.l_suffix_min, bounds, 1);
-            let ext = Blocks::new(&mut self.block_ext, 1);
-            self.cost.resize(blocks, 0.0);
-            let cost = Blocks::new(&mut self.cost, 1);
+            let out = Blocks::new(&mut self.block_out, 1);
             stats::pass(Pass::Load);
             team.run_reduce(
                 blocks,
@@ -640,8 +648,9 @@ impl Work {
                 // SAFETY: `run_reduce` takes every block index once.
                 |k| unsafe {
                     let ((f, e), secs) = timed(|| fill(bounds[k], st.get(k), geo.get(k), lsuf.get(k)));
-                    ext.get(k)[0] = e;
-                    cost.get(k)[0] = secs;
+                    let o = &mut out.get(k)[0];
+                    o.ext = e;
+                    o.cost = secs;
                     f
                 },
                 |a, b| a + b,
@@ -651,12 +660,12 @@ impl Work {
         self.carry_pre.resize(blocks, 0.0);
         self.carry_suf.resize(blocks, 0.0);
         let mut m = 0.0f64;
-        for (c, &(h, _)) in self.carry_pre.iter_mut().zip(&self.block_ext) {
+        for (c, (h, _)) in self.carry_pre.iter_mut().zip(self.block_out.iter().map(|o| o.ext)) {
             *c = m;
             m = m.max(h);
         }
         let mut m = f64::INFINITY;
-        for (c, &(_, l)) in self.carry_suf.iter_mut().zip(&self.block_ext).rev() {
+        for (c, (_, l)) in self.carry_suf.iter_mut().zip(self.block_out.iter().map(|o| o.ext)).rev() {
             *c = m;
             m = m.min(l);
         }
@@ -755,7 +764,7 @@ impl Work {
                 let count = Blocks::split(&mut self.count, bounds, 1);
                 let nb = Blocks::split(&mut self.nb, bounds, stride);
                 let b = Blocks::split(&mut self.b, bounds, 1);
-                let cost = Blocks::new(&mut self.cost, 1);
+                let out = Blocks::new(&mut self.block_out, 1);
                 stats::pass(Pass::Neighbours);
                 team.run_reduce(
                     blocks,
@@ -763,7 +772,7 @@ impl Work {
                     // SAFETY: `run_reduce` takes every block index once.
                     |k| unsafe {
                         let (need, secs) = timed(|| pass(k, bounds[k], count.get(k), nb.get(k), b.get(k)));
-                        cost.get(k)[0] += secs;
+                        out.get(k)[0].cost += secs;
                         need
                     },
                     usize::max,
@@ -886,22 +895,21 @@ impl Work {
             }
             (lim, clipped)
         };
-        self.bnd_runs.resize_with(blocks, Vec::new);
         let (lim, c) = if blocks <= 1 {
-            stats::solo(Pass::Fluxes, || pass(0, &mut self.rates, &mut self.bnd_runs[0]))
+            stats::solo(Pass::Fluxes, || pass(0, &mut self.rates, &mut self.block_out[0].runs))
         } else {
             let bounds = &self.bounds;
             let rates = Blocks::split(&mut self.rates, bounds, 1);
-            let runs = Blocks::new(&mut self.bnd_runs, 1);
-            let cost = Blocks::new(&mut self.cost, 1);
+            let out = Blocks::new(&mut self.block_out, 1);
             stats::pass(Pass::Fluxes);
             let r = team.run_reduce(
                 blocks,
                 (Limit::NONE, 0),
                 // SAFETY: `run_reduce` takes every block index once.
                 |k| unsafe {
-                    let (r, secs) = timed(|| pass(bounds[k], rates.get(k), &mut runs.get(k)[0]));
-                    cost.get(k)[0] += secs;
+                    let o = &mut out.get(k)[0];
+                    let (r, secs) = timed(|| pass(bounds[k], rates.get(k), &mut o.runs));
+                    o.cost += secs;
                     r
                 },
                 |x, y| (x.0.min(y.0), x.1 + y.1),
@@ -943,8 +951,8 @@ impl Work {
     /// no block falls below a quarter of an equal share.
     fn rebalance(&mut self) {
         let blocks = self.share.len();
-        let (bounds, cost) = (&self.bounds, &self.cost);
-        let speed = |k: usize| (bounds[k + 1] - bounds[k]).max(1) as f64 / cost[k];
+        let (bounds, out) = (&self.bounds, &self.block_out);
+        let speed = |k: usize| (bounds[k + 1] - bounds[k]).max(1) as f64 / out[k].cost;
         if (0..blocks).any(|k| !(speed(k) > 0.0 && speed(k).is_finite())) {
             return;
         }
@@ -978,7 +986,7 @@ impl Work {
     /// ranges of particle indices in increasing order: every other particle has
     /// `bnd_gradp == bnd_divpu == 0`.
     pub(crate) fn boundary_ranges(&self) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
-        self.bnd_runs.iter().flatten().map(|r| r.0 - self.offset..r.1 - self.offset)
+        self.block_out.iter().flat_map(|o| &o.runs).map(|r| r.0 - self.offset..r.1 - self.offset)
     }
 }
 
