@@ -533,29 +533,28 @@ fn arrival_time_inverts_shock_radius_and_outside_states() {
     }
 }
 
+/// Ten thousand samples across the whole blast (r up to 1.1 R) are finite in every
+/// geometry, also for γ = 8 (but ε at the centre); and the family builds for 100 values of γ in (1, 10). Their cost
+/// is measured by `cargo bench --bench references` (no timing here).
 #[test]
-fn ten_thousand_samples_are_fast() {
+fn ten_thousand_samples_and_a_hundred_constructions() {
     for (geo, g) in [(SPH, 1.4), (PLANAR, 1.4), (SPH, 8.0), (CYL, 1.1)] {
         let s = sedov(geo, g);
         let big_r = s.shock_radius(1.0);
         let r: Vec<f64> = (0..10_000).map(|k| 1.1 * big_r * k as f64 / 9_999.0).collect();
-        let start = std::time::Instant::now();
         let prof = s.profile(&r, 1.0);
-        let dt = start.elapsed().as_secs_f64();
-        eprintln!("{geo} gamma {g}: 10^4 samples in {:.2} ms", dt * 1e3);
-        assert!(prof.iter().all(|p| !p.rho.is_nan() && !p.p.is_nan()));
-        // measured 9-11 ms (test profile, opt-level 3) on a shared 2-core machine
-        assert!(dt < 0.5, "{dt} s");
+        assert_eq!(prof.len(), r.len());
+        // At the centre ρ = 0 and ε = ∞ (the temperature of the similarity solution diverges).
+        assert!(prof[0].rho.is_finite() && prof[0].u.is_finite() && prof[0].p.is_finite(), "{geo} gamma {g}: {:?}", prof[0]);
+        for (p, x) in prof.iter().zip(&r).skip(1) {
+            assert!(finite(p), "{geo} gamma {g}: sample at r = {x} is not finite: {p:?}");
+        }
     }
-    // Construction (the energy quadrature) is cheap too.
-    let start = std::time::Instant::now();
     for k in 0..100 {
-        sedov(SPH, 1.05 + 0.09 * k as f64);
+        let g = 1.05 + 0.09 * k as f64;
+        let s = sedov(SPH, g);
+        assert!(s.shock_radius(1.0).is_finite() && s.shock_radius(1.0) > 0.0, "gamma {g}");
     }
-    let dt = start.elapsed().as_secs_f64();
-    eprintln!("100 constructions in {:.1} ms", dt * 1e3);
-    // measured 4.8 ms
-    assert!(dt < 2.0, "{dt} s");
 }
 
 #[test]
