@@ -8,6 +8,8 @@ cd "$root"
 scripts/fmu_env.sh >/dev/null
 export PATH="$root/.venv/bin:$PATH"
 cargo test
+# The criterion benchmarks, once each in test mode (so that they keep compiling and running).
+cargo test --benches
 # The hand-over timing build (docs/benchmarks/throughput.md) still compiles and passes the team's tests.
 cargo test --features team-stats --lib team::
 cargo fmu
