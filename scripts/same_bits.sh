@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Compare the particle files of two builds of `sphblast` byte for byte, on runs that cover
-# every solver, both modes, the planar/radial geometries, walls, the active front and the
+# every solver, both modes, the planar/radial geometries, walls, the active front, re-sorts
+# (noh with the exact solver) and the
 # thread team (1 and 2 threads): a change meant to keep the arithmetic must print no DIFF.
 #
 #   scripts/same_bits.sh OLD_BINARY NEW_BINARY [WORK_DIR]
@@ -20,6 +21,7 @@ runs=(
   "--scene sedov --solver exact --particles 100 --geometry planar"
   "--scene charge --solver hll --particles 400 --threads 2"
   "--scene noh --solver llf --particles 800 --threads 2"
+  "--scene noh --solver exact --particles 800 --threads 1"
   "--scene collision --solver exact --particles 800 --threads 2"
   "--scene vacuum --solver hll --particles 800 --threads 2"
   "--scene free_air --solver hll --threads 2"

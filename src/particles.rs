@@ -119,12 +119,44 @@ impl Particles<1> {
     /// Sort by position if the first `min(n, len)` + 1 particles are out of order (the rest
     /// is known to be sorted and right of them, e.g. the dormant gas of an active front).
     /// Returns whether the order changed.
+    ///
+    /// In a run the particles leave their order only locally (a pair crossing in a strong
+    /// collision), so the prefix is sorted in place by insertion, without allocating, as long
+    /// as that takes fewer than 8 moves per particle; more disorder falls back to the full
+    /// stable sort of [`Particles::sort_by_position`], as does a prefix that ends up out of
+    /// order with the rest. Both give the stable order by `f64::total_cmp` (an insertion only
+    /// swaps neighbours in strict order, which keeps equal keys in place), so the result is
+    /// the one of the full sort.
     pub fn sort_prefix_by_position(&mut self, n: usize) -> bool {
         let k = (n + 1).min(self.len());
         if self.x[..k].windows(2).all(|w| w[0][0] <= w[1][0]) {
             return false;
         }
-        self.sort_by_position()
+        let mut budget = 8 * k;
+        for i in 1..k {
+            let mut j = i;
+            while j > 0 && self.x[j - 1][0].total_cmp(&self.x[j][0]).is_gt() {
+                if budget == 0 {
+                    self.stable_sort();
+                    return true;
+                }
+                budget -= 1;
+                self.x.swap(j - 1, j);
+                self.u.swap(j - 1, j);
+                self.m.swap(j - 1, j);
+                self.rho.swap(j - 1, j);
+                self.energy.swap(j - 1, j);
+                self.material.swap(j - 1, j);
+                self.role.swap(j - 1, j);
+                j -= 1;
+            }
+        }
+        if !self.x.windows(2).all(|w| w[0][0].total_cmp(&w[1][0]).is_le()) {
+            // A particle went past the first two dormant ones (or −0 and +0 met there): the
+            // whole order, as the full sort would give it.
+            self.stable_sort();
+        }
+        true
     }
     /// Sort by position (stable, so the result is deterministic). Returns whether the
     /// order changed.
@@ -132,9 +164,98 @@ impl Particles<1> {
         if self.is_sorted() {
             return false;
         }
+        self.stable_sort();
+        true
+    }
+
+    /// The stable sort by `f64::total_cmp` of x (allocates a permutation and new arrays).
+    fn stable_sort(&mut self) {
         let mut perm: Vec<usize> = (0..self.len()).collect();
         perm.sort_by(|&a, &b| self.x[a][0].total_cmp(&self.x[b][0]));
         self.permute(&perm);
-        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Particles at sorted positions with ties (also −0 and +0), marked by their mass.
+    fn cloud(rng: &mut ChaCha8Rng, n: usize) -> Particles<1> {
+        let mut p = Particles::default();
+        let mut x: f64 = -0.25;
+        for i in 0..n {
+            if rng.random_range(0..4) != 0 {
+                x += rng.random_range(0.0..0.01);
+            }
+            let xi = if x.abs() < 0.004 { if i % 2 == 0 { -0.0 } else { 0.0 } } else { x };
+            let role = if i % 7 == 0 { Role::Frozen } else { Role::Active };
+            p.push(SVector::from([xi]), SVector::from([i as f64]), i as f64, 1.0 + i as f64, 2.0 * i as f64, (i % 3) as u16, role);
+        }
+        p
+    }
+
+    fn bits(p: &Particles<1>) -> Vec<[u64; 6]> {
+        (0..p.len())
+            .map(|i| {
+                [
+                    p.x[i][0].to_bits(),
+                    p.u[i][0].to_bits(),
+                    p.m[i].to_bits(),
+                    p.rho[i].to_bits(),
+                    p.energy[i].to_bits(),
+                    p.material[i] as u64 + (((p.role[i] == Role::Active) as u64) << 16),
+                ]
+            })
+            .collect()
+    }
+
+    /// The in-place insertion of a prefix re-sort gives the same order as the full stable
+    /// sort of the particles (which it replaced) whenever the prefix is out of order: local
+    /// disorder (neighbours swapped), a particle thrown far, one past every dormant particle
+    /// (the check of the whole order: the fallback), and a reversed prefix (k²/2 moves, past
+    /// the budget from k = 17 on: the fallback).
+    #[test]
+    fn prefix_resort_matches_the_stable_sort() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        for case in 0..400 {
+            let n = rng.random_range(2..200);
+            let mut p = cloud(&mut rng, n);
+            let live = rng.random_range(1..=n);
+            let k = (live + 1).min(n);
+            match case % 4 {
+                0 => {
+                    for _ in 0..rng.random_range(1..10) {
+                        let i = rng.random_range(0..k);
+                        let j = (i + rng.random_range(1..4)).min(k - 1);
+                        p.x.swap(i, j);
+                    }
+                }
+                1 => {
+                    let i = rng.random_range(0..k);
+                    p.x[i][0] += rng.random_range(-1.0..1.0);
+                }
+                2 => {
+                    let i = rng.random_range(0..k);
+                    p.x[i][0] = p.x[n - 1][0] + 0.5;
+                }
+                _ => p.x[..k].reverse(),
+            }
+            // The reference: the full stable sort whenever the prefix is out of order.
+            let mut full = p.clone();
+            let changed_full = !full.x[..k].windows(2).all(|w| w[0][0] <= w[1][0]) && full.sort_by_position();
+            let changed = p.sort_prefix_by_position(live);
+            let (bp, bf) = (bits(&p), bits(&full));
+            let first = (0..n).find(|&i| bp[i] != bf[i]);
+            assert!(
+                first.is_none(),
+                "case {case}: n {n}, live {live}: first difference at {first:?}: {:?} / {:?}",
+                first.map(|i| (p.x[i][0], p.m[i])),
+                first.map(|i| (full.x[i][0], full.m[i]))
+            );
+            assert_eq!(changed, changed_full, "case {case}");
+        }
     }
 }

@@ -287,7 +287,7 @@ impl Limit {
 /// What one block of the passes writes besides its slots, alone on its cache lines (the
 /// threads of a team would otherwise write to one line, which then moves between their cores
 /// at every write; the leader reads it after the pass).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 #[repr(align(128))]
 struct BlockOut {
     /// Seconds of the block's load, neighbour and flux passes in the last step.
@@ -297,6 +297,13 @@ struct BlockOut {
     /// The runs of consecutive slots with boundary fluxes (start, one past the end), in
     /// increasing order.
     runs: Vec<(usize, usize)>,
+}
+
+impl BlockOut {
+    fn new() -> Self {
+        // Runs of boundary slots in a block: at a wall, at the frozen gas, rarely more.
+        BlockOut { cost: 0.0, ext: (0.0, 0.0), runs: Vec::with_capacity(8) }
+    }
 }
 
 /// Scratch arrays of one step (not part of the simulation state). Reused between steps so
@@ -342,6 +349,24 @@ pub(crate) struct Work {
     edge: Vec<EdgePair>,
     /// Per-slot rates.
     pub rates: Vec<SlotRates>,
+    /// Slots the per-slot tables have room for (see [`resize_within`]).
+    room: usize,
+}
+
+/// Ghost slots beyond today's that the tables keep room for.
+const GHOST_MARGIN: usize = 16;
+
+/// Pairs straddling a block edge that the edge table has room for from the start (a
+/// handful in 1D: the pairs of the few slots within a support of the edge).
+const EDGE_PAIRS_PER_EDGE: usize = 64;
+
+/// `v.resize(len, fill)`, reserving room for `room` items whenever it must grow its buffer
+/// (so that it grows once to the size the run can reach, not by doubling step after step).
+fn resize_within<T: Clone>(v: &mut Vec<T>, len: usize, room: usize, fill: T) {
+    if len > v.capacity() {
+        v.reserve_exact(room.max(len) - v.len());
+    }
+    v.resize(len, fill);
 }
 
 /// Result of the rate evaluation of one step.
@@ -565,9 +590,15 @@ impl Work {
             }
         }
         let total = n_left + n + (n - k_start);
-        self.st.resize(total, SlotState::default());
-        self.geo.resize(total, Geo::default());
-        self.l_suffix_min.resize(total, 0.0);
+        // Room for every particle with today's ghosts and a margin (more ghosts when gas
+        // piles up at a wall): an active front that wakes the dormant particles then grows
+        // the tables without reallocating.
+        let all = total + (parts.len() - live);
+        self.room = self.room.max(all + all / 8 + GHOST_MARGIN);
+        let room = self.room;
+        resize_within(&mut self.st, total, room, SlotState::default());
+        resize_within(&mut self.geo, total, room, Geo::default());
+        resize_within(&mut self.l_suffix_min, total, room, 0.0);
         self.offset = n_left;
         self.n_real = n;
         self.right_wall_area = match bnd.right {
@@ -629,9 +660,23 @@ impl Work {
             (floors, (hmax, lmin))
         };
         let blocks = team.blocks(total);
+        // The block tables, once, for as many blocks as the team can run (a run that grows
+        // past `PAR_MIN` slots goes from one block to several).
+        // `block_out` keeps an entry per block the team can run; only the first `blocks` are
+        // this step's.
+        if self.block_out.len() < team.threads() {
+            let t = team.threads();
+            self.block_out.resize_with(t, BlockOut::new);
+            for v in [&mut self.bounds, &mut self.particle_bounds] {
+                v.reserve_exact(t + 1 - v.len().min(t + 1));
+            }
+            for v in [&mut self.carry_pre, &mut self.carry_suf, &mut self.share] {
+                v.reserve_exact(t - v.len().min(t));
+            }
+            self.edge.reserve(EDGE_PAIRS_PER_EDGE * t);
+        }
         self.partition(total, blocks);
         let bounds = &self.bounds;
-        self.block_out.resize_with(blocks, BlockOut::default);
         let floors = if blocks <= 1 {
             let (f, ext) = stats::solo(Pass::Load, || fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min));
             self.block_out[0].ext = ext;
@@ -660,12 +705,12 @@ impl Work {
         self.carry_pre.resize(blocks, 0.0);
         self.carry_suf.resize(blocks, 0.0);
         let mut m = 0.0f64;
-        for (c, (h, _)) in self.carry_pre.iter_mut().zip(self.block_out.iter().map(|o| o.ext)) {
+        for (c, (h, _)) in self.carry_pre.iter_mut().zip(self.block_out[..blocks].iter().map(|o| o.ext)) {
             *c = m;
             m = m.max(h);
         }
         let mut m = f64::INFINITY;
-        for (c, (_, l)) in self.carry_suf.iter_mut().zip(self.block_out.iter().map(|o| o.ext)).rev() {
+        for (c, (_, l)) in self.carry_suf.iter_mut().zip(self.block_out[..blocks].iter().map(|o| o.ext)).rev() {
             *c = m;
             m = m.min(l);
         }
@@ -680,13 +725,13 @@ impl Work {
         if self.stride == 0 {
             self.stride = 4;
         }
-        self.count.resize(n, 0);
-        self.b.resize(n, 0.0);
+        resize_within(&mut self.count, n, self.room, 0);
+        resize_within(&mut self.b, n, self.room, 0.0);
         let kernel = cfg.kernel;
         let corrected = cfg.mode == Mode::Corrected;
         loop {
             let stride = self.stride;
-            self.nb.resize(n * stride, Neighbour::default());
+            resize_within(&mut self.nb, n * stride, self.room * stride, Neighbour::default());
             let (st, lsuf, cpre, csuf) = (&self.geo, &self.l_suffix_min, &self.carry_pre, &self.carry_suf);
             let block_bounds = &self.bounds;
             // One block: owners start..start + count.len(); `bsum` holds the block's B sums.
@@ -812,7 +857,7 @@ impl Work {
     {
         let n = self.st.len();
         let stride = self.stride;
-        self.rates.resize(n, SlotRates::ZERO);
+        resize_within(&mut self.rates, n, self.room, SlotRates::ZERO);
         let blocks = self.bounds.len() - 1;
         let paper = cfg.mode == Mode::Paper;
         let right_ghosts = self.offset + self.n_real;
@@ -933,7 +978,8 @@ impl Work {
     /// Split `total` slots into `blocks` blocks by the current shares.
     fn partition(&mut self, total: usize, blocks: usize) {
         if self.share.len() != blocks {
-            self.share = vec![1.0 / blocks as f64; blocks];
+            self.share.clear();
+            self.share.resize(blocks, 1.0 / blocks as f64);
         }
         self.bounds.clear();
         self.bounds.push(0);
@@ -986,7 +1032,7 @@ impl Work {
     /// ranges of particle indices in increasing order: every other particle has
     /// `bnd_gradp == bnd_divpu == 0`.
     pub(crate) fn boundary_ranges(&self) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
-        self.block_out.iter().flat_map(|o| &o.runs).map(|r| r.0 - self.offset..r.1 - self.offset)
+        self.block_out[..self.bounds.len() - 1].iter().flat_map(|o| &o.runs).map(|r| r.0 - self.offset..r.1 - self.offset)
     }
 }
 

@@ -88,7 +88,6 @@ impl Team<'static> {
 impl Team<'_> {
     /// Threads of the team (the leader included).
     #[inline]
-    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) fn threads(&self) -> usize {
         self.threads
     }

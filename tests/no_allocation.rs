@@ -1,0 +1,114 @@
+//! "No allocation inside a step" (issue 4), checked with a counting global allocator: every
+//! substep of a run (load, neighbour search, fluxes, update, checks; the observer of
+//! `Simulation::advance_to_with` sees each) is run without a call to the allocator once the
+//! scratch tables have grown, on one thread and on a team of two, for every solver, in planar
+//! and radial geometry, with walls, an active front, a charge and particles that change
+//! order (the re-sort).
+//!
+//! One test function only: the allocator counts every thread of the process, so no other
+//! test may run beside it.
+
+use sphblast::config::SchemeConfig;
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{SceneKind, SceneParams, build};
+use sphblast::simulation::Simulation;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
+
+struct Counting;
+
+static CALLS: AtomicU64 = AtomicU64::new(0);
+
+// SAFETY: forwards to the system allocator; only counts the calls.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        CALLS.fetch_add(1, Relaxed);
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
+        CALLS.fetch_add(1, Relaxed);
+        unsafe { System.alloc_zeroed(l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
+        CALLS.fetch_add(1, Relaxed);
+        unsafe { System.realloc(p, l, new) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// Allocator calls in each substep of the second half of a run (the first half grows the
+/// tables), the substep count, the particles at the end and the re-sorts in that half.
+fn calls_per_step(kind: SceneKind, solver: RiemannSolverKind, particles: usize, threads: usize) -> (Vec<u64>, u64, usize, u64) {
+    let params = SceneParams { particles, ..Default::default() };
+    let scene = build(kind, &params).unwrap();
+    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver, ..Default::default() }).unwrap();
+    if let Some(m) = scene.charge_material {
+        // The scene's own energy (sedov), or the command line's default charge (1e6 J/m2).
+        sim.deposit_energy(m, scene.charge_energy.unwrap_or(1e6)).unwrap();
+    }
+    sim.set_thread_pool(Some(Arc::new(rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap())));
+    let t_end = scene.t_end;
+    sim.advance_to(0.5 * t_end).unwrap();
+    let resorts = sim.stats().resorts;
+    let mut marks: Vec<u64> = Vec::with_capacity(1 << 20);
+    let mut last = 0;
+    let rep = sim
+        .advance_to_with(t_end, &mut |_, _| {
+            let now = CALLS.load(Relaxed);
+            if last != 0 && marks.len() < marks.capacity() {
+                marks.push(now - last);
+            }
+            last = CALLS.load(Relaxed);
+        })
+        .unwrap();
+    (marks, rep.substeps, sim.live_particles(), sim.stats().resorts - resorts)
+}
+
+#[test]
+fn no_substep_calls_the_allocator() {
+    use RiemannSolverKind::*;
+    // The counter is in place: a heap allocation here counts.
+    let before = CALLS.load(Relaxed);
+    std::hint::black_box(vec![0u8; 64]);
+    assert!(CALLS.load(Relaxed) > before, "the counting allocator is not in use");
+    let cases = [
+        (SceneKind::Sod, Llf, 3200, 1),
+        (SceneKind::Sod, Hll, 3200, 2),
+        (SceneKind::Sod, Exact, 3200, 2),
+        (SceneKind::WoodwardColella, Exact, 800, 2),
+        (SceneKind::Sedov, Hll, 500, 2),
+        (SceneKind::Charge, Hll, 400, 2),
+        (SceneKind::Noh, Llf, 800, 1),
+        (SceneKind::Noh, Exact, 800, 1),
+    ];
+    let mut resorted = 0;
+    let mut failures = Vec::new();
+    for (kind, solver, n, threads) in cases {
+        let (marks, substeps, live, resorts) = calls_per_step(kind, solver, n, threads);
+        resorted += resorts;
+        assert!(marks.len() as u64 + 1 >= substeps.min(1 << 20) && substeps > 10, "{kind:?}: {substeps} substeps");
+        // Two threads share the passes from 512 particles on (`team::PAR_MIN`).
+        assert!(threads == 1 || live >= 512, "{kind:?}: {live} particles run on one thread");
+        let steps_with = marks.iter().filter(|&&c| c > 0).count();
+        let total: u64 = marks.iter().sum();
+        println!(
+            "{kind:?} {solver:?} N = {n} ({live} particles), {threads} thread(s): {} substeps, {resorts} re-sorts, {steps_with} with allocator calls ({total} calls)",
+            marks.len()
+        );
+        if total > 0 {
+            failures.push(format!(
+                "{kind:?} {solver:?} {threads} thread(s): {total} allocator calls in {steps_with} of {} substeps",
+                marks.len()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+    // A re-sort (particles that changed order) happened in a measured half: it is covered.
+    assert!(resorted > 0, "no re-sort in the measured substeps");
+}
