@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Compare the particle files of two builds of `sphblast` byte for byte, on runs that cover
 # every solver, both modes, the planar/radial geometries, walls, the active front, re-sorts
-# (noh with the exact solver) and the
-# thread team (1 and 2 threads): a change meant to keep the arithmetic must print no DIFF.
+# (noh with the exact solver) and the thread team (1 and 2 threads): a change meant to keep
+# the arithmetic must print no DIFF.
 #
 #   scripts/same_bits.sh OLD_BINARY NEW_BINARY [WORK_DIR]
 set -euo pipefail

@@ -63,7 +63,13 @@
 //! from the same operands in the same order; for the fluxes from a short list of straddling
 //! pairs, each solved once, between passes 2 and 3). So the sums are the ones of a single
 //! sequential loop, bitwise, for any number of threads; the minimum of Δt (earliest slot wins
-//! ties) and the integer counts are exact. Nothing is allocated once the tables have grown.
+//! ties) and the integer counts are exact.
+//!
+//! Nothing is allocated inside a step once the first has run: the per-slot tables reserve
+//! room for every particle (the dormant ones of an active front included) plus an eighth
+//! for ghosts, the block tables are sized for the team's threads at the first step, and a
+//! re-sort of the particles is done in place (`tests/no_allocation.rs` counts the allocator
+//! calls of every substep). Reserved but untouched room costs address space, not memory.
 //!
 //! Memory per slot: 112 B of state (the solvers' side state with 1/ρ, the shock slope and √ρ,
 //! and the centroid area of radial geometry), 32 B of search copy, 8 B of reach bound, 12 B
