@@ -152,8 +152,9 @@ impl Particles<1> {
             }
         }
         if !self.x.windows(2).all(|w| w[0][0].total_cmp(&w[1][0]).is_le()) {
-            // A particle went past the first two dormant ones (or −0 and +0 met there): the
-            // whole order, as the full sort would give it.
+            // The prefix is out of order with the rest (a particle went past the first
+            // dormant ones, or −0 and +0 met at the edge): the whole order, as the full
+            // sort gives it.
             self.stable_sort();
         }
         true

@@ -667,17 +667,16 @@ impl Work {
         };
         let blocks = team.blocks(total);
         // The block tables, once, for as many blocks as the team can run (a run that grows
-        // past `PAR_MIN` slots goes from one block to several).
-        // `block_out` keeps an entry per block the team can run; only the first `blocks` are
-        // this step's.
+        // past `PAR_MIN` slots goes from one block to several): `block_out` keeps an entry
+        // per such block, and only the first `blocks` are this step's.
         if self.block_out.len() < team.threads() {
             let t = team.threads();
             self.block_out.resize_with(t, BlockOut::new);
             for v in [&mut self.bounds, &mut self.particle_bounds] {
-                v.reserve_exact(t + 1 - v.len().min(t + 1));
+                v.reserve_exact((t + 1).saturating_sub(v.len()));
             }
             for v in [&mut self.carry_pre, &mut self.carry_suf, &mut self.share] {
-                v.reserve_exact(t - v.len().min(t));
+                v.reserve_exact(t.saturating_sub(v.len()));
             }
             self.edge.reserve(EDGE_PAIRS_PER_EDGE * t);
         }

@@ -715,9 +715,10 @@ impl Simulation {
             Some((mat, power)) => Some((mat, dt * power / self.material_mass(mat)?)),
             None => None,
         };
+        // The particle blocks of the update: those of this step's slot blocks.
+        self.work.particle_blocks();
         // Boundary fluxes into the ledger, in particle order (only particles next to a
         // boundary contribute).
-        self.work.particle_blocks();
         let w = &self.work;
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;

@@ -288,8 +288,9 @@ pub(crate) enum Pass {
 /// the other blocks, the other threads' time in their blocks, and the waits of the leader
 /// longer than 20 µs (a stalled thread); a pass run on one thread ([`stats::solo`]) counts as
 /// the leader's block. Also the leader's sequential work between the end of one pass and the
-/// start of the next, charged to the next. [`stats::report`] prints the averages per hand-over to stderr at the end
-/// of each `with_team` when TEAMSTATS is set, and starts again.
+/// start of the next, charged to the next. [`stats::report`] prints the averages per
+/// hand-over to stderr at the end of each `with_team` when TEAMSTATS is set, and starts
+/// again.
 #[cfg(feature = "team-stats")]
 pub(crate) mod stats {
     use super::Pass;
