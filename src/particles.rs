@@ -95,7 +95,7 @@ impl<const D: usize> Particles<D> {
         self.material.drain(range.clone());
         self.role.drain(range);
     }
-    /// Apply a permutation: new[k] = old[perm[k]].
+    /// Apply a permutation: `new[k] = old[perm[k]]`.
     pub fn permute(&mut self, perm: &[usize]) {
         fn apply<T: Clone>(v: &mut Vec<T>, perm: &[usize]) {
             let old = std::mem::take(v);

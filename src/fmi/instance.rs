@@ -300,7 +300,7 @@ pub struct Header {
     pub env: fmi2ComponentEnvironment,
     /// loggingOn.
     pub logging_on: AtomicBool,
-    /// Enabled categories (bit i = LOG_CATEGORIES[i]).
+    /// Enabled categories (bit i = `LOG_CATEGORIES[i]`).
     pub categories: AtomicU32,
     /// A call is running.
     pub busy: AtomicBool,

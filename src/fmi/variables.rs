@@ -3,7 +3,7 @@
 //!
 //! Everything else is derived from it: `modelDescription.xml` and the variable table in
 //! `modelDescription/VARIABLES.md` ([`super::model_description`]), the start values of a new
-//! instance ([`super::model::Params::from_table`]), the get/set dispatch (an exhaustive
+//! instance ([`super::model::Values::from_table`]), the get/set dispatch (an exhaustive
 //! `match` on [`Var`] in [`super::model`], so a variable that is added here and not handled
 //! there does not compile) and the Python tests (they read value references from the XML).
 //!
