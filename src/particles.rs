@@ -95,6 +95,17 @@ impl<const D: usize> Particles<D> {
         self.material.drain(range.clone());
         self.role.drain(range);
     }
+    /// Exchange particles i and j (every field).
+    pub fn swap(&mut self, i: usize, j: usize) {
+        self.x.swap(i, j);
+        self.u.swap(i, j);
+        self.m.swap(i, j);
+        self.rho.swap(i, j);
+        self.energy.swap(i, j);
+        self.material.swap(i, j);
+        self.role.swap(i, j);
+    }
+
     /// Apply a permutation: `new[k] = old[perm[k]]`.
     pub fn permute(&mut self, perm: &[usize]) {
         fn apply<T: Clone>(v: &mut Vec<T>, perm: &[usize]) {
@@ -141,13 +152,7 @@ impl Particles<1> {
                     return true;
                 }
                 budget -= 1;
-                self.x.swap(j - 1, j);
-                self.u.swap(j - 1, j);
-                self.m.swap(j - 1, j);
-                self.rho.swap(j - 1, j);
-                self.energy.swap(j - 1, j);
-                self.material.swap(j - 1, j);
-                self.role.swap(j - 1, j);
+                self.swap(j - 1, j);
                 j -= 1;
             }
         }
