@@ -338,7 +338,7 @@ pub(crate) struct Work {
     /// Block k of the step's passes over the slots is `bounds[k]..bounds[k + 1]`.
     bounds: Vec<usize>,
     /// Block k's real particles, `particle_bounds[k]..particle_bounds[k + 1]`: those of its
-    /// slots (see [`Work::particle_blocks`]).
+    /// slots (see [`Work::particle_bounds`]).
     particle_bounds: Vec<usize>,
     /// Share of the slots per block, balanced on the measured cost of the passes (any
     /// split gives the same bits, so the balance may follow the timings).
@@ -980,7 +980,8 @@ impl Work {
         self.share = s.to_vec();
     }
 
-    /// Split `total` slots into `blocks` blocks by the current shares.
+    /// Split `total` slots into `blocks` blocks by the current shares, and the real particles
+    /// with them (`particle_bounds`, after `offset` and `n_real` are set).
     fn partition(&mut self, total: usize, blocks: usize) {
         if self.share.len() != blocks {
             self.share.clear();
@@ -995,6 +996,9 @@ impl Work {
             self.bounds.push(((acc * total as f64).round() as usize).clamp(prev, total));
         }
         self.bounds.push(total);
+        let (off, n) = (self.offset, self.n_real);
+        self.particle_bounds.clear();
+        self.particle_bounds.extend(self.bounds.iter().map(|&b| b.saturating_sub(off).min(n)));
     }
 
     /// Move the shares towards equal block times: block k's cost per slot d_k = t_k/n_k
@@ -1017,18 +1021,11 @@ impl Work {
         self.share.iter_mut().for_each(|s| *s /= sum);
     }
 
-    /// The real particles of each block of slots, as bounds (0 first, the particle count
-    /// last): the update runs on these blocks, so that each thread updates the particles whose
-    /// slots it loaded and whose rates it summed, and loads them again at the next step (the
-    /// data stays in that core's cache instead of crossing to the other core at a shifted
-    /// edge).
-    pub(crate) fn particle_blocks(&mut self) {
-        let (off, n) = (self.offset, self.n_real);
-        self.particle_bounds.clear();
-        self.particle_bounds.extend(self.bounds.iter().map(|&b| b.saturating_sub(off).min(n)));
-    }
-
-    /// The bounds set by the last [`Work::particle_blocks`].
+    /// The real particles of each block of slots of this step, as bounds (0 first, the
+    /// particle count last): the update runs on these blocks, so that each thread updates the
+    /// particles whose slots it loaded and whose rates it summed, and loads them again at the
+    /// next step (the data stays in that core's cache instead of crossing to the other core
+    /// at a shifted edge).
     pub(crate) fn particle_bounds(&self) -> &[usize] {
         &self.particle_bounds
     }

@@ -715,8 +715,6 @@ impl Simulation {
             Some((mat, power)) => Some((mat, dt * power / self.material_mass(mat)?)),
             None => None,
         };
-        // The particle blocks of the update: those of this step's slot blocks.
-        self.work.particle_blocks();
         // Boundary fluxes into the ledger, in particle order (only particles next to a
         // boundary contribute).
         let w = &self.work;

@@ -92,17 +92,11 @@ impl Team<'_> {
         self.threads
     }
 
-    /// Block length for `n` items: one block per thread, or a single block for one thread or
-    /// fewer than [`PAR_MIN`] items.
-    #[inline]
-    pub(crate) fn block_len(&self, n: usize) -> usize {
-        if self.threads <= 1 || n < PAR_MIN { n.max(1) } else { n.div_ceil(self.threads) }
-    }
-
-    /// Blocks of a pass over `n` items: one per thread, or one (see [`Team::block_len`]).
+    /// Blocks of a pass over `n` items: one per thread (at most one per item), or a single
+    /// block for one thread or fewer than [`PAR_MIN`] items.
     #[inline]
     pub(crate) fn blocks(&self, n: usize) -> usize {
-        n.div_ceil(self.block_len(n))
+        if self.threads <= 1 || n < PAR_MIN { 1 } else { n.div_ceil(n.div_ceil(self.threads)) }
     }
 
     /// Run `job(k)` for every block k < `blocks` (at most the thread count), block k on
