@@ -39,31 +39,40 @@
 //!
 //! # How the loop is organised
 //!
-//! A step makes three passes over the *slots* (ghosts behind walls, then the real particles in
-//! x order, then ghosts), each over contiguous blocks of slots, one block per thread of the
-//! step's [`Team`] (one `Team::run` per pass; the threads stay in one parallel region for the
-//! whole advance, see [`crate::team`]):
+//! A step evaluates the rates in one job of the step's [`Team`] ([`Work::evaluate`]): the
+//! *slots* (ghosts behind walls, then the real particles in x order, then ghosts) are split
+//! into contiguous blocks, one per thread (block k on thread k; the threads stay in one
+//! parallel region for the whole advance, see [`crate::team`]), and each block runs four
+//! phases with a [`Team::barrier`] between two (so that a block reads its neighbours' edge
+//! slots only once they are written; the leader does no sequential work in between):
 //!
-//! 1. [`Work::load`]: per slot, the state and the EOS (p, c, 1/ρ), once per particle, not per
-//!    pair; per block the suffix minima of the left reach L_c = x_c − ½·SUPPORT·h_c, and the
-//!    block's largest h and smallest L, carried to the other blocks.
-//! 2. [`Work::find_pairs`]: per owner slot a, its right neighbours b > a with W'_ab. Pair
-//!    (a, b) interacts iff L_b < R_a = x_a + ½·SUPPORT·h_a, so the scan from a stops at the
-//!    first b with min_{c≥b} L_c > R_a (exact: a dense gas next to a dilute one scans only its
-//!    own neighbours); stored in a fixed-stride table (`stride` entries per slot, grown when a
-//!    slot needs more). The sums of B are scattered to both partners in pair order.
-//! 3. [`Work::rates`]: per pair, the Riemann flux, once per pair, scattered to both partners
-//!    in pair order; then each slot's time-step limits (a pair's CFL step h/sig is one
-//!    division per pair, its minimum per slot one `minsd`: no data-dependent branch).
+//! 1. load: per slot, the state and the EOS (p, c, 1/ρ), once per particle, not per pair;
+//!    per block the suffix minima of the left reach L_c = x_c − ½·SUPPORT·h_c, and the
+//!    block's largest h and smallest L, which every block then carries over the others.
+//! 2. neighbours: per owner slot a, its right neighbours b > a with W'_ab. Pair (a, b)
+//!    interacts iff L_b < R_a = x_a + ½·SUPPORT·h_a, so the scan from a stops at the first b
+//!    with min_{c≥b} L_c > R_a (exact: a dense gas next to a dilute one scans only its own
+//!    neighbours); stored in a fixed-stride table (`stride` entries per slot; when a slot
+//!    needs more, every block sees it after the barrier and the job returns, the table grows
+//!    and the job runs again from this phase). The sums of B are scattered to both partners
+//!    in pair order; a ghost's B is then its source's.
+//! 3. edge pairs: block k ≥ 1 solves the pairs straddling its left edge (a in an earlier
+//!    block, b in this or a later one), once each, into its edge list.
+//! 4. fluxes: per pair, the Riemann flux, once per pair, scattered to both partners in pair
+//!    order (a straddling pair's flux from the edge lists); then each slot's time-step
+//!    limits (a pair's CFL step h/sig is one division per pair, its minimum per slot one
+//!    `minsd`: no data-dependent branch).
+//!
+//! The update (SY13 Eq. 11) is a second job, over the particles of the same blocks, once
+//! the leader has the time step (`crate::simulation`).
 //!
 //! The pair order is (a, b) lexicographic, so every slot receives its contributions in the
 //! same order whatever the blocks are: first from its left partners j (ascending), then from
 //! its right partners. A block seeds its first slots with the contributions of the pairs that
 //! straddle its left edge before its own loop (for B by evaluating W' of those few pairs again,
-//! from the same operands in the same order; for the fluxes from a short list of straddling
-//! pairs, each solved once, between passes 2 and 3). So the sums are the ones of a single
-//! sequential loop, bitwise, for any number of threads; the minimum of Δt (earliest slot wins
-//! ties) and the integer counts are exact.
+//! from the same operands in the same order; for the fluxes from the edge lists). So the sums
+//! are the ones of a single sequential loop, bitwise, for any number of threads; the minimum
+//! of Δt (earliest slot wins ties) and the integer counts are exact.
 //!
 //! Nothing is allocated inside a step once the first has run: the per-slot tables reserve
 //! room for every particle (the dormant ones of an active front included) plus an eighth
@@ -86,6 +95,7 @@ use crate::num::{fmax, fmin};
 use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
 use crate::team::{Blocks, Pass, Team, stats};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
 
 /// What a slot of the work arrays holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -117,7 +127,7 @@ impl Slot {
 }
 
 impl Default for Slot {
-    /// A placeholder until [`Work::load`] fills the slot.
+    /// A placeholder until [`Work::evaluate`] fills the slot.
     fn default() -> Self {
         Slot::Frozen(0)
     }
@@ -296,21 +306,47 @@ impl Limit {
 #[derive(Debug, Clone)]
 #[repr(align(128))]
 struct BlockOut {
-    /// Seconds of the block's load, neighbour and flux passes in the last step.
+    /// Seconds of the block's load, neighbour and flux phases in the last step (not its
+    /// waits at the barriers).
     cost: f64,
-    /// Largest h and smallest left reach of the block's slots.
-    ext: (f64, f64),
     /// The runs of consecutive slots with boundary fluxes (start, one past the end), in
     /// increasing order.
     runs: Vec<(usize, usize)>,
+    /// The smallest left reach of the slots after each block (+∞ for the last), as this
+    /// block computed it from the blocks' extents.
+    carry_suf: Vec<f64>,
 }
 
 impl BlockOut {
-    fn new() -> Self {
+    /// For a team of `threads`.
+    fn new(threads: usize) -> Self {
         // Runs of boundary slots in a block: at a wall, at the frozen gas, rarely more.
-        BlockOut { cost: 0.0, ext: (0.0, 0.0), runs: Vec::with_capacity(8) }
+        BlockOut { cost: 0.0, runs: Vec::with_capacity(8), carry_suf: Vec::with_capacity(threads) }
     }
 }
+
+/// What a block tells the others at the barriers of [`Work::evaluate`], alone on its cache
+/// lines: its largest h and smallest left reach (f64 bits) after the load phase, its largest
+/// neighbour count after the neighbour phase.
+#[derive(Debug, Default)]
+#[repr(align(128))]
+struct Exchange {
+    h_max: AtomicU64,
+    l_min: AtomicU64,
+    need: AtomicUsize,
+}
+
+impl Clone for Exchange {
+    /// Scratch: every evaluation writes the values before it reads them.
+    fn clone(&self) -> Self {
+        Exchange::default()
+    }
+}
+
+/// The pairs straddling one block edge, alone on its cache lines.
+#[derive(Debug, Clone)]
+#[repr(align(128))]
+struct EdgeList(Vec<EdgePair>);
 
 /// Scratch arrays of one step (not part of the simulation state). Reused between steps so
 /// that a step allocates nothing once the buffers have grown.
@@ -331,10 +367,10 @@ pub(crate) struct Work {
     l_suffix_min: Vec<f64>,
     /// What each block writes besides its slots.
     block_out: Vec<BlockOut>,
-    /// Largest h of the slots before each block (0 for the first).
-    carry_pre: Vec<f64>,
-    /// Smallest left reach of the slots after each block (+∞ for the last).
-    carry_suf: Vec<f64>,
+    /// What each block tells the others at the barriers of an evaluation.
+    exchange: Vec<Exchange>,
+    /// Per block k ≥ 1: the pairs straddling its left edge (a < `bounds[k]` <= b), in pair order.
+    edges: Vec<EdgeList>,
     /// Block k of the step's passes over the slots is `bounds[k]..bounds[k + 1]`.
     bounds: Vec<usize>,
     /// Block k's real particles, `particle_bounds[k]..particle_bounds[k + 1]`: those of its
@@ -349,10 +385,8 @@ pub(crate) struct Work {
     count: Vec<u32>,
     /// Right neighbours, `stride` entries per slot.
     nb: Vec<Neighbour>,
-    /// Renormalisation factor B per slot (1 in paper mode).
+    /// Renormalisation factor B per slot (1 in paper mode; a ghost's is its source's).
     b: Vec<f64>,
-    /// Pairs straddling a block edge, in pair order.
-    edge: Vec<EdgePair>,
     /// Per-slot rates.
     pub rates: Vec<SlotRates>,
     /// Slots the per-slot tables have room for (see [`resize_within`]).
@@ -414,14 +448,6 @@ fn interacts(sa: &Geo, sb: &Geo) -> Option<f64> {
 #[inline(always)]
 fn pair_dw(kernel: KernelKind, sa: &Geo, sb: &Geo, d: f64) -> f64 {
     kernel.dw_1d(d, 0.5 * (sa.h + sb.h))
-}
-
-/// `f()` and the seconds it took: a block's share of the load balance (see `Work::rebalance`).
-#[inline]
-fn timed<R>(f: impl FnOnce() -> R) -> (R, f64) {
-    let t0 = std::time::Instant::now();
-    let r = f();
-    (r, t0.elapsed().as_secs_f64())
 }
 
 /// Rounding allowance of the scan bounds at position x and smoothing length h: a scan stops
@@ -510,7 +536,7 @@ struct Source {
     material: u16,
 }
 
-/// What [`Work::load`] derives a slot state from.
+/// What the load phase of [`Work::evaluate`] derives a slot state from.
 struct LoadCtx<'a> {
     parts: &'a Particles<1>,
     materials: &'a [Material],
@@ -555,31 +581,83 @@ impl LoadCtx<'_> {
     }
 }
 
-impl Work {
-    /// Fill the slot states: left ghosts, real particles, right ghosts, all sorted by x.
-    /// `h_max` is the largest smoothing length of the particles. Returns the number of
-    /// particles whose pressure had to be floored.
-    ///
+/// Blocks that copied B of ghosts whose sources are in another block (tests).
+#[cfg(test)]
+pub(crate) static SOURCES_APART: AtomicUsize = AtomicUsize::new(0);
+
+/// What a step's [`Work::evaluate`] reads of the simulation.
+#[derive(Clone, Copy)]
+pub(crate) struct StepInput<'a> {
+    pub parts: &'a Particles<1>,
+    pub materials: &'a [Material],
+    pub bnd: &'a Boundaries,
+    pub eta: f64,
+    /// Largest smoothing length of the particles.
+    pub h_max: f64,
+    pub geometry: Geometry,
     /// Only the particles `0..live` are loaded (the rest are dormant, see
     /// [`crate::simulation::ActiveFront`]); those from `frozen_from` on are frozen slots.
-    /// A right wall gets ghosts only when every particle is live.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn load(
-        &mut self,
-        parts: &Particles<1>,
-        materials: &[Material],
-        bnd: &Boundaries,
-        eta: f64,
-        h_max: f64,
-        geometry: Geometry,
-        live: usize,
-        frozen_from: usize,
-        team: &Team,
-    ) -> u64 {
+    pub live: usize,
+    pub frozen_from: usize,
+}
+
+/// Result of [`Work::evaluate`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Evaluated {
+    /// The rates' time step and clipped pairs.
+    pub rates: Rates,
+    /// Particles whose pressure had to be floored.
+    pub floors: u64,
+}
+
+/// One block's part of an evaluation, combined over the blocks (commutative and associative).
+#[derive(Clone, Copy)]
+struct BlockEval {
+    floors: u64,
+    /// Largest neighbour count of a slot when it exceeded the table's stride (0: it fitted,
+    /// the flux phase ran).
+    retry: usize,
+    lim: Limit,
+    clipped: u64,
+}
+
+impl BlockEval {
+    const NONE: BlockEval = BlockEval { floors: 0, retry: 0, lim: Limit::NONE, clipped: 0 };
+    fn join(self, o: BlockEval) -> BlockEval {
+        BlockEval {
+            floors: self.floors + o.floors,
+            retry: self.retry.max(o.retry),
+            lim: self.lim.min(o.lim),
+            clipped: self.clipped + o.clipped,
+        }
+    }
+}
+
+impl Work {
+    /// Load the slot states, find the pairs and evaluate the pair fluxes and the rates: one
+    /// job of the team, block k on thread k, with barriers between the phases (see the module
+    /// docs). Returns the stable time step and the counts.
+    ///
+    /// Slots: left-wall ghosts, real particles, right-wall ghosts, all sorted by x. A right
+    /// wall gets ghosts only when every particle is live.
+    pub(crate) fn evaluate(&mut self, inp: &StepInput, cfg: &SchemeConfig, team: &Team) -> Evaluated {
+        let radial = inp.geometry.is_radial();
+        match cfg.solver {
+            RiemannSolverKind::Llf if radial => self.evaluate_with::<_, true>(inp, cfg, team, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll if radial => self.evaluate_with::<_, true>(inp, cfg, team, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact if radial => self.evaluate_with::<_, true>(inp, cfg, team, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf => self.evaluate_with::<_, false>(inp, cfg, team, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll => self.evaluate_with::<_, false>(inp, cfg, team, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact => self.evaluate_with::<_, false>(inp, cfg, team, crate::riemann::exact::flux),
+        }
+    }
+
+    /// The slots of a step and the block tables: ghosts next to the walls, the table sizes,
+    /// the partition into blocks. Returns (left ghosts, first particle with a right ghost).
+    fn lay_out(&mut self, inp: &StepInput, team: &Team) -> (usize, usize) {
+        let StepInput { parts, bnd, eta, h_max, geometry, live, .. } = *inp;
         let n = live;
-        let radial = geometry.is_radial();
         let thickness = |k: usize| geometry.thickness(parts.m[k] / parts.rho[k], parts.x[k][0]);
-        let ctx = LoadCtx { parts, materials, geometry, radial, eta };
         let near = |k: usize, dist: f64| dist < eta * thickness(k) + h_max;
         let mut n_left = 0;
         if let End::Wall { position: xw, .. } = bnd.left {
@@ -605,20 +683,59 @@ impl Work {
         resize_within(&mut self.st, total, room, SlotState::default());
         resize_within(&mut self.geo, total, room, Geo::default());
         resize_within(&mut self.l_suffix_min, total, room, 0.0);
+        resize_within(&mut self.count, total, room, 0);
+        resize_within(&mut self.b, total, room, 0.0);
+        resize_within(&mut self.rates, total, room, SlotRates::ZERO);
         self.offset = n_left;
         self.n_real = n;
         self.right_wall_area = match bnd.right {
             End::Wall { position, .. } => geometry.area(position),
             End::Free => f64::NAN,
         };
+        // The block tables, once, for as many blocks as the team can run (a run that grows
+        // past `PAR_MIN` slots goes from one block to several): they keep an entry per such
+        // block, and only the first `blocks` are this step's.
+        if self.block_out.len() < team.threads() {
+            let t = team.threads();
+            self.block_out.resize_with(t, || BlockOut::new(t));
+            self.exchange.resize_with(t, Exchange::default);
+            self.edges.resize_with(t, || EdgeList(Vec::with_capacity(EDGE_PAIRS_PER_EDGE)));
+            for v in [&mut self.bounds, &mut self.particle_bounds] {
+                v.reserve_exact((t + 1).saturating_sub(v.len()));
+            }
+            self.share.reserve_exact(t.saturating_sub(self.share.len()));
+        }
+        let blocks = team.blocks(total);
+        self.partition(total, blocks);
+        if self.stride == 0 {
+            self.stride = 4;
+        }
+        (n_left, k_start)
+    }
+
+    #[inline(always)]
+    fn evaluate_with<F, const RADIAL: bool>(&mut self, inp: &StepInput, cfg: &SchemeConfig, team: &Team, solver: F) -> Evaluated
+    where
+        F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
+    {
+        let (n_left, _) = self.lay_out(inp, team);
+        let StepInput { parts, materials, bnd, eta, geometry, live, frozen_from, .. } = *inp;
+        let n = live;
+        let ctx = LoadCtx { parts, materials, geometry, radial: geometry.is_radial(), eta };
         let wall = |e: End| match e {
             End::Wall { position, velocity } => Some((position, velocity)),
             End::Free => None,
         };
         let (left, right) = (wall(bnd.left), wall(bnd.right));
-        // One block of slots: left-wall ghosts (mirrors of the particles next to the wall, in
-        // increasing x), real particles, right-wall ghosts; then the block's suffix minima of
-        // the left reach, its largest h and its smallest left reach.
+        let total = self.st.len();
+        let kernel = cfg.kernel;
+        let corrected = cfg.mode == Mode::Corrected;
+        let paper = cfg.mode == Mode::Paper;
+        let (offset, right_ghosts, right_wall_area) = (self.offset, self.offset + self.n_real, self.right_wall_area);
+
+        // Load phase, one block: left-wall ghosts (mirrors of the particles next to the wall,
+        // in increasing x), real particles, right-wall ghosts; then the block's suffix minima
+        // of the left reach, its largest h and its smallest left reach.
         let fill = |start: usize, st: &mut [SlotState], geo: &mut [Geo], lsuf: &mut [f64]| -> (u64, (f64, f64)) {
             let mut floors = 0;
             let end = start + st.len();
@@ -631,7 +748,8 @@ impl Work {
                 let k = n_left - 1 - s;
                 ctx.derive(o, k, Slot::Ghost(k as u32), left);
             }
-            let reals = r0 - n_left..r1 - n_left;
+            // (Empty, and in bounds, for a block of ghosts only.)
+            let reals = (r0.saturating_sub(n_left)).min(n)..(r1.saturating_sub(n_left)).min(n);
             let p = parts;
             let fields = p.rho[reals.clone()]
                 .iter()
@@ -665,95 +783,52 @@ impl Work {
             }
             (floors, (hmax, lmin))
         };
-        let blocks = team.blocks(total);
-        // The block tables, once, for as many blocks as the team can run (a run that grows
-        // past `PAR_MIN` slots goes from one block to several): `block_out` keeps an entry
-        // per such block, and only the first `blocks` are this step's.
-        if self.block_out.len() < team.threads() {
-            let t = team.threads();
-            self.block_out.resize_with(t, BlockOut::new);
-            for v in [&mut self.bounds, &mut self.particle_bounds] {
-                v.reserve_exact((t + 1).saturating_sub(v.len()));
-            }
-            for v in [&mut self.carry_pre, &mut self.carry_suf, &mut self.share] {
-                v.reserve_exact(t.saturating_sub(v.len()));
-            }
-            self.edge.reserve(EDGE_PAIRS_PER_EDGE * t);
-        }
-        self.partition(total, blocks);
-        let bounds = &self.bounds;
-        let floors = if blocks <= 1 {
-            let (f, ext) = stats::solo(Pass::Load, || fill(0, &mut self.st, &mut self.geo, &mut self.l_suffix_min));
-            self.block_out[0].ext = ext;
-            f
-        } else {
-            let st = Blocks::split(&mut self.st, bounds, 1);
-            let geo = Blocks::split(&mut self.geo, bounds, 1);
-            let lsuf = Blocks::split(&mut self.l_suffix_min, bounds, 1);
-            let out = Blocks::new(&mut self.block_out, 1);
-            stats::pass(Pass::Load);
-            team.run_reduce(
-                blocks,
-                0,
-                // SAFETY: `run_reduce` takes every block index once.
-                |k| unsafe {
-                    let ((f, e), secs) = timed(|| fill(bounds[k], st.get(k), geo.get(k), lsuf.get(k)));
-                    let o = &mut out.get(k)[0];
-                    o.ext = e;
-                    o.cost = secs;
-                    f
-                },
-                |a, b| a + b,
-            )
-        };
-        // The largest h before and the smallest left reach after each block.
-        self.carry_pre.resize(blocks, 0.0);
-        self.carry_suf.resize(blocks, 0.0);
-        let mut m = 0.0f64;
-        for (c, (h, _)) in self.carry_pre.iter_mut().zip(self.block_out[..blocks].iter().map(|o| o.ext)) {
-            *c = m;
-            m = m.max(h);
-        }
-        let mut m = f64::INFINITY;
-        for (c, (_, l)) in self.carry_suf.iter_mut().zip(self.block_out[..blocks].iter().map(|o| o.ext)).rev() {
-            *c = m;
-            m = m.min(l);
-        }
-        floors
-    }
 
-    /// Find the interacting pairs (a < b in x order, r < SUPPORT · h_ab, not two ghosts),
-    /// W' of each, and the renormalisation factors B (corrected mode; 1 in paper mode).
-    pub(crate) fn find_pairs(&mut self, cfg: &SchemeConfig, team: &Team) {
-        let n = self.st.len();
-        let blocks = self.bounds.len() - 1;
-        if self.stride == 0 {
-            self.stride = 4;
-        }
-        resize_within(&mut self.count, n, self.room, 0);
-        resize_within(&mut self.b, n, self.room, 0.0);
-        let kernel = cfg.kernel;
-        let corrected = cfg.mode == Mode::Corrected;
+        let mut floors = 0u64;
+        let mut load = true;
         loop {
             let stride = self.stride;
-            resize_within(&mut self.nb, n * stride, self.room * stride, Neighbour::default());
-            let (st, lsuf, cpre, csuf) = (&self.geo, &self.l_suffix_min, &self.carry_pre, &self.carry_suf);
-            let block_bounds = &self.bounds;
-            // One block: owners start..start + count.len(); `bsum` holds the block's B sums.
-            // No slot from b on reaches left of `l_from(b)` (exact inside the block, a lower
-            // bound past it); no slot before the block has h above `cpre`. These bound the
-            // scans only: the pairs themselves are decided by `interacts`.
-            let pass = |blk: usize, start: usize, count: &mut [u32], nbs: &mut [Neighbour], bsum: &mut [f64]| -> usize {
+            resize_within(&mut self.nb, total * stride, self.room * stride, Neighbour::default());
+            let blocks = self.bounds.len() - 1;
+            let bounds = &self.bounds;
+            let st_b = Blocks::split(&mut self.st, bounds, 1);
+            let geo_b = Blocks::split(&mut self.geo, bounds, 1);
+            let lsuf_b = Blocks::split(&mut self.l_suffix_min, bounds, 1);
+            let count_b = Blocks::split(&mut self.count, bounds, 1);
+            let nb_b = Blocks::split(&mut self.nb, bounds, stride);
+            let bf_b = Blocks::split(&mut self.b, bounds, 1);
+            let rates_b = Blocks::split(&mut self.rates, bounds, 1);
+            let out_b = Blocks::new(&mut self.block_out, 1);
+            let edges_b = Blocks::new(&mut self.edges, 1);
+            let exchange = &self.exchange;
+            // Whether a ghost's source is in another block than the ghost (see the job).
+            let n_right = total - right_ghosts;
+            let sources_apart = blocks > 1 && (2 * offset > bounds[1] || (n_right > 0 && right_ghosts - n_right < bounds[blocks - 1]));
+
+            // Neighbour phase, one block: owners start..start + count.len(); `bsum` holds the
+            // block's B sums. No slot from b on reaches left of `l_from(b)` (exact inside the
+            // block, a lower bound past it); no slot before the block has h above `cpre`.
+            // These bound the scans only: the pairs themselves are decided by `interacts`.
+            let neighbours = |blk: usize,
+                              start: usize,
+                              count: &mut [u32],
+                              nbs: &mut [Neighbour],
+                              bsum: &mut [f64],
+                              st: &[Geo],
+                              lsuf: &[f64],
+                              cpre: f64,
+                              csuf: &[f64]|
+             -> usize {
                 let end = start + count.len();
-                let (cpre, own) = (cpre[blk], csuf[blk]);
+                let own = csuf[blk];
                 // `reach_floor` of b with the carry of the block b is in: this block's (hoisted)
                 // or, past it, the next ones' (a scan from near the edge stops there too,
                 // instead of running to the end).
                 let l_from = |b: usize| {
-                    if b < end { fmin(lsuf[b], own) } else { reach_floor(lsuf, csuf, b, block_bounds.partition_point(|&e| e <= b) - 1) }
+                    if b < end { fmin(lsuf[b], own) } else { reach_floor(lsuf, csuf, b, bounds.partition_point(|&e| e <= b) - 1) }
                 };
                 bsum.fill(0.0);
-                if corrected && start > 0 {
+                if corrected && start > 0 && start < end {
                     // Seeds: pairs (j, b) with j < start <= b, ascending j for every b.
                     let lo = lowest_partner(st, start, l_from(start), cpre);
                     let x_left = st[start - 1].x;
@@ -807,169 +882,185 @@ impl Work {
                 }
                 need
             };
-            let need = if blocks <= 1 {
-                stats::solo(Pass::Neighbours, || pass(0, 0, &mut self.count, &mut self.nb, &mut self.b))
-            } else {
-                let bounds = &self.bounds;
-                let count = Blocks::split(&mut self.count, bounds, 1);
-                let nb = Blocks::split(&mut self.nb, bounds, stride);
-                let b = Blocks::split(&mut self.b, bounds, 1);
-                let out = Blocks::new(&mut self.block_out, 1);
-                stats::pass(Pass::Neighbours);
-                team.run_reduce(
-                    blocks,
-                    0,
-                    // SAFETY: `run_reduce` takes every block index once.
-                    |k| unsafe {
-                        let (need, secs) = timed(|| pass(k, bounds[k], count.get(k), nb.get(k), b.get(k)));
-                        out.get(k)[0].cost += secs;
-                        need
-                    },
-                    usize::max,
-                )
+
+            // The blocks' costs (for the balance; not timed with one block).
+            let now = || (blocks > 1).then(std::time::Instant::now);
+            let span = |a: Option<std::time::Instant>, b: Option<std::time::Instant>| match (a, b) {
+                (Some(a), Some(b)) => (b - a).as_secs_f64(),
+                _ => 0.0,
             };
-            if need <= stride {
-                break;
-            }
-            self.stride = need.next_power_of_two();
-        }
-        // A ghost's moment is that of its source (exact mirror).
-        if corrected {
-            for s in (0..self.offset).chain(self.offset + self.n_real..n) {
-                let src = self.offset + self.st[s].slot.particle();
-                self.b[s] = self.b[src];
-            }
-        }
-    }
-
-    /// Evaluate the pair fluxes and the rates; returns the stable time step.
-    pub(crate) fn rates(&mut self, cfg: &SchemeConfig, geometry: Geometry, team: &Team) -> Rates {
-        let radial = geometry.is_radial();
-        match cfg.solver {
-            RiemannSolverKind::Llf if radial => self.rates_with::<_, true>(cfg, geometry, team, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll if radial => self.rates_with::<_, true>(cfg, geometry, team, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact if radial => self.rates_with::<_, true>(cfg, geometry, team, crate::riemann::exact::flux),
-            RiemannSolverKind::Llf => self.rates_with::<_, false>(cfg, geometry, team, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll => self.rates_with::<_, false>(cfg, geometry, team, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact => self.rates_with::<_, false>(cfg, geometry, team, crate::riemann::exact::flux),
-        }
-    }
-
-    #[inline(always)]
-    fn rates_with<F, const RADIAL: bool>(&mut self, cfg: &SchemeConfig, geometry: Geometry, team: &Team, solver: F) -> Rates
-    where
-        F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
-    {
-        let n = self.st.len();
-        let stride = self.stride;
-        resize_within(&mut self.rates, n, self.room, SlotRates::ZERO);
-        let blocks = self.bounds.len() - 1;
-        let paper = cfg.mode == Mode::Paper;
-        let right_ghosts = self.offset + self.n_real;
-        let right_wall_area = self.right_wall_area;
-        let (st, count, nb, bfac) = (&self.st, &self.count, &self.nb, &self.b);
-        let solve = PairSolver { st, bfac, paper, right_ghosts, right_wall_area, geometry, solver };
-        let solve = |a: usize, e: &Neighbour| solve.solve::<RADIAL>(a, e);
-        // Pairs straddling a block edge, solved once here, in pair order.
-        self.edge.clear();
-        let mut clipped = 0u64;
-        for k in 1..blocks {
-            let start = self.bounds[k];
-            let l_right = reach_floor(&self.l_suffix_min, &self.carry_suf, start, k);
-            let lo = lowest_partner(&self.geo, start, l_right, self.carry_pre[k]).max(self.bounds[k - 1]);
-            for a in lo..start {
-                for e in &nb[a * stride..a * stride + count[a] as usize] {
-                    if e.b as usize >= start
-                        && let Some((pf, clip)) = solve(a, e)
-                    {
-                        clipped += clip as u64;
-                        self.edge.push(EdgePair { a: a as u32, b: e.b, pf });
+            // The job: block k of every phase on thread k.
+            let job = |k: usize| -> BlockEval {
+                let (start, end) = (bounds[k], bounds[k + 1]);
+                let t0 = now();
+                let mut r = BlockEval::NONE;
+                // SAFETY (every `get` and `view` below): `run_reduce` takes every block index
+                // once, so block k's `get(k)` are exclusive; a phase's `get` references are
+                // used only inside the phase, and the `view`s (the whole table, shared) only
+                // in later phases, after a barrier.
+                let o = unsafe { &mut out_b.get(k)[0] };
+                if load {
+                    let (f, (h, l)) = unsafe { fill(start, st_b.get(k), geo_b.get(k), lsuf_b.get(k)) };
+                    r.floors = f;
+                    exchange[k].h_max.store(h.to_bits(), Relaxed);
+                    exchange[k].l_min.store(l.to_bits(), Relaxed);
+                }
+                let t1 = now();
+                team.barrier(blocks);
+                // Carries: the largest h before this block and the smallest left reach after
+                // each block.
+                let t2 = now();
+                let ext = |j: usize| (f64::from_bits(exchange[j].h_max.load(Relaxed)), f64::from_bits(exchange[j].l_min.load(Relaxed)));
+                let cpre = (0..k).map(|j| ext(j).0).fold(0.0, f64::max);
+                o.carry_suf.clear();
+                o.carry_suf.resize(blocks, f64::INFINITY);
+                for j in (0..blocks.saturating_sub(1)).rev() {
+                    o.carry_suf[j] = o.carry_suf[j + 1].min(ext(j + 1).1);
+                }
+                let (geo, lsuf, st) = unsafe { (geo_b.view(), lsuf_b.view(), st_b.view()) };
+                let bsum = unsafe { bf_b.get(k) };
+                let need = unsafe { neighbours(k, start, count_b.get(k), nb_b.get(k), bsum, geo, lsuf, cpre, &o.carry_suf) };
+                // A block's B sums are complete now (its seeds included). A ghost's B is that
+                // of its source (an exact mirror): copied here when the source is in the
+                // block too, else after the barrier.
+                let ghosts = || (start..end.min(offset)).chain(start.max(right_ghosts)..end);
+                let source = |s: usize| offset + st[s].slot.particle();
+                if corrected && !sources_apart {
+                    for s in ghosts() {
+                        bsum[s - start] = bsum[source(s) - start];
                     }
                 }
-            }
-        }
-        let edge = &self.edge;
-        let pass = |start: usize, out: &mut [SlotRates], runs: &mut Vec<(usize, usize)>| -> (Limit, u64) {
-            let end = start + out.len();
-            out.fill(SlotRates::ZERO);
-            // Seeds: straddling pairs into this block's slots.
-            for ep in edge.iter().filter(|ep| (start..end).contains(&(ep.b as usize))) {
-                let b = ep.b as usize;
-                if st[b].slot.is_active() {
-                    out[b - start].add_as_right::<RADIAL, true>(&st[ep.a as usize], &ep.pf);
-                }
-            }
-            let mut cursor = edge.partition_point(|ep| (ep.a as usize) < start);
-            let mut clipped = 0u64;
-            let mut lim = Limit::NONE;
-            runs.clear();
-            for a in start..end {
-                let sa = &st[a];
-                let act_a = sa.slot.is_active();
-                for e in &nb[a * stride..a * stride + count[a] as usize] {
-                    let b = e.b as usize;
-                    let sb = &st[b];
-                    if b < end {
-                        let Some((pf, clip)) = solve(a, e) else { continue };
-                        clipped += clip as u64;
-                        let act_b = sb.slot.is_active();
-                        if act_a && act_b {
-                            out[a - start].add_as_left::<RADIAL, false>(sb, &pf);
-                            out[b - start].add_as_right::<RADIAL, false>(sa, &pf);
-                        } else if act_a {
-                            out[a - start].add_as_left::<RADIAL, true>(sb, &pf);
-                        } else if act_b {
-                            out[b - start].add_as_right::<RADIAL, true>(sa, &pf);
-                        }
-                    } else if cursor < edge.len() && edge[cursor].a as usize == a && edge[cursor].b == e.b {
-                        if act_a {
-                            out[a - start].add_as_left::<RADIAL, true>(sb, &edge[cursor].pf);
-                        }
-                        cursor += 1;
+                exchange[k].need.store(need, Relaxed);
+                let t3 = now();
+                team.barrier(blocks);
+                if corrected && sources_apart {
+                    // Ghost and source in different blocks (a block of little more than
+                    // ghosts): every B is complete, only ghosts' are written, no one reads
+                    // them before the barrier.
+                    for s in ghosts() {
+                        unsafe { bf_b.write(s, bf_b.read(source(s))) };
                     }
+                    #[cfg(test)]
+                    SOURCES_APART.fetch_add(1, Relaxed);
+                    team.barrier(blocks);
                 }
-                // Slot a has all its contributions now: its time-step limits.
-                if act_a {
-                    if RADIAL {
-                        out[a - start].finish_radial(sa);
-                    }
-                    let r = &out[a - start];
-                    lim = lim.min(slot_limit(cfg, sa, r, a));
-                    if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
-                        match runs.last_mut() {
-                            Some(run) if run.1 == a => run.1 = a + 1,
-                            _ => runs.push((a, a + 1)),
+                let t4 = now();
+                let need = (0..blocks).map(|j| exchange[j].need.load(Relaxed)).max().unwrap_or(0);
+                let (count, nb, bfac) = unsafe { (count_b.view(), nb_b.view(), bf_b.view()) };
+                let solve = PairSolver { st, bfac, paper, right_ghosts, right_wall_area, geometry, solver: &solver };
+                let solve = |a: usize, e: &Neighbour| solve.solve::<RADIAL>(a, e);
+                // Pairs straddling this block's left edge, solved once here, in pair order.
+                let mut edge = if k > 0 { Some(unsafe { &mut edges_b.get(k)[0].0 }) } else { None };
+                if let Some(edge) = edge.as_mut() {
+                    edge.clear();
+                }
+                // (No pair straddles an edge at the end of the slots: an empty last block.)
+                if let Some(edge) = edge
+                    && need <= stride
+                    && start < total
+                {
+                    let l_right = reach_floor(lsuf, &o.carry_suf, start, k);
+                    let lo = lowest_partner(geo, start, l_right, cpre).max(bounds[k - 1]);
+                    for a in lo..start {
+                        for e in &nb[a * stride..a * stride + count[a] as usize] {
+                            if e.b as usize >= start
+                                && let Some((pf, clip)) = solve(a, e)
+                            {
+                                r.clipped += clip as u64;
+                                edge.push(EdgePair { a: a as u32, b: e.b, pf });
+                            }
                         }
                     }
                 }
+                let t5 = now();
+                team.barrier(blocks);
+                let t6 = now();
+                if need > stride {
+                    r.retry = need;
+                    o.cost = span(t0, t1) + span(t2, t3);
+                    return r;
+                }
+                let out = unsafe { rates_b.get(k) };
+                let edges = unsafe { edges_b.view() };
+                out.fill(SlotRates::ZERO);
+                // Seeds: straddling pairs into this block's slots (from the edges before it,
+                // in pair order).
+                for ep in edges[1..=k].iter().flat_map(|l| &l.0).filter(|ep| (start..end).contains(&(ep.b as usize))) {
+                    let b = ep.b as usize;
+                    if st[b].slot.is_active() {
+                        out[b - start].add_as_right::<RADIAL, true>(&st[ep.a as usize], &ep.pf);
+                    }
+                }
+                // The straddling pairs of this block's owners: those of the next edge.
+                let edge: &[EdgePair] = if k + 1 < blocks { &edges[k + 1].0 } else { &[] };
+                let mut cursor = 0;
+                let mut lim = Limit::NONE;
+                o.runs.clear();
+                for a in start..end {
+                    let sa = &st[a];
+                    let act_a = sa.slot.is_active();
+                    for e in &nb[a * stride..a * stride + count[a] as usize] {
+                        let b = e.b as usize;
+                        let sb = &st[b];
+                        if b < end {
+                            let Some((pf, clip)) = solve(a, e) else { continue };
+                            r.clipped += clip as u64;
+                            let act_b = sb.slot.is_active();
+                            if act_a && act_b {
+                                out[a - start].add_as_left::<RADIAL, false>(sb, &pf);
+                                out[b - start].add_as_right::<RADIAL, false>(sa, &pf);
+                            } else if act_a {
+                                out[a - start].add_as_left::<RADIAL, true>(sb, &pf);
+                            } else if act_b {
+                                out[b - start].add_as_right::<RADIAL, true>(sa, &pf);
+                            }
+                        } else if cursor < edge.len() && edge[cursor].a as usize == a && edge[cursor].b == e.b {
+                            if act_a {
+                                out[a - start].add_as_left::<RADIAL, true>(sb, &edge[cursor].pf);
+                            }
+                            cursor += 1;
+                        }
+                    }
+                    // Slot a has all its contributions now: its time-step limits.
+                    if act_a {
+                        if RADIAL {
+                            out[a - start].finish_radial(sa);
+                        }
+                        let r = &out[a - start];
+                        lim = lim.min(slot_limit(cfg, sa, r, a));
+                        if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
+                            match o.runs.last_mut() {
+                                Some(run) if run.1 == a => run.1 = a + 1,
+                                _ => o.runs.push((a, a + 1)),
+                            }
+                        }
+                    }
+                }
+                r.lim = lim;
+                let t7 = now();
+                o.cost = span(t0, t1) + span(t2, t3) + span(t4, t5) + span(t6, t7);
+                r
+            };
+            let r = if blocks <= 1 {
+                stats::solo(Pass::Evaluate, || job(0))
+            } else {
+                stats::pass(Pass::Evaluate);
+                let r = team.run_reduce(blocks, BlockEval::NONE, job, BlockEval::join);
+                if r.retry == 0 {
+                    self.rebalance();
+                }
+                r
+            };
+            floors += r.floors;
+            if r.retry > 0 {
+                self.stride = r.retry.next_power_of_two();
+                load = false;
+                continue;
             }
-            (lim, clipped)
-        };
-        let (lim, c) = if blocks <= 1 {
-            stats::solo(Pass::Fluxes, || pass(0, &mut self.rates, &mut self.block_out[0].runs))
-        } else {
-            let bounds = &self.bounds;
-            let rates = Blocks::split(&mut self.rates, bounds, 1);
-            let out = Blocks::new(&mut self.block_out, 1);
-            stats::pass(Pass::Fluxes);
-            let r = team.run_reduce(
-                blocks,
-                (Limit::NONE, 0),
-                // SAFETY: `run_reduce` takes every block index once.
-                |k| unsafe {
-                    let o = &mut out.get(k)[0];
-                    let (r, secs) = timed(|| pass(bounds[k], rates.get(k), &mut o.runs));
-                    o.cost += secs;
-                    r
-                },
-                |x, y| (x.0.min(y.0), x.1 + y.1),
-            );
-            self.rebalance();
-            r
-        };
-        clipped += c;
-        let limit_slot = if lim.slot == usize::MAX { self.offset } else { lim.slot };
-        Rates { dt: lim.dt, limit: lim.limit, limit_slot, clipped }
+            let limit_slot = if r.lim.slot == usize::MAX { self.offset } else { r.lim.slot };
+            let rates = Rates { dt: r.lim.dt, limit: r.lim.limit, limit_slot, clipped: r.clipped };
+            return Evaluated { rates, floors };
+        }
     }
 }
 

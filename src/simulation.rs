@@ -14,7 +14,7 @@ use crate::error::{Result, SolverError};
 use crate::geometry::Geometry;
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
-use crate::scheme::{SlotRates, Work};
+use crate::scheme::{Evaluated, SlotRates, StepInput, Work};
 use crate::state::Primitive;
 use crate::team::{Blocks, PAR_MIN, Team, with_team};
 use nalgebra::SVector;
@@ -671,19 +671,17 @@ impl Simulation {
             Some(f) if live < self.particles.len() => live.saturating_sub(f.buffer),
             _ => live,
         };
-        let floors = self.work.load(
-            &self.particles,
-            &self.materials,
-            &self.boundaries,
-            self.config.eta,
-            self.h_max,
-            self.geometry,
+        let input = StepInput {
+            parts: &self.particles,
+            materials: &self.materials,
+            bnd: &self.boundaries,
+            eta: self.config.eta,
+            h_max: self.h_max,
+            geometry: self.geometry,
             live,
             frozen_from,
-            team,
-        );
-        self.work.find_pairs(&self.config, team);
-        let rates = self.work.rates(&self.config, self.geometry, team);
+        };
+        let Evaluated { rates, floors } = self.work.evaluate(&input, &self.config, team);
         let dt_stable = rates.dt;
         let culprit = |w: &Work, s: usize| w.st[s].slot.particle();
         if !(dt_stable > 0.0) || dt_stable.is_nan() {
@@ -971,6 +969,13 @@ mod tests {
                     seed ^= seed << 17;
                     *v = 0.01 + (seed % 1000) as f64 / 1000.0;
                 }
+                // Every 7th step a first or last block of a slot or two: ghosts and their
+                // sources then fall in different blocks.
+                match step % 14 {
+                    0 => w[0] = 1e-4,
+                    7 => w[2] = 1e-4,
+                    _ => {}
+                }
                 let sum: f64 = w.iter().sum();
                 three.work.set_shares(&w.map(|v| v / sum));
                 let a = one.step(f64::INFINITY).unwrap();
@@ -979,5 +984,6 @@ mod tests {
             }
             assert!(one == three, "{solver:?}: states differ after skewed splits");
         }
+        assert!(crate::scheme::SOURCES_APART.load(std::sync::atomic::Ordering::Relaxed) > 0, "no step had a ghost apart from its source");
     }
 }

@@ -1,7 +1,7 @@
 //! A team of threads that stays in one parallel region for a whole advance.
 //!
-//! A step of the scheme makes four parallel passes (load, neighbours, fluxes, update) of
-//! 50-300 µs in all at the sizes the scenes use. Handing each pass to a thread pool as a
+//! A step of the scheme makes two parallel jobs (the evaluation of the rates, with barriers
+//! between its phases, and the update) of 50-300 µs in all at the sizes the scenes use. Handing each pass to a thread pool as a
 //! fork-join wakes the sleeping workers every time, which costs tens of microseconds on a
 //! virtual machine and ate the gain of a second thread (docs/benchmarks/throughput.md). Here
 //! the workers enter one region per [`crate::simulation::Simulation::advance_to`] (a rayon
@@ -15,6 +15,10 @@
 //! * Reductions ([`Team::run_reduce`]) combine the blocks' results in the order they finish,
 //!   so the combination must be commutative and associative (minimum with a total order,
 //!   integer sums, maxima): the result is then the same for any thread count and timing.
+//! * Inside a job the blocks can wait for each other ([`Team::barrier`]): a barrier costs
+//!   a cache-line transfer each way and no sequential work of the leader, where a hand-over
+//!   also costs the leader's wait, its work between jobs and the worker's first reads of the
+//!   new job (about 1.5 µs against 0.3 µs on the project's machine, `team-stats`).
 //! * A worker spins with `spin_loop` for a short while and then yields its core at every
 //!   check, so a team larger than the machine, or a leader busy with sequential work (an
 //!   observer writing a file), does not starve other threads.
@@ -47,7 +51,25 @@ struct Shared {
     job: UnsafeCell<Option<Job<'static>>>,
     /// First panic of a worker in the current job.
     panic: Mutex<Option<Box<dyn Any + Send>>>,
+    /// The barrier of the current job's blocks (see [`Team::barrier`]).
+    barrier: Padded<BarrierState>,
+    /// Set when a block of the current job panicked: blocks waiting at a barrier leave it.
+    abort: Padded<AtomicBool>,
 }
+
+/// A value alone on its cache lines.
+#[repr(align(128))]
+struct Padded<T>(T);
+
+/// Blocks arrived at the current barrier, and the count of barriers passed.
+struct BarrierState {
+    arrived: AtomicUsize,
+    phase: AtomicUsize,
+}
+
+/// The payload of a block that left a barrier because another block panicked ([`Team::run`]
+/// resumes the first real panic instead).
+struct Aborted;
 
 // SAFETY: `job` is written only by the leader while no worker reads it (before the
 // generation bump that publishes it with Release ordering, and after every worker has
@@ -118,12 +140,17 @@ impl Team<'_> {
         }
         s.blocks.store(blocks, Ordering::Relaxed);
         s.done.store(0, Ordering::Relaxed);
+        s.abort.0.store(false, Ordering::Relaxed);
         #[cfg(feature = "team-stats")]
         stats::start();
         s.generation.fetch_add(1, Ordering::Release);
         #[cfg(feature = "team-stats")]
         let t0 = std::time::Instant::now();
         let mine = catch_unwind(AssertUnwindSafe(|| job(0)));
+        if mine.is_err() {
+            // Blocks waiting for this one at a barrier leave it.
+            s.abort.0.store(true, Ordering::Release);
+        }
         #[cfg(feature = "team-stats")]
         let t1 = std::time::Instant::now();
         let mut spin = Spin(0);
@@ -139,12 +166,46 @@ impl Team<'_> {
         unsafe {
             *s.job.get() = None;
         }
-        if let Err(p) = mine {
-            resume_unwind(p);
+        let theirs = s.panic.lock().unwrap_or_else(|e| e.into_inner()).take();
+        match (mine, theirs) {
+            // The leader only left a barrier for a worker's panic: resume that one.
+            (Err(p), Some(q)) if p.is::<Aborted>() => resume_unwind(q),
+            (Err(p), _) => resume_unwind(p),
+            (Ok(()), Some(q)) => resume_unwind(q),
+            (Ok(()), None) => {}
         }
-        if let Some(p) = s.panic.lock().unwrap_or_else(|e| e.into_inner()).take() {
-            resume_unwind(p);
+    }
+
+    /// Wait until every block of the current job (`blocks` of them, as passed to
+    /// [`Team::run`]) has called this; a no-op for one block or one thread. Everything a
+    /// block wrote before the barrier is visible to every block after it.
+    ///
+    /// Every block must call it the same number of times (all blocks of a job run at once,
+    /// block k on thread k, so they can wait for each other). If a block panics, the others
+    /// leave the barrier by unwinding too, and the first real panic reaches the caller.
+    pub(crate) fn barrier(&self, blocks: usize) {
+        let s = match self.shared {
+            Some(s) if blocks > 1 => s,
+            _ => return,
+        };
+        #[cfg(feature = "team-stats")]
+        let t0 = std::time::Instant::now();
+        let b = &s.barrier.0;
+        let phase = b.phase.load(Ordering::Acquire);
+        if b.arrived.fetch_add(1, Ordering::AcqRel) + 1 == blocks {
+            b.arrived.store(0, Ordering::Relaxed);
+            b.phase.store(phase.wrapping_add(1), Ordering::Release);
+        } else {
+            let mut spin = Spin(0);
+            while b.phase.load(Ordering::Acquire) == phase {
+                if s.abort.0.load(Ordering::Acquire) {
+                    resume_unwind(Box::new(Aborted));
+                }
+                spin.wait();
+            }
         }
+        #[cfg(feature = "team-stats")]
+        stats::barrier(t0.elapsed());
     }
 
     /// [`Team::run`] with a result per block, combined with `combine` in completion order:
@@ -195,10 +256,14 @@ fn work(s: &Shared, index: usize) {
         #[cfg(feature = "team-stats")]
         stats::worker(t0.elapsed());
         if let Err(p) = result {
-            let mut g = s.panic.lock().unwrap_or_else(|e| e.into_inner());
-            if g.is_none() {
-                *g = Some(p);
+            if !p.is::<Aborted>() {
+                let mut g = s.panic.lock().unwrap_or_else(|e| e.into_inner());
+                if g.is_none() {
+                    *g = Some(p);
+                }
             }
+            // Blocks waiting for this one at a barrier leave it.
+            s.abort.0.store(true, Ordering::Release);
         }
         s.done.fetch_add(1, Ordering::Release);
     }
@@ -242,6 +307,8 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
         blocks: AtomicUsize::new(0),
         job: UnsafeCell::new(None),
         panic: Mutex::new(None),
+        barrier: Padded(BarrierState { arrived: AtomicUsize::new(0), phase: AtomicUsize::new(0) }),
+        abort: Padded(AtomicBool::new(false)),
     };
     let body = Mutex::new(Some(body));
     let out = Mutex::new(None);
@@ -269,15 +336,14 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
 /// The passes of a step, as [`stats`] names them.
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Pass {
-    Load,
-    Neighbours,
-    Fluxes,
+    /// Load, neighbours and fluxes: one job with barriers between them.
+    Evaluate,
     Update,
 }
 
 /// Hand-over timings of the team (feature `team-stats`; without it `pass` does nothing).
 ///
-/// Per pass of the step (load, neighbours, fluxes, update; the caller names it with
+/// Per pass of the step (evaluate: load, neighbours and fluxes; update; the caller names it with
 /// [`stats::pass`] before its `Team::run`): the leader's time in its own block, its wait for
 /// the other blocks, the other threads' time in their blocks, and the waits of the leader
 /// longer than 20 µs (a stalled thread); a pass run on one thread ([`stats::solo`]) counts as
@@ -291,22 +357,25 @@ pub(crate) mod stats {
     use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
     use std::time::Duration;
 
-    const NAMES: [&str; 4] = ["load", "neighbours", "fluxes", "update"];
+    const NAMES: [&str; 2] = ["evaluate (load, neighbours, fluxes)", "update"];
     #[allow(clippy::declare_interior_mutable_const)] // only to initialise the arrays below
     const ZERO: AtomicU64 = AtomicU64::new(0);
     static CURRENT: AtomicUsize = AtomicUsize::new(0);
-    static RUNS: [AtomicU64; 4] = [ZERO; 4];
-    static LEAD_WORK: [AtomicU64; 4] = [ZERO; 4];
-    static LEAD_WAIT: [AtomicU64; 4] = [ZERO; 4];
-    static WORKER_WORK: [AtomicU64; 4] = [ZERO; 4];
-    static LONG_WAITS: [AtomicU64; 4] = [ZERO; 4];
-    static LONG_WAIT: [AtomicU64; 4] = [ZERO; 4];
+    static RUNS: [AtomicU64; 2] = [ZERO; 2];
+    static LEAD_WORK: [AtomicU64; 2] = [ZERO; 2];
+    static LEAD_WAIT: [AtomicU64; 2] = [ZERO; 2];
+    static WORKER_WORK: [AtomicU64; 2] = [ZERO; 2];
+    static LONG_WAITS: [AtomicU64; 2] = [ZERO; 2];
+    static LONG_WAIT: [AtomicU64; 2] = [ZERO; 2];
     /// The leader's time from the end of the previous pass to the start of this one (its
     /// sequential work in between), and the count of such gaps; `LAST_END` is the end of
     /// the last pass in ns since `EPOCH` (+1), or 0 at the start of a report.
-    static GAP: [AtomicU64; 4] = [ZERO; 4];
-    static GAPS: [AtomicU64; 4] = [ZERO; 4];
+    static GAP: [AtomicU64; 2] = [ZERO; 2];
+    static GAPS: [AtomicU64; 2] = [ZERO; 2];
     static LAST_END: AtomicU64 = ZERO;
+    /// Waits at [`super::Team::barrier`] (every thread's), and their total in ns.
+    static BARRIERS: AtomicU64 = ZERO;
+    static BARRIER_WAIT: AtomicU64 = ZERO;
     static EPOCH: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
 
     fn now_ns() -> u64 {
@@ -356,6 +425,11 @@ pub(crate) mod stats {
         }
     }
 
+    pub(super) fn barrier(wait: Duration) {
+        BARRIERS.fetch_add(1, Relaxed);
+        BARRIER_WAIT.fetch_add(wait.as_nanos() as u64, Relaxed);
+    }
+
     pub(super) fn worker(work: Duration) {
         WORKER_WORK[CURRENT.load(Relaxed)].fetch_add(work.as_nanos() as u64, Relaxed);
     }
@@ -364,6 +438,13 @@ pub(crate) mod stats {
         let take = |a: &AtomicU64| a.swap(0, Relaxed) as f64;
         let print = std::env::var_os("TEAMSTATS").is_some();
         LAST_END.store(0, Relaxed);
+        let (barriers, barrier_wait) = (take(&BARRIERS), take(&BARRIER_WAIT));
+        if print && barriers > 0.0 {
+            eprintln!(
+                "team barriers: {barriers} waits (all threads), {:.2} µs each, inside the blocks' times",
+                barrier_wait / barriers / 1e3
+            );
+        }
         for (k, name) in NAMES.iter().enumerate() {
             let runs = take(&RUNS[k]);
             let (gap, gaps) = (take(&GAP[k]), take(&GAPS[k]));
@@ -453,6 +534,46 @@ impl<'a, T> Blocks<'a, T> {
         // SAFETY: in bounds, and disjoint from every other block by the caller's contract.
         unsafe { std::slice::from_raw_parts_mut(self.ptr.add(start), end - start) }
     }
+
+    /// Item `i`, read without a reference to the block it is in.
+    ///
+    /// # Safety
+    /// `i` is in bounds and no thread writes item `i` meanwhile.
+    #[inline]
+    pub(crate) unsafe fn read(&self, i: usize) -> T
+    where
+        T: Copy,
+    {
+        debug_assert!(i < self.len);
+        // SAFETY: by the caller's contract.
+        unsafe { self.ptr.add(i).read() }
+    }
+
+    /// Write item `i` without a reference to the block it is in.
+    ///
+    /// # Safety
+    /// `i` is in bounds and no other thread reads or writes item `i` meanwhile.
+    #[inline]
+    pub(crate) unsafe fn write(&self, i: usize, v: T)
+    where
+        T: Copy,
+    {
+        debug_assert!(i < self.len);
+        // SAFETY: by the caller's contract.
+        unsafe { self.ptr.add(i).write(v) }
+    }
+
+    /// The whole slice, shared: every block's items, for a phase of a job that reads what
+    /// other blocks wrote in an earlier phase.
+    ///
+    /// # Safety
+    /// No slice from [`Blocks::get`] is used while the view is: the blocks write in one
+    /// phase, a [`Team::barrier`] follows, and the views are taken after it.
+    #[inline]
+    pub(crate) unsafe fn view(&self) -> &'a [T] {
+        // SAFETY: in bounds; no mutable block is in use by the caller's contract.
+        unsafe { std::slice::from_raw_parts(self.ptr, self.len) }
+    }
 }
 
 #[cfg(test)]
@@ -518,6 +639,58 @@ mod tests {
         let (nested, parallel) = rx.recv_timeout(std::time::Duration::from_secs(60)).expect("teams inside the pool hung");
         assert_eq!(nested, 21 + 3);
         assert_eq!(parallel, (0..8).map(|i| i + 1).collect::<Vec<_>>());
+    }
+
+    /// Blocks that meet at barriers see what the others wrote before them, in every round.
+    #[test]
+    fn barriers_order_the_phases_of_a_job() {
+        for threads in [2, 3] {
+            let p = pool(threads);
+            with_team(Some(&p), false, |team| {
+                let t = team.threads();
+                for round in 0..500usize {
+                    let mut data = vec![0usize; t];
+                    let blocks = Blocks::new(&mut data, 1);
+                    let sum = team.run_reduce(
+                        t,
+                        0usize,
+                        |k| {
+                            // SAFETY: block k writes item k before the barrier; every block reads
+                            // all items only after it.
+                            unsafe { blocks.write(k, round + k) };
+                            team.barrier(t);
+                            let seen: usize = (0..t).map(|j| unsafe { blocks.read(j) }).sum();
+                            team.barrier(t);
+                            seen
+                        },
+                        |a, b| a + b,
+                    );
+                    assert_eq!(sum, t * (0..t).map(|k| round + k).sum::<usize>());
+                }
+            });
+        }
+    }
+
+    /// A block that panics before a barrier does not leave the others waiting there: the
+    /// panic (not the others' leaving) reaches the caller, whichever block it was.
+    #[test]
+    fn a_panic_before_a_barrier_reaches_the_caller() {
+        let p = pool(2);
+        for bad in [0, 1] {
+            let r = catch_unwind(AssertUnwindSafe(|| {
+                with_team(Some(&p), false, |team| {
+                    team.run(2, &|k| {
+                        if k == bad {
+                            panic!("block {bad} failed");
+                        }
+                        team.barrier(2);
+                    });
+                })
+            }));
+            let msg = r.expect_err("the panic reached the caller");
+            assert_eq!(msg.downcast_ref::<String>().map(String::as_str), Some(format!("block {bad} failed").as_str()));
+        }
+        assert_eq!(with_team(Some(&p), false, |team| team.run_reduce(2, 0, |k| k + 1, |a, b| a + b)), 3);
     }
 
     #[test]
