@@ -2,7 +2,8 @@
 # Compare the particle files of two builds of `sphblast` byte for byte, on runs that cover
 # every solver, both modes, the planar/radial geometries, walls, the active front, re-sorts
 # (noh with the exact solver) and the thread team (1 and 2 threads): a change meant to keep
-# the arithmetic must print no DIFF.
+# the arithmetic must print no DIFF. The run summaries (drifts: the conservation ledger;
+# counts) are compared too, without their timings.
 #
 #   scripts/same_bits.sh OLD_BINARY NEW_BINARY [WORK_DIR]
 set -euo pipefail
@@ -31,10 +32,13 @@ runs=(
 diffs=0
 for i in "${!runs[@]}"; do
   # shellcheck disable=SC2086
-  "$old" run ${runs[$i]} --out "$dir/old$i.csv" > /dev/null
+  "$old" run ${runs[$i]} --out "$dir/old$i.csv" --summary-json "$dir/old$i.json" > /dev/null
   # shellcheck disable=SC2086
-  "$new" run ${runs[$i]} --out "$dir/new$i.csv" > /dev/null
-  if cmp -s "$dir/old$i.csv" "$dir/new$i.csv"; then echo "same  ${runs[$i]}"; else echo "DIFF  ${runs[$i]}"; diffs=$((diffs + 1)); fi
+  "$new" run ${runs[$i]} --out "$dir/new$i.csv" --summary-json "$dir/new$i.json" > /dev/null
+  # The summaries without the timings (the drifts read the conservation ledger, which the
+  # particle files do not show).
+  strip() { grep -v -E '"(wall|cpu)_seconds"|_per_second|"date"|"machine"|"threads_used"' "$1"; }
+  if cmp -s "$dir/old$i.csv" "$dir/new$i.csv" && cmp -s <(strip "$dir/old$i.json") <(strip "$dir/new$i.json"); then echo "same  ${runs[$i]}"; else echo "DIFF  ${runs[$i]}"; diffs=$((diffs + 1)); fi
 done
 echo "$diffs of ${#runs[@]} runs differ"
 [ "$diffs" -eq 0 ]

@@ -39,10 +39,10 @@
 //!
 //! # How the loop is organised
 //!
-//! A step evaluates the rates in one job of the step's [`Team`] ([`Work::evaluate`]): the
+//! A step is one job of the step's [`Team`] ([`Work::evaluate`]): the
 //! *slots* (ghosts behind walls, then the real particles in x order, then ghosts) are split
 //! into contiguous blocks, one per thread (block k on thread k; the threads stay in one
-//! parallel region for the whole advance, see [`crate::team`]), and each block runs four
+//! parallel region for the whole advance, see [`crate::team`]), and each block runs five
 //! phases with a [`Team::barrier`] between two (so that a block reads its neighbours' edge
 //! slots only once they are written; the leader does no sequential work in between):
 //!
@@ -63,8 +63,14 @@
 //!    limits (a pair's CFL step h/sig is one division per pair, its minimum per slot one
 //!    `minsd`: no data-dependent branch).
 //!
-//! The update (SY13 Eq. 11) is a second job, over the particles of the same blocks, once
-//! the leader has the time step (`crate::simulation`).
+//! 5. update: every block takes the minimum of all blocks' limits (the same in each) and the
+//!    step from it ([`Advance::dt`]), then updates the particles of its slots (SY13 Eq. 11,
+//!    [`update_block`]); a boundary particle's rates become its boundary fluxes of the step
+//!    for the ledger, which the leader sums in particle order after the job.
+//!
+//! A hand-over between jobs costs the leader's wait, its sequential work and the worker's
+//! first reads of the new job; a barrier costs a cache-line transfer each way (about 1.5 against
+//! 0.35 µs on the project's machine, `team-stats`), so the step is one job.
 //!
 //! The pair order is (a, b) lexicographic, so every slot receives its contributions in the
 //! same order whatever the blocks are: first from its left partners j (ascending), then from
@@ -95,6 +101,7 @@ use crate::num::{fmax, fmin};
 use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
 use crate::team::{Blocks, Pass, Team, stats};
+use nalgebra::SVector;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
 
 /// What a slot of the work arrays holds.
@@ -343,6 +350,11 @@ impl Clone for Exchange {
     }
 }
 
+/// A block's time-step limit, alone on its cache lines.
+#[derive(Debug, Clone, Copy)]
+#[repr(align(128))]
+struct LimitCell(Limit);
+
 /// The pairs straddling one block edge, alone on its cache lines.
 #[derive(Debug, Clone)]
 #[repr(align(128))]
@@ -369,6 +381,8 @@ pub(crate) struct Work {
     block_out: Vec<BlockOut>,
     /// What each block tells the others at the barriers of an evaluation.
     exchange: Vec<Exchange>,
+    /// Each block's time-step limit, for the others after the flux phase.
+    lims: Vec<LimitCell>,
     /// Per block k ≥ 1: the pairs straddling its left edge (a < `bounds[k]` <= b), in pair order.
     edges: Vec<EdgeList>,
     /// Block k of the step's passes over the slots is `bounds[k]..bounds[k + 1]`.
@@ -538,7 +552,12 @@ struct Source {
 
 /// What the load phase of [`Work::evaluate`] derives a slot state from.
 struct LoadCtx<'a> {
-    parts: &'a Particles<1>,
+    rho: &'a [f64],
+    u: &'a [SVector<f64, 1>],
+    energy: &'a [f64],
+    m: &'a [f64],
+    x: &'a [SVector<f64, 1>],
+    material: &'a [u16],
     materials: &'a [Material],
     geometry: Geometry,
     radial: bool,
@@ -550,8 +569,8 @@ impl LoadCtx<'_> {
     /// u_w if `mirror` is `Some((x_w, u_w))`); whether its pressure had to be floored.
     #[inline(always)]
     fn derive(&self, o: &mut SlotState, i: usize, slot: Slot, mirror: Option<(f64, f64)>) -> bool {
-        let p = self.parts;
-        let src = Source { rho: p.rho[i], u: p.u[i][0], energy: p.energy[i], m: p.m[i], x: p.x[i][0], material: p.material[i] };
+        let src =
+            Source { rho: self.rho[i], u: self.u[i][0], energy: self.energy[i], m: self.m[i], x: self.x[i][0], material: self.material[i] };
         self.derive_from(o, src, slot, mirror)
     }
 
@@ -588,7 +607,6 @@ pub(crate) static SOURCES_APART: AtomicUsize = AtomicUsize::new(0);
 /// What a step's [`Work::evaluate`] reads of the simulation.
 #[derive(Clone, Copy)]
 pub(crate) struct StepInput<'a> {
-    pub parts: &'a Particles<1>,
     pub materials: &'a [Material],
     pub bnd: &'a Boundaries,
     pub eta: f64,
@@ -599,6 +617,132 @@ pub(crate) struct StepInput<'a> {
     /// [`crate::simulation::ActiveFront`]); those from `frozen_from` on are frozen slots.
     pub live: usize,
     pub frozen_from: usize,
+    /// How the step goes on once the rates are known.
+    pub advance: Advance,
+}
+
+/// The time step from the stable one, and the update's heating: what every block of the
+/// job derives, the same way, from the rates of all blocks (and the simulation again after
+/// the job, to report a step that stops).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Advance {
+    /// Longest step wanted (the time left to the target).
+    pub dt_cap: f64,
+    /// A cap between one and two stable steps is reached in two equal halves.
+    pub halve_if_close: bool,
+    /// The stable step of the first step (a step 1e-9 times shorter stops the run), `None`
+    /// at the first step.
+    pub dt_first: Option<f64>,
+    /// Heating: material, power, mass of the material's active particles.
+    pub heat: Option<(u16, f64, f64)>,
+}
+
+impl Advance {
+    /// The step to take for the stable step `dt_stable`, or `None` if the step stops (no
+    /// valid stable step, or one below 1e-9 of the first).
+    #[inline]
+    pub(crate) fn dt(&self, dt_stable: f64) -> Option<f64> {
+        if !(dt_stable > 0.0) || dt_stable.is_nan() {
+            return None;
+        }
+        if let Some(first) = self.dt_first
+            && dt_stable < 1e-9 * first
+        {
+            return None;
+        }
+        let mut dt = dt_stable.min(self.dt_cap);
+        if self.halve_if_close && self.dt_cap > dt_stable && self.dt_cap < 2.0 * dt_stable {
+            dt = 0.5 * self.dt_cap;
+        }
+        Some(dt)
+    }
+
+    /// The step's heating: the step's energy spread over the charge in proportion to mass.
+    #[inline]
+    pub(crate) fn heat_per_mass(&self, dt: f64) -> Option<(u16, f64)> {
+        self.heat.map(|(mat, power, mass)| (mat, dt * power / mass))
+    }
+}
+
+/// What the update phase found: the first particle with a non-physical state, if any, and
+/// the largest new smoothing length.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Updated {
+    pub first_bad: Option<usize>,
+    pub h_max: f64,
+    /// Active particles updated (not frozen by the active front).
+    pub computed: u64,
+    /// Whether each block's particles are still in x order (the block edges and the first
+    /// dormant particle are checked after the job).
+    pub sorted: bool,
+}
+
+impl Updated {
+    const NONE: Updated = Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true };
+    fn join(a: Updated, b: Updated) -> Updated {
+        // The first bad particle is the lowest index: the combination is commutative.
+        let first_bad = match (a.first_bad, b.first_bad) {
+            (Some(i), Some(j)) => Some(i.min(j)),
+            (i, j) => i.or(j),
+        };
+        Updated { first_bad, h_max: a.h_max.max(b.h_max), computed: a.computed + b.computed, sorted: a.sorted && b.sorted }
+    }
+}
+
+/// A block's ρ, u, E and x (the fields the update writes).
+type BlockState<'a> = (&'a mut [f64], &'a mut [SVector<f64, 1>], &'a mut [f64], &'a mut [SVector<f64, 1>]);
+
+/// The update of SY13 Eq. 11, row by row, for the active particles of one block (particles
+/// `start..start + rho.len()`, `rates[i - start]` are particle i's rates), then x += Δt u for
+/// every particle of the block. Each particle's update reads only its own data, so the
+/// result does not depend on the blocks.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn update_block(
+    start: usize,
+    (rho, u, e, x): BlockState,
+    (m, role, material): (&[f64], &[Role], &[u16]),
+    rates: &[SlotRates],
+    dt: f64,
+    heat: Option<(u16, f64)>,
+    eta: f64,
+    geometry: Geometry,
+    frozen_from: usize,
+) -> Updated {
+    let mut out = Updated::NONE;
+    let own = start..start + rho.len();
+    let fixed = m[own.clone()].iter().zip(&role[own.clone()]).zip(&material[own.clone()]).zip(rates);
+    let state = rho.iter_mut().zip(u.iter_mut()).zip(e.iter_mut()).zip(x.iter_mut());
+    for ((i, (((rho, u), e), x)), (((&m, &role), &mat), r)) in own.zip(state).zip(fixed) {
+        let u = &mut u[0];
+        let x = &mut x[0];
+        let inv_rho0 = 1.0 / *rho;
+        // The new volume m/ρ' = (m/ρ)(1 + Δt ∇·u) without a second division.
+        let mut vol = m * inv_rho0;
+        let active = role == Role::Active;
+        if active {
+            out.computed += (i < frozen_from) as u64;
+            let expansion = 1.0 + dt * r.divu;
+            *rho /= expansion;
+            vol *= expansion;
+            *u -= dt * r.gradp * inv_rho0;
+            *e -= dt * r.divpu * inv_rho0;
+            if let Some((hm, de)) = heat
+                && mat == hm
+            {
+                *e += de;
+            }
+        }
+        *x += dt * *u;
+        // 0·z is ±0 for a finite z and NaN otherwise: one test for all four values.
+        let ok = *rho > 0.0 && 0.0 * *rho + 0.0 * *u + 0.0 * *e + 0.0 * *x == 0.0;
+        if !ok && active && out.first_bad.is_none() {
+            out.first_bad = Some(i);
+        }
+        out.h_max = out.h_max.max(eta * geometry.thickness(vol, *x));
+    }
+    out.sorted = x.windows(2).all(|w| w[0][0] <= w[1][0]);
+    out
 }
 
 /// Result of [`Work::evaluate`].
@@ -608,6 +752,9 @@ pub(crate) struct Evaluated {
     pub rates: Rates,
     /// Particles whose pressure had to be floored.
     pub floors: u64,
+    /// The step taken and what the update found; `None` if [`Advance::dt`] stopped the step
+    /// (the particles are then as they were).
+    pub updated: Option<(f64, Updated)>,
 }
 
 /// One block's part of an evaluation, combined over the blocks (commutative and associative).
@@ -619,16 +766,24 @@ struct BlockEval {
     retry: usize,
     lim: Limit,
     clipped: u64,
+    /// The step and the update's findings (`None`: no update).
+    updated: Option<(f64, Updated)>,
 }
 
 impl BlockEval {
-    const NONE: BlockEval = BlockEval { floors: 0, retry: 0, lim: Limit::NONE, clipped: 0 };
+    const NONE: BlockEval = BlockEval { floors: 0, retry: 0, lim: Limit::NONE, clipped: 0, updated: None };
     fn join(self, o: BlockEval) -> BlockEval {
+        // Every block takes the same step (from the same minimum), or none does.
+        let updated = match (self.updated, o.updated) {
+            (Some((dt, a)), Some((_, b))) => Some((dt, Updated::join(a, b))),
+            (a, b) => a.or(b),
+        };
         BlockEval {
             floors: self.floors + o.floors,
             retry: self.retry.max(o.retry),
             lim: self.lim.min(o.lim),
             clipped: self.clipped + o.clipped,
+            updated,
         }
     }
 }
@@ -640,22 +795,22 @@ impl Work {
     ///
     /// Slots: left-wall ghosts, real particles, right-wall ghosts, all sorted by x. A right
     /// wall gets ghosts only when every particle is live.
-    pub(crate) fn evaluate(&mut self, inp: &StepInput, cfg: &SchemeConfig, team: &Team) -> Evaluated {
+    pub(crate) fn evaluate(&mut self, parts: &mut Particles<1>, inp: &StepInput, cfg: &SchemeConfig, team: &Team) -> Evaluated {
         let radial = inp.geometry.is_radial();
         match cfg.solver {
-            RiemannSolverKind::Llf if radial => self.evaluate_with::<_, true>(inp, cfg, team, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll if radial => self.evaluate_with::<_, true>(inp, cfg, team, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact if radial => self.evaluate_with::<_, true>(inp, cfg, team, crate::riemann::exact::flux),
-            RiemannSolverKind::Llf => self.evaluate_with::<_, false>(inp, cfg, team, crate::riemann::llf::flux),
-            RiemannSolverKind::Hll => self.evaluate_with::<_, false>(inp, cfg, team, crate::riemann::hll::flux),
-            RiemannSolverKind::Exact => self.evaluate_with::<_, false>(inp, cfg, team, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf if radial => self.evaluate_with::<_, true>(parts, inp, cfg, team, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll if radial => self.evaluate_with::<_, true>(parts, inp, cfg, team, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact if radial => self.evaluate_with::<_, true>(parts, inp, cfg, team, crate::riemann::exact::flux),
+            RiemannSolverKind::Llf => self.evaluate_with::<_, false>(parts, inp, cfg, team, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll => self.evaluate_with::<_, false>(parts, inp, cfg, team, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact => self.evaluate_with::<_, false>(parts, inp, cfg, team, crate::riemann::exact::flux),
         }
     }
 
     /// The slots of a step and the block tables: ghosts next to the walls, the table sizes,
     /// the partition into blocks. Returns (left ghosts, first particle with a right ghost).
-    fn lay_out(&mut self, inp: &StepInput, team: &Team) -> (usize, usize) {
-        let StepInput { parts, bnd, eta, h_max, geometry, live, .. } = *inp;
+    fn lay_out(&mut self, parts: &Particles<1>, inp: &StepInput, team: &Team) -> (usize, usize) {
+        let StepInput { bnd, eta, h_max, geometry, live, .. } = *inp;
         let n = live;
         let thickness = |k: usize| geometry.thickness(parts.m[k] / parts.rho[k], parts.x[k][0]);
         let near = |k: usize, dist: f64| dist < eta * thickness(k) + h_max;
@@ -699,6 +854,7 @@ impl Work {
             let t = team.threads();
             self.block_out.resize_with(t, || BlockOut::new(t));
             self.exchange.resize_with(t, Exchange::default);
+            self.lims.resize(t, LimitCell(Limit::NONE));
             self.edges.resize_with(t, || EdgeList(Vec::with_capacity(EDGE_PAIRS_PER_EDGE)));
             for v in [&mut self.bounds, &mut self.particle_bounds] {
                 v.reserve_exact((t + 1).saturating_sub(v.len()));
@@ -714,14 +870,25 @@ impl Work {
     }
 
     #[inline(always)]
-    fn evaluate_with<F, const RADIAL: bool>(&mut self, inp: &StepInput, cfg: &SchemeConfig, team: &Team, solver: F) -> Evaluated
+    fn evaluate_with<F, const RADIAL: bool>(
+        &mut self,
+        parts: &mut Particles<1>,
+        inp: &StepInput,
+        cfg: &SchemeConfig,
+        team: &Team,
+        solver: F,
+    ) -> Evaluated
     where
         F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
     {
-        let (n_left, _) = self.lay_out(inp, team);
-        let StepInput { parts, materials, bnd, eta, geometry, live, frozen_from, .. } = *inp;
+        let (n_left, _) = self.lay_out(parts, inp, team);
+        let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, .. } = *inp;
         let n = live;
-        let ctx = LoadCtx { parts, materials, geometry, radial: geometry.is_radial(), eta };
+        let radial = geometry.is_radial();
+        // The particles: read by the load phase, the live ones written by the update phase
+        // (after barriers), each block its own.
+        let Particles { x, u, m, rho, energy, material, role } = parts;
+        let (m, material, role) = (&m[..], &material[..], &role[..]);
         let wall = |e: End| match e {
             End::Wall { position, velocity } => Some((position, velocity)),
             End::Free => None,
@@ -736,7 +903,7 @@ impl Work {
         // Load phase, one block: left-wall ghosts (mirrors of the particles next to the wall,
         // in increasing x), real particles, right-wall ghosts; then the block's suffix minima
         // of the left reach, its largest h and its smallest left reach.
-        let fill = |start: usize, st: &mut [SlotState], geo: &mut [Geo], lsuf: &mut [f64]| -> (u64, (f64, f64)) {
+        let fill = |ctx: &LoadCtx, start: usize, st: &mut [SlotState], geo: &mut [Geo], lsuf: &mut [f64]| -> (u64, (f64, f64)) {
             let mut floors = 0;
             let end = start + st.len();
             // The block's slots in the three ranges (left ghosts, real particles, right
@@ -750,15 +917,14 @@ impl Work {
             }
             // (Empty, and in bounds, for a block of ghosts only.)
             let reals = (r0.saturating_sub(n_left)).min(n)..(r1.saturating_sub(n_left)).min(n);
-            let p = parts;
-            let fields = p.rho[reals.clone()]
+            let fields = ctx.rho[reals.clone()]
                 .iter()
-                .zip(&p.u[reals.clone()])
-                .zip(&p.energy[reals.clone()])
-                .zip(&p.m[reals.clone()])
-                .zip(&p.x[reals.clone()])
-                .zip(&p.material[reals.clone()])
-                .zip(&p.role[reals.clone()]);
+                .zip(&ctx.u[reals.clone()])
+                .zip(&ctx.energy[reals.clone()])
+                .zip(&ctx.m[reals.clone()])
+                .zip(&ctx.x[reals.clone()])
+                .zip(&ctx.material[reals.clone()])
+                .zip(&role[reals.clone()]);
             for ((o, i), ((((((&rho, u), &energy), &m), x), &material), &role)) in st_r.iter_mut().zip(reals).zip(fields) {
                 let slot = match role {
                     _ if i >= frozen_from => Slot::Frozen(i as u32),
@@ -801,6 +967,14 @@ impl Work {
             let out_b = Blocks::new(&mut self.block_out, 1);
             let edges_b = Blocks::new(&mut self.edges, 1);
             let exchange = &self.exchange;
+            let lims_b = Blocks::new(&mut self.lims, 1);
+            let pb = &self.particle_bounds;
+            let (x_b, u_b, rho_b, e_b) = (
+                Blocks::split(&mut x[..n], pb, 1),
+                Blocks::split(&mut u[..n], pb, 1),
+                Blocks::split(&mut rho[..n], pb, 1),
+                Blocks::split(&mut energy[..n], pb, 1),
+            );
             // Whether a ghost's source is in another block than the ghost (see the job).
             let n_right = total - right_ghosts;
             let sources_apart = blocks > 1 && (2 * offset > bounds[1] || (n_right > 0 && right_ghosts - n_right < bounds[blocks - 1]));
@@ -900,7 +1074,10 @@ impl Work {
                 // in later phases, after a barrier.
                 let o = unsafe { &mut out_b.get(k)[0] };
                 if load {
-                    let (f, (h, l)) = unsafe { fill(start, st_b.get(k), geo_b.get(k), lsuf_b.get(k)) };
+                    // Every particle up to `live` (a ghost's source may be in another block).
+                    let (rho, u, energy, x) = unsafe { (rho_b.view(), u_b.view(), e_b.view(), x_b.view()) };
+                    let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial, eta };
+                    let (f, (h, l)) = unsafe { fill(&ctx, start, st_b.get(k), geo_b.get(k), lsuf_b.get(k)) };
                     r.floors = f;
                     exchange[k].h_max.store(h.to_bits(), Relaxed);
                     exchange[k].l_min.store(l.to_bits(), Relaxed);
@@ -1039,12 +1216,47 @@ impl Work {
                 r.lim = lim;
                 let t7 = now();
                 o.cost = span(t0, t1) + span(t2, t3) + span(t4, t5) + span(t6, t7);
+                // Update phase: the step from the minimum over all blocks (the same in each),
+                // then this block's particles (those of its slots).
+                unsafe { lims_b.write(k, LimitCell(lim)) };
+                team.barrier(blocks);
+                let step = (0..blocks).map(|j| unsafe { lims_b.read(j) }.0).fold(Limit::NONE, Limit::min);
+                let Some(dt) = advance.dt(step.dt) else { return r };
+                let (p0, p1) = (pb[k], pb[k + 1]);
+                let mut upd = Updated::NONE;
+                if p0 < p1 {
+                    let (rho, u, e, x) = unsafe { (rho_b.get(k), u_b.get(k), e_b.get(k), x_b.get(k)) };
+                    // The boundary fluxes of the step for the ledger, with the volumes before
+                    // the update: dt·V·(∇p)_bnd and dt·V·(∇·pu)_bnd, in place of the rates.
+                    for &(a0, a1) in &o.runs {
+                        for a in a0..a1 {
+                            let i = a - offset;
+                            let v = m[i] / rho[i - p0];
+                            let rr = &mut out[a - start];
+                            rr.bnd_gradp *= dt * v;
+                            rr.bnd_divpu *= dt * v;
+                        }
+                    }
+                    let rates = &out[offset + p0 - start..offset + p1 - start];
+                    upd = update_block(
+                        p0,
+                        (rho, u, e, x),
+                        (m, role, material),
+                        rates,
+                        dt,
+                        advance.heat_per_mass(dt),
+                        eta,
+                        geometry,
+                        frozen_from,
+                    );
+                }
+                r.updated = Some((dt, upd));
                 r
             };
             let r = if blocks <= 1 {
-                stats::solo(Pass::Evaluate, || job(0))
+                stats::solo(Pass::Step, || job(0))
             } else {
-                stats::pass(Pass::Evaluate);
+                stats::pass(Pass::Step);
                 let r = team.run_reduce(blocks, BlockEval::NONE, job, BlockEval::join);
                 if r.retry == 0 {
                     self.rebalance();
@@ -1059,7 +1271,7 @@ impl Work {
             }
             let limit_slot = if r.lim.slot == usize::MAX { self.offset } else { r.lim.slot };
             let rates = Rates { dt: r.lim.dt, limit: r.lim.limit, limit_slot, clipped: r.clipped };
-            return Evaluated { rates, floors };
+            return Evaluated { rates, floors, updated: r.updated };
         }
     }
 }

@@ -14,10 +14,9 @@ use crate::error::{Result, SolverError};
 use crate::geometry::Geometry;
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
-use crate::scheme::{Evaluated, SlotRates, StepInput, Work};
+use crate::scheme::{Advance, Evaluated, StepInput, Work};
 use crate::state::Primitive;
-use crate::team::{Blocks, PAR_MIN, Team, with_team};
-use nalgebra::SVector;
+use crate::team::{PAR_MIN, Team, with_team};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -671,8 +670,14 @@ impl Simulation {
             Some(f) if live < self.particles.len() => live.saturating_sub(f.buffer),
             _ => live,
         };
+        // The first step's stable step bounds the later ones (a step 1e-9 times shorter stops).
+        let dt_first = (self.stats.steps > 0 && self.stats.dt_first != 0.0).then_some(self.stats.dt_first);
+        let heat = match self.heating {
+            Some(h) => Some((h.material, h.power, self.material_mass(h.material)?)),
+            None => None,
+        };
+        let advance = Advance { dt_cap, halve_if_close, dt_first, heat };
         let input = StepInput {
-            parts: &self.particles,
             materials: &self.materials,
             bnd: &self.boundaries,
             eta: self.config.eta,
@@ -680,57 +685,50 @@ impl Simulation {
             geometry: self.geometry,
             live,
             frozen_from,
+            advance,
         };
-        let Evaluated { rates, floors } = self.work.evaluate(&input, &self.config, team);
+        let Evaluated { rates, floors, updated } = self.work.evaluate(&mut self.particles, &input, &self.config, team);
         let dt_stable = rates.dt;
         let culprit = |w: &Work, s: usize| w.st[s].slot.particle();
-        if !(dt_stable > 0.0) || dt_stable.is_nan() {
-            let i = culprit(&self.work, rates.limit_slot);
-            return Err(SolverError::NonPhysicalState {
-                particle: i,
-                x: self.particles.x[i][0],
-                time: self.time,
-                cause: format!("no valid time step ({} limit gave {dt_stable})", rates.limit),
-            });
-        }
-        if self.stats.steps == 0 || self.stats.dt_first == 0.0 {
-            self.stats.dt_first = dt_stable;
-        } else if dt_stable < 1e-9 * self.stats.dt_first {
+        let Some((dt, mut bad)) = updated else {
+            // The step stops (the particles are as they were): say why.
+            if !(dt_stable > 0.0) || dt_stable.is_nan() {
+                let i = culprit(&self.work, rates.limit_slot);
+                return Err(SolverError::NonPhysicalState {
+                    particle: i,
+                    x: self.particles.x[i][0],
+                    time: self.time,
+                    cause: format!("no valid time step ({} limit gave {dt_stable})", rates.limit),
+                });
+            }
             return Err(SolverError::StepSizeTooSmall {
                 time: self.time,
                 dt: dt_stable,
                 limit: rates.limit,
                 particle: culprit(&self.work, rates.limit_slot),
             });
-        }
-        let mut dt = dt_stable.min(dt_cap);
-        if halve_if_close && dt_cap > dt_stable && dt_cap < 2.0 * dt_stable {
-            dt = 0.5 * dt_cap;
-        }
-        // Heating: the step's energy spread over the charge in proportion to mass.
-        let heat = self.heating.map(|h| (h.material, h.power));
-        let heat_per_mass = match heat {
-            Some((mat, power)) => Some((mat, dt * power / self.material_mass(mat)?)),
-            None => None,
         };
-        // Boundary fluxes into the ledger, in particle order (only particles next to a
-        // boundary contribute).
+        debug_assert_eq!(advance.dt(dt_stable), Some(dt));
+        if dt_first.is_none() {
+            self.stats.dt_first = dt_stable;
+        }
+        // Boundary fluxes into the ledger, in particle order (the update phase left each
+        // boundary particle's dt·V·(∇p)_bnd and dt·V·(∇·pu)_bnd in its rates; only particles
+        // next to a boundary contribute).
         let w = &self.work;
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;
         for i in w.boundary_ranges().flatten() {
             let r = &w.rates[w.offset + i];
-            if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
-                let v = self.particles.m[i] / self.particles.rho[i];
-                bnd_p -= dt * v * r.bnd_gradp;
-                bnd_e -= dt * v * r.bnd_divpu;
-            }
+            bnd_p -= r.bnd_gradp;
+            bnd_e -= r.bnd_divpu;
         }
-        // Update (row by row of Eq. 11), positions, and the checks, over particle blocks.
-        let blocks = w.particle_bounds();
-        let slot_rates = &w.rates[w.offset..];
-        let bad =
-            update(&mut self.particles, live, frozen_from, slot_rates, blocks, dt, heat_per_mass, self.config.eta, self.geometry, team);
+        // The order across the block edges and at the first dormant particle.
+        let x = &self.particles.x;
+        let (n, bounds) = (live, w.particle_bounds());
+        let inner = &bounds[1..bounds.len() - 1];
+        bad.sorted &=
+            inner.iter().all(|&e| e == 0 || e >= n || x[e - 1][0] <= x[e][0]) && (n >= x.len() || n == 0 || x[n - 1][0] <= x[n][0]);
         if let Some(h) = heat {
             self.ledger.deposited += dt * h.1;
         }
@@ -831,110 +829,6 @@ impl Simulation {
     pub fn advance_to(&mut self, t: f64) -> Result<AdvanceReport> {
         self.advance_to_with(t, &mut |_, _| {})
     }
-}
-
-/// What the update pass found: the first particle with a non-physical state, if any, and the
-/// largest new smoothing length.
-#[derive(Debug, Clone, Copy)]
-struct Updated {
-    first_bad: Option<usize>,
-    h_max: f64,
-    /// Active particles updated (not frozen by the active front).
-    computed: u64,
-    /// Whether the particles `0..=live` (the first dormant one included) are still in x order.
-    sorted: bool,
-}
-
-impl Updated {
-    fn join(a: Updated, b: Updated) -> Updated {
-        // The first bad particle is the lowest index: the combination is commutative.
-        let first_bad = match (a.first_bad, b.first_bad) {
-            (Some(i), Some(j)) => Some(i.min(j)),
-            (i, j) => i.or(j),
-        };
-        Updated { first_bad, h_max: a.h_max.max(b.h_max), computed: a.computed + b.computed, sorted: a.sorted && b.sorted }
-    }
-}
-
-/// The update of SY13 Eq. 11, row by row, for the active particles (`rates[i]` are particle
-/// i's rates), then x += Δt u for every particle, over the particle blocks
-/// `bounds[k]..bounds[k + 1]` (those of the slot passes; in parallel when there are several).
-/// Each particle's update reads only its own data, so the result does not depend on the
-/// blocks.
-#[allow(clippy::too_many_arguments)]
-fn update(
-    parts: &mut Particles<1>,
-    live: usize,
-    frozen_from: usize,
-    rates: &[SlotRates],
-    bounds: &[usize],
-    dt: f64,
-    heat: Option<(u16, f64)>,
-    eta: f64,
-    geometry: Geometry,
-    team: &Team,
-) -> Updated {
-    let n = live;
-    let Particles { x, u, m, rho, energy, material, role } = parts;
-    let (x, u, rho, energy) = (&mut x[..n], &mut u[..n], &mut rho[..n], &mut energy[..n]);
-    let (m, material, role) = (&*m, &*material, &*role);
-    let pass = |start: usize, rho: &mut [f64], u: &mut [SVector<f64, 1>], e: &mut [f64], x: &mut [SVector<f64, 1>]| -> Updated {
-        let mut out = Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true };
-        let own = start..start + rho.len();
-        let fixed = m[own.clone()].iter().zip(&role[own.clone()]).zip(&material[own.clone()]).zip(&rates[own.clone()]);
-        let state = rho.iter_mut().zip(u.iter_mut()).zip(e.iter_mut()).zip(x.iter_mut());
-        for ((i, (((rho, u), e), x)), (((&m, &role), &mat), r)) in own.zip(state).zip(fixed) {
-            let u = &mut u[0];
-            let x = &mut x[0];
-            let inv_rho0 = 1.0 / *rho;
-            // The new volume m/ρ' = (m/ρ)(1 + Δt ∇·u) without a second division.
-            let mut vol = m * inv_rho0;
-            let active = role == Role::Active;
-            if active {
-                out.computed += (i < frozen_from) as u64;
-                let expansion = 1.0 + dt * r.divu;
-                *rho /= expansion;
-                vol *= expansion;
-                *u -= dt * r.gradp * inv_rho0;
-                *e -= dt * r.divpu * inv_rho0;
-                if let Some((hm, de)) = heat
-                    && mat == hm
-                {
-                    *e += de;
-                }
-            }
-            *x += dt * *u;
-            // 0·z is ±0 for a finite z and NaN otherwise: one test for all four values.
-            let ok = *rho > 0.0 && 0.0 * *rho + 0.0 * *u + 0.0 * *e + 0.0 * *x == 0.0;
-            if !ok && active && out.first_bad.is_none() {
-                out.first_bad = Some(i);
-            }
-            out.h_max = out.h_max.max(eta * geometry.thickness(vol, *x));
-        }
-        out.sorted = x.windows(2).all(|w| w[0][0] <= w[1][0]);
-        out
-    };
-    let blocks = bounds.len() - 1;
-    debug_assert!(bounds[0] == 0 && bounds[blocks] == n && bounds.is_sorted());
-    let mut out = if blocks <= 1 {
-        crate::team::stats::solo(crate::team::Pass::Update, || pass(0, rho, u, energy, x))
-    } else {
-        let (rho, u, e, x) =
-            (Blocks::split(rho, bounds, 1), Blocks::split(u, bounds, 1), Blocks::split(energy, bounds, 1), Blocks::split(x, bounds, 1));
-        crate::team::stats::pass(crate::team::Pass::Update);
-        team.run_reduce(
-            blocks,
-            Updated { first_bad: None, h_max: 0.0, computed: 0, sorted: true },
-            // SAFETY: `run_reduce` takes every block index once.
-            |k| unsafe { pass(bounds[k], rho.get(k), u.get(k), e.get(k), x.get(k)) },
-            Updated::join,
-        )
-    };
-    // The order across the block edges and at the first dormant particle.
-    let x = &parts.x;
-    let inner = &bounds[1..blocks];
-    out.sorted &= inner.iter().all(|&e| e == 0 || e >= n || x[e - 1][0] <= x[e][0]) && (n >= x.len() || n == 0 || x[n - 1][0] <= x[n][0]);
-    out
 }
 
 #[cfg(test)]

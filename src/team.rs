@@ -1,7 +1,7 @@
 //! A team of threads that stays in one parallel region for a whole advance.
 //!
-//! A step of the scheme makes two parallel jobs (the evaluation of the rates, with barriers
-//! between its phases, and the update) of 50-300 µs in all at the sizes the scenes use. Handing each pass to a thread pool as a
+//! A step of the scheme is one parallel job of 30-300 µs at the sizes the scenes use, with
+//! barriers between its phases (load, neighbours, edge pairs, fluxes, update). Handing each pass to a thread pool as a
 //! fork-join wakes the sleeping workers every time, which costs tens of microseconds on a
 //! virtual machine and ate the gain of a second thread (docs/benchmarks/throughput.md). Here
 //! the workers enter one region per [`crate::simulation::Simulation::advance_to`] (a rayon
@@ -336,14 +336,13 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
 /// The passes of a step, as [`stats`] names them.
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Pass {
-    /// Load, neighbours and fluxes: one job with barriers between them.
-    Evaluate,
-    Update,
+    /// Load, neighbours, fluxes and update: one job with barriers between them.
+    Step,
 }
 
 /// Hand-over timings of the team (feature `team-stats`; without it `pass` does nothing).
 ///
-/// Per pass of the step (evaluate: load, neighbours and fluxes; update; the caller names it with
+/// Per job of the step (one: load, neighbours, fluxes and update; the caller names it with
 /// [`stats::pass`] before its `Team::run`): the leader's time in its own block, its wait for
 /// the other blocks, the other threads' time in their blocks, and the waits of the leader
 /// longer than 20 µs (a stalled thread); a pass run on one thread ([`stats::solo`]) counts as
@@ -357,21 +356,21 @@ pub(crate) mod stats {
     use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
     use std::time::Duration;
 
-    const NAMES: [&str; 2] = ["evaluate (load, neighbours, fluxes)", "update"];
+    const NAMES: [&str; 1] = ["step (load, neighbours, fluxes, update)"];
     #[allow(clippy::declare_interior_mutable_const)] // only to initialise the arrays below
     const ZERO: AtomicU64 = AtomicU64::new(0);
     static CURRENT: AtomicUsize = AtomicUsize::new(0);
-    static RUNS: [AtomicU64; 2] = [ZERO; 2];
-    static LEAD_WORK: [AtomicU64; 2] = [ZERO; 2];
-    static LEAD_WAIT: [AtomicU64; 2] = [ZERO; 2];
-    static WORKER_WORK: [AtomicU64; 2] = [ZERO; 2];
-    static LONG_WAITS: [AtomicU64; 2] = [ZERO; 2];
-    static LONG_WAIT: [AtomicU64; 2] = [ZERO; 2];
+    static RUNS: [AtomicU64; 1] = [ZERO; 1];
+    static LEAD_WORK: [AtomicU64; 1] = [ZERO; 1];
+    static LEAD_WAIT: [AtomicU64; 1] = [ZERO; 1];
+    static WORKER_WORK: [AtomicU64; 1] = [ZERO; 1];
+    static LONG_WAITS: [AtomicU64; 1] = [ZERO; 1];
+    static LONG_WAIT: [AtomicU64; 1] = [ZERO; 1];
     /// The leader's time from the end of the previous pass to the start of this one (its
     /// sequential work in between), and the count of such gaps; `LAST_END` is the end of
     /// the last pass in ns since `EPOCH` (+1), or 0 at the start of a report.
-    static GAP: [AtomicU64; 2] = [ZERO; 2];
-    static GAPS: [AtomicU64; 2] = [ZERO; 2];
+    static GAP: [AtomicU64; 1] = [ZERO; 1];
+    static GAPS: [AtomicU64; 1] = [ZERO; 1];
     static LAST_END: AtomicU64 = ZERO;
     /// Waits at [`super::Team::barrier`] (every thread's), and their total in ns.
     static BARRIERS: AtomicU64 = ZERO;
