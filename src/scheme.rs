@@ -1083,7 +1083,7 @@ impl Work {
                     exchange[k].l_min.store(l.to_bits(), Relaxed);
                 }
                 let t1 = now();
-                team.barrier(blocks);
+                team.barrier(k, blocks);
                 // Carries: the largest h before this block and the smallest left reach after
                 // each block.
                 let t2 = now();
@@ -1109,7 +1109,7 @@ impl Work {
                 }
                 exchange[k].need.store(need, Relaxed);
                 let t3 = now();
-                team.barrier(blocks);
+                team.barrier(k, blocks);
                 if corrected && sources_apart {
                     // Ghost and source in different blocks (a block of little more than
                     // ghosts): every B is complete, only ghosts' are written, no one reads
@@ -1119,10 +1119,15 @@ impl Work {
                     }
                     #[cfg(test)]
                     SOURCES_APART.fetch_add(1, Relaxed);
-                    team.barrier(blocks);
+                    team.barrier(k, blocks);
                 }
                 let t4 = now();
                 let need = (0..blocks).map(|j| exchange[j].need.load(Relaxed)).max().unwrap_or(0);
+                if need > stride {
+                    r.retry = need;
+                    o.cost = span(t0, t1) + span(t2, t3);
+                    return r;
+                }
                 let (count, nb, bfac) = unsafe { (count_b.view(), nb_b.view(), bf_b.view()) };
                 let solve = PairSolver { st, bfac, paper, right_ghosts, right_wall_area, geometry, solver: &solver };
                 let solve = |a: usize, e: &Neighbour| solve.solve::<RADIAL>(a, e);
@@ -1133,7 +1138,6 @@ impl Work {
                 }
                 // (No pair straddles an edge at the end of the slots: an empty last block.)
                 if let Some(edge) = edge
-                    && need <= stride
                     && start < total
                 {
                     let l_right = reach_floor(lsuf, &o.carry_suf, start, k);
@@ -1150,26 +1154,30 @@ impl Work {
                     }
                 }
                 let t5 = now();
-                team.barrier(blocks);
+                // The edge lists are ready: a block waits for another's list only where it
+                // reads it (the seeds from the lists before its own, at the start; the next
+                // edge's at its last slots, long after that block wrote it).
+                let ticket = team.arrive(k, blocks);
                 let t6 = now();
-                if need > stride {
-                    r.retry = need;
-                    o.cost = span(t0, t1) + span(t2, t3);
-                    return r;
-                }
                 let out = unsafe { rates_b.get(k) };
-                let edges = unsafe { edges_b.view() };
                 out.fill(SlotRates::ZERO);
                 // Seeds: straddling pairs into this block's slots (from the edges before it,
                 // in pair order).
-                for ep in edges[1..=k].iter().flat_map(|l| &l.0).filter(|ep| (start..end).contains(&(ep.b as usize))) {
-                    let b = ep.b as usize;
-                    if st[b].slot.is_active() {
-                        out[b - start].add_as_right::<RADIAL, true>(&st[ep.a as usize], &ep.pf);
+                for j in 1..=k {
+                    if j < k {
+                        team.wait_for(j, ticket);
+                    }
+                    let list = unsafe { &edges_b.block(j)[0].0 };
+                    for ep in list.iter().filter(|ep| (start..end).contains(&(ep.b as usize))) {
+                        let b = ep.b as usize;
+                        if st[b].slot.is_active() {
+                            out[b - start].add_as_right::<RADIAL, true>(&st[ep.a as usize], &ep.pf);
+                        }
                     }
                 }
-                // The straddling pairs of this block's owners: those of the next edge.
-                let edge: &[EdgePair] = if k + 1 < blocks { &edges[k + 1].0 } else { &[] };
+                // The straddling pairs of this block's owners: those of the next edge (a
+                // partner past the block's end means that there is a next block).
+                let mut next_edge: Option<&[EdgePair]> = None;
                 let mut cursor = 0;
                 let mut lim = Limit::NONE;
                 o.runs.clear();
@@ -1191,11 +1199,17 @@ impl Work {
                             } else if act_b {
                                 out[b - start].add_as_right::<RADIAL, true>(sa, &pf);
                             }
-                        } else if cursor < edge.len() && edge[cursor].a as usize == a && edge[cursor].b == e.b {
-                            if act_a {
-                                out[a - start].add_as_left::<RADIAL, true>(sb, &edge[cursor].pf);
+                        } else {
+                            let edge = *next_edge.get_or_insert_with(|| {
+                                team.wait_for(k + 1, ticket);
+                                unsafe { &edges_b.block(k + 1)[0].0 }
+                            });
+                            if cursor < edge.len() && edge[cursor].a as usize == a && edge[cursor].b == e.b {
+                                if act_a {
+                                    out[a - start].add_as_left::<RADIAL, true>(sb, &edge[cursor].pf);
+                                }
+                                cursor += 1;
                             }
-                            cursor += 1;
                         }
                     }
                     // Slot a has all its contributions now: its time-step limits.
@@ -1219,7 +1233,7 @@ impl Work {
                 // Update phase: the step from the minimum over all blocks (the same in each),
                 // then this block's particles (those of its slots).
                 unsafe { lims_b.write(k, LimitCell(lim)) };
-                team.barrier(blocks);
+                team.barrier(k, blocks);
                 let step = (0..blocks).map(|j| unsafe { lims_b.read(j) }.0).fold(Limit::NONE, Limit::min);
                 let Some(dt) = advance.dt(step.dt) else { return r };
                 let (p0, p1) = (pb[k], pb[k + 1]);

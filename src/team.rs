@@ -51,8 +51,9 @@ struct Shared {
     job: UnsafeCell<Option<Job<'static>>>,
     /// First panic of a worker in the current job.
     panic: Mutex<Option<Box<dyn Any + Send>>>,
-    /// The barrier of the current job's blocks (see [`Team::barrier`]).
-    barrier: Padded<BarrierState>,
+    /// Per thread, the barriers its block has passed: `(generation << 6) | count` for the
+    /// count in the job of that generation (see [`Team::barrier`]).
+    passed: Box<[Padded<AtomicUsize>]>,
     /// Set when a block of the current job panicked: blocks waiting at a barrier leave it.
     abort: Padded<AtomicBool>,
 }
@@ -61,11 +62,9 @@ struct Shared {
 #[repr(align(128))]
 struct Padded<T>(T);
 
-/// Blocks arrived at the current barrier, and the count of barriers passed.
-struct BarrierState {
-    arrived: AtomicUsize,
-    phase: AtomicUsize,
-}
+/// What [`Team::wait_for`] waits for (0: nothing, one block or one thread).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Ticket(usize);
 
 /// The payload of a block that left a barrier because another block panicked ([`Team::run`]
 /// resumes the first real panic instead).
@@ -176,33 +175,57 @@ impl Team<'_> {
         }
     }
 
-    /// Wait until every block of the current job (`blocks` of them, as passed to
-    /// [`Team::run`]) has called this; a no-op for one block or one thread. Everything a
+    /// Block `block` waits until every block of the current job (`blocks` of them, as passed
+    /// to [`Team::run`]) has called this; a no-op for one block or one thread. Everything a
     /// block wrote before the barrier is visible to every block after it.
     ///
     /// Every block must call it the same number of times (all blocks of a job run at once,
     /// block k on thread k, so they can wait for each other). If a block panics, the others
     /// leave the barrier by unwinding too, and the first real panic reaches the caller.
-    pub(crate) fn barrier(&self, blocks: usize) {
+    pub(crate) fn barrier(&self, block: usize, blocks: usize) {
+        let ticket = self.arrive(block, blocks);
+        for j in 0..blocks {
+            if j != block {
+                self.wait_for(j, ticket);
+            }
+        }
+    }
+
+    /// The first half of a [`Team::barrier`]: block `block` announces that it has reached
+    /// this point (everything it wrote before is visible to a block that waits for it with
+    /// [`Team::wait_for`] and the returned ticket); it does not wait. Counts as a barrier.
+    pub(crate) fn arrive(&self, block: usize, blocks: usize) -> Ticket {
         let s = match self.shared {
             Some(s) if blocks > 1 => s,
-            _ => return,
+            _ => return Ticket(0),
         };
+        // Each block announces its count on its own line and waits for the others' (one
+        // transfer each way, no shared counter). Counts of earlier jobs are smaller.
+        let generation = s.generation.load(Ordering::Relaxed);
+        let mine = &s.passed[block].0;
+        let last = mine.load(Ordering::Relaxed);
+        let next = if last >> 6 == generation { last + 1 } else { (generation << 6) | 1 };
+        debug_assert!(next & 63 != 0, "at most 63 barriers per job");
+        mine.store(next, Ordering::Release);
+        Ticket(next)
+    }
+
+    /// The second half: wait until block `other` has arrived where the caller's `ticket` was
+    /// taken (the same count of [`Team::arrive`] and [`Team::barrier`] calls in this job).
+    pub(crate) fn wait_for(&self, other: usize, ticket: Ticket) {
+        let Some(s) = self.shared else { return };
+        if ticket.0 == 0 {
+            return;
+        }
         #[cfg(feature = "team-stats")]
         let t0 = std::time::Instant::now();
-        let b = &s.barrier.0;
-        let phase = b.phase.load(Ordering::Acquire);
-        if b.arrived.fetch_add(1, Ordering::AcqRel) + 1 == blocks {
-            b.arrived.store(0, Ordering::Relaxed);
-            b.phase.store(phase.wrapping_add(1), Ordering::Release);
-        } else {
-            let mut spin = Spin(0);
-            while b.phase.load(Ordering::Acquire) == phase {
-                if s.abort.0.load(Ordering::Acquire) {
-                    resume_unwind(Box::new(Aborted));
-                }
-                spin.wait();
+        let theirs = &s.passed[other].0;
+        let mut spin = Spin(0);
+        while theirs.load(Ordering::Acquire) < ticket.0 {
+            if s.abort.0.load(Ordering::Acquire) {
+                resume_unwind(Box::new(Aborted));
             }
+            spin.wait();
         }
         #[cfg(feature = "team-stats")]
         stats::barrier(t0.elapsed());
@@ -307,7 +330,7 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
         blocks: AtomicUsize::new(0),
         job: UnsafeCell::new(None),
         panic: Mutex::new(None),
-        barrier: Padded(BarrierState { arrived: AtomicUsize::new(0), phase: AtomicUsize::new(0) }),
+        passed: (0..threads).map(|_| Padded(AtomicUsize::new(0))).collect(),
         abort: Padded(AtomicBool::new(false)),
     };
     let body = Mutex::new(Some(body));
@@ -372,7 +395,8 @@ pub(crate) mod stats {
     static GAP: [AtomicU64; 1] = [ZERO; 1];
     static GAPS: [AtomicU64; 1] = [ZERO; 1];
     static LAST_END: AtomicU64 = ZERO;
-    /// Waits at [`super::Team::barrier`] (every thread's), and their total in ns.
+    /// Waits at [`super::Team::barrier`] and [`super::Team::wait_for`] (every thread's, one per
+    /// block waited for), and their total in ns.
     static BARRIERS: AtomicU64 = ZERO;
     static BARRIER_WAIT: AtomicU64 = ZERO;
     static EPOCH: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
@@ -562,6 +586,17 @@ impl<'a, T> Blocks<'a, T> {
         unsafe { self.ptr.add(i).write(v) }
     }
 
+    /// Block `k`, shared (empty past the end).
+    ///
+    /// # Safety
+    /// No slice of block `k` from [`Blocks::get`] is used meanwhile (its writer has finished
+    /// with it: a [`Team::barrier`] or [`Team::wait_for`] orders the two).
+    #[inline]
+    pub(crate) unsafe fn block(&self, k: usize) -> &'a [T] {
+        // SAFETY: by the caller's contract, as for `get`.
+        unsafe { self.get(k) }
+    }
+
     /// The whole slice, shared: every block's items, for a phase of a job that reads what
     /// other blocks wrote in an earlier phase.
     ///
@@ -657,14 +692,22 @@ mod tests {
                             // SAFETY: block k writes item k before the barrier; every block reads
                             // all items only after it.
                             unsafe { blocks.write(k, round + k) };
-                            team.barrier(t);
+                            team.barrier(k, t);
                             let seen: usize = (0..t).map(|j| unsafe { blocks.read(j) }).sum();
-                            team.barrier(t);
-                            seen
+                            team.barrier(k, t);
+                            // Half barriers: write, arrive, then wait for the next block only
+                            // (and a full barrier before the next round writes again).
+                            unsafe { blocks.write(k, 2 * (round + k)) };
+                            let ticket = team.arrive(k, t);
+                            let next = (k + 1) % t;
+                            team.wait_for(next, ticket);
+                            let theirs = unsafe { blocks.read(next) };
+                            team.barrier(k, t);
+                            seen + theirs
                         },
                         |a, b| a + b,
                     );
-                    assert_eq!(sum, t * (0..t).map(|k| round + k).sum::<usize>());
+                    assert_eq!(sum, (t + 2) * (0..t).map(|k| round + k).sum::<usize>());
                 }
             });
         }
@@ -682,7 +725,7 @@ mod tests {
                         if k == bad {
                             panic!("block {bad} failed");
                         }
-                        team.barrier(2);
+                        team.barrier(k, 2);
                     });
                 })
             }));
