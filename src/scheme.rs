@@ -43,7 +43,8 @@
 //! *slots* (ghosts behind walls, then the real particles in x order, then ghosts) are split
 //! into contiguous blocks, one per thread (block k on thread k; the threads stay in one
 //! parallel region for the whole advance, see [`crate::team`]), and each block runs five
-//! phases with a [`Team::barrier`] between two (so that a block reads its neighbours' edge
+//! phases with a [`Team::barrier`] between two (between the edge pairs and the fluxes only
+//! the half of one: a block waits for another's edge list where it reads it) (so that a block reads its neighbours' edge
 //! slots only once they are written; the leader does no sequential work in between):
 //!
 //! 1. load: per slot, the state and the EOS (p, c, 1/ρ), once per particle, not per pair;
@@ -57,7 +58,9 @@
 //!    and the job runs again from this phase). The sums of B are scattered to both partners
 //!    in pair order; a ghost's B is then its source's.
 //! 3. edge pairs: block k ≥ 1 solves the pairs straddling its left edge (a in an earlier
-//!    block, b in this or a later one), once each, into its edge list.
+//!    block, b in this or a later one), once each, into its edge list, and announces it
+//!    ([`Team::arrive`]); block k − 1 waits for it ([`Team::wait_for`]) only when its loop
+//!    reaches its last slots.
 //! 4. fluxes: per pair, the Riemann flux, once per pair, scattered to both partners in pair
 //!    order (a straddling pair's flux from the edge lists); then each slot's time-step
 //!    limits (a pair's CFL step h/sig is one division per pair, its minimum per slot one
@@ -1058,7 +1061,7 @@ impl Work {
             };
 
             // The blocks' costs (for the balance; not timed with one block).
-            let now = || (blocks > 1).then(std::time::Instant::now);
+            let now = || (blocks > 1 || cfg!(feature = "team-stats")).then(std::time::Instant::now);
             let span = |a: Option<std::time::Instant>, b: Option<std::time::Instant>| match (a, b) {
                 (Some(a), Some(b)) => (b - a).as_secs_f64(),
                 _ => 0.0,
@@ -1234,6 +1237,8 @@ impl Work {
                 // then this block's particles (those of its slots).
                 unsafe { lims_b.write(k, LimitCell(lim)) };
                 team.barrier(k, blocks);
+                #[cfg(feature = "team-stats")]
+                let t8 = now();
                 let step = (0..blocks).map(|j| unsafe { lims_b.read(j) }.0).fold(Limit::NONE, Limit::min);
                 let Some(dt) = advance.dt(step.dt) else { return r };
                 let (p0, p1) = (pb[k], pb[k + 1]);
@@ -1265,6 +1270,8 @@ impl Work {
                     );
                 }
                 r.updated = Some((dt, upd));
+                #[cfg(feature = "team-stats")]
+                stats::phases(k == 0, [span(t0, t1), span(t2, t3), span(t4, t5), span(t6, t7), span(t8, now())]);
                 r
             };
             let r = if blocks <= 1 {

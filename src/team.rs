@@ -399,6 +399,9 @@ pub(crate) mod stats {
     /// block waited for), and their total in ns.
     static BARRIERS: AtomicU64 = ZERO;
     static BARRIER_WAIT: AtomicU64 = ZERO;
+    /// Per phase (see [`phases`]), the leader's blocks' ns and the other blocks'.
+    static PHASES: [[AtomicU64; 5]; 2] = [[ZERO; 5], [ZERO; 5]];
+    static PHASE_RUNS: [AtomicU64; 2] = [ZERO; 2];
     static EPOCH: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
 
     fn now_ns() -> u64 {
@@ -448,6 +451,16 @@ pub(crate) mod stats {
         }
     }
 
+    /// Seconds of a block in each phase of a step (load, neighbours, edge pairs, fluxes,
+    /// update; its waits not counted), for the leader's block or another's.
+    pub(crate) fn phases(leader: bool, secs: [f64; 5]) {
+        let row = &PHASES[!leader as usize];
+        for (a, s) in row.iter().zip(secs) {
+            a.fetch_add((s * 1e9) as u64, Relaxed);
+        }
+        PHASE_RUNS[!leader as usize].fetch_add(1, Relaxed);
+    }
+
     pub(super) fn barrier(wait: Duration) {
         BARRIERS.fetch_add(1, Relaxed);
         BARRIER_WAIT.fetch_add(wait.as_nanos() as u64, Relaxed);
@@ -462,6 +475,16 @@ pub(crate) mod stats {
         let print = std::env::var_os("TEAMSTATS").is_some();
         LAST_END.store(0, Relaxed);
         let (barriers, barrier_wait) = (take(&BARRIERS), take(&BARRIER_WAIT));
+        for (who, (row, runs)) in ["leader's block", "other blocks"].iter().zip(PHASES.iter().zip(&PHASE_RUNS)) {
+            let runs = take(runs);
+            let t: Vec<f64> = row.iter().map(|a| take(a) / runs.max(1.0) / 1e3).collect();
+            if print && runs > 0.0 {
+                eprintln!(
+                    "team phases, {who}: load {:.2} µs, neighbours {:.2}, edge pairs {:.2}, fluxes {:.2}, update {:.2} (per block and step, without waits)",
+                    t[0], t[1], t[2], t[3], t[4]
+                );
+            }
+        }
         if print && barriers > 0.0 {
             eprintln!(
                 "team barriers: {barriers} waits (all threads), {:.2} µs each, inside the blocks' times",
