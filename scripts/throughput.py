@@ -2,7 +2,7 @@
 """Throughput and thread scaling of the pair loop, written to docs/benchmarks/throughput.md.
 
 Runs `sphblast run --scene sod` (LLF, HLL, exact; corrected mode) at several resolutions on
-1 and 2 threads, best wall time of K repeats (the least disturbed run), and reports
+1 and 2 threads (alternating), best wall time of K repeats (the least disturbed run), and reports
 particle-steps per second (actual particle count x steps / wall seconds), the 2-thread
 speed-up and the peak resident memory per particle (from the growth of the peak RSS with the
 particle count).
@@ -85,11 +85,12 @@ def main():
     cases = [(3200, None), (8000, None), (25600, 0.0625), (204800, 0.0125), (819200, 0.004)]
     for solver in ["llf", "hll", "exact"]:
         for n, t_end in cases:
-            best = {}
-            for threads in [1, 2]:
-                runs = [run(a.binary, solver, n, threads, t_end) for _ in range(a.repeats)]
-                d, cpu = min(runs, key=lambda r: r[0]["wall_seconds"])
-                best[threads] = (d, cpu)
+            # One and two threads alternate, so that a slow spell of the machine hits both.
+            runs = {1: [], 2: []}
+            for _ in range(a.repeats):
+                for threads in [1, 2]:
+                    runs[threads].append(run(a.binary, solver, n, threads, t_end))
+            best = {t: min(r, key=lambda x: x[0]["wall_seconds"]) for t, r in runs.items()}
             d1, cpu1 = best[1]
             d2, _ = best[2]
             # Particle-steps computed (the summary's count; particle count x steps before it had one).
@@ -100,7 +101,7 @@ def main():
     rss_small = peak_rss_kib(a.memory_bin, n_small)
     rss_big = peak_rss_kib(a.memory_bin, n_big)
     per_particle = (rss_big - rss_small) * 1024 / (n_big - n_small)
-    now = datetime.date.today().isoformat()
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     lines = [
         "# Pair-loop throughput and thread scaling",
         "",
