@@ -310,9 +310,9 @@ impl Limit {
     }
 }
 
-/// What one block of the passes writes besides its slots, alone on its cache lines (the
+/// What one block of a step writes besides its slots, alone on its cache lines (the
 /// threads of a team would otherwise write to one line, which then moves between their cores
-/// at every write; the leader reads it after the pass).
+/// at every write; the leader reads it after the job).
 #[derive(Debug, Clone)]
 #[repr(align(128))]
 struct BlockOut {
@@ -388,12 +388,12 @@ pub(crate) struct Work {
     lims: Vec<LimitCell>,
     /// Per block k ≥ 1: the pairs straddling its left edge (a < `bounds[k]` <= b), in pair order.
     edges: Vec<EdgeList>,
-    /// Block k of the step's passes over the slots is `bounds[k]..bounds[k + 1]`.
+    /// Block k of the step over the slots is `bounds[k]..bounds[k + 1]`.
     bounds: Vec<usize>,
     /// Block k's real particles, `particle_bounds[k]..particle_bounds[k + 1]`: those of its
     /// slots (see [`Work::particle_bounds`]).
     particle_bounds: Vec<usize>,
-    /// Share of the slots per block, balanced on the measured cost of the passes (any
+    /// Share of the slots per block, balanced on the measured cost of the phases (any
     /// split gives the same bits, so the balance may follow the timings).
     share: Vec<f64>,
     /// Entries per slot of `nb`.
@@ -811,8 +811,8 @@ impl Work {
     }
 
     /// The slots of a step and the block tables: ghosts next to the walls, the table sizes,
-    /// the partition into blocks. Returns (left ghosts, first particle with a right ghost).
-    fn lay_out(&mut self, parts: &Particles<1>, inp: &StepInput, team: &Team) -> (usize, usize) {
+    /// the partition into blocks. Returns the number of left ghosts.
+    fn lay_out(&mut self, parts: &Particles<1>, inp: &StepInput, team: &Team) -> usize {
         let StepInput { bnd, eta, h_max, geometry, live, .. } = *inp;
         let n = live;
         let thickness = |k: usize| geometry.thickness(parts.m[k] / parts.rho[k], parts.x[k][0]);
@@ -869,7 +869,7 @@ impl Work {
         if self.stride == 0 {
             self.stride = 4;
         }
-        (n_left, k_start)
+        n_left
     }
 
     #[inline(always)]
@@ -884,7 +884,7 @@ impl Work {
     where
         F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
     {
-        let (n_left, _) = self.lay_out(parts, inp, team);
+        let n_left = self.lay_out(parts, inp, team);
         let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, .. } = *inp;
         let n = live;
         let radial = geometry.is_radial();

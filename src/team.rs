@@ -1,7 +1,7 @@
 //! A team of threads that stays in one parallel region for a whole advance.
 //!
 //! A step of the scheme is one parallel job of 30-300 µs at the sizes the scenes use, with
-//! barriers between its phases (load, neighbours, edge pairs, fluxes, update). Handing each pass to a thread pool as a
+//! barriers between its phases (load, neighbours, edge pairs, fluxes, update). Handing each job to a thread pool as a
 //! fork-join wakes the sleeping workers every time, which costs tens of microseconds on a
 //! virtual machine and ate the gain of a second thread (docs/benchmarks/throughput.md). Here
 //! the workers enter one region per [`crate::simulation::Simulation::advance_to`] (a rayon
@@ -356,7 +356,7 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
     out.into_inner().unwrap_or_else(|e| e.into_inner()).expect("the leader of the team returned")
 }
 
-/// The passes of a step, as [`stats`] names them.
+/// The jobs of a step, as [`stats`] names them.
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Pass {
     /// Load, neighbours, fluxes and update: one job with barriers between them.
@@ -428,8 +428,8 @@ pub(crate) mod stats {
         CURRENT.store(p as usize, Relaxed);
     }
 
-    /// Pass `k` run on one thread (no team): timed as the leader's block, with no wait, so
-    /// that a one-thread run prints the whole passes to compare with the blocks.
+    /// Job `p` run on one thread (no team): timed as the leader's block, with no wait, so
+    /// that a one-thread run prints the whole job to compare with the blocks.
     pub(crate) fn solo<R>(p: Pass, f: impl FnOnce() -> R) -> R {
         pass(p);
         start();
