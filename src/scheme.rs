@@ -103,7 +103,7 @@ use crate::kernel::{KernelKind, SUPPORT};
 use crate::num::{fmax, fmin};
 use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
-use crate::team::{Blocks, Pass, Team, stats};
+use crate::team::{Blocks, Team, stats};
 use nalgebra::SVector;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
 
@@ -214,7 +214,9 @@ pub(crate) struct SlotRates {
     /// Σ_j v_j |k_ij| w_LR,ij.
     diss: f64,
     /// The parts of (∇p)_i and (∇·(pu))_i from pairs with a non-active partner (boundary
-    /// fluxes, booked in the conservation ledger).
+    /// fluxes, booked in the conservation ledger); after the update phase of
+    /// [`Work::evaluate`], the step's dt·V_i·(∇p)_bnd and dt·V_i·(∇·pu)_bnd with the volume
+    /// before the update, which the simulation sums into the ledger.
     pub bnd_gradp: f64,
     /// See `bnd_gradp`.
     pub bnd_divpu: f64,
@@ -1275,9 +1277,8 @@ impl Work {
                 r
             };
             let r = if blocks <= 1 {
-                stats::solo(Pass::Step, || job(0))
+                stats::solo(|| job(0))
             } else {
-                stats::pass(Pass::Step);
                 let r = team.run_reduce(blocks, BlockEval::NONE, job, BlockEval::join);
                 if r.retry == 0 {
                     self.rebalance();

@@ -356,44 +356,34 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
     out.into_inner().unwrap_or_else(|e| e.into_inner()).expect("the leader of the team returned")
 }
 
-/// The jobs of a step, as [`stats`] names them.
-#[derive(Debug, Clone, Copy)]
-pub(crate) enum Pass {
-    /// Load, neighbours, fluxes and update: one job with barriers between them.
-    Step,
-}
-
-/// Hand-over timings of the team (feature `team-stats`; without it `pass` does nothing).
+/// Hand-over timings of the team (feature `team-stats`; without it `solo` only runs its job).
 ///
-/// Per job of the step (one: load, neighbours, fluxes and update; the caller names it with
-/// [`stats::pass`] before its `Team::run`): the leader's time in its own block, its wait for
-/// the other blocks, the other threads' time in their blocks, and the waits of the leader
-/// longer than 20 µs (a stalled thread); a pass run on one thread ([`stats::solo`]) counts as
-/// the leader's block. Also the leader's sequential work between the end of one pass and the
-/// start of the next, charged to the next. [`stats::report`] prints the averages per
+/// Per hand-over (a step is one job: load, neighbours, fluxes and update): the leader's time
+/// in its own block, its wait for the other blocks, the other threads' time in their blocks,
+/// and the waits of the leader longer than 20 µs (a stalled thread); a job run on one thread
+/// ([`stats::solo`]) counts as the leader's block. Also the leader's sequential work between
+/// the end of one job and the start of the next, the barrier waits and the per-phase block
+/// times ([`stats::phases`]). [`stats::report`] prints the averages per
 /// hand-over to stderr at the end of each `with_team` when TEAMSTATS is set, and starts
 /// again.
 #[cfg(feature = "team-stats")]
 pub(crate) mod stats {
-    use super::Pass;
-    use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
+    use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
     use std::time::Duration;
 
-    const NAMES: [&str; 1] = ["step (load, neighbours, fluxes, update)"];
     #[allow(clippy::declare_interior_mutable_const)] // only to initialise the arrays below
     const ZERO: AtomicU64 = AtomicU64::new(0);
-    static CURRENT: AtomicUsize = AtomicUsize::new(0);
-    static RUNS: [AtomicU64; 1] = [ZERO; 1];
-    static LEAD_WORK: [AtomicU64; 1] = [ZERO; 1];
-    static LEAD_WAIT: [AtomicU64; 1] = [ZERO; 1];
-    static WORKER_WORK: [AtomicU64; 1] = [ZERO; 1];
-    static LONG_WAITS: [AtomicU64; 1] = [ZERO; 1];
-    static LONG_WAIT: [AtomicU64; 1] = [ZERO; 1];
+    static RUNS: AtomicU64 = ZERO;
+    static LEAD_WORK: AtomicU64 = ZERO;
+    static LEAD_WAIT: AtomicU64 = ZERO;
+    static WORKER_WORK: AtomicU64 = ZERO;
+    static LONG_WAITS: AtomicU64 = ZERO;
+    static LONG_WAIT: AtomicU64 = ZERO;
     /// The leader's time from the end of the previous pass to the start of this one (its
     /// sequential work in between), and the count of such gaps; `LAST_END` is the end of
     /// the last pass in ns since `EPOCH` (+1), or 0 at the start of a report.
-    static GAP: [AtomicU64; 1] = [ZERO; 1];
-    static GAPS: [AtomicU64; 1] = [ZERO; 1];
+    static GAP: AtomicU64 = ZERO;
+    static GAPS: AtomicU64 = ZERO;
     static LAST_END: AtomicU64 = ZERO;
     /// Waits at [`super::Team::barrier`] and [`super::Team::wait_for`] (every thread's, one per
     /// block waited for), and their total in ns.
@@ -412,26 +402,19 @@ pub(crate) mod stats {
     pub(super) fn start() {
         let last = LAST_END.load(Relaxed);
         if last != 0 {
-            let k = CURRENT.load(Relaxed);
-            GAP[k].fetch_add(now_ns() - last, Relaxed);
-            GAPS[k].fetch_add(1, Relaxed);
+            GAP.fetch_add(now_ns() - last, Relaxed);
+            GAPS.fetch_add(1, Relaxed);
         }
     }
 
-    /// Every block of a pass has finished.
+    /// Every block of a job has finished.
     pub(super) fn end() {
         LAST_END.store(now_ns(), Relaxed);
     }
 
-    /// The pass the next `Team::run` belongs to.
-    pub(crate) fn pass(p: Pass) {
-        CURRENT.store(p as usize, Relaxed);
-    }
-
-    /// Job `p` run on one thread (no team): timed as the leader's block, with no wait, so
-    /// that a one-thread run prints the whole job to compare with the blocks.
-    pub(crate) fn solo<R>(p: Pass, f: impl FnOnce() -> R) -> R {
-        pass(p);
+    /// A job run on one thread (no team): timed as the leader's block, with no wait, so that
+    /// a one-thread run prints the whole job to compare with the blocks.
+    pub(crate) fn solo<R>(f: impl FnOnce() -> R) -> R {
         start();
         let t0 = std::time::Instant::now();
         let r = f();
@@ -441,13 +424,12 @@ pub(crate) mod stats {
     }
 
     pub(super) fn lead(work: Duration, wait: Duration) {
-        let k = CURRENT.load(Relaxed);
-        RUNS[k].fetch_add(1, Relaxed);
-        LEAD_WORK[k].fetch_add(work.as_nanos() as u64, Relaxed);
-        LEAD_WAIT[k].fetch_add(wait.as_nanos() as u64, Relaxed);
+        RUNS.fetch_add(1, Relaxed);
+        LEAD_WORK.fetch_add(work.as_nanos() as u64, Relaxed);
+        LEAD_WAIT.fetch_add(wait.as_nanos() as u64, Relaxed);
         if wait > Duration::from_micros(20) {
-            LONG_WAITS[k].fetch_add(1, Relaxed);
-            LONG_WAIT[k].fetch_add(wait.as_nanos() as u64, Relaxed);
+            LONG_WAITS.fetch_add(1, Relaxed);
+            LONG_WAIT.fetch_add(wait.as_nanos() as u64, Relaxed);
         }
     }
 
@@ -467,7 +449,7 @@ pub(crate) mod stats {
     }
 
     pub(super) fn worker(work: Duration) {
-        WORKER_WORK[CURRENT.load(Relaxed)].fetch_add(work.as_nanos() as u64, Relaxed);
+        WORKER_WORK.fetch_add(work.as_nanos() as u64, Relaxed);
     }
 
     pub(super) fn report() {
@@ -491,15 +473,15 @@ pub(crate) mod stats {
                 barrier_wait / barriers / 1e3
             );
         }
-        for (k, name) in NAMES.iter().enumerate() {
-            let runs = take(&RUNS[k]);
-            let (gap, gaps) = (take(&GAP[k]), take(&GAPS[k]));
+        {
+            let runs = take(&RUNS);
+            let (gap, gaps) = (take(&GAP), take(&GAPS));
             let (lw, lwait, ww, long_n, long_t) =
-                (take(&LEAD_WORK[k]), take(&LEAD_WAIT[k]), take(&WORKER_WORK[k]), take(&LONG_WAITS[k]), take(&LONG_WAIT[k]));
+                (take(&LEAD_WORK), take(&LEAD_WAIT), take(&WORKER_WORK), take(&LONG_WAITS), take(&LONG_WAIT));
             if print && runs > 0.0 {
                 let us = |ns: f64| ns / runs / 1e3;
                 eprintln!(
-                    "team {name}: {runs} hand-overs; per hand-over leader block {:.2} µs, leader wait {:.2} µs, other blocks {:.2} µs; {long_n} waits > 20 µs, {:.2} µs per hand-over; leader's sequential work before the pass {:.2} µs",
+                    "team step (load, neighbours, fluxes, update): {runs} hand-overs; per hand-over leader block {:.2} µs, leader wait {:.2} µs, other blocks {:.2} µs; {long_n} waits > 20 µs, {:.2} µs per hand-over; leader's sequential work before the job {:.2} µs",
                     us(lw),
                     us(lwait),
                     us(ww),
@@ -513,15 +495,9 @@ pub(crate) mod stats {
 
 #[cfg(not(feature = "team-stats"))]
 pub(crate) mod stats {
-    use super::Pass;
-
-    /// Names the pass of the next `Team::run` (a no-op without the feature `team-stats`).
+    /// Runs a job on one thread (timed with the feature `team-stats`).
     #[inline(always)]
-    pub(crate) fn pass(_p: Pass) {}
-
-    /// Runs pass `p` on one thread (timed with the feature `team-stats`).
-    #[inline(always)]
-    pub(crate) fn solo<R>(_p: Pass, f: impl FnOnce() -> R) -> R {
+    pub(crate) fn solo<R>(f: impl FnOnce() -> R) -> R {
         f()
     }
 }
