@@ -5,7 +5,9 @@ Runs `sphblast run --scene sod` (LLF, HLL, exact; corrected mode) at several res
 1 and 2 threads (alternating), best wall time of K repeats (the least disturbed run), and reports
 particle-steps per second (actual particle count x steps / wall seconds), the 2-thread
 speed-up and the peak resident memory per particle (from the growth of the peak RSS with the
-particle count).
+particle count). A second table gives the 2-thread speed-up of a run that holds 3200 particles
+in every step (sod at N = 3200 models only the 1400 particles the waves reach):
+`woodward_colella` at N = 3200 (3200 particles between two walls), cut short.
 
 Usage: cargo build --release --example memory && scripts/throughput.py [path/to/sphblast] [--repeats K] [--out FILE]
 
@@ -34,9 +36,9 @@ def cpu_model():
     return platform.processor() or "unknown"
 
 
-def run(binary, solver, n, threads, t_end=None):
+def run(binary, solver, n, threads, t_end=None, scene="sod"):
     with tempfile.NamedTemporaryFile(suffix=".json") as tmp:
-        cmd = [binary, "run", "--scene", "sod", "--solver", solver, "--particles", str(n), "--threads", str(threads), "--summary-json", tmp.name]
+        cmd = [binary, "run", "--scene", scene, "--solver", solver, "--particles", str(n), "--threads", str(threads), "--summary-json", tmp.name]
         if t_end is not None:
             cmd += ["--t-end", str(t_end)]
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -83,20 +85,34 @@ def main():
     # times keep the runs short while the particle count grows (about 2700, 4200 and, averaged
     # over the run, 5400).
     cases = [(3200, None), (8000, None), (25600, 0.0625), (204800, 0.0125), (819200, 0.004)]
+    def best_of(solver, n, t_end, scene="sod"):
+        # One and two threads alternate, so that a slow spell of the machine hits both.
+        runs = {1: [], 2: []}
+        for _ in range(a.repeats):
+            for threads in [1, 2]:
+                runs[threads].append(run(a.binary, solver, n, threads, t_end, scene))
+        return {t: min(r, key=lambda x: x[0]["wall_seconds"]) for t, r in runs.items()}
+
     for solver in ["llf", "hll", "exact"]:
         for n, t_end in cases:
-            # One and two threads alternate, so that a slow spell of the machine hits both.
-            runs = {1: [], 2: []}
-            for _ in range(a.repeats):
-                for threads in [1, 2]:
-                    runs[threads].append(run(a.binary, solver, n, threads, t_end))
-            best = {t: min(r, key=lambda x: x[0]["wall_seconds"]) for t, r in runs.items()}
+            best = best_of(solver, n, t_end)
             d1, cpu1 = best[1]
             d2, _ = best[2]
             # Particle-steps computed (the summary's count; particle count x steps before it had one).
             ps = d1.get("particle_steps", d1["particle_count"] * d1["steps"])
             rows.append((solver, n, d1["particle_count"], d1["steps"], d1["wall_seconds"], cpu1, ps / d1["wall_seconds"], d2["wall_seconds"], ps / d2["wall_seconds"], d1["wall_seconds"] / d2["wall_seconds"]))
             print(rows[-1], file=sys.stderr)
+    # A run of 3200 particles in every step, cut short (its own t_end is 0.038): the first
+    # 8470 steps.
+    big = [("woodward_colella", 3200, 0.01)]
+    scaling = []
+    for solver in ["llf", "hll", "exact"]:
+        for scene, n, t_end in big:
+            best = best_of(solver, n, t_end, scene)
+            d1, d2 = best[1][0], best[2][0]
+            ps = d1["particle_steps"]
+            scaling.append((scene, solver, n, ps / d1["steps"], d1["steps"], d1["wall_seconds"], ps / d1["wall_seconds"], d2["wall_seconds"], ps / d2["wall_seconds"], d1["wall_seconds"] / d2["wall_seconds"]))
+            print(scaling[-1], file=sys.stderr)
     n_small, n_big = 100_000, 1_000_000
     rss_small = peak_rss_kib(a.memory_bin, n_small)
     rss_big = peak_rss_kib(a.memory_bin, n_big)
@@ -114,6 +130,16 @@ def main():
     ]
     for r in rows:
         lines.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]:.3f} | {r[5]:.3f} | {r[6]:.3g} | {r[7]:.3f} | {r[8]:.3g} | {r[9]:.2f} |")
+    lines += [
+        "",
+        "Thread scaling of a run that holds 3200 particles in every step (sod at N = 3200 holds 1403 at the end; "
+        "`woodward_colella` keeps its 3200 between two walls), cut short with `--t-end 0.01`; best of the repeats as above:",
+        "",
+        "| scene | solver | N | particles per step | steps | 1 thread: wall s | particle-steps/s | 2 threads: wall s | particle-steps/s | speed-up |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in scaling:
+        lines.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]:.0f} | {r[4]} | {r[5]:.3f} | {r[6]:.3g} | {r[7]:.3f} | {r[8]:.3g} | {r[9]:.2f} |")
     llf = {r[1]: r for r in rows if r[0] == "llf"}
     lines += [
         "",

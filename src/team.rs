@@ -364,10 +364,12 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
 /// ([`stats::solo`]) counts as the leader's block. Also the leader's sequential work between
 /// the end of one job and the start of the next, the barrier waits and the per-phase block
 /// times ([`stats::phases`]). [`stats::report`] prints the averages per
-/// hand-over to stderr at the end of each `with_team` when TEAMSTATS is set, and starts
-/// again.
+/// hand-over, and the medians of the step periods and of the phase times (which a contended
+/// host, stretching a few steps by milliseconds, hardly moves), to stderr at the end of each
+/// `with_team` when TEAMSTATS is set, and starts again.
 #[cfg(feature = "team-stats")]
 pub(crate) mod stats {
+    use std::sync::Mutex;
     use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
     use std::time::Duration;
 
@@ -392,6 +394,13 @@ pub(crate) mod stats {
     /// Per phase (see [`phases`]), the leader's blocks' ns and the other blocks'.
     static PHASES: [[AtomicU64; 5]; 2] = [[ZERO; 5], [ZERO; 5]];
     static PHASE_RUNS: [AtomicU64; 2] = [ZERO; 2];
+    /// Every step's samples, for medians (a contended host stretches a few steps by
+    /// milliseconds: the means move, the medians hardly): the leader's step periods (start of
+    /// one job to the start of the next, its sequential work included) and each block row's
+    /// phase times, in ns. (Diagnostics only: these grow inside the steps.)
+    static PERIODS: Mutex<Vec<u64>> = Mutex::new(Vec::new());
+    static PHASE_SAMPLES: [Mutex<Vec<[u64; 5]>>; 2] = [Mutex::new(Vec::new()), Mutex::new(Vec::new())];
+    static LAST_START: AtomicU64 = ZERO;
     static EPOCH: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
 
     fn now_ns() -> u64 {
@@ -400,11 +409,26 @@ pub(crate) mod stats {
 
     /// The leader starts a pass: count the gap since the last one ended.
     pub(super) fn start() {
+        let now = now_ns();
         let last = LAST_END.load(Relaxed);
         if last != 0 {
-            GAP.fetch_add(now_ns() - last, Relaxed);
+            GAP.fetch_add(now - last, Relaxed);
             GAPS.fetch_add(1, Relaxed);
         }
+        let prev = LAST_START.swap(now, Relaxed);
+        if prev != 0 {
+            lock(&PERIODS).push(now - prev);
+        }
+    }
+
+    fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+        m.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The median of `v` (sorted in place), 0 for none.
+    fn median(v: &mut [u64]) -> f64 {
+        v.sort_unstable();
+        if v.is_empty() { 0.0 } else { v[v.len() / 2] as f64 }
     }
 
     /// Every block of a job has finished.
@@ -437,10 +461,12 @@ pub(crate) mod stats {
     /// update; its waits not counted), for the leader's block or another's.
     pub(crate) fn phases(leader: bool, secs: [f64; 5]) {
         let row = &PHASES[!leader as usize];
-        for (a, s) in row.iter().zip(secs) {
-            a.fetch_add((s * 1e9) as u64, Relaxed);
+        let ns = secs.map(|s| (s * 1e9) as u64);
+        for (a, s) in row.iter().zip(ns) {
+            a.fetch_add(s, Relaxed);
         }
         PHASE_RUNS[!leader as usize].fetch_add(1, Relaxed);
+        lock(&PHASE_SAMPLES[!leader as usize]).push(ns);
     }
 
     pub(super) fn barrier(wait: Duration) {
@@ -456,6 +482,22 @@ pub(crate) mod stats {
         let take = |a: &AtomicU64| a.swap(0, Relaxed) as f64;
         let print = std::env::var_os("TEAMSTATS").is_some();
         LAST_END.store(0, Relaxed);
+        LAST_START.store(0, Relaxed);
+        let mut periods = std::mem::take(&mut *lock(&PERIODS));
+        if print && !periods.is_empty() {
+            let mean = periods.iter().sum::<u64>() as f64 / periods.len() as f64;
+            eprintln!("team step periods: median {:.2} µs, mean {:.2} µs ({} steps)", median(&mut periods) / 1e3, mean / 1e3, periods.len());
+        }
+        for (who, m) in ["leader's block", "other blocks"].iter().zip(&PHASE_SAMPLES) {
+            let rows = std::mem::take(&mut *lock(m));
+            if print && !rows.is_empty() {
+                let med: Vec<f64> = (0..5).map(|c| median(&mut rows.iter().map(|r| r[c]).collect::<Vec<_>>()) / 1e3).collect();
+                eprintln!(
+                    "team phase medians, {who}: load {:.2} µs, neighbours {:.2}, edge pairs {:.2}, fluxes {:.2}, update {:.2}",
+                    med[0], med[1], med[2], med[3], med[4]
+                );
+            }
+        }
         let (barriers, barrier_wait) = (take(&BARRIERS), take(&BARRIER_WAIT));
         for (who, (row, runs)) in ["leader's block", "other blocks"].iter().zip(PHASES.iter().zip(&PHASE_RUNS)) {
             let runs = take(runs);
