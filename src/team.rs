@@ -486,7 +486,12 @@ pub(crate) mod stats {
         let mut periods = std::mem::take(&mut *lock(&PERIODS));
         if print && !periods.is_empty() {
             let mean = periods.iter().sum::<u64>() as f64 / periods.len() as f64;
-            eprintln!("team step periods: median {:.2} µs, mean {:.2} µs ({} steps)", median(&mut periods) / 1e3, mean / 1e3, periods.len());
+            eprintln!(
+                "team step periods: median {:.2} µs, mean {:.2} µs ({} steps)",
+                median(&mut periods) / 1e3,
+                mean / 1e3,
+                periods.len()
+            );
         }
         for (who, m) in ["leader's block", "other blocks"].iter().zip(&PHASE_SAMPLES) {
             let rows = std::mem::take(&mut *lock(m));
@@ -548,13 +553,16 @@ pub(crate) mod stats {
 #[cfg(test)]
 pub(crate) static OVERSUBSCRIBE: AtomicBool = AtomicBool::new(false);
 
-/// The largest team: the logical CPUs of the machine.
+/// The largest team: the logical CPUs of the machine, read once per process
+/// (`available_parallelism` opens and reads the cgroup files on Linux: about 10 µs, which
+/// every `Simulation::step` paid, 15 % of a step of 1400 particles).
 fn cpu_cap() -> usize {
     #[cfg(test)]
     if OVERSUBSCRIBE.load(Ordering::Relaxed) {
         return usize::MAX;
     }
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    static CAP: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *CAP.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
 /// Disjoint mutable blocks of a slice for the blocks of a [`Team::run`].
