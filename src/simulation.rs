@@ -879,5 +879,6 @@ mod tests {
             assert!(one == three, "{solver:?}: states differ after skewed splits");
         }
         assert!(crate::scheme::SOURCES_APART.load(std::sync::atomic::Ordering::Relaxed) > 0, "no step had a ghost apart from its source");
+        assert!(crate::scheme::STRIDE_RETRIES.load(std::sync::atomic::Ordering::Relaxed) > 0, "no split step outgrew the neighbour stride");
     }
 }
