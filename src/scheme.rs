@@ -43,11 +43,9 @@
 //! *slots* (ghosts behind walls, then the real particles in x order, then ghosts) are split
 //! into contiguous blocks, one per thread (block k on thread k; the threads stay in one
 //! parallel region for the whole advance, see [`crate::team`]), and each block runs five
-//! phases, meeting the other blocks between two (so that a block reads its neighbours' edge
-//! slots only once they are written; the leader does no sequential work in between): a
-//! [`Team::barrier`] after the load and after the fluxes, a chain after the neighbours
-//! (block k waits for block k − 1 only), and after the edge pairs the half of a barrier (a
-//! block waits for another's edge list where it reads it):
+//! phases with a [`Team::barrier`] between two (between the edge pairs and the fluxes only
+//! the half of one: a block waits for another's edge list where it reads it) (so that a block reads its neighbours' edge
+//! slots only once they are written; the leader does no sequential work in between):
 //!
 //! 1. load: per slot, the state and the EOS (p, c, 1/ρ), once per particle, not per pair;
 //!    per block the suffix minima of the left reach L_c = x_c − ½·SUPPORT·h_c, and the
@@ -56,12 +54,9 @@
 //!    interacts iff L_b < R_a = x_a + ½·SUPPORT·h_a, so the scan from a stops at the first b
 //!    with min_{c≥b} L_c > R_a (exact: a dense gas next to a dilute one scans only its own
 //!    neighbours); stored in a fixed-stride table (`stride` entries per slot; when a slot
-//!    needs more, its list is cut there, every block sees it at the update's barrier and the
-//!    job returns without updating, the table grows and the job runs again from this phase).
-//!    The sums of B are scattered to both partners in pair order; a ghost's B is then its
-//!    source's. Then block k waits for block k − 1 alone (the edge pairs read its last
-//!    owners' lists and B; the fluxes read only the block's own), which waited for k − 2
-//!    before it announced itself, and block 0 waits for none.
+//!    needs more, every block sees it after the barrier and the job returns, the table grows
+//!    and the job runs again from this phase). The sums of B are scattered to both partners
+//!    in pair order; a ghost's B is then its source's.
 //! 3. edge pairs: block k ≥ 1 solves the pairs straddling its left edge (a in an earlier
 //!    block, b in this or a later one), once each, into its edge list, and announces it
 //!    ([`Team::arrive`]); block k − 1 waits for it ([`Team::wait_for`]) only when its loop
@@ -614,8 +609,7 @@ impl LoadCtx<'_> {
 #[cfg(test)]
 pub(crate) static SOURCES_APART: AtomicUsize = AtomicUsize::new(0);
 
-/// Blocks of a team job that found a neighbour list past the stride, after their fluxes
-/// (tests).
+/// Blocks of a team job that found a neighbour list past the stride (tests).
 #[cfg(test)]
 pub(crate) static STRIDE_RETRIES: AtomicUsize = AtomicUsize::new(0);
 
@@ -1124,21 +1118,7 @@ impl Work {
                 }
                 exchange[k].need.store(need, Relaxed);
                 let t3 = now();
-                if sources_apart {
-                    team.barrier(k, blocks);
-                } else {
-                    // A chain, not a barrier: the edge pairs read the previous block's tables
-                    // (its last owners' lists and B), the fluxes only this block's, so block
-                    // k waits for block k − 1 alone (which waited for k − 2 before it
-                    // arrived) and block 0 for none. The stride check waits for the update's
-                    // barrier (a block past its stride has truncated lists: the fluxes from
-                    // them are thrown away).
-                    let ticket = team.next_ticket(k, blocks);
-                    if k > 0 {
-                        team.wait_for(k - 1, ticket);
-                    }
-                    team.arrive(k, blocks);
-                }
+                team.barrier(k, blocks);
                 if corrected && sources_apart {
                     // Ghost and source in different blocks (a block of little more than
                     // ghosts): every B is complete, only ghosts' are written, no one reads
@@ -1151,8 +1131,17 @@ impl Work {
                     team.barrier(k, blocks);
                 }
                 let t4 = now();
-                // Blocks 0..=k only: the later ones may still be writing theirs.
-                let (count, nb, bfac) = unsafe { (count_b.upto(k), nb_b.upto(k), bf_b.upto(k)) };
+                let need = (0..blocks).map(|j| exchange[j].need.load(Relaxed)).max().unwrap_or(0);
+                if need > stride {
+                    #[cfg(test)]
+                    if blocks > 1 {
+                        STRIDE_RETRIES.fetch_add(1, Relaxed);
+                    }
+                    r.retry = need;
+                    o.cost = span(t0, t1) + span(t2, t3);
+                    return r;
+                }
+                let (count, nb, bfac) = unsafe { (count_b.view(), nb_b.view(), bf_b.view()) };
                 let solve = PairSolver { st, bfac, paper, right_ghosts, right_wall_area, geometry, solver: &solver };
                 let solve = |a: usize, e: &Neighbour| solve.solve::<RADIAL>(a, e);
                 // Pairs straddling this block's left edge, solved once here, in pair order.
@@ -1258,15 +1247,6 @@ impl Work {
                 // then this block's particles (those of its slots).
                 unsafe { lims_b.write(k, LimitCell(lim)) };
                 team.barrier(k, blocks);
-                let need = (0..blocks).map(|j| exchange[j].need.load(Relaxed)).max().unwrap_or(0);
-                if need > stride {
-                    #[cfg(test)]
-                    if blocks > 1 {
-                        STRIDE_RETRIES.fetch_add(1, Relaxed);
-                    }
-                    r.retry = need;
-                    return r;
-                }
                 #[cfg(feature = "team-stats")]
                 let t8 = now();
                 let step = (0..blocks).map(|j| unsafe { lims_b.read(j) }.0).fold(Limit::NONE, Limit::min);

@@ -210,19 +210,6 @@ impl Team<'_> {
         Ticket(next)
     }
 
-    /// The ticket that the block's next [`Team::arrive`] will return, without arriving: to
-    /// wait for another block at a point before announcing it (a chain, where block k passes
-    /// only after block k − 1 has, so that its passing implies that of every block before).
-    pub(crate) fn next_ticket(&self, block: usize, blocks: usize) -> Ticket {
-        let s = match self.shared {
-            Some(s) if blocks > 1 => s,
-            _ => return Ticket(0),
-        };
-        let generation = s.generation.load(Ordering::Relaxed);
-        let last = s.passed[block].0.load(Ordering::Relaxed);
-        Ticket(if last >> 6 == generation { last + 1 } else { (generation << 6) | 1 })
-    }
-
     /// The second half: wait until block `other` has arrived where the caller's `ticket` was
     /// taken (the same count of [`Team::arrive`] and [`Team::barrier`] calls in this job).
     pub(crate) fn wait_for(&self, other: usize, ticket: Ticket) {
@@ -659,21 +646,6 @@ impl<'a, T> Blocks<'a, T> {
         unsafe { self.get(k) }
     }
 
-    /// Blocks 0 to `k`, shared (as [`Blocks::block`] for each of them).
-    ///
-    /// # Safety
-    /// No slice of these blocks from [`Blocks::get`] is used meanwhile (their writers have
-    /// finished with them: a [`Team::barrier`] or [`Team::wait_for`] orders the two).
-    #[inline]
-    pub(crate) unsafe fn upto(&self, k: usize) -> &'a [T] {
-        let hi = match self.bounds {
-            Some(b) => b[k + 1],
-            None => k + 1,
-        };
-        // SAFETY: in bounds; no mutable block among them is in use by the caller's contract.
-        unsafe { std::slice::from_raw_parts(self.ptr, (hi * self.bs).min(self.len)) }
-    }
-
     /// The whole slice, shared: every block's items, for a phase of a job that reads what
     /// other blocks wrote in an earlier phase.
     ///
@@ -780,22 +752,11 @@ mod tests {
                             team.wait_for(next, ticket);
                             let theirs = unsafe { blocks.read(next) };
                             team.barrier(k, t);
-                            // A chain: block k waits for k - 1 before it arrives, so it sees
-                            // every earlier block's write.
-                            unsafe { blocks.write(k, 3 * (round + k)) };
-                            let ticket = team.next_ticket(k, t);
-                            if k > 0 {
-                                team.wait_for(k - 1, ticket);
-                            }
-                            assert_eq!(team.arrive(k, t).0, ticket.0);
-                            let before: usize = (0..k).map(|j| unsafe { blocks.read(j) }).sum();
-                            team.barrier(k, t);
-                            seen + theirs + before
+                            seen + theirs
                         },
                         |a, b| a + b,
                     );
-                    let chain: usize = (0..t).map(|k| (0..k).map(|j| 3 * (round + j)).sum::<usize>()).sum();
-                    assert_eq!(sum, (t + 2) * (0..t).map(|k| round + k).sum::<usize>() + chain);
+                    assert_eq!(sum, (t + 2) * (0..t).map(|k| round + k).sum::<usize>());
                 }
             });
         }
