@@ -4,7 +4,7 @@
 //! one hand-over to the pool for the whole run, as `sphblast run` does), the other on one
 //! thread, stepped from the first one's observer after each of its steps. Both take the same
 //! steps (the results do not depend on the thread count, bit for bit), so step i costs t1[i]
-//! on one thread and t2[i] on two, measured within a few tens of microseconds of each other:
+//! on one thread and t2[i] on two, measured within a step's time of each other:
 //! a slow spell of a shared host (which stretches whole runs by 10-100 % for seconds) hits
 //! both sides of most pairs alike, where alternating whole runs compares different spells.
 //! The speed-up is the median of the per-step ratios t1[i]/t2[i] (also printed: the ratio of
@@ -12,13 +12,12 @@
 //!
 //! `cargo run --release --example paired_scaling -- sod llf 3200 [t_end]`
 //!
-//! The one-thread side runs while the team's second thread waits for the next step (on its
-//! own core, spinning), and the team's first step after it may find that thread yielding
-//! (after about 4096 spins): both make the two-thread side look slower. The two copies share
+//! The one-thread side runs while the team's second thread spins on its own core, waiting
+//! for the next step, which may then find it yielding (after about 4096 spins): that can
+//! only make the two-thread side look slower. The two copies share
 //! the first core's cache, which makes the one-thread side slower once they outgrow it: the
 //! one-thread copy is then run again alone, and its median step printed beside the paired
-//! one (sod LLF: the same at N = 3200, 1400 particles; 2.5-5 % less alone at N = 8000,
-//! 3300 particles).
+//! one (sod and woodward_colella: 0-3 % less alone up to 5400 particles, 7 % at 12800).
 
 use sphblast::config::SchemeConfig;
 use sphblast::riemann::RiemannSolverKind;

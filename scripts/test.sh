@@ -12,5 +12,7 @@ cargo test
 cargo test --benches
 # The hand-over timing build (docs/benchmarks/throughput.md) still compiles and passes the team's tests.
 cargo test --features team-stats --lib team::
+# The step-by-step scaling tool still runs, and its one- and two-thread copies agree bit for bit.
+cargo run -q --example paired_scaling -- sod llf 1600
 cargo fmu
 python -m pytest -q python_tests

@@ -97,7 +97,7 @@ pub(crate) struct Team<'a> {
     threads: usize,
 }
 
-/// Fewest slots for which a pass is split into blocks over the threads of a team (below it
+/// Fewest slots for which a job is split into blocks over the threads of a team (below it
 /// a block per thread is too short to pay for the hand-over; docs/benchmarks/throughput.md).
 pub(crate) const PAR_MIN: usize = 512;
 
@@ -113,7 +113,7 @@ impl Team<'_> {
         self.threads
     }
 
-    /// Blocks of a pass over `n` items: one per thread (at most one per item), or a single
+    /// Blocks of a job over `n` items: one per thread (at most one per item), or a single
     /// block for one thread or fewer than [`PAR_MIN`] items.
     #[inline]
     pub(crate) fn blocks(&self, n: usize) -> usize {
@@ -381,9 +381,9 @@ pub(crate) mod stats {
     static WORKER_WORK: AtomicU64 = ZERO;
     static LONG_WAITS: AtomicU64 = ZERO;
     static LONG_WAIT: AtomicU64 = ZERO;
-    /// The leader's time from the end of the previous pass to the start of this one (its
+    /// The leader's time from the end of the previous job to the start of this one (its
     /// sequential work in between), and the count of such gaps; `LAST_END` is the end of
-    /// the last pass in ns since `EPOCH` (+1), or 0 at the start of a report.
+    /// the last job in ns since `EPOCH` (+1), or 0 at the start of a report.
     static GAP: AtomicU64 = ZERO;
     static GAPS: AtomicU64 = ZERO;
     static LAST_END: AtomicU64 = ZERO;
@@ -407,7 +407,8 @@ pub(crate) mod stats {
         EPOCH.get_or_init(std::time::Instant::now).elapsed().as_nanos() as u64 + 1
     }
 
-    /// The leader starts a pass: count the gap since the last one ended.
+    /// The leader starts a job: count the gap since the last one ended, and the period since
+    /// the last one started.
     pub(super) fn start() {
         let now = now_ns();
         let last = LAST_END.load(Relaxed);
