@@ -43,9 +43,12 @@
 //! *slots* (ghosts behind walls, then the real particles in x order, then ghosts) are split
 //! into contiguous blocks, one per thread (block k on thread k; the threads stay in one
 //! parallel region for the whole advance, see [`crate::team`]), and each block runs five
-//! phases with a [`Team::barrier`] between two (between the edge pairs and the fluxes only
-//! the half of one: a block waits for another's edge list where it reads it) (so that a block reads its neighbours' edge
-//! slots only once they are written; the leader does no sequential work in between):
+//! phases with a barrier between two ([`Team::barrier_on`], whose counts sit in each block's
+//! exchange line with the values it tells the others there, so that the wait brings them in
+//! the same transfer between the cores; between the edge pairs and the fluxes only the half
+//! of one: a block waits for another's edge list where it reads it), so that a block reads
+//! its neighbours' edge slots only once they are written; the leader does no sequential work
+//! in between:
 //!
 //! 1. load: per slot, the state and the EOS (p, c, 1/ρ), once per particle, not per pair;
 //!    per block the suffix minima of the left reach L_c = x_c − ½·SUPPORT·h_c, and the
@@ -73,7 +76,9 @@
 //!
 //! A hand-over between jobs costs the leader's wait, its sequential work and the worker's
 //! first reads of the new job; a barrier costs a cache-line transfer each way (about 1.5 against
-//! 0.35 µs on the project's machine, `team-stats`), so the step is one job.
+//! 0.35 µs on the project's machine, `team-stats`), so the step is one job. A transfer takes
+//! about 190 ns on that machine, and a phase that starts after a meeting first reads what
+//! the other core wrote, so the values told at a barrier travel with its count.
 //!
 //! The pair order is (a, b) lexicographic, so every slot receives its contributions in the
 //! same order whatever the blocks are: first from its left partners j (ascending), then from
@@ -105,6 +110,7 @@ use crate::particles::{Particles, Role};
 use crate::riemann::{InterfaceFlux, RiemannSolverKind, SideState};
 use crate::team::{Blocks, Team, stats};
 use nalgebra::SVector;
+use std::cell::UnsafeCell;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
 
 /// What a slot of the work arrays holds.
@@ -337,28 +343,46 @@ impl BlockOut {
     }
 }
 
-/// What a block tells the others at the barriers of [`Work::evaluate`], alone on its cache
-/// lines: its largest h and smallest left reach (f64 bits) after the load phase, its largest
-/// neighbour count after the neighbour phase.
-#[derive(Debug, Default)]
+/// What a block tells the others at the barriers of [`Work::evaluate`], in one cache line
+/// with the count of the barriers it has passed ([`Team::barrier_on`]), so that the wait for
+/// a block brings what it wrote before it arrived (one transfer between the cores instead of
+/// two): its largest h and smallest left reach (f64 bits) after the load phase, its largest
+/// neighbour count after the neighbour phase, its time-step limit after the fluxes.
+#[derive(Debug)]
 #[repr(align(128))]
 struct Exchange {
+    passed: AtomicUsize,
     h_max: AtomicU64,
     l_min: AtomicU64,
     need: AtomicUsize,
+    /// Written by its block only, before it arrives at the update's barrier; read by the
+    /// others after they have waited for it there.
+    lim: UnsafeCell<Limit>,
+}
+
+// SAFETY: `lim` is written by one block and read by the others only across a barrier (see
+// the field); the rest are atomics.
+unsafe impl Sync for Exchange {}
+
+impl Default for Exchange {
+    fn default() -> Self {
+        Exchange {
+            passed: AtomicUsize::new(0),
+            h_max: AtomicU64::new(0),
+            l_min: AtomicU64::new(0),
+            need: AtomicUsize::new(0),
+            lim: UnsafeCell::new(Limit::NONE),
+        }
+    }
 }
 
 impl Clone for Exchange {
-    /// Scratch: every evaluation writes the values before it reads them.
+    /// Scratch: every evaluation writes the values before it reads them (a count left by an
+    /// earlier job is older than any of the next job's, whatever the team).
     fn clone(&self) -> Self {
         Exchange::default()
     }
 }
-
-/// A block's time-step limit, alone on its cache lines.
-#[derive(Debug, Clone, Copy)]
-#[repr(align(128))]
-struct LimitCell(Limit);
 
 /// The pairs straddling one block edge, alone on its cache lines.
 #[derive(Debug, Clone)]
@@ -386,8 +410,6 @@ pub(crate) struct Work {
     block_out: Vec<BlockOut>,
     /// What each block tells the others at the barriers of an evaluation.
     exchange: Vec<Exchange>,
-    /// Each block's time-step limit, for the others after the flux phase.
-    lims: Vec<LimitCell>,
     /// Per block k ≥ 1: the pairs straddling its left edge (a < `bounds[k]` <= b), in pair order.
     edges: Vec<EdgeList>,
     /// Block k of the step over the slots is `bounds[k]..bounds[k + 1]`.
@@ -863,7 +885,6 @@ impl Work {
             let t = team.threads();
             self.block_out.resize_with(t, || BlockOut::new(t));
             self.exchange.resize_with(t, Exchange::default);
-            self.lims.resize(t, LimitCell(Limit::NONE));
             self.edges.resize_with(t, || EdgeList(Vec::with_capacity(EDGE_PAIRS_PER_EDGE)));
             for v in [&mut self.bounds, &mut self.particle_bounds] {
                 v.reserve_exact((t + 1).saturating_sub(v.len()));
@@ -976,7 +997,6 @@ impl Work {
             let out_b = Blocks::new(&mut self.block_out, 1);
             let edges_b = Blocks::new(&mut self.edges, 1);
             let exchange = &self.exchange;
-            let lims_b = Blocks::new(&mut self.lims, 1);
             let pb = &self.particle_bounds;
             let (x_b, u_b, rho_b, e_b) = (
                 Blocks::split(&mut x[..n], pb, 1),
@@ -1092,7 +1112,9 @@ impl Work {
                     exchange[k].l_min.store(l.to_bits(), Relaxed);
                 }
                 let t1 = now();
-                team.barrier(k, blocks);
+                // (The counts sit in each block's exchange line: the wait brings the values.)
+                let counts = |j: usize| Some(&exchange[j].passed);
+                team.barrier_on(k, blocks, counts);
                 // Carries: the largest h before this block and the smallest left reach after
                 // each block.
                 let t2 = now();
@@ -1118,7 +1140,7 @@ impl Work {
                 }
                 exchange[k].need.store(need, Relaxed);
                 let t3 = now();
-                team.barrier(k, blocks);
+                team.barrier_on(k, blocks, counts);
                 if corrected && sources_apart {
                     // Ghost and source in different blocks (a block of little more than
                     // ghosts): every B is complete, only ghosts' are written, no one reads
@@ -1128,7 +1150,7 @@ impl Work {
                     }
                     #[cfg(test)]
                     SOURCES_APART.fetch_add(1, Relaxed);
-                    team.barrier(k, blocks);
+                    team.barrier_on(k, blocks, counts);
                 }
                 let t4 = now();
                 let need = (0..blocks).map(|j| exchange[j].need.load(Relaxed)).max().unwrap_or(0);
@@ -1245,11 +1267,12 @@ impl Work {
                 o.cost = span(t0, t1) + span(t2, t3) + span(t4, t5) + span(t6, t7);
                 // Update phase: the step from the minimum over all blocks (the same in each),
                 // then this block's particles (those of its slots).
-                unsafe { lims_b.write(k, LimitCell(lim)) };
-                team.barrier(k, blocks);
+                // SAFETY: block k's own cell, read by the others after the barrier.
+                unsafe { *exchange[k].lim.get() = lim };
+                team.barrier_on(k, blocks, counts);
                 #[cfg(feature = "team-stats")]
                 let t8 = now();
-                let step = (0..blocks).map(|j| unsafe { lims_b.read(j) }.0).fold(Limit::NONE, Limit::min);
+                let step = (0..blocks).map(|j| unsafe { *exchange[j].lim.get() }).fold(Limit::NONE, Limit::min);
                 let Some(dt) = advance.dt(step.dt) else { return r };
                 let (p0, p1) = (pb[k], pb[k + 1]);
                 let mut upd = Updated::NONE;

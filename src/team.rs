@@ -51,12 +51,19 @@ struct Shared {
     job: UnsafeCell<Option<Job<'static>>>,
     /// First panic of a worker in the current job.
     panic: Mutex<Option<Box<dyn Any + Send>>>,
-    /// Per thread, the barriers its block has passed: `(generation << 6) | count` for the
-    /// count in the job of that generation (see [`Team::barrier`]).
+    /// Per thread, the barriers its block has passed: `(epoch << 6) | count` for the count
+    /// in the job of that epoch (see [`Team::barrier`]).
     passed: Box<[Padded<AtomicUsize>]>,
     /// Set when a block of the current job panicked: blocks waiting at a barrier leave it.
     abort: Padded<AtomicBool>,
+    /// The current job's number, unique in the process (all teams' jobs are numbered in the
+    /// order they start): a barrier count `(epoch << 6) | count` left anywhere by an earlier
+    /// job, of this team or another, is smaller than any of this job's.
+    epoch: AtomicUsize,
 }
+
+/// Jobs started in the process (see `Shared::epoch`).
+static JOBS: AtomicUsize = AtomicUsize::new(0);
 
 /// A value alone on its cache lines.
 #[repr(align(128))]
@@ -142,6 +149,7 @@ impl Team<'_> {
         s.abort.0.store(false, Ordering::Relaxed);
         #[cfg(feature = "team-stats")]
         stats::start();
+        s.epoch.store(JOBS.fetch_add(1, Ordering::Relaxed) + 1, Ordering::Relaxed);
         s.generation.fetch_add(1, Ordering::Release);
         #[cfg(feature = "team-stats")]
         let t0 = std::time::Instant::now();
@@ -182,11 +190,26 @@ impl Team<'_> {
     /// Every block must call it the same number of times (all blocks of a job run at once,
     /// block k on thread k, so they can wait for each other). If a block panics, the others
     /// leave the barrier by unwinding too, and the first real panic reaches the caller.
+    // (The step's job meets on its own counters, `Team::barrier_on`; this plain form is
+    // the reference the team's tests exercise.)
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) fn barrier(&self, block: usize, blocks: usize) {
-        let ticket = self.arrive(block, blocks);
+        self.barrier_on(block, blocks, |j| self.shared.map(|s| &s.passed[j].0));
+    }
+
+    /// A [`Team::barrier`] whose counts live where `count(j)` says (block j's counter, which
+    /// only block j writes; `None` for one thread), e.g. in the cache line that carries what
+    /// the block tells the others at that barrier, so that the wait brings the values too.
+    /// The counters may hold counts of earlier jobs of any team (they are older than this
+    /// job's, see `Shared::epoch`), so they can live in scratch that outlives the team.
+    pub(crate) fn barrier_on<'c>(&self, block: usize, blocks: usize, count: impl Fn(usize) -> Option<&'c AtomicUsize>) {
+        let Some(mine) = count(block) else { return };
+        let ticket = self.arrive_on(mine, blocks);
         for j in 0..blocks {
-            if j != block {
-                self.wait_for(j, ticket);
+            if j != block
+                && let Some(theirs) = count(j)
+            {
+                self.wait_on(theirs, ticket);
             }
         }
     }
@@ -195,16 +218,22 @@ impl Team<'_> {
     /// this point (everything it wrote before is visible to a block that waits for it with
     /// [`Team::wait_for`] and the returned ticket); it does not wait. Counts as a barrier.
     pub(crate) fn arrive(&self, block: usize, blocks: usize) -> Ticket {
+        match self.shared {
+            Some(s) => self.arrive_on(&s.passed[block].0, blocks),
+            None => Ticket(0),
+        }
+    }
+
+    fn arrive_on(&self, mine: &AtomicUsize, blocks: usize) -> Ticket {
         let s = match self.shared {
             Some(s) if blocks > 1 => s,
             _ => return Ticket(0),
         };
         // Each block announces its count on its own line and waits for the others' (one
         // transfer each way, no shared counter). Counts of earlier jobs are smaller.
-        let generation = s.generation.load(Ordering::Relaxed);
-        let mine = &s.passed[block].0;
+        let epoch = s.epoch.load(Ordering::Relaxed);
         let last = mine.load(Ordering::Relaxed);
-        let next = if last >> 6 == generation { last + 1 } else { (generation << 6) | 1 };
+        let next = if last >> 6 == epoch { last + 1 } else { (epoch << 6) | 1 };
         debug_assert!(next & 63 != 0, "at most 63 barriers per job");
         mine.store(next, Ordering::Release);
         Ticket(next)
@@ -213,13 +242,18 @@ impl Team<'_> {
     /// The second half: wait until block `other` has arrived where the caller's `ticket` was
     /// taken (the same count of [`Team::arrive`] and [`Team::barrier`] calls in this job).
     pub(crate) fn wait_for(&self, other: usize, ticket: Ticket) {
+        if let Some(s) = self.shared {
+            self.wait_on(&s.passed[other].0, ticket);
+        }
+    }
+
+    fn wait_on(&self, theirs: &AtomicUsize, ticket: Ticket) {
         let Some(s) = self.shared else { return };
         if ticket.0 == 0 {
             return;
         }
         #[cfg(feature = "team-stats")]
         let t0 = std::time::Instant::now();
-        let theirs = &s.passed[other].0;
         let mut spin = Spin(0);
         while theirs.load(Ordering::Acquire) < ticket.0 {
             if s.abort.0.load(Ordering::Acquire) {
@@ -332,6 +366,7 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
         panic: Mutex::new(None),
         passed: (0..threads).map(|_| Padded(AtomicUsize::new(0))).collect(),
         abort: Padded(AtomicBool::new(false)),
+        epoch: AtomicUsize::new(0),
     };
     let body = Mutex::new(Some(body));
     let out = Mutex::new(None);
@@ -761,6 +796,33 @@ mod tests {
                 }
             });
         }
+    }
+
+    /// Barrier counts kept outside the team (the scheme keeps them in its scratch, which
+    /// outlives every `advance_to`) are older than any of a later team's: block 0 of the
+    /// second team waits for the late block 1 (the first team's 100 jobs left larger
+    /// generation numbers than a new team's first; only the process-wide job numbers order
+    /// them).
+    #[test]
+    fn counts_left_by_an_earlier_team_are_older() {
+        let counts: Vec<AtomicUsize> = (0..2).map(|_| AtomicUsize::new(0)).collect();
+        let p = pool(2);
+        with_team(Some(&p), false, |team| {
+            for _ in 0..100 {
+                team.run(2, &|k| team.barrier_on(k, 2, |j| Some(&counts[j])));
+            }
+        });
+        let late = AtomicBool::new(false);
+        with_team(Some(&p), false, |team| {
+            team.run(2, &|k| {
+                if k == 1 {
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                    late.store(true, Ordering::Relaxed);
+                }
+                team.barrier_on(k, 2, |j| Some(&counts[j]));
+                assert!(late.load(Ordering::Relaxed), "block {k} passed the barrier before block 1 arrived");
+            });
+        });
     }
 
     /// A block that panics before a barrier does not leave the others waiting there: the

@@ -78,3 +78,28 @@ fn smoothing_length_jump_of_100_gives_identical_bits() {
         assert_same_bits(&a, &b, &format!("density ratio 100, {threads} threads"));
     }
 }
+
+/// Every `advance_to` runs its own thread team (the FMU's `fmi2DoStep` is one call each):
+/// the blocks' barrier counts, which live in the scheme's scratch tables between calls, must
+/// restart with each team. Twenty calls on two threads against the same twenty on one.
+#[test]
+fn many_advance_calls_give_identical_bits() {
+    let params = SceneParams { particles: 5000, ..Default::default() };
+    let scene = build(SceneKind::WoodwardColella, &params).unwrap();
+    let cfg = SchemeConfig { solver: RiemannSolverKind::Hll, ..Default::default() };
+    let mut sims: Vec<Simulation> = [1, 2]
+        .into_iter()
+        .map(|threads| {
+            let mut sim = Simulation::new(scene.setup.clone(), cfg).unwrap();
+            sim.set_thread_pool(Some(Arc::new(rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap())));
+            sim
+        })
+        .collect();
+    for k in 1..=20 {
+        for sim in &mut sims {
+            sim.advance_to(0.004 * k as f64 / 20.0).unwrap();
+        }
+    }
+    assert!(sims[0].stats().steps > 50 && sims[0].particles().len() > 4200);
+    assert_same_bits(&sims[0], &sims[1], "woodward_colella, 20 calls");
+}
