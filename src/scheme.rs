@@ -1362,6 +1362,16 @@ impl Work {
     /// no block falls below a quarter of an equal share.
     fn rebalance(&mut self) {
         let blocks = self.share.len();
+        // Diagnostics (team-stats): TEAMSTATS_SHARES=0.97,0.03 holds the shares of a
+        // two-block team fixed (any split gives the same bits), to see what a phase costs a
+        // block beyond its share of the slots.
+        #[cfg(feature = "team-stats")]
+        if let Some(fixed) = stats::fixed_shares()
+            && fixed.len() == blocks
+        {
+            self.share.copy_from_slice(fixed);
+            return;
+        }
         let (bounds, out) = (&self.bounds, &self.block_out);
         let speed = |k: usize| (bounds[k + 1] - bounds[k]).max(1) as f64 / out[k].cost;
         if (0..blocks).any(|k| !(speed(k) > 0.0 && speed(k).is_finite())) {

@@ -461,6 +461,20 @@ pub(crate) mod stats {
         m.lock().unwrap_or_else(|e| e.into_inner())
     }
 
+    /// Block shares to hold fixed instead of balancing them (TEAMSTATS_SHARES, comma-separated,
+    /// normalised to sum 1; read once): see `Work::rebalance`.
+    pub(crate) fn fixed_shares() -> Option<&'static [f64]> {
+        static SHARES: std::sync::OnceLock<Option<Vec<f64>>> = std::sync::OnceLock::new();
+        SHARES
+            .get_or_init(|| {
+                let v: Vec<f64> =
+                    std::env::var("TEAMSTATS_SHARES").ok()?.split(',').map(|x| x.trim().parse().ok()).collect::<Option<_>>()?;
+                let sum: f64 = v.iter().sum();
+                (v.iter().all(|&x| x > 0.0) && sum.is_finite()).then(|| v.iter().map(|x| x / sum).collect())
+            })
+            .as_deref()
+    }
+
     /// The median of `v` (sorted in place), 0 for none.
     fn median(v: &mut [u64]) -> f64 {
         v.sort_unstable();
