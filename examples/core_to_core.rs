@@ -4,8 +4,8 @@
 //!
 //! `cargo run --release --example core_to_core`
 //!
-//! On the project's 2-core VM (2026-12-13): 355-390 ns per round trip, so a phase of the step
-//! that starts by reading what the other core wrote waits about 190 ns per dependent read
+//! On the project's 2-core VM (2026-12-13): 257-303 ns per round trip, so a phase of the step
+//! that starts by reading what the other core wrote waits some 130-150 ns per dependent read
 //! (docs/benchmarks/throughput.md).
 
 use std::sync::atomic::{AtomicU64, Ordering::*};

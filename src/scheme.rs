@@ -77,8 +77,9 @@
 //! A hand-over between jobs costs the leader's wait, its sequential work and the worker's
 //! first reads of the new job; a barrier costs a cache-line transfer each way (about 1.5 against
 //! 0.35 µs on the project's machine, `team-stats`), so the step is one job. A transfer takes
-//! about 190 ns on that machine, and a phase that starts after a meeting first reads what
-//! the other core wrote, so the values told at a barrier travel with its count.
+//! about 130-190 ns on that machine (`examples/core_to_core`), and a phase that starts after
+//! a meeting first reads what the other core wrote, so the values told at a barrier travel
+//! with its count.
 //!
 //! The pair order is (a, b) lexicographic, so every slot receives its contributions in the
 //! same order whatever the blocks are: first from its left partners j (ascending), then from
