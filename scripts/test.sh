@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every test: the Rust suites (solver, command line, FMI layer in-process and through the
-# packaged .fmu), then the packaged FMU in real masters (fmpy, libcosimpy) with pytest.
+# packaged .fmu), then the packaged FMU in real masters (fmpy, libcosimpy, ecos) with pytest.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
