@@ -26,6 +26,12 @@ use sphblast::simulation::Simulation;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+/// A run that failed, or copies that differ (not a usage error): exit 1.
+fn fail(why: &str) -> ! {
+    eprintln!("error: {why}");
+    std::process::exit(1);
+}
+
 fn usage(why: &str) -> ! {
     eprintln!("error: {why}\nusage: paired_scaling <scene> <llf|hll|exact> <particles >= 2> [t_end > 0]");
     std::process::exit(2);
@@ -72,12 +78,12 @@ fn main() {
         t1.push(start.elapsed());
         last = Instant::now();
     })
-    .unwrap_or_else(|e| usage(&format!("the two-thread run failed: {e}")));
+    .unwrap_or_else(|e| fail(&format!("the two-thread run failed: {e}")));
     if let Some(e) = failed {
-        usage(&format!("the one-thread run failed: {e}"));
+        fail(&format!("the one-thread run failed: {e}"));
     }
     if one.particles().x != two.particles().x {
-        usage("the one- and two-thread runs differ (they must agree bit for bit)");
+        fail("the one- and two-thread runs differ (they must agree bit for bit)");
     }
     let us = |d: &Duration| d.as_secs_f64() * 1e6;
     // The one-thread copy again, alone.
@@ -86,7 +92,7 @@ fn main() {
     let mut s_alone = Vec::with_capacity(t1.len());
     while alone.time() < t_end && s_alone.len() < t1.len() {
         let start = Instant::now();
-        alone.step(t_end - alone.time()).unwrap_or_else(|e| usage(&format!("the one-thread run alone failed: {e}")));
+        alone.step(t_end - alone.time()).unwrap_or_else(|e| fail(&format!("the one-thread run alone failed: {e}")));
         s_alone.push(us(&start.elapsed()));
     }
     let (mut s1, mut s2): (Vec<f64>, Vec<f64>) = (t1.iter().map(us).collect(), t2.iter().map(us).collect());

@@ -1114,7 +1114,7 @@ impl Work {
                 }
                 let t1 = now();
                 // (The counts sit in each block's exchange line: the wait brings the values.)
-                let counts = |j: usize| Some(&exchange[j].passed);
+                let counts = |j: usize| &exchange[j].passed;
                 team.barrier_on(k, blocks, counts);
                 // Carries: the largest h before this block and the smallest left reach after
                 // each block.

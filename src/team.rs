@@ -15,7 +15,7 @@
 //! * Reductions ([`Team::run_reduce`]) combine the blocks' results in the order they finish,
 //!   so the combination must be commutative and associative (minimum with a total order,
 //!   integer sums, maxima): the result is then the same for any thread count and timing.
-//! * Inside a job the blocks can wait for each other ([`Team::barrier`]): a barrier costs
+//! * Inside a job the blocks can wait for each other ([`Team::barrier_on`]): a barrier costs
 //!   a cache-line transfer each way and no sequential work of the leader, where a hand-over
 //!   also costs the leader's wait, its work between jobs and the worker's first reads of the
 //!   new job (about 1.5 µs against 0.3 µs on the project's machine, `team-stats`).
@@ -52,7 +52,7 @@ struct Shared {
     /// First panic of a worker in the current job.
     panic: Mutex<Option<Box<dyn Any + Send>>>,
     /// Per thread, the barriers its block has passed: `(epoch << 6) | count` for the count
-    /// in the job of that epoch (see [`Team::barrier`]).
+    /// in the job of that epoch (see [`Team::barrier_on`]; these are [`Team::arrive`]'s).
     passed: Box<[Padded<AtomicUsize>]>,
     /// Set when a block of the current job panicked: blocks waiting at a barrier leave it.
     abort: Padded<AtomicBool>,
@@ -187,36 +187,28 @@ impl Team<'_> {
     /// to [`Team::run`]) has called this; a no-op for one block or one thread. Everything a
     /// block wrote before the barrier is visible to every block after it.
     ///
-    /// Every block must call it the same number of times (all blocks of a job run at once,
-    /// block k on thread k, so they can wait for each other). If a block panics, the others
-    /// leave the barrier by unwinding too, and the first real panic reaches the caller.
-    // (The step's job meets on its own counters, `Team::barrier_on`; this plain form is
-    // the reference the team's tests exercise.)
-    #[cfg_attr(not(test), allow(dead_code))]
-    pub(crate) fn barrier(&self, block: usize, blocks: usize) {
-        self.barrier_on(block, blocks, |j| self.shared.map(|s| &s.passed[j].0));
-    }
-
-    /// A [`Team::barrier`] whose counts live where `count(j)` says (block j's counter, which
-    /// only block j writes; `None` for one thread), e.g. in the cache line that carries what
-    /// the block tells the others at that barrier, so that the wait brings the values too.
-    /// The counters may hold counts of earlier jobs of any team (they are older than this
-    /// job's, see `Shared::epoch`), so they can live in scratch that outlives the team.
-    pub(crate) fn barrier_on<'c>(&self, block: usize, blocks: usize, count: impl Fn(usize) -> Option<&'c AtomicUsize>) {
-        let Some(mine) = count(block) else { return };
-        let ticket = self.arrive_on(mine, blocks);
+    /// The counts live where `count(j)` says (block j's counter, which only block j writes),
+    /// e.g. in the cache line that carries what the block tells the others at that barrier,
+    /// so that the wait brings the values too. The counters may hold counts of earlier jobs
+    /// of any team (they are older than this job's, see `Shared::epoch`), so they can live in
+    /// scratch that outlives the team.
+    ///
+    /// Every block must call it the same number of times on the same counters (all blocks of
+    /// a job run at once, block k on thread k, so they can wait for each other). If a block
+    /// panics, the others leave the barrier by unwinding too, and the first real panic
+    /// reaches the caller.
+    pub(crate) fn barrier_on<'c>(&self, block: usize, blocks: usize, count: impl Fn(usize) -> &'c AtomicUsize) {
+        let ticket = self.arrive_on(count(block), blocks);
         for j in 0..blocks {
-            if j != block
-                && let Some(theirs) = count(j)
-            {
-                self.wait_on(theirs, ticket);
+            if j != block {
+                self.wait_on(count(j), ticket);
             }
         }
     }
 
-    /// The first half of a [`Team::barrier`]: block `block` announces that it has reached
+    /// Half a barrier on the team's own counters: block `block` announces that it has reached
     /// this point (everything it wrote before is visible to a block that waits for it with
-    /// [`Team::wait_for`] and the returned ticket); it does not wait. Counts as a barrier.
+    /// [`Team::wait_for`] and the returned ticket); it does not wait.
     pub(crate) fn arrive(&self, block: usize, blocks: usize) -> Ticket {
         match self.shared {
             Some(s) => self.arrive_on(&s.passed[block].0, blocks),
@@ -240,7 +232,7 @@ impl Team<'_> {
     }
 
     /// The second half: wait until block `other` has arrived where the caller's `ticket` was
-    /// taken (the same count of [`Team::arrive`] and [`Team::barrier`] calls in this job).
+    /// taken (the same count of [`Team::arrive`] calls in this job).
     pub(crate) fn wait_for(&self, other: usize, ticket: Ticket) {
         if let Some(s) = self.shared {
             self.wait_on(&s.passed[other].0, ticket);
@@ -422,14 +414,11 @@ pub(crate) mod stats {
     static GAP: AtomicU64 = ZERO;
     static GAPS: AtomicU64 = ZERO;
     static LAST_END: AtomicU64 = ZERO;
-    /// Waits at [`super::Team::barrier`] and [`super::Team::wait_for`] (every thread's, one per
+    /// Waits at [`super::Team::barrier_on`] and [`super::Team::wait_for`] (every thread's, one per
     /// block waited for), and their total in ns.
     static BARRIERS: AtomicU64 = ZERO;
     static BARRIER_WAIT: AtomicU64 = ZERO;
-    /// Per phase (see [`phases`]), the leader's blocks' ns and the other blocks'.
-    static PHASES: [[AtomicU64; 5]; 2] = [[ZERO; 5], [ZERO; 5]];
-    static PHASE_RUNS: [AtomicU64; 2] = [ZERO; 2];
-    /// Every step's samples, for medians (a contended host stretches a few steps by
+    /// Every step's samples, for means and medians (a contended host stretches a few steps by
     /// milliseconds: the means move, the medians hardly): the leader's step periods (start of
     /// one job to the start of the next, its sequential work included) and each block row's
     /// phase times, in ns. (Diagnostics only: these grow inside the steps.)
@@ -510,13 +499,7 @@ pub(crate) mod stats {
     /// Seconds of a block in each phase of a step (load, neighbours, edge pairs, fluxes,
     /// update; its waits not counted), for the leader's block or another's.
     pub(crate) fn phases(leader: bool, secs: [f64; 5]) {
-        let row = &PHASES[!leader as usize];
-        let ns = secs.map(|s| (s * 1e9) as u64);
-        for (a, s) in row.iter().zip(ns) {
-            a.fetch_add(s, Relaxed);
-        }
-        PHASE_RUNS[!leader as usize].fetch_add(1, Relaxed);
-        lock(&PHASE_SAMPLES[!leader as usize]).push(ns);
+        lock(&PHASE_SAMPLES[!leader as usize]).push(secs.map(|s| (s * 1e9) as u64));
     }
 
     pub(super) fn barrier(wait: Duration) {
@@ -546,7 +529,13 @@ pub(crate) mod stats {
         for (who, m) in ["leader's block", "other blocks"].iter().zip(&PHASE_SAMPLES) {
             let rows = std::mem::take(&mut *lock(m));
             if print && !rows.is_empty() {
-                let med: Vec<f64> = (0..5).map(|c| median(&mut rows.iter().map(|r| r[c]).collect::<Vec<_>>()) / 1e3).collect();
+                let col = |c: usize| rows.iter().map(|r| r[c]).collect::<Vec<_>>();
+                let mean: Vec<f64> = (0..5).map(|c| col(c).iter().sum::<u64>() as f64 / rows.len() as f64 / 1e3).collect();
+                let med: Vec<f64> = (0..5).map(|c| median(&mut col(c)) / 1e3).collect();
+                eprintln!(
+                    "team phases, {who}: load {:.2} µs, neighbours {:.2}, edge pairs {:.2}, fluxes {:.2}, update {:.2} (per block and step, without waits)",
+                    mean[0], mean[1], mean[2], mean[3], mean[4]
+                );
                 eprintln!(
                     "team phase medians, {who}: load {:.2} µs, neighbours {:.2}, edge pairs {:.2}, fluxes {:.2}, update {:.2}",
                     med[0], med[1], med[2], med[3], med[4]
@@ -554,16 +543,6 @@ pub(crate) mod stats {
             }
         }
         let (barriers, barrier_wait) = (take(&BARRIERS), take(&BARRIER_WAIT));
-        for (who, (row, runs)) in ["leader's block", "other blocks"].iter().zip(PHASES.iter().zip(&PHASE_RUNS)) {
-            let runs = take(runs);
-            let t: Vec<f64> = row.iter().map(|a| take(a) / runs.max(1.0) / 1e3).collect();
-            if print && runs > 0.0 {
-                eprintln!(
-                    "team phases, {who}: load {:.2} µs, neighbours {:.2}, edge pairs {:.2}, fluxes {:.2}, update {:.2} (per block and step, without waits)",
-                    t[0], t[1], t[2], t[3], t[4]
-                );
-            }
-        }
         if print && barriers > 0.0 {
             eprintln!(
                 "team barriers: {barriers} waits (all threads), {:.2} µs each, inside the blocks' times",
@@ -689,7 +668,7 @@ impl<'a, T> Blocks<'a, T> {
     ///
     /// # Safety
     /// No slice of block `k` from [`Blocks::get`] is used meanwhile (its writer has finished
-    /// with it: a [`Team::barrier`] or [`Team::wait_for`] orders the two).
+    /// with it: a [`Team::barrier_on`] or [`Team::wait_for`] orders the two).
     #[inline]
     pub(crate) unsafe fn block(&self, k: usize) -> &'a [T] {
         // SAFETY: by the caller's contract, as for `get`.
@@ -701,7 +680,7 @@ impl<'a, T> Blocks<'a, T> {
     ///
     /// # Safety
     /// No slice from [`Blocks::get`] is used while the view is: the blocks write in one
-    /// phase, a [`Team::barrier`] follows, and the views are taken after it.
+    /// phase, a [`Team::barrier_on`] follows, and the views are taken after it.
     #[inline]
     pub(crate) unsafe fn view(&self) -> &'a [T] {
         // SAFETY: in bounds; no mutable block is in use by the caller's contract.
@@ -712,6 +691,15 @@ impl<'a, T> Blocks<'a, T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    impl Team<'_> {
+        /// A barrier on the team's own counters (those of [`Team::arrive`]).
+        fn barrier(&self, block: usize, blocks: usize) {
+            if let Some(s) = self.shared {
+                self.barrier_on(block, blocks, |j| &s.passed[j].0);
+            }
+        }
+    }
 
     fn pool(n: usize) -> rayon::ThreadPool {
         rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap()
@@ -823,7 +811,7 @@ mod tests {
         let p = pool(2);
         with_team(Some(&p), false, |team| {
             for _ in 0..100 {
-                team.run(2, &|k| team.barrier_on(k, 2, |j| Some(&counts[j])));
+                team.run(2, &|k| team.barrier_on(k, 2, |j| &counts[j]));
             }
         });
         let late = AtomicBool::new(false);
@@ -833,7 +821,7 @@ mod tests {
                     std::thread::sleep(std::time::Duration::from_millis(20));
                     late.store(true, Ordering::Relaxed);
                 }
-                team.barrier_on(k, 2, |j| Some(&counts[j]));
+                team.barrier_on(k, 2, |j| &counts[j]);
                 assert!(late.load(Ordering::Relaxed), "block {k} passed the barrier before block 1 arrived");
             });
         });

@@ -79,9 +79,11 @@ fn smoothing_length_jump_of_100_gives_identical_bits() {
     }
 }
 
-/// Every `advance_to` runs its own thread team (the FMU's `fmi2DoStep` is one call each):
-/// the blocks' barrier counts, which live in the scheme's scratch tables between calls, must
-/// restart with each team. Twenty calls on two threads against the same twenty on one.
+/// Every `advance_to` runs its own thread team (the FMU's `fmi2DoStep` is one call each), and
+/// the blocks' barrier counts live in the scheme's scratch tables between calls: twenty calls
+/// on two threads against the same twenty on one. (A count of an earlier team taken for a
+/// current one would let a block pass a barrier early; this run did not expose that when it
+/// was deliberately broken, `team::tests::counts_left_by_an_earlier_team_are_older` does.)
 #[test]
 fn many_advance_calls_give_identical_bits() {
     let params = SceneParams { particles: 5000, ..Default::default() };
