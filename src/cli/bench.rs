@@ -852,6 +852,13 @@ fn throughput_section(md: &mut String, c: &Context) {
         }
         None => md.push_str("Thread scaling: not run.\n\n"),
     }
+    md.push_str(
+        "The fast pair loop's throughput and thread-scaling targets (one core on `sod` at N = 3200, two threads \
+         at 3200 particles or more, memory per particle) are measured apart from this ladder, best of repeated \
+         runs and step by step with one- and two-thread copies in lockstep: \
+         [throughput.md](throughput.md) (`scripts/throughput.py`); the pair-flux costs in \
+         [pair_flux.md](pair_flux.md).\n\n",
+    );
 }
 
 fn scene_sections(md: &mut String, c: &Context) {
