@@ -91,7 +91,10 @@ fn buffers_are_never_reached() {
 /// equation (not Galilean invariant, METHOD.md §4.3): vacuum (|u| = 4) measured 8.7e-2 at
 /// both ends, mach100 (left state u = 98.6) 1.09e-1 at its left end, the cold noh inflow
 /// (u = -1) 7.6e-4; leblanc 4.0e-13, blast_1e10 1.9e-8. A wave reaching a buffer changes
-/// the density by O(1).
+/// the density by O(1). These bounds see only the particle next to each buffer: further in,
+/// the supersonic outer states of vacuum and mach100 carry O(1) noise (an instability of
+/// uniform supersonic flow, `supersonic_uniform_flow_stays_uniform` below), so this test
+/// guards the buffers, not the scheme's Galilean invariance.
 fn new_bound(kind: SceneKind, old: f64) -> f64 {
     match kind {
         SceneKind::Vacuum => 0.15,
@@ -116,5 +119,39 @@ fn print_buffer_disturbance() {
             let d = |i: usize| (p.rho[i] - init.rho[i]).abs() / init.rho[i];
             println!("{} {}: first {:e} last {:e}", kind.name(), solver.name(), d(a), d(b));
         }
+    }
+}
+
+/// Largest |ρ − 1| after translating the uniform state (1, u, p) with the `riemann` scene.
+fn uniform_flow_deviation(u: f64, p: f64, t_end: f64, solver: RiemannSolverKind) -> Result<f64, String> {
+    let riemann = sphblast::scenes::RiemannSpec { left: [1.0, u, p], right: [1.0, u, p], x0: 0.5 };
+    let params = SceneParams { particles: 400, t_end: Some(t_end), riemann, ..Default::default() };
+    let scene = build(SceneKind::Riemann, &params).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+    sim.advance_to(scene.t_end).map_err(|e| e.to_string())?;
+    Ok(sim.particles().rho.iter().map(|r| (r - 1.0).abs()).fold(0.0, f64::max))
+}
+
+#[test]
+fn subsonic_uniform_flow_stays_uniform() {
+    // Measured at N = 400: 8e-14 to 7e-13 over the solvers (u = −1 with p = 1 and p = 0.4,
+    // Mach 0.85 and 1.34); an instability of the volume equation would grow to O(1)
+    // (the supersonic test below).
+    for solver in RiemannSolverKind::ALL {
+        for (u, p, t) in [(-1.0, 1.0, 0.6), (-1.0, 0.4, 0.4)] {
+            let d = uniform_flow_deviation(u, p, t, solver).unwrap();
+            assert!(d < 1e-10, "{} u = {u}, p = {p}: max |rho - 1| = {d:e}", solver.name());
+        }
+    }
+}
+
+#[test]
+#[ignore = "known defect (docs/benchmarks/hard_cases.md, \"Uniform supersonic flow\"): fails until the volume equation is zeroth-order consistent"]
+fn supersonic_uniform_flow_stays_uniform() {
+    // Measured at N = 400, u = −4, p = 0.4 (Mach 5.35), t = 0.1: max |rho − 1| = 1.77 (LLF),
+    // 3.56 (HLL), 7.29 (exact); it must be round-off, like the subsonic test.
+    for solver in RiemannSolverKind::ALL {
+        let d = uniform_flow_deviation(-4.0, 0.4, 0.1, solver);
+        assert!(matches!(d, Ok(d) if d < 1e-10), "{}: max |rho - 1| = {d:?}", solver.name());
     }
 }
