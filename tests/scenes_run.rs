@@ -122,10 +122,11 @@ fn print_buffer_disturbance() {
     }
 }
 
-/// Largest |ρ − 1| after translating the uniform state (1, u, p) with the `riemann` scene.
-fn uniform_flow_deviation(u: f64, p: f64, t_end: f64, solver: RiemannSolverKind) -> Result<f64, String> {
+/// Largest |ρ − 1| after translating the uniform state (1, u, p) with the `riemann` scene at
+/// `particles` (N) particles per unit length.
+fn uniform_flow_deviation(u: f64, p: f64, t_end: f64, solver: RiemannSolverKind, particles: usize) -> Result<f64, String> {
     let riemann = sphblast::scenes::RiemannSpec { left: [1.0, u, p], right: [1.0, u, p], x0: 0.5 };
-    let params = SceneParams { particles: 400, t_end: Some(t_end), riemann, ..Default::default() };
+    let params = SceneParams { particles, t_end: Some(t_end), riemann, ..Default::default() };
     let scene = build(SceneKind::Riemann, &params).unwrap();
     let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
     sim.advance_to(scene.t_end).map_err(|e| e.to_string())?;
@@ -139,7 +140,7 @@ fn subsonic_uniform_flow_stays_uniform() {
     // (the supersonic test below).
     for solver in RiemannSolverKind::ALL {
         for (u, p, t) in [(-1.0, 1.0, 0.6), (-1.0, 0.4, 0.4)] {
-            let d = uniform_flow_deviation(u, p, t, solver).unwrap();
+            let d = uniform_flow_deviation(u, p, t, solver, 400).unwrap();
             assert!(d < 1e-10, "{} u = {u}, p = {p}: max |rho - 1| = {d:e}", solver.name());
         }
     }
@@ -151,7 +152,20 @@ fn supersonic_uniform_flow_stays_uniform() {
     // Measured at N = 400, u = −4, p = 0.4 (Mach 5.35), t = 0.1: max |rho − 1| = 1.77 (LLF),
     // 3.56 (HLL), 7.29 (exact); it must be round-off, like the subsonic test.
     for solver in RiemannSolverKind::ALL {
-        let d = uniform_flow_deviation(-4.0, 0.4, 0.1, solver);
+        let d = uniform_flow_deviation(-4.0, 0.4, 0.1, solver, 400);
         assert!(matches!(d, Ok(d) if d < 1e-10), "{}: max |rho - 1| = {d:?}", solver.name());
+    }
+}
+
+#[test]
+#[ignore = "prints the uniform-flow table of docs/benchmarks/hard_cases.md"]
+fn print_uniform_flow_deviation() {
+    for (u, p, t) in [(-1.0, 1.0, 0.6), (-1.0, 0.4, 0.4), (-2.0, 0.4, 0.2), (-4.0, 0.4, 0.1), (-8.0, 0.4, 0.05)] {
+        for solver in RiemannSolverKind::ALL {
+            for n in [400, 1600] {
+                let d = uniform_flow_deviation(u, p, t, solver, n);
+                println!("u = {u}, p = {p}, t = {t}, {} N = {n}: max |rho - 1| = {d:?}", solver.name());
+            }
+        }
     }
 }
