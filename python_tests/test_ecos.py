@@ -1,8 +1,9 @@
 """ecos (NTNU's co-simulation engine, through ecospy) runs SphBlast.fmu and gets the same
 outputs as fmpy, with a parameter set; its reset (fmi2Reset) and a second run give them again.
 
-ecospy needs the system's libtbb12 (.ci/run installs it); without it these tests are skipped,
-and say so, except where SPHBLAST_REQUIRE_ECOS is set (CI), where they fail."""
+ecospy needs the system's libtbb12 (scripts/test.sh installs it); without it these tests are
+skipped, and say so, except where SPHBLAST_REQUIRE_ECOS is set (scripts/test.sh sets it once
+libtbb12 is there, so in the README's test command and CI), where they fail."""
 
 import os
 
@@ -17,7 +18,7 @@ try:
     from ecospy import EcosSimulation, EcosSimulationStructure
 except (ImportError, OSError) as e:  # pragma: no cover - depends on the machine
     if os.environ.get("SPHBLAST_REQUIRE_ECOS"):
-        raise  # CI (.ci/run) installs libtbb12: there the test must run
+        raise  # scripts/test.sh installed libtbb12: there the test must run
     pytest.skip(f"ecospy not usable here (install the system's libtbb12): {e}", allow_module_level=True)
 
 OUT = probes("pressure") + probes("peak_pressure") + probes("impulse") + ["total_energy"]

@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # Every test: the Rust suites (solver, command line, FMI layer in-process and through the
 # packaged .fmu), then the packaged FMU in real masters (fmpy, libcosimpy, ecos) with pytest.
+# On a fresh machine it installs what it needs first: the Debian packages (scripts/system_deps.sh),
+# the Python venv with the pinned packages, zig and cargo-zigbuild among them (scripts/fmu_env.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-# The Python environment first: `cargo fmu` builds with cargo-zigbuild from it.
+# System packages first, when missing (apt-get; one clear line where it cannot install them):
+# libclang-dev for bindgen in fmi-sys (a dev-dependency), libtbb12 for ecospy, and
+# python3-venv when there is no working .venv yet and python3 lacks ensurepip.
+scripts/system_deps.sh libclang libtbb venv
+# libtbb12 is there now, so ecos' test must run, not skip (python_tests/test_ecos.py).
+export SPHBLAST_REQUIRE_ECOS=1
+# The Python environment: `cargo fmu` builds with cargo-zigbuild from it.
 scripts/fmu_env.sh >/dev/null
 export PATH="$root/.venv/bin:$PATH"
 cargo test
