@@ -33,6 +33,67 @@ impl Mode {
     }
 }
 
+/// Slope limiter of the second-order reconstruction (see [`crate::scheme`]).
+///
+/// Each acts on the two one-sided slopes s1 (towards the pair partner) and s2 (the other
+/// side, implied by the renormalised SPH gradient s_c as s2 = 2 s_c − s1), and gives 0
+/// when they differ in sign:
+///
+/// ```text
+///   minmod:   sgn · min(|s1|, |s2|)
+///   van_leer: 2 s1 s2 / (s1 + s2)
+///   mc:       sgn · min(2|s1|, 2|s2|, |s1 + s2|/2)      (monotonised central)
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Limiter {
+    /// The most dissipative: the smaller slope.
+    Minmod,
+    /// Van Leer's harmonic mean.
+    #[default]
+    VanLeer,
+    /// Monotonised central (the least dissipative of the three).
+    Mc,
+}
+
+impl Limiter {
+    /// All limiters, in a fixed order.
+    pub const ALL: [Limiter; 3] = [Limiter::Minmod, Limiter::VanLeer, Limiter::Mc];
+    /// Name as used on the command line and in the FMU.
+    pub fn name(self) -> &'static str {
+        match self {
+            Limiter::Minmod => "minmod",
+            Limiter::VanLeer => "van_leer",
+            Limiter::Mc => "mc",
+        }
+    }
+    /// Parse a name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+    /// The limited slope of the one-sided slopes `s1` and `s2`.
+    #[inline(always)]
+    pub fn apply(self, s1: f64, s2: f64) -> f64 {
+        if !(s1 * s2 > 0.0) {
+            return 0.0;
+        }
+        match self {
+            Limiter::Minmod => {
+                if s1.abs() < s2.abs() {
+                    s1
+                } else {
+                    s2
+                }
+            }
+            Limiter::VanLeer => 2.0 * s1 * s2 / (s1 + s2),
+            Limiter::Mc => {
+                let m = (2.0 * s1.abs()).min(2.0 * s2.abs()).min(0.5 * (s1 + s2).abs());
+                m.copysign(s1)
+            }
+        }
+    }
+}
+
 /// Numerical parameters of the scheme.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SchemeConfig {
@@ -48,6 +109,12 @@ pub struct SchemeConfig {
     pub cfl: f64,
     /// Volume-change limit: Δt ≤ volume_limit / max |(∇·u)_i|.
     pub volume_limit: f64,
+    /// Order of accuracy: 1 (piecewise-constant pair states) or 2 (limited linear
+    /// reconstruction with a MUSCL-Hancock half-step predictor). Both use the
+    /// frame-independent face form; `paper` mode is first order only.
+    pub order: u8,
+    /// Slope limiter of order 2.
+    pub limiter: Limiter,
 }
 
 impl Default for SchemeConfig {
@@ -59,6 +126,8 @@ impl Default for SchemeConfig {
             eta: 1.3,
             cfl: 0.25,
             volume_limit: 0.2,
+            order: 1,
+            limiter: Limiter::VanLeer,
         }
     }
 }
@@ -75,6 +144,19 @@ impl SchemeConfig {
         if !(self.volume_limit.is_finite() && self.volume_limit > 0.0 && self.volume_limit < 1.0) {
             return Err(SolverError::invalid("volume_limit", self.volume_limit, "0 < volume_limit < 1"));
         }
+        if !(self.order == 1 || self.order == 2) {
+            return Err(SolverError::invalid("order", self.order as f64, "1 or 2"));
+        }
+        if self.order == 2 && self.mode == Mode::Paper {
+            return Err(SolverError::invalid("order", self.order as f64, "1 with mode paper (the paper's scheme is first order; use mode corrected for order 2)"));
+        }
         Ok(())
+    }
+
+    /// Whether the step uses the frame-independent face form ([`crate::scheme`]): order 2.
+    /// Order 1 keeps the pair form (the paper's, with the chosen weights), whose volume row
+    /// is not Galilean invariant (docs/benchmarks/hard_cases.md).
+    pub fn face_form(&self) -> bool {
+        self.order == 2
     }
 }

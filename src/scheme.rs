@@ -114,6 +114,8 @@ use nalgebra::SVector;
 use std::cell::UnsafeCell;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
 
+mod face;
+
 /// What a slot of the work arrays holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Slot {
@@ -433,6 +435,8 @@ pub(crate) struct Work {
     pub rates: Vec<SlotRates>,
     /// Slots the per-slot tables have room for (see [`resize_within`]).
     room: usize,
+    /// Scratch of the face form ([`face`]).
+    face: face::FaceWork,
 }
 
 /// Ghost slots beyond today's that the tables keep room for.
@@ -460,6 +464,8 @@ pub(crate) struct Rates {
     pub limit_slot: usize,
     /// Pairs whose p* was clipped in this evaluation.
     pub clipped: u64,
+    /// Pairs whose reconstructed states were not physical and fell back to first order.
+    pub fallbacks: u64,
 }
 
 const HALF_SUPPORT: f64 = 0.5 * SUPPORT;
@@ -628,6 +634,55 @@ impl LoadCtx<'_> {
     }
 }
 
+/// The load phase over slots `start..start + st.len()`: left-wall ghosts (mirrors of the
+/// particles next to the wall, in increasing x), real particles, right-wall ghosts, each
+/// range filled by its own loop. `(n_left, n, frozen_from)`: the left ghosts, the live
+/// particles and the first frozen one; `walls`: the mirror (position, velocity) of each
+/// end. Returns the number of pressures floored.
+#[inline(always)]
+fn load_range(
+    ctx: &LoadCtx,
+    start: usize,
+    st: &mut [SlotState],
+    (n_left, n, frozen_from): (usize, usize, usize),
+    role: &[Role],
+    (left, right): (Option<(f64, f64)>, Option<(f64, f64)>),
+) -> u64 {
+    let mut floors = 0;
+    let end = start + st.len();
+    let (r0, r1) = (n_left.clamp(start, end), (n_left + n).clamp(start, end));
+    let (st_l, rest) = st.split_at_mut(r0 - start);
+    let (st_r, st_g) = rest.split_at_mut(r1 - r0);
+    for (o, s) in st_l.iter_mut().zip(start..) {
+        let k = n_left - 1 - s;
+        ctx.derive(o, k, Slot::Ghost(k as u32), left);
+    }
+    // (Empty, and in bounds, for a block of ghosts only.)
+    let reals = (r0.saturating_sub(n_left)).min(n)..(r1.saturating_sub(n_left)).min(n);
+    let fields = ctx.rho[reals.clone()]
+        .iter()
+        .zip(&ctx.u[reals.clone()])
+        .zip(&ctx.energy[reals.clone()])
+        .zip(&ctx.m[reals.clone()])
+        .zip(&ctx.x[reals.clone()])
+        .zip(&ctx.material[reals.clone()])
+        .zip(&role[reals.clone()]);
+    for ((o, i), ((((((&rho, u), &energy), &m), x), &material), &role)) in st_r.iter_mut().zip(reals).zip(fields) {
+        let slot = match role {
+            _ if i >= frozen_from => Slot::Frozen(i as u32),
+            Role::Active => Slot::Active(i as u32),
+            Role::Frozen => Slot::Frozen(i as u32),
+        };
+        let src = Source { rho, u: u[0], energy, m, x: x[0], material };
+        floors += ctx.derive_from(o, src, slot, None) as u64;
+    }
+    for (o, s) in st_g.iter_mut().zip(r1..) {
+        let k = n - 1 - (s - n_left - n);
+        ctx.derive(o, k, Slot::Ghost(k as u32), right);
+    }
+    floors
+}
+
 /// Blocks that copied B of ghosts whose sources are in another block (tests).
 #[cfg(test)]
 pub(crate) static SOURCES_APART: AtomicUsize = AtomicUsize::new(0);
@@ -740,6 +795,7 @@ fn update_block(
     eta: f64,
     geometry: Geometry,
     frozen_from: usize,
+    centred: bool,
 ) -> Updated {
     let mut out = Updated::NONE;
     let own = start..start + rho.len();
@@ -752,6 +808,7 @@ fn update_block(
         // The new volume m/ρ' = (m/ρ)(1 + Δt ∇·u) without a second division.
         let mut vol = m * inv_rho0;
         let active = role == Role::Active;
+        let u_old = *u;
         if active {
             out.computed += (i < frozen_from) as u64;
             let expansion = 1.0 + dt * r.divu;
@@ -765,7 +822,8 @@ fn update_block(
                 *e += de;
             }
         }
-        *x += dt * *u;
+        // Order 2 moves with the step's mean velocity (trapezoid), order 1 with the new one.
+        *x += if centred { dt * (0.5 * (u_old + *u)) } else { dt * *u };
         // 0·z is ±0 for a finite z and NaN otherwise: one test for all four values.
         let ok = *rho > 0.0 && 0.0 * *rho + 0.0 * *u + 0.0 * *e + 0.0 * *x == 0.0;
         if !ok && active && out.first_bad.is_none() {
@@ -828,6 +886,9 @@ impl Work {
     /// Slots: left-wall ghosts, real particles, right-wall ghosts, all sorted by x. A right
     /// wall gets ghosts only when every particle is live.
     pub(crate) fn evaluate(&mut self, parts: &mut Particles<1>, inp: &StepInput, cfg: &SchemeConfig, team: &Team) -> Evaluated {
+        if cfg.face_form() {
+            return self.evaluate_face(parts, inp, cfg, team);
+        }
         let radial = inp.geometry.is_radial();
         match cfg.solver {
             RiemannSolverKind::Llf if radial => self.evaluate_with::<_, true>(parts, inp, cfg, team, crate::riemann::llf::flux),
@@ -935,40 +996,7 @@ impl Work {
         // in increasing x), real particles, right-wall ghosts; then the block's suffix minima
         // of the left reach, its largest h and its smallest left reach.
         let fill = |ctx: &LoadCtx, start: usize, st: &mut [SlotState], geo: &mut [Geo], lsuf: &mut [f64]| -> (u64, (f64, f64)) {
-            let mut floors = 0;
-            let end = start + st.len();
-            // The block's slots in the three ranges (left ghosts, real particles, right
-            // ghosts), each filled by its own loop.
-            let (r0, r1) = (n_left.clamp(start, end), (n_left + n).clamp(start, end));
-            let (st_l, rest) = st.split_at_mut(r0 - start);
-            let (st_r, st_g) = rest.split_at_mut(r1 - r0);
-            for (o, s) in st_l.iter_mut().zip(start..) {
-                let k = n_left - 1 - s;
-                ctx.derive(o, k, Slot::Ghost(k as u32), left);
-            }
-            // (Empty, and in bounds, for a block of ghosts only.)
-            let reals = (r0.saturating_sub(n_left)).min(n)..(r1.saturating_sub(n_left)).min(n);
-            let fields = ctx.rho[reals.clone()]
-                .iter()
-                .zip(&ctx.u[reals.clone()])
-                .zip(&ctx.energy[reals.clone()])
-                .zip(&ctx.m[reals.clone()])
-                .zip(&ctx.x[reals.clone()])
-                .zip(&ctx.material[reals.clone()])
-                .zip(&role[reals.clone()]);
-            for ((o, i), ((((((&rho, u), &energy), &m), x), &material), &role)) in st_r.iter_mut().zip(reals).zip(fields) {
-                let slot = match role {
-                    _ if i >= frozen_from => Slot::Frozen(i as u32),
-                    Role::Active => Slot::Active(i as u32),
-                    Role::Frozen => Slot::Frozen(i as u32),
-                };
-                let src = Source { rho, u: u[0], energy, m, x: x[0], material };
-                floors += ctx.derive_from(o, src, slot, None) as u64;
-            }
-            for (o, s) in st_g.iter_mut().zip(r1..) {
-                let k = n - 1 - (s - n_left - n);
-                ctx.derive(o, k, Slot::Ghost(k as u32), right);
-            }
+            let floors = load_range(ctx, start, st, (n_left, n, frozen_from), role, (left, right));
             for (g, o) in geo.iter_mut().zip(st.iter()) {
                 *g = Geo::of(o);
             }
@@ -1301,6 +1329,7 @@ impl Work {
                         eta,
                         geometry,
                         frozen_from,
+                        false,
                     );
                 }
                 r.updated = Some((dt, upd));
@@ -1324,7 +1353,7 @@ impl Work {
                 continue;
             }
             let limit_slot = if r.lim.slot == usize::MAX { self.offset } else { r.lim.slot };
-            let rates = Rates { dt: r.lim.dt, limit: r.lim.limit, limit_slot, clipped: r.clipped };
+            let rates = Rates { dt: r.lim.dt, limit: r.lim.limit, limit_slot, clipped: r.clipped, fallbacks: 0 };
             return Evaluated { rates, floors, updated: r.updated };
         }
     }

@@ -153,6 +153,10 @@ pub struct Stats {
     pub steps: u64,
     /// Pair interactions whose p* was clipped at 0 (cumulative).
     pub clipped_pairs: u64,
+    /// Pair interactions of order 2 whose reconstructed states were not physical and fell
+    /// back to first order (cumulative).
+    #[serde(default)]
+    pub limited_pairs: u64,
     /// Particle pressures floored at 0 because ε < 0 (cumulative).
     pub pressure_floors: u64,
     /// Times the particle order changed and was re-sorted.
@@ -740,6 +744,7 @@ impl Simulation {
             }
         }
         self.stats.clipped_pairs += rates.clipped;
+        self.stats.limited_pairs += rates.fallbacks;
         self.stats.pressure_floors += floors;
         self.stats.steps += 1;
         self.stats.dt_last = dt;

@@ -2,7 +2,7 @@
 //! command line lists exactly what the library offers.
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
-use sphblast::config::Mode;
+use sphblast::config::{Limiter, Mode};
 use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
 use sphblast::riemann::RiemannSolverKind;
@@ -19,6 +19,10 @@ pub fn solver_parser() -> impl TypedValueParser<Value = RiemannSolverKind> {
 
 pub fn mode_parser() -> impl TypedValueParser<Value = Mode> {
     PossibleValuesParser::new(Mode::ALL.map(Mode::name)).map(|s| Mode::from_name(&s).expect("a possible value"))
+}
+
+pub fn limiter_parser() -> impl TypedValueParser<Value = Limiter> {
+    PossibleValuesParser::new(Limiter::ALL.map(Limiter::name)).map(|s| Limiter::from_name(&s).expect("a possible value"))
 }
 
 pub fn kernel_parser() -> impl TypedValueParser<Value = KernelKind> {
@@ -66,6 +70,15 @@ pub fn parse_count(s: &str) -> Result<usize, String> {
     match t.parse::<f64>() {
         Ok(v) if v >= 0.0 && v.fract() == 0.0 && v <= 9.007_199_254_740_992e15 => Ok(v as usize),
         _ => Err("expected a whole number >= 0".into()),
+    }
+}
+
+/// `--order`: 1 or 2.
+pub fn parse_order(s: &str) -> Result<u8, String> {
+    match s.trim() {
+        "1" => Ok(1),
+        "2" => Ok(2),
+        _ => Err("expected 1 or 2".into()),
     }
 }
 

@@ -2,13 +2,13 @@
 
 use super::CliError;
 use super::args::{
-    charge_model_parser, geometry_parser, kernel_parser, mode_parser, parse_count, parse_list, parse_state, scene_parser, solver_parser,
+    charge_model_parser, geometry_parser, kernel_parser, limiter_parser, mode_parser, parse_count, parse_order, parse_list, parse_state, scene_parser, solver_parser,
 };
 use super::output;
 use clap::Args;
 use serde::Serialize;
 use sphblast::SolverError;
-use sphblast::config::{Mode, SchemeConfig};
+use sphblast::config::{Limiter, Mode, SchemeConfig};
 use sphblast::diagnostics::{self, L1};
 use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
@@ -45,6 +45,13 @@ pub struct RunArgs {
     /// Gradient weight: `corrected` (symmetric first-moment renormalisation) or `paper` (factor 2).
     #[arg(long, value_parser = mode_parser(), default_value = SchemeConfig::default().mode.name())]
     pub mode: Mode,
+    /// Order of accuracy: 1 (piecewise-constant pair states) or 2 (limited linear
+    /// reconstruction with a MUSCL-Hancock predictor; needs --mode corrected).
+    #[arg(long, default_value_t = SchemeConfig::default().order, value_parser = parse_order, allow_hyphen_values = true)]
+    pub order: u8,
+    /// Slope limiter of --order 2.
+    #[arg(long, value_parser = limiter_parser(), default_value = SchemeConfig::default().limiter.name())]
+    pub limiter: Limiter,
     /// Acoustic Courant number (0 < cfl <= 1).
     #[arg(long, default_value_t = SchemeConfig::default().cfl, allow_hyphen_values = true)]
     pub cfl: f64,
@@ -199,7 +206,16 @@ impl RunSpec {
             ambient_pressure: if radial { a.ambient_pressure } else { None },
             far_spacing: a.far_spacing,
         };
-        let config = SchemeConfig { solver: a.solver, mode: a.mode, kernel: a.kernel, eta: a.eta, cfl: a.cfl, ..SchemeConfig::default() };
+        let config = SchemeConfig {
+            solver: a.solver,
+            mode: a.mode,
+            kernel: a.kernel,
+            eta: a.eta,
+            cfl: a.cfl,
+            order: a.order,
+            limiter: a.limiter,
+            ..SchemeConfig::default()
+        };
         let rd = RiemannSpec::default();
         let cd = ChargeSpec::default();
         let params = SceneParams {
@@ -278,6 +294,13 @@ pub struct Summary {
     pub scene: &'static str,
     pub solver: &'static str,
     pub mode: &'static str,
+    /// Order of accuracy (1 or 2).
+    pub order: u8,
+    /// Slope limiter (used by order 2).
+    pub limiter: &'static str,
+    /// Pairs whose second-order states were not physical and fell back to first order
+    /// (cumulative over the run).
+    pub limited_pairs: u64,
     pub kernel: &'static str,
     /// Requested resolution N.
     pub particles: usize,
@@ -406,6 +429,9 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
         scene: spec.kind.name(),
         solver: spec.config.solver.name(),
         mode: spec.config.mode.name(),
+        order: spec.config.order,
+        limiter: spec.config.limiter.name(),
+        limited_pairs: stats.limited_pairs,
         kernel: spec.config.kernel.name(),
         particles: spec.params.particles,
         particle_count: p.len(),

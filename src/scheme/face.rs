@@ -1,0 +1,496 @@
+//! The face form of the step: a frame-independent Lagrangian finite-volume reading of the
+//! pair interaction, first or second order (the `corrected` mode of [`SchemeConfig`]).
+//!
+//! # Why
+//!
+//! The pair form of the parent module adds each pair's flux to both partners with the weight
+//! v_i v_j k_ij. In uniform flow (u*, p*, (pu)*) = (U, p, pU) for every pair, and particle i
+//! receives U·S_i, p·S_i, pU·S_i with S_i = Σ_j ±v_j k_ij: zero only on a regular lattice.
+//! The momentum and energy rows stay consistent with each other under a boost (ε does not
+//! change), but the volume row does not: (∇·u)_i = U S_i makes the density of a translating
+//! gas drift, and above Mach ≈ 2 the drift grows (the instability of uniform supersonic flow
+//! in docs/benchmarks/hard_cases.md).
+//!
+//! # The form
+//!
+//! In 1D the slots are ordered by x, and between slots s and s + 1 lies the *cut* s + ½.
+//! Pair (a, b), a < b, spans the cuts a + ½ … b − ½. Each cut carries the weighted mean of
+//! the pair fluxes that span it,
+//!
+//! ```text
+//!   Φ_c = Σ_{a ≤ c < b} ω_ab,   ω_ab = ℓ_a ℓ_b |k_ab|,   k_ab = (B_a + B_b) W'_ab
+//!   F_c = A_c Σ_{a ≤ c < b} ω_ab F*_ab / Φ_c          (A_c: area at the cut, 1 in planar)
+//! ```
+//!
+//! for F* = u*_V (volume), (pu)* (energy); the pressure p*_c carries no area. A particle
+//! changes by the difference of its two cuts:
+//!
+//! ```text
+//!   V_i (∇·u)_i  = F^V_{i+½} − F^V_{i−½}
+//!   ℓ_i (∂p/∂x)_i = p*_{i+½} − p*_{i−½}
+//!   V_i (∇·pu)_i = F^E_{i+½} − F^E_{i−½}
+//! ```
+//!
+//! and then the update of SY13 Eq. 11 as before. Properties:
+//! * conservative: a cut's flux leaves one particle and enters its neighbour (telescoping),
+//!   so mass is exact and momentum and total energy are conserved to round-off;
+//! * frame independent: in uniform flow every cut carries the same flux, the differences
+//!   vanish whatever the particle spacing (the weights are normalised per cut, which makes
+//!   every particle's "faces" close: the zeroth-order consistency the pair form lacks);
+//! * consistent: for a linear field the cut flux is the field at the ω-weighted mean of the
+//!   pair midpoints, so the differences give the derivative over the particle's span;
+//! * the Riemann solvers are called once per pair, behind their one contract.
+//!
+//! A cut that no pair spans (a gap wider than the kernel support) is a free surface on both
+//! sides: p* = 0, (pu)* = 0, and each side's volume moves with its own velocity.
+//!
+//! # Order 2
+//!
+//! Each slot gets the renormalised SPH gradient in difference form, exact for linear fields,
+//!
+//! ```text
+//!   (∂q/∂x)_i = B_i Σ_j ℓ_j (q_j − q_i) |W'_ij| sgn(x_j − x_i),   q ∈ {ρ, u, p}
+//! ```
+//!
+//! (a ghost's is the mirror of its source's: ρ and p slopes change sign, u's does not; a
+//! frozen slot's is 0). In pair (a, b), d = x_b − x_a, each side limits its slope with the
+//! pair's one-sided slope s1 = (q_b − q_a)/d and the other side's s2 = 2 s_c − s1 (s_c its
+//! SPH slope): s = lim(s1, s2) ([`crate::config::Limiter`]). The face states at the pair
+//! midpoint, advanced by half a step (MUSCL-Hancock, in the Lagrangian frame: no advection
+//! term, so nothing depends on the frame), are
+//!
+//! ```text
+//!   ρ_f = ρ ± s_ρ d/2 − ½Δt ρ s_u
+//!   u_f = u ± s_u d/2 − ½Δt s_p / ρ
+//!   p_f = p ± s_p d/2 − ½Δt ρc² s_u          (+ for a, − for b)
+//! ```
+//!
+//! with ε_f and c_f from the material's EOS. If either face state has ρ_f ≤ 0, p_f < 0 or is
+//! not finite, the pair uses the first-order states (counted in [`Rates::fallbacks`]). The
+//! predictor needs Δt before the fluxes: it is the CFL step of the pairs (which reads only
+//! the states), and if the volume or dissipation limit of the fluxes is stricter the fluxes
+//! are evaluated again with that step. Positions move with the step's mean velocity.
+//!
+//! The face form runs on one thread (a serial driver over plain per-phase functions), so its
+//! results are trivially independent of the thread count; the pair form keeps the team.
+
+use super::*;
+use crate::config::Limiter;
+
+/// A pair of the face form: slots a < b and W' of the pair.
+#[derive(Debug, Clone, Copy, Default)]
+struct FacePair {
+    a: u32,
+    b: u32,
+    d: f64,
+    dw: f64,
+}
+
+/// Sums of one cut: Σ ω, Σ ω u*_V, Σ ω p*, Σ ω (pu)*, Σ ω w_LR.
+#[derive(Debug, Clone, Copy, Default)]
+struct CutSum {
+    phi: f64,
+    v: f64,
+    p: f64,
+    e: f64,
+    d: f64,
+}
+
+/// The flux through one cut, area included (see the module docs).
+#[derive(Debug, Clone, Copy, Default)]
+struct CutFlux {
+    /// A_c u*_V; on a free cut the left side's own A u (`v_right`: the right side's).
+    v: f64,
+    v_right: f64,
+    p: f64,
+    e: f64,
+    d: f64,
+}
+
+/// Scratch arrays of the face form (reused between steps).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct FaceWork {
+    pairs: Vec<FacePair>,
+    /// Per slot: the renormalisation sum Σ_j ℓ_j |x_ij| |W'_ij|, then B.
+    b: Vec<f64>,
+    /// Per slot: slopes of ρ, u, p (order 2).
+    grad: Vec<[f64; 3]>,
+    /// Per cut (between slot c and c + 1).
+    sums: Vec<CutSum>,
+    cuts: Vec<CutFlux>,
+    /// Material per slot.
+    mat: Vec<u16>,
+}
+
+/// What the flux phase reads besides the slots.
+struct FluxCtx<'a> {
+    st: &'a [SlotState],
+    b: &'a [f64],
+    grad: &'a [[f64; 3]],
+    materials: &'a [Material],
+    /// Material per slot (a ghost's is its source's).
+    mat: &'a [u16],
+    limiter: Option<Limiter>,
+    dt: f64,
+}
+
+impl FluxCtx<'_> {
+    /// The face state of slot `s` in a pair of length `d`: `sign` +1 for the left partner
+    /// (its face is to its right), −1 for the right one; `None` if not physical.
+    #[inline(always)]
+    fn face_state(&self, s: usize, sign: f64, d: f64, s1: [f64; 3], lim: Limiter) -> Option<SideState> {
+        let st = &self.st[s].side;
+        let g = &self.grad[s];
+        let mut sl = [0.0; 3];
+        for q in 0..3 {
+            sl[q] = lim.apply(s1[q], 2.0 * g[q] - s1[q]);
+        }
+        let (half, hdt) = (0.5 * sign * d, 0.5 * self.dt);
+        let rho = st.rho + sl[0] * half - hdt * st.rho * sl[1];
+        let u = st.u + sl[1] * half - hdt * sl[2] * st.tau;
+        let p = st.p + sl[2] * half - hdt * st.rho * st.c * st.c * sl[1];
+        if !(rho > 0.0 && p >= 0.0 && u.is_finite() && rho.is_finite() && p.is_finite()) {
+            return None;
+        }
+        let eos = self.materials[self.mat[s] as usize].eos.as_dyn();
+        let eps = eos.internal_energy(rho, p);
+        let c = eos.sound_speed(rho, eps, p);
+        let side = SideState::new(rho, u, p, c, eps + 0.5 * u * u, st.gamma);
+        (side.c.is_finite() && side.e_total.is_finite()).then_some(side)
+    }
+
+    /// The pair's two states, reconstructed for order 2 (first order on a fallback), and
+    /// whether it fell back.
+    #[inline(always)]
+    fn states(&self, a: usize, b: usize, d: f64) -> (SideState, SideState, bool) {
+        let (sa, sb) = (&self.st[a].side, &self.st[b].side);
+        let Some(lim) = self.limiter else { return (*sa, *sb, false) };
+        let inv = 1.0 / d;
+        let s1 = [(sb.rho - sa.rho) * inv, (sb.u - sa.u) * inv, (sb.p - sa.p) * inv];
+        match (self.face_state(a, 1.0, d, s1, lim), self.face_state(b, -1.0, d, s1, lim)) {
+            (Some(l), Some(r)) => (l, r, false),
+            _ => (*sa, *sb, true),
+        }
+    }
+}
+
+/// Pairs of the slots: every (a, b), a < b, that [`interacts`], in (a, b) order, with the
+/// renormalisation sums of both partners.
+/// `lsuf` (scratch) gets the suffix minima of the left reach L_c = x_c − ½·SUPPORT·h_c, so
+/// that the scan from a stops at the first b with min_{c ≥ b} L_c > x_a + ½·SUPPORT·h_a
+/// (exact: no later slot can interact with a).
+fn find_pairs(st: &[SlotState], kernel: KernelKind, pairs: &mut Vec<FacePair>, bsum: &mut [f64], lsuf: &mut [f64]) {
+    pairs.clear();
+    bsum.fill(0.0);
+    let geo = |s: &SlotState| Geo::of(s);
+    let mut lmin = f64::INFINITY;
+    for (o, s) in lsuf.iter_mut().zip(st).rev() {
+        lmin = fmin(s.x - HALF_SUPPORT * s.h, lmin);
+        *o = lmin;
+    }
+    for a in 0..st.len() {
+        let ga = geo(&st[a]);
+        let r_a = ga.x + HALF_SUPPORT * ga.h + slack(ga.x, ga.h);
+        for b in a + 1..st.len() {
+            if lsuf[b] > r_a {
+                break;
+            }
+            let gb = geo(&st[b]);
+            if let Some(d) = interacts(&ga, &gb) {
+                let dw = pair_dw(kernel, &ga, &gb, d);
+                let g = -dw * d;
+                bsum[a] += gb.v * g;
+                bsum[b] += ga.v * g;
+                pairs.push(FacePair { a: a as u32, b: b as u32, d, dw });
+            }
+        }
+    }
+}
+
+/// B = 1/sum (1 for a slot without neighbours), a ghost's that of its source.
+fn finish_b(st: &[SlotState], offset: usize, b: &mut [f64]) {
+    for s in b.iter_mut() {
+        *s = if *s > 0.0 { 1.0 / *s } else { 1.0 };
+    }
+    for s in 0..st.len() {
+        if st[s].slot.is_ghost() {
+            b[s] = b[offset + st[s].slot.particle()];
+        }
+    }
+}
+
+/// Renormalised SPH slopes of ρ, u, p (difference form); a ghost's mirrored from its
+/// source, a frozen slot's 0.
+fn gradients(st: &[SlotState], pairs: &[FacePair], b: &[f64], offset: usize, grad: &mut [[f64; 3]]) {
+    grad.fill([0.0; 3]);
+    for pr in pairs {
+        let (a, bb) = (pr.a as usize, pr.b as usize);
+        let (sa, sb) = (&st[a].side, &st[bb].side);
+        let w = -pr.dw;
+        let dq = [sb.rho - sa.rho, sb.u - sa.u, sb.p - sa.p];
+        let (wa, wb) = (st[bb].v * w, st[a].v * w);
+        for q in 0..3 {
+            grad[a][q] += wa * dq[q];
+            grad[bb][q] += wb * dq[q];
+        }
+    }
+    for s in 0..st.len() {
+        for q in 0..3 {
+            grad[s][q] *= b[s];
+        }
+        match st[s].slot {
+            Slot::Frozen(_) => grad[s] = [0.0; 3],
+            Slot::Ghost(k) => {
+                let g = grad[offset + k as usize];
+                grad[s] = [-g[0], g[1], -g[2]];
+            }
+            Slot::Active(_) => {}
+        }
+    }
+}
+
+/// The CFL step h_ab/sig of every pair into its active partners' `cfl_dt`.
+fn pair_cfl(st: &[SlotState], pairs: &[FacePair], rates: &mut [SlotRates]) {
+    for pr in pairs {
+        let (a, b) = (pr.a as usize, pr.b as usize);
+        let (sa, sb) = (&st[a], &st[b]);
+        let sig = fmax(sa.side.c, sb.side.c) - fmin(sb.side.u - sa.side.u, 0.0);
+        let dt = 0.5 * (sa.h + sb.h) / sig;
+        rates[a].cfl_dt = fmin(dt, rates[a].cfl_dt);
+        rates[b].cfl_dt = fmin(dt, rates[b].cfl_dt);
+    }
+}
+
+/// The pair fluxes into the cut sums; returns (clipped, fallbacks).
+fn pair_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
+    ctx: &FluxCtx,
+    pairs: &[FacePair],
+    solver: &F,
+    sums: &mut [CutSum],
+) -> (u64, u64) {
+    let (mut clipped, mut fallbacks) = (0u64, 0u64);
+    sums.fill(CutSum::default());
+    let nn = std::env::var("SPH_NN").is_ok();
+    for pr in pairs {
+        let (a, b) = (pr.a as usize, pr.b as usize);
+        if nn && b > a + 1 {
+            continue;
+        }
+        let (sa, sb) = (&ctx.st[a], &ctx.st[b]);
+        if !(sa.slot.is_active() || sb.slot.is_active()) {
+            continue;
+        }
+        let (l, r, fell) = ctx.states(a, b, pr.d);
+        fallbacks += fell as u64;
+        let mut f = solver(&l, &r);
+        if f.p < 0.0 {
+            clipped += 1;
+            f.pu = 0.0;
+        }
+        f.p = fmax(f.p, 0.0);
+        let w = sa.v * sb.v * ((ctx.b[a] + ctx.b[b]) * -pr.dw);
+        for c in &mut sums[a..b] {
+            c.phi += w;
+            c.v += w * f.u_v;
+            c.p += w * f.p;
+            c.e += w * f.pu;
+            c.d += w * f.dissipation;
+        }
+    }
+    (clipped, fallbacks)
+}
+
+/// The cut fluxes from the sums: area at the cut (the wall's for the right wall's cut).
+fn cut_fluxes(st: &[SlotState], sums: &[CutSum], geometry: Geometry, right_ghosts: usize, right_wall_area: f64, cuts: &mut [CutFlux]) {
+    let radial = geometry.is_radial();
+    for (c, (s, o)) in sums.iter().zip(cuts.iter_mut()).enumerate() {
+        let area = if !radial {
+            1.0
+        } else if c + 1 == right_ghosts {
+            right_wall_area
+        } else {
+            geometry.area(0.5 * (st[c].x + st[c + 1].x).abs())
+        };
+        *o = if s.phi > 0.0 {
+            let inv = 1.0 / s.phi;
+            let v = area * (s.v * inv);
+            CutFlux { v, v_right: v, p: s.p * inv, e: area * (s.e * inv), d: area * (s.d * inv) }
+        } else {
+            // A free surface on both sides.
+            CutFlux { v: st[c].area * st[c].side.u, v_right: st[c + 1].area * st[c + 1].side.u, p: 0.0, e: 0.0, d: 0.0 }
+        };
+    }
+}
+
+/// The rates of the active slots from their two cuts, their boundary parts (cuts next to a
+/// slot that is not active) and the runs of boundary slots; returns the step limit.
+fn slot_rates(cfg: &SchemeConfig, st: &[SlotState], cuts: &[CutFlux], rates: &mut [SlotRates], runs: &mut Vec<(usize, usize)>) -> Limit {
+    let mut lim = Limit::NONE;
+    runs.clear();
+    let n = st.len();
+    for s in 0..n {
+        if !st[s].slot.is_active() {
+            continue;
+        }
+        // An end without a neighbour slot is a free surface.
+        let au = st[s].area * st[s].side.u;
+        let free = CutFlux { v: au, v_right: au, ..CutFlux::default() };
+        let lo = if s > 0 { &cuts[s - 1] } else { &free };
+        let hi = if s + 1 < n { &cuts[s] } else { &free };
+        let (vol, thick) = (st[s].v * st[s].area, st[s].v);
+        let r = &mut rates[s];
+        let (inv_v, inv_l) = (1.0 / vol, 1.0 / thick);
+        r.divu = (hi.v - lo.v_right) * inv_v;
+        r.gradp = (hi.p - lo.p) * inv_l;
+        r.divpu = (hi.e - lo.e) * inv_v;
+        r.diss = (hi.d + lo.d) * inv_v;
+        r.bnd_gradp = 0.0;
+        r.bnd_divpu = 0.0;
+        if s + 1 < n && !st[s + 1].slot.is_active() {
+            r.bnd_gradp += hi.p * inv_l;
+            r.bnd_divpu += hi.e * inv_v;
+        }
+        if s > 0 && !st[s - 1].slot.is_active() {
+            r.bnd_gradp -= lo.p * inv_l;
+            r.bnd_divpu -= lo.e * inv_v;
+        }
+        lim = lim.min(slot_limit(cfg, &st[s], r, s));
+        if r.bnd_gradp != 0.0 || r.bnd_divpu != 0.0 {
+            match runs.last_mut() {
+                Some(run) if run.1 == s => run.1 = s + 1,
+                _ => runs.push((s, s + 1)),
+            }
+        }
+    }
+    lim
+}
+
+/// The CFL part of the step limit (pairs and own h) of the active slots.
+fn cfl_limit(cfg: &SchemeConfig, st: &[SlotState], rates: &[SlotRates]) -> Limit {
+    let mut lim = Limit::NONE;
+    for (s, (si, r)) in st.iter().zip(rates).enumerate() {
+        if si.slot.is_active() {
+            let only = SlotRates { cfl_dt: r.cfl_dt, ..SlotRates::ZERO };
+            lim = lim.min(slot_limit(cfg, si, &only, s));
+        }
+    }
+    lim
+}
+
+impl Work {
+    /// One step of the face form (see the module docs): load, pairs, gradients, pair fluxes
+    /// into the cuts, rates and limits, update; on one thread.
+    pub(crate) fn evaluate_face(&mut self, parts: &mut Particles<1>, inp: &StepInput, cfg: &SchemeConfig, team: &Team) -> Evaluated {
+        match cfg.solver {
+            RiemannSolverKind::Llf => self.evaluate_face_with(parts, inp, cfg, team, crate::riemann::llf::flux),
+            RiemannSolverKind::Hll => self.evaluate_face_with(parts, inp, cfg, team, crate::riemann::hll::flux),
+            RiemannSolverKind::Exact => self.evaluate_face_with(parts, inp, cfg, team, crate::riemann::exact::flux),
+        }
+    }
+
+    fn evaluate_face_with<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
+        &mut self,
+        parts: &mut Particles<1>,
+        inp: &StepInput,
+        cfg: &SchemeConfig,
+        team: &Team,
+        solver: F,
+    ) -> Evaluated {
+        let n_left = self.lay_out(parts, inp, team);
+        let total = self.st.len();
+        self.partition(total, 1);
+        let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, .. } = *inp;
+        let n = live;
+        let wall = |e: End| match e {
+            End::Wall { position, velocity } => Some((position, velocity)),
+            End::Free => None,
+        };
+        let (left, right) = (wall(bnd.left), wall(bnd.right));
+        let floors = {
+            let Particles { x, u, m, rho, energy, material, role } = &*parts;
+            let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial: geometry.is_radial(), eta };
+            load_range(&ctx, 0, &mut self.st, (n_left, n, frozen_from), role, (left, right))
+        };
+        let room = self.room;
+        let fw = &mut self.face;
+        resize_within(&mut fw.b, total, room, 0.0);
+        resize_within(&mut fw.grad, total, room, [0.0; 3]);
+        let ncut = total.saturating_sub(1);
+        resize_within(&mut fw.sums, ncut, room, CutSum::default());
+        resize_within(&mut fw.cuts, ncut, room, CutFlux::default());
+        if fw.pairs.capacity() < 4 * room {
+            fw.pairs.reserve_exact(4 * room - fw.pairs.len());
+        }
+        resize_within(&mut fw.mat, total, room, 0);
+        for (o, s) in fw.mat.iter_mut().zip(&self.st) {
+            *o = parts.material[s.slot.particle()];
+        }
+        let st = &self.st[..];
+        find_pairs(st, cfg.kernel, &mut fw.pairs, &mut fw.b, &mut self.l_suffix_min);
+        finish_b(st, n_left, &mut fw.b);
+        let limiter = (cfg.order == 2).then_some(cfg.limiter);
+        if limiter.is_some() {
+            gradients(st, &fw.pairs, &fw.b, n_left, &mut fw.grad);
+        }
+        let rates = &mut self.rates[..];
+        rates.fill(SlotRates::ZERO);
+        pair_cfl(st, &fw.pairs, rates);
+        let right_ghosts = n_left + n;
+        // Order 2: the predictor's step from the CFL limit (the states alone), and again from
+        // the full limit if the fluxes ask for less (at most 4 evaluations).
+        let mut stable = if limiter.is_some() { cfl_limit(cfg, st, rates) } else { Limit::NONE };
+        let (mut clipped, mut fallbacks) = (0, 0);
+        let mut tries = 0;
+        let dt = loop {
+            let dt_pred = match limiter {
+                Some(_) => match advance.dt(stable.dt) {
+                    Some(dt) => dt,
+                    None => break None,
+                },
+                None => 0.0,
+            };
+            let ctx = FluxCtx { st, b: &fw.b, grad: &fw.grad, materials, mat: &fw.mat, limiter, dt: dt_pred };
+            (clipped, fallbacks) = pair_fluxes(&ctx, &fw.pairs, &solver, &mut fw.sums);
+            cut_fluxes(st, &fw.sums, geometry, right_ghosts, self.right_wall_area, &mut fw.cuts);
+            let lim = slot_rates(cfg, st, &fw.cuts, rates, &mut self.block_out[0].runs);
+            if limiter.is_none() {
+                stable = lim;
+                break advance.dt(lim.dt);
+            }
+            tries += 1;
+            match advance.dt(lim.dt) {
+                Some(dt) if dt < dt_pred && tries < 4 => stable = lim,
+                Some(_) => break Some(dt_pred),
+                None => {
+                    stable = lim;
+                    break None;
+                }
+            }
+        };
+        let limit_slot = if stable.slot == usize::MAX { self.offset } else { stable.slot };
+        let out_rates = Rates { dt: stable.dt, limit: stable.limit, limit_slot, clipped, fallbacks };
+        let Some(dt) = dt else { return Evaluated { rates: out_rates, floors, updated: None } };
+        let Particles { x, u, m, rho, energy, material, role } = parts;
+        for &(a0, a1) in &self.block_out[0].runs {
+            for a in a0..a1 {
+                let v = self.st[a].v * self.st[a].area;
+                let rr = &mut rates[a];
+                rr.bnd_gradp *= dt * v;
+                rr.bnd_divpu *= dt * v;
+            }
+        }
+        let upd = update_block(
+            0,
+            (&mut rho[..n], &mut u[..n], &mut energy[..n], &mut x[..n]),
+            (m, role, material),
+            &rates[n_left..n_left + n],
+            dt,
+            advance.heat_per_mass(dt),
+            eta,
+            geometry,
+            frozen_from,
+            limiter.is_some(),
+        );
+        Evaluated { rates: out_rates, floors, updated: Some((dt, upd)) }
+    }
+}
