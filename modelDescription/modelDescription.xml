@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{c6283979-c048-6f02-5238-9d92af95f035}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{cb891be2-cd6d-6d1e-35b6-b8bd2ee2fd49}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -57,6 +57,13 @@
         <Item name="tnt" value="2" description="TNT products (JWL, LLNL set) at 1630 kg/m3 with E0 = 7 GJ/m3, radius from charge.mass"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="Limiter" description="Slope limiter of the second-order reconstruction (order = 2)">
+      <Enumeration>
+        <Item name="minmod" value="1" description="minmod: the smaller one-sided slope (the most dissipative)"/>
+        <Item name="van_leer" value="2" description="van Leer: harmonic mean of the one-sided slopes"/>
+        <Item name="mc" value="3" description="monotonised central: min(2|s1|, 2|s2|, |s1 + s2|/2) (the least dissipative)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Instantiation, initialisation, scene and solver set-up"/>
@@ -100,362 +107,368 @@
       <Enumeration declaredType="Geometry" start="1"/>
     </ScalarVariable>
     <!-- index 9 -->
+    <ScalarVariable name="order" valueReference="8" description="Order of accuracy: 1 (the pair form, piecewise-constant pair states) or 2 (the frame-independent face form with limited linear reconstruction and a MUSCL-Hancock predictor; mode must be corrected)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="limiter" valueReference="9" description="Slope limiter of order 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Limiter" start="2"/>
+    </ScalarVariable>
+    <!-- index 11 -->
     <ScalarVariable name="left.density" valueReference="10" description="riemann scene: left density (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 12 -->
     <ScalarVariable name="left.velocity" valueReference="11" description="riemann scene: left velocity" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 13 -->
     <ScalarVariable name="left.pressure" valueReference="12" description="riemann scene: left pressure (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 14 -->
     <ScalarVariable name="right.density" valueReference="13" description="riemann scene: right density (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.125"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 15 -->
     <ScalarVariable name="right.velocity" valueReference="14" description="riemann scene: right velocity" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 16 -->
     <ScalarVariable name="right.pressure" valueReference="15" description="riemann scene: right pressure (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 17 -->
     <ScalarVariable name="diaphragm_position" valueReference="16" description="riemann scene: initial discontinuity position x0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 18 -->
     <ScalarVariable name="charge.width" valueReference="20" description="charge scene: width of the charge next to the reflecting wall at x = 0 (&gt; 0, &lt; tube.length, &gt;= 2 particle spacings)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 19 -->
     <ScalarVariable name="ambient.density" valueReference="21" description="charge scene: ambient (and charge) gas density; free_air: air density (&gt; 0). Not used by sedov (rho0 = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0.0" start="1.225"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 20 -->
     <ScalarVariable name="ambient.pressure" valueReference="22" description="charge and free_air scenes: ambient pressure (&gt; 0). Not used by sedov (p0 = 1e-6 E/R^j)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" start="101325.0"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 21 -->
     <ScalarVariable name="tube.length" valueReference="23" description="charge scene: tube length; a reflecting wall closes the tube there (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="2.5"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 22 -->
     <ScalarVariable name="charge.model" valueReference="24" description="free_air scene: tnt (JWL products at 1630 kg/m3 with E0 = 7 GJ/m3, energy from charge.mass; the charge_energy input is ignored) or balloon (ideal gas at ambient density, radius charge.radius, energy from the charge_energy input)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ChargeModel" start="2"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 23 -->
     <ScalarVariable name="charge.mass" valueReference="25" description="free_air scene: charge mass in kg (spherical), kg/m (cylindrical), kg/m2 (planar), &gt; 0; tnt: sets the charge radius (m = 4/3 pi r^3 1630 kg/m3, pi r^2 1630, r 1630) and energy; balloon: sets the automatic charge.radius. Automatic probes scale with its cube root" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 24 -->
     <ScalarVariable name="charge.radius" valueReference="26" description="free_air balloon: charge radius (&gt; 0); -1 = automatic: the radius of a TNT charge of charge.mass (0.0527 m for 1 kg spherical). Ignored by tnt (its radius follows from charge.mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 25 -->
     <ScalarVariable name="probe[1].position" valueReference="31" description="Position of probe 1; -1 = automatic: a + (1 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 1/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 26 -->
     <ScalarVariable name="probe[2].position" valueReference="32" description="Position of probe 2; -1 = automatic: a + (2 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 2/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 27 -->
     <ScalarVariable name="probe[3].position" valueReference="33" description="Position of probe 3; -1 = automatic: a + (3 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 3/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 28 -->
     <ScalarVariable name="probe[4].position" valueReference="34" description="Position of probe 4; -1 = automatic: a + (4 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 4/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 29 -->
     <ScalarVariable name="probe[5].position" valueReference="35" description="Position of probe 5; -1 = automatic: a + (5 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 5/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 30 -->
     <ScalarVariable name="probe[6].position" valueReference="36" description="Position of probe 6; -1 = automatic: a + (6 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 6/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 31 -->
     <ScalarVariable name="probe[7].position" valueReference="37" description="Position of probe 7; -1 = automatic: a + (7 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 7/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 32 -->
     <ScalarVariable name="probe[8].position" valueReference="38" description="Position of probe 8; -1 = automatic: a + (8 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 8/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); explicit radii also size the modelled range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 33 -->
     <ScalarVariable name="charge_energy" valueReference="100" description="charge, sedov and free_air balloon: energy released by the charge so far, in J (spherical), J/m (cylindrical), J/m2 (planar, per unit cross-section in x &gt;= 0) (cumulative; a fall is an error, except a round-off jitter of at most 1e-12 relative, which is ignored). Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas (sedov: the 4 innermost shells; it also sizes the scene and its exact reference, so it must be &gt; 0 there); a rise during a step is deposited uniformly over that step. Ignored by the other scenes and by free_air tnt (the energy comes from the JWL products; logged at initialisation)" causality="input" variability="continuous">
       <Real min="0.0" start="100000000.0"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 34 -->
     <ScalarVariable name="wall_velocity" valueReference="101" description="Velocity of the right wall (charge and woodward_colella), applied over the next step; must stay 0 for scenes with a free right end" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 35 -->
     <ScalarVariable name="total_mass" valueReference="200" description="Total mass of the active particles: kg/m2 (planar), kg/m (cylindrical), kg (spherical)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 36 -->
     <ScalarVariable name="total_momentum" valueReference="201" description="Total momentum of the active particles: Pa.s (planar); in radial geometry the sum of m u along r (not a conserved quantity)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 37 -->
     <ScalarVariable name="total_energy" valueReference="202" description="Total (internal + kinetic) energy of the active particles: J/m2 (planar), J/m (cylindrical), J (spherical); for charge = initial gas energy + charge energy deposited so far + wall work" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 38 -->
     <ScalarVariable name="interface_position" valueReference="203" description="Position of the first material interface (charge: charge gas | ambient; tubes: the contact), -1 if none" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 39 -->
     <ScalarVariable name="particle_count" valueReference="204" description="Number of particles (active and buffer)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 40 -->
     <ScalarVariable name="step_count" valueReference="205" description="Solver substeps taken so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 41 -->
     <ScalarVariable name="clipped_pairs" valueReference="206" description="Pair interactions whose p* was clipped at 0 so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 42 -->
     <ScalarVariable name="wall_pressure" valueReference="207" description="Kernel-interpolated pressure at the last particle next to the right end (the right wall for charge and woodward_colella)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 43 -->
     <ScalarVariable name="probe[1].pressure" valueReference="1010" description="Kernel-interpolated pressure at probe 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 44 -->
     <ScalarVariable name="probe[1].density" valueReference="1011" description="Kernel-interpolated density at probe 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 45 -->
     <ScalarVariable name="probe[1].velocity" valueReference="1012" description="Kernel-interpolated velocity at probe 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 46 -->
     <ScalarVariable name="probe[1].peak_pressure" valueReference="1013" description="Largest pressure at probe 1 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 47 -->
     <ScalarVariable name="probe[1].impulse" valueReference="1014" description="Positive-phase impulse at probe 1: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 48 -->
     <ScalarVariable name="probe[1].arrival_time" valueReference="1015" description="First time the overpressure at probe 1 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 49 -->
     <ScalarVariable name="probe[1].positive_duration" valueReference="1016" description="Duration of the first positive phase at probe 1: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 50 -->
     <ScalarVariable name="probe[2].pressure" valueReference="1020" description="Kernel-interpolated pressure at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 51 -->
     <ScalarVariable name="probe[2].density" valueReference="1021" description="Kernel-interpolated density at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 52 -->
     <ScalarVariable name="probe[2].velocity" valueReference="1022" description="Kernel-interpolated velocity at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 53 -->
     <ScalarVariable name="probe[2].peak_pressure" valueReference="1023" description="Largest pressure at probe 2 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 54 -->
     <ScalarVariable name="probe[2].impulse" valueReference="1024" description="Positive-phase impulse at probe 2: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 55 -->
     <ScalarVariable name="probe[2].arrival_time" valueReference="1025" description="First time the overpressure at probe 2 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 56 -->
     <ScalarVariable name="probe[2].positive_duration" valueReference="1026" description="Duration of the first positive phase at probe 2: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 57 -->
     <ScalarVariable name="probe[3].pressure" valueReference="1030" description="Kernel-interpolated pressure at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 58 -->
     <ScalarVariable name="probe[3].density" valueReference="1031" description="Kernel-interpolated density at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 59 -->
     <ScalarVariable name="probe[3].velocity" valueReference="1032" description="Kernel-interpolated velocity at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 60 -->
     <ScalarVariable name="probe[3].peak_pressure" valueReference="1033" description="Largest pressure at probe 3 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 61 -->
     <ScalarVariable name="probe[3].impulse" valueReference="1034" description="Positive-phase impulse at probe 3: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 62 -->
     <ScalarVariable name="probe[3].arrival_time" valueReference="1035" description="First time the overpressure at probe 3 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 63 -->
     <ScalarVariable name="probe[3].positive_duration" valueReference="1036" description="Duration of the first positive phase at probe 3: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 64 -->
     <ScalarVariable name="probe[4].pressure" valueReference="1040" description="Kernel-interpolated pressure at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 65 -->
     <ScalarVariable name="probe[4].density" valueReference="1041" description="Kernel-interpolated density at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 66 -->
     <ScalarVariable name="probe[4].velocity" valueReference="1042" description="Kernel-interpolated velocity at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 67 -->
     <ScalarVariable name="probe[4].peak_pressure" valueReference="1043" description="Largest pressure at probe 4 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 68 -->
     <ScalarVariable name="probe[4].impulse" valueReference="1044" description="Positive-phase impulse at probe 4: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 69 -->
     <ScalarVariable name="probe[4].arrival_time" valueReference="1045" description="First time the overpressure at probe 4 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 70 -->
     <ScalarVariable name="probe[4].positive_duration" valueReference="1046" description="Duration of the first positive phase at probe 4: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 71 -->
     <ScalarVariable name="probe[5].pressure" valueReference="1050" description="Kernel-interpolated pressure at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 72 -->
     <ScalarVariable name="probe[5].density" valueReference="1051" description="Kernel-interpolated density at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 73 -->
     <ScalarVariable name="probe[5].velocity" valueReference="1052" description="Kernel-interpolated velocity at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 74 -->
     <ScalarVariable name="probe[5].peak_pressure" valueReference="1053" description="Largest pressure at probe 5 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 75 -->
     <ScalarVariable name="probe[5].impulse" valueReference="1054" description="Positive-phase impulse at probe 5: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 76 -->
     <ScalarVariable name="probe[5].arrival_time" valueReference="1055" description="First time the overpressure at probe 5 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 77 -->
     <ScalarVariable name="probe[5].positive_duration" valueReference="1056" description="Duration of the first positive phase at probe 5: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 78 -->
     <ScalarVariable name="probe[6].pressure" valueReference="1060" description="Kernel-interpolated pressure at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 79 -->
     <ScalarVariable name="probe[6].density" valueReference="1061" description="Kernel-interpolated density at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 80 -->
     <ScalarVariable name="probe[6].velocity" valueReference="1062" description="Kernel-interpolated velocity at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 81 -->
     <ScalarVariable name="probe[6].peak_pressure" valueReference="1063" description="Largest pressure at probe 6 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 82 -->
     <ScalarVariable name="probe[6].impulse" valueReference="1064" description="Positive-phase impulse at probe 6: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 83 -->
     <ScalarVariable name="probe[6].arrival_time" valueReference="1065" description="First time the overpressure at probe 6 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 84 -->
     <ScalarVariable name="probe[6].positive_duration" valueReference="1066" description="Duration of the first positive phase at probe 6: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 85 -->
     <ScalarVariable name="probe[7].pressure" valueReference="1070" description="Kernel-interpolated pressure at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 86 -->
     <ScalarVariable name="probe[7].density" valueReference="1071" description="Kernel-interpolated density at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 87 -->
     <ScalarVariable name="probe[7].velocity" valueReference="1072" description="Kernel-interpolated velocity at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 88 -->
     <ScalarVariable name="probe[7].peak_pressure" valueReference="1073" description="Largest pressure at probe 7 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 89 -->
     <ScalarVariable name="probe[7].impulse" valueReference="1074" description="Positive-phase impulse at probe 7: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 90 -->
     <ScalarVariable name="probe[7].arrival_time" valueReference="1075" description="First time the overpressure at probe 7 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 91 -->
     <ScalarVariable name="probe[7].positive_duration" valueReference="1076" description="Duration of the first positive phase at probe 7: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 92 -->
     <ScalarVariable name="probe[8].pressure" valueReference="1080" description="Kernel-interpolated pressure at probe 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 93 -->
     <ScalarVariable name="probe[8].density" valueReference="1081" description="Kernel-interpolated density at probe 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 94 -->
     <ScalarVariable name="probe[8].velocity" valueReference="1082" description="Kernel-interpolated velocity at probe 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 95 -->
     <ScalarVariable name="probe[8].peak_pressure" valueReference="1083" description="Largest pressure at probe 8 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 96 -->
     <ScalarVariable name="probe[8].impulse" valueReference="1084" description="Positive-phase impulse at probe 8: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 97 -->
     <ScalarVariable name="probe[8].arrival_time" valueReference="1085" description="First time the overpressure at probe 8 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 98 -->
     <ScalarVariable name="probe[8].positive_duration" valueReference="1086" description="Duration of the first positive phase at probe 8: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
@@ -518,10 +531,10 @@
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
@@ -584,6 +597,8 @@
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

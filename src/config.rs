@@ -148,7 +148,11 @@ impl SchemeConfig {
             return Err(SolverError::invalid("order", self.order as f64, "1 or 2"));
         }
         if self.order == 2 && self.mode == Mode::Paper {
-            return Err(SolverError::invalid("order", self.order as f64, "1 with mode paper (the paper's scheme is first order; use mode corrected for order 2)"));
+            return Err(SolverError::invalid(
+                "order",
+                self.order as f64,
+                "1 with mode paper (the paper's scheme is first order; use mode corrected for order 2)",
+            ));
         }
         Ok(())
     }

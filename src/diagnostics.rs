@@ -64,6 +64,21 @@ pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) ->
 /// and fans stay outside). A smeared but monotone contact gives a value ≤ 0; a spike gives
 /// its relative height. `None` without a Riemann reference, with vacuum, or at t = 0.
 pub fn contact_eps_overshoot(sim: &Simulation, reference: &Reference) -> Option<f64> {
+    let (xc, w, eps_l, eps_r) = contact_window(sim, reference)?;
+    let emax = eps_l.max(eps_r);
+    let p = sim.particles();
+    let mut worst = f64::NEG_INFINITY;
+    for i in 0..p.len() {
+        if (p.x[i][0] - xc).abs() < w {
+            worst = worst.max(p.eps(i) / emax - 1.0);
+        }
+    }
+    worst.is_finite().then_some(worst)
+}
+
+/// The contact window of a Riemann reference: (x_c, w, ε*_L, ε*_R) as in
+/// [`contact_eps_overshoot`], or `None`.
+fn contact_window(sim: &Simulation, reference: &Reference) -> Option<(f64, f64, f64, f64)> {
     let Reference::Riemann(r) = reference else { return None };
     let t = sim.time();
     let sol = r.solution();
@@ -78,16 +93,24 @@ pub fn contact_eps_overshoot(sim: &Simulation, reference: &Reference) -> Option<
     if !(w > 0.0) {
         return None;
     }
-    let xc = r.x0 + us * t;
     let eps_l = sol.star.p / ((sol.left.gamma - 1.0) * sol.rho_star_left);
     let eps_r = sol.star.p / ((sol.right.gamma - 1.0) * sol.rho_star_right);
-    let emax = eps_l.max(eps_r);
-    let p = sim.particles();
-    let mut worst = f64::NEG_INFINITY;
-    for i in 0..p.len() {
-        if (p.x[i][0] - xc).abs() < w {
-            worst = worst.max(p.eps(i) / emax - 1.0);
-        }
+    Some((r.x0 + us * t, w, eps_l, eps_r))
+}
+
+/// The width of the contact in particles: how many particles within the window of
+/// [`contact_eps_overshoot`] have an ε strictly between 10 % and 90 % of the way from the
+/// lower to the higher exact star value (a contact carried by one jump between two particles
+/// gives 0; a smeared one the particles of its ramp). `None` as for the overshoot, or when the
+/// two star values are equal (no ε jump).
+pub fn contact_width(sim: &Simulation, reference: &Reference) -> Option<usize> {
+    let (xc, w, eps_l, eps_r) = contact_window(sim, reference)?;
+    let (lo, hi) = (eps_l.min(eps_r), eps_l.max(eps_r));
+    let jump = hi - lo;
+    if !(jump > 1e-12 * hi) {
+        return None;
     }
-    worst.is_finite().then_some(worst)
+    let (a, b) = (lo + 0.1 * jump, lo + 0.9 * jump);
+    let p = sim.particles();
+    Some((0..p.len()).filter(|&i| (p.x[i][0] - xc).abs() < w && p.eps(i) > a && p.eps(i) < b).count())
 }

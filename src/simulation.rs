@@ -663,7 +663,8 @@ impl Simulation {
     /// One time step of at most `dt_cap`.
     pub fn step(&mut self, dt_cap: f64) -> Result<StepInfo> {
         let pool = self.pool.clone();
-        let solo = self.particles.len() < PAR_MIN;
+        // The face form (order 2) runs on one thread: no team to keep.
+        let solo = self.particles.len() < PAR_MIN || self.config.face_form();
         with_team(pool.as_deref(), solo, |team| self.step_inner(dt_cap, false, team))
     }
 
@@ -810,7 +811,8 @@ impl Simulation {
             return Err(SolverError::TimeBeforeCurrent { target: t, time: self.time });
         }
         let pool = self.pool.clone();
-        let solo = self.particles.len() < PAR_MIN;
+        // The face form (order 2) runs on one thread: no team to keep.
+        let solo = self.particles.len() < PAR_MIN || self.config.face_form();
         with_team(pool.as_deref(), solo, |team| self.advance_loop(t, observer, team))
     }
 

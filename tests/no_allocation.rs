@@ -44,10 +44,10 @@ static ALLOCATOR: Counting = Counting;
 
 /// Allocator calls in each substep of the second half of a run (the first half grows the
 /// tables), the substep count, the particles at the end and the re-sorts in that half.
-fn calls_per_step(kind: SceneKind, solver: RiemannSolverKind, particles: usize, threads: usize) -> (Vec<u64>, u64, usize, u64) {
+fn calls_per_step(kind: SceneKind, solver: RiemannSolverKind, particles: usize, threads: usize, order: u8) -> (Vec<u64>, u64, usize, u64) {
     let params = SceneParams { particles, ..Default::default() };
     let scene = build(kind, &params).unwrap();
-    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver, order, ..Default::default() }).unwrap();
     if let Some(m) = scene.charge_material {
         // The scene's own energy (sedov), or the command line's default charge (1e6 J/m2).
         sim.deposit_energy(m, scene.charge_energy.unwrap_or(1e6)).unwrap();
@@ -78,19 +78,24 @@ fn no_substep_calls_the_allocator() {
     std::hint::black_box(vec![0u8; 64]);
     assert!(CALLS.load(Relaxed) > before, "the counting allocator is not in use");
     let cases = [
-        (SceneKind::Sod, Llf, 3200, 1),
-        (SceneKind::Sod, Hll, 3200, 2),
-        (SceneKind::Sod, Exact, 3200, 2),
-        (SceneKind::WoodwardColella, Exact, 800, 2),
-        (SceneKind::Sedov, Hll, 500, 2),
-        (SceneKind::Charge, Hll, 400, 2),
-        (SceneKind::Noh, Llf, 800, 1),
-        (SceneKind::Noh, Exact, 800, 1),
+        (SceneKind::Sod, Llf, 3200, 1, 1),
+        (SceneKind::Sod, Hll, 3200, 2, 1),
+        (SceneKind::Sod, Exact, 3200, 2, 1),
+        (SceneKind::WoodwardColella, Exact, 800, 2, 1),
+        (SceneKind::Sedov, Hll, 500, 2, 1),
+        (SceneKind::Charge, Hll, 400, 2, 1),
+        (SceneKind::Noh, Llf, 800, 1, 1),
+        (SceneKind::Noh, Exact, 800, 1, 1),
+        // Order 2 (the face form, one thread whatever the pool).
+        (SceneKind::WoodwardColella, Hll, 800, 1, 2),
+        (SceneKind::Sedov, Exact, 500, 1, 2),
+        (SceneKind::Charge, Llf, 400, 1, 2),
+        (SceneKind::Noh, Hll, 800, 1, 2),
     ];
     let mut resorted = 0;
     let mut failures = Vec::new();
-    for (kind, solver, n, threads) in cases {
-        let (marks, substeps, live, resorts) = calls_per_step(kind, solver, n, threads);
+    for (kind, solver, n, threads, order) in cases {
+        let (marks, substeps, live, resorts) = calls_per_step(kind, solver, n, threads, order);
         resorted += resorts;
         assert!(marks.len() as u64 + 1 >= substeps.min(1 << 20) && substeps > 10, "{kind:?}: {substeps} substeps");
         // Two threads share the passes from 512 particles on (`team::PAR_MIN`).
@@ -98,12 +103,12 @@ fn no_substep_calls_the_allocator() {
         let steps_with = marks.iter().filter(|&&c| c > 0).count();
         let total: u64 = marks.iter().sum();
         println!(
-            "{kind:?} {solver:?} N = {n} ({live} particles), {threads} thread(s): {} substeps, {resorts} re-sorts, {steps_with} with allocator calls ({total} calls)",
+            "{kind:?} {solver:?} order {order} N = {n} ({live} particles), {threads} thread(s): {} substeps, {resorts} re-sorts, {steps_with} with allocator calls ({total} calls)",
             marks.len()
         );
         if total > 0 {
             failures.push(format!(
-                "{kind:?} {solver:?} {threads} thread(s): {total} allocator calls in {steps_with} of {} substeps",
+                "{kind:?} {solver:?} order {order} {threads} thread(s): {total} allocator calls in {steps_with} of {} substeps",
                 marks.len()
             ));
         }

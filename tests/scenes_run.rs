@@ -125,10 +125,15 @@ fn print_buffer_disturbance() {
 /// Largest |ρ − 1| after translating the uniform state (1, u, p) with the `riemann` scene at
 /// `particles` (N) particles per unit length.
 fn uniform_flow_deviation(u: f64, p: f64, t_end: f64, solver: RiemannSolverKind, particles: usize) -> Result<f64, String> {
+    uniform_flow_deviation_of(u, p, t_end, SchemeConfig { solver, ..Default::default() }, particles)
+}
+
+/// [`uniform_flow_deviation`] with a whole configuration.
+fn uniform_flow_deviation_of(u: f64, p: f64, t_end: f64, cfg: SchemeConfig, particles: usize) -> Result<f64, String> {
     let riemann = sphblast::scenes::RiemannSpec { left: [1.0, u, p], right: [1.0, u, p], x0: 0.5 };
     let params = SceneParams { particles, t_end: Some(t_end), riemann, ..Default::default() };
     let scene = build(SceneKind::Riemann, &params).unwrap();
-    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), cfg).unwrap();
     sim.advance_to(scene.t_end).map_err(|e| e.to_string())?;
     Ok(sim.particles().rho.iter().map(|r| (r - 1.0).abs()).fold(0.0, f64::max))
 }
@@ -147,8 +152,21 @@ fn subsonic_uniform_flow_stays_uniform() {
 }
 
 #[test]
-#[ignore = "known defect (docs/benchmarks/hard_cases.md, \"Uniform supersonic flow\"): fails until the volume equation is zeroth-order consistent"]
 fn supersonic_uniform_flow_stays_uniform() {
+    // Order 2 (the face form, frame independent): round-off, like the subsonic test, up to
+    // u = 50 (Mach 42 at p = 1; Mach 67 at p = 0.4).
+    for u in [-4.0, -50.0] {
+        for solver in RiemannSolverKind::ALL {
+            let cfg = SchemeConfig { solver, order: 2, ..Default::default() };
+            let d = uniform_flow_deviation_of(u, 0.4, 2.0 / u.abs(), cfg, 400);
+            assert!(matches!(d, Ok(d) if d < 1e-12), "u = {u}, {}: max |rho - 1| = {d:?}", solver.name());
+        }
+    }
+}
+
+#[test]
+#[ignore = "known defect of order 1 (the pair form, docs/benchmarks/hard_cases.md, \"Uniform supersonic flow\"): fails until its volume equation is zeroth-order consistent"]
+fn supersonic_uniform_flow_stays_uniform_at_order_1() {
     // Measured at N = 400, u = −4, p = 0.4 (Mach 5.35), t = 0.1: max |rho − 1| = 1.77 (LLF),
     // 3.56 (HLL), 7.29 (exact); it must be round-off, like the subsonic test.
     for solver in RiemannSolverKind::ALL {

@@ -6,7 +6,7 @@ use sphblast::config::{Limiter, Mode};
 use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
 use sphblast::riemann::RiemannSolverKind;
-use sphblast::scenes::{ChargeModel, SceneKind};
+use sphblast::scenes::{ChargeModel, Layout, SceneKind};
 
 pub fn scene_parser() -> impl TypedValueParser<Value = SceneKind> {
     PossibleValuesParser::new(SceneKind::ALL.map(SceneKind::name)).map(|s| SceneKind::from_name(&s).expect("a possible value"))
@@ -23,6 +23,10 @@ pub fn mode_parser() -> impl TypedValueParser<Value = Mode> {
 
 pub fn limiter_parser() -> impl TypedValueParser<Value = Limiter> {
     PossibleValuesParser::new(Limiter::ALL.map(Limiter::name)).map(|s| Limiter::from_name(&s).expect("a possible value"))
+}
+
+pub fn layout_parser() -> impl TypedValueParser<Value = Layout> {
+    PossibleValuesParser::new(Layout::ALL.map(Layout::name)).map(|s| Layout::from_name(&s).expect("a possible value"))
 }
 
 pub fn kernel_parser() -> impl TypedValueParser<Value = KernelKind> {

@@ -2,7 +2,8 @@
 
 use super::CliError;
 use super::args::{
-    charge_model_parser, geometry_parser, kernel_parser, limiter_parser, mode_parser, parse_count, parse_order, parse_list, parse_state, scene_parser, solver_parser,
+    charge_model_parser, geometry_parser, kernel_parser, layout_parser, limiter_parser, mode_parser, parse_count, parse_list, parse_order,
+    parse_state, scene_parser, solver_parser,
 };
 use super::output;
 use clap::Args;
@@ -15,7 +16,7 @@ use sphblast::kernel::KernelKind;
 use sphblast::probes::{self, BlastProbe, ProbeSummary};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::blast::FREE_AIR_PARTICLES;
-use sphblast::scenes::{self, BlastSpec, ChargeModel, ChargeSpec, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
+use sphblast::scenes::{self, BlastSpec, ChargeModel, ChargeSpec, Layout, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -49,6 +50,11 @@ pub struct RunArgs {
     /// reconstruction with a MUSCL-Hancock predictor; needs --mode corrected).
     #[arg(long, default_value_t = SchemeConfig::default().order, value_parser = parse_order, allow_hyphen_values = true)]
     pub order: u8,
+    /// Particle layout of the shock tubes: `equal_mass` (the default; `leblanc`:
+    /// `equal_spacing`) or `equal_spacing` (spacing 1/N on both sides, masses in proportion
+    /// to the densities).
+    #[arg(long, value_parser = layout_parser())]
+    pub layout: Option<Layout>,
     /// Slope limiter of --order 2.
     #[arg(long, value_parser = limiter_parser(), default_value = SchemeConfig::default().limiter.name())]
     pub limiter: Limiter,
@@ -231,6 +237,7 @@ impl RunSpec {
             },
             eta: a.eta,
             blast,
+            layout: a.layout,
         };
         let charge_energy = (a.scene == SceneKind::Charge).then(|| a.charge_energy.unwrap_or(DEFAULT_CHARGE_ENERGY));
         Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, charge_energy })
@@ -318,6 +325,9 @@ pub struct Summary {
     /// ε overshoot at the contact, max ε_i / max(ε*_L, ε*_R) − 1 near it (≤ 0: no spike); null
     /// without a Riemann reference.
     pub eps_overshoot: Option<f64>,
+    /// Particles on the contact's ε ramp (strictly between 10 % and 90 % of the exact star
+    /// jump, near the exact contact); null without a Riemann reference.
+    pub contact_particles: Option<usize>,
     pub mass_drift: f64,
     pub momentum_drift: f64,
     pub energy_drift: f64,
@@ -442,6 +452,7 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
         wall_seconds,
         l1: diagnostics::l1_errors(&sim, &scene.reference, scene.window),
         eps_overshoot: diagnostics::contact_eps_overshoot(&sim, &scene.reference),
+        contact_particles: diagnostics::contact_width(&sim, &scene.reference),
         mass_drift: drift.mass,
         momentum_drift: drift.momentum,
         energy_drift: drift.energy,

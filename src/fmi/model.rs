@@ -6,8 +6,8 @@
 //! handled (a new one that is not does not compile).
 
 use super::variables::{
-    self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, Kind, PROBES, ProbeField, Var, VarDef, charge_model_of, geometry_of, mode_of,
-    scene_of, solver_of,
+    self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, Kind, PROBES, ProbeField, Var, VarDef, charge_model_of, geometry_of, limiter_of,
+    mode_of, scene_of, solver_of,
 };
 use crate::config::SchemeConfig;
 use crate::error::SolverError;
@@ -38,6 +38,12 @@ pub struct Values {
     /// Enumeration value of the geometry.
     #[serde(default = "planar_value")]
     pub geometry: i32,
+    /// Order of accuracy (1 or 2).
+    #[serde(default = "order_one")]
+    pub order: i32,
+    /// Enumeration value of the limiter.
+    #[serde(default = "van_leer_value")]
+    pub limiter: i32,
     /// riemann scene: left (ρ, u, p).
     pub left: [f64; 3],
     /// riemann scene: right (ρ, u, p).
@@ -72,6 +78,12 @@ pub struct Values {
 fn planar_value() -> i32 {
     variables::geometry_value(Geometry::Planar)
 }
+fn order_one() -> i32 {
+    1
+}
+fn van_leer_value() -> i32 {
+    variables::limiter_value(crate::config::Limiter::VanLeer)
+}
 fn tnt_value() -> i32 {
     variables::charge_model_value(ChargeModel::Tnt)
 }
@@ -94,6 +106,8 @@ impl Values {
             cfl: 0.0,
             gamma: 0.0,
             geometry: 0,
+            order: 0,
+            limiter: 0,
             left: [0.0; 3],
             right: [0.0; 3],
             diaphragm_position: 0.0,
@@ -147,6 +161,8 @@ impl Values {
             | Var::Particles
             | Var::Threads
             | Var::Geometry
+            | Var::Order
+            | Var::Limiter
             | Var::ChargeModel
             | Var::TotalMass
             | Var::TotalMomentum
@@ -169,6 +185,8 @@ impl Values {
             Var::Particles => &mut self.particles,
             Var::Threads => &mut self.threads,
             Var::Geometry => &mut self.geometry,
+            Var::Order => &mut self.order,
+            Var::Limiter => &mut self.limiter,
             Var::ChargeModel => &mut self.charge_model,
             Var::Cfl
             | Var::Gamma
@@ -350,6 +368,8 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
         | Var::Particles
         | Var::Threads
         | Var::Geometry
+        | Var::Order
+        | Var::Limiter
         | Var::ChargeModel
         | Var::ParticleCount
         | Var::StepCount
@@ -368,6 +388,8 @@ pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
         Var::Particles => values.particles,
         Var::Threads => values.threads,
         Var::Geometry => values.geometry,
+        Var::Order => values.order,
+        Var::Limiter => values.limiter,
         Var::ChargeModel => values.charge_model,
         Var::ParticleCount => outputs.particle_count,
         Var::StepCount => outputs.step_count,
@@ -470,7 +492,9 @@ impl Run {
         let kind = scene_of(v.scene).ok_or_else(|| format!("scene = {} is not a scene", v.scene))?;
         let solver = solver_of(v.riemann_solver).ok_or_else(|| format!("riemann_solver = {} is not a solver", v.riemann_solver))?;
         let mode = mode_of(v.mode).ok_or_else(|| format!("mode = {} is not a mode", v.mode))?;
-        let config = SchemeConfig { solver, mode, cfl: v.cfl, ..Default::default() };
+        let limiter = limiter_of(v.limiter).ok_or_else(|| format!("limiter = {} is not a limiter", v.limiter))?;
+        let order = u8::try_from(v.order).map_err(|_| format!("order = {} is out of range (1 or 2)", v.order))?;
+        let config = SchemeConfig { solver, mode, cfl: v.cfl, order, limiter, ..Default::default() };
         config.validate().map_err(|e| e.to_string())?;
         let geometry = geometry_of(v.geometry).ok_or_else(|| format!("geometry = {} is not a geometry", v.geometry))?;
         let charge_model =
@@ -549,6 +573,7 @@ impl Run {
             },
             eta: config.eta,
             blast,
+            layout: None,
         };
         let mut scene = scenes::build(kind, &params).map_err(|e| e.to_string())?;
         let (a, b) = if kind == SceneKind::Charge { (v.charge_width, v.tube_length) } else { scene.window };

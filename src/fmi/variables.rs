@@ -19,7 +19,7 @@
 //! | 200–299 | global outputs |
 //! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (k = 1..8, field 0..6) |
 
-use crate::config::Mode;
+use crate::config::{Limiter, Mode};
 use crate::geometry::Geometry;
 use crate::riemann::RiemannSolverKind;
 use crate::scenes::{ChargeModel, SceneKind};
@@ -73,6 +73,8 @@ pub enum EnumType {
     Geometry,
     /// The charge models of [`ChargeModel::ALL`].
     ChargeModel,
+    /// The slope limiters of [`Limiter::ALL`].
+    Limiter,
 }
 
 /// One item of an enumeration type.
@@ -88,7 +90,8 @@ pub struct EnumItem {
 
 impl EnumType {
     /// All enumeration types, in declaration order.
-    pub const ALL: [EnumType; 5] = [EnumType::Scene, EnumType::RiemannSolver, EnumType::Mode, EnumType::Geometry, EnumType::ChargeModel];
+    pub const ALL: [EnumType; 6] =
+        [EnumType::Scene, EnumType::RiemannSolver, EnumType::Mode, EnumType::Geometry, EnumType::ChargeModel, EnumType::Limiter];
 
     /// Type name in the XML (`declaredType`).
     pub fn type_name(self) -> &'static str {
@@ -98,6 +101,7 @@ impl EnumType {
             EnumType::Mode => "Mode",
             EnumType::Geometry => "Geometry",
             EnumType::ChargeModel => "ChargeModel",
+            EnumType::Limiter => "Limiter",
         }
     }
 
@@ -109,6 +113,7 @@ impl EnumType {
             EnumType::Mode => "Pairwise gradient weight: corrected (first-moment renormalised) or as in the paper",
             EnumType::Geometry => "Symmetry of the problem: planar slabs, cylindrical rings or spherical shells",
             EnumType::ChargeModel => "Charge of the free_air scene",
+            EnumType::Limiter => "Slope limiter of the second-order reconstruction (order = 2)",
         }
     }
 
@@ -146,6 +151,18 @@ impl EnumType {
             EnumType::ChargeModel => {
                 ChargeModel::ALL.iter().enumerate().map(|(i, m)| item(i, m.name(), m.description().to_string())).collect()
             }
+            EnumType::Limiter => Limiter::ALL
+                .iter()
+                .enumerate()
+                .map(|(i, l)| {
+                    let d = match l {
+                        Limiter::Minmod => "minmod: the smaller one-sided slope (the most dissipative)",
+                        Limiter::VanLeer => "van Leer: harmonic mean of the one-sided slopes",
+                        Limiter::Mc => "monotonised central: min(2|s1|, 2|s2|, |s1 + s2|/2) (the least dissipative)",
+                    };
+                    item(i, l.name(), d.to_string())
+                })
+                .collect(),
         }
     }
 
@@ -187,6 +204,14 @@ pub fn geometry_value(g: Geometry) -> i32 {
 /// Geometry of an enumeration value.
 pub fn geometry_of(v: i32) -> Option<Geometry> {
     usize::try_from(v - 1).ok().and_then(|i| Geometry::ALL.get(i).copied())
+}
+/// Enumeration value of a limiter.
+pub fn limiter_value(l: Limiter) -> i32 {
+    Limiter::ALL.iter().position(|&s| s == l).expect("limiter in ALL") as i32 + 1
+}
+/// Limiter of an enumeration value.
+pub fn limiter_of(v: i32) -> Option<Limiter> {
+    usize::try_from(v - 1).ok().and_then(|i| Limiter::ALL.get(i).copied())
 }
 /// Enumeration value of a charge model.
 pub fn charge_model_value(m: ChargeModel) -> i32 {
@@ -295,6 +320,8 @@ pub enum Var {
     Cfl,
     Gamma,
     Geometry,
+    Order,
+    Limiter,
     LeftDensity,
     LeftVelocity,
     LeftPressure,
@@ -457,6 +484,20 @@ fn build_table() -> Vec<VarDef> {
             "geometry",
             Kind::Enumeration { ty: EnumType::Geometry, start: geometry_value(Geometry::Planar) },
             "Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point); every other scene is planar and requires planar",
+        ),
+        param(
+            Var::Order,
+            8,
+            "order",
+            Kind::Integer { start: Some(crate::config::SchemeConfig::default().order as i32), min: Some(1), max: Some(2) },
+            "Order of accuracy: 1 (the pair form, piecewise-constant pair states) or 2 (the frame-independent face form with limited linear reconstruction and a MUSCL-Hancock predictor; mode must be corrected)",
+        ),
+        param(
+            Var::Limiter,
+            9,
+            "limiter",
+            Kind::Enumeration { ty: EnumType::Limiter, start: limiter_value(crate::config::SchemeConfig::default().limiter) },
+            "Slope limiter of order 2",
         ),
         param(Var::LeftDensity, 10, "left.density", real(Some(1.0), pos, true, none, nu), "riemann scene: left density (> 0)"),
         param(Var::LeftVelocity, 11, "left.velocity", real(Some(0.0), none, false, none, nu), "riemann scene: left velocity"),

@@ -306,6 +306,10 @@ pub struct SceneParams {
     /// radius at t_end for `sedov`, across the charge radius for `free_air`).
     #[serde(default)]
     pub blast: BlastSpec,
+    /// Particle layout of the shock tubes (the Riemann-problem scenes); `None` takes the
+    /// scene's own ([`Layout::EqualMass`], `leblanc` [`Layout::EqualSpacing`]).
+    #[serde(default)]
+    pub layout: Option<Layout>,
 }
 
 impl Default for SceneParams {
@@ -318,6 +322,7 @@ impl Default for SceneParams {
             charge: ChargeSpec::default(),
             eta: 1.3,
             blast: BlastSpec::default(),
+            layout: None,
         }
     }
 }
@@ -482,7 +487,7 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
     let g = kind.effective_gamma(params.gamma);
     let tube = |l: [f64; 3], r: [f64; 3], t_default: f64, x0: f64| -> Result<Scene> {
         let t_end = params.t_end.unwrap_or(t_default);
-        riemann_tube(kind, l, r, g, x0, t_end, n, params.eta, Spacing::EqualMass, 0.1)
+        riemann_tube(kind, l, r, g, x0, t_end, n, params.eta, params.layout.unwrap_or(Layout::EqualMass), 0.1)
     };
     match kind {
         SceneKind::Sod => tube([1.0, 0.0, 1.0], [0.125, 0.0, 0.1], 0.25, 0.5),
@@ -504,7 +509,7 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             // (ρ, u, ε) = (1, 0, 0.1) | (0.001, 0, 1e-7): p = (γ − 1) ρ ε.
             let (l, r) = ([1.0, 0.0, (g - 1.0) * 0.1], [1e-3, 0.0, (g - 1.0) * 1e-3 * 1e-7]);
             let t_end = params.t_end.unwrap_or(LEBLANC_T_END);
-            riemann_tube(kind, l, r, g, LEBLANC_X0, t_end, n, params.eta, Spacing::Equal, LEBLANC_MARGIN)
+            riemann_tube(kind, l, r, g, LEBLANC_X0, t_end, n, params.eta, params.layout.unwrap_or(Layout::EqualSpacing), LEBLANC_MARGIN)
         }
         SceneKind::Vacuum => tube([1.0, -4.0, 0.4], [1.0, 4.0, 0.4], 0.1, 0.5),
         SceneKind::Noh => noh(n, g, params.t_end.unwrap_or(0.6), params.eta),
@@ -552,13 +557,30 @@ pub fn post_shock_state(ahead: [f64; 3], mach: f64, gamma: f64) -> [f64; 3] {
     [rho1, u1, p1]
 }
 
-/// How particles are placed on the two sides of a tube.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Spacing {
+/// How particles are placed on the two sides of a shock tube.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Layout {
     /// Equal masses m = ρ_L/N: spacing 1/N left, ρ_L/(N ρ_R) right.
     EqualMass,
-    /// Equal spacing 1/N on both sides, masses ρ_K/N (for large density ratios).
-    Equal,
+    /// Equal spacing 1/N on both sides, masses ρ_K/N (a grid's resolution on both sides).
+    EqualSpacing,
+}
+
+impl Layout {
+    /// Both layouts.
+    pub const ALL: [Layout; 2] = [Layout::EqualMass, Layout::EqualSpacing];
+    /// Name as used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::EqualMass => "equal_mass",
+            Layout::EqualSpacing => "equal_spacing",
+        }
+    }
+    /// Parse a name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -571,7 +593,7 @@ fn riemann_tube(
     t_end: f64,
     n: usize,
     eta: f64,
-    spacing: Spacing,
+    spacing: Layout,
     margin_fraction: f64,
 ) -> Result<Scene> {
     let left = GasSide { rho: l[0], u: l[1], p: l[2], gamma };
@@ -579,8 +601,8 @@ fn riemann_tube(
     let exact = ExactRiemann::new(left, right, x0);
     let (smin, smax) = exact.extreme_wave_speeds();
     let (m_l, m_r) = match spacing {
-        Spacing::EqualMass => (left.rho / n as f64, left.rho / n as f64),
-        Spacing::Equal => (left.rho / n as f64, right.rho / n as f64),
+        Layout::EqualMass => (left.rho / n as f64, left.rho / n as f64),
+        Layout::EqualSpacing => (left.rho / n as f64, right.rho / n as f64),
     };
     let dx_l = m_l / left.rho;
     let dx_r = m_r / right.rho;

@@ -13,36 +13,37 @@
 //!
 //! # The form
 //!
-//! In 1D the slots are ordered by x, and between slots s and s + 1 lies the *cut* s + ½.
-//! Pair (a, b), a < b, spans the cuts a + ½ … b − ½. Each cut carries the weighted mean of
-//! the pair fluxes that span it,
+//! In 1D the slots are ordered by x, and between slots s and s + 1 lies the *face* s + ½,
+//! shared by the two neighbours: each particle is the Lagrangian cell between its two faces.
+//! The Riemann problem of the neighbour pair (s, s + 1) gives the face's flux, and a particle
+//! changes by the difference of its two faces:
 //!
 //! ```text
-//!   Φ_c = Σ_{a ≤ c < b} ω_ab,   ω_ab = ℓ_a ℓ_b |k_ab|,   k_ab = (B_a + B_b) W'_ab
-//!   F_c = A_c Σ_{a ≤ c < b} ω_ab F*_ab / Φ_c          (A_c: area at the cut, 1 in planar)
-//! ```
-//!
-//! for F* = u*_V (volume), (pu)* (energy); the pressure p*_c carries no area. A particle
-//! changes by the difference of its two cuts:
-//!
-//! ```text
-//!   V_i (∇·u)_i  = F^V_{i+½} − F^V_{i−½}
+//!   V_i (∇·u)_i   = A_{i+½} u*_{i+½} − A_{i−½} u*_{i−½}
 //!   ℓ_i (∂p/∂x)_i = p*_{i+½} − p*_{i−½}
-//!   V_i (∇·pu)_i = F^E_{i+½} − F^E_{i−½}
+//!   V_i (∇·pu)_i  = A_{i+½} (pu)*_{i+½} − A_{i−½} (pu)*_{i−½}
 //! ```
 //!
-//! and then the update of SY13 Eq. 11 as before. Properties:
-//! * conservative: a cut's flux leaves one particle and enters its neighbour (telescoping),
+//! (A: the area at the face, 1 in planar; ℓ: the thickness), then the update of SY13 Eq. 11
+//! as in the pair form. The SPH kernel supplies the gradients of the reconstruction below, the
+//! smoothing lengths of the time step, and the pair form's weights where that form runs.
+//! Properties:
+//! * conservative: a face's flux leaves one particle and enters its neighbour (telescoping),
 //!   so mass is exact and momentum and total energy are conserved to round-off;
-//! * frame independent: in uniform flow every cut carries the same flux, the differences
-//!   vanish whatever the particle spacing (the weights are normalised per cut, which makes
-//!   every particle's "faces" close: the zeroth-order consistency the pair form lacks);
-//! * consistent: for a linear field the cut flux is the field at the ω-weighted mean of the
-//!   pair midpoints, so the differences give the derivative over the particle's span;
-//! * the Riemann solvers are called once per pair, behind their one contract.
+//! * frame independent: in uniform flow every face carries the same flux, and the
+//!   differences vanish whatever the particle spacing (the faces of every particle close:
+//!   the zeroth-order consistency the kernel-weighted pair sums lack);
+//! * the Riemann solvers are called once per face, behind their one contract.
 //!
-//! A cut that no pair spans (a gap wider than the kernel support) is a free surface on both
-//! sides: p* = 0, (pu)* = 0, and each side's volume moves with its own velocity.
+//! The particle at an end without a neighbour slot (a free end without a buffer) has a free
+//! surface there: p* = 0, (pu)* = 0, and the face moves with the particle.
+//!
+//! Why the nearest neighbours and not every kernel pair: a first version carried on each face
+//! the ω-weighted mean (ω_ab = ℓ_a ℓ_b |k_ab|, normalised per face) of the fluxes of every
+//! pair spanning it; it is frame independent too, but its long pairs spread a wave over two
+//! faces, and at N = 400 it was 1.3-2.7x less accurate than the nearest faces (L1 ρ, HLL and
+//! exact, sod, blast_left, collision, woodward_colella) and let the first particle of noh
+//! cross the wall (docs/benchmarks/second_order.md).
 //!
 //! # Order 2
 //!
@@ -53,20 +54,21 @@
 //! ```
 //!
 //! (a ghost's is the mirror of its source's: ρ and p slopes change sign, u's does not; a
-//! frozen slot's is 0). In pair (a, b), d = x_b − x_a, each side limits its slope with the
-//! pair's one-sided slope s1 = (q_b − q_a)/d and the other side's s2 = 2 s_c − s1 (s_c its
-//! SPH slope): s = lim(s1, s2) ([`crate::config::Limiter`]). The face states at the pair
-//! midpoint, advanced by half a step (MUSCL-Hancock, in the Lagrangian frame: no advection
-//! term, so nothing depends on the frame), are
+//! frozen slot's is 0). At the face between a and b = a + 1, each side's face lies half its
+//! thickness away (δ = ℓ/2, the cell picture), and each side limits its slope with the
+//! one-sided slope across the face s1 = (q_b − q_a)/(δ_a + δ_b) and the other side's
+//! s2 = 2 s_c − s1 (s_c its SPH slope): s = lim(s1, s2) ([`crate::config::Limiter`]). The face
+//! states, advanced by half a step (MUSCL-Hancock, in the Lagrangian frame: no advection term,
+//! so nothing depends on the frame), are
 //!
 //! ```text
-//!   ρ_f = ρ ± s_ρ d/2 − ½Δt ρ s_u
-//!   u_f = u ± s_u d/2 − ½Δt s_p / ρ
-//!   p_f = p ± s_p d/2 − ½Δt ρc² s_u          (+ for a, − for b)
+//!   ρ_f = ρ ± s_ρ δ − ½Δt ρ s_u
+//!   u_f = u ± s_u δ − ½Δt s_p / ρ
+//!   p_f = p ± s_p δ − ½Δt ρc² s_u          (+ for a, − for b)
 //! ```
 //!
 //! with ε_f and c_f from the material's EOS. If either face state has ρ_f ≤ 0, p_f < 0 or is
-//! not finite, the pair uses the first-order states (counted in [`Rates::fallbacks`]). The
+//! not finite, the face uses the first-order states (counted in [`Rates::fallbacks`]). The
 //! predictor needs Δt before the fluxes: it is the CFL step of the pairs (which reads only
 //! the states), and if the volume or dissipation limit of the fluxes is stricter the fluxes
 //! are evaluated again with that step. Positions move with the step's mean velocity.
@@ -77,31 +79,19 @@
 use super::*;
 use crate::config::Limiter;
 
-/// A pair of the face form: slots a < b and W' of the pair.
+/// A kernel pair (slots a < b and W' of the pair): the gradients, B and the CFL step.
 #[derive(Debug, Clone, Copy, Default)]
 struct FacePair {
     a: u32,
     b: u32,
-    d: f64,
     dw: f64,
 }
 
-/// Sums of one cut: Σ ω, Σ ω u*_V, Σ ω p*, Σ ω (pu)*, Σ ω w_LR.
-#[derive(Debug, Clone, Copy, Default)]
-struct CutSum {
-    phi: f64,
-    v: f64,
-    p: f64,
-    e: f64,
-    d: f64,
-}
-
-/// The flux through one cut, area included (see the module docs).
+/// The flux through one face, area included (see the module docs): A u*_V, p*, A (pu)*
+/// and A w_LR.
 #[derive(Debug, Clone, Copy, Default)]
 struct CutFlux {
-    /// A_c u*_V; on a free cut the left side's own A u (`v_right`: the right side's).
     v: f64,
-    v_right: f64,
     p: f64,
     e: f64,
     d: f64,
@@ -115,28 +105,30 @@ pub(crate) struct FaceWork {
     b: Vec<f64>,
     /// Per slot: slopes of ρ, u, p (order 2).
     grad: Vec<[f64; 3]>,
-    /// Per cut (between slot c and c + 1).
-    sums: Vec<CutSum>,
+    /// Per face (between slot c and c + 1).
     cuts: Vec<CutFlux>,
     /// Material per slot.
     mat: Vec<u16>,
+    /// Per face: take the first-order states (the positivity fallback).
+    first: Vec<bool>,
 }
 
 /// What the flux phase reads besides the slots.
 struct FluxCtx<'a> {
     st: &'a [SlotState],
-    b: &'a [f64],
     grad: &'a [[f64; 3]],
     materials: &'a [Material],
     /// Material per slot (a ghost's is its source's).
     mat: &'a [u16],
     limiter: Option<Limiter>,
     dt: f64,
+    /// Faces that take the first-order states whatever the order.
+    first: &'a [bool],
 }
 
 impl FluxCtx<'_> {
-    /// The face state of slot `s` in a pair of length `d`: `sign` +1 for the left partner
-    /// (its face is to its right), −1 for the right one; `None` if not physical.
+    /// The face state of slot `s`: `sign` +1 for the left partner (its face is to its right),
+    /// −1 for the right one; `None` if not physical.
     #[inline(always)]
     fn face_state(&self, s: usize, sign: f64, d: f64, s1: [f64; 3], lim: Limiter) -> Option<SideState> {
         let st = &self.st[s].side;
@@ -159,12 +151,13 @@ impl FluxCtx<'_> {
         (side.c.is_finite() && side.e_total.is_finite()).then_some(side)
     }
 
-    /// The pair's two states, reconstructed for order 2 (first order on a fallback), and
-    /// whether it fell back.
+    /// The two states at the face between slots a and b = a + 1, reconstructed for order 2
+    /// (first order on a fallback), and whether it fell back.
     #[inline(always)]
-    fn states(&self, a: usize, b: usize, d: f64) -> (SideState, SideState, bool) {
+    fn states(&self, a: usize, b: usize) -> (SideState, SideState, bool) {
         let (sa, sb) = (&self.st[a].side, &self.st[b].side);
         let Some(lim) = self.limiter else { return (*sa, *sb, false) };
+        let d = self.st[b].x - self.st[a].x;
         let inv = 1.0 / d;
         let s1 = [(sb.rho - sa.rho) * inv, (sb.u - sa.u) * inv, (sb.p - sa.p) * inv];
         match (self.face_state(a, 1.0, d, s1, lim), self.face_state(b, -1.0, d, s1, lim)) {
@@ -201,7 +194,7 @@ fn find_pairs(st: &[SlotState], kernel: KernelKind, pairs: &mut Vec<FacePair>, b
                 let g = -dw * d;
                 bsum[a] += gb.v * g;
                 bsum[b] += ga.v * g;
-                pairs.push(FacePair { a: a as u32, b: b as u32, d, dw });
+                pairs.push(FacePair { a: a as u32, b: b as u32, dw });
             }
         }
     }
@@ -261,26 +254,26 @@ fn pair_cfl(st: &[SlotState], pairs: &[FacePair], rates: &mut [SlotRates]) {
     }
 }
 
-/// The pair fluxes into the cut sums; returns (clipped, fallbacks).
-fn pair_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
+/// The flux of every face next to an active slot, area included (the wall's for the right
+/// wall's face); returns (clipped, fallbacks).
+fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
     ctx: &FluxCtx,
-    pairs: &[FacePair],
     solver: &F,
-    sums: &mut [CutSum],
+    geometry: Geometry,
+    right_ghosts: usize,
+    right_wall_area: f64,
+    cuts: &mut [CutFlux],
 ) -> (u64, u64) {
     let (mut clipped, mut fallbacks) = (0u64, 0u64);
-    sums.fill(CutSum::default());
-    let nn = std::env::var("SPH_NN").is_ok();
-    for pr in pairs {
-        let (a, b) = (pr.a as usize, pr.b as usize);
-        if nn && b > a + 1 {
+    let st = ctx.st;
+    let radial = geometry.is_radial();
+    for (c, o) in cuts.iter_mut().enumerate() {
+        let (a, b) = (c, c + 1);
+        if !(st[a].slot.is_active() || st[b].slot.is_active()) {
+            *o = CutFlux::default();
             continue;
         }
-        let (sa, sb) = (&ctx.st[a], &ctx.st[b]);
-        if !(sa.slot.is_active() || sb.slot.is_active()) {
-            continue;
-        }
-        let (l, r, fell) = ctx.states(a, b, pr.d);
+        let (l, r, fell) = if ctx.first[c] { (st[a].side, st[b].side, false) } else { ctx.states(a, b) };
         fallbacks += fell as u64;
         let mut f = solver(&l, &r);
         if f.p < 0.0 {
@@ -288,42 +281,20 @@ fn pair_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
             f.pu = 0.0;
         }
         f.p = fmax(f.p, 0.0);
-        let w = sa.v * sb.v * ((ctx.b[a] + ctx.b[b]) * -pr.dw);
-        for c in &mut sums[a..b] {
-            c.phi += w;
-            c.v += w * f.u_v;
-            c.p += w * f.p;
-            c.e += w * f.pu;
-            c.d += w * f.dissipation;
-        }
+        let area = if !radial {
+            1.0
+        } else if b == right_ghosts {
+            right_wall_area
+        } else {
+            geometry.area(0.5 * (st[a].x + st[b].x).abs())
+        };
+        *o = CutFlux { v: area * f.u_v, p: f.p, e: area * f.pu, d: area * f.dissipation };
     }
     (clipped, fallbacks)
 }
 
-/// The cut fluxes from the sums: area at the cut (the wall's for the right wall's cut).
-fn cut_fluxes(st: &[SlotState], sums: &[CutSum], geometry: Geometry, right_ghosts: usize, right_wall_area: f64, cuts: &mut [CutFlux]) {
-    let radial = geometry.is_radial();
-    for (c, (s, o)) in sums.iter().zip(cuts.iter_mut()).enumerate() {
-        let area = if !radial {
-            1.0
-        } else if c + 1 == right_ghosts {
-            right_wall_area
-        } else {
-            geometry.area(0.5 * (st[c].x + st[c + 1].x).abs())
-        };
-        *o = if s.phi > 0.0 {
-            let inv = 1.0 / s.phi;
-            let v = area * (s.v * inv);
-            CutFlux { v, v_right: v, p: s.p * inv, e: area * (s.e * inv), d: area * (s.d * inv) }
-        } else {
-            // A free surface on both sides.
-            CutFlux { v: st[c].area * st[c].side.u, v_right: st[c + 1].area * st[c + 1].side.u, p: 0.0, e: 0.0, d: 0.0 }
-        };
-    }
-}
-
-/// The rates of the active slots from their two cuts, their boundary parts (cuts next to a
-/// slot that is not active) and the runs of boundary slots; returns the step limit.
+/// The rates of the active slots from their two faces, their boundary parts (faces next to
+/// a slot that is not active) and the runs of boundary slots; returns the step limit.
 fn slot_rates(cfg: &SchemeConfig, st: &[SlotState], cuts: &[CutFlux], rates: &mut [SlotRates], runs: &mut Vec<(usize, usize)>) -> Limit {
     let mut lim = Limit::NONE;
     runs.clear();
@@ -334,13 +305,13 @@ fn slot_rates(cfg: &SchemeConfig, st: &[SlotState], cuts: &[CutFlux], rates: &mu
         }
         // An end without a neighbour slot is a free surface.
         let au = st[s].area * st[s].side.u;
-        let free = CutFlux { v: au, v_right: au, ..CutFlux::default() };
+        let free = CutFlux { v: au, ..CutFlux::default() };
         let lo = if s > 0 { &cuts[s - 1] } else { &free };
         let hi = if s + 1 < n { &cuts[s] } else { &free };
         let (vol, thick) = (st[s].v * st[s].area, st[s].v);
         let r = &mut rates[s];
         let (inv_v, inv_l) = (1.0 / vol, 1.0 / thick);
-        r.divu = (hi.v - lo.v_right) * inv_v;
+        r.divu = (hi.v - lo.v) * inv_v;
         r.gradp = (hi.p - lo.p) * inv_l;
         r.divpu = (hi.e - lo.e) * inv_v;
         r.diss = (hi.d + lo.d) * inv_v;
@@ -363,6 +334,37 @@ fn slot_rates(cfg: &SchemeConfig, st: &[SlotState], cuts: &[CutFlux], rates: &mu
         }
     }
     lim
+}
+
+/// Flux evaluations of one order-2 step before it falls back to first order everywhere.
+const MAX_TRIES: u32 = 8;
+
+/// Order 2, a posteriori: every active particle whose update with step `dt` would leave
+/// ρ ≤ 0 or ε < 0 gets its two faces at first order (both neighbours see the same face flux,
+/// so conservation holds); whether any face was newly flagged (the fluxes are then evaluated
+/// again, and the step limit with them).
+fn flag_non_positive(st: &[SlotState], rates: &[SlotRates], dt: f64, first: &mut [bool]) -> bool {
+    let mut any = false;
+    for s in 0..st.len() {
+        if st[s].slot.is_active() && !update_keeps_positive(&st[s], &rates[s], dt) {
+            for c in [s.wrapping_sub(1), s] {
+                if c < first.len() && !first[c] {
+                    first[c] = true;
+                    any = true;
+                }
+            }
+        }
+    }
+    any
+}
+
+/// Whether the update of SY13 Eq. 11 with these rates keeps ρ > 0 and ε ≥ 0 (heating aside).
+#[inline]
+fn update_keeps_positive(s: &SlotState, r: &SlotRates, dt: f64) -> bool {
+    let inv_rho = s.side.tau;
+    let u = s.side.u - dt * r.gradp * inv_rho;
+    let e = s.side.e_total - dt * r.divpu * inv_rho;
+    1.0 + dt * r.divu > 0.0 && e - 0.5 * u * u >= 0.0
 }
 
 /// The CFL part of the step limit (pairs and own h) of the active slots.
@@ -416,12 +418,18 @@ impl Work {
         resize_within(&mut fw.b, total, room, 0.0);
         resize_within(&mut fw.grad, total, room, [0.0; 3]);
         let ncut = total.saturating_sub(1);
-        resize_within(&mut fw.sums, ncut, room, CutSum::default());
         resize_within(&mut fw.cuts, ncut, room, CutFlux::default());
-        if fw.pairs.capacity() < 4 * room {
-            fw.pairs.reserve_exact(4 * room - fw.pairs.len());
+        // Room for four kernel pairs per slot, grown to three times the last step's pairs
+        // when they fill two thirds of it (a growing pair count reallocates once in a while,
+        // not step after step).
+        if fw.pairs.capacity() == 0 || 3 * fw.pairs.len() > 2 * fw.pairs.capacity() {
+            let want = (4 * room).max(3 * fw.pairs.len());
+            fw.pairs.clear();
+            fw.pairs.reserve_exact(want);
         }
         resize_within(&mut fw.mat, total, room, 0);
+        resize_within(&mut fw.first, ncut, room, false);
+        fw.first.fill(false);
         for (o, s) in fw.mat.iter_mut().zip(&self.st) {
             *o = parts.material[s.slot.particle()];
         }
@@ -441,6 +449,8 @@ impl Work {
         let mut stable = if limiter.is_some() { cfl_limit(cfg, st, rates) } else { Limit::NONE };
         let (mut clipped, mut fallbacks) = (0, 0);
         let mut tries = 0;
+        // After MAX_TRIES evaluations the step is taken at first order with its own limit.
+        let mut limiter = limiter;
         let dt = loop {
             let dt_pred = match limiter {
                 Some(_) => match advance.dt(stable.dt) {
@@ -449,9 +459,8 @@ impl Work {
                 },
                 None => 0.0,
             };
-            let ctx = FluxCtx { st, b: &fw.b, grad: &fw.grad, materials, mat: &fw.mat, limiter, dt: dt_pred };
-            (clipped, fallbacks) = pair_fluxes(&ctx, &fw.pairs, &solver, &mut fw.sums);
-            cut_fluxes(st, &fw.sums, geometry, right_ghosts, self.right_wall_area, &mut fw.cuts);
+            let ctx = FluxCtx { st, grad: &fw.grad, materials, mat: &fw.mat, limiter, dt: dt_pred, first: &fw.first };
+            (clipped, fallbacks) = face_fluxes(&ctx, &solver, geometry, right_ghosts, self.right_wall_area, &mut fw.cuts);
             let lim = slot_rates(cfg, st, &fw.cuts, rates, &mut self.block_out[0].runs);
             if limiter.is_none() {
                 stable = lim;
@@ -459,14 +468,23 @@ impl Work {
             }
             tries += 1;
             match advance.dt(lim.dt) {
-                Some(dt) if dt < dt_pred && tries < 4 => stable = lim,
-                Some(_) => break Some(dt_pred),
                 None => {
                     stable = lim;
                     break None;
                 }
+                _ if tries >= MAX_TRIES => {
+                    limiter = None;
+                    fw.first.fill(true);
+                }
+                // The fluxes' limit is stricter than the predictor's step: again with 0.9 of it
+                // (the limit moves with the step through the predictor; the margin ends the
+                // iteration in one or two rounds).
+                Some(dt) if dt < dt_pred => stable = Limit { dt: 0.9 * lim.dt, ..lim },
+                Some(_) if flag_non_positive(st, rates, dt_pred, &mut fw.first) => {}
+                Some(_) => break Some(dt_pred),
             }
         };
+        fallbacks += fw.first.iter().filter(|&&b| b).count() as u64;
         let limit_slot = if stable.slot == usize::MAX { self.offset } else { stable.slot };
         let out_rates = Rates { dt: stable.dt, limit: stable.limit, limit_slot, clipped, fallbacks };
         let Some(dt) = dt else { return Evaluated { rates: out_rates, floors, updated: None } };
@@ -489,7 +507,7 @@ impl Work {
             eta,
             geometry,
             frozen_from,
-            limiter.is_some(),
+            cfg.order == 2,
         );
         Evaluated { rates: out_rates, floors, updated: Some((dt, upd)) }
     }

@@ -1,0 +1,244 @@
+//! The second-order face form (`order = 2`, src/scheme/face.rs): frame independence,
+//! conservation, accuracy against exact solutions, convergence, the hard cases, bitwise
+//! independence of the thread count.
+//!
+//! The bounds are the values measured at the resolution named (docs/benchmarks/second_order.md)
+//! times a headroom; the figures are printed by `cargo test --release --test second_order --
+//! --ignored --nocapture print_second_order_table`.
+
+use sphblast::config::{Limiter, SchemeConfig};
+use sphblast::diagnostics::{self, L1};
+use sphblast::riemann::RiemannSolverKind::{self, Exact, Hll, Llf};
+use sphblast::scenes::{self, HARD_CASES, Layout, RiemannSpec, SceneKind, SceneParams};
+use sphblast::simulation::Simulation;
+use sphblast::stability::run_case;
+use std::sync::Arc;
+
+fn order2(solver: RiemannSolverKind) -> SchemeConfig {
+    SchemeConfig { solver, order: 2, ..SchemeConfig::default() }
+}
+
+/// Run `kind` at `n` and return the simulation, its L1 errors over the scene's window (or the
+/// window shifted by `shift`) and the step count.
+fn run(kind: SceneKind, params: SceneParams, cfg: SchemeConfig, shift: f64) -> (Simulation, L1, u64) {
+    let scene = scenes::build(kind, &params).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), cfg).unwrap();
+    sim.advance_to(scene.t_end).unwrap();
+    let (a, b) = scene.window;
+    let l1 = diagnostics::l1_errors(&sim, &scene.reference, (a + shift, b + shift)).expect("a reference");
+    let steps = sim.stats().steps;
+    (sim, l1, steps)
+}
+
+fn params(n: usize) -> SceneParams {
+    SceneParams { particles: n, ..SceneParams::default() }
+}
+
+/// Largest |ρ − 1| after translating the uniform state (1, u0, 1) with the `riemann` scene.
+fn uniform_deviation(u0: f64, t_end: f64, cfg: SchemeConfig) -> f64 {
+    let riemann = RiemannSpec { left: [1.0, u0, 1.0], right: [1.0, u0, 1.0], x0: 0.5 };
+    let p = SceneParams { particles: 400, t_end: Some(t_end), riemann, ..SceneParams::default() };
+    let scene = scenes::build(SceneKind::Riemann, &p).unwrap();
+    let mut sim = Simulation::new(scene.setup, cfg).unwrap();
+    sim.advance_to(t_end).unwrap();
+    assert!(sim.stats().steps > 20, "the flow must have moved");
+    sim.particles().rho.iter().map(|r| (r - 1.0).abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn uniform_flow_stays_uniform_up_to_mach_42() {
+    // c = sqrt(1.4) = 1.18: u0 = 50 is Mach 42. The pair form of order 1 turns this into O(1)
+    // noise above Mach ~2 (docs/benchmarks/hard_cases.md); the face form keeps it at round-off.
+    for u0 in [-4.0, 5.0, -20.0, 50.0] {
+        for solver in RiemannSolverKind::ALL {
+            for limiter in Limiter::ALL {
+                let d = uniform_deviation(u0, 2.0 / u0.abs(), SchemeConfig { limiter, ..order2(solver) });
+                assert!(d < 1e-12, "u0 = {u0}, {} {}: max |rho - 1| = {d:e}", solver.name(), limiter.name());
+            }
+        }
+    }
+}
+
+#[test]
+fn boosted_sod_matches_the_sod_at_rest() {
+    // The exact solution of the boosted problem is the one at rest moved by u0 t; the scene's
+    // window moves with it. L1(rho) within 2 % and the step count within 1 %.
+    for solver in [Hll, Exact] {
+        let rest = RiemannSpec { left: [1.0, 0.0, 1.0], right: [0.125, 0.0, 0.1], x0: 0.5 };
+        let p0 = SceneParams { particles: 400, t_end: Some(0.2), riemann: rest, ..SceneParams::default() };
+        let (_, l0, s0) = run(SceneKind::Riemann, p0.clone(), order2(solver), 0.0);
+        for u0 in [1.0, 5.0, 20.0] {
+            let boosted = RiemannSpec { left: [1.0, u0, 1.0], right: [0.125, u0, 0.1], x0: 0.5 };
+            let p = SceneParams { riemann: boosted, ..p0.clone() };
+            let (_, l, s) = run(SceneKind::Riemann, p, order2(solver), u0 * 0.2);
+            let rel = (l.rho - l0.rho).abs() / l0.rho;
+            assert!(rel < 0.02, "{} u0 = {u0}: L1(rho) {:.5e} against {:.5e} at rest", solver.name(), l.rho, l0.rho);
+            let ds = (s as f64 - s0 as f64).abs() / s0 as f64;
+            assert!(ds < 0.01, "{} u0 = {u0}: {s} steps against {s0}", solver.name());
+        }
+    }
+}
+
+#[test]
+fn order_2_conserves_mass_momentum_and_energy() {
+    // Walls (woodward_colella: the ledger books the wall force and work), JWL products and an
+    // energy deposit (charge), buffers (collision), spherical shells (sedov: energy only).
+    for kind in [SceneKind::WoodwardColella, SceneKind::Charge, SceneKind::Collision, SceneKind::Sedov] {
+        for solver in RiemannSolverKind::ALL {
+            let scene = scenes::build(kind, &params(200)).unwrap();
+            let mut sim = Simulation::new(scene.setup.clone(), order2(solver)).unwrap();
+            if let Some(m) = scene.charge_material {
+                // The scene's own energy (sedov), or the command line's default charge.
+                sim.deposit_energy(m, scene.charge_energy.unwrap_or(scenes::DEFAULT_CHARGE_ENERGY)).unwrap();
+            }
+            sim.advance_to(scene.t_end).unwrap();
+            let d = sim.drift();
+            let what = format!("{} {}", kind.name(), solver.name());
+            assert!(sim.stats().steps > 100, "{what}: {} steps", sim.stats().steps);
+            // Exact, except that sedov merges thin shells (their masses add, with rounding).
+            assert!(d.mass.abs() < 1e-15, "{what}: mass drift {:e}", d.mass);
+            if kind != SceneKind::Sedov {
+                assert!(d.momentum.abs() < 1e-13, "{what}: momentum drift {:e}", d.momentum);
+            }
+            assert!(d.energy.abs() < 1e-13, "{what}: energy drift {:e}", d.energy);
+        }
+    }
+}
+
+/// (scene, layout, solver, L1(ρ) measured at N = 400 with van Leer, CFL 0.25).
+const MEASURED_400: &[(SceneKind, Layout, RiemannSolverKind, f64)] = &[
+    (SceneKind::Sod, Layout::EqualSpacing, Llf, 2.788e-3),
+    (SceneKind::Sod, Layout::EqualSpacing, Hll, 2.777e-3),
+    (SceneKind::Sod, Layout::EqualSpacing, Exact, 1.884e-3),
+    (SceneKind::BlastLeft, Layout::EqualMass, Llf, 2.356e-2),
+    (SceneKind::BlastLeft, Layout::EqualMass, Hll, 2.348e-2),
+    (SceneKind::BlastLeft, Layout::EqualMass, Exact, 5.036e-3),
+    (SceneKind::BlastRight, Layout::EqualMass, Llf, 2.290e-2),
+    (SceneKind::BlastRight, Layout::EqualMass, Hll, 2.272e-2),
+    (SceneKind::BlastRight, Layout::EqualMass, Exact, 3.737e-3),
+    (SceneKind::Collision, Layout::EqualMass, Llf, 5.497e-2),
+    (SceneKind::Collision, Layout::EqualMass, Hll, 5.359e-2),
+    (SceneKind::Collision, Layout::EqualMass, Exact, 2.368e-2),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Llf, 6.800e-2),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Hll, 6.662e-2),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Exact, 1.534e-2),
+];
+
+/// The second-order grid code of issue 16 (clawpack classic, Roe, MC, CFL 0.9) at 400 cells.
+fn grid_anchor_400(kind: SceneKind) -> f64 {
+    match kind {
+        SceneKind::Sod => 1.13e-3,
+        SceneKind::BlastLeft => 2.75e-2,
+        SceneKind::BlastRight => 2.77e-2,
+        SceneKind::Collision => 0.114,
+        SceneKind::WoodwardColella => 0.098,
+        _ => unreachable!(),
+    }
+}
+
+#[test]
+fn order_2_l1_density_at_400() {
+    for &(kind, layout, solver, measured) in MEASURED_400 {
+        let p = SceneParams { layout: Some(layout), ..params(400) };
+        let (_, l1, _) = run(kind, p, order2(solver), 0.0);
+        let what = format!("{} {} {}", kind.name(), solver.name(), layout.name());
+        assert!(l1.rho < 1.25 * measured, "{what}: L1(rho) = {:.4e} >= 1.25 x measured {measured:.4e}", l1.rho);
+        // Where it was measured below the grid code's 400-cell error, it must stay so.
+        if measured < grid_anchor_400(kind) {
+            assert!(l1.rho < grid_anchor_400(kind), "{what}: L1(rho) = {:.4e} above the grid anchor", l1.rho);
+        }
+    }
+}
+
+/// Least-squares slope of log L1(ρ) against log N.
+fn order_of(ns: &[usize], errs: &[f64]) -> f64 {
+    let xs: Vec<f64> = ns.iter().map(|&n| (n as f64).ln()).collect();
+    let ys: Vec<f64> = errs.iter().map(|e| e.ln()).collect();
+    let (mx, my) = (xs.iter().sum::<f64>() / xs.len() as f64, ys.iter().sum::<f64>() / ys.len() as f64);
+    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
+    -sxy / sxx
+}
+
+#[test]
+fn sod_converges_at_order_near_one() {
+    // Measured over N = 800, 1600, 3200 (equal masses): HLL 0.905, exact 1.06 (a first-order
+    // scheme: 0.49-0.62 with LLF/HLL). Discontinuities bound L1 convergence to order 1.
+    let ns = [800, 1600, 3200];
+    for (solver, floor) in [(Hll, 0.85), (Exact, 0.95)] {
+        let errs: Vec<f64> = ns.iter().map(|&n| run(SceneKind::Sod, params(n), order2(solver), 0.0).1.rho).collect();
+        let q = order_of(&ns, &errs);
+        assert!(q > floor, "{}: observed order {q:.3} <= {floor} ({errs:?})", solver.name());
+    }
+}
+
+#[test]
+fn contacts_stay_sharp() {
+    // Sod at N = 800: the particles on the contact's ε ramp (10-90 % of the jump) and the ε
+    // overshoot, measured 6 / +0.64 % (HLL), 6 / +0.66 % (LLF), 1 / +3.9 % (exact); the
+    // first-order pair form spreads it over 21 particles with LLF/HLL.
+    for (solver, width, overshoot) in [(Llf, 6, 0.0066), (Hll, 6, 0.0064), (Exact, 1, 0.0393)] {
+        let scene = scenes::build(SceneKind::Sod, &params(800)).unwrap();
+        let mut sim = Simulation::new(scene.setup.clone(), order2(solver)).unwrap();
+        sim.advance_to(scene.t_end).unwrap();
+        let w = diagnostics::contact_width(&sim, &scene.reference).unwrap();
+        let o = diagnostics::contact_eps_overshoot(&sim, &scene.reference).unwrap();
+        assert!(w <= width, "{}: {w} particles on the contact ramp (measured {width})", solver.name());
+        assert!(o < 1.25 * overshoot, "{}: eps overshoot {o:.4} (measured {overshoot})", solver.name());
+    }
+}
+
+#[test]
+fn hard_cases_finish_at_order_2() {
+    for &kind in HARD_CASES {
+        for solver in RiemannSolverKind::ALL {
+            let o = run_case(kind, order2(solver), 200).unwrap();
+            let what = format!("{} {}", kind.name(), solver.name());
+            let f = o.result.as_ref().unwrap_or_else(|e| panic!("{what}: {e:?}"));
+            assert_eq!(o.time, o.t_end, "{what}: must land on t_end");
+            assert!(f.min_rho > 0.0 && f.min_rho.is_finite(), "{what}: min rho = {}", f.min_rho);
+            assert!(f.min_p >= 0.0 && f.min_p.is_finite(), "{what}: min p = {}", f.min_p);
+        }
+    }
+}
+
+#[test]
+fn order_2_is_bitwise_independent_of_the_thread_count() {
+    let go = |threads: usize| {
+        let scene = scenes::build(SceneKind::WoodwardColella, &params(1600)).unwrap();
+        let mut sim = Simulation::new(scene.setup, order2(Hll)).unwrap();
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        sim.set_thread_pool(Some(Arc::new(pool)));
+        sim.advance_to(0.01).unwrap();
+        sim
+    };
+    let one = go(1);
+    for t in [2, 8] {
+        assert!(one == go(t), "{t} threads differ from one");
+    }
+}
+
+#[test]
+#[ignore = "prints the tables of docs/benchmarks/second_order.md"]
+fn print_second_order_table() {
+    println!("| scene | layout | solver | order | N | particles | steps | L1 rho | L1 u | L1 p | grid anchor |");
+    println!("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for &(kind, layout, solver, _) in MEASURED_400 {
+        for order in [1u8, 2] {
+            let p = SceneParams { layout: Some(layout), ..params(400) };
+            let cfg = SchemeConfig { solver, order, ..SchemeConfig::default() };
+            let (sim, l, steps) = run(kind, p, cfg, 0.0);
+            println!(
+                "| {} | {} | {} | {order} | 400 | {} | {steps} | {:.3e} | {:.3e} | {:.3e} | {:.3e} |",
+                kind.name(),
+                layout.name(),
+                solver.name(),
+                sim.particles().len(),
+                l.rho,
+                l.u,
+                l.p,
+                grid_anchor_400(kind)
+            );
+        }
+    }
+}
