@@ -100,3 +100,38 @@ def test_probe_errors_fall_with_resolution(fmu, enum):
     print("sod hll L1 at 100/200/400 particles:", e)  # measured 0.0500, 0.0254, 0.0143
     # Each doubling of the resolution must cut the error by 30 % at least (measured: ~50 %).
     assert e[1] < 0.7 * e[0] and e[2] < 0.7 * e[1]
+
+
+# Order 2 (the face form) through the FMU: relative L1 of the probe histories, measured with
+# HLL and the exact solver at particles = 400 (order 1 in the comment).
+MEASURED_ORDER_2 = {
+    ("sod", "hll"): 0.0071,  # 0.0148
+    ("sod", "exact"): 0.0065,  # 0.0149
+    ("sjogreen", "hll"): 0.0167,  # 0.0336
+    ("blast_left", "hll"): 0.0028,  # 0.0171
+    ("blast_left", "exact"): 0.0031,  # 0.0124
+    ("blast_right", "hll"): 0.0032,  # 0.0171
+    ("collision", "hll"): 0.0025,  # 0.0042
+    ("collision", "exact"): 0.0023,  # 0.0038
+}
+
+
+@pytest.mark.parametrize("scene,solver", list(MEASURED_ORDER_2))
+def test_order_2_probe_histories(fmu, enum, scene, solver):
+    left, right, t_end = SCENES[scene]
+    names = [f"probe[{k}].pressure" for k in range(1, 9)]
+    r = run(fmu, scene=enum["scene"][scene], solver=enum["riemann_solver"][solver], stop=t_end, interval=t_end / 100,
+            outputs=names, start_values={"order": 2, "limiter": enum["limiter"]["van_leer"]})
+    ex = ExactRiemann(left, right)
+    num = den = 0.0
+    for k, x in enumerate(probe_positions(scene)):
+        p = r[names[k]][1:]
+        pe = np.array([ex.sample(x, t)[2] for t in r["time"][1:]])
+        assert np.all(np.isfinite(p))
+        num += np.abs(p - pe).sum()
+        den += np.abs(pe).sum()
+    e = num / den
+    bound = math.ceil(1500 * MEASURED_ORDER_2[(scene, solver)]) / 1000
+    assert e < bound, f"{scene}/{solver} order 2: relative L1 {e:.4f} >= {bound}"
+    # And clearly below order 1's bound for the same scene and solver.
+    assert e < 0.7 * BOUND[(scene, solver)]

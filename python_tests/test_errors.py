@@ -33,6 +33,9 @@ def failing_run(fmu, **kw):
         ({"ambient.density": -1.0}, "ambient.density = -1 is out of range"),
         ({"probe[3].position": 5.0}, "probe[3].position = 5 lies outside the charge domain [0, 2.5]"),
         ({"charge.width": 3.0}, "charge.width"),
+        ({"order": 3}, "order = 3 is out of range (allowed: 1 <= order <= 2)"),
+        ({"order": 2, "mode": 2}, "invalid value for order: 2 (allowed: 1 with mode paper"),
+        ({"limiter": 7}, "limiter = 7 is not an item of Limiter"),
     ],
 )
 def test_bad_parameters_are_errors_with_a_message(fmu, start_values, message):

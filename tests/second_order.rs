@@ -242,3 +242,16 @@ fn print_second_order_table() {
         }
     }
 }
+
+#[test]
+#[ignore = "prints the largest stable CFL of order 2 (docs/benchmarks/second_order.md)"]
+fn print_largest_stable_cfl_at_order_2() {
+    use sphblast::stability::largest_stable_cfl_with;
+    for &kind in HARD_CASES {
+        for solver in RiemannSolverKind::ALL {
+            let s = largest_stable_cfl_with(kind, order2(solver), 200).unwrap();
+            let bound = if s.at_upper_end { ">= " } else { "" };
+            println!("{} {}: largest stable CFL {bound}{:.3} ({} runs; {:?})", kind.name(), solver.name(), s.cfl, s.runs, s.first_unstable);
+        }
+    }
+}
