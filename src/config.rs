@@ -33,7 +33,7 @@ impl Mode {
     }
 }
 
-/// Slope limiter of the second-order reconstruction (see [`crate::scheme`]).
+/// Slope limiter of the second-order reconstruction (the face form, src/scheme/face.rs).
 ///
 /// Each acts on the two one-sided slopes s1 (towards the pair partner) and s2 (the other
 /// side, implied by the renormalised SPH gradient s_c as s2 = 2 s_c − s1), and gives 0
@@ -157,7 +157,7 @@ impl SchemeConfig {
         Ok(())
     }
 
-    /// Whether the step uses the frame-independent face form ([`crate::scheme`]): order 2.
+    /// Whether the step uses the frame-independent face form (src/scheme/face.rs): order 2.
     /// Order 1 keeps the pair form (the paper's, with the chosen weights), whose volume row
     /// is not Galilean invariant (docs/benchmarks/hard_cases.md).
     pub fn face_form(&self) -> bool {

@@ -38,12 +38,11 @@
 //! The particle at an end without a neighbour slot (a free end without a buffer) has a free
 //! surface there: p* = 0, (pu)* = 0, and the face moves with the particle.
 //!
-//! Why the nearest neighbours and not every kernel pair: a first version carried on each face
-//! the ω-weighted mean (ω_ab = ℓ_a ℓ_b |k_ab|, normalised per face) of the fluxes of every
-//! pair spanning it; it is frame independent too, but its long pairs spread a wave over two
-//! faces, and at N = 400 it was 1.3-2.7x less accurate than the nearest faces (L1 ρ, HLL and
-//! exact, sod, blast_left, collision, woodward_colella) and let the first particle of noh
-//! cross the wall (docs/benchmarks/second_order.md).
+//! Why the nearest neighbours and not every kernel pair: a face carrying the normalised,
+//! kernel-weighted mean of the fluxes of every pair spanning it is frame independent and
+//! conservative too, but its long pairs spread a wave over two faces and weaken a wall's push
+//! on the first particle; it was measured less accurate on every shock tube
+//! (docs/benchmarks/second_order.md).
 //!
 //! # Order 2
 //!
