@@ -437,12 +437,14 @@ pub(crate) mod stats {
         let now = now_ns();
         let last = LAST_END.load(Relaxed);
         if last != 0 {
-            GAP.fetch_add(now - last, Relaxed);
+            // Saturating: teams of concurrent tests share these counters, so another team's
+            // job may have ended after this one read the clock.
+            GAP.fetch_add(now.saturating_sub(last), Relaxed);
             GAPS.fetch_add(1, Relaxed);
         }
         let prev = LAST_START.swap(now, Relaxed);
         if prev != 0 {
-            lock(&PERIODS).push(now - prev);
+            lock(&PERIODS).push(now.saturating_sub(prev));
         }
     }
 
