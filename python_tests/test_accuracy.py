@@ -105,14 +105,18 @@ def test_probe_errors_fall_with_resolution(fmu, enum):
 # Order 2 (the face form) through the FMU: relative L1 of the probe histories, measured with
 # HLL and the exact solver at particles = 400 (order 1 in the comment).
 MEASURED_ORDER_2 = {
-    ("sod", "hll"): 0.0071,  # 0.0148
-    ("sod", "exact"): 0.0065,  # 0.0149
-    ("sjogreen", "hll"): 0.0167,  # 0.0336
+    ("sod", "hll"): 0.0069,  # 0.0148
+    ("sod", "exact"): 0.0064,  # 0.0149
+    ("sjogreen", "hll"): 0.0116,  # 0.0336
     ("blast_left", "hll"): 0.0028,  # 0.0171
     ("blast_left", "exact"): 0.0031,  # 0.0124
-    ("blast_right", "hll"): 0.0032,  # 0.0171
-    ("collision", "hll"): 0.0025,  # 0.0042
-    ("collision", "exact"): 0.0023,  # 0.0038
+    ("blast_right", "hll"): 0.0035,  # 0.0171
+    ("collision", "hll"): 0.0017,  # 0.0042
+    ("collision", "exact"): 0.0018,  # 0.0038
+    # hllc (not one of the paper's solvers; order 1 in the comment is HLL's)
+    ("sod", "hllc"): 0.0064,  # 0.0148
+    ("blast_left", "hllc"): 0.0032,  # 0.0171
+    ("collision", "hllc"): 0.0018,  # 0.0042
 }
 
 
@@ -131,7 +135,8 @@ def test_order_2_probe_histories(fmu, enum, scene, solver):
         num += np.abs(p - pe).sum()
         den += np.abs(pe).sum()
     e = num / den
+    print(f"{scene}/{solver} order 2: relative L1 {e:.4f}")
     bound = math.ceil(1500 * MEASURED_ORDER_2[(scene, solver)]) / 1000
     assert e < bound, f"{scene}/{solver} order 2: relative L1 {e:.4f} >= {bound}"
-    # And clearly below order 1's bound for the same scene and solver.
-    assert e < 0.7 * BOUND[(scene, solver)]
+    # And clearly below order 1's bound for the same scene and solver (HLL's for hllc).
+    assert e < 0.7 * BOUND[(scene, "hll" if solver == "hllc" else solver)]

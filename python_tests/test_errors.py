@@ -36,6 +36,7 @@ def failing_run(fmu, **kw):
         ({"order": 3}, "order = 3 is out of range (allowed: 1 <= order <= 2)"),
         ({"order": 2, "mode": 2}, "invalid value for order: 2 (allowed: 1 with mode paper"),
         ({"limiter": 7}, "limiter = 7 is not an item of Limiter"),
+        ({"riemann_solver": 4, "mode": 2}, "solver hllc with mode paper"),
     ],
 )
 def test_bad_parameters_are_errors_with_a_message(fmu, start_values, message):

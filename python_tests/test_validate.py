@@ -64,7 +64,8 @@ def test_interface_names_and_unique_value_references(md):
         "sod", "sjogreen", "blast_left", "blast_right", "collision", "woodward_colella", "riemann", "charge",
         "leblanc", "vacuum", "noh", "blast_1e10", "mach100", "sedov", "free_air",
     ]
-    assert [it.name for it in by["riemann_solver"].declaredType.items] == ["llf", "hll", "exact"]
+    # New solvers are appended too (hllc: 4).
+    assert [it.name for it in by["riemann_solver"].declaredType.items] == ["llf", "hll", "exact", "hllc"]
     assert [it.name for it in by["mode"].declaredType.items] == ["corrected", "paper"]
     assert [it.name for it in by["geometry"].declaredType.items] == ["planar", "cylindrical", "spherical"]
     assert by["geometry"].start == "1", "planar, so that the default charge scene runs"

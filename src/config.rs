@@ -147,6 +147,11 @@ impl SchemeConfig {
         if !(self.order == 1 || self.order == 2) {
             return Err(SolverError::invalid("order", self.order as f64, "1 or 2"));
         }
+        if self.solver == RiemannSolverKind::Hllc && self.mode == Mode::Paper {
+            return Err(SolverError::Unsupported(
+                "solver hllc with mode paper: the paper's pair scheme has the solvers llf, hll and exact (use mode corrected for hllc)".into(),
+            ));
+        }
         if self.order == 2 && self.mode == Mode::Paper {
             return Err(SolverError::invalid(
                 "order",
@@ -157,10 +162,12 @@ impl SchemeConfig {
         Ok(())
     }
 
-    /// Whether the step uses the frame-independent face form (src/scheme/face.rs): order 2.
-    /// Order 1 keeps the pair form (the paper's, with the chosen weights), whose volume row
-    /// is not Galilean invariant (docs/benchmarks/hard_cases.md).
+    /// Whether the step uses the frame-independent face form (src/scheme/face.rs): order 2,
+    /// and the HLLC solver at both orders (it is not one of the paper's pair solvers: in the
+    /// pair form, whose kernel pairs need its volume diffusion, an opening vacuum stalls the
+    /// step). Order 1 with the paper's solvers keeps the pair form (with the chosen weights),
+    /// whose volume row is not Galilean invariant (docs/benchmarks/hard_cases.md).
     pub fn face_form(&self) -> bool {
-        self.order == 2
+        self.order == 2 || self.solver == RiemannSolverKind::Hllc
     }
 }

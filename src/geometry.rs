@@ -94,6 +94,17 @@ impl Geometry {
         }
     }
 
+    /// Outer radius of the shell of volume `v` from `r_in` (the inverse of
+    /// [`Geometry::shell_volume`]): r_in + v, √(r_in² + v/π), ∛(r_in³ + 3v/(4π)).
+    #[inline]
+    pub fn outer_radius(self, r_in: f64, v: f64) -> f64 {
+        match self {
+            Geometry::Planar => r_in + v,
+            Geometry::Cylindrical => (r_in * r_in + v / PI).sqrt(),
+            Geometry::Spherical => (r_in * r_in * r_in + 0.75 * v / PI).cbrt(),
+        }
+    }
+
     /// Thickness ℓ of the shell of volume `v` centred on `r`: V(r − ℓ/2, r + ℓ/2) = v.
     #[inline]
     pub fn thickness(self, v: f64, r: f64) -> f64 {

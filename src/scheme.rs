@@ -231,11 +231,14 @@ pub(crate) struct SlotRates {
     pub bnd_divpu: f64,
     /// Smallest CFL step h_ij / sig of the slot's pairs (+∞: none).
     cfl_dt: f64,
+    /// The face form's velocity of the particle's position: the mean of its two faces'
+    /// u*_V, so that x_i stays midway between its faces (the pair form moves with u_i).
+    xvel: f64,
 }
 
 impl SlotRates {
     const ZERO: SlotRates =
-        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, cfl_dt: f64::INFINITY };
+        SlotRates { divu: 0.0, gradp: 0.0, divpu: 0.0, diss: 0.0, bnd_gradp: 0.0, bnd_divpu: 0.0, cfl_dt: f64::INFINITY, xvel: 0.0 };
 
     /// Contribution of pair (j, i) to its right partner i (`other` = the state of j); `BND`:
     /// whether `other` may be a ghost or frozen (then the part is also booked as a boundary
@@ -808,7 +811,6 @@ fn update_block(
         // The new volume m/ρ' = (m/ρ)(1 + Δt ∇·u) without a second division.
         let mut vol = m * inv_rho0;
         let active = role == Role::Active;
-        let u_old = *u;
         if active {
             out.computed += (i < frozen_from) as u64;
             let expansion = 1.0 + dt * r.divu;
@@ -822,8 +824,10 @@ fn update_block(
                 *e += de;
             }
         }
-        // Order 2 moves with the step's mean velocity (trapezoid), order 1 with the new one.
-        *x += if centred { dt * (0.5 * (u_old + *u)) } else { dt * *u };
+        // The face form moves an active particle with the mean velocity of its two faces
+        // (then places it between them: `face::place_between_faces`, which only a free left
+        // end leaves to this velocity); the pair form with the new u.
+        *x += if centred && active { dt * r.xvel } else { dt * *u };
         // 0·z is ±0 for a finite z and NaN otherwise: one test for all four values.
         let ok = *rho > 0.0 && 0.0 * *rho + 0.0 * *u + 0.0 * *e + 0.0 * *x == 0.0;
         if !ok && active && out.first_bad.is_none() {
@@ -897,6 +901,8 @@ impl Work {
             RiemannSolverKind::Llf => self.evaluate_with::<_, false>(parts, inp, cfg, team, crate::riemann::llf::flux),
             RiemannSolverKind::Hll => self.evaluate_with::<_, false>(parts, inp, cfg, team, crate::riemann::hll::flux),
             RiemannSolverKind::Exact => self.evaluate_with::<_, false>(parts, inp, cfg, team, crate::riemann::exact::flux),
+            RiemannSolverKind::Hllc if radial => self.evaluate_with::<_, true>(parts, inp, cfg, team, crate::riemann::hllc::flux),
+            RiemannSolverKind::Hllc => self.evaluate_with::<_, false>(parts, inp, cfg, team, crate::riemann::hllc::flux),
         }
     }
 

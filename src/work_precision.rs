@@ -97,7 +97,7 @@ impl Default for LadderSpec {
     fn default() -> Self {
         LadderSpec {
             scenes: scenes::BENCHMARK_SCENES.to_vec(),
-            solvers: RiemannSolverKind::ALL.to_vec(),
+            solvers: RiemannSolverKind::PAPER.to_vec(),
             modes: Mode::ALL.to_vec(),
             particles: DEFAULT_LADDER.to_vec(),
             repeats: 3,

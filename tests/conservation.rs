@@ -35,6 +35,9 @@ fn mass_momentum_energy_conserved_to_round_off() {
     let mut worst = (0.0f64, 0.0f64, 0.0f64);
     for solver in RiemannSolverKind::ALL {
         for mode in Mode::ALL {
+            if solver == RiemannSolverKind::Hllc && mode == Mode::Paper {
+                continue; // hllc is not one of the paper's pair solvers (an error)
+            }
             let cfg = SchemeConfig { solver, mode, ..SchemeConfig::default() };
             let mut sim = Simulation::new(random_cloud(7, 300), cfg).unwrap();
             let t0 = sim.totals();
@@ -53,8 +56,12 @@ fn mass_momentum_energy_conserved_to_round_off() {
             assert_eq!(d.mass, 0.0);
             assert!(d.momentum.abs() < 1e-13, "{solver:?} {mode:?}: momentum drift {:e}", d.momentum);
             assert!(d.energy.abs() < 1e-13, "{solver:?} {mode:?}: energy drift {:e}", d.energy);
-            // Total volume: Σ v_i (∇·u)_i = 0 pair by pair, so it is conserved as well.
-            assert!(vol < 1e-13, "{solver:?} {mode:?}: volume drift {vol:e}");
+            // Total volume: Σ v_i (∇·u)_i = 0 pair by pair in the pair form, so it is
+            // conserved as well. The face form (hllc) gives the free ends their free-surface
+            // motion instead: the cloud expands into the vacuum around it.
+            if !cfg.face_form() {
+                assert!(vol < 1e-13, "{solver:?} {mode:?}: volume drift {vol:e}");
+            }
             worst.0 = worst.0.max(d.momentum.abs());
             worst.1 = worst.1.max(d.energy.abs());
         }

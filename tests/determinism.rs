@@ -41,6 +41,9 @@ fn one_and_two_threads_give_identical_bits() {
     let params = SceneParams { particles: 12000, ..Default::default() };
     for solver in RiemannSolverKind::ALL {
         for mode in Mode::ALL {
+            if solver == RiemannSolverKind::Hllc && mode == Mode::Paper {
+                continue; // hllc is not one of the paper's pair solvers (an error)
+            }
             let a = run(SceneKind::Sod, &params, 0.015, 1, solver, mode);
             assert!(a.particles().len() > 4200, "{} particles: below the parallel threshold", a.particles().len());
             assert!(a.stats().steps > 50);

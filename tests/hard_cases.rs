@@ -347,7 +347,7 @@ fn measure_hard_cases() {
     md += "|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for n in [400, 800] {
         for &kind in HARD_CASES {
-            for solver in RiemannSolverKind::ALL {
+            for solver in RiemannSolverKind::PAPER {
                 for &mode in &modes {
                     let o = run_case(kind, SchemeConfig { solver, mode, ..SchemeConfig::default() }, n).unwrap();
                     let row = fmt_outcome(&o);
@@ -372,7 +372,7 @@ fn measure_hard_cases() {
             SceneKind::Mach100,
         ];
         for kind in cfl_scenes {
-            for solver in RiemannSolverKind::ALL {
+            for solver in RiemannSolverKind::PAPER {
                 for &mode in &modes {
                     let base = SchemeConfig { solver, mode, ..SchemeConfig::default() };
                     let at1 = run_case(kind, SchemeConfig { cfl: 1.0, ..base }, 400).unwrap();

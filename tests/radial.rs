@@ -55,6 +55,9 @@ fn uniform_gas_at_rest_stays_at_rest() {
     for geometry in RADIAL {
         for solver in RiemannSolverKind::ALL {
             for mode in Mode::ALL {
+                if solver == RiemannSolverKind::Hllc && mode == Mode::Paper {
+                    continue; // hllc is not one of the paper's pair solvers (an error)
+                }
                 let n = 60;
                 let edges: Vec<f64> = (0..=n).map(|k| k as f64 / n as f64).collect();
                 let p = shells(geometry, &edges, |_, _| (1.0, 0.0, 2.5));

@@ -95,7 +95,7 @@ fn exact_mirror_symmetry_bitwise() {
 #[test]
 fn positivity_and_finiteness() {
     let mut rng = ChaCha8Rng::seed_from_u64(4);
-    let mut negative = [0usize; 3];
+    let mut negative = [0usize; 4];
     let mut vacuum = 0;
     let mut max_iter = 0;
     let mut total_iter = 0u64;
@@ -136,16 +136,17 @@ fn positivity_and_finiteness() {
         }
     }
     println!(
-        "p* < 0 (clipped by the scheme): llf {} / hll {} / exact {} of {SAMPLES}; exact vacuum cases {vacuum}; \
+        "p* < 0 (clipped by the scheme): llf {} / hll {} / exact {} / hllc {} of {SAMPLES}; exact vacuum cases {vacuum}; \
          reference solve (tol 1e-12) iterations max {max_iter}, mean {:.2}; worst pair-vs-reference rel. p* {worst_pair_vs_ref:.1e}",
         negative[0],
         negative[1],
         negative[2],
+        negative[3],
         total_iter as f64 / SAMPLES as f64
     );
     assert_eq!(negative[2], 0);
     // The random set does contain expansions strong enough to make LLF/HLL negative, and vacuum.
-    assert!(negative[0] > 0 && negative[1] > 0 && vacuum > 0);
+    assert!(negative[0] > 0 && negative[1] > 0 && negative[3] > 0 && vacuum > 0);
 }
 
 #[test]
@@ -203,4 +204,53 @@ fn a_nan_pressure_flux_never_travels_alone() {
     }
     // The cases do produce NaN pressure fluxes (10 of the 30; the test is not vacuous).
     assert!(nan_p >= 10, "{nan_p} NaN p* in all");
+}
+
+/// HLLC keeps contacts: with equal u and p on both sides (any densities and γ), the flux is
+/// exactly (u, p, p u): nothing diffuses across it (HLL's volume and energy rows do).
+#[test]
+fn hllc_keeps_a_contact_exactly() {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    for _ in 0..SAMPLES {
+        let (rl, p, gl) = random_state(&mut rng);
+        let (rr, _, gr) = random_state(&mut rng);
+        let u = rng.random_range(-50.0..50.0);
+        let f = RiemannSolverKind::Hllc.flux(&SideState::ideal(rl, u, p, gl), &SideState::ideal(rr, u, p, gr));
+        assert!((f.u_v - u).abs() <= 1e-15 * u.abs(), "u* {} against {u}", f.u_v);
+        assert!((f.p - p).abs() <= 1e-15 * p, "p* {} against {p}", f.p);
+        assert!((f.pu - f.p * f.u_v).abs() <= 1e-15 * (p * u).abs(), "(pu)* {} against p* u*", f.pu);
+    }
+    // HLL does diffuse it (the contrast this test is about).
+    let f = RiemannSolverKind::Hll.flux(&SideState::ideal(1.0, 0.0, 1.0, 1.4), &SideState::ideal(0.125, 0.0, 1.0, 1.4));
+    assert!(f.u_v.abs() > 0.1, "{f:?}");
+}
+
+/// HLLC's single-face p* and u* against the exact solver on Toro's five tests (Toro 2009,
+/// Table 4.1). Its acoustic speed on a rarefaction side puts p* below the exact one (see
+/// src/riemann/hllc.rs for why that is kept); the bounds are the measured errors with
+/// headroom (printed with --nocapture), so a change of the speeds shows here.
+#[test]
+fn hllc_star_state_on_toro_tests() {
+    let cases: [([f64; 3], [f64; 3], f64, f64); 5] = [
+        ([1.0, 0.0, 1.0], [0.125, 0.0, 0.1], 0.22, 0.33), // measured p* -19.9 %, u* -0.29
+        ([1.0, -2.0, 0.4], [1.0, 2.0, 0.4], f64::NAN, f64::NAN), // two strong rarefactions
+        ([1.0, 0.0, 1000.0], [1.0, 0.0, 0.01], 0.18, 0.18), // -16.1 %, -3.2 (of 19.6)
+        ([1.0, 0.0, 0.01], [1.0, 0.0, 100.0], 0.18, 0.18), // -16.1 %, +1.0 (of 6.2)
+        ([5.99924, 19.5975, 460.894], [5.99242, -6.19633, 46.0950], 0.14, 0.2), // +12.4 %, +1.6 (of 8.7)
+    ];
+    for (k, (l, r, tol_p, tol_u)) in cases.into_iter().enumerate() {
+        let (sl, sr) = (SideState::ideal(l[0], l[1], l[2], 1.4), SideState::ideal(r[0], r[1], r[2], 1.4));
+        let f = RiemannSolverKind::Hllc.flux(&sl, &sr);
+        let e = star_state(&gas(&sl), &gas(&sr), 1e-12);
+        let what = format!("Toro test {}: hllc p* {} u* {}, exact {} {}", k + 1, f.p, f.u_v, e.p, e.u);
+        println!("{what}");
+        if k == 1 {
+            // No shock: p* at or below the exact 0.0019 (the scheme clips a negative one), u* 0.
+            assert!(f.p <= e.p && f.u_v.abs() < 1e-12, "{what}");
+            continue;
+        }
+        assert!((f.p - e.p).abs() <= tol_p * e.p, "{what}");
+        let scale = e.u.abs().max(1.0);
+        assert!((f.u_v - e.u).abs() <= tol_u * scale, "{what}");
+    }
 }

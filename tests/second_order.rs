@@ -8,7 +8,7 @@
 
 use sphblast::config::{Limiter, SchemeConfig};
 use sphblast::diagnostics::{self, L1};
-use sphblast::riemann::RiemannSolverKind::{self, Exact, Hll, Llf};
+use sphblast::riemann::RiemannSolverKind::{self, Exact, Hll, Hllc, Llf};
 use sphblast::scenes::{self, HARD_CASES, Layout, RiemannSpec, SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
 use sphblast::stability::run_case;
@@ -107,21 +107,26 @@ fn order_2_conserves_mass_momentum_and_energy() {
 
 /// (scene, layout, solver, L1(ρ) measured at N = 400 with van Leer, CFL 0.25).
 const MEASURED_400: &[(SceneKind, Layout, RiemannSolverKind, f64)] = &[
-    (SceneKind::Sod, Layout::EqualSpacing, Llf, 2.788e-3),
-    (SceneKind::Sod, Layout::EqualSpacing, Hll, 2.777e-3),
-    (SceneKind::Sod, Layout::EqualSpacing, Exact, 1.884e-3),
-    (SceneKind::BlastLeft, Layout::EqualMass, Llf, 2.356e-2),
-    (SceneKind::BlastLeft, Layout::EqualMass, Hll, 2.348e-2),
-    (SceneKind::BlastLeft, Layout::EqualMass, Exact, 5.036e-3),
-    (SceneKind::BlastRight, Layout::EqualMass, Llf, 2.290e-2),
-    (SceneKind::BlastRight, Layout::EqualMass, Hll, 2.272e-2),
-    (SceneKind::BlastRight, Layout::EqualMass, Exact, 3.737e-3),
-    (SceneKind::Collision, Layout::EqualMass, Llf, 5.497e-2),
-    (SceneKind::Collision, Layout::EqualMass, Hll, 5.359e-2),
-    (SceneKind::Collision, Layout::EqualMass, Exact, 2.368e-2),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Llf, 6.800e-2),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Hll, 6.662e-2),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Exact, 1.534e-2),
+    (SceneKind::Sod, Layout::EqualSpacing, Llf, 2.727e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Hll, 2.718e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Exact, 1.888e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Hllc, 1.888e-03),
+    (SceneKind::BlastLeft, Layout::EqualMass, Llf, 2.096e-02),
+    (SceneKind::BlastLeft, Layout::EqualMass, Hll, 2.099e-02),
+    (SceneKind::BlastLeft, Layout::EqualMass, Exact, 5.866e-03),
+    (SceneKind::BlastLeft, Layout::EqualMass, Hllc, 5.500e-03),
+    (SceneKind::BlastRight, Layout::EqualMass, Llf, 2.097e-02),
+    (SceneKind::BlastRight, Layout::EqualMass, Hll, 1.936e-02),
+    (SceneKind::BlastRight, Layout::EqualMass, Exact, 4.074e-03),
+    (SceneKind::BlastRight, Layout::EqualMass, Hllc, 3.531e-03),
+    (SceneKind::Collision, Layout::EqualMass, Llf, 6.038e-02),
+    (SceneKind::Collision, Layout::EqualMass, Hll, 5.976e-02),
+    (SceneKind::Collision, Layout::EqualMass, Exact, 2.220e-02),
+    (SceneKind::Collision, Layout::EqualMass, Hllc, 2.379e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Llf, 5.947e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Hll, 5.993e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Exact, 1.690e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Hllc, 1.718e-02),
 ];
 
 /// The second-order grid code of issue 16 (clawpack classic, Roe, MC, CFL 0.9) at 400 cells.
@@ -162,10 +167,11 @@ fn order_of(ns: &[usize], errs: &[f64]) -> f64 {
 
 #[test]
 fn sod_converges_at_order_near_one() {
-    // Measured over N = 800, 1600, 3200 (equal masses): HLL 0.905, exact 1.06 (a first-order
-    // scheme: 0.49-0.62 with LLF/HLL). Discontinuities bound L1 convergence to order 1.
+    // Measured over N = 800, 1600, 3200 (equal masses): HLL 0.92, hllc 1.05, exact 1.06 (a
+    // first-order scheme: 0.49-0.62 with LLF/HLL). Discontinuities bound L1 convergence to
+    // order 1.
     let ns = [800, 1600, 3200];
-    for (solver, floor) in [(Hll, 0.85), (Exact, 0.95)] {
+    for (solver, floor) in [(Hll, 0.85), (Hllc, 0.95), (Exact, 0.95)] {
         let errs: Vec<f64> = ns.iter().map(|&n| run(SceneKind::Sod, params(n), order2(solver), 0.0).1.rho).collect();
         let q = order_of(&ns, &errs);
         assert!(q > floor, "{}: observed order {q:.3} <= {floor} ({errs:?})", solver.name());
@@ -174,17 +180,23 @@ fn sod_converges_at_order_near_one() {
 
 #[test]
 fn contacts_stay_sharp() {
-    // Sod at N = 800: the particles on the contact's ε ramp (10-90 % of the jump) and the ε
-    // overshoot, measured 6 / +0.64 % (HLL), 6 / +0.66 % (LLF), 1 / +3.9 % (exact); the
-    // first-order pair form spreads it over 21 particles with LLF/HLL.
-    for (solver, width, overshoot) in [(Llf, 6, 0.0066), (Hll, 6, 0.0064), (Exact, 1, 0.0393)] {
-        let scene = scenes::build(SceneKind::Sod, &params(800)).unwrap();
+    // Sod at N = 800 with equal spacing (777 particles): the particles on the contact's ε ramp
+    // (10-90 % of the jump) and the ε overshoot, measured 10 / +0.22 % (LLF, HLL), 1 / +4.5 %
+    // (exact), 1 / +1.54 % (hllc: the start-up error of the first steps, the same at N = 400,
+    // 800, 1600). The first-order pair form spreads it over 21 particles with LLF/HLL.
+    for (solver, width, overshoot) in [(Llf, 10, 0.0023), (Hll, 10, 0.0022), (Exact, 1, 0.0450), (Hllc, 1, 0.0154)] {
+        let p = SceneParams { layout: Some(Layout::EqualSpacing), ..params(800) };
+        let scene = scenes::build(SceneKind::Sod, &p).unwrap();
         let mut sim = Simulation::new(scene.setup.clone(), order2(solver)).unwrap();
         sim.advance_to(scene.t_end).unwrap();
         let w = diagnostics::contact_width(&sim, &scene.reference).unwrap();
         let o = diagnostics::contact_eps_overshoot(&sim, &scene.reference).unwrap();
         assert!(w <= width, "{}: {w} particles on the contact ramp (measured {width})", solver.name());
         assert!(o < 1.25 * overshoot, "{}: eps overshoot {o:.4} (measured {overshoot})", solver.name());
+        if solver == Hllc {
+            // The issue's target for the contact-keeping solver: at most 4 particles, 2 %.
+            assert!(w <= 4 && o <= 0.02, "hllc: {w} particles, overshoot {o:.4}");
+        }
     }
 }
 
@@ -253,5 +265,64 @@ fn print_largest_stable_cfl_at_order_2() {
             let bound = if s.at_upper_end { ">= " } else { "" };
             println!("{} {}: largest stable CFL {bound}{:.3} ({} runs; {:?})", kind.name(), solver.name(), s.cfl, s.runs, s.first_unstable);
         }
+    }
+}
+
+/// Whether every live particle sits midway between its faces, the faces following from the
+/// volumes outward from r = 0 (the face form's cell picture; a particle moved with its own
+/// velocity instead overtook its neighbours in free_air's thin contact layer at order 2).
+/// Dormant particles beyond the active front keep their place until the front reaches them.
+fn placed_between_faces(sim: &Simulation) -> Result<(), String> {
+    let p = sim.particles();
+    let g = sim.geometry();
+    let mut r_in = 0.0;
+    for i in 0..sim.live_particles() {
+        let v = p.m[i] / p.rho[i];
+        let r_out = g.outer_radius(r_in, v);
+        let mid = 0.5 * (r_in + r_out);
+        if (p.x[i][0] - mid).abs() > 1e-9 * r_out {
+            return Err(format!("particle {i}: x = {} against the midpoint {mid} of [{r_in}, {r_out}]", p.x[i][0]));
+        }
+        r_in = r_out;
+    }
+    Ok(())
+}
+
+#[test]
+fn radial_blasts_finish_at_order_2() {
+    use sphblast::geometry::Geometry;
+    use sphblast::scenes::{BlastSpec, ChargeModel};
+    // sedov in every geometry with every solver (N = 100 shells across the shock radius), and
+    // free_air: 1 kg TNT (JWL: llf, hll, hllc) and the TNT-equivalent balloon (ideal gas, every
+    // solver) at N = 10, 1 kg to its default end time (Z = 10).
+    let mut cases: Vec<(SceneKind, SceneParams, RiemannSolverKind)> = Vec::new();
+    for geometry in Geometry::ALL {
+        for solver in RiemannSolverKind::ALL {
+            let blast = BlastSpec { geometry, ..BlastSpec::default() };
+            cases.push((SceneKind::Sedov, SceneParams { blast, ..params(100) }, solver));
+        }
+    }
+    for solver in RiemannSolverKind::ALL {
+        if solver != Exact {
+            cases.push((SceneKind::FreeAir, params(10), solver));
+        }
+        let blast = BlastSpec { charge_model: ChargeModel::Balloon, ..BlastSpec::default() };
+        cases.push((SceneKind::FreeAir, SceneParams { blast, ..params(10) }, solver));
+    }
+    for (kind, p, solver) in cases {
+        let what = format!("{} {} {:?} {}", kind.name(), p.blast.geometry, p.blast.charge_model, solver.name());
+        let scene = scenes::build(kind, &p).unwrap();
+        let mut sim = Simulation::new(scene.setup.clone(), order2(solver)).unwrap();
+        if let Some(m) = scene.charge_material {
+            sim.deposit_energy(m, scene.charge_energy.unwrap()).unwrap();
+        }
+        sim.advance_to(scene.t_end).unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert_eq!(sim.time(), scene.t_end, "{what}");
+        let pa = sim.particles();
+        assert!(pa.rho.iter().all(|&r| r > 0.0 && r.is_finite()), "{what}: rho");
+        assert!((0..pa.len()).all(|i| pa.eps(i) >= 0.0 && pa.eps(i).is_finite()), "{what}: eps");
+        // Energy to round-off (merges add masses, with rounding, as in the order-1 tests).
+        assert!(sim.drift().energy.abs() < 1e-12, "{what}: energy drift {:e}", sim.drift().energy);
+        placed_between_faces(&sim).unwrap_or_else(|e| panic!("{what}: {e}"));
     }
 }

@@ -20,7 +20,7 @@ fn ladder() -> &'static LadderResult {
     L.get_or_init(|| {
         let spec = LadderSpec {
             scenes: vec![SceneKind::Sod, SceneKind::BlastLeft],
-            solvers: RiemannSolverKind::ALL.to_vec(),
+            solvers: RiemannSolverKind::PAPER.to_vec(),
             modes: vec![Mode::Corrected],
             particles: LADDER.to_vec(),
             repeats: 1,
@@ -86,7 +86,7 @@ fn orders_and_errors_within_measured_bounds() {
 fn contact_spikes_as_the_paper_says() {
     let l = ladder();
     for scene in [SceneKind::Sod, SceneKind::BlastLeft] {
-        for solver in RiemannSolverKind::ALL {
+        for solver in RiemannSolverKind::PAPER {
             for r in l.series(scene, solver, Mode::Corrected) {
                 let o = r.eps_overshoot.unwrap();
                 if solver == RiemannSolverKind::Exact {
@@ -105,7 +105,7 @@ fn contact_spikes_as_the_paper_says() {
 fn headline_targets_are_reached_within_the_ladder() {
     let l = ladder();
     for scene in [SceneKind::Sod, SceneKind::BlastLeft] {
-        let h = wp::headline(&l.records, scene, &RiemannSolverKind::ALL, &[Mode::Corrected]).unwrap();
+        let h = wp::headline(&l.records, scene, &RiemannSolverKind::PAPER, &[Mode::Corrected]).unwrap();
         // The least accurate series sets the target: its best error is at most the target.
         let best = l.series(scene, h.set_by.0, h.set_by.1).iter().map(|r| r.l1.unwrap().rho).fold(f64::INFINITY, f64::min);
         assert!(best <= h.target && h.target <= 1.5 * best, "{}: target {} best {best}", scene.name(), h.target);
@@ -172,7 +172,7 @@ fn scratch(name: &str) -> PathBuf {
 
 /// A fake criterion directory with known medians (ns per iteration).
 fn fake_criterion(dir: &std::path::Path) {
-    for (solver, ns) in [("llf", 238.0), ("hll", 680.0), ("exact", 6800.0)] {
+    for (solver, ns) in [("llf", 238.0), ("hll", 680.0), ("exact", 6800.0), ("hllc", 900.0)] {
         let d = dir.join("pair_flux").join(solver).join("new");
         std::fs::create_dir_all(&d).unwrap();
         let est = format!(

@@ -48,7 +48,7 @@ pub struct BenchArgs {
     /// woodward_colella, charge].
     #[arg(long, value_parser = scene_parser(), value_delimiter = ',')]
     pub scene: Vec<SceneKind>,
-    /// Only these solvers [default: all].
+    /// Only these solvers [default: the paper's, llf,hll,exact; hllc runs with mode corrected only].
     #[arg(long, value_parser = solver_parser(), value_delimiter = ',')]
     pub solver: Vec<RiemannSolverKind>,
     /// Only these modes [default: both].
@@ -105,7 +105,7 @@ fn spec_from_args(a: &BenchArgs) -> Result<LadderSpec, CliError> {
     };
     let spec = LadderSpec {
         scenes: if a.scene.is_empty() { scenes::BENCHMARK_SCENES.to_vec() } else { a.scene.clone() },
-        solvers: if a.solver.is_empty() { RiemannSolverKind::ALL.to_vec() } else { a.solver.clone() },
+        solvers: if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() },
         modes: if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() },
         particles,
         repeats: a.repeats.unwrap_or(if a.quick { 1 } else { 3 }),
@@ -357,6 +357,7 @@ fn solver_color(s: RiemannSolverKind) -> (u8, u8, u8) {
         RiemannSolverKind::Llf => (31, 119, 180),
         RiemannSolverKind::Hll => (44, 160, 44),
         RiemannSolverKind::Exact => (255, 127, 14),
+        RiemannSolverKind::Hllc => (148, 103, 189),
     }
 }
 

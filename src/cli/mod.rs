@@ -27,10 +27,10 @@ enum Command {
     Scenes(table::ScenesArgs),
     /// Run one scene and report errors against its reference, drifts and counters.
     Run(Box<run::RunArgs>),
-    /// Run every scene with a reference with every solver and mode at one resolution and
+    /// Run every scene with a reference with each of the paper's solvers and mode at one resolution and
     /// print (or write) a markdown table of L1 errors, steps and wall time.
     Table(table::TableArgs),
-    /// Work-precision benchmark: every benchmark scene with every solver and mode over a
+    /// Work-precision benchmark: every benchmark scene with each of the paper's solvers and mode over a
     /// ladder of resolutions; writes work_precision.csv/.md and PNGs into --out-dir.
     Bench(Box<bench::BenchArgs>),
 }

@@ -46,7 +46,7 @@ pub struct TableArgs {
     /// reference, except `riemann`, whose default states are `sod`'s].
     #[arg(long, value_parser = scene_parser(), value_delimiter = ',')]
     pub scene: Vec<SceneKind>,
-    /// Only these solvers [default: all].
+    /// Only these solvers [default: the paper's, llf,hll,exact; hllc runs with mode corrected only].
     #[arg(long, value_parser = solver_parser(), value_delimiter = ',')]
     pub solver: Vec<RiemannSolverKind>,
     /// Only these modes [default: both].
@@ -83,7 +83,7 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
         super::output::check_output_path(p)?;
     }
     let kinds = if a.scene.is_empty() { scenes_with_reference(a.particles)? } else { a.scene.clone() };
-    let solvers = if a.solver.is_empty() { RiemannSolverKind::ALL.to_vec() } else { a.solver.clone() };
+    let solvers = if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() };
     let modes = if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() };
     let command: Vec<String> = std::iter::once("sphblast".to_string()).chain(std::env::args().skip(1)).collect();
     let mut md = format!(

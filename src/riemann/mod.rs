@@ -16,9 +16,10 @@
 //! |---|---|---|---|
 //! | [`llf`] | ½(p_L+p_R) − ½C_max(u_R−u_L) | ½(p_L u_L+p_R u_R) − ½C_max(E_R−E_L) | ½(u_L+u_R) + ½C_max(V_R−V_L) |
 //! | [`hll`] | w_L p_L + w_R p_R − w_LR(u_R−u_L) | w_L p_L u_L + w_R p_R u_R − w_LR(E_R−E_L) | w_L u_L + w_R u_R + w_LR(V_R−V_L) |
+//! | [`hllc`] | HLL's p* | p* u* | (b_L u_L + b_R u_R − (p_R − p_L))/(b_L + b_R) |
 //! | [`exact`] | Toro's exact p* | p* u* | u* |
 //!
-//! All three are exactly mirror symmetric (swap the sides and flip the axis: p* equal,
+//! All four are exactly mirror symmetric (swap the sides and flip the axis: p* equal,
 //! u*_V and (pu)* change sign), which is what makes the scheme conservative to round-off.
 //!
 //! Negative interface pressure (strong expansions, METHOD.md §4.4) is not clipped here but
@@ -26,6 +27,7 @@
 
 pub mod exact;
 pub mod hll;
+pub mod hllc;
 pub mod llf;
 
 use serde::{Deserialize, Serialize};
@@ -124,11 +126,14 @@ pub enum RiemannSolverKind {
     Hll,
     /// Toro's exact solver (adaptive initial guess, Newton, vacuum case).
     Exact,
+    /// HLLC in mass coordinates (contact-keeping: energy flux p* u*, no diffusion across a
+    /// contact), with HLL's wave speeds.
+    Hllc,
 }
 
 impl RiemannSolverKind {
     /// All solvers, in a fixed order.
-    pub const ALL: [RiemannSolverKind; 3] = [RiemannSolverKind::Llf, RiemannSolverKind::Hll, RiemannSolverKind::Exact];
+    pub const ALL: [RiemannSolverKind; 4] = [RiemannSolverKind::Llf, RiemannSolverKind::Hll, RiemannSolverKind::Exact, RiemannSolverKind::Hllc];
 
     /// The name used on the command line and in the FMU (`llf`, `hll`, `exact`).
     pub fn name(self) -> &'static str {
@@ -136,6 +141,7 @@ impl RiemannSolverKind {
             RiemannSolverKind::Llf => "llf",
             RiemannSolverKind::Hll => "hll",
             RiemannSolverKind::Exact => "exact",
+            RiemannSolverKind::Hllc => "hllc",
         }
     }
 
@@ -145,8 +151,14 @@ impl RiemannSolverKind {
             RiemannSolverKind::Llf => "Local Lax-Friedrichs in Lagrangian form (Sirotkin & Yoh 2013, Sec. 2.2)",
             RiemannSolverKind::Hll => "HLL with Roe-averaged Lagrangian speeds (Sirotkin & Yoh 2013, Eqs. 32-35)",
             RiemannSolverKind::Exact => "exact ideal-gas Riemann solver (Toro 2009, Ch. 4)",
+            RiemannSolverKind::Hllc => "HLLC in mass coordinates: contact-keeping, with HLL's Lagrangian wave speeds",
         }
     }
+
+    /// The paper's pair solvers (SY13): the defaults of the work-precision ladder and the
+    /// accuracy table, which cross them with both gradient modes; [`RiemannSolverKind::Hllc`]
+    /// is not among them (it runs in the face form, mode corrected only).
+    pub const PAPER: [RiemannSolverKind; 3] = [RiemannSolverKind::Llf, RiemannSolverKind::Hll, RiemannSolverKind::Exact];
 
     /// Parse a name as printed by [`RiemannSolverKind::name`].
     pub fn from_name(s: &str) -> Option<Self> {
@@ -160,6 +172,7 @@ impl RiemannSolverKind {
             RiemannSolverKind::Llf => llf::flux(left, right),
             RiemannSolverKind::Hll => hll::flux(left, right),
             RiemannSolverKind::Exact => exact::flux(left, right),
+            RiemannSolverKind::Hllc => hllc::flux(left, right),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! The face form of the step: a frame-independent Lagrangian finite-volume reading of the
-//! pair interaction, first or second order (the `corrected` mode of [`SchemeConfig`]).
+//! pair interaction, first or second order (the `corrected` mode of [`SchemeConfig`]; order 2,
+//! and the hllc solver at order 1).
 //!
 //! # Why
 //!
@@ -70,7 +71,24 @@
 //! not finite, the face uses the first-order states (counted in [`Rates::fallbacks`]). The
 //! predictor needs Δt before the fluxes: it is the CFL step of the pairs (which reads only
 //! the states), and if the volume or dissipation limit of the fluxes is stricter the fluxes
-//! are evaluated again with that step. Positions move with the step's mean velocity.
+//! are evaluated again with that step.
+//!
+//! # Positions
+//!
+//! After the update every live particle is placed midway between its two faces, the faces
+//! following from the volumes, r_{i+½} = R(r_{i−½}, m_i/ρ_i) (the inverse of the shell
+//! volume, [`Geometry::outer_radius`]), outward from the left wall (its position after the
+//! step) or from the right face of the non-active particle before it. So the positions, the
+//! thicknesses ℓ_i and the face fluxes stay consistent in every geometry, and neighbours keep
+//! their order while their volumes stay positive. (Moving a particle with its own velocity
+//! while its volume moves with the faces lets the two drift apart: in free_air's thin layer
+//! at the charge surface, particles overtook each other and the volume limit stalled the
+//! step.)
+//!
+//! # Solvers
+//!
+//! Every solver of [`RiemannSolverKind`] runs here; [`RiemannSolverKind::Hllc`] only here,
+//! at both orders (see [`SchemeConfig::face_form`]).
 //!
 //! The face form runs on one thread (a serial driver over plain per-phase functions), so its
 //! results are trivially independent of the thread count; the pair form keeps the team.
@@ -86,11 +104,13 @@ struct FacePair {
     dw: f64,
 }
 
-/// The flux through one face, area included (see the module docs): A u*_V, p*, A (pu)*
-/// and A w_LR.
+/// The flux through one face, area included (see the module docs): A u*_V, u*_V, p*,
+/// A (pu)* and A w_LR.
 #[derive(Debug, Clone, Copy, Default)]
 struct CutFlux {
     v: f64,
+    /// u*_V itself (the face's velocity, which moves the particles: see [`slot_rates`]).
+    u: f64,
     p: f64,
     e: f64,
     d: f64,
@@ -287,7 +307,7 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
         } else {
             geometry.area(0.5 * (st[a].x + st[b].x).abs())
         };
-        *o = CutFlux { v: area * f.u_v, p: f.p, e: area * f.pu, d: area * f.dissipation };
+        *o = CutFlux { v: area * f.u_v, u: f.u_v, p: f.p, e: area * f.pu, d: area * f.dissipation };
     }
     (clipped, fallbacks)
 }
@@ -304,7 +324,7 @@ fn slot_rates(cfg: &SchemeConfig, st: &[SlotState], cuts: &[CutFlux], rates: &mu
         }
         // An end without a neighbour slot is a free surface.
         let au = st[s].area * st[s].side.u;
-        let free = CutFlux { v: au, ..CutFlux::default() };
+        let free = CutFlux { v: au, u: st[s].side.u, ..CutFlux::default() };
         let lo = if s > 0 { &cuts[s - 1] } else { &free };
         let hi = if s + 1 < n { &cuts[s] } else { &free };
         let (vol, thick) = (st[s].v * st[s].area, st[s].v);
@@ -314,6 +334,7 @@ fn slot_rates(cfg: &SchemeConfig, st: &[SlotState], cuts: &[CutFlux], rates: &mu
         r.gradp = (hi.p - lo.p) * inv_l;
         r.divpu = (hi.e - lo.e) * inv_v;
         r.diss = (hi.d + lo.d) * inv_v;
+        r.xvel = 0.5 * (lo.u + hi.u);
         r.bnd_gradp = 0.0;
         r.bnd_divpu = 0.0;
         if s + 1 < n && !st[s + 1].slot.is_active() {
@@ -333,6 +354,42 @@ fn slot_rates(cfg: &SchemeConfig, st: &[SlotState], cuts: &[CutFlux], rates: &mu
         }
     }
     lim
+}
+
+/// Places the active particles `0..n` between their faces after the update (the cell
+/// picture of the face form): along each run of active particles the faces follow from the
+/// volumes, r_{i+½} = R(r_{i−½}, m_i/ρ_i) ([`Geometry::outer_radius`]), and x_i is midway
+/// between its two faces, so that the positions, the thicknesses and the face fluxes agree
+/// in every geometry and neighbours keep their order. A run starts at the left wall (its
+/// position after the step), at the right face of the non-active particle before it, or,
+/// at a free left end, at the face left of the first particle as moved by its face
+/// velocity. Returns the largest η ℓ of the placed particles.
+fn place_between_faces(
+    x: &mut [SVector<f64, 1>],
+    (m, rho, role): (&[f64], &[f64], &[Role]),
+    geometry: Geometry,
+    eta: f64,
+    left_wall: Option<f64>,
+) -> f64 {
+    let mut h_max: f64 = 0.0;
+    let mut r_in: Option<f64> = left_wall;
+    for i in 0..x.len() {
+        let v = m[i] / rho[i];
+        if role[i] != Role::Active {
+            r_in = Some(x[i][0] + 0.5 * geometry.thickness(v, x[i][0]));
+            continue;
+        }
+        let start = match r_in {
+            Some(r) => r,
+            // A free left end: the particle's left face from its position (already moved).
+            None => x[i][0] - 0.5 * geometry.thickness(v, x[i][0]),
+        };
+        let r_out = geometry.outer_radius(start, v);
+        x[i][0] = 0.5 * (start + r_out);
+        h_max = fmax(h_max, eta * (r_out - start));
+        r_in = Some(r_out);
+    }
+    h_max
 }
 
 /// Flux evaluations of one order-2 step before it falls back to first order everywhere.
@@ -386,6 +443,7 @@ impl Work {
             RiemannSolverKind::Llf => self.evaluate_face_with(parts, inp, cfg, team, crate::riemann::llf::flux),
             RiemannSolverKind::Hll => self.evaluate_face_with(parts, inp, cfg, team, crate::riemann::hll::flux),
             RiemannSolverKind::Exact => self.evaluate_face_with(parts, inp, cfg, team, crate::riemann::exact::flux),
+            RiemannSolverKind::Hllc => self.evaluate_face_with(parts, inp, cfg, team, crate::riemann::hllc::flux),
         }
     }
 
@@ -506,8 +564,15 @@ impl Work {
             eta,
             geometry,
             frozen_from,
-            cfg.order == 2,
+            true,
         );
+        let mut upd = upd;
+        {
+            let left_wall = left.map(|(position, velocity)| position + dt * velocity);
+            let h = place_between_faces(&mut x[..n], (&m[..n], &rho[..n], &role[..n]), geometry, eta, left_wall);
+            upd.h_max = fmax(upd.h_max, h);
+            upd.sorted = x[..n].windows(2).all(|w| w[0][0] <= w[1][0]);
+        }
         Evaluated { rates: out_rates, floors, updated: Some((dt, upd)) }
     }
 }
