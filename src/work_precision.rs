@@ -2,6 +2,9 @@
 //! gradient mode over a ladder of resolutions, with the error, the cost and the counters of
 //! each run, and the analyses of the report written by `sphblast bench`.
 //!
+//! A ladder runs at one order of accuracy ([`LadderSpec::order`]: 1, the paper's pair form,
+//! or 2, the face form), recorded with every run and in the CSV's `order` column.
+//!
 //! For each run (scene, solver, mode, N) the runner records, at the scene's end time:
 //!
 //! * the L1 errors of ρ, u, p, ε over the scene's evaluation window
@@ -77,6 +80,8 @@ pub struct LadderSpec {
     pub solvers: Vec<RiemannSolverKind>,
     /// Modes.
     pub modes: Vec<Mode>,
+    /// Order of accuracy of every run (1: the paper's pair form, 2: the face form).
+    pub order: u8,
     /// Resolutions, strictly increasing.
     pub particles: Vec<usize>,
     /// Timed runs per point (the median is reported), 1..=[`MAX_REPEATS`].
@@ -99,6 +104,7 @@ impl Default for LadderSpec {
             scenes: scenes::BENCHMARK_SCENES.to_vec(),
             solvers: RiemannSolverKind::PAPER.to_vec(),
             modes: Mode::ALL.to_vec(),
+            order: 1,
             particles: DEFAULT_LADDER.to_vec(),
             repeats: 3,
             repeat_below_seconds: 2.0,
@@ -121,6 +127,13 @@ impl LadderSpec {
         }
         if self.modes.is_empty() {
             return Err(SolverError::invalid("mode", "(none)", "at least one mode"));
+        }
+        // Every (solver, mode) must be a valid scheme at this order (order 1|2, no order 2
+        // or hllc with mode paper): the same check as a single run's.
+        for &solver in &self.solvers {
+            for &mode in &self.modes {
+                SchemeConfig { solver, mode, order: self.order, ..SchemeConfig::default() }.validate()?;
+            }
         }
         if self.particles.is_empty() {
             return Err(SolverError::invalid("particles", "(none)", "at least one resolution"));
@@ -166,6 +179,8 @@ pub struct RunRecord {
     pub solver: RiemannSolverKind,
     /// Mode.
     pub mode: Mode,
+    /// Order of accuracy.
+    pub order: u8,
     /// Requested resolution N.
     pub particles: usize,
     /// Actual number of particles (active and frozen buffers).
@@ -233,7 +248,7 @@ impl RunRecord {
     }
     /// "scene solver mode N" for messages.
     pub fn label(&self) -> String {
-        format!("{} {} {} N={}", self.scene.name(), self.solver.name(), self.mode.name(), self.particles)
+        format!("{} {} {} order {} N={}", self.scene.name(), self.solver.name(), self.mode.name(), self.order, self.particles)
     }
 }
 
@@ -415,7 +430,7 @@ fn run_point(
     pool: &Arc<rayon::ThreadPool>,
     self_convergence: bool,
 ) -> Result<(RunRecord, Simulation)> {
-    let config = SchemeConfig { solver, mode, ..SchemeConfig::default() };
+    let config = SchemeConfig { solver, mode, order: spec.order, ..SchemeConfig::default() };
     let first = run_once(scene, config, pool, spec.charge_energy)?;
     let (mut walls, mut cpus) = (vec![first.wall], vec![first.cpu]);
     if first.error.is_none() && spec.repeats > 1 && first.wall < spec.repeat_below_seconds {
@@ -440,6 +455,7 @@ fn run_point(
         scene: scene.kind,
         solver,
         mode,
+        order: spec.order,
         particles,
         particle_count: p.len(),
         active_particles: p.active_count(),
@@ -608,10 +624,12 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
 
 /// Run one point outside a ladder (hard cases, thread scaling): one timed run on a pool of
 /// `threads`; the final simulation is returned with its record.
+#[allow(clippy::too_many_arguments)]
 pub fn run_single(
     kind: SceneKind,
     solver: RiemannSolverKind,
     mode: Mode,
+    order: u8,
     particles: usize,
     threads: usize,
     charge_energy: f64,
@@ -620,6 +638,7 @@ pub fn run_single(
         scenes: vec![kind],
         solvers: vec![solver],
         modes: vec![mode],
+        order,
         particles: vec![particles],
         repeats: 1,
         threads,
@@ -833,7 +852,7 @@ pub fn worst_drifts(records: &[RunRecord]) -> [(f64, Option<&RunRecord>); 3] {
 // CSV.
 
 /// Header of `work_precision.csv`.
-pub const CSV_HEADER: &str = "scene,solver,mode,particles,particle_count,active_particles,outcome,steps,t_end,wall_s,cpu_s,timed_runs,\
+pub const CSV_HEADER: &str = "scene,solver,mode,order,particles,particle_count,active_particles,outcome,steps,t_end,wall_s,cpu_s,timed_runs,\
 particle_steps_per_s,cpu_ns_per_particle_step,threads,l1_rho,l1_u,l1_p,l1_eps,eps_overshoot,clipped_pairs,pressure_floors,\
 mass_drift,momentum_drift,energy_drift,min_rho,min_p,peak_rss_kib,reference,date,cpu_model,logical_cpus";
 
@@ -862,6 +881,7 @@ pub fn csv_row(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) 
         r.scene.name().into(),
         r.solver.name().into(),
         r.mode.name().into(),
+        r.order.to_string(),
         r.particles.to_string(),
         r.particle_count.to_string(),
         r.active_particles.to_string(),

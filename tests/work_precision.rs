@@ -262,3 +262,35 @@ fn bad_bench_values_name_the_value_and_range() {
     assert!(!dir.join("work_precision.md").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn an_order_2_ladder_records_its_order_and_beats_order_1() {
+    let spec = LadderSpec {
+        scenes: vec![SceneKind::Sod],
+        solvers: vec![RiemannSolverKind::Hll, RiemannSolverKind::Hllc],
+        modes: vec![Mode::Corrected],
+        order: 2,
+        particles: vec![100, 200],
+        repeats: 1,
+        profile_particles: None,
+        ..LadderSpec::default()
+    };
+    let l2 = wp::run_ladder(&spec, &mut |_| {}).expect("order-2 ladder runs");
+    assert_eq!(l2.records.len(), 4);
+    let csv = wp::csv(&l2.records, "2026-12-23", "cpu", 2);
+    let header = wp::parse_csv_line(csv.lines().next().unwrap());
+    let col = header.iter().position(|h| h == "order").expect("an order column");
+    for (line, r) in csv.lines().skip(1).zip(&l2.records) {
+        assert_eq!(r.order, 2);
+        assert_eq!(wp::parse_csv_line(line)[col], "2", "{}", r.label());
+        assert!(r.ok() && r.drift.energy.abs() < 1e-13, "{}", r.label());
+    }
+    // Order 2 with HLL against the order-1 ladder's HLL at the same N (measured at N = 200:
+    // 9.35e-3 against 1.95e-2).
+    let n200 = |records: &[wp::RunRecord], s| records.iter().find(|r| r.solver == s && r.particles == 200).unwrap().l1.unwrap().rho;
+    assert!(n200(&l2.records, RiemannSolverKind::Hll) < 0.6 * n200(&ladder().records, RiemannSolverKind::Hll));
+    // Order 2 needs mode corrected, and only 1 and 2 exist: refused before anything runs.
+    for bad in [LadderSpec { modes: vec![Mode::Paper], ..spec.clone() }, LadderSpec { order: 3, ..spec.clone() }] {
+        assert!(bad.validate().is_err(), "{bad:?}");
+    }
+}

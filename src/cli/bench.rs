@@ -12,7 +12,7 @@ use super::args::{mode_parser, parse_count, scene_parser, solver_parser};
 use super::machine;
 use clap::Args;
 use sphblast::SolverError;
-use sphblast::config::Mode;
+use sphblast::config::{Mode, SchemeConfig};
 use sphblast::plot::{LogLogSeries, Series, plot_loglog_styled, plot_profiles};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{self, SceneKind};
@@ -54,6 +54,10 @@ pub struct BenchArgs {
     /// Only these modes [default: both].
     #[arg(long, value_parser = mode_parser(), value_delimiter = ',')]
     pub mode: Vec<Mode>,
+    /// Order of accuracy of every run: 1 (the paper's pair form) or 2 (the face form; needs
+    /// --mode corrected).
+    #[arg(long, value_name = "1|2", default_value_t = 1)]
+    pub order: u8,
     /// Timed runs per point; the median wall and CPU time are reported [default: 3; with
     /// --quick 1]. Only runs shorter than --repeat-below are repeated.
     #[arg(long, value_name = "K", value_parser = parse_count, allow_hyphen_values = true)]
@@ -107,6 +111,7 @@ fn spec_from_args(a: &BenchArgs) -> Result<LadderSpec, CliError> {
         scenes: if a.scene.is_empty() { scenes::BENCHMARK_SCENES.to_vec() } else { a.scene.clone() },
         solvers: if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() },
         modes: if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() },
+        order: a.order,
         particles,
         repeats: a.repeats.unwrap_or(if a.quick { 1 } else { 3 }),
         repeat_below_seconds: a.repeat_below,
@@ -280,7 +285,7 @@ fn hard_cases(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Result
                     let (rec, reused) = match reuse {
                         Some(r) => (r.clone(), true),
                         None => {
-                            let (r, _) = wp::run_single(kind, solver, mode, n, spec.threads, spec.charge_energy)?;
+                            let (r, _) = wp::run_single(kind, solver, mode, spec.order, n, spec.threads, spec.charge_energy)?;
                             (r, false)
                         }
                     };
@@ -296,7 +301,8 @@ fn hard_cases(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Result
         for &solver in &spec.solvers {
             for &mode in &spec.modes {
                 let t = Instant::now();
-                let r = sphblast::stability::largest_stable_cfl(kind, solver, mode, n).map_err(|e| e.to_string());
+                let cfg = SchemeConfig { solver, mode, order: spec.order, ..SchemeConfig::default() };
+                let r = sphblast::stability::largest_stable_cfl_with(kind, cfg, n).map(|s| s.cfl).map_err(|e| e.to_string());
                 let dt = t.elapsed().as_secs_f64();
                 eprintln!("largest stable CFL {} {} {} N={n}: {r:?} ({dt:.1} s)", kind.name(), solver.name(), mode.name());
                 cfl.push((kind, solver, mode, r, dt));
@@ -333,7 +339,7 @@ fn thread_scaling(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Re
     let mut runs = Vec::new();
     let mut first: Option<Simulation> = None;
     for t in threads {
-        let (r, sim) = wp::run_single(base.scene, base.solver, base.mode, base.particles, t, spec.charge_energy)?;
+        let (r, sim) = wp::run_single(base.scene, base.solver, base.mode, spec.order, base.particles, t, spec.charge_energy)?;
         // The same L1, steps and drifts as the ladder's run, and the same final state, bit for
         // bit, as the first thread count's run.
         let identical = r.l1 == base.l1
@@ -361,6 +367,20 @@ fn solver_color(s: RiemannSolverKind) -> (u8, u8, u8) {
     }
 }
 
+/// The reference mark of the work-precision plots: a second-order grid code (clawpack 5.14
+/// classic, Roe solver, MC limiter, CFL 0.9) on the same problem with 400 cells, one core of
+/// the project's 2-core VM (CPU seconds, L1 ρ), as measured for issue 16; `None` where not measured
+/// (blast_right's error is known, 2.77e-2, its time is not).
+fn grid_anchor_400(kind: SceneKind) -> Option<(f64, f64)> {
+    match kind {
+        SceneKind::Sod => Some((0.009, 1.13e-3)),
+        SceneKind::BlastLeft => Some((0.020, 2.75e-2)),
+        SceneKind::Collision => Some((0.041, 0.114)),
+        SceneKind::WoodwardColella => Some((0.054, 0.098)),
+        _ => None,
+    }
+}
+
 fn write_plots(dir: &Path, ladder: &LadderResult) -> Result<Vec<String>, CliError> {
     let spec = &ladder.spec;
     let mut written = Vec::new();
@@ -372,6 +392,14 @@ fn write_plots(dir: &Path, ladder: &LadderResult) -> Result<Vec<String>, CliErro
                     ladder.series(kind, s, m).iter().filter_map(|r| r.l1.map(|l| (r.cpu_seconds, l.rho))).collect();
                 series.push(LogLogSeries { label: name(s, m), points, color: Some(solver_color(s)), dashed: m != spec.modes[0] });
             }
+        }
+        if let Some((time, l1)) = grid_anchor_400(kind) {
+            series.push(LogLogSeries {
+                label: "grid code, 400 cells".into(),
+                points: vec![(time, l1)],
+                color: Some((0, 0, 0)),
+                dashed: false,
+            });
         }
         if series.iter().any(|s| !s.points.is_empty()) {
             let what = if kind == SceneKind::Charge { "self-convergence L1(ρ)" } else { "L1(ρ)" };
@@ -599,9 +627,13 @@ fn claims_section(md: &mut String, c: &Context) {
                     let bold = o.is_some_and(|o| o > SPIKE_THRESHOLD);
                     let _ = write!(md, " {} |", if bold { format!("**{cell}**") } else { cell });
                     if let (Some(o), Some(r), false) = (o, r, trivial) {
+                        // The claim is about the paper's dissipative solvers; hllc keeps
+                        // contacts like the exact solver and is in neither group.
                         if s == RiemannSolverKind::Exact {
                             ex.push((n, o));
-                        } else if worst_dissipative.is_none_or(|w| o > w.0) {
+                        } else if matches!(s, RiemannSolverKind::Llf | RiemannSolverKind::Hll)
+                            && worst_dissipative.is_none_or(|w| o > w.0)
+                        {
                             worst_dissipative = Some((o, r));
                         }
                     }
@@ -1007,13 +1039,17 @@ fn report(c: &Context) -> String {
     );
     let _ = writeln!(
         md,
-        "Every scene ({}) with every solver ({}) and mode ({}) at N = {} particles per unit length (per metre for charge), \
-         {} thread{} of the pair loop. Times are of the time integration only (scene set-up and scoring excluded): wall \
-         seconds and process CPU seconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`), {}. The plots draw the first mode \
-         solid, the second dashed. All data: [work_precision.csv](work_precision.csv).\n",
+        "Every scene ({}) with every solver ({}) and mode ({}) at order {} ({}) at N = {} particles per unit length \
+         (per metre for charge), {} thread{} of the pair loop. Times are of the time integration only (scene set-up and \
+         scoring excluded): wall seconds and process CPU seconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`), {}. The \
+         plots draw the first mode solid, the second dashed, and a black mark where a second-order grid code (clawpack \
+         classic, Roe, MC, CFL 0.9, 400 cells, one core of the 2-core VM of issue 16) stands. All data: \
+         [work_precision.csv](work_precision.csv).\n",
         spec.scenes.iter().map(|k| k.name()).collect::<Vec<_>>().join(", "),
         spec.solvers.iter().map(|s| s.name()).collect::<Vec<_>>().join(", "),
         spec.modes.iter().map(|m| m.name()).collect::<Vec<_>>().join(", "),
+        spec.order,
+        if spec.order == 1 { "the paper's pair form" } else { "the face form with limited reconstruction" },
         spec.particles.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
         spec.threads,
         if spec.threads == 1 { "" } else { "s" },
