@@ -149,7 +149,8 @@ impl SchemeConfig {
         }
         if self.solver == RiemannSolverKind::Hllc && self.mode == Mode::Paper {
             return Err(SolverError::Unsupported(
-                "solver hllc with mode paper: the paper's pair scheme has the solvers llf, hll and exact (use mode corrected for hllc)".into(),
+                "solver hllc with mode paper: the paper's pair scheme has the solvers llf, hll and exact (use mode corrected for hllc)"
+                    .into(),
             ));
         }
         if self.order == 2 && self.mode == Mode::Paper {

@@ -631,8 +631,7 @@ fn claims_section(md: &mut String, c: &Context) {
                         // contacts like the exact solver and is in neither group.
                         if s == RiemannSolverKind::Exact {
                             ex.push((n, o));
-                        } else if matches!(s, RiemannSolverKind::Llf | RiemannSolverKind::Hll)
-                            && worst_dissipative.is_none_or(|w| o > w.0)
+                        } else if matches!(s, RiemannSolverKind::Llf | RiemannSolverKind::Hll) && worst_dissipative.is_none_or(|w| o > w.0)
                         {
                             worst_dissipative = Some((o, r));
                         }

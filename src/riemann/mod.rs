@@ -133,7 +133,8 @@ pub enum RiemannSolverKind {
 
 impl RiemannSolverKind {
     /// All solvers, in a fixed order.
-    pub const ALL: [RiemannSolverKind; 4] = [RiemannSolverKind::Llf, RiemannSolverKind::Hll, RiemannSolverKind::Exact, RiemannSolverKind::Hllc];
+    pub const ALL: [RiemannSolverKind; 4] =
+        [RiemannSolverKind::Llf, RiemannSolverKind::Hll, RiemannSolverKind::Exact, RiemannSolverKind::Hllc];
 
     /// The name used on the command line and in the FMU (`llf`, `hll`, `exact`).
     pub fn name(self) -> &'static str {
