@@ -83,7 +83,7 @@ pub fn flux(l: &SideState, r: &SideState) -> InterfaceFlux {
     }
     let inv = 1.0 / sum;
     let wlr = bl * br * inv;
-    let p = (br * l.p + bl * r.p - wlr * (bl + br) * du) * inv;
+    let p = (br * l.p + bl * r.p - bl * br * du) * inv;
     if p < 0.0 {
         // An expansion into vacuum (p* < 0, clipped by the scheme): no contact to keep; HLL
         // with the acoustic speeds, whose volume flux w_LR (V_R − V_L) keeps the opening
