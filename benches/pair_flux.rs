@@ -48,7 +48,7 @@ fn sph_states(kind: SceneKind, particles: usize) -> Vec<(SideState, SideState)> 
     let params = SceneParams { particles, ..Default::default() };
     let gamma = params.gamma;
     let scene = build(kind, &params).expect("scene");
-    let cfg = SchemeConfig { solver: RiemannSolverKind::Exact, ..Default::default() };
+    let cfg = SchemeConfig { solver: RiemannSolverKind::Exact, ..SchemeConfig::first_order() };
     let mut sim = Simulation::new(scene.setup.clone(), cfg).expect("simulation");
     sim.advance_to(scene.t_end).expect("advance");
     let pt = sim.particles();
@@ -92,7 +92,7 @@ const STEPS: usize = 20;
 fn run_interaction(c: &mut Criterion) {
     let params = SceneParams { particles: 3200, ..Default::default() };
     let scene = build(SceneKind::Sod, &params).expect("scene");
-    let cfg = SchemeConfig { solver: RiemannSolverKind::Exact, ..Default::default() };
+    let cfg = SchemeConfig { solver: RiemannSolverKind::Exact, ..SchemeConfig::first_order() };
     let mut sim = Simulation::new(scene.setup.clone(), cfg).expect("simulation");
     sim.advance_to(0.5 * scene.t_end).expect("advance");
     let pt = sim.particles();
@@ -114,7 +114,7 @@ fn run_interaction(c: &mut Criterion) {
             active_front: None,
             merge: None,
         };
-        let mut s = Simulation::new(setup, SchemeConfig { solver, ..Default::default() }).expect("simulation");
+        let mut s = Simulation::new(setup, SchemeConfig { solver, ..SchemeConfig::first_order() }).expect("simulation");
         s.set_thread_pool(Some(one.clone()));
         // One step first, so that the scratch tables have grown (a step allocates nothing after).
         s.step(f64::INFINITY).expect("step");

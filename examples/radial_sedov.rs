@@ -55,7 +55,7 @@ fn main() {
             (gamma * p0 / rho0).sqrt(),
         ));
     }
-    let cfg = SchemeConfig { solver, mode, ..SchemeConfig::default() };
+    let cfg = SchemeConfig { solver, mode, ..SchemeConfig::for_mode(mode) };
     let mut sim = Simulation::new(setup, cfg).unwrap();
     sim.deposit_energy(1, e * geometry_energy_share(geometry)).unwrap();
     let _ = dep_mass;

@@ -68,7 +68,7 @@ def test_reference_sampler_reproduces_toros_star_states():
 
 def l1_error(fmu, enum, scene, solver, particles=None):
     left, right, t_end = SCENES[scene]
-    sv = {}
+    sv = {"order": 1}  # the first-order scheme that MEASURED was taken with (order 2: below)
     if particles:
         sv["particles"] = particles
     names = [f"probe[{k}].pressure" for k in range(1, 9)]

@@ -52,19 +52,26 @@ def test_sedov_law_at_default_resolution(fmu):
     t, r = cached(fmu, 400)
     err = [(x - sedov_R(tk)) / sedov_R(tk) for x, tk in zip(X, t)]
     print("Sedov errors (x_k - R(t_k))/R(t_k) at 400 particles/m:", [f"{100 * e:+.2f}%" for e in err])
-    # measured: -0.13 -0.50 -0.98 -0.45 -0.18 -0.13 -0.11 -0.09 %
-    assert max(abs(e) for e in err) < 0.02
+    # measured (order 2, hllc, the defaults): -2.50 -1.46 -1.18 -0.36 -0.07 -0.23 -0.14 +0.00 %.
+    # Probes 1 and 2 (x/w = 4 and 10) see the finite-width blast, not the point source: at
+    # 1600 particles/m they converge to -4.65 and -2.01 % (order 1: -4.08, -1.86 %), so there
+    # the bound is 5 %; from probe 3 on (x/w >= 16) the Sedov law holds within 2 %.
+    assert max(abs(e) for e in err[2:]) < 0.02
+    assert max(abs(e) for e in err[:2]) < 0.05
     assert r["probe[8].peak_pressure"][-1] > 100 * P0, "strong shock at the farthest probe"
 
 
 def test_sedov_arrival_times_converge(fmu):
-    ts = {n: cached(fmu, n)[0] for n in (100, 200, 400, 800)}
-    d1 = np.abs(ts[200] - ts[100])
-    d2 = np.abs(ts[400] - ts[200])
-    d3 = np.abs(ts[800] - ts[400])
-    print("arrival-time changes 100->200, 200->400, 400->800 (s):", d1, d2, d3)
-    # Far from the charge (probes 3..8) every doubling moves the arrival times less.
-    assert np.all(d2[2:] < d1[2:]) and np.all(d3[2:] < d2[2:])
+    ts = {n: cached(fmu, n)[0] for n in (100, 200, 400, 800, 1600)}
+    # Against the refined run (1600 particles/m) every doubling brings every probe's arrival
+    # time closer (measured relative errors at 100 / 200 / 400 / 800: probe 1 0.19 / 0.084 /
+    # 0.033 / 0.013, probe 8 0.0086 / 0.0057 / 0.0018 / 0.00085). (The changes between
+    # successive resolutions are not monotone at order 2: 100 -> 200 moves probe 8 less than
+    # 200 -> 400.)
+    errs = [np.abs(ts[n] - ts[1600]) / ts[1600] for n in (100, 200, 400, 800)]
+    print("relative arrival-time errors against 1600 particles/m at 100, 200, 400, 800:", errs)
+    for coarse, fine in zip(errs, errs[1:]):
+        assert np.all(fine < coarse), (coarse, fine)
     # ... and the far probes stay on the Sedov law within 2 % from 200 particles/m on
     # (measured at 800: -1.5 ... -0.2 % on probes 3..8).
     for n in (200, 400, 800):

@@ -34,9 +34,11 @@ def failing_run(fmu, **kw):
         ({"probe[3].position": 5.0}, "probe[3].position = 5 lies outside the charge domain [0, 2.5]"),
         ({"charge.width": 3.0}, "charge.width"),
         ({"order": 3}, "order = 3 is out of range (allowed: 1 <= order <= 2)"),
-        ({"order": 2, "mode": 2}, "invalid value for order: 2 (allowed: 1 with mode paper"),
+        ({"order": 2, "mode": 2, "riemann_solver": 2}, "mode = 2 (paper) is the paper's first-order scheme: set order = 1 (got 2)"),
         ({"limiter": 7}, "limiter = 7 is not an item of Limiter"),
-        ({"riemann_solver": 4, "mode": 2}, "solver hllc with mode paper"),
+        ({"order": 1, "riemann_solver": 4, "mode": 2}, "riemann_solver = 1, 2 or 3 (llf, hll, exact; got 4, hllc)"),
+        # The defaults are order 2 with hllc: mode paper alone says what else to set.
+        ({"mode": 2}, "set order = 1 (got 2) and riemann_solver = 1, 2 or 3 (llf, hll, exact; got 4, hllc)"),
     ],
 )
 def test_bad_parameters_are_errors_with_a_message(fmu, start_values, message):

@@ -63,3 +63,30 @@ def test_planar_scenes_refuse_a_radial_geometry(fmu, enum):
                      logger=logger)
     assert e.value.status == 3
     assert any("geometry = 3 (spherical) but scene charge is planar" in m for s, m in log if s >= 3), log
+
+
+def test_free_air_tnt_negative_phase(fmu, enum):
+    """The negative phase behind the blast at 1 and 2 m (1 kg TNT, the default scheme): the
+    outputs exist, are consistent with each other and physically bounded (an underpressure
+    cannot exceed the ambient pressure; the negative phase is longer and shallower than the
+    positive one)."""
+    fields = ("peak_pressure", "impulse", "arrival_time", "positive_duration", "peak_underpressure", "negative_impulse",
+              "negative_duration")
+    names = [f"probe[{k}].{f}" for k in (1, 2) for f in fields]
+    r = run(fmu, scene=enum["scene"]["free_air"], stop=8e-3, interval=2e-4, outputs=names,
+            start_values={"geometry": enum["geometry"]["spherical"], "charge.model": enum["charge.model"]["tnt"],
+                          "charge.mass": 1.0, "probe[1].position": 1.0, "probe[2].position": 2.0, "particles": 20})
+    for k in (1, 2):
+        v = {f: r[f"probe[{k}].{f}"] for f in fields}
+        under, neg_i, neg_d = v["peak_underpressure"][-1], v["negative_impulse"][-1], v["negative_duration"][-1]
+        pos_d, peak = v["positive_duration"][-1], v["peak_pressure"][-1] - P0
+        print(f"probe {k}: underpressure {under:.4g} Pa, negative impulse {neg_i:.4g} Pa s, duration {neg_d * 1e3:.3f} ms "
+              f"(positive: {peak:.4g} Pa, {v['impulse'][-1]:.4g} Pa s, {pos_d * 1e3:.3f} ms)")
+        assert 0 < under < P0 and under < peak, (k, under, peak)
+        assert neg_d > pos_d > 0, (k, neg_d, pos_d)
+        # Between a triangle (1/2) and a rectangle (1) of the same depth and length.
+        assert 0.4 * under * neg_d < neg_i < under * neg_d, (k, neg_i, under, neg_d)
+        # Before the positive phase ends there is no negative phase; the outputs only grow.
+        started = v["negative_duration"] >= 0
+        assert np.all(v["peak_underpressure"][~started] == 0) and np.all(v["negative_impulse"][~started] == 0)
+        assert np.all(np.diff(v["negative_impulse"]) >= 0) and np.all(np.diff(v["peak_underpressure"]) >= 0)

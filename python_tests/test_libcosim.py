@@ -39,10 +39,14 @@ def test_libcosim_gives_the_same_outputs_as_fmpy(fmu, vr):
 def test_libcosim_connection_moves_the_wall(fmu, vr):
     """Two-way coupling through a master: b's right wall (at 2.5 m) follows the gas velocity
     at a's first probe, a piston receding at 3 km/s falling to 0.35 km/s once a's blast
-    has passed that probe. That is faster than the ambient gas can follow (escape speed
-    2 c0/(gamma - 1) = 1.7 km/s), so b's gas parts from the wall after doing a little work on
-    it: b's total energy ends just below gas + charge energy, a's (walls at rest) stays
-    exact. (libcosim ignores Enumeration variables, so both run the default charge scene.)"""
+    has passed that probe. The blast passes the probe within one 5 us communication step, so
+    the wall jumps from rest to 3 km/s, faster than the ambient gas can follow (escape speed
+    2 c0/(gamma - 1) = 1.7 km/s): b's gas parts from the wall at once (a vacuum gap; the
+    wall's face has p* = 0) and does no work on it, so b's total energy stays gas + charge
+    energy (it can only fall), while the gas next to the wall expands: b's wall pressure
+    falls below ambient. (The first-order scheme smeared the jump and did a little work
+    before parting.) a's walls are at rest: its energy is exact too. (libcosim ignores
+    Enumeration variables, so both run the default charge scene.)"""
     ex = CosimExecution.from_step_size(step_size=H_NS)
     a = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="a"))
     b = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="b"))
@@ -57,5 +61,8 @@ def test_libcosim_connection_moves_the_wall(fmu, vr):
     e0 = 1e8 + 101325.0 / 0.4 * 2.5
     assert u1 > 100.0 and w > 100.0  # the connection carries a's value (one step delayed)
     assert e_a == pytest.approx(e0, rel=1e-12), "a's walls are at rest: energy conserved"
-    assert e_b < e0 - 1e-3, "b's gas did work on its receding wall"
-    assert p_a == pytest.approx(101325.0, rel=1e-9) and p_b != p_a
+    print(f"a: u1 {u1}, energy {e_a}, wall pressure {p_a}; b: wall velocity {w}, energy {e_b}, wall pressure {p_b}")
+    assert e_b <= e0 * (1 + 1e-14), "a receding wall cannot give the gas energy"
+    assert e_b == pytest.approx(e0, rel=1e-12), "the gas parted from the wall at once: no work"
+    assert p_a == pytest.approx(101325.0, rel=1e-9)
+    assert p_b < 0.9 * p_a, "the gas expands behind the receding wall"

@@ -45,10 +45,10 @@ _runs = {}
 
 def riemann_run(fmu, enum, n):
     if n not in _runs:
-        sv = {"particles": n}
+        sv = {"particles": n, "order": 1}  # the first-order scheme the bounds below were measured with
         for side, s in (("left", LEFT), ("right", RIGHT)):
             sv.update({f"{side}.density": s[0], f"{side}.velocity": s[1], f"{side}.pressure": s[2]})
-        _runs[n] = run(fmu, scene=enum["scene"]["riemann"], stop=STOP, interval=STOP / 100, outputs=outputs(), start_values=sv)
+        _runs[n] = run(fmu, scene=enum["scene"]["riemann"], solver=enum["riemann_solver"]["hll"], stop=STOP, interval=STOP / 100, outputs=outputs(), start_values=sv)
     return _runs[n]
 
 

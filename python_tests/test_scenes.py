@@ -9,16 +9,17 @@ from conftest import probes, run
 
 T_END = {"sod": 0.25, "sjogreen": 0.15, "blast_left": 0.012, "blast_right": 0.035, "collision": 0.035,
          "woodward_colella": 0.038, "riemann": 0.2, "charge": 3.5e-4}
-SOLVERS = ["llf", "hll", "exact"]
+SOLVERS = ["llf", "hll", "exact", "hllc"]
 
 
+@pytest.mark.parametrize("order", [1, 2])
 @pytest.mark.parametrize("solver", SOLVERS)
 @pytest.mark.parametrize("scene", list(T_END))
-def test_scene_and_solver_run(fmu, enum, scene, solver):
+def test_scene_and_solver_run(fmu, enum, scene, solver, order):
     t = T_END[scene]
     out = probes("pressure") + probes("peak_pressure") + ["total_mass", "total_energy", "step_count", "particle_count"]
     r = run(fmu, scene=enum["scene"][scene], solver=enum["riemann_solver"][solver], stop=t, interval=t / 20, outputs=out,
-            start_values={"particles": 200})
+            start_values={"particles": 200, "order": order})
     assert r["time"][-1] == pytest.approx(t)
     for n in out:
         assert np.all(np.isfinite(r[n])), n
@@ -31,5 +32,5 @@ def test_scene_and_solver_run(fmu, enum, scene, solver):
 def test_paper_mode_runs(fmu, enum, scene):
     t = T_END[scene]
     r = run(fmu, scene=enum["scene"][scene], stop=t, interval=t / 10, outputs=["total_energy"],
-            start_values={"mode": enum["mode"]["paper"], "particles": 200})
+            start_values={"mode": enum["mode"]["paper"], "order": 1, "riemann_solver": enum["riemann_solver"]["hll"], "particles": 200})
     assert np.all(np.isfinite(r["total_energy"]))

@@ -35,9 +35,10 @@ impl Mode {
 
 /// Slope limiter of the second-order reconstruction (the face form, src/scheme/face.rs).
 ///
-/// Each acts on the two one-sided slopes s1 (towards the pair partner) and s2 (the other
-/// side, implied by the renormalised SPH gradient s_c as s2 = 2 s_c − s1), and gives 0
-/// when they differ in sign:
+/// Each acts on the two one-sided slopes of a particle, s1 across the face being
+/// reconstructed and s2 across its other face (at an end of the particles, where there is no
+/// other face, s2 = 2 s_c − s1 from the renormalised SPH gradient s_c), and gives 0 when they
+/// differ in sign:
 ///
 /// ```text
 ///   minmod:   sgn · min(|s1|, |s2|)
@@ -50,9 +51,10 @@ pub enum Limiter {
     /// The most dissipative: the smaller slope.
     Minmod,
     /// Van Leer's harmonic mean.
-    #[default]
     VanLeer,
-    /// Monotonised central (the least dissipative of the three).
+    /// Monotonised central (the least dissipative of the three; the default: with the
+    /// contact-keeping solver it has the smallest contact overshoot and L1 errors).
+    #[default]
     Mc,
 }
 
@@ -117,22 +119,42 @@ pub struct SchemeConfig {
     pub limiter: Limiter,
 }
 
+/// The product's defaults: order 2 with the contact-keeping `hllc` solver and the MC
+/// limiter, in mode corrected (docs/benchmarks/second_order.md gives the measurements behind
+/// the choice). [`SchemeConfig::first_order`] gives the first-order pair scheme's defaults.
 impl Default for SchemeConfig {
     fn default() -> Self {
         SchemeConfig {
-            solver: RiemannSolverKind::Hll,
+            solver: RiemannSolverKind::Hllc,
             mode: Mode::Corrected,
             kernel: KernelKind::CubicSpline,
             eta: 1.3,
             cfl: 0.25,
             volume_limit: 0.2,
-            order: 1,
-            limiter: Limiter::VanLeer,
+            order: 2,
+            limiter: Limiter::Mc,
         }
     }
 }
 
 impl SchemeConfig {
+    /// The first-order scheme with the HLL pair solver (the defaults before order 2 was; the
+    /// paper's pair form): `SchemeConfig { solver, mode, ..SchemeConfig::first_order() }` is
+    /// valid for every one of the paper's solvers and both modes.
+    pub fn first_order() -> Self {
+        SchemeConfig { solver: RiemannSolverKind::Hll, order: 1, ..SchemeConfig::default() }
+    }
+
+    /// The defaults for a gradient-weight mode: [`SchemeConfig::default`] for `corrected`,
+    /// [`SchemeConfig::first_order`] for `paper` (the paper's scheme is first order with its
+    /// own three solvers), so that choosing the mode alone always gives a valid configuration.
+    pub fn for_mode(mode: Mode) -> Self {
+        match mode {
+            Mode::Corrected => SchemeConfig::default(),
+            Mode::Paper => SchemeConfig { mode, ..SchemeConfig::first_order() },
+        }
+    }
+
     /// Check every field against its allowed range.
     pub fn validate(&self) -> Result<()> {
         if !(self.eta.is_finite() && self.eta >= 0.8 && self.eta <= 4.0) {

@@ -18,6 +18,16 @@
 //!   positive phases (a reflection, a second shock) add nothing. The part of the shock ramp
 //!   below the arrival threshold, before t_a, is not counted (at most 1 % of p_a times the ramp
 //!   time);
+//! * the negative phase that follows the first positive phase, from t_e to the first later
+//!   time t_n at which Δp rises back to ≥ 0 (interpolated the same way): its duration t_n − t_e
+//!   (the time since t_e while it goes on, −1 before t_e), the peak underpressure
+//!   max(p_a − p) ≥ 0 over it and the negative impulse ∫ (p_a − p) dt ≥ 0 over it, both
+//!   magnitudes, as blast design charts give them;
+//! * the Friedlander decay coefficient b of the first positive phase, once it has ended: the b
+//!   for which Δp(τ) = P (1 − τ/T) e^{−bτ/T}, with the phase's peak P and duration T, has the
+//!   measured impulse i_s, i.e. the root of
+//!   i_s / (P T) = 1/b − (1 − e^{−b}) / b²  (right side falling from 1/2 at b = 0;
+//!   b < 0 for a phase fuller than a triangle);
 //! * optionally (the `record` flag: the command line writes it, the FMU does not keep it) the
 //!   pressure history (t, p), one sample at the start and one after every substep.
 //!
@@ -60,6 +70,16 @@ pub struct ProbeSummary {
     pub positive_duration: f64,
     /// Positive-phase impulse ∫ (p − p_ambient) dt over the first positive phase, Pa·s.
     pub impulse: f64,
+    /// max(p_ambient − p) over the negative phase that follows the first positive phase
+    /// (a magnitude, ≥ 0), Pa; 0 before it.
+    pub peak_underpressure: f64,
+    /// Duration of that negative phase (time since its start while it goes on), s; −1 before.
+    pub negative_duration: f64,
+    /// Negative impulse ∫ (p_ambient − p) dt over that negative phase (a magnitude), Pa·s.
+    pub negative_impulse: f64,
+    /// Friedlander decay coefficient b of the first positive phase, matched to its peak,
+    /// duration and impulse; `None` (JSON null) until the phase has ended.
+    pub decay_coefficient: Option<f64>,
 }
 
 /// Peak, arrival, positive phase and impulse at one position, tracked at every substep (see
@@ -74,6 +94,10 @@ pub struct BlastProbe {
     arrival: Option<f64>,
     phase_end: Option<f64>,
     impulse: f64,
+    phase_peak: f64,
+    under: f64,
+    negative_end: Option<f64>,
+    negative_impulse: f64,
     record: bool,
     history: Vec<(f64, f64)>,
 }
@@ -115,6 +139,10 @@ impl BlastProbe {
             arrival,
             phase_end: None,
             impulse: 0.0,
+            phase_peak: if arrival.is_some() { state.p - ambient } else { 0.0 },
+            under: 0.0,
+            negative_end: None,
+            negative_impulse: 0.0,
             record,
             history,
         })
@@ -132,21 +160,38 @@ impl BlastProbe {
         let thr = ARRIVAL_FRACTION * a;
         let (d0, d1) = (self.last.p - a, state.p - a);
         self.peak = self.peak.max(state.p);
-        match (self.arrival, self.phase_end) {
-            (None, _) if d1 > thr => {
+        match (self.arrival, self.phase_end, self.negative_end) {
+            (None, _, _) if d1 > thr => {
                 // d0 <= thr < d1: the threshold is crossed within the substep, where the linear
                 // interpolant of Δp equals thr.
                 let ta = t0 + dt * (thr - d0) / (d1 - d0);
                 self.arrival = Some(ta);
                 self.impulse += 0.5 * (thr + d1) * (t - ta);
+                self.phase_peak = d1;
             }
-            (Some(_), None) if d1 > 0.0 => self.impulse += 0.5 * (d0 + d1) * dt,
-            (Some(_), None) => {
+            (Some(_), None, _) if d1 > 0.0 => {
+                self.impulse += 0.5 * (d0 + d1) * dt;
+                self.phase_peak = self.phase_peak.max(d1);
+            }
+            (Some(_), None, _) => {
                 // d1 <= 0 < d0 (the previous sample was inside the phase): it ends within the
-                // substep, where the interpolant crosses 0.
+                // substep, where the interpolant crosses 0; the negative phase starts there.
                 let te = t0 + dt * d0 / (d0 - d1);
                 self.impulse += 0.5 * d0 * (te - t0);
                 self.phase_end = Some(te);
+                self.negative_impulse += 0.5 * (-d1) * (t - te);
+                self.under = -d1;
+            }
+            (Some(_), Some(_), None) if d1 < 0.0 => {
+                self.negative_impulse += 0.5 * (-d0 - d1) * dt;
+                self.under = self.under.max(-d1);
+            }
+            (Some(_), Some(_), None) => {
+                // d0 <= 0 <= d1: the negative phase ends where the interpolant rises through 0
+                // (at the previous sample if it was already 0).
+                let tn = if d0 < 0.0 { t0 + dt * (-d0) / (d1 - d0) } else { t0 };
+                self.negative_impulse += 0.5 * (-d0) * (tn - t0);
+                self.negative_end = Some(tn);
             }
             _ => {}
         }
@@ -207,6 +252,38 @@ impl BlastProbe {
     pub fn impulse(&self) -> f64 {
         self.impulse
     }
+    /// Has the negative phase after the first positive phase ended?
+    pub fn negative_phase_ended(&self) -> bool {
+        self.negative_end.is_some()
+    }
+    /// max(p_ambient − p) over the negative phase (a magnitude; 0 before it), Pa.
+    pub fn peak_underpressure(&self) -> f64 {
+        self.under
+    }
+    /// Duration of the negative phase if it has ended, the time since its start while it goes
+    /// on, −1 before it starts.
+    pub fn negative_duration(&self) -> f64 {
+        match (self.phase_end, self.negative_end) {
+            (None, _) => -1.0,
+            (Some(te), Some(tn)) => tn - te,
+            (Some(te), None) => self.last_time - te,
+        }
+    }
+    /// Negative impulse ∫ (p_ambient − p) dt over the negative phase (to now while it goes on;
+    /// a magnitude), Pa·s.
+    pub fn negative_impulse(&self) -> f64 {
+        self.negative_impulse
+    }
+    /// Largest overpressure of the first positive phase (0 before arrival), Pa.
+    pub fn phase_peak_overpressure(&self) -> f64 {
+        self.phase_peak
+    }
+    /// Friedlander decay coefficient of the first positive phase (module docs), once it has
+    /// ended and has a positive peak, duration and impulse.
+    pub fn decay_coefficient(&self) -> Option<f64> {
+        let (ta, te) = (self.arrival?, self.phase_end?);
+        friedlander_decay(self.impulse / (self.phase_peak * (te - ta)))
+    }
     /// Is the pressure history kept?
     pub fn records(&self) -> bool {
         self.record
@@ -223,8 +300,47 @@ impl BlastProbe {
             arrival_time: self.arrival_time(),
             positive_duration: self.positive_duration(),
             impulse: self.impulse,
+            peak_underpressure: self.under,
+            negative_duration: self.negative_duration(),
+            negative_impulse: self.negative_impulse,
+            decay_coefficient: self.decay_coefficient(),
         }
     }
+}
+
+/// Friedlander's impulse ratio g(b) = i_s / (P T) = 1/b − (1 − e^{−b}) / b² (1/2 at b = 0,
+/// where the series 1/2 − b/6 + b²/24 − b³/120 is used for |b| < 1e-3: its truncation error
+/// b⁴/720 < 2e-15 there).
+pub fn friedlander_impulse_ratio(b: f64) -> f64 {
+    if b.abs() < 1e-3 {
+        0.5 - b / 6.0 + b * b / 24.0 - b * b * b / 120.0
+    } else {
+        // (b − (1 − e^{−b})) / b² with expm1: no cancellation in 1 − e^{−b}.
+        (b + (-b).exp_m1()) / (b * b)
+    }
+}
+
+/// The decay coefficient b with g(b) = `ratio` ([`friedlander_impulse_ratio`], strictly
+/// falling), by bisection on b ∈ [−50, 1e4] to 1e-12 relative; `None` when the ratio is not
+/// finite and positive or lies outside g's range there (g(1e4) ≈ 1e-4: a phase thinner than
+/// that has no meaningful Friedlander fit).
+pub fn friedlander_decay(ratio: f64) -> Option<f64> {
+    let (mut lo, mut hi) = (-50.0_f64, 1.0e4_f64);
+    if !(ratio.is_finite() && ratio < friedlander_impulse_ratio(lo) && ratio > friedlander_impulse_ratio(hi)) {
+        return None;
+    }
+    for _ in 0..200 {
+        let m = 0.5 * (lo + hi);
+        if friedlander_impulse_ratio(m) > ratio {
+            lo = m;
+        } else {
+            hi = m;
+        }
+        if hi - lo <= 1e-12 * hi.abs().max(1.0) {
+            break;
+        }
+    }
+    Some(0.5 * (lo + hi))
 }
 
 /// Probes at `positions` in `sim`, first sample now.
@@ -419,6 +535,121 @@ mod tests {
         let mut r = BlastProbe::start(0.0, a, 0.0, at(a), false).unwrap();
         r.observe(1.0, at(a - 1.0));
         assert_eq!((r.arrival_time(), r.positive_duration()), (-1.0, -1.0));
+    }
+
+    /// A triangle (peak P, duration T) followed by a negative half sine of depth Pn and
+    /// length Tn, then ambient: negative impulse 2 Pn Tn / π.
+    struct TwoPhase {
+        ts: f64,
+        peak: f64,
+        duration: f64,
+        depth: f64,
+        neg: f64,
+    }
+
+    impl TwoPhase {
+        fn p(&self, t: f64) -> f64 {
+            let tau = t - self.ts;
+            if tau < 0.0 {
+                PA
+            } else if tau < self.duration {
+                PA + self.peak * (1.0 - tau / self.duration)
+            } else if tau < self.duration + self.neg {
+                PA - self.depth * (std::f64::consts::PI * (tau - self.duration) / self.neg).sin()
+            } else {
+                PA
+            }
+        }
+    }
+
+    #[test]
+    fn negative_phase_converges_to_the_closed_form() {
+        let w = TwoPhase { ts: 1.0e-3, peak: 5.0e4, duration: 2.0e-3, depth: 8.0e3, neg: 5.0e-3 };
+        let want_i = 2.0 * w.depth * w.neg / std::f64::consts::PI;
+        let mut prev: Option<[f64; 3]> = None;
+        for n in [50u32, 100, 200, 400, 800] {
+            // Sampling offset 0.37 dt: no crossing falls on a sample.
+            let dt = w.duration / n as f64;
+            let pr = feed(&|t| w.p(t), 0.37 * dt, w.ts + 3.0 * (w.duration + w.neg), dt, false);
+            assert!(pr.negative_phase_ended(), "n = {n}");
+            let e = [
+                (pr.peak_underpressure() - w.depth).abs() / w.depth,
+                (pr.negative_duration() - w.neg).abs() / w.neg,
+                (pr.negative_impulse() - want_i).abs() / want_i,
+            ];
+            // The peak of a sine sampled at spacing dt: error ≤ (π dt / Tn)² / 8; the
+            // duration's crossings are interpolated on linear pieces (exact at the start, where
+            // the triangle is linear; second order at the end, where the sine meets 0 with a
+            // kink only in the derivative); the trapezoid impulse is second order.
+            let h = dt / w.neg;
+            assert!(e[0] <= (std::f64::consts::PI * h).powi(2) / 8.0 + 1e-15, "peak {e:?} at n = {n}");
+            assert!(e[1] < 0.5 * h, "duration {e:?} at n = {n}");
+            assert!(e[2] < 2.0 * h * h, "impulse {e:?} at n = {n}");
+            if let Some(p) = prev {
+                let order = (p[2] / e[2]).log2();
+                assert!(order > 1.8, "negative impulse: order {order} at n = {n}: {p:?} -> {e:?}");
+            }
+            prev = Some(e);
+            // After the negative phase nothing changes any more.
+            let mut later = pr.clone();
+            later.observe(pr.time() + 1.0, at(PA - 1.0e4));
+            later.observe(pr.time() + 2.0, at(PA));
+            assert_eq!(
+                (later.peak_underpressure(), later.negative_duration(), later.negative_impulse()),
+                (pr.peak_underpressure(), pr.negative_duration(), pr.negative_impulse())
+            );
+        }
+    }
+
+    #[test]
+    fn negative_phase_is_reported_while_it_goes_on_and_not_before() {
+        let w = TwoPhase { ts: 1.0e-3, peak: 5.0e4, duration: 2.0e-3, depth: 8.0e3, neg: 5.0e-3 };
+        let dt = 1.0e-5;
+        let before = feed(&|t| w.p(t), 0.0, w.ts + 0.5 * w.duration, dt, false);
+        assert_eq!(
+            (before.peak_underpressure(), before.negative_duration(), before.negative_impulse(), before.decay_coefficient()),
+            (0.0, -1.0, 0.0, None)
+        );
+        let stop = w.ts + w.duration + 0.25 * w.neg;
+        let during = feed(&|t| w.p(t), 0.0, stop, dt, false);
+        assert!(during.phase_ended() && !during.negative_phase_ended());
+        assert!((during.negative_duration() - 0.25 * w.neg).abs() < 1e-3 * w.neg, "{}", during.negative_duration());
+        // ∫_0^{Tn/4} Pn sin(π s / Tn) ds = Pn Tn (1 − cos(π/4)) / π
+        let want = w.depth * w.neg * (1.0 - std::f64::consts::FRAC_1_SQRT_2) / std::f64::consts::PI;
+        assert!((during.negative_impulse() - want).abs() < 1e-3 * want, "{} vs {want}", during.negative_impulse());
+        let s = during.summary();
+        assert_eq!((s.peak_underpressure, s.negative_impulse), (during.peak_underpressure(), during.negative_impulse()));
+    }
+
+    #[test]
+    fn friedlander_decay_inverts_the_impulse_ratio() {
+        for b in [-5.0, -0.5, -1e-4, 0.0, 2e-4, 0.5, 1.5, 10.0, 100.0, 3000.0] {
+            let g = friedlander_impulse_ratio(b);
+            let back = friedlander_decay(g).unwrap();
+            assert!((back - b).abs() < 1e-9 * b.abs().max(1.0), "b = {b}: g = {g}, back {back}");
+        }
+        // Continuity at the series switch |b| = 1e-3.
+        for b in [1e-3, -1e-3] {
+            let (s, f) = (friedlander_impulse_ratio(b * (1.0 - 1e-12)), friedlander_impulse_ratio(b * (1.0 + 1e-12)));
+            assert!((s - f).abs() < 1e-13, "{s} vs {f}");
+        }
+        // A triangle is b = 0 (ratio 1/2); no fit outside g's range or for nonsense.
+        assert!(friedlander_decay(0.5).unwrap().abs() < 1e-9);
+        for r in [0.0, -0.1, f64::NAN, f64::INFINITY, 1e-6] {
+            assert_eq!(friedlander_decay(r), None, "{r}");
+        }
+    }
+
+    #[test]
+    fn decay_coefficient_of_a_sampled_friedlander_phase() {
+        // Sampled from the jump (peak and arrival exact), the impulse is second order, and so
+        // is b: measured |b − 1.5| = 2.4e-4 at n = 100.
+        for n in [100u32, 400] {
+            let dt = F.duration / (n as f64 + 0.3);
+            let pr = feed(&|t| F.p(t), F.ts, 3.0 * F.duration, dt, false);
+            let b = pr.decay_coefficient().unwrap();
+            assert!((b - F.b).abs() < 0.1 * (100.0 / n as f64).powi(2), "b = {b} at n = {n}");
+        }
     }
 
     #[test]

@@ -298,7 +298,7 @@ impl Simulation {
             && let Some(m) = materials.iter().find(|m| m.eos.as_dyn().ideal_gamma().is_none())
         {
             return Err(SolverError::Unsupported(format!(
-                "the exact Riemann solver needs ideal-gas (gamma-law) materials; material '{}' is {}: use llf or hll",
+                "the exact Riemann solver needs ideal-gas (gamma-law) materials; material '{}' is {}: use llf, hll or hllc",
                 m.name,
                 m.eos.as_dyn().name()
             )));
@@ -854,7 +854,7 @@ mod tests {
         let params = SceneParams { particles: 6400, ..Default::default() };
         for solver in RiemannSolverKind::ALL {
             let scene = build(SceneKind::WoodwardColella, &params).unwrap();
-            let cfg = SchemeConfig { solver, ..Default::default() };
+            let cfg = SchemeConfig { solver, ..SchemeConfig::first_order() };
             let mut one = Simulation::new(scene.setup.clone(), cfg).unwrap();
             let mut three = Simulation::new(scene.setup, cfg).unwrap();
             one.set_thread_pool(Some(Arc::new(rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap())));

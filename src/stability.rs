@@ -165,7 +165,7 @@ pub fn run_case(kind: SceneKind, config: SchemeConfig, particles: usize) -> Resu
 
 /// [`run_case`] with the default configuration of `solver` and `mode` (CFL 0.25).
 pub fn run_hard_case(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, particles: usize) -> Result<CaseOutcome> {
-    run_case(kind, SchemeConfig { solver, mode, ..SchemeConfig::default() }, particles)
+    run_case(kind, SchemeConfig { solver, mode, ..SchemeConfig::first_order() }, particles)
 }
 
 /// Run a built scene to its end time (see the module docs). Errors only for an invalid
@@ -272,7 +272,7 @@ fn is_stable(kind: SceneKind, base: SchemeConfig, particles: usize, cfl: f64, ba
 /// ±[`CFL_RESOLUTION`] (criterion and search: module docs). Errors if the scene cannot be
 /// built, or if even CFL [`CFL_MIN`] is not stable (the error then names the failure).
 pub fn largest_stable_cfl(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, particles: usize) -> Result<f64> {
-    largest_stable_cfl_with(kind, SchemeConfig { solver, mode, ..SchemeConfig::default() }, particles).map(|s| s.cfl)
+    largest_stable_cfl_with(kind, SchemeConfig { solver, mode, ..SchemeConfig::first_order() }, particles).map(|s| s.cfl)
 }
 
 /// Result of a CFL search.

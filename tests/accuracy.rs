@@ -12,7 +12,7 @@ use sphblast::simulation::Simulation;
 
 fn run(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, n: usize) -> (sphblast::diagnostics::L1, f64) {
     let scene = build(kind, &SceneParams { particles: n, ..Default::default() }).unwrap();
-    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, mode, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, mode, ..SchemeConfig::first_order() }).unwrap();
     sim.advance_to(scene.t_end).unwrap();
     let l1 = l1_errors(&sim, &scene.reference, scene.window).unwrap();
     let os = contact_eps_overshoot(&sim, &scene.reference).unwrap();
@@ -88,7 +88,7 @@ fn woodward_colella_converges_to_the_fine_grid_reference() {
             .iter()
             .map(|&n| {
                 let scene = build(SceneKind::WoodwardColella, &SceneParams { particles: n, ..Default::default() }).unwrap();
-                let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+                let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..SchemeConfig::first_order() }).unwrap();
                 sim.advance_to(scene.t_end).unwrap();
                 let d = sim.drift();
                 // Static walls do no work: energy is conserved to round-off.

@@ -364,7 +364,7 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
     // The exact solver cannot take the JWL products: a clear refusal (exit 1), not numbers.
     let o = sphblast(&["run", "--scene", "free_air", "--particles", "10", "--solver", "exact"]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("exact Riemann solver needs ideal-gas") && stderr(&o).contains("use llf or hll"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("exact Riemann solver needs ideal-gas") && stderr(&o).contains("use llf, hll or hllc"), "{}", stderr(&o));
 }
 
 /// A small spherical Sedov run: the JSON has the numerical and exact shock radius, within 2 %
@@ -385,12 +385,13 @@ fn sedov_reports_its_shock_radius() {
     assert!(s["particle_steps"].as_u64().unwrap() < s["steps"].as_u64().unwrap() * s["particle_count"].as_u64().unwrap());
     let out = stdout(&o);
     assert!(out.contains("shock radius") && out.contains("exact 1.03277"), "{out}");
-    // Planar and cylindrical through the same flags.
+    // Planar and cylindrical through the same flags, with the default scheme (order 2,
+    // hllc; measured at N = 100: planar -1.38 %, cylindrical +0.29 %).
     for (g, xi0) in [("planar", 1.2289650), ("cylindrical", 1.0040216)] {
-        ok(&["run", "--scene", "sedov", "--geometry", g, "--particles", "50", "--summary-json", js.to_str().unwrap()]);
+        ok(&["run", "--scene", "sedov", "--geometry", g, "--particles", "100", "--summary-json", js.to_str().unwrap()]);
         let s = json(&js);
         assert!((s["shock_radius_exact"].as_f64().unwrap() - xi0).abs() < 1e-6, "{g}");
-        assert!((s["shock_radius"].as_f64().unwrap() / xi0 - 1.0).abs() < 0.03, "{g}");
+        assert!((s["shock_radius"].as_f64().unwrap() / xi0 - 1.0).abs() < 0.02, "{g}");
     }
 }
 

@@ -16,7 +16,7 @@ use std::sync::Arc;
 
 fn run(kind: SceneKind, params: &SceneParams, t: f64, threads: usize, solver: RiemannSolverKind, mode: Mode) -> Simulation {
     let scene = build(kind, params).unwrap();
-    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver, mode, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver, mode, ..SchemeConfig::first_order() }).unwrap();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
     sim.set_thread_pool(Some(Arc::new(pool)));
     sim.advance_to(t).unwrap();
@@ -91,7 +91,7 @@ fn smoothing_length_jump_of_100_gives_identical_bits() {
 fn many_advance_calls_give_identical_bits() {
     let params = SceneParams { particles: 5000, ..Default::default() };
     let scene = build(SceneKind::WoodwardColella, &params).unwrap();
-    let cfg = SchemeConfig { solver: RiemannSolverKind::Hll, ..Default::default() };
+    let cfg = SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() };
     let mut sims: Vec<Simulation> = [1, 2]
         .into_iter()
         .map(|threads| {

@@ -67,7 +67,7 @@ fn bare_run_probes(scene: SceneKind, particles: usize, stop: f64, steps: usize, 
         params.t_end = Some(f64::MAX);
     }
     let s = sphblast::scenes::build(scene, &params).unwrap();
-    let mut sim = Simulation::new(s.setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(s.setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() }).unwrap();
     if let Some(m) = s.charge_material {
         sim.deposit_energy(m, 1e8).unwrap();
     }

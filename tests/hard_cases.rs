@@ -135,7 +135,7 @@ fn noh_plateau_shock_position_and_wall_heating() {
     let scene = scenes::build(SceneKind::Noh, &SceneParams { particles: N, ..Default::default() }).unwrap();
     let Reference::Noh(noh) = scene.reference else { panic!("noh has the analytic Noh reference") };
     assert_eq!(noh.gamma, 5.0 / 3.0);
-    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver: Exact, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver: Exact, ..SchemeConfig::first_order() }).unwrap();
     sim.advance_to(scene.t_end).unwrap();
     let xs = noh.shock_position(sim.time());
     assert!((xs - 0.2).abs() < 1e-15, "t/3 at t = 0.6");
@@ -270,7 +270,7 @@ fn a_run_that_would_take_forever_stops_on_its_budget() {
     // The exact solver in paper mode on the vacuum case: the time step keeps shrinking
     // (measured at N = 400: 72801 steps reached only t = 0.0115 of 0.1); the budget (100 x the
     // steps of the first Δt, + 1000) stops it with a clear message instead of a hang.
-    let o = run_case(SceneKind::Vacuum, SchemeConfig { solver: Exact, mode: Mode::Paper, ..Default::default() }, 100).unwrap();
+    let o = run_case(SceneKind::Vacuum, SchemeConfig { solver: Exact, mode: Mode::Paper, ..SchemeConfig::first_order() }, 100).unwrap();
     match &o.result {
         Err(CaseFailure::StepBudget { steps, time, t_end }) => {
             assert!(*steps > 1000 && *time < *t_end);
@@ -282,7 +282,7 @@ fn a_run_that_would_take_forever_stops_on_its_budget() {
 
 #[test]
 fn largest_stable_cfl_is_stable_and_its_bisection_partner_is_not() {
-    let base = SchemeConfig { solver: Llf, ..Default::default() };
+    let base = SchemeConfig { solver: Llf, ..SchemeConfig::first_order() };
     let s = largest_stable_cfl_with(SceneKind::Sod, base, 100).unwrap();
     assert!(s.cfl >= 0.25 && s.cfl <= 1.0, "{s:?}");
     let f = largest_stable_cfl(SceneKind::Sod, Llf, Mode::Corrected, 100).unwrap();
@@ -349,7 +349,7 @@ fn measure_hard_cases() {
         for &kind in HARD_CASES {
             for solver in RiemannSolverKind::PAPER {
                 for &mode in &modes {
-                    let o = run_case(kind, SchemeConfig { solver, mode, ..SchemeConfig::default() }, n).unwrap();
+                    let o = run_case(kind, SchemeConfig { solver, mode, ..SchemeConfig::first_order() }, n).unwrap();
                     let row = fmt_outcome(&o);
                     eprintln!("{row}");
                     md += &row;
@@ -374,7 +374,7 @@ fn measure_hard_cases() {
         for kind in cfl_scenes {
             for solver in RiemannSolverKind::PAPER {
                 for &mode in &modes {
-                    let base = SchemeConfig { solver, mode, ..SchemeConfig::default() };
+                    let base = SchemeConfig { solver, mode, ..SchemeConfig::first_order() };
                     let at1 = run_case(kind, SchemeConfig { cfl: 1.0, ..base }, 400).unwrap();
                     let row = match largest_stable_cfl_with(kind, base, 400) {
                         Ok(s) => format!(

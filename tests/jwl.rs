@@ -303,7 +303,7 @@ fn products_and_air(n: usize) -> Setup {
 #[test]
 fn llf_and_hll_run_jwl_products_conservatively() {
     for solver in [RiemannSolverKind::Llf, RiemannSolverKind::Hll] {
-        let cfg = SchemeConfig { solver, ..SchemeConfig::default() };
+        let cfg = SchemeConfig { solver, ..SchemeConfig::first_order() };
         let setup = products_and_air(200);
         let air_momentum = |p: &Particles<1>| (0..p.len()).filter(|&i| p.material[i] == 1).map(|i| p.m[i] * p.u[i][0]).sum::<f64>();
         let p_air0 = air_momentum(&setup.particles);
@@ -328,11 +328,11 @@ fn llf_and_hll_run_jwl_products_conservatively() {
 fn exact_solver_refuses_jwl_clearly() {
     // The exact solver needs γ on each side; a JWL side has none (`ideal_gamma() == None`). The
     // simulation must refuse to be built, naming the material and the solvers that can do it.
-    let cfg = SchemeConfig { solver: RiemannSolverKind::Exact, ..SchemeConfig::default() };
+    let cfg = SchemeConfig { solver: RiemannSolverKind::Exact, ..SchemeConfig::first_order() };
     match Simulation::new(products_and_air(200), cfg) {
         Err(e) => {
             let msg = e.to_string();
-            assert!(msg.contains("exact") && msg.contains("llf or hll") && msg.contains("JWL"), "unclear refusal: {msg}");
+            assert!(msg.contains("exact") && msg.contains("llf, hll or hllc") && msg.contains("JWL"), "unclear refusal: {msg}");
         }
         Ok(_) => panic!("the exact solver accepted a JWL material"),
     }

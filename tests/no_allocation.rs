@@ -47,7 +47,7 @@ static ALLOCATOR: Counting = Counting;
 fn calls_per_step(kind: SceneKind, solver: RiemannSolverKind, particles: usize, threads: usize, order: u8) -> (Vec<u64>, u64, usize, u64) {
     let params = SceneParams { particles, ..Default::default() };
     let scene = build(kind, &params).unwrap();
-    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver, order, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver, order, ..SchemeConfig::first_order() }).unwrap();
     if let Some(m) = scene.charge_material {
         // The scene's own energy (sedov), or the command line's default charge (1e6 J/m2).
         sim.deposit_energy(m, scene.charge_energy.unwrap_or(1e6)).unwrap();

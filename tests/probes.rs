@@ -45,7 +45,7 @@ struct Run {
 fn run(n: usize) -> Run {
     let mut scene = scenes::build(SceneKind::Charge, &SceneParams { particles: n, t_end: Some(T_END), ..Default::default() }).unwrap();
     scene.probes = XS.to_vec();
-    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig::default()).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig::first_order()).unwrap();
     sim.deposit_energy(scene.charge_material.unwrap(), E).unwrap();
     let mut probes = probes::probes_at(&sim, &scene.probes, scene.ambient_pressure, true).unwrap();
     probes::advance_with_probes(&mut sim, scene.t_end, &mut probes).unwrap();

@@ -61,7 +61,8 @@ fn uniform_gas_at_rest_stays_at_rest() {
                 let n = 60;
                 let edges: Vec<f64> = (0..=n).map(|k| k as f64 / n as f64).collect();
                 let p = shells(geometry, &edges, |_, _| (1.0, 0.0, 2.5));
-                let mut sim = Simulation::new(closed(geometry, p, 1.0), SchemeConfig { solver, mode, ..Default::default() }).unwrap();
+                let mut sim =
+                    Simulation::new(closed(geometry, p, 1.0), SchemeConfig { solver, mode, ..SchemeConfig::first_order() }).unwrap();
                 for _ in 0..200 {
                     sim.step(f64::INFINITY).unwrap();
                 }
@@ -91,7 +92,7 @@ fn irregular_shells_conserve_mass_and_energy() {
                 (0..n).map(|_| (rng.random_range(0.5..2.0), rng.random_range(-0.3..0.3), rng.random_range(1.0..3.0))).collect();
             // The shell at the centre must not move inwards through it in the first steps.
             let p = shells(geometry, &edges, |k, _| if k == 0 { (states[k].0, 0.1, states[k].2) } else { states[k] });
-            let mut sim = Simulation::new(closed(geometry, p, r_out), SchemeConfig { solver, ..Default::default() }).unwrap();
+            let mut sim = Simulation::new(closed(geometry, p, r_out), SchemeConfig { solver, ..SchemeConfig::first_order() }).unwrap();
             let e0 = sim.totals().energy;
             let m0 = sim.totals().mass;
             for _ in 0..300 {
@@ -135,7 +136,7 @@ fn sedov(geometry: Geometry, n: usize, solver: RiemannSolverKind, front: bool) -
     }
     let Reference::Sedov(exact) = &scene.reference else { panic!("sedov has the exact Sedov reference") };
     let r_shock = exact.shock_radius(scene.t_end);
-    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..SchemeConfig::first_order() }).unwrap();
     sim.deposit_energy(scene.charge_material.unwrap(), scene.charge_energy.unwrap()).unwrap();
     sim.advance_to(scene.t_end).unwrap();
     let l1 = diagnostics::l1_errors(&sim, &scene.reference, scene.window).unwrap();
@@ -217,7 +218,7 @@ fn tnt_in_air(nc: usize, r_out: f64, merge: bool) -> Simulation {
         active_front: Some(ActiveFront::new(Primitive { rho: rho_a, u: 0.0, p: p_a, eps: eps_a }, (1.4 * p_a / rho_a).sqrt())),
         merge: merge.then_some(MergeRule { dr0: dr, growth: 0.0, fraction: 0.25 }),
     };
-    Simulation::new(setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..Default::default() }).unwrap()
+    Simulation::new(setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() }).unwrap()
 }
 
 #[test]

@@ -15,7 +15,7 @@ fn params(n: usize, blast: BlastSpec) -> SceneParams {
 }
 
 fn hll() -> SchemeConfig {
-    SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::default() }
+    SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() }
 }
 
 /// Shell thicknesses of the initial particles (the shell widths, by construction).
@@ -110,12 +110,12 @@ fn bad_blast_parameters_are_refused_naming_them() {
 #[test]
 fn the_exact_solver_refuses_the_jwl_products() {
     let s = scenes::build(SceneKind::FreeAir, &params(20, BlastSpec::default())).unwrap();
-    let config = SchemeConfig { solver: RiemannSolverKind::Exact, ..SchemeConfig::default() };
+    let config = SchemeConfig { solver: RiemannSolverKind::Exact, ..SchemeConfig::first_order() };
     let e = Simulation::new(s.setup, config).unwrap_err();
     let msg = e.to_string();
     assert!(matches!(e, SolverError::Unsupported(_)), "{e:?}");
     assert!(
-        msg.contains("exact Riemann solver needs ideal-gas") && msg.contains("'tnt' is JWL") && msg.contains("use llf or hll"),
+        msg.contains("exact Riemann solver needs ideal-gas") && msg.contains("'tnt' is JWL") && msg.contains("use llf, hll or hllc"),
         "{msg}"
     );
 }

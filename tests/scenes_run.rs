@@ -14,7 +14,7 @@ fn every_scene_and_solver_runs_to_the_end() {
     for kind in SceneKind::ALL.into_iter().filter(|k| !matches!(k, SceneKind::Sedov | SceneKind::FreeAir)) {
         for solver in RiemannSolverKind::ALL {
             let scene = build(kind, &SceneParams { particles: 150, ..Default::default() }).unwrap();
-            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..SchemeConfig::first_order() }).unwrap();
             if let Some(m) = scene.charge_material {
                 sim.deposit_energy(m, 1e6).unwrap();
             }
@@ -53,7 +53,7 @@ fn buffers_are_never_reached() {
         for solver in RiemannSolverKind::ALL {
             let scene = build(kind, &SceneParams { particles: 400, ..Default::default() }).unwrap();
             let init = scene.setup.particles.clone();
-            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..SchemeConfig::first_order() }).unwrap();
             sim.advance_to(scene.t_end).unwrap_or_else(|e| panic!("{} {}: {e}", kind.name(), solver.name()));
             let p = sim.particles();
             let n = p.len();
@@ -111,7 +111,7 @@ fn print_buffer_disturbance() {
         for solver in RiemannSolverKind::ALL {
             let scene = build(kind, &SceneParams { particles: 400, ..Default::default() }).unwrap();
             let init = scene.setup.particles.clone();
-            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..Default::default() }).unwrap();
+            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, ..SchemeConfig::first_order() }).unwrap();
             sim.advance_to(scene.t_end).unwrap();
             let p = sim.particles();
             let a = p.role.iter().position(|r| *r == sphblast::particles::Role::Active).unwrap();
@@ -125,7 +125,7 @@ fn print_buffer_disturbance() {
 /// Largest |ρ − 1| after translating the uniform state (1, u, p) with the `riemann` scene at
 /// `particles` (N) particles per unit length.
 fn uniform_flow_deviation(u: f64, p: f64, t_end: f64, solver: RiemannSolverKind, particles: usize) -> Result<f64, String> {
-    uniform_flow_deviation_of(u, p, t_end, SchemeConfig { solver, ..Default::default() }, particles)
+    uniform_flow_deviation_of(u, p, t_end, SchemeConfig { solver, ..SchemeConfig::first_order() }, particles)
 }
 
 /// [`uniform_flow_deviation`] with a whole configuration.
@@ -157,7 +157,7 @@ fn supersonic_uniform_flow_stays_uniform() {
     // u = 50 (Mach 42 at p = 1; Mach 67 at p = 0.4).
     for u in [-4.0, -50.0] {
         for solver in RiemannSolverKind::ALL {
-            let cfg = SchemeConfig { solver, order: 2, ..Default::default() };
+            let cfg = SchemeConfig { solver, order: 2, ..SchemeConfig::first_order() };
             let d = uniform_flow_deviation_of(u, 0.4, 2.0 / u.abs(), cfg, 400);
             assert!(matches!(d, Ok(d) if d < 1e-12), "u = {u}, {}: max |rho - 1| = {d:?}", solver.name());
         }

@@ -101,32 +101,40 @@ fn order_2_conserves_mass_momentum_and_energy() {
                 assert!(d.momentum.abs() < 1e-13, "{what}: momentum drift {:e}", d.momentum);
             }
             assert!(d.energy.abs() < 1e-13, "{what}: energy drift {:e}", d.energy);
+            // Walls at rest do no work: a ghost's face state is the mirror of its source's
+            // (the left ghosts' slopes were once mirrored before they were finished, and the
+            // charge scene's wall then fed 1040 J/m2 into the gas in 2 us, booked by the
+            // ledger, so that only this check sees it).
+            if matches!(kind, SceneKind::WoodwardColella | SceneKind::Charge) {
+                let work = sim.boundary_inflow().1;
+                assert!(work.abs() < 1e-13 * sim.totals().energy, "{what}: walls at rest did work {work:e}");
+            }
         }
     }
 }
 
-/// (scene, layout, solver, L1(ρ) measured at N = 400 with van Leer, CFL 0.25).
+/// (scene, layout, solver, L1(ρ) measured at N = 400 with the default MC limiter, CFL 0.25).
 const MEASURED_400: &[(SceneKind, Layout, RiemannSolverKind, f64)] = &[
-    (SceneKind::Sod, Layout::EqualSpacing, Llf, 2.727e-03),
-    (SceneKind::Sod, Layout::EqualSpacing, Hll, 2.718e-03),
-    (SceneKind::Sod, Layout::EqualSpacing, Exact, 1.888e-03),
-    (SceneKind::Sod, Layout::EqualSpacing, Hllc, 1.888e-03),
-    (SceneKind::BlastLeft, Layout::EqualMass, Llf, 2.096e-02),
-    (SceneKind::BlastLeft, Layout::EqualMass, Hll, 2.099e-02),
-    (SceneKind::BlastLeft, Layout::EqualMass, Exact, 5.866e-03),
-    (SceneKind::BlastLeft, Layout::EqualMass, Hllc, 5.500e-03),
-    (SceneKind::BlastRight, Layout::EqualMass, Llf, 2.097e-02),
-    (SceneKind::BlastRight, Layout::EqualMass, Hll, 1.936e-02),
-    (SceneKind::BlastRight, Layout::EqualMass, Exact, 4.074e-03),
-    (SceneKind::BlastRight, Layout::EqualMass, Hllc, 3.531e-03),
-    (SceneKind::Collision, Layout::EqualMass, Llf, 6.038e-02),
-    (SceneKind::Collision, Layout::EqualMass, Hll, 5.976e-02),
-    (SceneKind::Collision, Layout::EqualMass, Exact, 2.220e-02),
-    (SceneKind::Collision, Layout::EqualMass, Hllc, 2.379e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Llf, 5.947e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Hll, 5.993e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Exact, 1.690e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Hllc, 1.718e-02),
+    (SceneKind::Sod, Layout::EqualSpacing, Llf, 2.135e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Hll, 2.122e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Exact, 1.559e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Hllc, 1.524e-03),
+    (SceneKind::BlastLeft, Layout::EqualMass, Llf, 1.341e-02),
+    (SceneKind::BlastLeft, Layout::EqualMass, Hll, 1.346e-02),
+    (SceneKind::BlastLeft, Layout::EqualMass, Exact, 5.081e-03),
+    (SceneKind::BlastLeft, Layout::EqualMass, Hllc, 5.335e-03),
+    (SceneKind::BlastRight, Layout::EqualMass, Llf, 1.363e-02),
+    (SceneKind::BlastRight, Layout::EqualMass, Hll, 1.364e-02),
+    (SceneKind::BlastRight, Layout::EqualMass, Exact, 3.524e-03),
+    (SceneKind::BlastRight, Layout::EqualMass, Hllc, 3.786e-03),
+    (SceneKind::Collision, Layout::EqualMass, Llf, 5.040e-02),
+    (SceneKind::Collision, Layout::EqualMass, Hll, 4.214e-02),
+    (SceneKind::Collision, Layout::EqualMass, Exact, 2.312e-02),
+    (SceneKind::Collision, Layout::EqualMass, Hllc, 2.081e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Llf, 3.914e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Hll, 3.930e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Exact, 1.291e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Hllc, 1.359e-02),
 ];
 
 /// The second-order grid code of issue 16 (clawpack classic, Roe, MC, CFL 0.9) at 400 cells.
@@ -180,11 +188,12 @@ fn sod_converges_at_order_near_one() {
 
 #[test]
 fn contacts_stay_sharp() {
-    // Sod at N = 800 with equal spacing (777 particles): the particles on the contact's ε ramp
-    // (10-90 % of the jump) and the ε overshoot, measured 10 / +0.22 % (LLF, HLL), 1 / +4.5 %
-    // (exact), 1 / +1.54 % (hllc: the start-up error of the first steps, the same at N = 400,
-    // 800, 1600). The first-order pair form spreads it over 21 particles with LLF/HLL.
-    for (solver, width, overshoot) in [(Llf, 10, 0.0023), (Hll, 10, 0.0022), (Exact, 1, 0.0450), (Hllc, 1, 0.0154)] {
+    // Sod at N = 800 with equal spacing (777 particles), the default MC limiter: the particles
+    // on the contact's ε ramp (10-90 % of the jump) and the ε overshoot, measured 8 / +0.11 %
+    // (LLF, HLL), 1 / +4.18 % (exact), 1 / +1.74 % (hllc: the start-up error of the first
+    // steps, the same at N = 400, 800, 1600; van Leer's limiter +2.48 %). The first-order pair
+    // form spreads it over 21 particles with LLF/HLL.
+    for (solver, width, overshoot) in [(Llf, 8, 0.0011), (Hll, 8, 0.0011), (Exact, 1, 0.0418), (Hllc, 1, 0.0175)] {
         let p = SceneParams { layout: Some(Layout::EqualSpacing), ..params(800) };
         let scene = scenes::build(SceneKind::Sod, &p).unwrap();
         let mut sim = Simulation::new(scene.setup.clone(), order2(solver)).unwrap();

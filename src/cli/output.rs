@@ -133,24 +133,45 @@ pub fn probe_table(probes: &[BlastProbe], geometry: Geometry) -> String {
         num(first.ambient())
     );
     out += &format!(
-        "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {}\n",
-        "probe", pos, "peak overpressure [Pa]", "arrival time [s]", "positive duration [s]", "impulse [Pa s]", "positive phase"
+        "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {:>7}  {:>18}  {:>20}  {:>21}  {}\n",
+        "probe",
+        pos,
+        "peak overpressure [Pa]",
+        "arrival time [s]",
+        "positive duration [s]",
+        "impulse [Pa s]",
+        "decay b",
+        "underpressure [Pa]",
+        "neg. impulse [Pa s]",
+        "negative duration [s]",
+        "positive phase"
     );
     let e = |v: f64| format!("{v:.4e}");
+    let dash = || "-".to_string();
     for (k, p) in probes.iter().enumerate() {
         let (arrival, duration, impulse, phase) = if p.arrived() {
             (e(p.arrival_time()), e(p.positive_duration()), e(p.impulse()), if p.phase_ended() { "ended" } else { "running" })
         } else {
-            ("-".to_string(), "-".to_string(), "-".to_string(), "not arrived")
+            (dash(), dash(), dash(), "not arrived")
+        };
+        let decay = p.decay_coefficient().map_or_else(dash, |b| format!("{b:.3}"));
+        let (under, neg_i, neg_d) = if p.phase_ended() {
+            (e(p.peak_underpressure()), e(p.negative_impulse()), e(p.negative_duration()))
+        } else {
+            (dash(), dash(), dash())
         };
         out += &format!(
-            "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {}\n",
+            "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {:>7}  {:>18}  {:>20}  {:>21}  {}\n",
             k + 1,
             num(p.position()),
             e(p.peak_overpressure()),
             arrival,
             duration,
             impulse,
+            decay,
+            under,
+            neg_i,
+            neg_d,
             phase
         );
     }
@@ -233,21 +254,47 @@ mod tests {
                 assert!(lines[1].contains(h), "{h} not in {}", lines[1]);
             }
             let cells = |l: &str| l.split_whitespace().map(String::from).collect::<Vec<_>>();
-            assert_eq!(cells(lines[2]), ["1", "0.5", "2.0000e0", "5.0000e-1", "1.5000e0", "1.7500e0", "ended"]);
-            assert_eq!(cells(lines[3]), ["2", "1", "2.0000e0", "5.0000e-1", "2.5000e0", "4.7500e0", "running"]);
-            assert_eq!(cells(lines[4]), ["3", "2.5", "5.0000e-1", "-", "-", "-", "not", "arrived"]);
+            // Probe 1: the negative phase runs from t = 2 to 3 (Δp = −2 there): impulse 1,
+            // underpressure 2; its positive phase (i / (P T) = 1.75 / 3 > 1/2) is fuller than a
+            // triangle, so b < 0.
+            let b1 = format!("{:.3}", sphblast::probes::friedlander_decay(1.75 / 3.0).unwrap());
+            assert!(b1.starts_with('-'), "{b1}");
+            assert_eq!(
+                cells(lines[2]),
+                ["1", "0.5", "2.0000e0", "5.0000e-1", "1.5000e0", "1.7500e0", &b1, "2.0000e0", "1.0000e0", "1.0000e0", "ended"]
+            );
+            assert_eq!(cells(lines[3]), ["2", "1", "2.0000e0", "5.0000e-1", "2.5000e0", "4.7500e0", "-", "-", "-", "-", "running"]);
+            assert_eq!(cells(lines[4]), ["3", "2.5", "5.0000e-1", "-", "-", "-", "-", "-", "-", "-", "not", "arrived"]);
             assert!(probe_table(&three(), Geometry::Planar).lines().nth(1).unwrap().contains("x [m]"));
             assert_eq!(probe_table(&[], Geometry::Planar), "");
         }
 
         #[test]
-        fn json_has_exactly_the_five_fields() {
+        fn json_has_exactly_the_nine_fields() {
             let v = serde_json::to_value(three().iter().map(BlastProbe::summary).collect::<Vec<_>>()).unwrap();
             let a = v.as_array().unwrap();
             assert_eq!(a.len(), 3);
             let mut keys: Vec<&str> = a[0].as_object().unwrap().keys().map(|k| k.as_str()).collect();
             keys.sort();
-            assert_eq!(keys, ["arrival_time", "impulse", "peak_overpressure", "position", "positive_duration"]);
+            assert_eq!(
+                keys,
+                [
+                    "arrival_time",
+                    "decay_coefficient",
+                    "impulse",
+                    "negative_duration",
+                    "negative_impulse",
+                    "peak_overpressure",
+                    "peak_underpressure",
+                    "position",
+                    "positive_duration"
+                ]
+            );
+            assert_eq!(a[0]["negative_impulse"], 1.0);
+            assert_eq!(a[0]["peak_underpressure"], 2.0);
+            assert!(a[0]["decay_coefficient"].as_f64().unwrap() < 0.0);
+            assert!(a[1]["decay_coefficient"].is_null());
+            assert_eq!(a[1]["negative_duration"], -1.0);
             assert_eq!(a[0]["positive_duration"], 1.5);
             assert_eq!(a[1]["impulse"], 4.75);
             assert_eq!(a[2]["arrival_time"], -1.0);

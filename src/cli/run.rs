@@ -35,9 +35,9 @@ pub struct RunArgs {
     /// Scene to run (`sphblast scenes` describes them).
     #[arg(long, value_parser = scene_parser())]
     pub scene: SceneKind,
-    /// Riemann solver of the pair interaction.
-    #[arg(long, value_parser = solver_parser(), default_value = SchemeConfig::default().solver.name())]
-    pub solver: RiemannSolverKind,
+    /// Riemann solver of the pair interaction [default: hllc; with --mode paper: hll].
+    #[arg(long, value_parser = solver_parser())]
+    pub solver: Option<RiemannSolverKind>,
     /// Resolution: N particles per unit length at the scene's left-state density (equal
     /// masses); sedov: shells across the shock radius; free_air: shells across the charge
     /// radius (the cost grows like N²) [default: 400; free_air: 20].
@@ -47,9 +47,10 @@ pub struct RunArgs {
     #[arg(long, value_parser = mode_parser(), default_value = SchemeConfig::default().mode.name())]
     pub mode: Mode,
     /// Order of accuracy: 1 (piecewise-constant pair states) or 2 (limited linear
-    /// reconstruction with a MUSCL-Hancock predictor; needs --mode corrected).
-    #[arg(long, default_value_t = SchemeConfig::default().order, value_parser = parse_order, allow_hyphen_values = true)]
-    pub order: u8,
+    /// reconstruction with a MUSCL-Hancock predictor; needs --mode corrected) [default: 2;
+    /// with --mode paper: 1].
+    #[arg(long, value_parser = parse_order, allow_hyphen_values = true)]
+    pub order: Option<u8>,
     /// Particle layout of the shock tubes: `equal_mass` (the default; `leblanc`:
     /// `equal_spacing`) or `equal_spacing` (spacing 1/N on both sides, masses in proportion
     /// to the densities).
@@ -151,9 +152,9 @@ pub struct RunSpec {
 }
 
 impl RunSpec {
-    /// Defaults of the library for `kind`, with this solver, mode and resolution.
-    pub fn new(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, particles: usize) -> Self {
-        let config = SchemeConfig { solver, mode, ..SchemeConfig::default() };
+    /// Defaults of the library for `kind`, with this solver, mode, order and resolution.
+    pub fn new(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, order: u8, particles: usize) -> Self {
+        let config = SchemeConfig { solver, mode, order, ..SchemeConfig::default() };
         let params = SceneParams { particles, eta: config.eta, ..SceneParams::default() };
         let charge_energy = (kind == SceneKind::Charge).then_some(DEFAULT_CHARGE_ENERGY);
         RunSpec { kind, params, config, threads: None, charge_energy }
@@ -212,15 +213,16 @@ impl RunSpec {
             ambient_pressure: if radial { a.ambient_pressure } else { None },
             far_spacing: a.far_spacing,
         };
+        let base = SchemeConfig::for_mode(a.mode);
         let config = SchemeConfig {
-            solver: a.solver,
+            solver: a.solver.unwrap_or(base.solver),
             mode: a.mode,
             kernel: a.kernel,
             eta: a.eta,
             cfl: a.cfl,
-            order: a.order,
+            order: a.order.unwrap_or(base.order),
             limiter: a.limiter,
-            ..SchemeConfig::default()
+            ..base
         };
         let rd = RiemannSpec::default();
         let cd = ChargeSpec::default();
@@ -583,7 +585,7 @@ mod tests {
     /// defines any yet): the charge scene with probes at 0.5 and 1.0 m set by hand.
     #[test]
     fn a_scene_with_probes_reports_them_in_the_summary_and_the_csv() {
-        let mut spec = RunSpec::new(SceneKind::Charge, RiemannSolverKind::Hll, Mode::Corrected, 200);
+        let mut spec = RunSpec::new(SceneKind::Charge, RiemannSolverKind::Hll, Mode::Corrected, 1, 200);
         spec.params.t_end = Some(1.5e-4);
         spec.charge_energy = Some(1e8);
         let mut scene = scenes::build(spec.kind, &spec.params).unwrap();
@@ -593,7 +595,7 @@ mod tests {
         let probes = v["probes"].as_array().unwrap();
         assert_eq!(probes.len(), 2);
         for (p, x) in probes.iter().zip([0.5, 1.0]) {
-            assert_eq!(p.as_object().unwrap().len(), 5, "{p}");
+            assert_eq!(p.as_object().unwrap().len(), 9, "{p}");
             assert_eq!(p["position"], x);
             // Planar Sedov at 1e8 J/m2 reaches 0.5 m at 28.7 us and 1 m at 81.2 us (this run:
             // 27.9 and 80.9 us) behind a shock of 1.4e8 and 6.9e7 Pa.
@@ -612,7 +614,7 @@ mod tests {
 
     #[test]
     fn probe_history_of_a_scene_without_probes_is_a_usage_error() {
-        let spec = RunSpec::new(SceneKind::Sod, RiemannSolverKind::Hll, Mode::Corrected, 50);
+        let spec = RunSpec::new(SceneKind::Sod, RiemannSolverKind::Hll, Mode::Corrected, 1, 50);
         let e = execute_with(&spec, true).err().expect("an error");
         assert!(matches!(&e, CliError::Usage(m) if m.contains("--probe-csv") && m.contains("sod")), "{e}");
         let o = execute(&spec).unwrap();

@@ -1,7 +1,7 @@
 //! `sphblast scenes` and `sphblast table`.
 
 use super::CliError;
-use super::args::{mode_parser, parse_count, scene_parser, solver_parser};
+use super::args::{mode_parser, parse_count, parse_order, scene_parser, solver_parser};
 use super::machine;
 use super::run::{RunSpec, execute};
 use clap::Args;
@@ -52,6 +52,10 @@ pub struct TableArgs {
     /// Only these modes [default: both].
     #[arg(long, value_parser = mode_parser(), value_delimiter = ',')]
     pub mode: Vec<Mode>,
+    /// Order of the mode-corrected runs (mode paper is always first order) [default: 1, the
+    /// paper's comparison].
+    #[arg(long, value_name = "1|2", default_value_t = 1, value_parser = parse_order, allow_hyphen_values = true)]
+    pub order: u8,
     /// Threads of the pair loop [default: rayon's global pool].
     #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
     pub threads: Option<usize>,
@@ -106,7 +110,8 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     for &kind in &kinds {
         for &solver in &solvers {
             for &mode in &modes {
-                let mut spec = RunSpec::new(kind, solver, mode, a.particles);
+                let order = if mode == Mode::Paper { 1 } else { a.order };
+                let mut spec = RunSpec::new(kind, solver, mode, order, a.particles);
                 spec.threads = a.threads;
                 eprint!("{} {} {} ... ", kind.name(), solver.name(), mode.name());
                 let result = catch_unwind(AssertUnwindSafe(|| execute(&spec)));

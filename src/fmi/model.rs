@@ -13,6 +13,7 @@ use crate::config::SchemeConfig;
 use crate::error::SolverError;
 use crate::geometry::Geometry;
 use crate::probes::BlastProbe;
+use crate::riemann::RiemannSolverKind;
 use crate::scenes::{self, ChargeSpec, RiemannSpec, SceneKind, SceneParams};
 use crate::scenes::{BlastSpec, ChargeModel};
 use crate::simulation::{AdvanceReport, Heating, Simulation};
@@ -299,6 +300,12 @@ pub struct ProbeOutputs {
     pub arrival_time: f64,
     /// First positive phase duration (time since arrival while it goes on, −1 before).
     pub positive_duration: f64,
+    /// Peak underpressure of the following negative phase (a magnitude, 0 before it).
+    pub peak_underpressure: f64,
+    /// Negative impulse of that phase (a magnitude).
+    pub negative_impulse: f64,
+    /// Duration of that phase (time since its start while it goes on, −1 before).
+    pub negative_duration: f64,
 }
 
 /// All outputs at a communication point.
@@ -360,6 +367,9 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
                 ProbeField::Impulse => p.impulse,
                 ProbeField::ArrivalTime => p.arrival_time,
                 ProbeField::PositiveDuration => p.positive_duration,
+                ProbeField::PeakUnderpressure => p.peak_underpressure,
+                ProbeField::NegativeImpulse => p.negative_impulse,
+                ProbeField::NegativeDuration => p.negative_duration,
             }
         }
         Var::Scene
@@ -443,6 +453,9 @@ fn probe_outputs(p: &BlastProbe) -> ProbeOutputs {
         impulse: p.impulse(),
         arrival_time: p.arrival_time(),
         positive_duration: p.positive_duration(),
+        peak_underpressure: p.peak_underpressure(),
+        negative_impulse: p.negative_impulse(),
+        negative_duration: p.negative_duration(),
     }
 }
 
@@ -495,6 +508,19 @@ impl Run {
         let limiter = limiter_of(v.limiter).ok_or_else(|| format!("limiter = {} is not a limiter", v.limiter))?;
         let order = u8::try_from(v.order).map_err(|_| format!("order = {} is out of range (1 or 2)", v.order))?;
         let config = SchemeConfig { solver, mode, cfl: v.cfl, order, limiter, ..Default::default() };
+        if mode == crate::config::Mode::Paper && (order != 1 || solver == RiemannSolverKind::Hllc) {
+            // The defaults (order 2, hllc) are not the paper's scheme: say what to set.
+            return Err(format!(
+                "mode = {} (paper) is the paper's first-order scheme: set order = 1 (got {}) and riemann_solver = {}, {} or {} (llf, hll, exact; got {}, {})",
+                v.mode,
+                v.order,
+                variables::solver_value(RiemannSolverKind::Llf),
+                variables::solver_value(RiemannSolverKind::Hll),
+                variables::solver_value(RiemannSolverKind::Exact),
+                v.riemann_solver,
+                solver.name()
+            ));
+        }
         config.validate().map_err(|e| e.to_string())?;
         let geometry = geometry_of(v.geometry).ok_or_else(|| format!("geometry = {} is not a geometry", v.geometry))?;
         let charge_model =

@@ -491,7 +491,7 @@ fn fmu_equals_the_bare_solver_bitwise() {
     }
     let params = SceneParams { particles: 100, t_end: Some(0.2), ..Default::default() };
     let scene = crate::scenes::build(SceneKind::Sod, &params).unwrap();
-    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(scene.setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::default() }).unwrap();
     for k in 0..n {
         sim.advance_to(k as f64 * h + h).unwrap();
     }

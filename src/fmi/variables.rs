@@ -17,7 +17,7 @@
 //! | 31–38 | `probe[k].position`, VR = 30 + k |
 //! | 100–199 | inputs |
 //! | 200–299 | global outputs |
-//! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (k = 1..8, field 0..6) |
+//! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (k = 1..8, field 0..9) |
 
 use crate::config::{Limiter, Mode};
 use crate::geometry::Geometry;
@@ -293,11 +293,17 @@ pub enum ProbeField {
     ArrivalTime,
     /// Duration of the first positive phase (time since arrival while it goes on), or −1.
     PositiveDuration,
+    /// max(p_ambient − p) over the negative phase after the first positive phase (≥ 0).
+    PeakUnderpressure,
+    /// ∫ (p_ambient − p) dt over that negative phase (≥ 0).
+    NegativeImpulse,
+    /// Duration of that negative phase (time since its start while it goes on), or −1.
+    NegativeDuration,
 }
 
 impl ProbeField {
     /// All fields, in VR order (field index = VR offset).
-    pub const ALL: [ProbeField; 7] = [
+    pub const ALL: [ProbeField; 10] = [
         ProbeField::Pressure,
         ProbeField::Density,
         ProbeField::Velocity,
@@ -305,6 +311,9 @@ impl ProbeField {
         ProbeField::Impulse,
         ProbeField::ArrivalTime,
         ProbeField::PositiveDuration,
+        ProbeField::PeakUnderpressure,
+        ProbeField::NegativeImpulse,
+        ProbeField::NegativeDuration,
     ];
 }
 
@@ -452,7 +461,7 @@ fn build_table() -> Vec<VarDef> {
             Var::RiemannSolver,
             1,
             "riemann_solver",
-            Kind::Enumeration { ty: EnumType::RiemannSolver, start: solver_value(RiemannSolverKind::Hll) },
+            Kind::Enumeration { ty: EnumType::RiemannSolver, start: solver_value(crate::config::SchemeConfig::default().solver) },
             "Riemann solver of the pair interaction",
         ),
         param(Var::Mode, 2, "mode", Kind::Enumeration { ty: EnumType::Mode, start: mode_value(Mode::Corrected) }, "Gradient weight mode"),
@@ -490,7 +499,7 @@ fn build_table() -> Vec<VarDef> {
             8,
             "order",
             Kind::Integer { start: Some(crate::config::SchemeConfig::default().order as i32), min: Some(1), max: Some(2) },
-            "Order of accuracy: 1 (the pair form, piecewise-constant pair states) or 2 (the frame-independent face form with limited linear reconstruction and a MUSCL-Hancock predictor; mode must be corrected)",
+            "Order of accuracy: 1 (piecewise-constant pair states) or 2 (the default: limited linear reconstruction with a MUSCL-Hancock predictor, mode corrected; mode paper needs order = 1)",
         ),
         param(
             Var::Limiter,
@@ -679,6 +688,21 @@ fn build_table() -> Vec<VarDef> {
                     "positive_duration",
                     "s",
                     "Duration of the first positive phase at probe {n}: from the arrival time to the first later time p - p_ambient falls to <= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival",
+                ),
+                ProbeField::PeakUnderpressure => (
+                    "peak_underpressure",
+                    "Pa",
+                    "Peak underpressure at probe {n}: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, >= 0), 0 before that phase starts",
+                ),
+                ProbeField::NegativeImpulse => (
+                    "negative_impulse",
+                    "Pa.s",
+                    "Negative-phase impulse at probe {n}: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to >= p_ambient (a magnitude, >= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)",
+                ),
+                ProbeField::NegativeDuration => (
+                    "negative_duration",
+                    "s",
+                    "Duration of the negative phase at probe {n} (from the end of the first positive phase until p rises back to >= p_ambient); while it goes on, the time since its start; -1 before it starts",
                 ),
             };
             v.push(output(

@@ -27,7 +27,7 @@
 //! * `tnt`: TNT products at rest with the JWL EOS of the LLNL handbook (`Jwl::tnt`) at
 //!   ρ0 = 1630 kg/m³ and ε0 = E0/ρ0 (instantaneous detonation), radius from the mass:
 //!   m = 4/3 π r_c³ ρ0 (kg), m' = π r_c² ρ0 (kg/m), m'' = r_c ρ0 (kg/m²). The exact Riemann
-//!   solver refuses the JWL material (use llf or hll).
+//!   solver refuses the JWL material (use llf, hll or hllc).
 //! * `balloon`: an ideal gas (γ) sphere, cylinder or slab of radius r_c at the ambient state,
 //!   plus E = `charge_energy` deposited as internal energy (by the caller, like `charge`).
 //!   Defaults: r_c = the radius of a TNT charge of `charge_mass` (0.0527 m for 1 kg), E =

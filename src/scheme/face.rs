@@ -56,8 +56,16 @@
 //! (a ghost's is the mirror of its source's: ρ and p slopes change sign, u's does not; a
 //! frozen slot's is 0). At the face between a and b = a + 1, each side's face lies half its
 //! thickness away (δ = ℓ/2, the cell picture), and each side limits its slope with the
-//! one-sided slope across the face s1 = (q_b − q_a)/(δ_a + δ_b) and the other side's
-//! s2 = 2 s_c − s1 (s_c its SPH slope): s = lim(s1, s2) ([`crate::config::Limiter`]). The face
+//! one-sided slope across the face s1 = (q_b − q_a)/(x_b − x_a) and the one-sided slope s2
+//! across its other face (to a − 1 for a, to b + 1 for b): s = lim(s1, s2)
+//! ([`crate::config::Limiter`]), so a slot's slope is the same at both its faces and the
+//! reconstruction is TVD. Only a slot at an end of the slot array, which has no other face,
+//! takes s2 = 2 s_c − s1 from its SPH slope s_c. (Taking s2 = 2 s_c − s1 everywhere, as an
+//! earlier version did, lets a kernel-wide gradient reach an undisturbed particle next to a
+//! strong shock: with van Leer's limiter its face state then undershoots, and a precursor
+//! ran ahead of the charge scene's blast, +8e4 then −500 Pa on 1 atm, which ended the
+//! probes' positive phases 0.1 µs after arrival; the one-sided slopes also lowered L1 ρ by
+//! 10-20 % on every shock tube but blast_right.) The face
 //! states, advanced by half a step (MUSCL-Hancock, in the Lagrangian frame: no advection term,
 //! so nothing depends on the frame), are
 //!
@@ -151,10 +159,23 @@ impl FluxCtx<'_> {
     #[inline(always)]
     fn face_state(&self, s: usize, sign: f64, d: f64, s1: [f64; 3], lim: Limiter) -> Option<SideState> {
         let st = &self.st[s].side;
-        let g = &self.grad[s];
+        // The other side's one-sided slope: across the slot's other face (to s − 1 for the
+        // left partner, s + 1 for the right one); at the end of the slots, 2 s_c − s1.
+        let other = if sign > 0.0 { s.checked_sub(1) } else { Some(s + 1).filter(|&o| o < self.st.len()) };
+        let s2 = match other {
+            Some(o) => {
+                let so = &self.st[o].side;
+                let inv = 1.0 / (self.st[s].x - self.st[o].x);
+                [(st.rho - so.rho) * inv, (st.u - so.u) * inv, (st.p - so.p) * inv]
+            }
+            None => {
+                let g = &self.grad[s];
+                [2.0 * g[0] - s1[0], 2.0 * g[1] - s1[1], 2.0 * g[2] - s1[2]]
+            }
+        };
         let mut sl = [0.0; 3];
         for q in 0..3 {
-            sl[q] = lim.apply(s1[q], 2.0 * g[q] - s1[q]);
+            sl[q] = lim.apply(s1[q], s2[q]);
         }
         let (half, hdt) = (0.5 * sign * d, 0.5 * self.dt);
         let rho = st.rho + sl[0] * half - hdt * st.rho * sl[1];
@@ -246,10 +267,14 @@ fn gradients(st: &[SlotState], pairs: &[FacePair], b: &[f64], offset: usize, gra
             grad[bb][q] += wb * dq[q];
         }
     }
-    for s in 0..st.len() {
-        for q in 0..3 {
-            grad[s][q] *= b[s];
+    for (g, bs) in grad.iter_mut().zip(b) {
+        for q in g.iter_mut() {
+            *q *= bs;
         }
+    }
+    // A second pass: the left ghosts come before their sources, whose slopes must be
+    // finished (scaled by B) before they are mirrored.
+    for s in 0..st.len() {
         match st[s].slot {
             Slot::Frozen(_) => grad[s] = [0.0; 3],
             Slot::Ghost(k) => {

@@ -1,0 +1,63 @@
+//! Hopkinson-Cranz (cube-root) scaling of the `free_air` TNT scene.
+//!
+//! A charge of W kg in the same air is the 1 kg charge with every length and time multiplied
+//! by s = W^(1/3): at the scaled distance Z = r / W^(1/3) the overpressure is the same, the
+//! arrival time, positive duration and impulse are s times the 1 kg values. The scene is built
+//! in scaled form (charge radius ∝ s, shells ∝ s, domain and end time ∝ s, probes at Z·s), so
+//! the numerical solutions are the same up to round-off: measured bitwise equal for 8 kg (a
+//! power-of-two scale) and within 7e-12 relative for 1000 kg, at both orders. The test asks
+//! for 1e-9 (issue 17 asks for 1 %).
+
+use sphblast::config::SchemeConfig;
+use sphblast::probes::{self, ProbeSummary};
+use sphblast::scenes::blast::BlastSpec;
+use sphblast::scenes::{self, SceneKind, SceneParams};
+use sphblast::simulation::Simulation;
+
+const Z: [f64; 3] = [1.0, 2.0, 4.0];
+
+fn run(mass: f64, config: SchemeConfig) -> Vec<ProbeSummary> {
+    let s = mass.cbrt();
+    let blast = BlastSpec { charge_mass: mass, probe_radii: Some(Z.iter().map(|z| z * s).collect()), ..BlastSpec::default() };
+    let params = SceneParams { particles: 12, blast, ..SceneParams::default() };
+    let scene = scenes::build(SceneKind::FreeAir, &params).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), config).unwrap();
+    if let (Some(m), Some(e)) = (scene.charge_material, scene.charge_energy) {
+        sim.deposit_energy(m, e).unwrap();
+    }
+    let mut pr = probes::probes_at(&sim, &scene.probes, scene.ambient_pressure, false).unwrap();
+    probes::advance_with_probes(&mut sim, scene.t_end, &mut pr).unwrap();
+    pr.iter().map(|p| p.summary()).collect()
+}
+
+#[test]
+fn a_charge_of_w_kg_is_the_1_kg_charge_scaled_by_the_cube_root_of_w() {
+    for config in [SchemeConfig::default(), SchemeConfig::first_order()] {
+        let one = run(1.0, config);
+        for w in [8.0, 1000.0] {
+            let s: f64 = f64::cbrt(w);
+            let other = run(w, config);
+            let mut worst: f64 = 0.0;
+            for (k, (a, b)) in one.iter().zip(&other).enumerate() {
+                assert!(a.arrival_time > 0.0 && a.positive_duration > 0.0, "probe {k} of 1 kg: {a:?}");
+                let rel = [
+                    b.peak_overpressure / a.peak_overpressure - 1.0,
+                    b.arrival_time / (s * a.arrival_time) - 1.0,
+                    b.positive_duration / (s * a.positive_duration) - 1.0,
+                    b.impulse / (s * a.impulse) - 1.0,
+                ];
+                println!(
+                    "order {} W = {w} kg, Z = {}: relative differences (peak, arrival, duration, impulse) {:?}",
+                    config.order,
+                    Z[k],
+                    rel.map(|r| format!("{r:.2e}"))
+                );
+                for r in rel {
+                    assert!(r.abs() < 1e-9, "W = {w}, Z = {}: {rel:?}\n1 kg {a:?}\n{w} kg {b:?}", Z[k]);
+                    worst = worst.max(r.abs());
+                }
+            }
+            println!("order {} W = {w} kg: largest relative difference {worst:.2e}", config.order);
+        }
+    }
+}
