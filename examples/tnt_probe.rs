@@ -52,6 +52,8 @@ fn main() {
             dr0,
             growth: growth - 1.0,
             fraction: f.parse().unwrap(),
+            hot_density: 0.0,
+            hot_fraction: 0.0,
         }),
     };
     let mut sim = Simulation::new(setup, SchemeConfig { solver, ..Default::default() }).unwrap();

@@ -55,6 +55,13 @@ pub struct Setup {
 /// energy of their relative motion becomes internal energy), and the new particle is the
 /// shell from the inner face of the first to the outer face of the second. Counted in
 /// [`Stats::merges`].
+///
+/// Gas that has expanded far below the ambient density (both shells below `hot_density`:
+/// the fireball of shock-heated air and products behind the contact, which the blast wave
+/// has left) is merged up to `hot_fraction` × the target: its thin, hot shells would
+/// otherwise set the time step of the whole run long after the blast has left them, while
+/// the blast outside, whose density stays above the ambient one in the positive phase and
+/// near it in the negative phase, keeps the ordinary `fraction`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MergeRule {
     /// Target spacing near the centre.
@@ -63,6 +70,12 @@ pub struct MergeRule {
     pub growth: f64,
     /// Merge when the two thicknesses add up to less than this fraction of the target.
     pub fraction: f64,
+    /// Density below which a shell counts as expanded (0: never).
+    #[serde(default)]
+    pub hot_density: f64,
+    /// The fraction for two expanded shells.
+    #[serde(default)]
+    pub hot_fraction: f64,
 }
 
 impl MergeRule {
@@ -71,6 +84,10 @@ impl MergeRule {
     /// The target spacing at radius r.
     pub fn target(&self, r: f64) -> f64 {
         self.dr0.max(self.growth * r)
+    }
+    /// The fraction of the target below which shells of densities `rho_a` and `rho_b` merge.
+    pub fn fraction_for(&self, rho_a: f64, rho_b: f64) -> f64 {
+        if rho_a < self.hot_density && rho_b < self.hot_density { self.hot_fraction.max(self.fraction) } else { self.fraction }
     }
 }
 
@@ -480,7 +497,7 @@ impl Simulation {
             let mergeable = p.material[i] == p.material[j] && p.role[i] == Role::Active && p.role[j] == Role::Active;
             let (li, lj) = (self.thickness(i), self.thickness(j));
             let p = &mut self.particles;
-            if mergeable && li + lj < rule.fraction * rule.target(p.x[i][0]) {
+            if mergeable && li + lj < rule.fraction_for(p.rho[i], p.rho[j]) * rule.target(p.x[i][0]) {
                 let r_in = p.x[i][0] - 0.5 * li;
                 let r_out = p.x[j][0] + 0.5 * lj;
                 let (mi, mj) = (p.m[i], p.m[j]);

@@ -420,6 +420,20 @@ fn free_air_tnt_runs() {
     let x = s["interface_positions"][0].as_f64().unwrap();
     assert!(x > 0.0527 && x < 1.0, "the products expand: interface at {x}");
     assert!(s["energy_drift"].as_f64().unwrap().abs() < 1e-12);
+    // Not yet arrived at the default probes (1 m and beyond) at 0.2 ms: KB values without
+    // ratios of the times.
+    let kb = s["kingery_bulmash"].as_array().unwrap();
+    assert_eq!(kb.len(), s["probes"].as_array().unwrap().len());
+    assert_eq!(kb[0]["scaled_distance"].as_f64(), Some(1.0));
+    assert!((kb[0]["peak_overpressure"].as_f64().unwrap() / 9.3486e5 - 1.0).abs() < 1e-4, "KB P_so at Z = 1: {}", kb[0]);
+    assert!(kb[0]["arrival_ratio"].is_null() && kb[0]["impulse_ratio"].is_null());
+    // Arrived at 0.5 m by 0.3 ms: the ratios are there (measured at N = 10: peak 0.905,
+    // arrival 1.012).
+    ok(&["run", "--scene", "free_air", "--particles", "10", "--probe-radii", "0.5", "--t-end", "3e-4", "--summary-json", js.to_str().unwrap()]);
+    let s = json(&js);
+    let kb = &s["kingery_bulmash"][0];
+    let (peak, arrival) = (kb["peak_ratio"].as_f64().unwrap(), kb["arrival_ratio"].as_f64().unwrap());
+    assert!(peak > 0.8 && peak < 1.1 && (arrival - 1.0).abs() < 0.05, "{kb}");
     // A balloon, cylindrical, with its own radius and energy.
     ok(&[
         "run",

@@ -205,3 +205,36 @@ fn free_air_tnt_shock_stays_inside_its_bound() {
     assert!((p_last / 101325.0 - 1.0).abs() < 2e-3 && u_last.abs() < 0.5, "gas at the outer wall disturbed: p {p_last}, u {u_last}");
     assert!(sim.drift().energy.abs() < 1e-12);
 }
+
+/// The fireball's expanded shells merge up to twice the target spacing
+/// (`MergeRule::hot_fraction`): far fewer steps, the same blast outside it.
+#[test]
+fn free_air_merges_the_expanded_fireball_without_touching_the_blast() {
+    let b = BlastSpec { probe_radii: Some(vec![1.0, 2.0, 5.0]), ..BlastSpec::default() };
+    let s = scenes::build(SceneKind::FreeAir, &params(10, b)).unwrap();
+    let rule = s.setup.merge.expect("free_air merges");
+    assert!(rule.hot_density > 0.0 && rule.hot_fraction > rule.fraction);
+    let run = |setup: sphblast::simulation::Setup| {
+        let mut sim = Simulation::new(setup, SchemeConfig::default()).unwrap();
+        let mut pr = sphblast::probes::probes_at(&sim, &s.probes, s.ambient_pressure, false).unwrap();
+        sphblast::probes::advance_with_probes(&mut sim, s.t_end, &mut pr).unwrap();
+        (sim, pr)
+    };
+    let (hot, hot_pr) = run(s.setup.clone());
+    let mut plain = s.setup.clone();
+    plain.merge = Some(sphblast::simulation::MergeRule { hot_density: 0.0, hot_fraction: 0.0, ..rule });
+    let (cold, cold_pr) = run(plain);
+    let (sh, sc) = (hot.stats().steps, cold.stats().steps);
+    println!("steps {sh} with the fireball merged, {sc} without; merges {} / {}", hot.stats().merges, cold.stats().merges);
+    for (a, b) in hot_pr.iter().zip(&cold_pr) {
+        let d = a.peak_overpressure() / b.peak_overpressure() - 1.0;
+        let t = a.arrival_time() / b.arrival_time() - 1.0;
+        let i = a.impulse() / b.impulse() - 1.0;
+        println!("r = {}: peak {d:+.2e}, arrival {t:+.2e}, impulse {i:+.2e}", a.position());
+        // Measured at N = 10: peak −3.7e-4 / −1.0e-3 / +2.1e-2, arrival ≤ 1.6e-4, impulse
+        // ≤ 1.5e-3 at 1 / 2 / 5 m (5915 steps against 15656).
+        assert!(d.abs() < 0.03 && t.abs() < 1e-3 && i.abs() < 5e-3, "r = {}: {d} {t} {i}", a.position());
+    }
+    assert!(2 * sh < sc, "{sh} steps against {sc}");
+    assert!(hot.drift().energy.abs() < 1e-12, "{:e}", hot.drift().energy);
+}

@@ -14,6 +14,7 @@ use sphblast::diagnostics::{self, L1};
 use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
 use sphblast::probes::{self, BlastProbe, ProbeSummary};
+use sphblast::reference::kingery_bulmash::KingeryBulmash;
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::blast::FREE_AIR_PARTICLES;
 use sphblast::scenes::{self, BlastSpec, ChargeModel, ChargeSpec, Layout, Reference, RiemannSpec, Scene, SceneKind, SceneParams};
@@ -358,6 +359,11 @@ pub struct Summary {
     /// positive_duration, impulse; absent when the scene defines no probes.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub probes: Vec<ProbeSummary>,
+    /// free_air with a spherical TNT charge: each probe against the Kingery-Bulmash free-air
+    /// curves at its scaled distance (probes outside 0.147 ≤ Z ≤ 40 m/kg^(1/3) are left out);
+    /// absent otherwise.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub kingery_bulmash: Vec<KbComparison>,
     /// planar, cylindrical or spherical.
     pub geometry: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -374,6 +380,78 @@ pub struct Summary {
     pub particle_steps: u64,
     pub version: &'static str,
     pub build: &'static str,
+}
+
+/// One probe of a spherical TNT free_air run against Kingery-Bulmash (SI units): the curves'
+/// values at the probe's scaled distance and the run's value over them (`None` while the run
+/// has no value: before arrival, or the positive phase still going on for duration and
+/// impulse).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct KbComparison {
+    pub position: f64,
+    /// Z = r / W^(1/3), m/kg^(1/3).
+    pub scaled_distance: f64,
+    pub peak_overpressure: f64,
+    pub arrival_time: f64,
+    pub positive_duration: f64,
+    pub impulse: f64,
+    pub peak_ratio: f64,
+    pub arrival_ratio: Option<f64>,
+    pub duration_ratio: Option<f64>,
+    pub impulse_ratio: Option<f64>,
+}
+
+/// [`KbComparison`] rows of the probes of a spherical TNT charge of `mass` kg.
+fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> Vec<KbComparison> {
+    probes
+        .iter()
+        .filter_map(|p| {
+            let kb = KingeryBulmash::free_air(mass, p.position()).ok()?;
+            let z = KingeryBulmash::scaled_distance(mass, p.position()).ok()?;
+            let ended = p.phase_ended();
+            Some(KbComparison {
+                position: p.position(),
+                scaled_distance: z,
+                peak_overpressure: kb.peak_overpressure,
+                arrival_time: kb.arrival_time,
+                positive_duration: kb.positive_duration,
+                impulse: kb.impulse,
+                peak_ratio: p.peak_overpressure() / kb.peak_overpressure,
+                arrival_ratio: p.arrived().then(|| p.arrival_time() / kb.arrival_time),
+                duration_ratio: ended.then(|| p.positive_duration() / kb.positive_duration),
+                impulse_ratio: ended.then(|| p.impulse() / kb.impulse),
+            })
+        })
+        .collect()
+}
+
+/// The table of [`KbComparison`] rows printed after the probe table.
+pub fn kingery_bulmash_table(rows: &[KbComparison]) -> String {
+    if rows.is_empty() {
+        return String::new();
+    }
+    let r = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |v| format!("{v:.3}"));
+    let mut out = String::from("against Kingery-Bulmash (spherical TNT in free air; ratio = this run / KB):\n");
+    out += &format!(
+        "{:>10}  {:>8}  {:>12}  {:>6}  {:>10}  {:>6}  {:>10}  {:>6}  {:>12}  {:>6}\n",
+        "r [m]", "Z", "P_so KB [Pa]", "ratio", "t_a KB [s]", "ratio", "t_o KB [s]", "ratio", "i_s KB [Pa s]", "ratio"
+    );
+    for k in rows {
+        out += &format!(
+            "{:>10}  {:>8.3}  {:>12.4e}  {:>6.3}  {:>10.4e}  {:>6}  {:>10.4e}  {:>6}  {:>12.4e}  {:>6}\n",
+            output::num(k.position),
+            k.scaled_distance,
+            k.peak_overpressure,
+            k.peak_ratio,
+            k.arrival_time,
+            r(k.arrival_ratio),
+            k.positive_duration,
+            r(k.duration_ratio),
+            k.impulse,
+            r(k.impulse_ratio)
+        );
+    }
+    out
 }
 
 /// A finished run.
@@ -476,6 +554,11 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
         charge_energy: spec.charge_energy.or(scene.charge_energy),
         deposited_energy: sim.deposited_energy(),
         probes: probes.iter().map(BlastProbe::summary).collect(),
+        kingery_bulmash: {
+            let b = &spec.params.blast;
+            let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
+            if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes) } else { Vec::new() }
+        },
         geometry: sim.geometry().name(),
         blast: matches!(spec.kind, SceneKind::Sedov | SceneKind::FreeAir).then(|| spec.params.blast.clone()),
         shock_radius: match scene.reference {
@@ -557,6 +640,7 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     print!("{}", human_summary(&outcome.summary));
     if !outcome.probes.is_empty() {
         print!("{}", output::probe_table(&outcome.probes, outcome.sim.geometry()));
+        print!("{}", kingery_bulmash_table(&outcome.summary.kingery_bulmash));
     }
     if let Some(p) = &a.probe_csv {
         output::write_probe_csv(p, &outcome.probes)?;

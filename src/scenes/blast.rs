@@ -177,6 +177,13 @@ pub const GROWTH: f64 = 1.01;
 /// of the target spacing max(Δ0, κ r) ([`MergeRule`]): shock-compressed air (1/6 of its
 /// width at γ = 1.4, two shells 1/3) is left alone.
 pub const MERGE_FRACTION: f64 = 0.25;
+/// `free_air`: shells below this fraction of the ambient density count as the expanded
+/// fireball ([`MergeRule::hot_density`]); the blast wave's own gas stays above ~0.7 ρ_a
+/// from Z = 1 on (its deepest underpressure, 0.34 p_a at Z = 1, expands air to 0.74 ρ_a).
+pub const HOT_DENSITY_FRACTION: f64 = 0.5;
+/// `free_air`: expanded neighbours merge while together thinner than this multiple of the
+/// target spacing ([`MergeRule::hot_fraction`]).
+pub const HOT_MERGE_FRACTION: f64 = 2.0;
 /// `free_air`: default resolution of the command line, shells across the charge radius (1 kg
 /// TNT to Z = 20: 17 CPU s, peak overpressure 0.92 of Kingery-Bulmash at Z = 1).
 pub const FREE_AIR_PARTICLES: usize = 20;
@@ -410,7 +417,13 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
             active_front: Some(ActiveFront::new(ambient, c0)),
             // The air swept from the charge surface thins like 1/r²: merge shells thinner
             // together than a quarter of the spacing asked for (see `MergeRule`).
-            merge: Some(MergeRule { dr0, growth: kappa, fraction: MERGE_FRACTION }),
+            merge: Some(MergeRule {
+                dr0,
+                growth: kappa,
+                fraction: MERGE_FRACTION,
+                hot_density: HOT_DENSITY_FRACTION * rho_a,
+                hot_fraction: HOT_MERGE_FRACTION,
+            }),
         },
         t_end,
         window: (0.0, r_out),
