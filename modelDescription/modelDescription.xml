@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{2de1d48e-b7f4-bded-767a-e37b6d49ce98}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{09439762-1c48-15b1-8351-8a9e40c9e87c}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -264,7 +264,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="probe[1].arrival_time" valueReference="1015" description="First time the overpressure at probe 1 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[1].arrival_time" valueReference="1015" description="First time the overpressure at probe 1 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 49 -->
@@ -304,7 +304,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="probe[2].arrival_time" valueReference="1025" description="First time the overpressure at probe 2 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[2].arrival_time" valueReference="1025" description="First time the overpressure at probe 2 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 59 -->
@@ -344,7 +344,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="probe[3].arrival_time" valueReference="1035" description="First time the overpressure at probe 3 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[3].arrival_time" valueReference="1035" description="First time the overpressure at probe 3 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 69 -->
@@ -384,7 +384,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="probe[4].arrival_time" valueReference="1045" description="First time the overpressure at probe 4 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[4].arrival_time" valueReference="1045" description="First time the overpressure at probe 4 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 79 -->
@@ -424,7 +424,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="probe[5].arrival_time" valueReference="1055" description="First time the overpressure at probe 5 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[5].arrival_time" valueReference="1055" description="First time the overpressure at probe 5 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 89 -->
@@ -464,7 +464,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="probe[6].arrival_time" valueReference="1065" description="First time the overpressure at probe 6 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[6].arrival_time" valueReference="1065" description="First time the overpressure at probe 6 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 99 -->
@@ -504,7 +504,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="probe[7].arrival_time" valueReference="1075" description="First time the overpressure at probe 7 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[7].arrival_time" valueReference="1075" description="First time the overpressure at probe 7 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 109 -->
@@ -544,7 +544,7 @@
       <Real unit="Pa.s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="probe[8].arrival_time" valueReference="1085" description="First time the overpressure at probe 8 exceeds 1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe[8].arrival_time" valueReference="1085" description="First time the overpressure at probe 8 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 119 -->

@@ -7,7 +7,7 @@ next to the reflecting wall at x = 0) into gas of density rho0:
     R(t) = xi0 (E t^2 / rho0)^(1/3),   xi0 = 1.2290 (gamma = 1.4)
 
 The shock position is read from the probes: probe k at x_k reports the arrival time t_k
-(overpressure > 1 % of ambient), so R(t_k) should equal x_k. Defaults: E = 1e8 J/m2,
+(overpressure > 0.1 % of ambient), so R(t_k) should equal x_k. Defaults: E = 1e8 J/m2,
 rho0 = 1.225 kg/m3, p0 = 101325 Pa, charge width 0.05 m, tube 2.5 m; automatic probes at
 x_k = 0.05 + (k - 0.5) 2.45/8 = 0.203 ... 2.347 m. The shock is strong at every probe: the
 measured peak pressure at the farthest probe is 3.2e7 Pa = 313 p0, i.e. Mach ~16 (the

@@ -90,3 +90,34 @@ def test_free_air_tnt_negative_phase(fmu, enum):
         started = v["negative_duration"] >= 0
         assert np.all(v["peak_underpressure"][~started] == 0) and np.all(v["negative_impulse"][~started] == 0)
         assert np.all(np.diff(v["negative_impulse"]) >= 0) and np.all(np.diff(v["peak_underpressure"]) >= 0)
+
+
+# Kingery-Bulmash free-air curves (UFC 3-340-02) for 1 kg TNT at Z = 1, 2, 5, 10 m/kg^(1/3):
+# peak overpressure (kPa), arrival time (ms), positive impulse (kPa ms).
+KB = {1.0: (934.9, 0.532, 174.5), 2.0: (194.7, 1.944, 92.1), 5.0: (31.30, 8.995, 40.6), 10.0: (11.09, 22.72, 21.1)}
+# The FMU's defaults (order 2, hllc, MC) at particles = 20, measured 2026-12-23 with the
+# arrival threshold at 0.1 % of p_a: peak / KB 0.973, 0.832, 0.856, 0.772; arrival / KB
+# 0.946, 0.993, 0.990, 0.985; impulse / KB 0.703, 0.778, 0.806, 0.787.
+MEASURED_PEAK = {1.0: 0.973, 2.0: 0.831, 5.0: 0.849, 10.0: 0.772}
+MEASURED_ARRIVAL = {1.0: 0.946, 2.0: 0.993, 5.0: 0.990, 10.0: 0.985}
+MEASURED_IMPULSE = {1.0: 0.703, 2.0: 0.778, 5.0: 0.806, 10.0: 0.787}
+
+
+def test_free_air_tnt_against_kingery_bulmash(fmu, enum):
+    radii = sorted(KB)
+    names = [f"probe[{k}].{f}" for k in range(1, 5) for f in ("peak_pressure", "arrival_time", "impulse")]
+    sv = {"geometry": enum["geometry"]["spherical"], "charge.model": enum["charge.model"]["tnt"], "charge.mass": 1.0,
+          "particles": 20}
+    sv.update({f"probe[{k + 1}].position": r for k, r in enumerate(radii)})
+    r = run(fmu, scene=enum["scene"]["free_air"], stop=0.031, interval=1e-3, outputs=names, start_values=sv)
+    for k, radius in enumerate(radii, start=1):
+        p_kb, ta_kb, i_kb = KB[radius]
+        peak = (r[f"probe[{k}].peak_pressure"][-1] - P0) / (p_kb * 1e3)
+        arrival = r[f"probe[{k}].arrival_time"][-1] / (ta_kb * 1e-3)
+        impulse = r[f"probe[{k}].impulse"][-1] / i_kb
+        print(f"r = {radius} m: peak {peak:.3f}, arrival {arrival:.3f}, impulse {impulse:.3f} of Kingery-Bulmash")
+        # The measured ratios within 3 % (1 % for the arrival), and the arrival within 6 % of
+        # KB (the smeared front reaches 0.1 % of p_a 5.4 % early at Z = 1).
+        assert abs(peak / MEASURED_PEAK[radius] - 1) < 0.03, (radius, peak)
+        assert abs(arrival / MEASURED_ARRIVAL[radius] - 1) < 0.01 and abs(arrival - 1) < 0.06, (radius, arrival)
+        assert abs(impulse / MEASURED_IMPULSE[radius] - 1) < 0.03, (radius, impulse)

@@ -16,7 +16,7 @@
 //!   trapezoidal over the substeps, with the partial substeps at t_a and t_e integrated up to the
 //!   interpolated crossing. While the phase is going on it is the integral up to now. Later
 //!   positive phases (a reflection, a second shock) add nothing. The part of the shock ramp
-//!   below the arrival threshold, before t_a, is not counted (at most 1 % of p_a times the ramp
+//!   below the arrival threshold, before t_a, is not counted (at most 0.1 % of p_a times the ramp
 //!   time);
 //! * the negative phase that follows the first positive phase, from t_e to the first later
 //!   time t_n at which Δp rises back to ≥ 0 (interpolated the same way): its duration t_n − t_e
@@ -41,8 +41,10 @@ use crate::state::Primitive;
 use serde::{Deserialize, Serialize};
 
 /// Arrival threshold, as a fraction of the ambient pressure: the blast has arrived when the
-/// overpressure exceeds `ARRIVAL_FRACTION · p_ambient`.
-pub const ARRIVAL_FRACTION: f64 = 0.01;
+/// overpressure exceeds `ARRIVAL_FRACTION · p_ambient` (0.1 %: low enough for the weakest
+/// blast of the Kingery-Bulmash range, 1.7 % of p_a at Z = 40, even when a coarse run
+/// under-predicts it; ahead of a wave the gas is exactly at rest, so no noise reaches it).
+pub const ARRIVAL_FRACTION: f64 = 0.001;
 
 /// The gas state at `x` (or r): kernel interpolation ([`Simulation::interpolate`]), or, where no
 /// particle's kernel reaches (beyond the modelled part of a shock tube, which is undisturbed
@@ -514,7 +516,7 @@ mod tests {
     fn substeps_that_jump_over_the_crossings_are_interpolated() {
         // Samples of Δp: 0 at t = 0, 2 at t = 1, −2 at t = 3 (thr = 1): the piecewise-linear
         // interpolant crosses thr at 0.5 and 0 at 2; impulse 0.5 (1 + 2) 0.5 + 0.5 · 2 · 1.
-        let a = 100.0;
+        let a = 1000.0; // thr = ARRIVAL_FRACTION · a = 1
         let mut pr = BlastProbe::start(0.0, a, 0.0, at(a), true).unwrap();
         pr.observe(1.0, at(a + 2.0));
         assert_eq!((pr.arrival_time(), pr.positive_duration(), pr.impulse()), (0.5, 0.5, 0.75));

@@ -8,7 +8,7 @@
 //! Both sides run 1000 steps of a tiny `sod` (one CFL substep per step, so the per-call
 //! cost is not hidden behind physics): through `fmi2DoStep` (guard, copy of the run for
 //! fmi2Discard, probe tracking at every substep, outputs) and through
-//! `Simulation::advance_to` directly (best of 5 each); then the same for the default
+//! `Simulation::advance_to` directly (best of 5 each; both with the default scheme); then the same for the default
 //! `charge` scene (20 substeps per step: there the probe tracking at every substep shows).
 
 use sphblast::config::SchemeConfig;
@@ -16,7 +16,6 @@ use sphblast::fmi::exports::*;
 use sphblast::fmi::model_description::guid;
 use sphblast::fmi::types::*;
 use sphblast::fmi::variables::{Var, scene_value, vr_of};
-use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
 use std::ffi::CString;
@@ -67,7 +66,7 @@ fn bare_run_probes(scene: SceneKind, particles: usize, stop: f64, steps: usize, 
         params.t_end = Some(f64::MAX);
     }
     let s = sphblast::scenes::build(scene, &params).unwrap();
-    let mut sim = Simulation::new(s.setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() }).unwrap();
+    let mut sim = Simulation::new(s.setup, SchemeConfig::default()).unwrap();
     if let Some(m) = s.charge_material {
         sim.deposit_energy(m, 1e8).unwrap();
     }

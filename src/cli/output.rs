@@ -223,7 +223,7 @@ mod tests {
         use sphblast::probes::BlastProbe;
         use sphblast::state::Primitive;
 
-        const PA: f64 = 100.0;
+        const PA: f64 = 1000.0; // the arrival threshold 0.1 % of it is 1
 
         fn at(p: f64) -> Primitive {
             Primitive { rho: 1.0, u: 0.0, p, eps: 1.0 }
@@ -249,7 +249,7 @@ mod tests {
             let t = probe_table(&three(), Geometry::Spherical);
             let lines: Vec<&str> = t.lines().collect();
             assert_eq!(lines.len(), 5, "{t}");
-            assert!(lines[0].contains("p_ambient = 100 Pa"), "{t}");
+            assert!(lines[0].contains("p_ambient = 1000 Pa"), "{t}");
             for h in ["r [m]", "peak overpressure [Pa]", "arrival time [s]", "positive duration [s]", "impulse [Pa s]"] {
                 assert!(lines[1].contains(h), "{h} not in {}", lines[1]);
             }
@@ -310,7 +310,7 @@ mod tests {
             write_probe_csv(&path, &pr).unwrap();
             let text = std::fs::read_to_string(&path).unwrap();
             assert_eq!(probe_csv_header(&pr), "t,p@0.5,p@1,p@2.5");
-            assert_eq!(text, "t,p@0.5,p@1,p@2.5\n0,100,100,100\n1,102,102,100.5\n3,98,102,100.25\n");
+            assert_eq!(text, "t,p@0.5,p@1,p@2.5\n0,1000,1000,1000\n1,1002,1002,1000.5\n3,998,1002,1000.25\n");
             // Probes without a history cannot be written.
             let bare = vec![BlastProbe::start(0.5, PA, 0.0, at(PA), false).unwrap()];
             assert!(write_probe_csv(&path, &bare).unwrap_err().to_string().contains("no complete pressure history"));

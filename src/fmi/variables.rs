@@ -682,7 +682,7 @@ fn build_table() -> Vec<VarDef> {
                 ProbeField::ArrivalTime => (
                     "arrival_time",
                     "s",
-                    "First time the overpressure at probe {n} exceeds 1 % of p_ambient (interpolated within the substep), -1 before",
+                    "First time the overpressure at probe {n} exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before",
                 ),
                 ProbeField::PositiveDuration => (
                     "positive_duration",
