@@ -429,7 +429,19 @@ fn free_air_tnt_runs() {
     assert!(kb[0]["arrival_ratio"].is_null() && kb[0]["impulse_ratio"].is_null());
     // Arrived at 0.5 m by 0.3 ms: the ratios are there (measured at N = 10: peak 0.905,
     // arrival 1.012).
-    ok(&["run", "--scene", "free_air", "--particles", "10", "--probe-radii", "0.5", "--t-end", "3e-4", "--summary-json", js.to_str().unwrap()]);
+    ok(&[
+        "run",
+        "--scene",
+        "free_air",
+        "--particles",
+        "10",
+        "--probe-radii",
+        "0.5",
+        "--t-end",
+        "3e-4",
+        "--summary-json",
+        js.to_str().unwrap(),
+    ]);
     let s = json(&js);
     let kb = &s["kingery_bulmash"][0];
     let (peak, arrival) = (kb["peak_ratio"].as_f64().unwrap(), kb["arrival_ratio"].as_f64().unwrap());
