@@ -238,3 +238,39 @@ fn free_air_merges_the_expanded_fireball_without_touching_the_blast() {
     assert!(2 * sh < sc, "{sh} steps against {sc}");
     assert!(hot.drift().energy.abs() < 1e-12, "{:e}", hot.drift().energy);
 }
+
+/// Balloons from a weak to a hot charge reach their end time with every solver (issue 17).
+/// A balloon of radius r and energy E in given air is one problem per E / r³ (lengths and
+/// times scale with r at fixed E / r³: Hopkinson-Cranz, tests/hopkinson_cranz.rs), so the
+/// sweep of r = 0.01 … 1 m × E = 1e3 … 1e9 J has five distinct cases, E / r³ = 1e3 … 1e15
+/// J/m³; the first four run here (N = 10). The hottest, 1e15 (r = 1 cm with 1 GJ), is out of
+/// reach without local time steps: its core's sound speed would take ~5e6 steps. Also the
+/// issue's case: r = 5 cm, 4.184 MJ with llf and hll at both orders (it once stopped with a
+/// particle through the wall at t ≈ 27-40 ms).
+#[test]
+fn balloons_from_weak_to_hot_reach_their_end_time() {
+    let mut cases: Vec<(f64, f64, SchemeConfig)> = Vec::new();
+    for (r, e) in [(1.0, 1e3), (1.0, 1e6), (1.0, 1e9), (0.1, 1e9)] {
+        for solver in RiemannSolverKind::ALL {
+            cases.push((r, e, SchemeConfig { solver, ..SchemeConfig::default() }));
+        }
+    }
+    for solver in [RiemannSolverKind::Llf, RiemannSolverKind::Hll] {
+        for order in [1, 2] {
+            cases.push((0.05, 4.184e6, SchemeConfig { solver, order, ..SchemeConfig::first_order() }));
+        }
+    }
+    for (r, e, cfg) in cases {
+        let b = BlastSpec { charge_model: ChargeModel::Balloon, charge_radius: Some(r), charge_energy: Some(e), ..BlastSpec::default() };
+        let n = if r == 0.05 { 20 } else { 10 };
+        let s = scenes::build(SceneKind::FreeAir, &params(n, b)).unwrap();
+        let mut sim = start(&s, cfg);
+        let what = format!("r = {r} m, E = {e} J, {} order {}", cfg.solver.name(), cfg.order);
+        sim.advance_to(s.t_end).unwrap_or_else(|err| panic!("{what}: {err}"));
+        assert_eq!(sim.time(), s.t_end, "{what}");
+        let p = sim.particles();
+        assert!((0..p.len()).all(|i| p.rho[i] > 0.0 && sim.pressure(i) >= 0.0), "{what}: rho > 0, p >= 0");
+        assert!(sim.drift().energy.abs() < 1e-12, "{what}: energy drift {:e}", sim.drift().energy);
+        println!("{what}: {} steps to t_end = {:.4e} s", sim.stats().steps, s.t_end);
+    }
+}
