@@ -578,8 +578,9 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
 
 /// The human summary printed by `run`.
 pub fn human_summary(s: &Summary) -> String {
+    let order = if s.order == 2 { format!("order 2 ({})", s.limiter) } else { "order 1".to_string() };
     let mut out = format!(
-        "{} | solver {} | mode {} | kernel {} | N = {} ({} particles, {} active)\n",
+        "{} | solver {} | {order} | mode {} | kernel {} | N = {} ({} particles, {} active)\n",
         s.scene, s.solver, s.mode, s.kernel, s.particles, s.particle_count, s.active_particles
     );
     out += &format!(
