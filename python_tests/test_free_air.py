@@ -95,8 +95,8 @@ def test_free_air_tnt_negative_phase(fmu, enum):
 # Kingery-Bulmash free-air curves (UFC 3-340-02) for 1 kg TNT at Z = 1, 2, 5, 10 m/kg^(1/3):
 # peak overpressure (kPa), arrival time (ms), positive impulse (kPa ms).
 KB = {1.0: (934.9, 0.532, 174.5), 2.0: (194.7, 1.944, 92.1), 5.0: (31.30, 8.995, 40.6), 10.0: (11.09, 22.72, 21.1)}
-# The FMU's defaults (order 2, hllc, MC) at particles = 20, measured 2026-12-23 with the
-# arrival threshold at 0.1 % of p_a: peak / KB 0.973, 0.832, 0.856, 0.772; arrival / KB
+# The FMU's defaults (order 2, hllc, MC) at particles = 20, measured (arrival threshold
+# 0.1 % of p_a): peak / KB 0.973, 0.832, 0.856, 0.772; arrival / KB
 # 0.946, 0.993, 0.990, 0.985; impulse / KB 0.703, 0.778, 0.806, 0.787.
 MEASURED_PEAK = {1.0: 0.973, 2.0: 0.831, 5.0: 0.849, 10.0: 0.772}
 MEASURED_ARRIVAL = {1.0: 0.946, 2.0: 0.993, 5.0: 0.990, 10.0: 0.985}

@@ -44,8 +44,7 @@ def test_libcosim_connection_moves_the_wall(fmu, vr):
     2 c0/(gamma - 1) = 1.7 km/s): b's gas parts from the wall at once (a vacuum gap; the
     wall's face has p* = 0) and does no work on it, so b's total energy stays gas + charge
     energy (it can only fall), while the gas next to the wall expands: b's wall pressure
-    falls below ambient. (The first-order scheme smeared the jump and did a little work
-    before parting.) a's walls are at rest: its energy is exact too. (libcosim ignores
+    falls below ambient. a's walls are at rest: its energy is exact too. (libcosim ignores
     Enumeration variables, so both run the default charge scene.)"""
     ex = CosimExecution.from_step_size(step_size=H_NS)
     a = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="a"))

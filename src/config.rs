@@ -138,8 +138,7 @@ impl Default for SchemeConfig {
 }
 
 impl SchemeConfig {
-    /// The first-order scheme with the HLL pair solver (the defaults until order 2 took over; the
-    /// paper's pair form): `SchemeConfig { solver, mode, ..SchemeConfig::first_order() }` is
+    /// The first-order scheme with the HLL pair solver (the paper's pair form): `SchemeConfig { solver, mode, ..SchemeConfig::first_order() }` is
     /// valid for every one of the paper's solvers and both modes.
     pub fn first_order() -> Self {
         SchemeConfig { solver: RiemannSolverKind::Hll, order: 1, ..SchemeConfig::default() }

@@ -393,20 +393,8 @@ fn curves_agree_with_reference_values() {
 // (6) Impulse against a Friedlander pulse of the same peak and duration
 // ---------------------------------------------------------------------------------------------
 
-/// i/(P t_o) of a Friedlander pulse with decay b.
-fn friedlander_ratio(b: f64) -> f64 {
-    if b < 1e-6 { 0.5 - b / 6.0 } else { 1.0 / b - (1.0 - (-b).exp()) / (b * b) }
-}
-
-/// The decay b with friedlander_ratio(b) = r, for 0 < r < 1/2.
-fn friedlander_decay(r: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0, 1e3);
-    for _ in 0..200 {
-        let m = 0.5 * (lo + hi);
-        if friedlander_ratio(m) > r { lo = m } else { hi = m }
-    }
-    0.5 * (lo + hi)
-}
+// i/(P t_o) of a Friedlander pulse with decay b, and its inverse: the probes' functions.
+use sphblast::probes::{friedlander_decay, friedlander_impulse_ratio as friedlander_ratio};
 
 #[test]
 fn impulse_fits_a_friedlander_pulse() {
@@ -418,7 +406,7 @@ fn impulse_fits_a_friedlander_pulse() {
         rmin = rmin.min(r);
         if z <= 33.4 {
             rmax_in = rmax_in.max(r);
-            let b = friedlander_decay(r);
+            let b = friedlander_decay(r).expect("0 < r < 1/2");
             bmin = bmin.min(b);
             bmax = bmax.max(b);
         } else {

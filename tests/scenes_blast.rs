@@ -244,9 +244,8 @@ fn free_air_merges_the_expanded_fireball_without_touching_the_blast() {
 /// times scale with r at fixed E / r³: Hopkinson-Cranz, tests/hopkinson_cranz.rs), so the
 /// sweep of r = 0.01 … 1 m × E = 1e3 … 1e9 J has five distinct cases, E / r³ = 1e3 … 1e15
 /// J/m³; the first four run here (N = 10). The hottest, 1e15 (r = 1 cm with 1 GJ), is out of
-/// reach without local time steps: its core's sound speed would take ~5e6 steps. Also the
-/// issue's case: r = 5 cm, 4.184 MJ with llf and hll at both orders (it once stopped with a
-/// particle through the wall at t ≈ 27-40 ms).
+/// reach without local time steps: its core's sound speed would take ~5e6 steps. Also a
+/// small hot charge, r = 5 cm with 4.184 MJ, with llf and hll at both orders.
 #[test]
 fn balloons_from_weak_to_hot_reach_their_end_time() {
     let mut cases: Vec<(f64, f64, SchemeConfig)> = Vec::new();

@@ -101,10 +101,9 @@ fn order_2_conserves_mass_momentum_and_energy() {
                 assert!(d.momentum.abs() < 1e-13, "{what}: momentum drift {:e}", d.momentum);
             }
             assert!(d.energy.abs() < 1e-13, "{what}: energy drift {:e}", d.energy);
-            // Walls at rest do no work: a ghost's face state is the mirror of its source's
-            // (the left ghosts' slopes were once mirrored before they were finished, and the
-            // charge scene's wall then fed 1040 J/m2 into the gas in 2 us, booked by the
-            // ledger, so that only this check sees it).
+            // Walls at rest do no work: a ghost's face state is the mirror of its source's, so
+            // u* = 0 at the wall. (The ledger books any wall work, so the drift check above
+            // cannot see a wall that wrongly does work; this check can.)
             if matches!(kind, SceneKind::WoodwardColella | SceneKind::Charge) {
                 let work = sim.boundary_inflow().1;
                 assert!(work.abs() < 1e-13 * sim.totals().energy, "{what}: walls at rest did work {work:e}");

@@ -47,7 +47,8 @@
 //!
 //! # Order 2
 //!
-//! Each slot gets the renormalised SPH gradient in difference form, exact for linear fields,
+//! The two slots at the ends of the slot array, which have only one face, get the renormalised
+//! SPH gradient in difference form, exact for linear fields,
 //!
 //! ```text
 //!   (∂q/∂x)_i = B_i Σ_j ℓ_j (q_j − q_i) |W'_ij| sgn(x_j − x_i),   q ∈ {ρ, u, p}
@@ -60,12 +61,10 @@
 //! across its other face (to a − 1 for a, to b + 1 for b): s = lim(s1, s2)
 //! ([`crate::config::Limiter`]), so a slot's slope is the same at both its faces and the
 //! reconstruction is TVD. Only a slot at an end of the slot array, which has no other face,
-//! takes s2 = 2 s_c − s1 from its SPH slope s_c. (Taking s2 = 2 s_c − s1 everywhere, as an
-//! earlier version did, lets a kernel-wide gradient reach an undisturbed particle next to a
-//! strong shock: with van Leer's limiter its face state then undershoots, and a precursor
-//! ran ahead of the charge scene's blast, +8e4 then −500 Pa on 1 atm, which ended the
-//! probes' positive phases 0.1 µs after arrival; the one-sided slopes also lowered L1 ρ by
-//! 10-20 % on every shock tube but blast_right.) The face
+//! takes s2 = 2 s_c − s1 from its SPH slope s_c. (Taking s2 = 2 s_c − s1 everywhere lets a
+//! kernel-wide gradient reach an undisturbed particle next to a strong shock, whose face
+//! state then undershoots: a precursor runs ahead of the shock; docs/benchmarks/second_order.md,
+//! "Slopes and limiter".) The face
 //! states, advanced by half a step (MUSCL-Hancock, in the Lagrangian frame: no advection term,
 //! so nothing depends on the frame), are
 //!
@@ -130,8 +129,6 @@ pub(crate) struct FaceWork {
     pairs: Vec<FacePair>,
     /// Per slot: the renormalisation sum Σ_j ℓ_j |x_ij| |W'_ij|, then B.
     b: Vec<f64>,
-    /// Per slot: slopes of ρ, u, p (order 2).
-    grad: Vec<[f64; 3]>,
     /// Per face (between slot c and c + 1).
     cuts: Vec<CutFlux>,
     /// Material per slot.
@@ -143,7 +140,8 @@ pub(crate) struct FaceWork {
 /// What the flux phase reads besides the slots.
 struct FluxCtx<'a> {
     st: &'a [SlotState],
-    grad: &'a [[f64; 3]],
+    /// SPH slopes of ρ, u, p of the first and the last slot (order 2; [`end_slope`]).
+    ends: [[f64; 3]; 2],
     materials: &'a [Material],
     /// Material per slot (a ghost's is its source's).
     mat: &'a [u16],
@@ -169,7 +167,7 @@ impl FluxCtx<'_> {
                 [(st.rho - so.rho) * inv, (st.u - so.u) * inv, (st.p - so.p) * inv]
             }
             None => {
-                let g = &self.grad[s];
+                let g = &self.ends[usize::from(s != 0)];
                 [2.0 * g[0] - s1[0], 2.0 * g[1] - s1[1], 2.0 * g[2] - s1[2]]
             }
         };
@@ -252,37 +250,40 @@ fn finish_b(st: &[SlotState], offset: usize, b: &mut [f64]) {
     }
 }
 
-/// Renormalised SPH slopes of ρ, u, p (difference form); a ghost's mirrored from its
-/// source, a frozen slot's 0.
-fn gradients(st: &[SlotState], pairs: &[FacePair], b: &[f64], offset: usize, grad: &mut [[f64; 3]]) {
-    grad.fill([0.0; 3]);
+/// The renormalised SPH slope of ρ, u, p (difference form) of slot `i` from the kernel pairs
+/// that contain it, in pair order.
+fn sph_slope(st: &[SlotState], pairs: &[FacePair], b: &[f64], i: usize) -> [f64; 3] {
+    let mut g = [0.0; 3];
     for pr in pairs {
         let (a, bb) = (pr.a as usize, pr.b as usize);
+        if a != i && bb != i {
+            continue;
+        }
         let (sa, sb) = (&st[a].side, &st[bb].side);
-        let w = -pr.dw;
+        let w = -pr.dw * if a == i { st[bb].v } else { st[a].v };
         let dq = [sb.rho - sa.rho, sb.u - sa.u, sb.p - sa.p];
-        let (wa, wb) = (st[bb].v * w, st[a].v * w);
         for q in 0..3 {
-            grad[a][q] += wa * dq[q];
-            grad[bb][q] += wb * dq[q];
+            g[q] += w * dq[q];
         }
     }
-    for (g, bs) in grad.iter_mut().zip(b) {
-        for q in g.iter_mut() {
-            *q *= bs;
-        }
-    }
-    // A second pass: the left ghosts come before their sources, whose slopes must be
-    // finished (scaled by B) before they are mirrored.
-    for s in 0..st.len() {
-        match st[s].slot {
-            Slot::Frozen(_) => grad[s] = [0.0; 3],
-            Slot::Ghost(k) => {
-                let g = grad[offset + k as usize];
-                grad[s] = [-g[0], g[1], -g[2]];
+    g.map(|x| x * b[i])
+}
+
+/// The SPH slope of slot `s` at an end of the slots: a ghost's mirrored from its source's (ρ
+/// and p change sign, u does not), a frozen slot's 0 (and a right ghost's whose source is
+/// frozen).
+fn end_slope(st: &[SlotState], pairs: &[FacePair], b: &[f64], offset: usize, s: usize) -> [f64; 3] {
+    match st[s].slot {
+        Slot::Frozen(_) => [0.0; 3],
+        Slot::Ghost(k) => {
+            let src = offset + k as usize;
+            if s > src && matches!(st[src].slot, Slot::Frozen(_)) {
+                return [0.0; 3];
             }
-            Slot::Active(_) => {}
+            let g = sph_slope(st, pairs, b, src);
+            [-g[0], g[1], -g[2]]
         }
+        Slot::Active(_) => sph_slope(st, pairs, b, s),
     }
 }
 
@@ -498,7 +499,6 @@ impl Work {
         let room = self.room;
         let fw = &mut self.face;
         resize_within(&mut fw.b, total, room, 0.0);
-        resize_within(&mut fw.grad, total, room, [0.0; 3]);
         let ncut = total.saturating_sub(1);
         resize_within(&mut fw.cuts, ncut, room, CutFlux::default());
         // Room for four kernel pairs per slot, grown to three times the last step's pairs
@@ -519,9 +519,11 @@ impl Work {
         find_pairs(st, cfg.kernel, &mut fw.pairs, &mut fw.b, &mut self.l_suffix_min);
         finish_b(st, n_left, &mut fw.b);
         let limiter = (cfg.order == 2).then_some(cfg.limiter);
-        if limiter.is_some() {
-            gradients(st, &fw.pairs, &fw.b, n_left, &mut fw.grad);
-        }
+        // Only the two end slots use their SPH slope (every other slot has two faces).
+        let ends = match (limiter, total) {
+            (Some(_), 1..) => [end_slope(st, &fw.pairs, &fw.b, n_left, 0), end_slope(st, &fw.pairs, &fw.b, n_left, total - 1)],
+            _ => [[0.0; 3]; 2],
+        };
         let rates = &mut self.rates[..];
         rates.fill(SlotRates::ZERO);
         pair_cfl(st, &fw.pairs, rates);
@@ -541,7 +543,7 @@ impl Work {
                 },
                 None => 0.0,
             };
-            let ctx = FluxCtx { st, grad: &fw.grad, materials, mat: &fw.mat, limiter, dt: dt_pred, first: &fw.first };
+            let ctx = FluxCtx { st, ends, materials, mat: &fw.mat, limiter, dt: dt_pred, first: &fw.first };
             (clipped, fallbacks) = face_fluxes(&ctx, &solver, geometry, right_ghosts, self.right_wall_area, &mut fw.cuts);
             let lim = slot_rates(cfg, st, &fw.cuts, rates, &mut self.block_out[0].runs);
             if limiter.is_none() {
