@@ -10,7 +10,9 @@
 //!   across the charge, with the default scheme (order 2, MC limiter, CFL 0.25):
 //!   peak overpressure, arrival time, positive-phase duration and impulse against the
 //!   Kingery-Bulmash free-air curves (`reference::kingery_bulmash`), per probe, with CPU
-//!   seconds per run.
+//!   seconds per run; the convergence of the peak along the default family (N = 10, 20, 40
+//!   with κ = 0.0125/N) with a Richardson estimate of the converged value; and the far-field
+//!   spacing κ at N = 20.
 //!
 //! `cargo run --release --example blast_validation` (about 30 minutes on the project's 2-core VM;
 //! `-- --quick` runs the two coarsest resolutions only and writes nothing).
@@ -167,6 +169,8 @@ fn main() {
         dashed: false,
     });
     let mut summary = String::new();
+    // Peak overpressures of the default solver per N (the convergence table below).
+    let mut hllc_peaks: Vec<(usize, Vec<f64>)> = Vec::new();
     for solver in [RiemannSolverKind::Hllc, RiemannSolverKind::Hll] {
         for &n in nc {
             let params = SceneParams {
@@ -231,6 +235,9 @@ fn main() {
                 rpts.push((z, rp));
             }
             writeln!(md).unwrap();
+            if solver == RiemannSolverKind::Hllc {
+                hllc_peaks.push((n, r.probes.iter().map(|p| p.summary().peak_overpressure).collect()));
+            }
             writeln!(summary, "| {} | {n} | {:.1} % | {:.1} |", solver.name(), 100.0 * worst, r.cpu).unwrap();
             eprintln!("free_air {} {n}: worst peak deviation {:.1} %, {:.1} s", solver.name(), 100.0 * worst, r.cpu);
             // Plot the default solver only, one colour per N.
@@ -243,9 +250,44 @@ fn main() {
     }
     writeln!(md, "### Summary: largest |P_so / KB − 1| over Z = 1 … 40\n\n| solver | N | worst peak deviation | CPU s |\n|---|---|---|---|\n{summary}").unwrap();
 
+    // Convergence of the peak along the default family (N doubles, κ = 0.0125/N halves).
+    if let [(n1, p1), (n2, p2), (n3, p3)] = &hllc_peaks[..] {
+        writeln!(md, "### Convergence of the peak overpressure (hllc, the default family: N = {n1}, {n2}, {n3} with κ = 0.0125/N)\n")
+            .unwrap();
+        writeln!(md, "Observed order q = log2((P_{n2} − P_{n1}) / (P_{n3} − P_{n2})); the converged estimate P∞ = P_{n3} + (P_{n3} − P_{n2}) / (2^q − 1) (Richardson, with q clamped to [0.5, 2]; q = 1 where the differences change sign). \"default / P∞\" is how far the default N = 20 stands from the converged value; \"P∞ / KB\" what the model (JWL products, ideal-gas air) converges to.\n").unwrap();
+        writeln!(
+            md,
+            "| Z | P_so kPa N = {n1} | N = {n2} | N = {n3} | q | P∞ kPa | default / P∞ | P∞ / KB |\n|---|---|---|---|---|---|---|---|"
+        )
+        .unwrap();
+        for (k, &z) in Z.iter().enumerate() {
+            let (a, b, c) = (p1[k], p2[k], p3[k]);
+            let (d1, d2) = (b - a, c - b);
+            let q = if d1 * d2 > 0.0 { (d1 / d2).log2().clamp(0.5, 2.0) } else { 1.0 };
+            let inf = c + d2 / (2f64.powf(q) - 1.0);
+            let dflt = hllc_peaks.iter().find(|(n, _)| *n == 20).map_or(b, |(_, p)| p[k]);
+            writeln!(
+                md,
+                "| {z} | {:.2} | {:.2} | {:.2} | {q:.2} | {:.2} | {:.3} | {:.3} |",
+                a / 1e3,
+                b / 1e3,
+                c / 1e3,
+                inf / 1e3,
+                dflt / inf,
+                inf / kb[k].peak_overpressure
+            )
+            .unwrap();
+        }
+        writeln!(md).unwrap();
+    }
+
     // Far-field spacing study: N = 20 across the charge, κ = Δr/r far out halved each time.
-    let kappas: &[(usize, f64)] = if quick { &[(20, 0.005)] } else { &[(20, 0.0025), (20, 0.00125), (20, 0.000625)] };
-    writeln!(md, "### Far-field spacing (hllc, `--far-spacing κ`; the default κ at N = 20 is 0.005): P_so / KB\n").unwrap();
+    let kappas: &[(usize, f64)] = if quick { &[(20, 0.005)] } else { &[(20, 0.005), (20, 0.0025), (20, 0.00125), (20, 0.0003125)] };
+    writeln!(
+        md,
+        "### Far-field spacing at N = 20 (hllc, `--far-spacing κ`; the default κ at N = 20 is 0.000625, in the tables above): P_so / KB\n"
+    )
+    .unwrap();
     let mut head = String::from("| N | κ | CPU s | particles |");
     let mut sep = String::from("|---|---|---|---|");
     for z in Z {

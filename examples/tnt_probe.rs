@@ -54,6 +54,8 @@ fn main() {
             fraction: f.parse().unwrap(),
             hot_density: 0.0,
             hot_fraction: 0.0,
+            trail: 0.0,
+            trail_fraction: 0.0,
         }),
     };
     let mut sim = Simulation::new(setup, SchemeConfig { solver, ..Default::default() }).unwrap();

@@ -95,12 +95,11 @@ def test_free_air_tnt_negative_phase(fmu, enum):
 # Kingery-Bulmash free-air curves (UFC 3-340-02) for 1 kg TNT at Z = 1, 2, 5, 10 m/kg^(1/3):
 # peak overpressure (kPa), arrival time (ms), positive impulse (kPa ms).
 KB = {1.0: (934.9, 0.532, 174.5), 2.0: (194.7, 1.944, 92.1), 5.0: (31.30, 8.995, 40.6), 10.0: (11.09, 22.72, 21.1)}
-# The FMU's defaults (order 2, hllc, MC) at particles = 20, measured (arrival threshold
-# 0.1 % of p_a): peak / KB 0.973, 0.832, 0.856, 0.772; arrival / KB
-# 0.946, 0.993, 0.990, 0.985; impulse / KB 0.703, 0.778, 0.806, 0.787.
-MEASURED_PEAK = {1.0: 0.973, 2.0: 0.831, 5.0: 0.849, 10.0: 0.772}
-MEASURED_ARRIVAL = {1.0: 0.946, 2.0: 0.993, 5.0: 0.990, 10.0: 0.985}
-MEASURED_IMPULSE = {1.0: 0.703, 2.0: 0.778, 5.0: 0.806, 10.0: 0.787}
+# The FMU's defaults (order 2, hllc, MC, far spacing 0.000625) at particles = 20, measured
+# (arrival threshold 0.1 % of p_a): peak / KB, arrival / KB and impulse / KB below.
+MEASURED_PEAK = {1.0: 1.000, 2.0: 0.867, 5.0: 0.948, 10.0: 0.932}
+MEASURED_ARRIVAL = {1.0: 0.957, 2.0: 1.012, 5.0: 1.008, 10.0: 1.002}
+MEASURED_IMPULSE = {1.0: 0.704, 2.0: 0.779, 5.0: 0.804, 10.0: 0.783}
 
 
 def test_free_air_tnt_against_kingery_bulmash(fmu, enum):
@@ -119,5 +118,9 @@ def test_free_air_tnt_against_kingery_bulmash(fmu, enum):
         # The measured ratios within 3 % (1 % for the arrival), and the arrival within 6 % of
         # KB (the smeared front reaches 0.1 % of p_a 5.4 % early at Z = 1).
         assert abs(peak / MEASURED_PEAK[radius] - 1) < 0.03, (radius, peak)
+        # Issue 17's target, 10 % of KB, holds at Z = 1, 5, 10; not at Z = 2 (0.867; converged
+        # about 0.87 there: docs/blast_validation.md).
+        if radius != 2.0:
+            assert abs(peak - 1) < 0.10, (radius, peak)
         assert abs(arrival / MEASURED_ARRIVAL[radius] - 1) < 0.01 and abs(arrival - 1) < 0.06, (radius, arrival)
         assert abs(impulse / MEASURED_IMPULSE[radius] - 1) < 0.03, (radius, impulse)

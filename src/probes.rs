@@ -353,9 +353,48 @@ pub fn probes_at(sim: &Simulation, positions: &[f64], ambient: f64, record: bool
 /// Advance `sim` to `t` ([`Simulation::advance_to_with`]), updating every probe after every
 /// substep.
 pub fn advance_with_probes(sim: &mut Simulation, t: f64, probes: &mut [BlastProbe]) -> Result<AdvanceReport> {
+    advance_with_gauges(sim, t, probes, None)
+}
+
+/// A gauge on the right wall: a [`BlastProbe`] at the wall's position that
+/// [`advance_with_gauges`] feeds with the wall pressure of every substep
+/// ([`Simulation::wall_load`]: the face pressure the step applied to the wall), so that its
+/// peak, arrival, positive phase and impulse are those of the load on the wall. Its state's
+/// u is the wall's velocity, ρ that of the particle next to the wall.
+pub fn wall_gauge(sim: &Simulation, ambient: f64, record: bool) -> Result<BlastProbe> {
+    BlastProbe::start(wall_position(sim), ambient, sim.time(), wall_state(sim, ambient), record)
+}
+
+fn wall_position(sim: &Simulation) -> f64 {
+    match sim.boundaries().right {
+        crate::boundary::End::Wall { position, .. } => position,
+        crate::boundary::End::Free => f64::NAN,
+    }
+}
+
+fn wall_state(sim: &Simulation, p: f64) -> Primitive {
+    let n = sim.particles().len();
+    let rho = if n > 0 { sim.particles().rho[n - 1] } else { f64::NAN };
+    let u = match sim.boundaries().right {
+        crate::boundary::End::Wall { velocity, .. } => velocity,
+        crate::boundary::End::Free => 0.0,
+    };
+    Primitive { rho, u, p, eps: f64::NAN }
+}
+
+/// [`advance_with_probes`], and the wall gauge (if any, [`wall_gauge`]) after every substep.
+pub fn advance_with_gauges(
+    sim: &mut Simulation,
+    t: f64,
+    probes: &mut [BlastProbe],
+    mut wall: Option<&mut BlastProbe>,
+) -> Result<AdvanceReport> {
     sim.advance_to_with(t, &mut |s, _| {
         for p in probes.iter_mut() {
             p.update(s);
+        }
+        if let Some(g) = wall.as_deref_mut() {
+            g.observe(s.time(), wall_state(s, s.wall_load(true).pressure));
         }
     })
 }

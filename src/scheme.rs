@@ -409,6 +409,10 @@ pub(crate) struct Work {
     n_real: usize,
     /// Area of the right wall (radial geometry; pairs with its ghosts use it).
     right_wall_area: f64,
+    /// The face pressure p* at the left and right wall of the last evaluation (the face
+    /// form's Riemann solution between the particle next to the wall and its mirror); NaN
+    /// where no wall face was computed (a free end, the pair form, a wall not reached yet).
+    pub wall_p: [f64; 2],
     /// Suffix minima within each block of the left reach L_c = x_c − ½·SUPPORT·h_c
     /// (`min_{c ≥ s, c in the block of s} L_c`): no slot c ≥ s reaches left of it.
     l_suffix_min: Vec<f64>,
@@ -890,6 +894,7 @@ impl Work {
     /// Slots: left-wall ghosts, real particles, right-wall ghosts, all sorted by x. A right
     /// wall gets ghosts only when every particle is live.
     pub(crate) fn evaluate(&mut self, parts: &mut Particles<1>, inp: &StepInput, cfg: &SchemeConfig, team: &Team) -> Evaluated {
+        self.wall_p = [f64::NAN; 2];
         if cfg.face_form() {
             return self.evaluate_face(parts, inp, cfg, team);
         }

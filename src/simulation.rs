@@ -62,6 +62,19 @@ pub struct Setup {
 /// otherwise set the time step of the whole run long after the blast has left them, while
 /// the blast outside, whose density stays above the ambient one in the positive phase and
 /// near it in the negative phase, keeps the ordinary `fraction`.
+///
+/// Behind the blast (`trail` > 0), the resolution follows the blast: with R_f the radius of
+/// the last computed particle (the active front's live end, just ahead of the shock), a
+/// shell at r < `trail` · R_f takes the target of the radius `trail` · R_f,
+/// Δ = max(dr0, growth · trail · R_f), and the fraction `trail_fraction`. The shells there
+/// were made for the blast when it passed them; at rest now, at most small waves cross them,
+/// and kept thin they would set the step of the whole run (the step is the smallest
+/// thickness over the sound speed): merged, the step grows with the blast's radius, and the
+/// number of steps to a radius R grows like ln R instead of like R. Only gas at rest in the
+/// ambient pressure merges by this rule ([`MergeRule::QUIET`]; it needs the active front's
+/// ambient state), and gas hotter than the ambient to a threshold widened by c / c_a (at
+/// most [`MergeRule::MAX_SPEED_RATIO`]): the fireball's hot gas then does not hold the
+/// step below the blast's own.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MergeRule {
     /// Target spacing near the centre.
@@ -76,11 +89,24 @@ pub struct MergeRule {
     /// The fraction for two expanded shells.
     #[serde(default)]
     pub hot_fraction: f64,
+    /// Radius behind which the gas counts as left by the blast, as a fraction of the live
+    /// end's radius (0: never).
+    #[serde(default)]
+    pub trail: f64,
+    /// The fraction for two shells left by the blast.
+    #[serde(default)]
+    pub trail_fraction: f64,
 }
 
 impl MergeRule {
     /// Steps between two merge passes.
     pub const EVERY: u64 = 8;
+    /// Relative tolerance of "at rest" for the trail rule: only two neighbours that both
+    /// move slower than QUIET c_a and whose pressures are within QUIET p_a of the ambient
+    /// merge by it (gas still moving, or crossed by the fireball's secondary shock, waits).
+    pub const QUIET: f64 = 0.05;
+    /// Largest factor by which the trail rule widens the threshold of hot gas (c / c_a).
+    pub const MAX_SPEED_RATIO: f64 = 4.0;
     /// The target spacing at radius r.
     pub fn target(&self, r: f64) -> f64 {
         self.dr0.max(self.growth * r)
@@ -88,6 +114,13 @@ impl MergeRule {
     /// The fraction of the target below which shells of densities `rho_a` and `rho_b` merge.
     pub fn fraction_for(&self, rho_a: f64, rho_b: f64) -> f64 {
         if rho_a < self.hot_density && rho_b < self.hot_density { self.hot_fraction.max(self.fraction) } else { self.fraction }
+    }
+    /// The thickness below which two neighbours (the inner at radius `r`, densities `rho_a`
+    /// and `rho_b`) merge while the live end is at radius `r_front`.
+    pub fn threshold(&self, r: f64, rho_a: f64, rho_b: f64, r_front: f64) -> f64 {
+        let behind = self.trail * r_front;
+        let f = self.fraction_for(rho_a, rho_b);
+        if r < behind { self.target(behind) * f.max(self.trail_fraction) } else { self.target(r) * f }
     }
 }
 
@@ -220,6 +253,20 @@ pub struct StepInfo {
     pub limit: &'static str,
 }
 
+/// The load of the gas on one end of the particles.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct WallLoad {
+    /// Pressure on the wall over the last step: the face pressure p* of the Riemann problem
+    /// between the particle next to the wall and its mirror, which the momentum and energy
+    /// updates of that step applied (the face form; the pair form, and a wall the active
+    /// front has not reached, give the pressure of the particle next to the wall). 0 at a
+    /// free end or before the first step.
+    pub pressure: f64,
+    /// Work of the gas on the wall per unit wall area, W = Σ p* u_w dt with u_w the wall's
+    /// velocity away from the gas (J/m²; an ideal wall at rest does none).
+    pub work: f64,
+}
+
 /// Summary of an [`Simulation::advance_to`] call.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AdvanceReport {
@@ -249,6 +296,9 @@ pub struct Simulation {
     merge: Option<MergeRule>,
     /// Live end: particles 0..live are computed (all of them without an active front).
     live: usize,
+    /// The load on the two ends (left, right) by the gas.
+    #[serde(default)]
+    walls: [WallLoad; 2],
     /// Suffix maxima of h over the particles (kept for the dormant ones), rebuilt on demand.
     #[serde(skip)]
     h_suffix: Vec<f64>,
@@ -272,6 +322,7 @@ impl PartialEq for Simulation {
             && self.active_front == o.active_front
             && self.merge == o.merge
             && self.live == o.live
+            && self.walls == o.walls
     }
 }
 
@@ -281,9 +332,15 @@ impl Simulation {
         config.validate()?;
         let Setup { mut particles, materials, boundaries, time, geometry, active_front, merge } = setup;
         if let Some(r) = &merge
-            && !(r.dr0 > 0.0 && r.dr0.is_finite() && r.growth >= 0.0 && r.growth.is_finite() && r.fraction > 0.0 && r.fraction < 1.0)
+            && !(r.dr0 > 0.0
+                && r.dr0.is_finite()
+                && r.growth >= 0.0
+                && r.growth.is_finite()
+                && r.fraction > 0.0
+                && r.fraction < 1.0
+                && (0.0..1.0).contains(&r.trail))
         {
-            return Err(SolverError::invalid("merge rule", format!("{r:?}"), "dr0 > 0, growth >= 0, 0 < fraction < 1"));
+            return Err(SolverError::invalid("merge rule", format!("{r:?}"), "dr0 > 0, growth >= 0, 0 < fraction < 1, 0 <= trail < 1"));
         }
         let n = particles.len();
         if n < 2 {
@@ -367,6 +424,7 @@ impl Simulation {
             active_front,
             merge,
             live: n,
+            walls: [WallLoad::default(); 2],
             h_suffix: Vec::new(),
             work: Work::default(),
             pool: None,
@@ -427,6 +485,11 @@ impl Simulation {
         match end {
             End::Wall { velocity, .. } => {
                 *velocity = v;
+                // A moving right wall disturbs the gas next to it: the active front's dormant
+                // gas would stay at rest against it, so from now on every particle is computed.
+                if !left && v != 0.0 {
+                    self.live = self.particles.len();
+                }
                 Ok(())
             }
             End::Free => Err(SolverError::Unsupported("wall velocity on a free end".into())),
@@ -461,6 +524,11 @@ impl Simulation {
         self.live
     }
 
+    /// The load of the gas on the left (`right = false`) or right end ([`WallLoad`]).
+    pub fn wall_load(&self, right: bool) -> WallLoad {
+        self.walls[usize::from(right)]
+    }
+
     /// Move the live end of the active front (no-op without one).
     fn advance_front(&mut self) {
         let Some(f) = self.active_front else { return };
@@ -491,13 +559,25 @@ impl Simulation {
         if end < 2 {
             return;
         }
+        let r_front = self.particles.x[end - 1][0];
+        let ambient = self.active_front.map(|f| (f.ambient.p, f.ambient_sound_speed));
         let mut i = 0;
         for j in 1..end {
             let p = &self.particles;
             let mergeable = p.material[i] == p.material[j] && p.role[i] == Role::Active && p.role[j] == Role::Active;
             let (li, lj) = (self.thickness(i), self.thickness(j));
+            // Gas at rest merges by the trail rule, hot gas to a thickness in proportion to its
+            // sound speed (up to MergeRule::MAX_SPEED_RATIO), so that its crossing time ℓ/c is
+            // that of ambient gas of the target thickness.
+            let (r_front, speed_ratio) = match ambient {
+                Some((p_a, c_a)) => match (self.quiet(i, p_a, c_a), self.quiet(j, p_a, c_a)) {
+                    (Some(ci), Some(cj)) => (r_front, (ci.max(cj) / c_a).clamp(1.0, MergeRule::MAX_SPEED_RATIO)),
+                    _ => (0.0, 1.0),
+                },
+                None => (0.0, 1.0),
+            };
             let p = &mut self.particles;
-            if mergeable && li + lj < rule.fraction_for(p.rho[i], p.rho[j]) * rule.target(p.x[i][0]) {
+            if mergeable && li + lj < speed_ratio * rule.threshold(p.x[i][0], p.rho[i], p.rho[j], r_front) {
                 let r_in = p.x[i][0] - 0.5 * li;
                 let r_out = p.x[j][0] + 0.5 * lj;
                 let (mi, mj) = (p.m[i], p.m[j]);
@@ -523,6 +603,14 @@ impl Simulation {
             self.h_suffix.clear();
             self.update_h_max();
         }
+    }
+
+    /// The sound speed of particle `i` if it is at rest in the ambient pressure, up to
+    /// [`MergeRule::QUIET`]: |u| ≤ QUIET c_a and |p − p_a| ≤ QUIET p_a.
+    fn quiet(&self, i: usize, p_a: f64, c_a: f64) -> Option<f64> {
+        let (p, rho) = (self.pressure(i), self.particles.rho[i]);
+        let at_rest = self.particles.u[i][0].abs() <= MergeRule::QUIET * c_a && (p - p_a).abs() <= MergeRule::QUIET * p_a;
+        at_rest.then(|| self.materials[self.particles.material[i] as usize].eos.as_dyn().sound_speed(rho, self.particles.eps(i), p))
     }
 
     /// Largest h of the dormant particles `live..`.
@@ -756,6 +844,25 @@ impl Simulation {
         }
         self.ledger.boundary_momentum += bnd_p;
         self.ledger.boundary_energy += bnd_e;
+        let n_all = self.particles.len();
+        for (k, end) in [self.boundaries.left, self.boundaries.right].into_iter().enumerate() {
+            if let End::Wall { velocity, .. } = end {
+                let face = self.work.wall_p[k];
+                // The pair form, or the right wall beyond the live end: the particle next to it.
+                let p = if face.is_finite() {
+                    face
+                } else if n_all == 0 {
+                    0.0
+                } else {
+                    let i = if k == 0 { 0 } else { n_all - 1 };
+                    let eos = self.materials[self.particles.material[i] as usize].eos.as_dyn();
+                    eos.pressure(self.particles.rho[i], self.particles.eps(i)).max(0.0)
+                };
+                let away = if k == 0 { -velocity } else { velocity };
+                self.walls[k].pressure = p;
+                self.walls[k].work += p * away * dt;
+            }
+        }
         for end in [&mut self.boundaries.left, &mut self.boundaries.right] {
             if let End::Wall { position, velocity } = end {
                 *position += dt * *velocity;

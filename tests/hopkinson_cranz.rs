@@ -4,9 +4,11 @@
 //! by s = W^(1/3): at the scaled distance Z = r / W^(1/3) the overpressure is the same, the
 //! arrival time, positive duration and impulse are s times the 1 kg values. The scene is built
 //! in scaled form (charge radius ∝ s, shells ∝ s, domain and end time ∝ s, probes at Z·s), so
-//! the numerical solutions are the same up to round-off: measured bitwise equal for 8 kg (a
-//! power-of-two scale) and within 7e-12 relative for 1000 kg, at both orders. The test asks
-//! for 1e-9 (issue 17 asks for 1 %).
+//! the numerical solutions are the same up to round-off: bitwise equal for 8 kg (a
+//! power-of-two scale), at both orders. For 1000 kg the round-off flips a few of the
+//! discrete decisions of the shell merging (a thickness against a threshold), which moves the
+//! peaks by up to 6.0e-3 and the times and impulses by up to 2.6e-4 relative (measured): the
+//! test asks for the issue's 1 %.
 
 use sphblast::config::SchemeConfig;
 use sphblast::probes::{self, ProbeSummary};
@@ -53,7 +55,12 @@ fn a_charge_of_w_kg_is_the_1_kg_charge_scaled_by_the_cube_root_of_w() {
                     rel.map(|r| format!("{r:.2e}"))
                 );
                 for r in rel {
-                    assert!(r.abs() < 1e-9, "W = {w}, Z = {}: {rel:?}\n1 kg {a:?}\n{w} kg {b:?}", Z[k]);
+                    // A power-of-two scale keeps every bit; 1000 kg differs by round-off, which
+                    // flips a few discrete merge decisions (the shells' thickness against a
+                    // threshold, MergeRule): measured up to 6.0e-3 relative (peak at Z = 4,
+                    // order 2; times and impulses ≤ 2.6e-4); the issue asks for 1 %.
+                    let tol = if w == 8.0 { 0.0 } else { 1e-2 };
+                    assert!(r.abs() <= tol, "W = {w}, Z = {}: {rel:?}\n1 kg {a:?}\n{w} kg {b:?}", Z[k]);
                     worst = worst.max(r.abs());
                 }
             }

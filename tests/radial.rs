@@ -216,7 +216,15 @@ fn tnt_in_air(nc: usize, r_out: f64, merge: bool) -> Simulation {
         time: 0.0,
         geometry: g,
         active_front: Some(ActiveFront::new(Primitive { rho: rho_a, u: 0.0, p: p_a, eps: eps_a }, (1.4 * p_a / rho_a).sqrt())),
-        merge: merge.then_some(MergeRule { dr0: dr, growth: 0.0, fraction: 0.25, hot_density: 0.0, hot_fraction: 0.0 }),
+        merge: merge.then_some(MergeRule {
+            dr0: dr,
+            growth: 0.0,
+            fraction: 0.25,
+            hot_density: 0.0,
+            hot_fraction: 0.0,
+            trail: 0.0,
+            trail_fraction: 0.0,
+        }),
     };
     Simulation::new(setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() }).unwrap()
 }

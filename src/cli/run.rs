@@ -136,9 +136,14 @@ pub struct RunArgs {
     #[arg(long, value_name = "R1,R2,..", value_parser = parse_list, allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
     pub probe_radii: Option<Radii>,
     /// `free_air`: largest relative shell width Δr/r far from the charge, 0 < K <= 0.05
-    /// [default: min(0.1/N, 0.02)]; smaller resolves the weak far-field shock better.
+    /// [default: min(0.0125/N, 0.02)]; smaller resolves the weak far-field shock better.
     #[arg(long, value_name = "K", allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
     pub far_spacing: Option<f64>,
+    /// `free_air`: a rigid wall at this distance from the charge centre, m (the plane, cylinder
+    /// or sphere of that radius; beyond 2 charge radii and every probe) [default: none; probes
+    /// then default to 1/4, 1/2, 3/4 of it]. The run reports its load (`wall` in the JSON).
+    #[arg(long, value_name = "R", allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
+    pub wall_standoff: Option<f64>,
 }
 
 /// A fully specified run.
@@ -178,7 +183,7 @@ impl RunSpec {
         used(&[("--ambient-pressure", a.ambient_pressure.is_some())], &[Charge, FreeAir])?;
         used(&[("--charge-energy", a.charge_energy.is_some())], &[Charge, Sedov, FreeAir])?;
         used(&[("--geometry", a.geometry.is_some()), ("--probe-radii", a.probe_radii.is_some())], &[Sedov, FreeAir])?;
-        used(&[("--far-spacing", a.far_spacing.is_some())], &[FreeAir])?;
+        used(&[("--far-spacing", a.far_spacing.is_some()), ("--wall-standoff", a.wall_standoff.is_some())], &[FreeAir])?;
         used(
             &[
                 ("--charge-model", a.charge_model.is_some()),
@@ -213,6 +218,7 @@ impl RunSpec {
             ambient_density: if radial { a.ambient_density } else { None },
             ambient_pressure: if radial { a.ambient_pressure } else { None },
             far_spacing: a.far_spacing,
+            wall_standoff: a.wall_standoff,
         };
         let base = SchemeConfig::for_mode(a.mode);
         let config = SchemeConfig {
@@ -277,6 +283,7 @@ fn rename_field(e: SolverError) -> SolverError {
                 "charge_energy" => "charge-energy".to_string(),
                 "probe_radii" => "probe-radii".to_string(),
                 "far_spacing" => "far-spacing".to_string(),
+                "wall_standoff" => "wall-standoff".to_string(),
                 "diaphragm_position" => "x0".to_string(),
                 "t_end" => "t-end".to_string(),
                 f => match f.split_once('.') {
@@ -364,6 +371,9 @@ pub struct Summary {
     /// absent otherwise.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub kingery_bulmash: Vec<KbComparison>,
+    /// free_air with a wall at standoff: its load.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wall: Option<WallSummary>,
     /// planar, cylindrical or spherical.
     pub geometry: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -380,6 +390,54 @@ pub struct Summary {
     pub particle_steps: u64,
     pub version: &'static str,
     pub build: &'static str,
+}
+
+/// The load on the wall of a free_air run with a wall at standoff (SI units).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct WallSummary {
+    /// Distance of the wall from the charge centre at the start.
+    pub standoff: f64,
+    /// Wall position at the end.
+    pub wall_position: f64,
+    /// Wall pressure at the end (the face pressure of the last step).
+    pub wall_pressure: f64,
+    /// Largest wall pressure (absolute).
+    pub wall_peak_pressure: f64,
+    /// Largest wall overpressure over the ambient pressure.
+    pub wall_peak_overpressure: f64,
+    /// Positive-phase impulse of the wall overpressure, Pa·s.
+    pub wall_impulse: f64,
+    /// First time the wall overpressure exceeds 0.1 % of the ambient, −1 if never.
+    pub wall_arrival_time: f64,
+    /// Work of the gas on the wall per unit area, J/m².
+    pub wall_work: f64,
+    /// Spherical TNT in the Kingery-Bulmash range: the normally reflected curves at the
+    /// wall's scaled distance, P_r (Pa) and i_r (Pa·s), and this run over them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kb_reflected_overpressure: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kb_reflected_impulse: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak_ratio: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub impulse_ratio: Option<f64>,
+}
+
+/// The wall's load in words (and against the reflected Kingery-Bulmash curves if known).
+fn wall_line(w: &WallSummary) -> String {
+    let mut s = format!(
+        "wall at {} m (now {:.6} m): peak overpressure {:.4e} Pa, arrival {:.4e} s, impulse {:.4e} Pa s, work {:.4e} J/m2\n",
+        w.standoff, w.wall_position, w.wall_peak_overpressure, w.wall_arrival_time, w.wall_impulse, w.wall_work
+    );
+    if let (Some(p), Some(i)) = (w.kb_reflected_overpressure, w.kb_reflected_impulse) {
+        let ratio = |r: Option<f64>| r.map_or("-".to_string(), |r| format!("{r:.3}"));
+        s += &format!(
+            "against Kingery-Bulmash normally reflected: P_r {p:.4e} Pa (ratio {}), i_r {i:.4e} Pa s (ratio {})\n",
+            ratio(w.peak_ratio),
+            ratio(w.impulse_ratio)
+        );
+    }
+    s
 }
 
 /// One probe of a spherical TNT free_air run against Kingery-Bulmash (SI units): the curves'
@@ -509,8 +567,13 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
         sim.deposit_energy(material, e)?;
     }
     let mut probes = probes::probes_at(&sim, &scene.probes, scene.ambient_pressure, probe_history)?;
+    let standoff = spec.params.blast.wall_standoff.filter(|_| spec.kind == SceneKind::FreeAir);
+    let mut gauge = match standoff {
+        Some(_) => Some(probes::wall_gauge(&sim, scene.ambient_pressure, false)?),
+        None => None,
+    };
     let start = Instant::now();
-    probes::advance_with_probes(&mut sim, scene.t_end, &mut probes)?;
+    probes::advance_with_gauges(&mut sim, scene.t_end, &mut probes, gauge.as_mut())?;
     let wall_seconds = start.elapsed().as_secs_f64();
     let stats = *sim.stats();
     let drift = sim.drift();
@@ -558,6 +621,33 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
             let b = &spec.params.blast;
             let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
             if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes) } else { Vec::new() }
+        },
+        wall: match (standoff, &gauge) {
+            (Some(r0), Some(g)) => {
+                let b = &spec.params.blast;
+                let tnt_sphere = b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
+                let kb = if tnt_sphere { KingeryBulmash::reflected(b.charge_mass, r0).ok() } else { None };
+                let load = sim.wall_load(true);
+                let position = match sim.boundaries().right {
+                    sphblast::boundary::End::Wall { position, .. } => position,
+                    sphblast::boundary::End::Free => f64::NAN,
+                };
+                Some(WallSummary {
+                    standoff: r0,
+                    wall_position: position,
+                    wall_pressure: load.pressure,
+                    wall_peak_pressure: g.peak_pressure(),
+                    wall_peak_overpressure: g.peak_overpressure(),
+                    wall_impulse: g.impulse(),
+                    wall_arrival_time: g.arrival_time(),
+                    wall_work: load.work,
+                    kb_reflected_overpressure: kb.map(|k| k.0),
+                    kb_reflected_impulse: kb.map(|k| k.1),
+                    peak_ratio: kb.map(|k| g.peak_overpressure() / k.0),
+                    impulse_ratio: kb.filter(|_| g.phase_ended()).map(|k| g.impulse() / k.1),
+                })
+            }
+            _ => None,
         },
         geometry: sim.geometry().name(),
         blast: matches!(spec.kind, SceneKind::Sedov | SceneKind::FreeAir).then(|| spec.params.blast.clone()),
@@ -642,6 +732,9 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     if !outcome.probes.is_empty() {
         print!("{}", output::probe_table(&outcome.probes, outcome.sim.geometry()));
         print!("{}", kingery_bulmash_table(&outcome.summary.kingery_bulmash));
+    }
+    if let Some(w) = &outcome.summary.wall {
+        print!("{}", wall_line(w));
     }
     if let Some(p) = &a.probe_csv {
         output::write_probe_csv(p, &outcome.probes)?;

@@ -577,6 +577,7 @@ impl Run {
                 ambient_density: free_air.then_some(v.ambient_density),
                 ambient_pressure: free_air.then_some(v.ambient_pressure),
                 far_spacing: None,
+                wall_standoff: None,
             }
         } else {
             BlastSpec::default()

@@ -116,8 +116,8 @@ pub struct Segment {
     pub u0: f64,
     /// U = u0 + u1 log10 Z: the slope.
     pub u1: f64,
-    /// c_0 … c_8 of log10 Y = Σ c_k U^k.
-    pub c: [f64; 9],
+    /// c_0 … c_9 of log10 Y = Σ c_k U^k.
+    pub c: [f64; 10],
 }
 
 impl Segment {
@@ -175,7 +175,13 @@ impl Curve {
     }
 }
 
-const fn seg(z_min: f64, z_max: f64, u0: f64, u1: f64, c: [f64; 9]) -> Segment {
+const fn seg(z_min: f64, z_max: f64, u0: f64, u1: f64, c9: [f64; 9]) -> Segment {
+    let mut c = [0.0; 10];
+    let mut k = 0;
+    while k < 9 {
+        c[k] = c9[k];
+        k += 1;
+    }
     Segment { z_min, z_max, u0, u1, c }
 }
 
@@ -316,6 +322,49 @@ pub const SCALED_INCIDENT_IMPULSE: Curve = Curve {
     ]),
 };
 
+/// Normally reflected peak overpressure P_r \[kPa\], spherical free-air burst (the pressure
+/// on a rigid surface facing the charge, the incident shock meeting it head-on; UFC 3-340-02
+/// Fig. 2-7). The ft-lb set of the same fits (psi, ft/lb^(1/3)) has c0 = 2.39106134946 and
+/// u0 = −0.756579301809: c0 differs by log10(6.894757 kPa/psi) and u0 by u1 log10(3.2808 ×
+/// 2.20462^(-1/3)), as for the incident curves. One copy seen prints c9 as −0.00387126276058;
+/// the ft-lb set and the other copies have −0.00397126276058.
+pub const REFLECTED_OVERPRESSURE: Curve = Curve {
+    name: "normally reflected overpressure P_r",
+    unit: "kPa",
+    segments: Cow::Borrowed(&[Segment {
+        z_min: 0.0531,
+        z_max: 40.0,
+        u0: -0.214362789151,
+        u1: 1.35034249993,
+        c: [
+            3.22958031387,
+            -2.21400538997,
+            0.035119031446,
+            0.657599992109,
+            0.0141818951887,
+            -0.243076636231,
+            -0.0158699803158,
+            0.0492741184234,
+            0.00227639644004,
+            -0.00397126276058,
+        ],
+    }]),
+};
+
+/// Scaled normally reflected impulse i_r / W^(1/3) \[kPa·ms/kg^(1/3)\], spherical free-air
+/// burst (ft-lb set: c0 = 1.60579280091 in psi·ms/lb^(1/3), the same c1…c3).
+pub const SCALED_REFLECTED_IMPULSE: Curve = Curve {
+    name: "scaled normally reflected impulse i_r/W^(1/3)",
+    unit: "kPa·ms/kg^(1/3)",
+    segments: Cow::Borrowed(&[seg(
+        0.0531,
+        40.0,
+        -0.204004553231,
+        1.37882996018,
+        [2.55875660396, -0.903118886091, 0.101771877942, -0.0242139751146, 0.0, 0.0, 0.0, 0.0, 0.0],
+    )]),
+};
+
 /// Blast-wave parameters at a point, SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BlastParameters {
@@ -386,6 +435,13 @@ impl KingeryBulmash {
             positive_duration_ms: SCALED_POSITIVE_DURATION.eval(z)?,
             impulse_kpa_ms: SCALED_INCIDENT_IMPULSE.eval(z)?,
         })
+    }
+
+    /// The normally reflected peak overpressure (Pa) and impulse (Pa·s) at `distance_m` from a
+    /// spherical charge of `mass_kg` kg TNT, for 0.0531 ≤ Z ≤ 40 m/kg^(1/3).
+    pub fn reflected(mass_kg: f64, distance_m: f64) -> Result<(f64, f64)> {
+        let z = Self::scaled_distance(mass_kg, distance_m)?;
+        Ok((REFLECTED_OVERPRESSURE.eval(z)? * 1e3, SCALED_REFLECTED_IMPULSE.eval(z)? * mass_kg.cbrt()))
     }
 
     /// Free-air blast parameters (SI units) at `distance_m` from a spherical charge of

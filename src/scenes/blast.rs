@@ -35,8 +35,17 @@
 //!
 //! **Resolution**: N = `particles` equal shells across r_c (Δ0 = r_c/N), equal width up to
 //! [`UNIFORM_RADII`] r_c = 2 r_c, then every shell is [`GROWTH`] = 1.01 times wider than the
-//! previous one until its width reaches κ r with κ = min(0.1/N, 0.02) ([`max_relative_width`]);
+//! previous one until its width reaches κ r with κ = min(0.0125/N, 0.02) ([`max_relative_width`]);
 //! beyond that Δr/r = κ is kept (ratio from one shell to the next 1 + κ ≤ 1.02).
+//!
+//! **Merging** ([`MergeRule`]): shells swept thin at the charge surface merge below a
+//! quarter of the target spacing max(Δ0, κ r) ([`MERGE_FRACTION`]), the expanded fireball's
+//! below twice it ([`HOT_MERGE_FRACTION`]), and behind the blast, inside [`TRAIL_FRACTION`]
+//! = 3/4 of the radius it has reached, gas at rest merges up to twice the target spacing at
+//! that radius, times c/c_a for hot gas ([`TRAIL_MERGE_FRACTION`]): the resolution follows
+//! the blast, and the step is set by the shells at the blast front instead of by the
+//! near-field shells long after the blast has left them (1 kg TNT to Z = 40 at N = 20: 12 197
+//! steps instead of 51 183 at the same κ).
 //!
 //! **Outer radius.** The shock is bounded by R_b(t) = R_Sedov(E, t) + c0 t, the strong-shock
 //! radius of the charge energy (massless charge, no counter-pressure: faster than the real
@@ -137,6 +146,12 @@ pub struct BlastSpec {
     /// `None` = [`max_relative_width`] of N. The far-field peak overpressure converges with it.
     #[serde(default)]
     pub far_spacing: Option<f64>,
+    /// `free_air`: a rigid wall at this distance R from the charge centre (m; the plane
+    /// x = R, the cylinder or the sphere of radius R, concentric with the charge), in place of
+    /// the far outer wall; `None` = no wall. It must lie beyond 2 charge radii and beyond
+    /// every probe; without explicit probes they sit at R/4, R/2 and 3R/4.
+    #[serde(default)]
+    pub wall_standoff: Option<f64>,
 }
 
 impl Default for BlastSpec {
@@ -151,6 +166,7 @@ impl Default for BlastSpec {
             ambient_density: None,
             ambient_pressure: None,
             far_spacing: None,
+            wall_standoff: None,
         }
     }
 }
@@ -184,6 +200,12 @@ pub const HOT_DENSITY_FRACTION: f64 = 0.5;
 /// `free_air`: expanded neighbours merge while together thinner than this multiple of the
 /// target spacing ([`MergeRule::hot_fraction`]).
 pub const HOT_MERGE_FRACTION: f64 = 2.0;
+/// `free_air`: shells inside this fraction of the live end's radius count as left by the
+/// blast ([`MergeRule::trail`]).
+pub const TRAIL_FRACTION: f64 = 0.75;
+/// `free_air`: shells left by the blast merge while together thinner than this multiple of
+/// the target spacing at the trail radius ([`MergeRule::trail_fraction`]).
+pub const TRAIL_MERGE_FRACTION: f64 = 2.0;
 /// `free_air`: default resolution of the command line, shells across the charge radius (1 kg
 /// TNT to Z = 20: 17 CPU s, peak overpressure 0.92 of Kingery-Bulmash at Z = 1).
 pub const FREE_AIR_PARTICLES: usize = 20;
@@ -191,14 +213,18 @@ pub const FREE_AIR_PARTICLES: usize = 20;
 pub const OUTER_SAFETY: f64 = 1.25;
 /// Largest number of probe radii.
 pub const MAX_PROBE_RADII: usize = 64;
+/// `free_air` with a wall at standoff R and no explicit probes: probes at these fractions of R.
+pub const WALL_PROBES: [f64; 3] = [0.25, 0.5, 0.75];
 /// `free_air`: default probe radii for 1 kg (m), scaled by (W/1 kg)^(1/3) in spherical geometry.
 pub const FREE_AIR_PROBES: [f64; 4] = [1.0, 2.0, 5.0, 10.0];
 
-/// Largest relative shell width Δr/r of `free_air` at resolution N: min(0.1/N, 0.02) (the
-/// weak far-field shock loses its peak to the first-order dissipation: at N = 20, κ = 0.005,
-/// 0.0025 gave 5.3 / 6.6 kPa at 10 m from 1 kg of TNT, Kingery-Bulmash 11.1 kPa).
+/// Largest relative shell width Δr/r of `free_air` at resolution N: min(0.0125/N, 0.02).
+/// The captured shock spreads over a few shells, so the far-field peak overpressure falls
+/// short of the converged one by about the shell width over the positive phase's length:
+/// the error halves with κ (docs/blast_validation.md), and the default (κ = 6.25e-4 at
+/// N = 20) keeps the peak within 10 % of the converged value out to Z = 40.
 pub fn max_relative_width(n: usize) -> f64 {
-    (0.1 / n as f64).min(0.02)
+    (0.0125 / n as f64).min(0.02)
 }
 
 /// Radius of a TNT charge (ρ0 = 1630 kg/m³) of mass `m` (kg, kg/m or kg/m²).
@@ -363,17 +389,31 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
             (r, e, e / TNT_SPECIFIC_ENERGY)
         }
     };
-    let probes = match &b.probe_radii {
-        Some(v) => v.clone(),
-        None => {
+    let probes = match (&b.probe_radii, b.wall_standoff) {
+        (Some(v), _) => v.clone(),
+        (None, Some(w)) => WALL_PROBES.iter().map(|f| f * w).collect(),
+        (None, None) => {
             let s = if geometry == Geometry::Spherical { w_tnt.cbrt() } else { 1.0 };
             FREE_AIR_PROBES.iter().map(|r| r * s).collect()
         }
     };
     let r_max = probes.iter().copied().fold(0.0, f64::max);
+    if let Some(w) = b.wall_standoff
+        && !(w.is_finite() && w > UNIFORM_RADII * r_c && w > r_max)
+    {
+        return Err(SolverError::invalid(
+            "wall_standoff",
+            w,
+            format!("beyond 2 charge radii ({} m) and beyond every probe (farthest at {r_max} m)", UNIFORM_RADII * r_c),
+        ));
+    }
+    let r_max = r_max.max(b.wall_standoff.unwrap_or(0.0));
     let t_end = params.t_end.unwrap_or_else(|| free_air_default_t_end(geometry, w_tnt, r_max, c0));
-    let r_bound = shock_radius_bound(geometry, g, rho_a, p_a, energy, t_end)?;
-    let r_out = OUTER_SAFETY * r_bound.max(r_max).max(UNIFORM_RADII * r_c);
+    // The outer end: the wall at standoff, else beyond the shock at t_end.
+    let r_out = match b.wall_standoff {
+        Some(w) => w,
+        None => OUTER_SAFETY * shock_radius_bound(geometry, g, rho_a, p_a, energy, t_end)?.max(r_max).max(UNIFORM_RADII * r_c),
+    };
     // Shell edges: uniform to 2 r_c, then growing by GROWTH up to kappa r.
     let dr0 = r_c / n as f64;
     let mut edges = uniform_edges(dr0, UNIFORM_RADII * r_c);
@@ -390,6 +430,14 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
         if edges.len() > MAX_PARTICLES + 1 {
             return Err(too_many(n, edges.len()));
         }
+    }
+    if b.wall_standoff.is_some() {
+        // The last edge on the wall; a last shell thinner than half its neighbour joins it.
+        let k = edges.len() - 1;
+        if k >= 2 && r_out - edges[k - 1] < 0.5 * (edges[k - 1] - edges[k - 2]) {
+            edges.remove(k - 1);
+        }
+        *edges.last_mut().expect("edges") = r_out;
     }
     let r_out = *edges.last().expect("edges");
     let (materials, rho_c, eps_c) = match b.charge_model {
@@ -423,6 +471,8 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
                 fraction: MERGE_FRACTION,
                 hot_density: HOT_DENSITY_FRACTION * rho_a,
                 hot_fraction: HOT_MERGE_FRACTION,
+                trail: TRAIL_FRACTION,
+                trail_fraction: TRAIL_MERGE_FRACTION,
             }),
         },
         t_end,

@@ -569,6 +569,14 @@ impl Work {
             }
         };
         fallbacks += fw.first.iter().filter(|&&b| b).count() as u64;
+        // The wall faces: between the last ghost and the first real slot, and between the
+        // last real slot and the first ghost.
+        if n_left > 0 && st[n_left - 1].slot.is_ghost() && st[n_left].slot.is_active() {
+            self.wall_p[0] = fw.cuts[n_left - 1].p;
+        }
+        if right_ghosts > 0 && right_ghosts < total && st[right_ghosts].slot.is_ghost() && st[right_ghosts - 1].slot.is_active() {
+            self.wall_p[1] = fw.cuts[right_ghosts - 1].p;
+        }
         let limit_slot = if stable.slot == usize::MAX { self.offset } else { stable.slot };
         let out_rates = Rates { dt: stable.dt, limit: stable.limit, limit_slot, clipped, fallbacks };
         let Some(dt) = dt else { return Evaluated { rates: out_rates, floors, updated: None } };
