@@ -4,4 +4,7 @@
 //! The physics and its exact integration are in [`model`]; the FMI layer in [`fmi`], with
 //! the variable table in [`variables`] and the XML in [`model_description`].
 
+pub mod fmi;
 pub mod model;
+pub mod model_description;
+pub mod variables;
