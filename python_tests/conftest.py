@@ -1,6 +1,7 @@
 """Shared fixtures of the FMU tests: where the .fmu is, its variables, a run helper.
 
-The FMU is built by `cargo fmu` into target/fmu/SphBlast.fmu (or set SPHBLAST_FMU).
+The FMU is built by `cargo fmu` into target/fmu/SphBlast.fmu (or set SPHBLAST_FMU); the
+structure FMU into target/fmu/Sdof.fmu (or set SDOF_FMU).
 Value references are read from the FMU's own modelDescription.xml, never hard-coded.
 """
 
@@ -16,6 +17,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
 FMU = pathlib.Path(os.environ.get("SPHBLAST_FMU", ROOT / "target" / "fmu" / "SphBlast.fmu"))
 BUILD_RECORD = FMU.with_suffix(".build.txt")
+SDOF_FMU = pathlib.Path(os.environ.get("SDOF_FMU", ROOT / "target" / "fmu" / "Sdof.fmu"))
+SDOF_BUILD_RECORD = SDOF_FMU.with_suffix(".build.txt")
 
 
 def _check():
@@ -27,6 +30,19 @@ def _check():
 def fmu():
     _check()
     return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def sdof_fmu():
+    """Path of Sdof.fmu (only the tests that use it fail when it is missing)."""
+    if not SDOF_FMU.is_file():
+        pytest.fail(f"{SDOF_FMU} not found: build it first with `cargo fmu`")
+    return str(SDOF_FMU)
+
+
+@pytest.fixture(scope="session")
+def sdof_md(sdof_fmu):
+    return read_model_description(sdof_fmu)
 
 
 @pytest.fixture(scope="session")

@@ -22,5 +22,6 @@ cargo test --benches
 cargo test --features team-stats --lib team::
 # The step-by-step scaling tool still runs, and its one- and two-thread copies agree bit for bit.
 cargo run -q --example paired_scaling -- sod llf 1600
+cargo test --manifest-path sdof/Cargo.toml
 cargo fmu
 python -m pytest -q python_tests

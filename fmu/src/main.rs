@@ -1,9 +1,10 @@
-//! `cargo fmu` — build `target/fmu/SphBlast.fmu`.
+//! `cargo fmu` — build `target/fmu/SphBlast.fmu` and `target/fmu/Sdof.fmu`.
 //!
 //! ```text
-//! cargo fmu                      build the cdylib, render the XML, zip the .fmu
+//! cargo fmu                      build the cdylibs, render the XML, zip the two .fmu
 //! cargo fmu -- --native          skip cargo-zigbuild (the .so then needs this machine's glibc)
 //! cargo fmu -- xml               print modelDescription.xml
+//! cargo fmu -- sdof-xml          print Sdof's modelDescription.xml
 //! cargo fmu -- variables-md      print the variable table (modelDescription/VARIABLES.md)
 //! cargo fmu -- write-docs        rewrite modelDescription/modelDescription.xml and VARIABLES.md
 //! ```
@@ -14,7 +15,9 @@
 //! `cargo-zigbuild` on PATH and in `.venv/bin` (made by `scripts/fmu_env.sh`). Without it
 //! the tool falls back to a native `cargo build --release --lib` and says so loudly.
 //! The XML comes from the same table as the binary (`sphblast::fmi`), linked in as a library.
-//! A build record is written next to the .fmu (`SphBlast.build.txt`) for the tests.
+//! A build record is written next to each .fmu (`SphBlast.build.txt`, `Sdof.build.txt`) for
+//! the tests. `Sdof.fmu` comes from the `sdof/` crate (its own workspace) the same way, its XML
+//! from `sdof::model_description`.
 
 mod pack;
 
@@ -55,19 +58,17 @@ fn run(cmd: &mut Command) -> Result<(), String> {
     if st.success() { Ok(()) } else { Err(format!("{cmd:?} failed with {st}")) }
 }
 
-fn build(native: bool) -> Result<(), String> {
-    let root = root();
-    let target_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+/// Build the cdylib of `manifest` (its file name `lib`, e.g. `libsphblast.so`) with
+/// cargo-zigbuild `zig`, or natively; returns the library's path and the builder's name.
+fn build_lib(root: &Path, target_dir: &Path, manifest: &Path, lib: &str, zig: Option<&Path>) -> Result<(PathBuf, String), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let manifest = root.join("Cargo.toml");
-    let zig = if native { None } else { find_zigbuild(&root) };
-    let (lib, builder) = if let Some(zb) = zig {
-        let mut c = Command::new(&zb);
+    if let Some(zb) = zig {
+        let mut c = Command::new(zb);
         c.arg("zigbuild")
             .args(["--release", "--lib", "--target", ZIG_TARGET, "--manifest-path"])
-            .arg(&manifest)
+            .arg(manifest)
             .arg("--target-dir")
-            .arg(&target_dir);
+            .arg(target_dir);
         // zig comes from the ziglang wheel: put the venv first so `python3 -m ziglang` finds it.
         if let Some(bin) = zb.parent() {
             let mut paths = vec![bin.to_path_buf()];
@@ -82,22 +83,43 @@ fn build(native: bool) -> Result<(), String> {
             format!("--remap-path-prefix={}=/sphblast --remap-path-prefix={home}=/cargo -C strip=symbols", root.display()),
         );
         run(&mut c)?;
-        (target_dir.join(ZIG_TRIPLE).join("release").join("libsphblast.so"), format!("zigbuild {ZIG_TARGET}"))
+        Ok((target_dir.join(ZIG_TRIPLE).join("release").join(lib), format!("zigbuild {ZIG_TARGET}")))
     } else {
-        if !native {
-            loud(&[
-                "cargo-zigbuild was not found (looked in .venv/bin and on PATH).",
-                "Falling back to a NATIVE build: the .so will need this machine's glibc",
-                "(GLIBC_2.34 on Debian 12) and will NOT load on older Linux distributions.",
-                "Fix: scripts/fmu_env.sh (creates .venv with ziglang and cargo-zigbuild).",
-            ]);
-        }
         let mut c = Command::new(&cargo);
-        c.args(["build", "--release", "--lib", "--manifest-path"]).arg(&manifest).arg("--target-dir").arg(&target_dir);
+        c.args(["build", "--release", "--lib", "--manifest-path"]).arg(manifest).arg("--target-dir").arg(target_dir);
         run(&mut c)?;
-        (target_dir.join("release").join("libsphblast.so"), "native".to_string())
-    };
-    let so = std::fs::read(&lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
+        Ok((target_dir.join("release").join(lib), "native".to_string()))
+    }
+}
+
+/// Zip `target/fmu/<id>.fmu` and write its build record `target/fmu/<id>.build.txt`.
+fn write_fmu(root: &Path, id: &str, xml: &str, lib: &Path, builder: &str, variables_md: &str) -> Result<(), String> {
+    let so = std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
+    let bytes = pack::fmu_bytes(xml, &so, id, variables_md).map_err(|e| format!("zip: {e}"))?;
+    let out_dir = root.join("target/fmu");
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let out = out_dir.join(format!("{id}.fmu"));
+    std::fs::write(&out, &bytes).map_err(|e| format!("{}: {e}", out.display()))?;
+    let record = format!("builder = {builder}\nlibrary = {}\nlibrary_bytes = {}\nfmu_bytes = {}\n", lib.display(), so.len(), bytes.len());
+    std::fs::write(out_dir.join(format!("{id}.build.txt")), record).map_err(|e| e.to_string())?;
+    println!("{}", out.display());
+    eprintln!("cargo fmu: wrote {} ({} bytes; {builder}; library {} bytes)", out.display(), bytes.len(), so.len());
+    Ok(())
+}
+
+fn build(native: bool) -> Result<(), String> {
+    let root = root();
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let zig = if native { None } else { find_zigbuild(&root) };
+    if zig.is_none() && !native {
+        loud(&[
+            "cargo-zigbuild was not found (looked in .venv/bin and on PATH).",
+            "Falling back to a NATIVE build: the .so will need this machine's glibc",
+            "(GLIBC_2.34 on Debian 12) and will NOT load on older Linux distributions.",
+            "Fix: scripts/fmu_env.sh (creates .venv with ziglang and cargo-zigbuild).",
+        ]);
+    }
+    let (lib, builder) = build_lib(&root, &target_dir, &root.join("Cargo.toml"), "libsphblast.so", zig.as_deref())?;
     let xml = model_description();
     let committed = root.join("modelDescription/modelDescription.xml");
     if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
@@ -107,16 +129,18 @@ fn build(native: bool) -> Result<(), String> {
             "(or UPDATE_GOLDEN=1 cargo test --test fmi_model_description).",
         ]);
     }
-    let bytes = pack::fmu_bytes(&xml, &so, MODEL_IDENTIFIER, &variables_markdown()).map_err(|e| format!("zip: {e}"))?;
-    let out_dir = root.join("target/fmu");
-    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let out = out_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
-    std::fs::write(&out, &bytes).map_err(|e| format!("{}: {e}", out.display()))?;
-    let record = format!("builder = {builder}\nlibrary = {}\nlibrary_bytes = {}\nfmu_bytes = {}\n", lib.display(), so.len(), bytes.len());
-    std::fs::write(out_dir.join(format!("{MODEL_IDENTIFIER}.build.txt")), record).map_err(|e| e.to_string())?;
-    println!("{}", out.display());
-    eprintln!("cargo fmu: wrote {} ({} bytes; {builder}; library {} bytes)", out.display(), bytes.len(), so.len());
-    Ok(())
+    write_fmu(&root, MODEL_IDENTIFIER, &xml, &lib, &builder, &variables_markdown())?;
+    // Sdof.fmu: the structure to couple (sdof/, its own workspace), built the same way.
+    let (lib, builder) = build_lib(&root, &target_dir, &root.join("sdof/Cargo.toml"), "libsdof.so", zig.as_deref())?;
+    let xml = sdof::model_description::model_description();
+    if std::fs::read_to_string(root.join("sdof/modelDescription.xml")).ok().as_deref() != Some(xml.as_str()) {
+        loud(&[
+            "sdof/modelDescription.xml differs from the table in sdof/src/variables.rs.",
+            "The .fmu gets the generated one; update the committed copy with",
+            "UPDATE_GOLDEN=1 cargo test --manifest-path sdof/Cargo.toml --test fmi.",
+        ]);
+    }
+    write_fmu(&root, sdof::model_description::MODEL_IDENTIFIER, &xml, &lib, &builder, &sdof::variables::variables_markdown())
 }
 
 fn main() -> ExitCode {
@@ -133,6 +157,10 @@ fn main() -> ExitCode {
             print!("{}", variables_markdown());
             Ok(())
         }
+        "sdof-xml" => {
+            print!("{}", sdof::model_description::model_description());
+            Ok(())
+        }
         "write-docs" => {
             let dir = root().join("modelDescription");
             std::fs::create_dir_all(&dir)
@@ -140,7 +168,7 @@ fn main() -> ExitCode {
                 .and_then(|_| std::fs::write(dir.join("VARIABLES.md"), variables_markdown()))
                 .map_err(|e| e.to_string())
         }
-        other => Err(format!("unknown command {other:?}: use build (default), xml, variables-md or write-docs")),
+        other => Err(format!("unknown command {other:?}: use build (default), xml, sdof-xml, variables-md or write-docs")),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,5 +1,5 @@
 //! The FMI 2.0 Co-Simulation interface of `Sdof.fmu`: the common and Co-Simulation
-//! functions (35 symbols, no Model Exchange).
+//! functions (34 symbols, no Model Exchange).
 //!
 //! * Every function taking an instance runs through [`with`]: a null or foreign pointer is
 //!   refused (magic number), the call is checked against the allowed states of the FMI 2.0

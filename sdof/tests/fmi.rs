@@ -2,6 +2,8 @@
 //! messages, the state machine, FMU states, and `modelDescription.xml` (golden copy
 //! `sdof/modelDescription.xml`, rewritten with `UPDATE_GOLDEN=1`, plus structural checks).
 
+#![cfg(feature = "fmi")]
+
 use sdof::fmi::*;
 use sdof::model_description::{guid, model_description};
 use sdof::variables::{Causality, VARIABLES};

@@ -1,0 +1,198 @@
+"""Sdof.fmu (the SDOF structure to couple with SphBlast.fmu) in fmpy: valid, its responses
+against closed forms, the energy balance, and clear errors for bad parameters.
+
+Value references come from the FMU's modelDescription.xml. Tolerances: the Rust tests
+(sdof/tests) measure 1e-14 to 2e-13 for these cases; here they sit at 1e-10 (printed values
+are the measured ones).
+"""
+
+import math
+import re
+import subprocess
+import tempfile
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+from conftest import SDOF_BUILD_RECORD, Slave
+
+# fmpy's addLoggerProxy keeps the last registered Python logger process-wide, and every later
+# instance (simulate_fmu's too) logs through it: a Slave's logger must outlive them all.
+_SLAVES = []
+
+
+def slave(fmu, md, name):
+    s = Slave(fmu, md, name=name)
+    _SLAVES.append(s)
+    return s
+
+OUTPUTS = [
+    "displacement", "velocity", "resistance", "max_displacement", "ductility", "plastic_displacement",
+    "kinetic_energy", "strain_energy", "dissipated_energy", "external_work",
+]
+
+
+def start(md, name):
+    return float(next(v for v in md.modelVariables if v.name == name).start)
+
+
+def test_validate_fmu_reports_no_problem(sdof_fmu):
+    assert validate_fmu(sdof_fmu) == []
+
+
+def test_interface(sdof_md):
+    md = sdof_md
+    assert md.coSimulation.modelIdentifier == "Sdof"
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
+    assert md.modelExchange is None
+    by = {v.name: v for v in md.modelVariables}
+    assert by["pressure"].causality == "input" and by["pressure"].unit == "Pa"
+    for p in ["mass", "stiffness", "damping", "damping_ratio", "yield_resistance", "area", "ambient_pressure",
+              "initial_displacement", "initial_velocity"]:
+        assert (by[p].causality, by[p].variability, by[p].initial) == ("parameter", "fixed", "exact"), p
+        assert by[p].start is not None
+    assert float(by["ambient_pressure"].start) == 0.0
+    for o in OUTPUTS:
+        assert (by[o].causality, by[o].initial) == ("output", "calculated"), o
+    assert [u.variable.name for u in md.outputs] == OUTPUTS
+    assert all(u.dependencies == [] for u in md.outputs), "no direct feedthrough"
+    assert [u.variable.name for u in md.initialUnknowns] == OUTPUTS
+    vrs = [v.valueReference for v in md.modelVariables]
+    assert len(set(vrs)) == len(vrs)
+
+
+def test_step_load_elastic_vs_closed_form(sdof_fmu, sdof_md):
+    """Undamped, elastic (huge R_u): x = F/K (1 - cos wt), F = A (p - p_amb)."""
+    area, p, pamb = 2.0, 1.2e5, 1.0e5
+    r = simulate_fmu(
+        sdof_fmu,
+        start_values={"yield_resistance": 1e12, "area": area, "ambient_pressure": pamb, "pressure": p},
+        stop_time=0.2,
+        output_interval=1e-4,
+        output=OUTPUTS,
+    )
+    k, m = start(sdof_md, "stiffness"), start(sdof_md, "mass")
+    xs = area * (p - pamb) / k
+    w = math.sqrt(k / m)
+    t = r["time"]
+    err = np.max(np.abs(r["displacement"] - xs * (1 - np.cos(w * t)))) / xs
+    err_v = np.max(np.abs(r["velocity"] - xs * w * np.sin(w * t))) / (xs * w)
+    print(f"step load: max |x - F/K (1 - cos wt)| / (F/K) = {err:.2e}, velocity {err_v:.2e}")
+    assert err < 1e-10 and err_v < 1e-10
+    assert abs(r["max_displacement"][-1] - 2 * xs) < 1e-10 * xs
+
+
+def test_damped_step_load_with_fmu2slave(sdof_fmu, sdof_md):
+    """zeta = 0.1, load switched on at t1 = 0.01 s: x = F/K (1 - e^(-zw s)(cos wd s + zeta w / wd sin wd s)), s = t - t1."""
+    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
+    s = slave(sdof_fmu, sdof_md, "damped")
+    zeta, f = 0.1, 3.0e4
+    s.setupExperiment(startTime=0.0)
+    s.setReal([vr["damping_ratio"], vr["yield_resistance"]], [zeta, 1e12])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    k, m = start(sdof_md, "stiffness"), start(sdof_md, "mass")
+    w = math.sqrt(k / m)
+    wd = w * math.sqrt(1 - zeta**2)
+    h, t1, worst = 2.5e-4, 0.01, 0.0
+    for i in range(800):
+        t = i * h
+        s.setReal([vr["pressure"]], [f if t >= t1 - 1e-12 else 0.0])
+        s.doStep(t, h)
+        tt = (i + 1) * h - t1
+        exact = 0.0 if tt <= 0 else f / k * (1 - math.exp(-zeta * w * tt) * (math.cos(wd * tt) + zeta * w / wd * math.sin(wd * tt)))
+        worst = max(worst, abs(s.getReal([vr["displacement"]])[0] - exact) / (f / k))
+    print(f"damped step load (FMU2Slave): max error / (F/K) = {worst:.2e}")
+    assert worst < 1e-10
+    s.terminate()
+    s.freeInstance()
+
+
+@pytest.mark.parametrize("ratio", [0.6, 0.75, 0.95])
+def test_elastic_plastic_max_displacement(sdof_fmu, sdof_md, ratio):
+    """Undamped EPP, step load F = ratio R_u: F x_m = R_u (x_m - x_e / 2) => x_m = R_u x_e / (2 (R_u - F))."""
+    ru, k = start(sdof_md, "yield_resistance"), start(sdof_md, "stiffness")
+    xe = ru / k
+    xm = ru * xe / (2 * (ru - ratio * ru))
+    r = simulate_fmu(sdof_fmu, start_values={"pressure": ratio * ru}, stop_time=0.3, output_interval=1e-3, output=OUTPUTS)
+    e = abs(r["max_displacement"][-1] - xm) / xm
+    print(f"EPP F/R_u = {ratio}: |x_m - exact| / x_m = {e:.2e}, ductility {r['ductility'][-1]:.6f}")
+    assert e < 1e-10
+    assert abs(r["ductility"][-1] - xm / xe) < 1e-10 * xm / xe
+    assert abs(r["plastic_displacement"][-1] - (xm - xe)) < 1e-10 * xm
+    assert np.all(np.abs(r["resistance"]) <= ru * (1 + 1e-15))
+
+
+def test_energy_balance_random_pressures(sdof_fmu, sdof_md):
+    """external_work = kinetic + strain + dissipated under random piecewise-constant pressures."""
+    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
+    s = slave(sdof_fmu, sdof_md, "energy")
+    s.setupExperiment(startTime=0.0)
+    s.setReal([vr["damping_ratio"]], [0.05])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    rng = np.random.default_rng(3)
+    ru = start(sdof_md, "yield_resistance")
+    t, worst = 0.0, 0.0
+    names = ["external_work", "kinetic_energy", "strain_energy", "dissipated_energy", "ductility"]
+    for _ in range(2000):
+        h = 10 ** rng.uniform(-6, -2)
+        s.setReal([vr["pressure"]], [rng.uniform(-1.5, 1.5) * ru])
+        s.doStep(t, h)
+        t += h
+        w, ke, se, d, mu = s.getReal([vr[n] for n in names])
+        worst = max(worst, abs(w - ke - se - d) / (abs(w) + d))
+    print(f"energy balance: worst relative residual {worst:.2e} (ductility {mu:.1f}, dissipated {d:.3e} J)")
+    assert mu > 1 and d > 0
+    assert worst < 1e-12
+    s.terminate()
+    s.freeInstance()
+
+
+@pytest.mark.parametrize(
+    "name,value,why",
+    [("mass", 0.0, "> 0"), ("stiffness", -1.0, "> 0"), ("yield_resistance", 0.0, "> 0"), ("area", -2.0, "> 0"),
+     ("damping", -0.5, ">= 0"), ("pressure", float("nan"), "finite")],
+)
+def test_bad_parameter_is_an_error_naming_it(sdof_fmu, sdof_md, name, value, why):
+    with pytest.raises(Exception):
+        simulate_fmu(sdof_fmu, start_values={name: value}, stop_time=0.01)
+    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
+    s = slave(sdof_fmu, sdof_md, "bad")
+    with pytest.raises(Exception, match="status 3"):
+        s.setReal([vr[name]], [value])
+    msgs = s.errors()
+    assert len(msgs) == 1 and re.search(rf"fmi2SetReal: {name} = \S+ \S* ?is out of range: .*{re.escape(why)}", msgs[0]), msgs
+    s.freeInstance()
+
+
+def test_initial_displacement_beyond_yield_is_refused_at_exit_initialization(sdof_fmu, sdof_md):
+    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
+    s = slave(sdof_fmu, sdof_md, "x0")
+    s.setupExperiment(startTime=0.0)
+    s.setReal([vr["initial_displacement"]], [0.3])
+    s.enterInitializationMode()
+    with pytest.raises(Exception):
+        s.exitInitializationMode()
+    assert any("initial_displacement = 0.3 m is out of range" in m for m in s.errors()), s.log
+    s.freeInstance()
+
+
+def test_binary_exports_only_the_fmi2_functions(sdof_fmu):
+    with tempfile.TemporaryDirectory() as tmp:
+        with zipfile.ZipFile(sdof_fmu) as z:
+            assert "binaries/linux64/Sdof.so" in z.namelist()
+            z.extract("binaries/linux64/Sdof.so", tmp)
+        so = f"{tmp}/binaries/linux64/Sdof.so"
+        syms = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout.split()
+        versions = subprocess.run(["objdump", "-T", so], capture_output=True, text=True, check=True).stdout
+    names = [x for x in syms if x.startswith("fmi2")]
+    assert len(names) == 34, names
+    glibc = max(tuple(int(x) for x in m.group(1).split(".")) for m in re.finditer(r"GLIBC_([0-9.]+)", versions))
+    print(f"Sdof.so: {len(names)} fmi2 symbols, highest GLIBC symbol version {'.'.join(map(str, glibc))}")
+    record = SDOF_BUILD_RECORD.read_text() if SDOF_BUILD_RECORD.is_file() else ""
+    if "zigbuild" in record:
+        assert glibc <= (2, 17)
