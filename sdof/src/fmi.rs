@@ -781,13 +781,16 @@ pub unsafe extern "C" fn fmi2DoStep(
     let _ = noSetFMUStatePriorToCurrentPoint;
     with(c, "fmi2DoStep", DONE, |inst| {
         let (t, h) = (currentCommunicationPoint, communicationStepSize);
-        let now = inst.s.state.time;
-        if !(t.is_finite() && (t - now).abs() <= 1e-12 * now.abs().max(1.0)) {
-            return error(format!("currentCommunicationPoint = {t} s differs from the FMU's time {now} s"));
-        }
         if !(h.is_finite() && h > 0.0) {
             return error(format!("communicationStepSize = {h} s is out of range: it must be finite and > 0"));
         }
+        // A master's clock (t0 + k h, or a running sum) and ours differ by round-off: up to
+        // 1e-9 |t| + 1e-6 h is the same point, and the master's value is taken.
+        let now = inst.s.state.time;
+        if !(t.is_finite() && (t - now).abs() <= 1e-9 * now.abs() + 1e-6 * h) {
+            return error(format!("currentCommunicationPoint = {t} s is not the FMU's time {now} s (the end of the previous step)"));
+        }
+        inst.s.state.time = t;
         let f = inst.s.force();
         let before = inst.s.state.regime;
         if let Err(m) = inst.s.state.step(&inst.s.params, f, h) {

@@ -165,7 +165,14 @@ fn state_machine_and_instantiate_refusals() {
     assert_eq!(messages("fmi2DoStep: not allowed in state Instantiated").len(), 1);
     assert_eq!(unsafe { fmi2Reset(f.0) }, OK);
     assert_eq!(f.init(), OK);
+    // Round-off of the master's clock is accepted, a skipped interval is not.
+    assert_eq!(unsafe { fmi2DoStep(f.0, 0.0, 0.1, 1) }, OK);
+    assert_eq!(unsafe { fmi2DoStep(f.0, 0.1 + 1e-12, 0.1, 1) }, OK);
+    let mut t = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.0, 2, &mut t) }, OK);
+    assert_eq!(t, 0.1 + 1e-12 + 0.1);
     assert_eq!(unsafe { fmi2DoStep(f.0, 0.5, 1e-3, 1) }, ERROR);
+    assert_eq!(messages("currentCommunicationPoint = 0.5 s is not the FMU's time").len(), 1);
     assert_eq!(unsafe { fmi2Reset(f.0) }, OK);
     assert_eq!(f.init(), OK);
     assert_eq!(unsafe { fmi2DoStep(f.0, 0.0, 0.0, 1) }, ERROR);
