@@ -1,9 +1,9 @@
 """Sdof.fmu (the SDOF structure to couple with SphBlast.fmu) in fmpy: valid, its responses
 against closed forms, the energy balance, and clear errors for bad parameters.
 
-Value references come from the FMU's modelDescription.xml. Tolerances: the Rust tests
-(sdof/tests) measure 1e-14 to 2e-13 for these cases; here they sit at 1e-10 (printed values
-are the measured ones).
+Value references come from the FMU's modelDescription.xml. Tolerances: the errors measured
+here (printed with -s) are 1e-16 to 1.4e-14 for the responses, checked at 1e-10, and 9.4e-14
+for the energy balance, checked at 1e-12.
 """
 
 import math
