@@ -267,3 +267,53 @@ fn bad_parameters_are_named_with_their_range() {
     assert!(s.step(&p, 1.0, 0.0).is_err());
     assert_eq!(s, State::initial(&p, 0.0));
 }
+
+/// Central differences with a return-mapped EPP resistance at `dt`: (max |x|, final x_p).
+fn central_difference(p: &Params, f: f64, t_end: f64, dt: f64) -> (f64, f64) {
+    let (m, k, c, ru) = (p.mass, p.stiffness, p.c(), p.yield_resistance);
+    let (mut x, mut v_half, mut r, mut xmax) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    // v(-dt/2) from a(0) = F / M.
+    v_half -= 0.5 * dt * f / m;
+    let n = (t_end / dt).round() as usize;
+    for _ in 0..n {
+        let g = c * dt / (2.0 * m);
+        let v_next = (v_half * (1.0 - g) + dt * (f - r) / m) / (1.0 + g);
+        let x_next = x + dt * v_next;
+        r = (r + k * (x_next - x)).clamp(-ru, ru);
+        x = x_next;
+        v_half = v_next;
+        xmax = xmax.max(x.abs());
+    }
+    (xmax, x - r / k)
+}
+
+#[test]
+fn damped_elastic_plastic_step_load_vs_fine_central_differences() {
+    // No closed form for x_m with damping: the exact piecewise solution against an independent
+    // explicit integration at dt = T/4e4 and T/8e4. Measured |x_m - CD| / x_m: 1.9e-9 -> 2.6e-10
+    // (zeta = 0.02), 7.2e-10 -> 4.4e-11 (zeta = 0.1); the permanent set alike.
+    for zeta in [0.02, 0.1] {
+        let p = Params { damping_ratio: zeta, ..Params::default() };
+        let period = 2.0 * PI / omega(&p);
+        let f = 0.8 * p.yield_resistance;
+        let t_end = 1.5 * period;
+        let mut s = State::initial(&p, 0.0);
+        for _ in 0..150 {
+            s.step(&p, f, t_end / 150.0).unwrap();
+        }
+        let o = s.outputs(&p);
+        let mut errs = Vec::new();
+        for d in [4e4, 8e4] {
+            let (xm, xp) = central_difference(&p, f, t_end, period / d);
+            errs.push(((xm - o.max_displacement).abs() / o.max_displacement, (xp - o.plastic_displacement).abs() / o.max_displacement));
+        }
+        println!(
+            "damped EPP zeta = {zeta}: x_m = {:.6e} m, |x_m - CD| / x_m at T/4e4, T/8e4: {:.2e}, {:.2e}; permanent set {:.2e}, {:.2e}",
+            o.max_displacement, errs[0].0, errs[1].0, errs[0].1, errs[1].1
+        );
+        assert!(o.ductility > 1.5);
+        // The differences shrink with dt (the exact solution is the limit) and are small.
+        assert!(errs[1].0 < 0.5 * errs[0].0 && errs[1].0 < 3e-9, "{errs:?}");
+        assert!(errs[1].1 < 3e-9, "{errs:?}");
+    }
+}
