@@ -189,6 +189,8 @@ def test_binary_exports_only_the_fmi2_functions(sdof_fmu):
         so = f"{tmp}/binaries/linux64/Sdof.so"
         syms = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout.split()
         versions = subprocess.run(["objdump", "-T", so], capture_output=True, text=True, check=True).stdout
+        needed = re.findall(r"NEEDED\s+(\S+)", subprocess.run(["objdump", "-p", so], capture_output=True, text=True, check=True).stdout)
+    assert all(re.match(r"(libc|libm|libdl|libpthread|librt|libgcc_s|ld-linux.*)\.so", n) for n in needed), needed
     names = [x for x in syms if x.startswith("fmi2")]
     assert len(names) == 34, names
     glibc = max(tuple(int(x) for x in m.group(1).split(".")) for m in re.finditer(r"GLIBC_([0-9.]+)", versions))
