@@ -541,7 +541,8 @@ struct PairSolver<'a, F> {
 }
 
 impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
-    /// The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
+    /// The flux of pair (a, b) and whether p* was clipped; `None` if neither is active or the
+    /// pair does not act (a ghost pair across a wall that the gas has left, below).
     #[inline(always)]
     fn solve<const RADIAL: bool>(&self, a: usize, e: &Neighbour) -> Option<(PairFlux, bool)> {
         let b = e.b as usize;
@@ -550,6 +551,13 @@ impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
             return None;
         }
         let mut f = (self.solver)(&sa.side, &sb.side);
+        // A planar pair with a wall's ghost whose Riemann problem generates vacuum (p* ≤ 0 with
+        // u_b > u_a: the gas moves away from the wall faster than it can expand after it) does
+        // not act: the gas has left the wall, and that end is free (the face form's rule,
+        // `face::face_fluxes`). The centre of a radial run keeps its ghosts.
+        if !RADIAL && !(f.p > 0.0) && sb.side.u > sa.side.u && (sa.slot.is_ghost() || sb.slot.is_ghost()) {
+            return None;
+        }
         let clip = f.p < 0.0;
         // Clipped: p* = 0 and (pu)* = 0, as selects (with `if clip`, or with the same
         // comparison for p*, the compiler builds a vector mask through an integer register
@@ -599,6 +607,42 @@ struct LoadCtx<'a> {
     geometry: Geometry,
     radial: bool,
     eta: f64,
+    /// Velocity of the frame the slot states are expressed in (the pair form's wall frame,
+    /// see [`wall_frame`]; 0: the lab frame).
+    frame: f64,
+}
+
+/// The frame of the pair form: the velocity V_w of a planar left wall that retreats from the
+/// gas (V_w < 0) while the gas follows it, else 0 (the lab frame).
+///
+/// The pair form is not Galilean invariant: in flow at speed U its volume row gains U S_i
+/// with S_i = Σ_j v_j k_ij, which vanishes only on a regular lattice. The mirror ghosts of a
+/// wall are the exact mirror image of the gas only in the wall's frame, and next to a moving
+/// wall S_i ≠ 0 (the particles keep their distance to the wall while the gas expands or is
+/// compressed): in the lab frame, V S_i then drives the volumes of the gas along the wall
+/// away from their spacing (a piston withdrawn at V = −1: the star density 57 % high at
+/// order 1). So the pair form solves its pairs in the wall's frame: u' = u − V_w for every
+/// slot (E' = ε + u'²/2; the ghosts u_g' = −u'). p* and the volume rate are taken there, and
+/// as the solvers are Galilean covariant ((pu)*' = (pu)* − V_w p*), the energy rate and the
+/// boundary work return to the lab frame exactly: ∇·(pu) = ∇·(pu)' + V_w ∇p.
+///
+/// Only a retreating wall takes its frame: in front of a piston driven into the gas the lab
+/// frame was measured as accurate or more (order 1 at N = 400, V = 1: L1(ρ) 2.5e-3 in the
+/// lab frame, 3.8e-3 in the wall's). Once the gas cannot follow the wall (the first particle
+/// separates from its mirror into vacuum: u_0 − V_w ≥ 2c_0/(γ − 1); a non-ideal EOS has no γ
+/// and keeps the lab frame) its ghost pairs do not act ([`PairSolver::solve`]) and the lab
+/// frame returns: in the wall's frame all the gas would stream at −V_w, and uniform flow
+/// above Mach ≈ 2 is unstable in the pair form (docs/benchmarks/hard_cases.md). The right
+/// wall, which the FMU moves, stays in the lab frame.
+pub(crate) fn wall_frame(bnd: &Boundaries, geometry: Geometry, parts: &Particles<1>, materials: &[Material]) -> f64 {
+    match bnd.left {
+        End::Wall { velocity, .. } if velocity < 0.0 && !geometry.is_radial() && !parts.x.is_empty() => {
+            let (rho, u, eps) = (parts.rho[0], parts.u[0][0], parts.eps(0));
+            let (_, c, gamma) = eos_pc(&materials[parts.material[0] as usize].eos, rho, eps);
+            if u - velocity < 2.0 * c / (gamma - 1.0) { velocity } else { 0.0 }
+        }
+        _ => 0.0,
+    }
 }
 
 impl LoadCtx<'_> {
@@ -617,6 +661,12 @@ impl LoadCtx<'_> {
         let Source { rho, u, energy, m, x, material } = src;
         let tau = 1.0 / rho;
         let eps = energy - 0.5 * u * u;
+        let (u, energy, mirror) = if self.frame == 0.0 {
+            (u, energy, mirror)
+        } else {
+            let u = u - self.frame;
+            (u, eps + 0.5 * u * u, mirror.map(|(xw, uw)| (xw, uw - self.frame)))
+        };
         let vol = m * tau;
         let v = self.geometry.thickness(vol, x);
         let area = if self.radial { vol / v } else { 1.0 };
@@ -799,6 +849,7 @@ fn update_block(
     geometry: Geometry,
     frozen_from: usize,
     centred: bool,
+    frame: f64,
 ) -> Updated {
     let mut out = Updated::NONE;
     let own = start..start + rho.len();
@@ -817,7 +868,9 @@ fn update_block(
             *rho /= expansion;
             vol *= expansion;
             *u -= dt * r.gradp * inv_rho0;
-            *e -= dt * r.divpu * inv_rho0;
+            // Rates from the frame of velocity `frame` ([`wall_frame`]): back to the lab.
+            let divpu = if frame == 0.0 { r.divpu } else { r.divpu + frame * r.gradp };
+            *e -= dt * divpu * inv_rho0;
             if let Some((hm, de)) = heat
                 && mat == hm
             {
@@ -983,6 +1036,7 @@ impl Work {
         let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, .. } = *inp;
         let n = live;
         let radial = geometry.is_radial();
+        let frame = wall_frame(&bnd, geometry, parts, materials);
         // The particles: read by the load phase, the live ones written by the update phase
         // (after barriers), each block its own.
         let Particles { x, u, m, rho, energy, material, role } = parts;
@@ -1140,7 +1194,7 @@ impl Work {
                 if load {
                     // Every particle up to `live` (a ghost's source may be in another block).
                     let (rho, u, energy, x) = unsafe { (rho_b.view(), u_b.view(), e_b.view(), x_b.view()) };
-                    let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial, eta };
+                    let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial, eta, frame };
                     let (f, (h, l)) = unsafe { fill(&ctx, start, st_b.get(k), geo_b.get(k), lsuf_b.get(k)) };
                     r.floors = f;
                     exchange[k].h_max.store(h.to_bits(), Relaxed);
@@ -1320,6 +1374,9 @@ impl Work {
                             let i = a - offset;
                             let v = m[i] / rho[i - p0];
                             let rr = &mut out[a - start];
+                            if frame != 0.0 {
+                                rr.bnd_divpu += frame * rr.bnd_gradp;
+                            }
                             rr.bnd_gradp *= dt * v;
                             rr.bnd_divpu *= dt * v;
                         }
@@ -1336,6 +1393,7 @@ impl Work {
                         geometry,
                         frozen_from,
                         false,
+                        frame,
                     );
                 }
                 r.updated = Some((dt, upd));

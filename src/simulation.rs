@@ -197,6 +197,26 @@ struct Ledger {
     boundary_momentum: f64,
     boundary_energy: f64,
     deposited: f64,
+    /// The boundary fluxes by end (left, right), summed over the steps.
+    #[serde(default)]
+    ends: [EndFlux; 2],
+    /// The boundary fluxes by end of the last step.
+    #[serde(default)]
+    last: [EndFlux; 2],
+}
+
+/// Momentum and total energy (per unit area in planar 1D) that entered the active gas through
+/// one end of the domain: the wall's force and work, or the pull of the frozen gas.
+///
+/// A boundary particle i (one with a ghost or frozen partner) books its part to the left end
+/// if 2i < live, else to the right end: the two ends' partners never reach the same particle
+/// while the live particles span more than two kernel supports.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct EndFlux {
+    /// Momentum ∫ F dt (for a wall: ±∫ p_wall dt, + at the left end).
+    pub momentum: f64,
+    /// Total energy ∫ F u_wall dt (a wall's work on the gas).
+    pub energy: f64,
 }
 
 /// Continuous energy source: `power` (energy per unit time, per unit area in planar 1D)
@@ -431,6 +451,26 @@ impl Simulation {
             }
             End::Free => Err(SolverError::Unsupported("wall velocity on a free end".into())),
         }
+    }
+
+    /// Momentum and energy that entered the active gas through the left and the right end so
+    /// far ([`EndFlux`]).
+    pub fn end_fluxes(&self) -> [EndFlux; 2] {
+        self.ledger.ends
+    }
+
+    /// The pressure the wall at the left (`left == true`) or right end exerted on the gas in
+    /// the last step: the momentum it gave the gas over Δt (+ at the left end, − at the
+    /// right). In the face form it is the p* of the wall face, the face between the gas and its
+    /// mirror image; in the pair form, the sum of the gas's pairs with the ghosts. `None` for a
+    /// free end or before the first step.
+    pub fn wall_pressure(&self, left: bool) -> Option<f64> {
+        let end = if left { self.boundaries.left } else { self.boundaries.right };
+        if !matches!(end, End::Wall { .. }) || self.stats.steps == 0 || self.stats.dt_last <= 0.0 {
+            return None;
+        }
+        let m = self.ledger.last[usize::from(!left)].momentum / self.stats.dt_last;
+        Some(if left { m } else { -m })
     }
 
     /// Pressure of particle i from its EOS (floored at 0).
@@ -740,10 +780,14 @@ impl Simulation {
         let w = &self.work;
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;
+        let mut last = [EndFlux::default(); 2];
         for i in w.boundary_ranges().flatten() {
             let r = &w.rates[w.offset + i];
             bnd_p -= r.bnd_gradp;
             bnd_e -= r.bnd_divpu;
+            let end = &mut last[usize::from(2 * i >= live)];
+            end.momentum -= r.bnd_gradp;
+            end.energy -= r.bnd_divpu;
         }
         // The order across the block edges and at the first dormant particle.
         let x = &self.particles.x;
@@ -756,6 +800,11 @@ impl Simulation {
         }
         self.ledger.boundary_momentum += bnd_p;
         self.ledger.boundary_energy += bnd_e;
+        for (sum, l) in self.ledger.ends.iter_mut().zip(&last) {
+            sum.momentum += l.momentum;
+            sum.energy += l.energy;
+        }
+        self.ledger.last = last;
         for end in [&mut self.boundaries.left, &mut self.boundaries.right] {
             if let End::Wall { position, velocity } = end {
                 *position += dt * *velocity;

@@ -415,6 +415,7 @@ fn reference_name(r: &Reference, self_convergence: bool) -> &'static str {
         Reference::Table { .. } => "table",
         Reference::Noh(_) => "noh",
         Reference::Sedov(_) => "sedov",
+        Reference::Piston(_) => "piston",
         Reference::None => "none",
     }
 }

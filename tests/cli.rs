@@ -59,13 +59,13 @@ fn json(path: &PathBuf) -> serde_json::Value {
 #[test]
 fn scenes_lists_every_scene_with_its_description() {
     let out = stdout(&ok(&["scenes"]));
-    for k in SceneKind::ALL {
+    for k in SceneKind::EVERY {
         let line =
             out.lines().find(|l| l.split_whitespace().next() == Some(k.name())).unwrap_or_else(|| panic!("{} missing:\n{out}", k.name()));
         assert!(line.contains(k.description()), "{line}");
     }
     let md = stdout(&ok(&["scenes", "--markdown"]));
-    assert_eq!(md.lines().count(), SceneKind::ALL.len() + 2);
+    assert_eq!(md.lines().count(), SceneKind::EVERY.len() + 2);
 }
 
 #[test]
@@ -481,4 +481,42 @@ fn free_air_default_resolution_is_twenty_shells_across_the_charge() {
     assert!(stdout(&o).contains("N = 20 ("), "{}", stdout(&o));
     let o = ok(&["run", "--scene", "sedov", "--t-end", "0.05"]);
     assert!(stdout(&o).contains("N = 400 ("), "{}", stdout(&o));
+}
+
+#[test]
+fn piston_reports_the_wall_pressure_and_checks_its_velocity() {
+    let d = scratch("piston");
+    let js = d.join("piston.json");
+    let o = ok(&["run", "--scene", "piston", "--piston-velocity", "-1", "--particles", "100", "--summary-json", js.to_str().unwrap()]);
+    let out = stdout(&o);
+    assert!(out.contains("L1 (piston)") && out.contains("wall pressure 0.27") && out.contains("(exact 0.273586"), "{out}");
+    let j = json(&js);
+    assert_eq!(j["scene"], "piston");
+    assert_eq!(j["reference"], "piston");
+    assert_eq!(j["piston_velocity"], -1.0);
+    let (p, pe) = (j["wall_pressure"].as_f64().unwrap(), j["wall_pressure_exact"].as_f64().unwrap());
+    assert!((pe - 0.273586).abs() < 1e-6 && (p / pe - 1.0).abs() < 0.01, "{p} vs {pe}");
+    assert!(j["l1"]["rho"].as_f64().unwrap() < 0.05);
+    // Absent for the other scenes.
+    let js2 = d.join("sod.json");
+    ok(&["run", "--scene", "sod", "--particles", "50", "--summary-json", js2.to_str().unwrap()]);
+    assert!(json(&js2).get("wall_pressure").is_none());
+    let cases: &[(&[&str], &[&str])] = &[
+        (&["--scene", "sod", "--piston-velocity", "1"], &["--piston-velocity applies only to --scene piston", "got --scene sod"]),
+        (&["--scene", "piston", "--piston-velocity", "nan"], &["piston-velocity: NaN", "finite, -1000 <= V <= 1000"]),
+        (&["--scene", "piston", "--piston-velocity", "-inf"], &["piston-velocity: -inf", "finite"]),
+        (&["--scene", "piston", "--piston-velocity", "2000"], &["piston-velocity: 2000", "-1000 <= V <= 1000"]),
+        (&["--scene", "piston", "--piston-velocity", "fast"], &["fast"]),
+    ];
+    for (extra, expect) in cases {
+        let mut args = vec!["run", "--particles", "20"];
+        args.extend_from_slice(extra);
+        let o = sphblast(&args);
+        let err = stderr(&o);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert_ne!(o.status.code(), Some(101), "{args:?} panicked: {err}");
+        for e in *expect {
+            assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
+        }
+    }
 }

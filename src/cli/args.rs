@@ -9,7 +9,7 @@ use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{ChargeModel, Layout, SceneKind};
 
 pub fn scene_parser() -> impl TypedValueParser<Value = SceneKind> {
-    PossibleValuesParser::new(SceneKind::ALL.map(SceneKind::name)).map(|s| SceneKind::from_name(&s).expect("a possible value"))
+    PossibleValuesParser::new(SceneKind::EVERY.map(SceneKind::name)).map(|s| SceneKind::from_name(&s).expect("a possible value"))
 }
 
 pub fn solver_parser() -> impl TypedValueParser<Value = RiemannSolverKind> {

@@ -91,6 +91,11 @@ pub struct RunArgs {
     /// s and Pa; one row at the start and one per substep) as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub probe_csv: Option<PathBuf>,
+    /// `piston` scene: piston velocity V, dimensionless like the gas (1, 0, 1) at rest
+    /// (c0 = sqrt(gamma)); > 0 into the gas (a shock), < 0 out of it (a fan; a vacuum gap
+    /// for V <= -2 c0/(gamma - 1)) [default: 1].
+    #[arg(long, value_name = "V", allow_hyphen_values = true, help_heading = "Scene piston")]
+    pub piston_velocity: Option<f64>,
     /// `riemann` scene: left state [default: 1,0,1].
     #[arg(long, value_name = "RHO,U,P", value_parser = parse_state, allow_hyphen_values = true, help_heading = "Scene riemann")]
     pub left: Option<[f64; 3]>,
@@ -171,7 +176,8 @@ impl RunSpec {
                 _ => Ok(()),
             }
         };
-        use SceneKind::{Charge, FreeAir, Riemann, Sedov};
+        use SceneKind::{Charge, FreeAir, Piston, Riemann, Sedov};
+        used(&[("--piston-velocity", a.piston_velocity.is_some())], &[Piston])?;
         used(&[("--left", a.left.is_some()), ("--right", a.right.is_some()), ("--x0", a.x0.is_some())], &[Riemann])?;
         used(&[("--charge-width", a.charge_width.is_some()), ("--tube-length", a.tube_length.is_some())], &[Charge])?;
         used(&[("--ambient-density", a.ambient_density.is_some())], &[Charge, Sedov, FreeAir])?;
@@ -241,6 +247,7 @@ impl RunSpec {
             eta: a.eta,
             blast,
             layout: a.layout,
+            piston_velocity: a.piston_velocity,
         };
         let charge_energy = (a.scene == SceneKind::Charge).then(|| a.charge_energy.unwrap_or(DEFAULT_CHARGE_ENERGY));
         Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, charge_energy })
@@ -278,6 +285,7 @@ fn rename_field(e: SolverError) -> SolverError {
                 "probe_radii" => "probe-radii".to_string(),
                 "far_spacing" => "far-spacing".to_string(),
                 "diaphragm_position" => "x0".to_string(),
+                "piston_velocity" => "piston-velocity".to_string(),
                 "t_end" => "t-end".to_string(),
                 f => match f.split_once('.') {
                     Some((side @ ("left" | "right"), var)) => {
@@ -355,6 +363,16 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub charge_energy: Option<f64>,
     pub deposited_energy: f64,
+    /// piston: the piston velocity V.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub piston_velocity: Option<f64>,
+    /// piston: the pressure on the piston face in the last step (the momentum the wall gave
+    /// the gas over Δt; [`Simulation::wall_pressure`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wall_pressure: Option<f64>,
+    /// piston: the exact wall pressure p* (0 with a vacuum gap).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wall_pressure_exact: Option<f64>,
     /// Per probe of the scene (SI): position, peak_overpressure, arrival_time,
     /// positive_duration, impulse; absent when the scene defines no probes.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -469,6 +487,7 @@ fn reference_name(r: &Reference) -> &'static str {
         Reference::Table { .. } => "table",
         Reference::Noh(_) => "noh",
         Reference::Sedov(_) => "sedov",
+        Reference::Piston(_) => "piston",
         Reference::None => "none",
     }
 }
@@ -553,6 +572,18 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
         charge: (spec.kind == SceneKind::Charge).then_some(spec.params.charge),
         charge_energy: spec.charge_energy.or(scene.charge_energy),
         deposited_energy: sim.deposited_energy(),
+        piston_velocity: match &scene.reference {
+            Reference::Piston(p) => Some(p.velocity),
+            _ => None,
+        },
+        wall_pressure: match &scene.reference {
+            Reference::Piston(_) => sim.wall_pressure(true),
+            _ => None,
+        },
+        wall_pressure_exact: match &scene.reference {
+            Reference::Piston(p) => Some(p.wall_pressure()),
+            _ => None,
+        },
         probes: probes.iter().map(BlastProbe::summary).collect(),
         kingery_bulmash: {
             let b = &spec.params.blast;
@@ -605,6 +636,10 @@ pub fn human_summary(s: &Summary) -> String {
         "drift: mass {:.2e}  momentum {:.2e}  energy {:.2e} | clipped pairs {} | pressure floors {}\n",
         s.mass_drift, s.momentum_drift, s.energy_drift, s.clipped_pairs, s.pressure_floors
     );
+    if let (Some(p), Some(pe)) = (s.wall_pressure, s.wall_pressure_exact) {
+        let rel = if pe > 0.0 { format!(", {:+.3} %", 100.0 * (p / pe - 1.0)) } else { String::new() };
+        out += &format!("wall pressure {p:.6} (exact {pe:.6}{rel})\n");
+    }
     if let (Some(r), Some(re)) = (s.shock_radius, s.shock_radius_exact) {
         out += &format!("shock radius {} (exact {}, {:+.3} %)\n", output::num(r), output::num(re), 100.0 * (r / re - 1.0));
     }

@@ -19,15 +19,15 @@ pub struct ScenesArgs {
 }
 
 pub fn scenes(a: &ScenesArgs) -> Result<(), CliError> {
-    let width = SceneKind::ALL.iter().map(|k| k.name().len()).max().unwrap_or(0);
+    let width = SceneKind::EVERY.iter().map(|k| k.name().len()).max().unwrap_or(0);
     if a.markdown {
         println!("| scene | description |\n|---|---|");
-        for k in SceneKind::ALL {
+        for k in SceneKind::EVERY {
             println!("| `{}` | {} |", k.name(), k.description().replace('|', "\\|"));
         }
     } else {
         println!("{:width$}  description", "scene");
-        for k in SceneKind::ALL {
+        for k in SceneKind::EVERY {
             println!("{:width$}  {}", k.name(), k.description());
         }
     }
@@ -65,7 +65,7 @@ pub struct TableArgs {
 /// for the Woodward-Colella table, which is computed once and cached).
 fn scenes_with_reference(particles: usize) -> Result<Vec<SceneKind>, CliError> {
     let mut out = Vec::new();
-    for k in SceneKind::ALL {
+    for k in SceneKind::EVERY {
         if k == SceneKind::Riemann {
             continue;
         }

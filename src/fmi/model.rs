@@ -600,6 +600,7 @@ impl Run {
             eta: config.eta,
             blast,
             layout: None,
+            piston_velocity: None,
         };
         let mut scene = scenes::build(kind, &params).map_err(|e| e.to_string())?;
         let (a, b) = if kind == SceneKind::Charge { (v.charge_width, v.tube_length) } else { scene.window };

@@ -22,6 +22,7 @@
 //! | `mach100` (x0 = 0.2) | Rankine-Hugoniot state behind a Mach-100 shock | 1, 0, 1 | 0.005 | free |
 //! | `sedov` (planar, cylindrical, spherical) | E in the 4 innermost shells | ρ0 = 1, u = 0, p0 = 1e-6 E/R^j | 1 (R ≈ 1) | centre, wall at 1.25 R |
 //! | `free_air` (planar, cylindrical, spherical) | tnt (JWL) or balloon charge of radius r_c | air 1.225 kg/m3, 101325 Pa | KB t_a + 2 t_o at the farthest probe | centre, wall beyond the shock |
+//! | `piston` | piston at x = 0 moving at V | 1, 0, 1 | 0.8 / leading wave speed | piston, wall beyond the waves |
 //!
 //! The radial scenes `sedov` and `free_air` are described in [`blast`].
 //!
@@ -60,6 +61,7 @@ use crate::error::{Result, SolverError};
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
 use crate::reference::finite_volume::{FvSolution, woodward_colella_reference};
+use crate::reference::piston::Piston;
 use crate::reference::riemann::ExactRiemann;
 use crate::riemann::exact::GasSide;
 use crate::simulation::Setup;
@@ -106,11 +108,15 @@ pub enum SceneKind {
     Sedov,
     /// A TNT or balloon charge in free air (planar, cylindrical, spherical).
     FreeAir,
+    /// A piston (the left wall) moving at constant velocity into or out of gas at rest.
+    Piston,
 }
 
 impl SceneKind {
-    /// All scenes in a fixed order (the FMU's enumeration follows it).
-    /// New scenes are appended, so that the FMU's existing enumeration values keep their numbers.
+    /// The scenes the FMU enumerates, in a fixed order (its enumeration values 1, 2, ...). New
+    /// FMU scenes are appended, so that the existing enumeration values keep their numbers.
+    /// [`SceneKind::NOT_IN_FMU`] lists the scenes of the library and the command line that the
+    /// FMU does not offer, [`SceneKind::EVERY`] all of them.
     pub const ALL: [SceneKind; 15] = [
         SceneKind::Sod,
         SceneKind::Sjogreen,
@@ -127,6 +133,30 @@ impl SceneKind {
         SceneKind::Mach100,
         SceneKind::Sedov,
         SceneKind::FreeAir,
+    ];
+
+    /// Scenes outside the FMU's enumeration ([`SceneKind::ALL`]): `piston` (its moving wall is
+    /// the left end, the FMU's `wall_velocity` input moves the right one).
+    pub const NOT_IN_FMU: [SceneKind; 1] = [SceneKind::Piston];
+
+    /// Every scene: [`SceneKind::ALL`], then [`SceneKind::NOT_IN_FMU`].
+    pub const EVERY: [SceneKind; 16] = [
+        SceneKind::Sod,
+        SceneKind::Sjogreen,
+        SceneKind::BlastLeft,
+        SceneKind::BlastRight,
+        SceneKind::Collision,
+        SceneKind::WoodwardColella,
+        SceneKind::Riemann,
+        SceneKind::Charge,
+        SceneKind::Leblanc,
+        SceneKind::Vacuum,
+        SceneKind::Noh,
+        SceneKind::Blast1e10,
+        SceneKind::Mach100,
+        SceneKind::Sedov,
+        SceneKind::FreeAir,
+        SceneKind::Piston,
     ];
 
     /// Name as on the command line.
@@ -147,12 +177,13 @@ impl SceneKind {
             SceneKind::Mach100 => "mach100",
             SceneKind::Sedov => "sedov",
             SceneKind::FreeAir => "free_air",
+            SceneKind::Piston => "piston",
         }
     }
 
     /// Parse a name.
     pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s)
+        Self::EVERY.into_iter().find(|k| k.name() == s)
     }
 
     /// One-line description (states, domain, x0, t_end, reference).
@@ -196,6 +227,9 @@ impl SceneKind {
             }
             SceneKind::FreeAir => {
                 "charge in free air (planar/cylindrical/spherical): tnt (JWL, 1 kg) or balloon at r = 0 in air (1.225 kg/m3, 101325 Pa), N shells across the charge radius, then growing; probes 1, 2, 5, 10 m; t_end = KB t_a + 2 t_o at the farthest probe"
+            }
+            SceneKind::Piston => {
+                "planar piston: gas (1, 0, 1) at rest on x > 0, the left wall moves from x = 0 at piston_velocity V (default 1, > 0 into the gas: shock; < 0: fan; <= -2c/(gamma-1): vacuum gap), t_end = 0.8 / leading wave speed, wall at rest beyond the waves; exact piston reference and wall pressure"
             }
         }
     }
@@ -310,6 +344,10 @@ pub struct SceneParams {
     /// scene's own ([`Layout::EqualMass`], `leblanc` [`Layout::EqualSpacing`]).
     #[serde(default)]
     pub layout: Option<Layout>,
+    /// Velocity V of the piston of the `piston` scene (dimensionless, > 0 into the gas);
+    /// `None` takes [`DEFAULT_PISTON_VELOCITY`].
+    #[serde(default)]
+    pub piston_velocity: Option<f64>,
 }
 
 impl Default for SceneParams {
@@ -323,6 +361,7 @@ impl Default for SceneParams {
             eta: 1.3,
             blast: BlastSpec::default(),
             layout: None,
+            piston_velocity: None,
         }
     }
 }
@@ -341,6 +380,8 @@ pub enum Reference {
     },
     /// The analytic planar Noh solution.
     Noh(Noh),
+    /// The exact piston problem.
+    Piston(Piston),
     /// The exact Sedov-Taylor blast (r is the radius).
     Sedov(SedovSolution),
     /// No reference.
@@ -353,6 +394,7 @@ impl Reference {
         match self {
             Reference::Riemann(r) => Some(r.sample(x, t)),
             Reference::Noh(n) => Some(n.sample(x, t)),
+            Reference::Piston(p) => Some(p.sample(x, t)),
             Reference::Sedov(s) => Some(s.sample(x, t)),
             Reference::Table { t: tt, solution } => {
                 if (t - tt).abs() <= 1e-9 * tt.abs().max(1.0) {
@@ -522,6 +564,7 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
         SceneKind::Charge => charge(n, g, &params.charge, params.t_end.unwrap_or(1e-3)),
         SceneKind::Sedov => blast::sedov(params),
         SceneKind::FreeAir => blast::free_air(params),
+        SceneKind::Piston => piston(n, g, params.piston_velocity.unwrap_or(DEFAULT_PISTON_VELOCITY), params.t_end, params.eta),
     }
 }
 
@@ -785,6 +828,61 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
         charge_material: Some(1),
         charge_energy: None,
         ambient_pressure: c.ambient_pressure,
+        probes: Vec::new(),
+    })
+}
+
+/// Default piston velocity of the `piston` scene (into the gas: a shock).
+pub const DEFAULT_PISTON_VELOCITY: f64 = 1.0;
+/// Largest |V| of the `piston` scene (dimensionless; c0 = sqrt(γ) ≈ 1.18 for γ = 1.4).
+pub const MAX_PISTON_SPEED: f64 = 1000.0;
+/// Where the leading wave of the `piston` scene is at the default end time.
+pub const PISTON_TRAVEL: f64 = 0.8;
+
+/// The piston problem ([`Piston`]): gas (ρ0, u, p0) = (1, 0, 1) at rest on [0, L] between the
+/// piston, the left wall, which starts at x = 0 with velocity V, and a wall at rest at L.
+/// Equal spacing 1/N (m = 1/N). The default end time puts the leading wave (the shock, or
+/// the fan head c0) at x = [`PISTON_TRAVEL`]; L covers that travel plus the margin of the tube
+/// scenes (10 % of it, three kernel supports and three diffusion lengths sqrt(c h t_end), c
+/// the larger of c0 and the star sound speed), so that no wave reaches the right wall by
+/// t_end. The L1 window is [min(0, V t_end), max(1, 1.1 × travel)] (independent of N).
+fn piston(n: usize, gamma: f64, v: f64, t_end: Option<f64>, eta: f64) -> Result<Scene> {
+    if !(v.is_finite() && v.abs() <= MAX_PISTON_SPEED) {
+        return Err(SolverError::invalid("piston_velocity", v, format!("finite, -{MAX_PISTON_SPEED} <= V <= {MAX_PISTON_SPEED}")));
+    }
+    let exact = Piston::new(gamma, 1.0, 1.0, v);
+    let c0 = exact.sound_speed();
+    let lead = exact.leading_speed().max(c0);
+    let t_end = t_end.unwrap_or(PISTON_TRAVEL / lead);
+    let dx = 1.0 / n as f64;
+    let travel = lead * t_end;
+    let c_max = exact.star().map_or(c0, |s| (gamma * s.p / s.rho).sqrt().max(c0));
+    let margin = 0.1 * travel + 3.0 * SUPPORT * eta * dx + 3.0 * (c_max * eta * dx * t_end).sqrt();
+    let total = ((travel + margin) / dx).ceil();
+    if total > MAX_PARTICLES as f64 {
+        return Err(SolverError::invalid(
+            "particles",
+            n,
+            format!("a value giving at most {MAX_PARTICLES} particles (this scene would need {total})"),
+        ));
+    }
+    let total = total as usize;
+    let rest = exact.at_rest();
+    let materials = vec![Material::ideal("gas", gamma)];
+    let mut p = Particles::<1>::default();
+    for k in 0..total {
+        p.push(SVector::from([(k as f64 + 0.5) * dx]), SVector::from([0.0]), dx * rest.rho, rest.rho, rest.eps, 0, Role::Active);
+    }
+    let left = End::Wall { position: 0.0, velocity: v };
+    Ok(Scene {
+        kind: SceneKind::Piston,
+        setup: Setup::planar(p, materials, Boundaries { left, right: End::wall(total as f64 * dx) }),
+        t_end,
+        window: ((v * t_end).min(0.0), (1.1 * travel).max(1.0)),
+        reference: Reference::Piston(exact),
+        charge_material: None,
+        charge_energy: None,
+        ambient_pressure: rest.p,
         probes: Vec::new(),
     })
 }

@@ -300,7 +300,14 @@ fn pair_cfl(st: &[SlotState], pairs: &[FacePair], rates: &mut [SlotRates]) {
 }
 
 /// The flux of every face next to an active slot, area included (the wall's for the right
-/// wall's face); returns (clipped, fallbacks).
+/// wall's face); returns (clipped, fallbacks, whether the left wall face is free).
+///
+/// A planar wall face whose gas and mirror image separate into vacuum (p* = 0 with
+/// u_b > u_a: the gas moves away from the wall faster than it can expand after it, e.g. a
+/// piston withdrawn faster than 2c/(γ − 1)) is the gas's free surface instead: p* = 0,
+/// (pu)* = 0 and the face moves with the particle, like a free end. (The mirror problem's u*
+/// is the wall's velocity: kept, it would stretch the particle from the wall to its other
+/// face.) The centre of a radial run is not such a wall: the face at r = 0 stays there.
 fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
     ctx: &FluxCtx,
     solver: &F,
@@ -308,8 +315,9 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
     right_ghosts: usize,
     right_wall_area: f64,
     cuts: &mut [CutFlux],
-) -> (u64, u64) {
+) -> (u64, u64, bool) {
     let (mut clipped, mut fallbacks) = (0u64, 0u64);
+    let mut left_free = false;
     let st = ctx.st;
     let radial = geometry.is_radial();
     for (c, o) in cuts.iter_mut().enumerate() {
@@ -321,6 +329,13 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
         let (l, r, fell) = if ctx.first[c] { (st[a].side, st[b].side, false) } else { ctx.states(a, b) };
         fallbacks += fell as u64;
         let mut f = solver(&l, &r);
+        let (ga, gb) = (st[a].slot.is_ghost(), st[b].slot.is_ghost());
+        if !radial && (ga || gb) && !(f.p > 0.0) && r.u > l.u {
+            let g = if ga { &st[b] } else { &st[a] };
+            *o = CutFlux { v: g.area * g.side.u, u: g.side.u, ..CutFlux::default() };
+            left_free |= ga;
+            continue;
+        }
         if f.p < 0.0 {
             clipped += 1;
             f.pu = 0.0;
@@ -335,7 +350,7 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
         };
         *o = CutFlux { v: area * f.u_v, u: f.u_v, p: f.p, e: area * f.pu, d: area * f.dissipation };
     }
-    (clipped, fallbacks)
+    (clipped, fallbacks, left_free)
 }
 
 /// The rates of the active slots from their two faces, their boundary parts (faces next to
@@ -493,7 +508,8 @@ impl Work {
         let (left, right) = (wall(bnd.left), wall(bnd.right));
         let floors = {
             let Particles { x, u, m, rho, energy, material, role } = &*parts;
-            let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial: geometry.is_radial(), eta };
+            // The face form is frame independent: the lab frame.
+            let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial: geometry.is_radial(), eta, frame: 0.0 };
             load_range(&ctx, 0, &mut self.st, (n_left, n, frozen_from), role, (left, right))
         };
         let room = self.room;
@@ -532,6 +548,8 @@ impl Work {
         // the full limit if the fluxes ask for less (at most 4 evaluations).
         let mut stable = if limiter.is_some() { cfl_limit(cfg, st, rates) } else { Limit::NONE };
         let (mut clipped, mut fallbacks) = (0, 0);
+        // Planar: the gas has left the left wall (no ghost within reach, or a free wall face).
+        let mut left_free = n_left == 0 && !geometry.is_radial();
         let mut tries = 0;
         // After MAX_TRIES evaluations the step is taken at first order with its own limit.
         let mut limiter = limiter;
@@ -544,7 +562,9 @@ impl Work {
                 None => 0.0,
             };
             let ctx = FluxCtx { st, ends, materials, mat: &fw.mat, limiter, dt: dt_pred, first: &fw.first };
-            (clipped, fallbacks) = face_fluxes(&ctx, &solver, geometry, right_ghosts, self.right_wall_area, &mut fw.cuts);
+            let free;
+            (clipped, fallbacks, free) = face_fluxes(&ctx, &solver, geometry, right_ghosts, self.right_wall_area, &mut fw.cuts);
+            left_free = (n_left == 0 && !geometry.is_radial()) || free;
             let lim = slot_rates(cfg, st, &fw.cuts, rates, &mut self.block_out[0].runs);
             if limiter.is_none() {
                 stable = lim;
@@ -592,10 +612,12 @@ impl Work {
             geometry,
             frozen_from,
             true,
+            0.0,
         );
         let mut upd = upd;
         {
-            let left_wall = left.map(|(position, velocity)| position + dt * velocity);
+            // A left wall that the gas has left does not place it: its left face is free.
+            let left_wall = left.filter(|_| !left_free).map(|(position, velocity)| position + dt * velocity);
             let h = place_between_faces(&mut x[..n], (&m[..n], &rho[..n], &role[..n]), geometry, eta, left_wall);
             upd.h_max = fmax(upd.h_max, h);
             upd.sorted = x[..n].windows(2).all(|w| w[0][0] <= w[1][0]);
