@@ -541,8 +541,7 @@ struct PairSolver<'a, F> {
 }
 
 impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
-    /// The flux of pair (a, b) and whether p* was clipped; `None` if neither is active or the
-    /// pair does not act (a ghost pair across a wall that the gas has left, below).
+    /// The flux of pair (a, b) and whether p* was clipped; `None` if neither is active.
     #[inline(always)]
     fn solve<const RADIAL: bool>(&self, a: usize, e: &Neighbour) -> Option<(PairFlux, bool)> {
         let b = e.b as usize;
@@ -551,13 +550,6 @@ impl<F: Fn(&SideState, &SideState) -> InterfaceFlux> PairSolver<'_, F> {
             return None;
         }
         let mut f = (self.solver)(&sa.side, &sb.side);
-        // A planar pair with a wall's ghost whose Riemann problem generates vacuum (p* ≤ 0 with
-        // u_b > u_a: the gas moves away from the wall faster than it can expand after it) does
-        // not act: the gas has left the wall, and that end is free (the face form's rule,
-        // `face::face_fluxes`). The centre of a radial run keeps its ghosts.
-        if !RADIAL && !(f.p > 0.0) && sb.side.u > sa.side.u && (sa.slot.is_ghost() || sb.slot.is_ghost()) {
-            return None;
-        }
         let clip = f.p < 0.0;
         // Clipped: p* = 0 and (pu)* = 0, as selects (with `if clip`, or with the same
         // comparison for p*, the compiler builds a vector mask through an integer register
@@ -630,8 +622,8 @@ struct LoadCtx<'a> {
 /// frame was measured as accurate or more (order 1 at N = 400, V = 1: L1(ρ) 2.5e-3 in the
 /// lab frame, 3.8e-3 in the wall's). Once the gas cannot follow the wall (the first particle
 /// separates from its mirror into vacuum: u_0 − V_w ≥ 2c_0/(γ − 1); a non-ideal EOS has no γ
-/// and keeps the lab frame) its ghost pairs do not act ([`PairSolver::solve`]) and the lab
-/// frame returns: in the wall's frame all the gas would stream at −V_w, and uniform flow
+/// and keeps the lab frame) its ghost pairs carry p* = 0 and the lab frame returns: in the
+/// wall's frame all the gas would stream at −V_w, and uniform flow
 /// above Mach ≈ 2 is unstable in the pair form (docs/benchmarks/hard_cases.md). The right
 /// wall, which the FMU moves, stays in the lab frame.
 pub(crate) fn wall_frame(bnd: &Boundaries, geometry: Geometry, parts: &Particles<1>, materials: &[Material]) -> f64 {

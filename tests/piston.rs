@@ -64,7 +64,7 @@ fn measured(v: f64, solver: RiemannSolverKind, order: u8) -> [f64; 3] {
         (FAN, Exact, 2, [1.050e-3, 1.543e-3, 9.556e-4]),
         (FAN, Hllc, 2, [9.674e-4, 1.654e-3, 9.467e-4]),
         (FAN, Llf, 1, [5.498e-3, 8.788e-3, 5.929e-3]),
-        (FAN, Hll, 1, [5.488e-3, 8.770e-3, 5.920e-3]),
+        (FAN, Hll, 1, [5.488e-3, 8.770e-3, 5.919e-3]),
         (FAN, Exact, 1, [5.293e-3, 8.383e-3, 5.573e-3]),
         (FAN, Hllc, 1, [5.835e-3, 9.371e-3, 5.794e-3]),
         (VACUUM, Llf, 2, [5.143e-4, 6.758e-3, 2.502e-4]),
@@ -73,9 +73,9 @@ fn measured(v: f64, solver: RiemannSolverKind, order: u8) -> [f64; 3] {
         (VACUUM, Hllc, 2, [4.025e-4, 1.322e-2, 2.479e-4]),
         // Order 1 of llf, hll, exact is the pair form, which does not converge into vacuum
         // (as in the `vacuum` scene): a regression bound only.
-        (VACUUM, Llf, 1, [5.167e-2, 1.769e-2, 3.708e-2]),
-        (VACUUM, Hll, 1, [5.157e-2, 1.780e-2, 3.689e-2]),
-        (VACUUM, Exact, 1, [5.077e-2, 1.681e-2, 3.549e-2]),
+        (VACUUM, Llf, 1, [5.129e-2, 1.735e-2, 3.673e-2]),
+        (VACUUM, Hll, 1, [5.119e-2, 1.748e-2, 3.648e-2]),
+        (VACUUM, Exact, 1, [5.052e-2, 1.699e-2, 3.518e-2]),
         (VACUUM, Hllc, 1, [1.356e-3, 2.224e-2, 1.894e-3]),
     ];
     table
