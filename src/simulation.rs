@@ -230,6 +230,26 @@ struct Ledger {
     boundary_momentum: f64,
     boundary_energy: f64,
     deposited: f64,
+    /// The boundary fluxes by end (left, right), summed over the steps.
+    #[serde(default)]
+    ends: [EndFlux; 2],
+    /// The boundary fluxes by end of the last step.
+    #[serde(default)]
+    last: [EndFlux; 2],
+}
+
+/// Momentum and total energy (per unit area in planar 1D) that entered the active gas through
+/// one end of the domain: the wall's force and work, or the pull of the frozen gas.
+///
+/// A boundary particle i (one with a ghost or frozen partner) books its part to the left end
+/// if 2i < live, else to the right end: the two ends' partners never reach the same particle
+/// while the live particles span more than two kernel supports.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct EndFlux {
+    /// Momentum ∫ F dt (for a wall: ±∫ p_wall dt, + at the left end).
+    pub momentum: f64,
+    /// Total energy ∫ F u_wall dt (a wall's work on the gas).
+    pub energy: f64,
 }
 
 /// Continuous energy source: `power` (energy per unit time, per unit area in planar 1D)
@@ -258,9 +278,10 @@ pub struct StepInfo {
 pub struct WallLoad {
     /// Pressure on the wall over the last step: the face pressure p* of the Riemann problem
     /// between the particle next to the wall and its mirror, which the momentum and energy
-    /// updates of that step applied (the face form; the pair form, and a wall the active
-    /// front has not reached, give the pressure of the particle next to the wall). 0 at a
-    /// free end or before the first step.
+    /// updates of that step applied (the face form); in the pair form the momentum the
+    /// wall's ghost pairs gave the gas over the step per unit wall area; for a right wall
+    /// the active front has not reached, the pressure of the dormant particle next to it.
+    /// 0 at a free end or before the first step.
     pub pressure: f64,
     /// Work of the gas on the wall per unit wall area, W = Σ p* u_w dt with u_w the wall's
     /// velocity away from the gas (J/m²; an ideal wall at rest does none).
@@ -494,6 +515,22 @@ impl Simulation {
             }
             End::Free => Err(SolverError::Unsupported("wall velocity on a free end".into())),
         }
+    }
+
+    /// Momentum and energy that entered the active gas through the left and the right end so
+    /// far ([`EndFlux`]).
+    pub fn end_fluxes(&self) -> [EndFlux; 2] {
+        self.ledger.ends
+    }
+
+    /// The pressure the wall at the left (`left == true`) or right end exerted on the gas in
+    /// the last step ([`WallLoad::pressure`]); `None` for a free end or before the first step.
+    pub fn wall_pressure(&self, left: bool) -> Option<f64> {
+        let end = if left { self.boundaries.left } else { self.boundaries.right };
+        if !matches!(end, End::Wall { .. }) || self.stats.steps == 0 {
+            return None;
+        }
+        Some(self.walls[usize::from(!left)].pressure)
     }
 
     /// Pressure of particle i from its EOS (floored at 0).
@@ -828,10 +865,14 @@ impl Simulation {
         let w = &self.work;
         let mut bnd_p = 0.0;
         let mut bnd_e = 0.0;
+        let mut last = [EndFlux::default(); 2];
         for i in w.boundary_ranges().flatten() {
             let r = &w.rates[w.offset + i];
             bnd_p -= r.bnd_gradp;
             bnd_e -= r.bnd_divpu;
+            let end = &mut last[usize::from(2 * i >= live)];
+            end.momentum -= r.bnd_gradp;
+            end.energy -= r.bnd_divpu;
         }
         // The order across the block edges and at the first dormant particle.
         let x = &self.particles.x;
@@ -844,19 +885,30 @@ impl Simulation {
         }
         self.ledger.boundary_momentum += bnd_p;
         self.ledger.boundary_energy += bnd_e;
+        for (sum, l) in self.ledger.ends.iter_mut().zip(&last) {
+            sum.momentum += l.momentum;
+            sum.energy += l.energy;
+        }
+        self.ledger.last = last;
         let n_all = self.particles.len();
         for (k, end) in [self.boundaries.left, self.boundaries.right].into_iter().enumerate() {
-            if let End::Wall { velocity, .. } = end {
+            if let End::Wall { position, velocity } = end {
                 let face = self.work.wall_p[k];
-                // The pair form, or the right wall beyond the live end: the particle next to it.
                 let p = if face.is_finite() {
                     face
                 } else if n_all == 0 {
                     0.0
-                } else {
-                    let i = if k == 0 { 0 } else { n_all - 1 };
+                } else if k == 1 && live < n_all {
+                    // The right wall beyond the live end: the dormant gas next to it.
+                    let i = n_all - 1;
                     let eos = self.materials[self.particles.material[i] as usize].eos.as_dyn();
                     eos.pressure(self.particles.rho[i], self.particles.eps(i)).max(0.0)
+                } else {
+                    // The pair form: the momentum the wall's ghost pairs gave the gas over the
+                    // step, per unit wall area.
+                    let area = if self.geometry.is_radial() { self.geometry.area(position) } else { 1.0 };
+                    let m = last[k].momentum / (dt * area);
+                    if k == 0 { m } else { -m }
                 };
                 let away = if k == 0 { -velocity } else { velocity };
                 self.walls[k].pressure = p;
