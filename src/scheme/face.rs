@@ -302,7 +302,7 @@ fn pair_cfl(st: &[SlotState], pairs: &[FacePair], rates: &mut [SlotRates]) {
 /// The flux of every face next to an active slot, area included (the wall's for the right
 /// wall's face); returns (clipped, fallbacks, whether the left wall face is free).
 ///
-/// A planar wall face whose gas and mirror image separate into vacuum (p* = 0 with
+/// A planar left wall face whose gas and mirror image separate into vacuum (p* = 0 with
 /// u_b > u_a: the gas moves away from the wall faster than it can expand after it, e.g. a
 /// piston withdrawn faster than 2c/(γ − 1)) is the gas's free surface instead: p* = 0,
 /// (pu)* = 0 and the face moves with the particle, like a free end. (The mirror problem's u*
@@ -330,10 +330,10 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
         fallbacks += fell as u64;
         let mut f = solver(&l, &r);
         let (ga, gb) = (st[a].slot.is_ghost(), st[b].slot.is_ghost());
-        if !radial && (ga || gb) && !(f.p > 0.0) && r.u > l.u {
-            let g = if ga { &st[b] } else { &st[a] };
+        if !radial && ga && !gb && f.p == 0.0 && r.u > l.u {
+            let g = &st[b];
             *o = CutFlux { v: g.area * g.side.u, u: g.side.u, ..CutFlux::default() };
-            left_free |= ga;
+            left_free = true;
             continue;
         }
         if f.p < 0.0 {
