@@ -330,7 +330,7 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux>(
         fallbacks += fell as u64;
         let mut f = solver(&l, &r);
         let (ga, gb) = (st[a].slot.is_ghost(), st[b].slot.is_ghost());
-        if !radial && ga && !gb && f.p == 0.0 && r.u > l.u {
+        if !radial && ga && !gb && !(f.p > 0.0) && r.u > l.u {
             let g = &st[b];
             *o = CutFlux { v: g.area * g.side.u, u: g.side.u, ..CutFlux::default() };
             left_free = true;
