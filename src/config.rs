@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "snake_case")]
 pub enum Mode {
     /// Symmetric first-moment renormalisation: k_ij = (B_i + B_j) W'_ij with
-    /// B_i = 1 / Σ_j v_j |x_ij| |W'_ij| (our extension, METHOD.md §1.8; conservative).
+    /// B_i = 1 / Σ_j v_j |x_ij| |W'_ij| (our extension, docs/method.md §3.2; conservative).
     #[default]
     Corrected,
     /// As in the paper: k_ij = 2 W'_ij.

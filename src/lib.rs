@@ -13,7 +13,7 @@
 //!   x_i^{n+1} = x_i^n + Δt u_i^{n+1}
 //! ```
 //!
-//! with pairwise divergences (METHOD.md §1.2, the factor 2 makes them first-order consistent)
+//! with pairwise divergences (docs/method.md §3.1, the factor 2 makes them first-order consistent)
 //!
 //! ```text
 //!   (∇·u)_i    = Σ_j v_j k_ij u*_ij   ,   (∇p)_i = Σ_j v_j k_ij p*_ij e_ij ,

@@ -18,8 +18,8 @@
 //! ```
 //!
 //! so that Σ_i v_i (∇p)_i = 0 and Σ_i v_i (∇·pu)_i = 0 exactly: momentum and total energy are
-//! conserved to round-off (METHOD.md §1.3). A negative p* is clipped to 0 together with (pu)*
-//! (METHOD.md §4.4), symmetrically, and counted.
+//! conserved to round-off (docs/method.md §3.3). A negative p* is clipped to 0 together with
+//! (pu)* (docs/method.md §8), symmetrically, and counted.
 //!
 //! In cylindrical and spherical geometry (docs/radial.md) x is the radius, the kernel sums
 //! are weighted by the particle thickness ℓ_j instead of v_j, and the volume and energy
@@ -32,7 +32,7 @@
 //!
 //! so that Σ_i V_i (∇·pu)_i telescopes: total energy is conserved to round-off.
 //!
-//! The time step is the minimum of (METHOD.md §1.9)
+//! The time step is the minimum of (docs/method.md §7)
 //! * the acoustic CFL limit  CFL · h_ij / (max(c_i, c_j) − min(0, u_i − u_j)) over pairs;
 //! * the volume limit        volume_limit / |(∇·u)_i|;
 //! * the dissipation limit   ρ_i / Σ_j v_j |k_ij| w_LR,ij (positivity of the dissipative part).

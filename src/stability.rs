@@ -17,7 +17,7 @@
 //!   the first step's Δt would need, plus 1000), so that no run can hang.
 //!
 //! Either way the counters are reported: steps, pairs whose p* was clipped at 0 and particle
-//! pressures floored at 0 (the positivity safeguards of the scheme, METHOD.md §4.4), and the
+//! pressures floored at 0 (the positivity safeguards of the scheme, docs/method.md §8), and the
 //! time reached.
 //!
 //! The stepping is that of [`Simulation::advance_to`] (same steps, bit for bit, as

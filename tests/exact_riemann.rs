@@ -4,7 +4,7 @@
 //! continuity at contacts and fan tails, different γ on the two sides.
 //!
 //! High-precision reference values were computed independently with mpmath (50 digits,
-//! 400-step bisection on Toro's f(p), same formulas as METHOD.md §3), not with this crate.
+//! 400-step bisection on Toro's f(p), same formulas as docs/method.md §4.5), not with this crate.
 
 // The reference values keep the digits they were computed with (more than an f64 holds).
 #![allow(clippy::excessive_precision, clippy::inconsistent_digit_grouping)]
@@ -78,7 +78,7 @@ fn toro_cases() -> Vec<ToroCase> {
             l: gs(1.0, -2.0, 0.4),
             r: gs(1.0, 2.0, 0.4),
             hp: [0.001_893_873_420_054_763, 0.0, 0.021_852_118_206_812_831, 0.021_852_118_206_812_831],
-            // METHOD.md §2 gives ρ*L = ρ*R = 0.02185.
+            // Toro's table gives ρ*L = ρ*R = 0.02185.
             table: [0.00189, 0.0, 0.02185, 0.02185],
             units: [0.5; 4],
             ulp: [1e-5; 4],
@@ -190,7 +190,7 @@ fn toro_tolerance_1e6_needs_few_iterations_and_pair_flux_matches() {
 
 #[test]
 fn sod_wave_speeds() {
-    // METHOD.md §2: shock 1.7522, fan head −1.1832, fan tail −0.0703 (relative to x0).
+    // Rounded reference values: shock 1.7522, fan head −1.1832, fan tail −0.0703 (relative to x0).
     let e = ExactRiemann::new(gs(1.0, 0.0, 1.0), gs(0.125, 0.0, 0.1), 0.5);
     let sol = e.solution();
     match (sol.left_wave, sol.right_wave) {
@@ -209,7 +209,7 @@ fn sod_wave_speeds() {
     if let Wave::Rarefaction { tail, .. } = sol.left_wave {
         assert!(rel(tail, -0.070_272_812_561_183_27) < 1e-11, "{tail}");
     }
-    // Toro 3 and Toro 5 shock speeds (METHOD.md §2: ≈ 23.52; ≈ 0.80 and ≈ 12.25; 50-digit
+    // Toro 3 and Toro 5 shock speeds (rounded: ≈ 23.52; ≈ 0.80 and ≈ 12.25; 50-digit
     // values 23.5175369669032359, 0.789593919264435182, 12.2507781230843397).
     let t3 = ExactRiemann::new(gs(1.0, 0.0, 1000.0), gs(1.0, 0.0, 0.01), 0.5);
     assert!(rel(t3.extreme_wave_speeds().1, 23.517_536_966_903_236) < 1e-12);

@@ -66,7 +66,7 @@ fn buffers_are_never_reached() {
                 let rel = (p.rho[i] - init.rho[j]).abs() / init.rho[j];
                 // Measured at N = 400: < 5e-8 for sod and the blasts. The fast outer states of
                 // sjogreen (|u| = 2) and collision (u = 19.6) carry start-up noise (the volume
-                // equation is not Galilean invariant, METHOD.md §4.3): up to 7.9e-3 and 8.0e-4.
+                // equation is not Galilean invariant, docs/method.md §3.4): up to 7.9e-3 and 8.0e-4.
                 // A wave reaching the buffer would change the density by O(1).
                 let bound = match kind {
                     SceneKind::Sjogreen => 2e-2,
@@ -88,7 +88,7 @@ fn buffers_are_never_reached() {
 /// Bounds of the relative density change next to a buffer for the scenes added in issue 4,
 /// measured at N = 400 (the largest over the three solvers is given).
 /// Like sjogreen and collision, the fast outer states carry start-up noise of the volume
-/// equation (not Galilean invariant, METHOD.md §4.3): vacuum (|u| = 4) measured 8.7e-2 at
+/// equation (not Galilean invariant, docs/method.md §3.4): vacuum (|u| = 4) measured 8.7e-2 at
 /// both ends, mach100 (left state u = 98.6) 1.09e-1 at its left end, the cold noh inflow
 /// (u = -1) 7.6e-4; leblanc 4.0e-13, blast_1e10 1.9e-8. A wave reaching a buffer changes
 /// the density by O(1). These bounds see only the particle next to each buffer: further in,

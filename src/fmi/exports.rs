@@ -3,9 +3,9 @@
 //! Every function that takes an instance runs through [`guard`]: a null or foreign
 //! pointer is refused (magic number), a re-entrant call is refused (`busy` flag), the state
 //! machine is checked against the allowed-state table ([`Func::spec`]), the body runs inside
-//! `catch_unwind` (a panic never crosses the C boundary, FMI.md gotcha 1), and any fmi2Error
+//! `catch_unwind` (a panic never crosses the C boundary, docs/fmi.md §3.1), and any fmi2Error
 //! makes the instance sticky-Error until fmi2Reset (or a restored FMU state).
-//! Array arguments: `(NULL, 0)` is accepted, NULL with n > 0 is an error (gotcha 3).
+//! Array arguments: `(NULL, 0)` is accepted, NULL with n > 0 is an error (docs/fmi.md §3.1).
 
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
 

@@ -5,7 +5,7 @@
 //! magic number checked on every call. The [`Header`] (name, logger, flags) is only read
 //! through shared references and atomics, so it may be used to log a refused re-entrant call
 //! while another call holds the mutable [`Body`] (in an `UnsafeCell`, taken only under the
-//! `busy` flag; FMI.md gotcha 17).
+//! `busy` flag; docs/fmi.md §8).
 //!
 //! Everything that evolves lives in [`Core`], which is `Clone + Serialize`: FMU states are
 //! copies of it, and it holds no thread pool (the pool is re-attached after a restore).

@@ -1,6 +1,6 @@
 //! `modelDescription.xml`, rendered from the table in [`super::variables`], and the GUID.
 //!
-//! The writer is our own (fmi-schema 0.8 cannot write valid FMI 2.0, FMI.md §1.2). Element
+//! The writer is our own (fmi-schema 0.8 cannot write valid FMI 2.0, docs/fmi.md §2.2). Element
 //! order follows the XSD: CoSimulation, UnitDefinitions, TypeDefinitions, LogCategories,
 //! DefaultExperiment, ModelVariables, ModelStructure (Outputs, InitialUnknowns).
 //!

@@ -1,4 +1,4 @@
-//! Serialized FMU states (FMI.md §3).
+//! Serialized FMU states (docs/fmi.md §7).
 //!
 //! ```text
 //!   b"SPHBFMU2" | u16 version | u16 guid length | guid | u64 payload length

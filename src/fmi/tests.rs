@@ -63,7 +63,7 @@ mod signatures {
     const _: sys::fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
     const _: sys::fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
     // The two functions taking structs fail nominally against our own structs: compare
-    // the layouts instead (FMI.md §1.1).
+    // the layouts instead (docs/fmi.md §1.1).
     const _: () = assert!(std::mem::size_of::<fmi2CallbackFunctions>() == std::mem::size_of::<sys::fmi2CallbackFunctions>());
     const _: () = assert!(std::mem::size_of::<fmi2EventInfo>() == std::mem::size_of::<sys::fmi2EventInfo>());
     const _: () = assert!(std::mem::align_of::<fmi2EventInfo>() == std::mem::align_of::<sys::fmi2EventInfo>());
@@ -120,7 +120,7 @@ unsafe extern "C" fn test_logger(
 
 fn callbacks(env: &Env) -> fmi2CallbackFunctions {
     // A Rust test logger cannot be C-variadic; with the fixed (fmt, arg) signature it is
-    // called correctly on x86_64 SysV, which is all this test needs (FMI.md gotcha 2).
+    // called correctly on x86_64 SysV, which is all this test needs (docs/fmi.md §6).
     type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
     let f: Fixed = test_logger;
     fmi2CallbackFunctions {

@@ -1,9 +1,9 @@
 //! The FMI 2.0 C types, written by hand after `fmi2TypesPlatform.h` and
-//! `fmi2FunctionTypes.h` (FMI.md §1.1: no bindgen, no libclang, no extra exported symbols).
+//! `fmi2FunctionTypes.h` (docs/fmi.md §1.1: no bindgen, no libclang, no extra exported symbols).
 //!
 //! Enumerations of the C headers (`fmi2Status`, `fmi2Type`, `fmi2StatusKind`) are plain
 //! integers here: a Rust `enum` received from C with an out-of-range value would be
-//! undefined behaviour (FMI.md gotcha 6). The compile-time check against `fmi-sys` in
+//! undefined behaviour (docs/fmi.md §1.1). The compile-time check against `fmi-sys` in
 //! `src/fmi/tests.rs` keeps these definitions honest.
 
 #![allow(non_camel_case_types, non_snake_case)]
@@ -70,7 +70,7 @@ pub const FMI2_TRUE: fmi2Boolean = 1;
 pub const FMI2_FALSE: fmi2Boolean = 0;
 
 /// The master's logger. It is C-variadic: we always call it with the format `"%s"` and the
-/// message as the one argument (FMI.md gotcha 2).
+/// message as the one argument (docs/fmi.md §6).
 pub type fmi2CallbackLogger = Option<
     unsafe extern "C" fn(
         componentEnvironment: fmi2ComponentEnvironment,

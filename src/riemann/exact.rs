@@ -27,7 +27,7 @@
 //!   rarefaction into vacuum, u_L + a_L (right vacuum) or u_R − a_R (left vacuum), or
 //!   ½(u_L + u_R) if both sides are vacuum. Otherwise the pressure positivity condition
 //!   f(0) = Δu − a_L − a_R < 0 must hold; if a_L + a_R ≤ Δu vacuum is generated: p* = 0 and
-//!   u* = ½[(u_L + a_L) + (u_R − a_R)], the mean of the two vacuum fronts (METHOD.md §1.4).
+//!   u* = ½[(u_L + a_L) + (u_R − a_R)], the mean of the two vacuum fronts (docs/method.md §4.5).
 //! * **Initial guess** (Toro §4.3.2 and §9.5.1): p_PV = max(0, ½(p_L+p_R) − ⅛Δu(ρ_L+ρ_R)(c_L+c_R));
 //!   if p_max < 2 p_min and p_min ≤ p_PV ≤ p_max use p_PV; else if p_PV < p_min the
 //!   two-rarefaction value p_TR = [(a_L + a_R − Δu)/(a_L p_L^(−z̄) + a_R p_R^(−z̄))]^(1/z̄),
@@ -66,7 +66,7 @@
 //! operations (+, ×, min, max) or negates exactly (Δu' = (−u_L) − (−u_R) = Δu bitwise;
 //! f_R − f_L flips sign exactly), and the guess, the bracket and the stopping test depend
 //! on the sides only through such symmetric combinations. The pair loop of the SPH scheme
-//! relies on this for exact conservation (METHOD.md §1.3).
+//! relies on this for exact conservation (docs/method.md §3.3).
 //!
 //! # Pair-loop flux
 //!

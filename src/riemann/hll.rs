@@ -1,5 +1,5 @@
 //! Sirotkin & Yoh's HLL flux of the Lagrangian system (SY13 Eqs. 32-35, as encoded in
-//! PySPH's `hllsy`; the volume row is our reconstruction, METHOD.md §1.6).
+//! PySPH's `hllsy`; the volume row is our reconstruction, docs/method.md §4.3).
 //!
 //! ```text
 //!   C_K  = sqrt(γ p_K ρ_K) = ρ_K c_K

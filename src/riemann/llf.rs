@@ -10,7 +10,7 @@
 //!   u*_V  = ½(u_L + u_R)         + ½ C_max (V_R − V_L),    V = 1/ρ
 //! ```
 //!
-//! The volume row is our reconstruction (METHOD.md §1.5): the same Rusanov formula applied
+//! The volume row is our reconstruction (docs/method.md §4.2): the same Rusanov formula applied
 //! to the volume equation dV/dt − du/dm = 0. No iteration, no square root beyond C.
 
 use super::{InterfaceFlux, SideState};

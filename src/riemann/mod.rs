@@ -10,7 +10,7 @@
 //!
 //! as an [`InterfaceFlux`] `{u_v, p, pu}`: the interface (volume-flux) velocity u*_V, the
 //! interface pressure p* and the energy flux (pu)*. The SPH scheme uses these in the
-//! pairwise divergences of `scheme` (METHOD.md §1.2).
+//! pairwise divergences of `scheme` (docs/method.md §3.1).
 //!
 //! | solver | p* | (pu)* | u*_V |
 //! |---|---|---|---|
@@ -22,7 +22,7 @@
 //! All four are exactly mirror symmetric (swap the sides and flip the axis: p* equal,
 //! u*_V and (pu)* change sign), which is what makes the scheme conservative to round-off.
 //!
-//! Negative interface pressure (strong expansions, METHOD.md §4.4) is not clipped here but
+//! Negative interface pressure (strong expansions, docs/method.md §8) is not clipped here but
 //! in the scheme, which counts every clip.
 
 pub mod exact;
