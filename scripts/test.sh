@@ -15,6 +15,9 @@ export SPHBLAST_REQUIRE_ECOS=1
 # The Python environment: `cargo fmu` builds with cargo-zigbuild from it.
 scripts/fmu_env.sh >/dev/null
 export PATH="$root/.venv/bin:$PATH"
+# The sphblast Python package (python/) into the venv, re-installed on every run so that the
+# tests (python_tests/test_package.py) see the current source; its pins are already there.
+python -m pip install --quiet --disable-pip-version-check --no-deps ./python
 cargo test
 # The criterion benchmarks, once each in test mode (so that they keep compiling and running).
 cargo test --benches

@@ -1,0 +1,324 @@
+"""The SphBlast FMU through fmpy: finding it, its variables (read from modelDescription.xml),
+checking parameter values against them, and one run on an FMU2Slave.
+
+Nothing here hard-codes a value reference, a type, a range or an enumeration item: they all
+come from the FMU's own model description.
+"""
+
+from __future__ import annotations
+
+import atexit
+import ctypes
+import hashlib
+import math
+import numbers
+import os
+import shutil
+import tempfile
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import pandas as pd
+from fmpy import extract, read_model_description
+
+ENV_FMU = "SPHBLAST_FMU"
+FMU_RELPATH = Path("target") / "fmu" / "SphBlast.fmu"
+
+
+class ParameterError(ValueError):
+    """A parameter name or value the FMU does not accept (the message names it and what is allowed)."""
+
+
+class FmuError(RuntimeError):
+    """An FMU call failed; the message carries the FMU's own error log lines."""
+
+
+def find_fmu(fmu: str | os.PathLike[str] | None = None) -> Path:
+    """Return the path of the FMU to run: `fmu` if given, else $SPHBLAST_FMU, else
+    target/fmu/SphBlast.fmu (what `cargo fmu` builds) in the first parent directory of the
+    current directory (then of this package) that holds a Cargo.toml. Raises FileNotFoundError."""
+    if fmu is None and os.environ.get(ENV_FMU):
+        fmu = os.environ[ENV_FMU]
+    if fmu is not None:
+        path = Path(fmu)
+        if not path.is_file():
+            raise FileNotFoundError(f"FMU {path} not found")
+        return path.resolve()
+    for start in (Path.cwd(), Path(__file__).resolve().parent):
+        for d in (start, *start.parents):
+            if (d / "Cargo.toml").is_file() and (d / FMU_RELPATH).is_file():
+                return (d / FMU_RELPATH).resolve()
+    raise FileNotFoundError(
+        f"SphBlast.fmu not found: build it with `cargo fmu` in the repository ({FMU_RELPATH}) "
+        f"or set {ENV_FMU} to its path")
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One scalar variable of the model description."""
+
+    name: str
+    vr: int
+    type: str  # Real, Integer, Enumeration, Boolean, String
+    causality: str
+    variability: str
+    start: Any
+    min: float | None
+    max: float | None
+    items: dict[str, int] = field(default_factory=dict)  # Enumeration: item name -> value
+
+    def allowed(self) -> str:
+        """Return a human-readable statement of the values this variable accepts."""
+        if self.type == "Enumeration":
+            return "one of " + ", ".join(f"{k} ({v})" for k, v in self.items.items())
+        if self.type in ("Real", "Integer"):
+            fmt = (lambda x: str(int(x))) if self.type == "Integer" else (lambda x: f"{x:g}")
+            lo = "-inf" if self.min is None else fmt(self.min)
+            hi = "inf" if self.max is None else fmt(self.max)
+            return f"{'a real' if self.type == 'Real' else 'an integer'} in [{lo}, {hi}]"
+        return "a bool" if self.type == "Boolean" else "a string"
+
+
+def _num(x: Any) -> float | None:
+    return None if x is None else float(x)
+
+
+class Model:
+    """The variables of one FMU (read once from its modelDescription.xml)."""
+
+    def __init__(self, path: str | os.PathLike[str]):
+        md = read_model_description(str(path))
+        self.path = str(path)
+        self.description = md
+        self.guid: str = md.guid
+        self.identifier: str = md.coSimulation.modelIdentifier
+        self.variable_step: bool = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
+        de = md.defaultExperiment
+        self.start_time: float = float(de.startTime) if de is not None and de.startTime is not None else 0.0
+        self.stop_time: float | None = float(de.stopTime) if de is not None and de.stopTime is not None else None
+        self.step: float | None = float(de.stepSize) if de is not None and de.stepSize is not None else None
+        self.variables: dict[str, Variable] = {}
+        for v in md.modelVariables:
+            items = {}
+            if v.type == "Enumeration":
+                items = {it.name: int(it.value) for it in v.declaredType.items}
+            lo = v.min if v.min is not None else getattr(v.declaredType, "min", None)
+            hi = v.max if v.max is not None else getattr(v.declaredType, "max", None)
+            self.variables[v.name] = Variable(v.name, int(v.valueReference), v.type, v.causality, v.variability,
+                                              v.start, _num(lo), _num(hi), items)
+        self.parameters = [n for n, v in self.variables.items()
+                           if v.causality in ("parameter", "input") and v.variability != "constant"]
+        self.outputs = [n for n, v in self.variables.items() if v.causality == "output"]
+
+    def canonical(self, name: str, value: Any) -> Any:
+        """Return `value` checked and in canonical form for parameter `name`: the item name for
+        an Enumeration (given as name or integer), int, float, bool or str otherwise.
+        Raises ParameterError naming the parameter and the allowed range or items."""
+        v = self.variables.get(name)
+        if v is None or name not in self.parameters:
+            what = "an output, not a parameter" if v is not None else "not a variable of the FMU"
+            raise ParameterError(f"{name!r} is {what}; settable: {', '.join(self.parameters)}")
+        bad = ParameterError(f"{name} = {value!r} is not accepted: {name} takes {v.allowed()}")
+        if v.type == "Enumeration":
+            if isinstance(value, str) and value in v.items:
+                return value
+            if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+                for k, i in v.items.items():
+                    if i == int(value):
+                        return k
+            raise bad
+        if v.type == "Boolean":
+            if isinstance(value, bool):
+                return value
+            raise bad
+        if v.type == "String":
+            if isinstance(value, str):
+                return value
+            raise bad
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
+            raise bad
+        if v.type == "Integer":
+            if isinstance(value, numbers.Integral):
+                x: int | float = int(value)
+            elif math.isfinite(float(value)) and float(value).is_integer():
+                x = int(value)
+            else:
+                raise bad
+        else:
+            x = float(value)
+            if not math.isfinite(x):
+                raise bad
+        if (v.min is not None and x < v.min) or (v.max is not None and x > v.max):
+            raise bad
+        return x
+
+    def default(self, name: str) -> Any:
+        """Return the canonical start value of parameter `name` (the FMU's default)."""
+        v = self.variables[name]
+        if v.type == "Enumeration":
+            return next(k for k, i in v.items.items() if i == int(v.start))
+        conv = {"Real": float, "Integer": int, "Boolean": lambda s: str(s).lower() in ("true", "1"), "String": str}
+        return conv[v.type](v.start)
+
+    def experiment(self, stop_time: float | None, step: float | None) -> tuple[float, float]:
+        """Return (stop_time, step): the given ones, else the DefaultExperiment's (step: else
+        1/500 of the run). Raises ParameterError on a non-positive or non-finite value."""
+        stop = self.stop_time if stop_time is None else stop_time
+        if stop is None:
+            raise ParameterError("stop_time: the FMU has no DefaultExperiment stopTime; give one")
+        stop = float(stop)
+        if not math.isfinite(stop) or stop <= self.start_time:
+            raise ParameterError(f"stop_time = {stop!r} must be finite and > start time {self.start_time}")
+        h = step if step is not None else (self.step if self.step is not None else (stop - self.start_time) / 500)
+        h = float(h)
+        if not math.isfinite(h) or h <= 0:
+            raise ParameterError(f"step = {h!r} must be finite and > 0")
+        return stop, h
+
+
+# Per process caches: one parsed model and one unzipped directory per FMU file, so that a sweep
+# extracts the FMU once per worker process, not once per case.
+_LOCK = threading.Lock()
+_MODELS: dict[tuple[str, int, int], Model] = {}
+_UNZIPPED: dict[str, str] = {}  # sha256 of the FMU -> unzipped directory
+
+
+def _cleanup(d: str) -> None:
+    shutil.rmtree(d, ignore_errors=True)
+
+
+def model(path: str | os.PathLike[str]) -> Model:
+    """Return the (cached) Model of the FMU at `path`."""
+    st = os.stat(path)
+    key = (os.path.realpath(path), st.st_mtime_ns, st.st_size)
+    with _LOCK:
+        if key not in _MODELS:
+            _MODELS[key] = Model(path)
+        return _MODELS[key]
+
+
+def unzipped(data: bytes, sha: str | None = None) -> str:
+    """Return the directory the FMU with contents `data` is unzipped into, extracting it on
+    the first call in this process (removed when the process exits)."""
+    sha = sha or hashlib.sha256(data).hexdigest()
+    with _LOCK:
+        d = _UNZIPPED.get(sha)
+        if d is None or not os.path.isdir(d):
+            with tempfile.TemporaryDirectory() as tmp:
+                f = Path(tmp) / "model.fmu"
+                f.write_bytes(data)
+                d = extract(str(f))
+            atexit.register(_cleanup, d)
+            _UNZIPPED[sha] = d
+        return d
+
+
+def run(mdl: Model, unzipdir: str, parameters: Mapping[str, Any], stop_time: float, step: float,
+        record: bool = True, instance: str = "sphblast") -> tuple[list[float], list[list[Any]]]:
+    """Run one FMU2Slave instance from the unzipped FMU: set the (canonical) parameters, step on
+    the grid start + n * step up to stop_time (the last step cut to stop_time, as fmpy's
+    simulate_fmu does), read every output. Returns (times, rows): rows[i] holds the outputs in
+    `mdl.outputs` order at times[i]; with record=False only the final point.
+    Raises FmuError with the FMU's error log when an FMU call fails."""
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+
+    log: list[str] = []
+
+    def logger(env: Any, name: Any, status: int, category: Any, message: Any) -> None:
+        if status >= 2:  # discard, error, fatal
+            log.append(message.decode(errors="replace"))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(ctypes.byref(cb))
+
+    by_type: dict[str, tuple[list[int], list[Any]]] = {}
+    for name, value in parameters.items():
+        v = mdl.variables[name]
+        x = v.items[value] if v.type == "Enumeration" else value
+        t = "Integer" if v.type == "Enumeration" else v.type
+        by_type.setdefault(t, ([], []))[0].append(v.vr)
+        by_type[t][1].append(x)
+    outs = [mdl.variables[n] for n in mdl.outputs]
+    groups = {t: [i for i, v in enumerate(outs) if (v.type if v.type != "Enumeration" else "Integer") == t]
+              for t in ("Real", "Integer", "Boolean", "String")}
+    groups = {t: ix for t, ix in groups.items() if ix}
+    vrs = {t: [outs[i].vr for i in ix] for t, ix in groups.items()}
+
+    slave = FMU2Slave(guid=mdl.guid, unzipDirectory=unzipdir, modelIdentifier=mdl.identifier, instanceName=instance)
+    times: list[float] = []
+    rows: list[list[Any]] = []
+
+    def sample(t: float) -> None:
+        row: list[Any] = [None] * len(outs)
+        for ty, ix in groups.items():
+            vals = getattr(slave, f"get{ty}")(vrs[ty])
+            for i, x in zip(ix, vals):
+                row[i] = x
+        times.append(t)
+        rows.append(row)
+
+    instantiated = False
+    try:
+        slave.instantiate(callbacks=cb, loggingOn=False)
+        instantiated = True
+        t0 = mdl.start_time
+        slave.setupExperiment(startTime=t0, stopTime=stop_time)
+        for ty, (r, x) in by_type.items():
+            getattr(slave, f"set{ty}")(r, x)
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        if record:
+            sample(t0)
+        t, n = t0, 0
+        while not (t > stop_time or math.isclose(t, stop_time)):
+            nxt = t0 + (n + 1) * step
+            if nxt > stop_time and not math.isclose(nxt, stop_time):
+                if not mdl.variable_step:
+                    break
+                nxt = stop_time
+            slave.doStep(currentCommunicationPoint=t, communicationStepSize=nxt - t)
+            t, n = nxt, n + 1
+            if record:
+                sample(t)
+        if not record:
+            sample(t)
+        slave.terminate()
+    except Exception as e:
+        msg = f"{type(e).__name__}: {e}"
+        if log:
+            msg += " | FMU log: " + " | ".join(log[-5:])
+        raise FmuError(msg) from None
+    finally:
+        if instantiated:
+            slave.freeInstance()
+        else:
+            slave.freeLibrary()
+    return times, rows
+
+
+def simulate(fmu: str | os.PathLike[str] | None = None, stop_time: float | None = None, step: float | None = None,
+             **parameters: Any) -> pd.DataFrame:
+    """Run the FMU once with the given parameters (FMU variable names: pass dotted or indexed
+    names as `**{"charge.mass": 2.0}`; Enumerations by item name or integer).
+
+    Returns a DataFrame indexed by time (the communication points start + n * step up to
+    stop_time; default: the FMU's DefaultExperiment), one column per output. Its attrs hold
+    "final" (dict: every output at stop_time, e.g. probe[k].peak_pressure, .impulse,
+    .arrival_time), "parameters" (the canonical parameters), "stop_time" and "step".
+    Raises ParameterError for a bad name or value (before running), FmuError if the FMU fails."""
+    path = find_fmu(fmu)
+    mdl = model(path)
+    params = {k: mdl.canonical(k, v) for k, v in parameters.items()}
+    stop, h = mdl.experiment(stop_time, step)
+    times, rows = run(mdl, unzipped(path.read_bytes()), params, stop, h, record=True)
+    df = pd.DataFrame(rows, columns=mdl.outputs, index=pd.Index(times, name="time"))
+    df.attrs.update(final=dict(zip(mdl.outputs, rows[-1])), parameters=params, stop_time=stop, step=h)
+    return df
