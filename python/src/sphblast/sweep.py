@@ -260,8 +260,6 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
         finally:
             for x in to_close:
                 x.close()
-    elif old is not None or out_path is not None:
-        save()
     df = frame(only_finished=False)
     failed = df[df[STATUS] != "ok"]
     if len(failed):

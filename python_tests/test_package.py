@@ -1,0 +1,324 @@
+"""The sphblast Python package (python/): simulate() against fmpy's simulate_fmu, parameter
+errors, and sweeps on real dask processes: a scheduler and two workers started here on
+localhost (`python -m dask scheduler` / `dask worker ADDRESS --nthreads 1 --nworkers 1`, x2).
+
+The sweeps must equal the serial runs bit for bit, whatever the worker count and order, also
+when a worker process is killed in the middle; resume must not rerun finished cases; a bad grid
+value must be refused before anything runs and leave the results file alone.
+
+The package is imported from the source tree (python/src, also on the workers' PYTHONPATH),
+so the tests see the current source even before `pip install ./python`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import psutil
+import pytest
+from fmpy import simulate_fmu
+
+SRC = Path(__file__).resolve().parent.parent / "python" / "src"
+sys.path.insert(0, str(SRC))
+
+import sphblast  # noqa: E402
+from sphblast.sweep import expand  # noqa: E402
+
+# Cheap cases: the Sod tube with 100-200 particles to t = 0.2 (a few hundredths of a second each).
+STOP, STEP = 0.2, 0.02
+GRID = {"scene": ["sod"], "particles": [100, 150, 200], "riemann_solver": ["llf", "hll", "hllc"],
+        "cfl": [0.2, 0.3]}  # 18 cases
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(SRC), *filter(None, [env.get("PYTHONPATH")])])
+    return env
+
+
+def _kill_group(p: subprocess.Popen) -> None:
+    """End a process started here with start_new_session, and its children (same group)."""
+    if p.poll() is None:
+        try:
+            os.killpg(p.pid, signal.SIGTERM)
+            p.wait(10)
+        except (ProcessLookupError, subprocess.TimeoutExpired):
+            pass
+    try:
+        os.killpg(p.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    p.wait(10)
+
+
+class Cluster:
+    """A dask scheduler and `workers` worker processes (each under its nanny) on localhost."""
+
+    def __init__(self, tmp: Path, workers: int = 2):
+        self.procs: list[subprocess.Popen] = []
+        sched_file = tmp / "scheduler.json"
+        dask = [sys.executable, "-m", "dask"]
+        kw = dict(env=_env(), start_new_session=True, stdout=subprocess.DEVNULL, stderr=open(tmp / "dask.log", "ab"))
+        try:
+            self.procs.append(subprocess.Popen(dask + ["scheduler", "--host", "127.0.0.1", "--port", "0",
+                                                      "--no-dashboard", "--scheduler-file", str(sched_file)], **kw))
+            deadline = time.monotonic() + 60
+            while not sched_file.exists():
+                assert self.procs[0].poll() is None, (tmp / "dask.log").read_text()
+                assert time.monotonic() < deadline, "no scheduler after 60 s"
+                time.sleep(0.1)
+            time.sleep(0.2)
+            self.address = json.loads(sched_file.read_text())["address"]
+            for _ in range(workers):
+                self.procs.append(subprocess.Popen(dask + ["worker", self.address, "--nthreads", "1", "--nworkers", "1",
+                                                          "--host", "127.0.0.1", "--no-dashboard"], **kw))
+            from dask.distributed import Client
+
+            self.client = Client(self.address, timeout=60)
+            self.client.wait_for_workers(workers, timeout=60)
+        except BaseException:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        if getattr(self, "client", None) is not None:
+            self.client.close()
+        for p in reversed(self.procs):
+            _kill_group(p)
+
+
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory, fmu):
+    c = Cluster(tmp_path_factory.mktemp("dask"))
+    try:
+        yield c
+    finally:
+        c.close()
+
+
+def _outputs(fmu: str) -> list[str]:
+    return sphblast.model(fmu).outputs
+
+
+def _serial(fmu: str, cases: list[dict], stop: float = STOP, step: float = STEP) -> pd.DataFrame:
+    """The final outputs of each case through sphblast.simulate, one row per case."""
+    return pd.DataFrame([sphblast.simulate(fmu, stop_time=stop, step=step, **c).attrs["final"] for c in cases])
+
+
+def _assert_same_bits(a: pd.DataFrame, b: pd.DataFrame, cols: list[str]) -> None:
+    assert len(a) == len(b) > 0
+    for c in cols:
+        x, y = np.asarray(a[c], dtype=np.float64), np.asarray(b[c], dtype=np.float64)
+        assert x.view(np.uint64).tolist() == y.view(np.uint64).tolist(), c
+
+
+def test_simulate_equals_simulate_fmu_and_takes_item_names(fmu):
+    df = sphblast.simulate(fmu, stop_time=STOP, step=STEP, scene="sod", riemann_solver="hll", particles=120,
+                           **{"probe[1].position": 0.7})
+    r = simulate_fmu(fmu, start_values={"scene": 1, "riemann_solver": 2, "particles": 120, "probe[1].position": 0.7},
+                     stop_time=STOP, output_interval=STEP)
+    assert df.index.to_numpy().tolist() == r["time"].tolist()
+    outs = _outputs(fmu)
+    assert list(df.columns) == outs and "probe[8].negative_duration" in outs
+    for n in outs:
+        assert np.array_equal(df[n].to_numpy(), r[n]), n
+    assert df.attrs["final"] == {n: r[n][-1] for n in outs}
+    assert df.attrs["parameters"]["scene"] == "sod"
+    # The integer form of an item is the same run.
+    again = sphblast.simulate(fmu, stop_time=STOP, step=STEP, scene=1, riemann_solver=2, particles=120,
+                              **{"probe[1].position": 0.7})
+    assert again.attrs["final"] == df.attrs["final"]
+    # The default experiment (DefaultExperiment of the model description) when none is given.
+    md = sphblast.model(fmu)
+    assert md.stop_time is not None and md.experiment(None, None) == (md.stop_time, md.step)
+
+
+@pytest.mark.parametrize("params, words", [
+    ({"scene": "sodd"}, ["scene", "sod (1)", "free_air (15)"]),
+    ({"scene": 99}, ["scene", "one of"]),
+    ({"riemann_solver": "roe"}, ["riemann_solver", "hllc (4)"]),
+    ({"particles": 1}, ["particles", "[2, 10000000]"]),
+    ({"particles": 2.5}, ["particles", "integer"]),
+    ({"cfl": 1.5}, ["cfl", "[0, 1]"]),
+    ({"cfl": float("nan")}, ["cfl"]),
+    ({"total_energy": 1.0}, ["total_energy", "output"]),
+    ({"no_such": 1.0}, ["no_such", "not a variable"]),
+])
+def test_bad_parameters_name_the_parameter_and_what_it_takes(fmu, params, words):
+    with pytest.raises(sphblast.ParameterError) as e:
+        sphblast.simulate(fmu, **params)
+    for w in words:
+        assert w in str(e.value), (w, str(e.value))
+
+
+def test_find_fmu(fmu, monkeypatch, tmp_path):
+    monkeypatch.setenv("SPHBLAST_FMU", str(tmp_path / "none.fmu"))
+    with pytest.raises(FileNotFoundError, match="none.fmu"):
+        sphblast.find_fmu()
+    monkeypatch.setenv("SPHBLAST_FMU", fmu)
+    assert sphblast.find_fmu() == Path(fmu).resolve()
+
+
+def test_a_failing_case_is_reported_not_dropped(fmu, cluster):
+    # A radial geometry on a planar scene: the FMU refuses it at initialisation.
+    grid = [{"scene": "sod", "particles": 100}, {"scene": "sod", "particles": 100, "geometry": "spherical"}]
+    with pytest.warns(UserWarning, match="1 of 2 cases failed"):
+        df = sphblast.sweep(grid, client=cluster.address, fmu=fmu, stop_time=STOP, step=STEP)
+    assert df["status"].tolist() == ["ok", "error"]
+    assert "geometry" in df["error"].iloc[1] and "planar" in df["error"].iloc[1], df["error"].iloc[1]
+    assert df["geometry"].tolist() == ["planar", "spherical"]
+    assert np.isnan(df["total_energy"].iloc[1]) and np.isfinite(df["total_energy"].iloc[0])
+
+
+def test_sweep_on_a_cluster_equals_serial_and_local_cluster_bitwise(fmu, cluster, tmp_path):
+    cases = expand(GRID)
+    assert len(cases) == 18
+    out = tmp_path / "sweep.parquet"
+    df = sphblast.sweep(GRID, client=cluster.address, out=out, fmu=fmu, stop_time=STOP, step=STEP)
+    outs = _outputs(fmu)
+    # One row per case, in grid order, with the parameters, the settings and every output.
+    assert len(df) == 18 and df["case"].is_unique
+    assert df[list(GRID)].to_dict("records") == cases
+    assert (df["stop_time"] == STOP).all() and (df["step"] == STEP).all() and (df["status"] == "ok").all()
+    ref = _serial(fmu, cases)
+    _assert_same_bits(df, ref, outs)
+    # The workers really computed: a cheaper and a dearer case differ.
+    assert df["step_count"].nunique() > 1
+    # The Parquet file holds the same values.
+    _assert_same_bits(pd.read_parquet(out), df, outs)
+    # Reversed grid order: the same values by case key.
+    rev = sphblast.sweep(cases[::-1], client=cluster.address, fmu=fmu, stop_time=STOP, step=STEP)
+    assert rev["case"].tolist() == df["case"].tolist()[::-1]
+    _assert_same_bits(rev.iloc[::-1].reset_index(drop=True), df, outs)
+    # client=None: a LocalCluster of one single-threaded worker process per core.
+    local = sphblast.sweep(GRID, fmu=fmu, stop_time=STOP, step=STEP)
+    assert local["case"].tolist() == df["case"].tolist()
+    _assert_same_bits(local, df, outs)
+
+
+def test_resume_runs_only_the_missing_cases(fmu, cluster, tmp_path):
+    out = tmp_path / "resume.parquet"
+    first = {**GRID, "particles": [100]}  # 6 of the 18 cases
+    sphblast.sweep(first, client=cluster.address, out=out, fmu=fmu, stop_time=STOP, step=STEP)
+    # Mark the stored results: a rerun would overwrite the mark with the real value.
+    stored = pd.read_parquet(out)
+    assert len(stored) == 6
+    stored["total_energy"] = -1.0
+    stored.to_parquet(out, index=False)
+    df = sphblast.sweep(GRID, client=cluster.address, out=out, fmu=fmu, stop_time=STOP, step=STEP)
+    assert len(df) == 18 and df["case"].is_unique
+    old = df["particles"] == 100
+    assert (df.loc[old, "total_energy"] == -1.0).all(), "finished cases were rerun"
+    assert (df.loc[~old, "total_energy"] > 0).all()
+    ref = _serial(fmu, expand(GRID))
+    _assert_same_bits(df[~old], ref[~old.to_numpy()], [o for o in _outputs(fmu)])
+    saved = pd.read_parquet(out)
+    assert sorted(saved["case"]) == sorted(df["case"]) and len(saved) == 18
+    # A resume of a complete file needs no scheduler (nothing to run) and leaves the file alone.
+    before = out.read_bytes()
+    again = sphblast.sweep(GRID, client="tcp://127.0.0.1:1", out=out, fmu=fmu, stop_time=STOP, step=STEP)
+    pd.testing.assert_frame_equal(again, df)
+    assert out.read_bytes() == before
+
+
+def test_a_bad_grid_value_is_refused_before_anything_runs(fmu, cluster, tmp_path):
+    out = tmp_path / "bad.parquet"
+    sphblast.sweep({"scene": ["sod"], "particles": [100, 120]}, client=cluster.address, out=out, fmu=fmu,
+                   stop_time=STOP, step=STEP)
+    before = out.read_bytes()
+
+    def transitions(dask_scheduler=None) -> int:
+        return dask_scheduler.transition_counter
+
+    n0 = cluster.client.run_on_scheduler(transitions)
+    bad = {"scene": ["sod"], "particles": [100, 150, 200], "cfl": [0.2, 1.7]}
+    with pytest.raises(sphblast.ParameterError) as e:
+        sphblast.sweep(bad, client=cluster.address, out=out, fmu=fmu, stop_time=STOP, step=STEP)
+    msg = str(e.value)
+    assert "cfl = 1.7" in msg and "[0, 1]" in msg and "nothing run" in msg, msg
+    assert out.read_bytes() == before, "the results file was touched"
+    assert cluster.client.run_on_scheduler(transitions) == n0, "something was submitted"
+
+
+def test_killing_a_worker_mid_sweep_loses_and_repeats_nothing(fmu, tmp_path):
+    cluster = Cluster(tmp_path, workers=2)
+    try:
+        # Dearer cases (about 0.1-0.3 s each) so that the kill lands in the middle.
+        grid = {"scene": ["sod"], "particles": [800, 1000, 1200, 1400], "riemann_solver": ["llf", "hll"],
+                "cfl": [0.2, 0.3]}  # 16 cases
+        cases = expand(grid)
+        out = tmp_path / "fault.parquet"
+        killed: dict[str, int] = {}
+
+        def killer() -> None:
+            from dask.distributed import Client
+
+            with Client(cluster.address, timeout=30) as c:
+                deadline = time.monotonic() + 60
+                while time.monotonic() < deadline:
+                    try:
+                        done = len(pd.read_parquet(out)) if out.exists() else 0
+                    except Exception:  # noqa: BLE001 -- never a half-written file (atomic rename) but be safe
+                        done = 0
+                    busy = [w for w, ts in c.processing().items() if ts]
+                    if done >= 2 and busy:
+                        pid = c.run(os.getpid, workers=[busy[0]])[busy[0]]
+                        os.kill(pid, signal.SIGKILL)
+                        killed.update(pid=pid, done=done)
+                        return
+                    time.sleep(0.02)
+
+        t = threading.Thread(target=killer)
+        t.start()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # no failed case
+            df = sphblast.sweep(grid, client=cluster.address, out=out, fmu=fmu, stop_time=0.25, step=0.05)
+        t.join()
+        assert killed, "the worker was not killed"
+        assert killed["done"] < len(cases), killed
+        try:  # gone, or a zombie not yet reaped by its nanny
+            assert psutil.Process(killed["pid"]).status() == psutil.STATUS_ZOMBIE
+        except psutil.NoSuchProcess:
+            pass
+        assert len(df) == 16 and df["case"].is_unique and (df["status"] == "ok").all()
+        assert df[list(grid)].to_dict("records") == cases
+        saved = pd.read_parquet(out)
+        assert len(saved) == 16 and saved["case"].is_unique
+        ref = _serial(fmu, cases, stop=0.25, step=0.05)
+        _assert_same_bits(df, ref, _outputs(fmu))
+    finally:
+        cluster.close()
+
+
+def test_console_script_runs_a_toml_grid(fmu, cluster, tmp_path):
+    grid = tmp_path / "grid.toml"
+    grid.write_text('stop_time = 0.2\nstep = 0.02\nscene = "sod"\nparticles = [100, 140]\n'
+                    'riemann_solver = ["llf", "hllc"]\n"probe[1].position" = [0.3, 0.7]\n')
+    out = tmp_path / "cli.parquet"
+    exe = Path(sys.executable).parent / "sphblast-sweep"
+    cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "sphblast.cli"]
+    env = {**_env(), "SPHBLAST_FMU": fmu}
+    p = subprocess.run(cmd + [str(grid), "--scheduler", cluster.address, "--out", str(out)], env=env,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert "8 cases, 8 ok, 0 failed" in p.stdout, p.stdout
+    df = pd.read_parquet(out)
+    cases = expand({"scene": "sod", "particles": [100, 140], "riemann_solver": ["llf", "hllc"],
+                    "probe[1].position": [0.3, 0.7]})
+    assert df[["scene", "particles", "riemann_solver", "probe[1].position"]].to_dict("records") == cases
+    _assert_same_bits(df, _serial(fmu, cases), _outputs(fmu))
+    # A bad value: exit status 2 and the parameter named.
+    grid.write_text('scene = "sod"\nparticles = [1, 100]\n')
+    p = subprocess.run(cmd + [str(grid), "--scheduler", cluster.address], env=env, capture_output=True, text=True,
+                       timeout=120)
+    assert p.returncode == 2 and "particles = 1" in p.stderr, (p.returncode, p.stderr)
