@@ -7,7 +7,6 @@ come from the FMU's own model description.
 
 from __future__ import annotations
 
-import atexit
 import ctypes
 import hashlib
 import math
@@ -178,19 +177,16 @@ class Model:
         return stop, h
 
 
-# Per process caches: one parsed model and one unzipped directory per FMU file, so that a sweep
-# extracts the FMU once per worker process, not once per case.
+# Caches: one parsed model per FMU file and process; one unzipped directory per FMU content and
+# machine (under the temporary directory, named by the FMU's sha256, shared by the processes of a
+# sweep and reused by the next one), so that a sweep extracts the FMU at most once per worker.
 _LOCK = threading.Lock()
 _MODELS: dict[tuple[str, int, int], Model] = {}
 _UNZIPPED: dict[str, str] = {}  # sha256 of the FMU -> unzipped directory
 
 
-def _cleanup(d: str) -> None:
-    shutil.rmtree(d, ignore_errors=True)
-
-
 def model(path: str | os.PathLike[str]) -> Model:
-    """Return the (cached) Model of the FMU at `path`."""
+    """Return the (cached) Model of the FMU (or unzipped FMU directory) at `path`."""
     st = os.stat(path)
     key = (os.path.realpath(path), st.st_mtime_ns, st.st_size)
     with _LOCK:
@@ -200,18 +196,31 @@ def model(path: str | os.PathLike[str]) -> Model:
 
 
 def unzipped(data: bytes, sha: str | None = None) -> str:
-    """Return the directory the FMU with contents `data` is unzipped into, extracting it on
-    the first call in this process (removed when the process exits)."""
+    """Return the directory holding the FMU with contents `data` unzipped:
+    <tmp>/sphblast-fmu-<uid>/<sha256>, extracted by the first process that needs it (into a
+    temporary sibling, then renamed, so that a concurrent process never sees half of it)."""
     sha = sha or hashlib.sha256(data).hexdigest()
     with _LOCK:
         d = _UNZIPPED.get(sha)
-        if d is None or not os.path.isdir(d):
-            with tempfile.TemporaryDirectory() as tmp:
+        if d is not None and os.path.isfile(os.path.join(d, "modelDescription.xml")):
+            return d
+        root = Path(tempfile.gettempdir()) / f"sphblast-fmu-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
+        root.mkdir(mode=0o700, exist_ok=True)
+        d = str(root / sha)
+        if not os.path.isfile(os.path.join(d, "modelDescription.xml")):
+            tmp = tempfile.mkdtemp(dir=root, prefix=f".{sha[:8]}-")
+            try:
                 f = Path(tmp) / "model.fmu"
                 f.write_bytes(data)
-                d = extract(str(f))
-            atexit.register(_cleanup, d)
-            _UNZIPPED[sha] = d
+                extract(str(f), unzipdir=os.path.join(tmp, "x"))
+                try:
+                    os.rename(os.path.join(tmp, "x"), d)
+                except OSError:  # another process was first
+                    if not os.path.isfile(os.path.join(d, "modelDescription.xml")):
+                        raise
+            finally:
+                shutil.rmtree(tmp, ignore_errors=True)
+        _UNZIPPED[sha] = d
         return d
 
 
