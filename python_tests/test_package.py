@@ -32,7 +32,7 @@ SRC = Path(__file__).resolve().parent.parent / "python" / "src"
 sys.path.insert(0, str(SRC))
 
 import sphblast  # noqa: E402
-from sphblast.sweep import expand  # noqa: E402
+from sphblast.sweeps import expand  # noqa: E402
 
 # Cheap cases: the Sod tube with 100-200 particles to t = 0.2 (a few hundredths of a second each).
 STOP, STEP = 0.2, 0.02

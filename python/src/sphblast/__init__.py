@@ -5,7 +5,7 @@ sweep(grid)    many runs on dask -> one row per case, optionally a Parquet file,
 """
 
 from .fmu import FmuError, Model, ParameterError, find_fmu, model, simulate
-from .sweep import FmuTask, Task, expand, failed, sweep
+from .sweeps import FmuTask, Task, expand, failed, sweep
 
 __all__ = ["simulate", "sweep", "expand", "failed", "find_fmu", "model", "Model", "FmuTask", "Task",
            "ParameterError", "FmuError"]

@@ -15,7 +15,7 @@ import warnings
 from typing import Any, Mapping, Sequence
 
 from .fmu import ParameterError
-from .sweep import Grid, failed, sweep
+from .sweeps import Grid, failed, sweep
 
 
 def _flatten(d: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:

@@ -1,0 +1,188 @@
+"""Sweep throughput of the sphblast package: cases per second with 1 and 2 dask worker processes,
+and the package's per-case overhead over a bare fmpy loop (FMU2Slave, one instance per case,
+the FMU unzipped once), on the same cases. Not a test: it measures and writes a report.
+
+    python python/benchmarks/sweep_bench.py [--cases 12] [--particles 300] [--repeat 2]
+                                            [--write docs/benchmarks/sweep.md]
+
+Each case is the FMU's default experiment (the planar charge scene, 70 communication steps) at
+`--particles` with its own charge_energy, about 1.5-2 s on an idle core. The cluster start is
+timed apart and left out of cases/s; the sweeps write their Parquet file as in real use.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import math
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
+
+import sphblast  # noqa: E402
+from sphblast import fmu as F  # noqa: E402
+from sphblast import sweeps as S  # noqa: E402
+
+
+def bare_loop(path: str, cases: list[dict], stop: float, step: float) -> tuple[float, list[list[float]], float]:
+    """Return (seconds, final Real outputs per case, seconds of one 1-step run) of a plain fmpy
+    loop: FMU2Slave per case, set, initialise, doStep to stop, getReal of the outputs, free."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(path)
+    d = extract(path)
+    vr = {v.name: v for v in md.modelVariables}
+    outs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+
+    def one(case: dict, t_stop: float) -> list[float]:
+        s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName="bare")
+        s.instantiate()
+        s.setupExperiment(startTime=0.0, stopTime=t_stop)
+        for k, x in case.items():
+            v = vr[k]
+            if v.type == "Real":
+                s.setReal([v.valueReference], [x])
+            else:
+                s.setInteger([v.valueReference], [x])
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        t, n = 0.0, 0
+        while not (t > t_stop or math.isclose(t, t_stop)):
+            nxt = (n + 1) * step
+            if nxt > t_stop and not math.isclose(nxt, t_stop):
+                nxt = t_stop
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=nxt - t)
+            t, n = nxt, n + 1
+        y = s.getReal(outs)
+        s.terminate()
+        s.freeInstance()
+        return y
+
+    t0 = time.perf_counter()
+    one(cases[0], step)
+    fixed = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    ys = [one(c, stop) for c in cases]
+    return time.perf_counter() - t0, ys, fixed
+
+
+def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, float, "object"]:
+    """Return (sweep seconds, cluster start seconds, frame) of sphblast.sweep on a LocalCluster of
+    `workers` single-threaded worker processes (started before the clock runs)."""
+    from dask.distributed import Client, LocalCluster
+
+    t0 = time.perf_counter()
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0")
+    client = Client(cluster)
+    client.wait_for_workers(workers)
+    start = time.perf_counter() - t0
+    try:
+        out.unlink(missing_ok=True)
+        t0 = time.perf_counter()
+        df = sphblast.sweep(cases, client=client, out=out, progress=False)
+        return time.perf_counter() - t0, start, df
+    finally:
+        client.close()
+        cluster.close()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cases", type=int, default=12)
+    ap.add_argument("--particles", type=int, default=300)
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--write", help="write the report (markdown) to this file")
+    a = ap.parse_args()
+    path = str(sphblast.find_fmu())
+    mdl = F.model(path)
+    stop, step = mdl.experiment(None, None)
+    energies = np.linspace(0.8e8, 1.2e8, a.cases)
+    cases = [{"particles": a.particles, "charge_energy": float(e)} for e in energies]
+    real_outs = [n for n in mdl.outputs if mdl.variables[n].type == "Real"]
+    load0 = os.getloadavg()
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "bench.parquet"
+        for r in range(a.repeat):
+            tb, ys, fixed = bare_loop(path, cases, stop, step)
+            t1, s1, df1 = package_sweep(cases, 1, out)
+            t2, s2, df2 = package_sweep(cases, 2, out)
+            ref = np.array(ys)
+            for df in (df1, df2):  # the same bits as the bare loop, whatever the worker count
+                assert np.array_equal(df[real_outs].to_numpy(np.float64).view(np.uint64), ref.view(np.uint64))
+            t0 = time.perf_counter()
+            S._write(df2, out)
+            tw = time.perf_counter() - t0
+            rows.append(dict(bare=tb, one=t1, two=t2, start1=s1, start2=s2, write=tw, fixed=fixed))
+            print(f"run {r + 1}: bare {tb:.2f} s, 1 worker {t1:.2f} s, 2 workers {t2:.2f} s "
+                  f"(cluster starts {s1:.1f}/{s2:.1f} s), load {os.getloadavg()[0]:.2f}", flush=True)
+    load1 = os.getloadavg()
+    best = {k: min(r[k] for r in rows) for k in rows[0]}
+    n = len(cases)
+    rate1, rate2, rate_b = n / best["one"], n / best["two"], n / best["bare"]
+    over = best["one"] / best["bare"] - 1
+    model = next((ln.split(":", 1)[1].strip() for ln in subprocess.run(["lscpu"], capture_output=True, text=True)
+                  .stdout.splitlines() if ln.startswith("Model name")), platform.processor())
+    cmd = "python python/benchmarks/sweep_bench.py " + " ".join(sys.argv[1:])
+    table = "\n".join(
+        f"| {i + 1} | {r['bare']:.2f} | {r['one']:.2f} | {r['two']:.2f} | {r['start1']:.1f} / {r['start2']:.1f} |"
+        for i, r in enumerate(rows))
+    report = f"""# Sweep throughput of the Python package (sphblast.sweep)
+
+Measured {dt.datetime.now(dt.timezone.utc):%Y-%m-%d %H:%M} UTC on a {os.cpu_count()}-core VM ({model}),
+Python {platform.python_version()}; load average {load0[0]:.2f} before, {load1[0]:.2f} after
+(the machine is shared with Rust builds: the best of {a.repeat} runs counts).
+
+Reproduce (repository root, after `cargo fmu` and `pip install ./python`):
+
+    {cmd.strip()}
+
+{n} cases: the FMU's default experiment (planar charge scene, t = 0 to {stop:g} s in {step:g} s
+communication steps) at particles = {a.particles}, charge_energy = 0.8e8 ... 1.2e8 J/m2, one
+FMU instance per case, threads = 1. Every sweep's outputs are checked bit for bit against the
+bare loop's.
+
+| | cases/s | s/case |
+| --- | --- | --- |
+| bare fmpy loop (serial, one process) | {rate_b:.3f} | {1 / rate_b:.3f} |
+| sweep, 1 worker process | {rate1:.3f} | {1 / rate1:.3f} |
+| sweep, 2 worker processes | {rate2:.3f} | {1 / rate2:.3f} |
+
+- speed-up 2 workers / 1 worker: **{rate2 / rate1:.2f}x** (goal >= 1.8x)
+- per-case overhead of the package over the bare loop: **{100 * over:+.1f} %**
+  ({(best['one'] - best['bare']) / n * 1e3:+.0f} ms per case; goal <= 5 %)
+
+Each run (seconds for the {n} cases; cluster start left out of the sweep times):
+
+| run | bare | 1 worker | 2 workers | cluster start (1 / 2 workers) |
+| --- | --- | --- | --- | --- |
+{table}
+
+Where the time goes, besides the FMU's own stepping:
+- the FMU's fixed cost per case (instantiate, initialise, one step, free; in both loops):
+  {best['fixed'] * 1e3:.0f} ms;
+- one Parquet write of the whole {n}-row result (atomic: temporary file, fsync, rename), done
+  after every batch of finished cases: {best['write'] * 1e3:.0f} ms;
+- the LocalCluster start (not in cases/s; paid once per sweep with `client=None`):
+  {best['start1']:.1f} s for 1 worker, {best['start2']:.1f} s for 2;
+- the rest (dask scheduling, shipping the FMU once per worker, unzipping it once per machine,
+  the result frame) is the difference between the 1-worker sweep and the bare loop above.
+"""
+    print(report)
+    if a.write:
+        Path(a.write).parent.mkdir(parents=True, exist_ok=True)
+        Path(a.write).write_text(report)
+
+
+if __name__ == "__main__":
+    main()
