@@ -68,7 +68,8 @@ class Cluster:
         self.procs: list[subprocess.Popen] = []
         sched_file = tmp / "scheduler.json"
         dask = [sys.executable, "-m", "dask"]
-        kw = dict(env=_env(), start_new_session=True, stdout=subprocess.DEVNULL, stderr=open(tmp / "dask.log", "ab"))
+        self.log = open(tmp / "dask.log", "ab")
+        kw = dict(env=_env(), start_new_session=True, stdout=subprocess.DEVNULL, stderr=self.log)
         try:
             self.procs.append(subprocess.Popen(dask + ["scheduler", "--host", "127.0.0.1", "--port", "0",
                                                       "--no-dashboard", "--scheduler-file", str(sched_file)], **kw))
@@ -95,6 +96,7 @@ class Cluster:
             self.client.close()
         for p in reversed(self.procs):
             _kill_group(p)
+        self.log.close()
 
 
 @pytest.fixture(scope="module")

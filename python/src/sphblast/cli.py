@@ -1,9 +1,9 @@
 """sphblast-sweep GRID.toml [--scheduler ADDRESS] [--out results.parquet] [--fmu PATH]
 
-GRID.toml: parameter = [values] (a scalar is one value; quote dotted or indexed names:
-"charge.mass" = [0.5, 1.0], "probe[1].position" = [1.0, 2.0]; a TOML table such as
-[charge] mass = [...] means the same), optional stop_time and step, or instead of the lists an
-array of tables [[cases]] with one table per case.
+GRID.toml: parameter = [values] (a scalar is one value; a dotted name is a TOML dotted key,
+charge.mass = [0.5, 1.0]; quote a name with brackets, "probe[1].position" = [1.0, 2.0]),
+optional stop_time and step; or, instead of the lists, an array of tables [[cases]], one per
+case.
 """
 
 from __future__ import annotations
