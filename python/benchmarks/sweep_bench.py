@@ -32,9 +32,9 @@ from sphblast import fmu as F  # noqa: E402
 from sphblast import sweeps as S  # noqa: E402
 
 
-def bare_loop(path: str, cases: list[dict], stop: float, step: float) -> tuple[float, list[list[float]], float]:
-    """Return (seconds, final Real outputs per case, seconds of one 1-step run) of a plain fmpy
-    loop: FMU2Slave per case, set, initialise, doStep to stop, getReal of the outputs, free."""
+def bare_loop(path: str, cases: list[dict], stop: float, step: float) -> tuple[float, float, list[list[float]], float]:
+    """Return (seconds, CPU seconds, final Real outputs per case, seconds of one 1-step run) of
+    a plain fmpy loop: FMU2Slave per case, set, initialise, doStep to stop, getReal, free."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -71,14 +71,15 @@ def bare_loop(path: str, cases: list[dict], stop: float, step: float) -> tuple[f
     t0 = time.perf_counter()
     one(cases[0], step)
     fixed = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     ys = [one(c, stop) for c in cases]
-    return time.perf_counter() - t0, ys, fixed
+    return time.perf_counter() - t0, time.process_time() - c0, ys, fixed
 
 
-def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, float, "object"]:
-    """Return (sweep seconds, cluster start seconds, frame) of sphblast.sweep on a LocalCluster of
-    `workers` single-threaded worker processes (started before the clock runs)."""
+def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, float, float, "object"]:
+    """Return (sweep seconds, CPU seconds of the workers and of this process (client and
+    scheduler), cluster start seconds, frame) of sphblast.sweep on a LocalCluster of `workers`
+    single-threaded worker processes (started before the clock runs)."""
     from dask.distributed import Client, LocalCluster
 
     t0 = time.perf_counter()
@@ -88,9 +89,12 @@ def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, fl
     start = time.perf_counter() - t0
     try:
         out.unlink(missing_ok=True)
-        t0 = time.perf_counter()
+        w0 = client.run(time.process_time)
+        t0, c0 = time.perf_counter(), time.process_time()
         df = sphblast.sweep(cases, client=client, out=out, progress=False)
-        return time.perf_counter() - t0, start, df
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        w1 = client.run(time.process_time)
+        return wall, cpu + sum(w1[w] - w0[w] for w in w0), start, df
     finally:
         client.close()
         cluster.close()
@@ -114,28 +118,31 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "bench.parquet"
         for r in range(a.repeat):
-            tb, ys, fixed = bare_loop(path, cases, stop, step)
-            t1, s1, df1 = package_sweep(cases, 1, out)
-            t2, s2, df2 = package_sweep(cases, 2, out)
+            tb, cb, ys, fixed = bare_loop(path, cases, stop, step)
+            t1, c1, s1, df1 = package_sweep(cases, 1, out)
+            t2, c2, s2, df2 = package_sweep(cases, 2, out)
             ref = np.array(ys)
             for df in (df1, df2):  # the same bits as the bare loop, whatever the worker count
                 assert np.array_equal(df[real_outs].to_numpy(np.float64).view(np.uint64), ref.view(np.uint64))
             t0 = time.perf_counter()
             S._write(df2, out)
             tw = time.perf_counter() - t0
-            rows.append(dict(bare=tb, one=t1, two=t2, start1=s1, start2=s2, write=tw, fixed=fixed))
-            print(f"run {r + 1}: bare {tb:.2f} s, 1 worker {t1:.2f} s, 2 workers {t2:.2f} s "
-                  f"(cluster starts {s1:.1f}/{s2:.1f} s), load {os.getloadavg()[0]:.2f}", flush=True)
+            rows.append(dict(bare=tb, one=t1, two=t2, cbare=cb, cone=c1, ctwo=c2, start1=s1, start2=s2, write=tw,
+                             fixed=fixed, load=os.getloadavg()[0]))
+            print(f"run {r + 1}: bare {tb:.2f} s ({cb:.2f} CPU s), 1 worker {t1:.2f} s ({c1:.2f}), 2 workers {t2:.2f} s "
+                  f"({c2:.2f}) (cluster starts {s1:.1f}/{s2:.1f} s), load {rows[-1]['load']:.2f}", flush=True)
     load1 = os.getloadavg()
     best = {k: min(r[k] for r in rows) for k in rows[0]}
     n = len(cases)
     rate1, rate2, rate_b = n / best["one"], n / best["two"], n / best["bare"]
     over = best["one"] / best["bare"] - 1
+    cover1, cover2 = best["cone"] / best["cbare"] - 1, best["ctwo"] / best["cbare"] - 1
     model = next((ln.split(":", 1)[1].strip() for ln in subprocess.run(["lscpu"], capture_output=True, text=True)
                   .stdout.splitlines() if ln.startswith("Model name")), platform.processor())
     cmd = "python python/benchmarks/sweep_bench.py " + " ".join(sys.argv[1:])
     table = "\n".join(
-        f"| {i + 1} | {r['bare']:.2f} | {r['one']:.2f} | {r['two']:.2f} | {r['start1']:.1f} / {r['start2']:.1f} |"
+        f"| {i + 1} | {r['bare']:.2f} ({r['cbare']:.2f}) | {r['one']:.2f} ({r['cone']:.2f}) | {r['two']:.2f} "
+        f"({r['ctwo']:.2f}) | {r['start1']:.1f} / {r['start2']:.1f} | {r['load']:.2f} |"
         for i, r in enumerate(rows))
     report = f"""# Sweep throughput of the Python package (sphblast.sweep)
 
@@ -159,13 +166,17 @@ bare loop's.
 | sweep, 2 worker processes | {rate2:.3f} | {1 / rate2:.3f} |
 
 - speed-up 2 workers / 1 worker: **{rate2 / rate1:.2f}x** (goal >= 1.8x)
-- per-case overhead of the package over the bare loop: **{100 * over:+.1f} %**
+- per-case overhead of the package over the bare loop, wall clock: **{100 * over:+.1f} %**
   ({(best['one'] - best['bare']) / n * 1e3:+.0f} ms per case; goal <= 5 %)
+- the same in CPU time (every worker process plus the client and scheduler process, against the
+  bare loop's process; less sensitive to the other load on the machine): **{100 * cover1:+.1f} %**
+  with 1 worker, **{100 * cover2:+.1f} %** with 2
 
-Each run (seconds for the {n} cases; cluster start left out of the sweep times):
+Each run (seconds for the {n} cases, CPU seconds in brackets; cluster start left out of the
+sweep times; load average after the run):
 
-| run | bare | 1 worker | 2 workers | cluster start (1 / 2 workers) |
-| --- | --- | --- | --- | --- |
+| run | bare | 1 worker | 2 workers | cluster start (1 / 2 workers) | load |
+| --- | --- | --- | --- | --- | --- |
 {table}
 
 Where the time goes, besides the FMU's own stepping:

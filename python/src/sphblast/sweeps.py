@@ -182,6 +182,8 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
     elif fmu is not None or stop_time is not None or step is not None:
         raise TypeError("give either task or fmu/stop_time/step")
     raw = expand(grid)
+    if not raw:
+        return pd.DataFrame(columns=[KEY, STATUS, ERROR])
     names = list(dict.fromkeys(k for c in raw for k in c))
     errors: dict[str, list[int]] = {}
     cases: list[dict[str, Any]] = []
@@ -245,9 +247,10 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
                 data = Path(path).read_bytes()
                 blobs[role] = (hashlib.sha256(data).hexdigest(), data)
             [blob_future] = c.scatter([blobs], broadcast=True, hash=True)
-            futures = {c.submit(_execute, task, blob_future, case_of[k], pure=False, key=f"sphblast-{k}-{os.urandom(4).hex()}"): k
-                       for k in todo}
-            bar = tqdm(total=len(todo), unit="case", disable=not (_show_progress() if progress is None else progress))
+            tag = os.urandom(4).hex()
+            futures = {c.submit(_execute, task, blob_future, case_of[k], key=f"sphblast-{k}-{tag}"): k for k in todo}
+            show = _show_progress() if progress is None else progress
+            bar = tqdm(total=len(todo), unit="case", disable=not show)
             with bar:
                 for batch in as_completed(futures, with_results=True, raise_errors=False).batches():
                     for fut, res in batch:
