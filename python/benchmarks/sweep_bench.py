@@ -80,11 +80,8 @@ def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, fl
     """Return (sweep seconds, CPU seconds of the workers and of this process (client and
     scheduler), cluster start seconds, frame) of sphblast.sweep on a LocalCluster of `workers`
     single-threaded worker processes (started before the clock runs)."""
-    from dask.distributed import Client, LocalCluster
-
     t0 = time.perf_counter()
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0")
-    client = Client(cluster)
+    client, to_close = S.local_cluster(workers)  # what sweep(client=None) starts
     client.wait_for_workers(workers)
     start = time.perf_counter() - t0
     try:
@@ -96,8 +93,8 @@ def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, fl
         w1 = client.run(time.process_time)
         return wall, cpu + sum(w1[w] - w0[w] for w in w0), start, df
     finally:
-        client.close()
-        cluster.close()
+        for x in to_close:
+            x.close()
 
 
 def main() -> None:
