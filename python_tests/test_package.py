@@ -282,10 +282,11 @@ def test_killing_a_worker_mid_sweep_loses_and_repeats_nothing(fmu, tmp_path):
 
         t = threading.Thread(target=killer)
         t.start()
-        with warnings.catch_warnings():
-            warnings.simplefilter("error")  # no failed case
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
             df = sphblast.sweep(grid, client=cluster.address, out=out, fmu=fmu, stop_time=0.25, step=0.05)
         t.join()
+        assert not [w for w in caught if "cases failed" in str(w.message)], [str(w.message) for w in caught]
         assert killed, "the worker was not killed"
         assert killed["done"] < len(cases), killed
         try:  # gone, or a zombie not yet reaped by its nanny

@@ -133,6 +133,7 @@ def main() -> None:
     n = len(cases)
     rate1, rate2, rate_b = n / best["one"], n / best["two"], n / best["bare"]
     over = best["one"] / best["bare"] - 1
+    best_share = max(r["cbare"] / r["bare"] for r in rows)
     cover1, cover2 = best["cone"] / best["cbare"] - 1, best["ctwo"] / best["cbare"] - 1
     model = next((ln.split(":", 1)[1].strip() for ln in subprocess.run(["lscpu"], capture_output=True, text=True)
                   .stdout.splitlines() if ln.startswith("Model name")), platform.processor())
@@ -168,6 +169,10 @@ bare loop's.
 - the same in CPU time (every worker process plus the client and scheduler process, against the
   bare loop's process; less sensitive to the other load on the machine): **{100 * cover1:+.1f} %**
   with 1 worker, **{100 * cover2:+.1f} %** with 2
+
+The bare loop got {best_share:.0%} of a core (its CPU seconds over its wall seconds, best run):
+below about 95 % the machine was busy with other work and the wall-clock figures, the speed-up
+above all, measure that contention as much as the package.
 
 Each run (seconds for the {n} cases, CPU seconds in brackets; cluster start left out of the
 sweep times; load average after the run):
