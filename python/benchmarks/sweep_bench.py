@@ -133,11 +133,14 @@ def main() -> None:
     n = len(cases)
     rate1, rate2, rate_b = n / best["one"], n / best["two"], n / best["bare"]
     over = best["one"] / best["bare"] - 1
+    med_speed = float(np.median([r["one"] / r["two"] for r in rows]))
+    med_over = float(np.median([r["one"] / r["bare"] - 1 for r in rows]))
     best_share = max(r["cbare"] / r["bare"] for r in rows)
     cover1, cover2 = best["cone"] / best["cbare"] - 1, best["ctwo"] / best["cbare"] - 1
     model = next((ln.split(":", 1)[1].strip() for ln in subprocess.run(["lscpu"], capture_output=True, text=True)
                   .stdout.splitlines() if ln.startswith("Model name")), platform.processor())
-    cmd = "python python/benchmarks/sweep_bench.py " + " ".join(sys.argv[1:])
+    cmd = (f"python python/benchmarks/sweep_bench.py --cases {a.cases} --particles {a.particles} --repeat {a.repeat}"
+           " --write docs/benchmarks/sweep.md")
     table = "\n".join(
         f"| {i + 1} | {r['bare']:.2f} ({r['cbare']:.2f}) | {r['one']:.2f} ({r['cone']:.2f}) | {r['two']:.2f} "
         f"({r['ctwo']:.2f}) | {r['start1']:.1f} / {r['start2']:.1f} | {r['load']:.2f} |"
@@ -150,7 +153,7 @@ Python {platform.python_version()}; load average {load0[0]:.2f} before, {load1[0
 
 Reproduce (repository root, after `cargo fmu` and `pip install ./python`):
 
-    {cmd.strip()}
+    {cmd}
 
 {n} cases: the FMU's default experiment (planar charge scene, t = 0 to {stop:g} s in {step:g} s
 communication steps) at particles = {a.particles}, charge_energy = 0.8e8 ... 1.2e8 J/m2, one
@@ -163,9 +166,11 @@ bare loop's.
 | sweep, 1 worker process | {rate1:.3f} | {1 / rate1:.3f} |
 | sweep, 2 worker processes | {rate2:.3f} | {1 / rate2:.3f} |
 
-- speed-up 2 workers / 1 worker: **{rate2 / rate1:.2f}x** (goal >= 1.8x)
+- speed-up 2 workers / 1 worker: **{rate2 / rate1:.2f}x** (goal >= 1.8x); median of the
+  runs' own ratios (each run's sweeps back to back, so under similar load): {med_speed:.2f}x
 - per-case overhead of the package over the bare loop, wall clock: **{100 * over:+.1f} %**
-  ({(best['one'] - best['bare']) / n * 1e3:+.0f} ms per case; goal <= 5 %)
+  ({(best['one'] - best['bare']) / n * 1e3:+.0f} ms per case; goal <= 5 %); median of the runs'
+  own ratios: {100 * med_over:+.1f} %
 - the same in CPU time (every worker process plus the client and scheduler process, against the
   bare loop's process; less sensitive to the other load on the machine): **{100 * cover1:+.1f} %**
   with 1 worker, **{100 * cover2:+.1f} %** with 2

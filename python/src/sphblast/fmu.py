@@ -17,13 +17,15 @@ import tempfile
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
-import pandas as pd
 from fmpy import extract, read_model_description
 
 ENV_FMU = "SPHBLAST_FMU"
 FMU_RELPATH = Path("target") / "fmu" / "SphBlast.fmu"
+
+if TYPE_CHECKING:
+    import pandas as pd  # imported where used: a dask worker running cases never needs it
 
 
 class ParameterError(ValueError):
@@ -323,6 +325,8 @@ def simulate(fmu: str | os.PathLike[str] | None = None, stop_time: float | None 
     "final" (dict: every output at stop_time, e.g. probe[k].peak_pressure, .impulse,
     .arrival_time), "parameters" (the canonical parameters), "stop_time" and "step".
     Raises ParameterError for a bad name or value (before running), FmuError if the FMU fails."""
+    import pandas as pd
+
     path = find_fmu(fmu)
     mdl = model(path)
     params = {k: mdl.canonical(k, v) for k, v in parameters.items()}

@@ -16,11 +16,12 @@ import sys
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Protocol, Sequence
-
-import pandas as pd
+from typing import TYPE_CHECKING, Any, Iterable, Mapping, Protocol, Sequence
 
 from . import fmu as _fmu
+
+if TYPE_CHECKING:
+    import pandas as pd  # imported where used: a dask worker running cases never needs it
 
 Grid = Mapping[str, Any] | Sequence[Mapping[str, Any]]
 KEY = "case"
@@ -195,6 +196,8 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
     grid (unset ones at the FMU's default), stop_time and step, every result (the outputs at
     stop_time), "status" ("ok" or "error") and "error" (the message of a failed case, which is
     also warned about). Raises fmu.ParameterError for a bad grid before submitting anything."""
+    import pandas as pd
+
     if task is None:
         task = FmuTask.of(fmu, stop_time, step)
     elif fmu is not None or stop_time is not None or step is not None:
