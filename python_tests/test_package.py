@@ -325,3 +325,9 @@ def test_console_script_runs_a_toml_grid(fmu, cluster, tmp_path):
     p = subprocess.run(cmd + [str(grid), "--scheduler", cluster.address], env=env, capture_output=True, text=True,
                        timeout=120)
     assert p.returncode == 2 and "particles = 1" in p.stderr, (p.returncode, p.stderr)
+    # A case the FMU refuses: exit status 1, the case and the FMU's message on stderr.
+    grid.write_text('stop_time = 0.2\nstep = 0.02\nscene = "sod"\nparticles = 100\ngeometry = ["planar", "spherical"]\n')
+    p = subprocess.run(cmd + [str(grid), "--scheduler", cluster.address, "--out", str(tmp_path / "f.parquet")], env=env,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 1 and "failed" in p.stderr and "planar" in p.stderr, (p.returncode, p.stderr)
+    assert "2 cases, 1 ok, 1 failed" in p.stdout, p.stdout
