@@ -182,6 +182,16 @@ def test_a_failing_case_is_reported_not_dropped(fmu, cluster):
     assert np.isnan(df["total_energy"].iloc[1]) and np.isfinite(df["total_energy"].iloc[0])
 
 
+def test_back_to_back_sweeps_on_one_client(fmu, cluster, tmp_path):
+    # The FMU is scattered afresh by every sweep; a key shared between sweeps (content hash) was
+    # released by one sweep while the next scattered it, which cancelled the next one's cases.
+    for i in range(4):
+        grid = [{"scene": "sod", "particles": 100 + 10 * i}, {"scene": "sod", "particles": 101 + 10 * i}]
+        df = sphblast.sweep(grid, client=cluster.client, out=tmp_path / f"b{i}.parquet", fmu=fmu, stop_time=STOP,
+                            step=STEP)
+        assert (df["status"] == "ok").all(), df["error"].tolist()
+
+
 def test_sweep_on_a_cluster_equals_serial_and_local_cluster_bitwise(fmu, cluster, tmp_path):
     cases = expand(GRID)
     assert len(cases) == 18

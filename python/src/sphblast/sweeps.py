@@ -267,7 +267,9 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
             for role, path in task.fmus.items():
                 data = Path(path).read_bytes()
                 blobs[role] = (hashlib.sha256(data).hexdigest(), data)
-            [blob_future] = c.scatter([blobs], broadcast=True, hash=True)
+            # A fresh key per sweep (hash=False): a content-hashed key, released by the previous
+            # sweep while this one scatters it again, would drop the data and cancel the cases.
+            [blob_future] = c.scatter([blobs], broadcast=True, hash=False)
             tag = os.urandom(4).hex()
             futures = {c.submit(_execute, task, blob_future, case_of[k], key=f"sphblast-{k}-{tag}"): k for k in todo}
             show = _show_progress() if progress is None else progress
@@ -275,9 +277,10 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
             with bar:
                 for batch in as_completed(futures, with_results=True, raise_errors=False).batches():
                     for fut, res in batch:
-                        if fut.status == "error":  # the worker died too often, a lost dependency, ...
-                            exc = res[1] if isinstance(res, tuple) else res
-                            res = {STATUS: "error", ERROR: f"{type(exc).__name__}: {exc}"}
+                        if fut.status != "finished" or not isinstance(res, dict):
+                            # The worker died too often (KilledWorker), a lost dependency, cancelled, ...
+                            exc = res[1] if isinstance(res, tuple) and len(res) == 3 else res
+                            res = {STATUS: "error", ERROR: f"{type(exc).__name__}: {exc} (dask: {fut.status})"}
                         results[futures[fut]] = res
                     bar.update(len(batch))
                     save()
