@@ -76,22 +76,45 @@ def bare_loop(path: str, cases: list[dict], stop: float, step: float) -> tuple[f
     return time.perf_counter() - t0, time.process_time() - c0, ys, fixed
 
 
-def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, float, float, "object"]:
+class TimedTask(S.FmuTask):
+    """FmuTask that also returns the seconds each case took inside its worker (the package's
+    run path: unzipped-FMU lookup, FMU2Slave, stepping, outputs), as column worker_seconds."""
+
+    def columns(self) -> list[str]:
+        return [*super().columns(), "worker_seconds"]
+
+    def run(self, case: dict, dirs: dict) -> dict:
+        t0 = time.perf_counter()
+        r = super().run(case, dirs)
+        r["worker_seconds"] = time.perf_counter() - t0
+        return r
+
+
+def package_sweep(cases: list[dict], workers: int, out: Path) -> tuple[float, float, float, float, "object"]:
     """Return (sweep seconds, CPU seconds of the workers and of this process (client and
-    scheduler), cluster start seconds, frame) of sphblast.sweep on a LocalCluster of `workers`
-    single-threaded worker processes (started before the clock runs)."""
+    scheduler), cluster start seconds, first-sweep seconds, frame) of sphblast.sweep on a
+    LocalCluster of `workers` single-threaded worker processes (started and warmed by a
+    one-case sweep before the clock runs)."""
     t0 = time.perf_counter()
     client, to_close = S.local_cluster(workers)  # what sweep(client=None) starts
     client.wait_for_workers(workers)
     start = time.perf_counter() - t0
     try:
+        # The first sweep on new workers also pays their first imports, the FMU's first unzip and
+        # library load: timed apart (a one-step case), so that the timed sweep shows the
+        # per-case cost of a running cluster.
+        t0 = time.perf_counter()
+        client.run(__import__, "sphblast.sweeps")
+        sphblast.sweep([{"particles": cases[0]["particles"], "charge_energy": 1e8 + i} for i in range(2 * workers)],
+                       client=client, stop_time=5e-6, step=5e-6, progress=False)
+        warm = time.perf_counter() - t0
         out.unlink(missing_ok=True)
         w0 = client.run(time.process_time)
         t0, c0 = time.perf_counter(), time.process_time()
-        df = sphblast.sweep(cases, client=client, out=out, progress=False)
+        df = sphblast.sweep(cases, client=client, out=out, task=TimedTask.of(), progress=False)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         w1 = client.run(time.process_time)
-        return wall, cpu + sum(w1[w] - w0[w] for w in w0), start, df
+        return wall, cpu + sum(w1[w] - w0[w] for w in w0), start, warm, df
     finally:
         for x in to_close:
             x.close()
@@ -116,20 +139,23 @@ def main() -> None:
         out = Path(tmp) / "bench.parquet"
         for r in range(a.repeat):
             tb, cb, ys, fixed = bare_loop(path, cases, stop, step)
-            t1, c1, s1, df1 = package_sweep(cases, 1, out)
-            t2, c2, s2, df2 = package_sweep(cases, 2, out)
+            t1, c1, s1, f1, df1 = package_sweep(cases, 1, out)
+            t2, c2, s2, f2, df2 = package_sweep(cases, 2, out)
             ref = np.array(ys)
             for df in (df1, df2):  # the same bits as the bare loop, whatever the worker count
                 assert np.array_equal(df[real_outs].to_numpy(np.float64).view(np.uint64), ref.view(np.uint64))
             t0 = time.perf_counter()
             S._write(df2, out)
             tw = time.perf_counter() - t0
-            rows.append(dict(bare=tb, one=t1, two=t2, cbare=cb, cone=c1, ctwo=c2, start1=s1, start2=s2, write=tw,
+            rows.append(dict(bare=tb, one=t1, two=t2, cbare=cb, cone=c1, ctwo=c2, start1=s1, start2=s2, first1=f1, first2=f2, write=tw,
+                             in1=float(df1["worker_seconds"].sum()), in2=float(df2["worker_seconds"].sum()),
                              fixed=fixed, load=os.getloadavg()[0]))
             print(f"run {r + 1}: bare {tb:.2f} s ({cb:.2f} CPU s), 1 worker {t1:.2f} s ({c1:.2f}), 2 workers {t2:.2f} s "
                   f"({c2:.2f}) (cluster starts {s1:.1f}/{s2:.1f} s), load {rows[-1]['load']:.2f}", flush=True)
     load1 = os.getloadavg()
     best = {k: min(r[k] for r in rows) for k in rows[0]}
+    b1 = min(rows, key=lambda r: r["one"])
+    b2 = min(rows, key=lambda r: r["two"])
     n = len(cases)
     rate1, rate2, rate_b = n / best["one"], n / best["two"], n / best["bare"]
     over = best["one"] / best["bare"] - 1
@@ -179,8 +205,8 @@ The bare loop got {best_share:.0%} of a core (its CPU seconds over its wall seco
 below about 95 % the machine was busy with other work and the wall-clock figures, the speed-up
 above all, measure that contention as much as the package.
 
-Each run (seconds for the {n} cases, CPU seconds in brackets; cluster start left out of the
-sweep times; load average after the run):
+Each run (seconds for the {n} cases, CPU seconds in brackets; the cluster start and
+the first sweep on the new workers left out of the sweep times; load average after the run):
 
 | run | bare | 1 worker | 2 workers | cluster start (1 / 2 workers) | load |
 | --- | --- | --- | --- | --- | --- |
@@ -193,8 +219,18 @@ Where the time goes, besides the FMU's own stepping:
   after every batch of finished cases: {best['write'] * 1e3:.0f} ms;
 - the LocalCluster start (not in cases/s; paid once per sweep with `client=None`):
   {best['start1']:.1f} s for 1 worker, {best['start2']:.1f} s for 2;
-- the rest (dask scheduling, shipping the FMU once per worker, unzipping it once per machine,
-  the result frame) is the difference between the 1-worker sweep and the bare loop above.
+- the first sweep on new workers (a one-step case per worker, twice; the workers' first imports, the FMU's
+  first unzip and library load; not in cases/s, paid once per cluster):
+  {best['first1']:.2f} s for 1 worker, {best['first2']:.2f} s for 2;
+- inside the worker a case took {b1['in1'] / n:.3f} s on average (1 worker; {b2['in2'] / n:.3f} s with 2),
+  against {b1['bare'] / n:.3f} s in the bare loop of the same run (the run with the fastest
+  1-worker sweep);
+- everything between the cases (dask dispatch and result collection, the FMU's shipping, the
+  Parquet rewrites on the client): 1-worker sweep
+  wall time minus the time inside the worker, {(b1['one'] - b1['in1']) / n * 1e3:.0f} ms per case in that run.
+
+The sweeps run `FmuTask` wrapped to time each case inside its worker (two `perf_counter`
+calls per case; `TimedTask` in the script).
 """
     print(report)
     if a.write:
