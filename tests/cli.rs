@@ -520,3 +520,59 @@ fn piston_reports_the_wall_pressure_and_checks_its_velocity() {
         }
     }
 }
+
+/// `--wall-csv`: the wall gauge's (t, p) history of a free_air run with a wall at standoff,
+/// one row at the start and one per substep, whose peak and positive-phase impulse are the
+/// summary's; a usage error (exit 2, nothing run) without a wall.
+#[test]
+fn wall_csv_writes_the_wall_pressure_history() {
+    let d = scratch("wall-csv");
+    let csv = d.join("wall.csv");
+    let js = d.join("s.json");
+    let args = ["run", "--scene", "free_air", "--particles", "10", "--wall-standoff", "3", "--threads", "1"];
+    let mut a = args.to_vec();
+    a.extend(["--wall-csv", csv.to_str().unwrap(), "--summary-json", js.to_str().unwrap()]);
+    ok(&a);
+    let j = json(&js);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,p"));
+    let rows: Vec<(f64, f64)> = lines
+        .map(|l| {
+            let (t, p) = l.split_once(',').unwrap();
+            (t.parse().unwrap(), p.parse().unwrap())
+        })
+        .collect();
+    assert_eq!(rows.len() as u64, j["steps"].as_u64().unwrap() + 1);
+    assert_eq!(rows[0], (0.0, 101325.0));
+    assert!(rows.windows(2).all(|w| w[1].0 > w[0].0));
+    assert!((rows.last().unwrap().0 - j["t_end"].as_f64().unwrap()).abs() < 1e-12);
+    let w = &j["wall"];
+    let peak = rows.iter().map(|r| r.1).fold(f64::MIN, f64::max);
+    assert_eq!(peak, w["wall_peak_pressure"].as_f64().unwrap());
+    // Positive-phase impulse from the history (trapezoids of the overpressure from the
+    // arrival while it stays >= 0) against the gauge's own.
+    let ta = w["wall_arrival_time"].as_f64().unwrap();
+    let mut imp = 0.0;
+    let mut started = false;
+    for r in rows.windows(2) {
+        let (q0, q1) = (r[0].1 - 101325.0, r[1].1 - 101325.0);
+        if r[1].0 >= ta {
+            started = true;
+        }
+        if started {
+            if q1 < 0.0 {
+                break;
+            }
+            imp += 0.5 * (q0.max(0.0) + q1) * (r[1].0 - r[0].0);
+        }
+    }
+    let i_w = w["wall_impulse"].as_f64().unwrap();
+    assert!(i_w > 0.0 && (imp - i_w).abs() < 0.05 * i_w, "history {imp} vs gauge {i_w}");
+    // Without a wall: a usage error before the run.
+    let other = d.join("none.csv");
+    let o = sphblast(&["run", "--scene", "free_air", "--particles", "10", "--wall-csv", other.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--wall-csv needs --scene free_air with --wall-standoff"), "{}", stderr(&o));
+    assert!(!other.exists());
+}

@@ -203,6 +203,20 @@ pub fn write_probe_csv(path: &Path, probes: &[BlastProbe]) -> Result<(), CliErro
     })
 }
 
+/// Write the wall gauge's pressure history (t, p) as CSV.
+pub fn write_wall_csv(path: &Path, gauge: &BlastProbe) -> Result<(), CliError> {
+    if !gauge.records() {
+        return Err(CliError::Failed("the wall gauge kept no pressure history".into()));
+    }
+    write_file(path, |w| {
+        writeln!(w, "t,p")?;
+        for (t, p) in gauge.history() {
+            writeln!(w, "{},{}", num(*t), num(*p))?;
+        }
+        Ok(())
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::num;

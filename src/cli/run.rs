@@ -91,6 +91,10 @@ pub struct RunArgs {
     /// s and Pa; one row at the start and one per substep) as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub probe_csv: Option<PathBuf>,
+    /// `free_air` with `--wall-standoff`: write the wall gauge's pressure history (columns t, p;
+    /// s and absolute Pa; one row at the start and one per substep) as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub wall_csv: Option<PathBuf>,
     /// `piston` scene: piston velocity V, dimensionless like the gas (1, 0, 1) at rest
     /// (c0 = sqrt(gamma)); > 0 into the gas (a shock), < 0 out of it (a fan; a vacuum gap
     /// for V <= -2 c0/(gamma - 1)) [default: 1].
@@ -537,6 +541,8 @@ pub struct Outcome {
     pub summary: Summary,
     /// The scene's probes after the run (with their histories if asked for).
     pub probes: Vec<BlastProbe>,
+    /// The wall gauge of a free_air run with a wall at standoff (with its history if asked for).
+    pub wall: Option<BlastProbe>,
 }
 
 fn reference_name(r: &Reference) -> &'static str {
@@ -563,12 +569,31 @@ pub fn execute_with(spec: &RunSpec, probe_history: bool) -> Result<Outcome, CliE
     if probe_history && scene.probes.is_empty() {
         return Err(CliError::Usage(format!("--probe-csv: scene {} defines no probes", spec.kind.name())));
     }
-    run_scene(spec, scene, probe_history)
+    run_scene_recording(spec, scene, probe_history, false)
+}
+
+/// [`execute_with`], also keeping the wall gauge's pressure history if `wall_history` (an
+/// error before the run if the run has no wall at standoff).
+pub fn execute_recording(spec: &RunSpec, probe_history: bool, wall_history: bool) -> Result<Outcome, CliError> {
+    if wall_history && (spec.kind != SceneKind::FreeAir || spec.params.blast.wall_standoff.is_none()) {
+        return Err(CliError::Usage("--wall-csv needs --scene free_air with --wall-standoff".into()));
+    }
+    spec.validate()?;
+    let scene = scenes::build(spec.kind, &spec.params).map_err(rename_field)?;
+    if probe_history && scene.probes.is_empty() {
+        return Err(CliError::Usage(format!("--probe-csv: scene {} defines no probes", spec.kind.name())));
+    }
+    run_scene_recording(spec, scene, probe_history, wall_history)
 }
 
 /// Run a built scene (`spec` gives the scheme, threads and charge energy), sampling its probes
 /// after every substep.
 pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Outcome, CliError> {
+    run_scene_recording(spec, scene, probe_history, false)
+}
+
+/// [`run_scene`], recording the wall gauge's history too if `wall_history`.
+pub fn run_scene_recording(spec: &RunSpec, scene: Scene, probe_history: bool, wall_history: bool) -> Result<Outcome, CliError> {
     let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
     let threads = match spec.threads {
         Some(n) => {
@@ -588,7 +613,7 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
     let mut probes = probes::probes_at(&sim, &scene.probes, scene.ambient_pressure, probe_history)?;
     let standoff = spec.params.blast.wall_standoff.filter(|_| spec.kind == SceneKind::FreeAir);
     let mut gauge = match standoff {
-        Some(_) => Some(probes::wall_gauge(&sim, scene.ambient_pressure, false)?),
+        Some(_) => Some(probes::wall_gauge(&sim, scene.ambient_pressure, wall_history)?),
         None => None,
     };
     let start = Instant::now();
@@ -694,7 +719,7 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Ou
         version: env!("CARGO_PKG_VERSION"),
         build: super::machine::build_profile(),
     };
-    Ok(Outcome { scene, sim, summary, probes })
+    Ok(Outcome { scene, sim, summary, probes, wall: gauge })
 }
 
 /// The human summary printed by `run`.
@@ -753,7 +778,7 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     let spec = RunSpec::from_args(a)?;
     spec.validate()?;
     // Fail on unwritable outputs before a possibly long run.
-    for p in [&a.out, &a.summary_json, &a.probe_csv].into_iter().flatten() {
+    for p in [&a.out, &a.summary_json, &a.probe_csv, &a.wall_csv].into_iter().flatten() {
         output::check_output_path(p)?;
     }
     if let Some(p) = &a.plot {
@@ -762,7 +787,7 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
             return Err(CliError::Usage(format!("--plot {}: the file name must end in .png", p.display())));
         }
     }
-    let outcome = execute_with(&spec, a.probe_csv.is_some())?;
+    let outcome = execute_recording(&spec, a.probe_csv.is_some(), a.wall_csv.is_some())?;
     print!("{}", human_summary(&outcome.summary));
     if !outcome.probes.is_empty() {
         print!("{}", output::probe_table(&outcome.probes, outcome.sim.geometry()));
@@ -773,6 +798,10 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     }
     if let Some(p) = &a.probe_csv {
         output::write_probe_csv(p, &outcome.probes)?;
+        println!("wrote {}", p.display());
+    }
+    if let (Some(p), Some(g)) = (&a.wall_csv, &outcome.wall) {
+        output::write_wall_csv(p, g)?;
         println!("wrote {}", p.display());
     }
     if let Some(p) = &a.out {
