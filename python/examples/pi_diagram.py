@@ -17,9 +17,9 @@ from pathlib import Path
 
 import sphblast
 
-# Light cladding panel, 1 m2: effective mass 50 kg, natural period 5 ms, yields at 20 kN
-# (20 kPa uniform), x_e = R_u / K = 0.25 mm; undamped (the asymptotes are undamped).
-PANEL = {"mass": 50.0, "stiffness": 50.0 * (2 * 3.141592653589793 / 5e-3) ** 2, "yield_resistance": 2.0e4,
+# Light cladding panel, 1 m2: effective mass 50 kg, natural period 5 ms, yields at 10 kN
+# (10 kPa uniform), x_e = R_u / K = 0.13 mm; undamped (the asymptotes are undamped).
+PANEL = {"mass": 50.0, "stiffness": 50.0 * (2 * 3.141592653589793 / 5e-3) ** 2, "yield_resistance": 1.0e4,
          "area": 1.0}
 Z = [2.0, 3.0, 4.0, 5.0, 7.0, 10.0, 14.0, 20.0]
 MU = [1.0, 2.0, 5.0]
@@ -38,7 +38,7 @@ def main() -> None:
         s = time.perf_counter()
         ld = sphblast.wall_load(z, particles=a.particles)
         loads.append(ld)
-        print(f"Z = {z:5.1f}: 1 kg wall load, peak {ld.peak:10.4g} Pa, impulse {ld.impulse:8.4g} Pa s, "
+        print(f"Z = {z:5.1f}: 1 kg wall load, peak {ld.peak:10.4g} Pa, impulse {ld.impulse:8.4g} Pa s (as computed), "
               f"{len(ld.t)} samples ({time.perf_counter() - s:.1f} s)")
     t1 = time.perf_counter()
     df = sphblast.pi_diagram(Z, MU, PANEL, loads=loads, plot=out / "pi_diagram.png")

@@ -569,7 +569,7 @@ pub fn execute_with(spec: &RunSpec, probe_history: bool) -> Result<Outcome, CliE
     if probe_history && scene.probes.is_empty() {
         return Err(CliError::Usage(format!("--probe-csv: scene {} defines no probes", spec.kind.name())));
     }
-    run_scene_recording(spec, scene, probe_history, false)
+    run_scene(spec, scene, probe_history, false)
 }
 
 /// [`execute_with`], also keeping the wall gauge's pressure history if `wall_history` (an
@@ -583,17 +583,13 @@ pub fn execute_recording(spec: &RunSpec, probe_history: bool, wall_history: bool
     if probe_history && scene.probes.is_empty() {
         return Err(CliError::Usage(format!("--probe-csv: scene {} defines no probes", spec.kind.name())));
     }
-    run_scene_recording(spec, scene, probe_history, wall_history)
+    run_scene(spec, scene, probe_history, wall_history)
 }
 
 /// Run a built scene (`spec` gives the scheme, threads and charge energy), sampling its probes
-/// after every substep.
-pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool) -> Result<Outcome, CliError> {
-    run_scene_recording(spec, scene, probe_history, false)
-}
-
-/// [`run_scene`], recording the wall gauge's history too if `wall_history`.
-pub fn run_scene_recording(spec: &RunSpec, scene: Scene, probe_history: bool, wall_history: bool) -> Result<Outcome, CliError> {
+/// (and the wall gauge of a wall at standoff) after every substep; their histories are kept if
+/// `probe_history` (`wall_history`).
+pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool, wall_history: bool) -> Result<Outcome, CliError> {
     let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
     let threads = match spec.threads {
         Some(n) => {
@@ -832,7 +828,7 @@ mod tests {
         spec.charge_energy = Some(1e8);
         let mut scene = scenes::build(spec.kind, &spec.params).unwrap();
         scene.probes = vec![0.5, 1.0];
-        let o = run_scene(&spec, scene, true).unwrap();
+        let o = run_scene(&spec, scene, true, false).unwrap();
         let v = serde_json::to_value(&o.summary).unwrap();
         let probes = v["probes"].as_array().unwrap();
         assert_eq!(probes.len(), 2);

@@ -169,6 +169,42 @@ class WallLoad:
             total += 0.5 * (a + max(b, 0.0)) * (t[i + 1] - t[i])
         return total
 
+    def sharp_front(self) -> "WallLoad":
+        """Return the load with an instantaneous rise: the samples between the arrival (the
+        first overpressure above 1e-3 of the peak) and the peak dropped, the rest moved back
+        by that rise time. The numerical shock of a coarse run rises over a few substeps; the
+        rise time scales with W^(1/3) like the rest, and a rise comparable to the natural
+        period would load the structure gradually (a dynamic load factor 1, not 2) and miss
+        the quasi-static asymptote of a suddenly applied load."""
+        t, q = self.t, self.q
+        k = max(range(len(q)), key=q.__getitem__)
+        ia = next(i for i in range(len(q)) if q[i] > 1e-3 * q[k])
+        if ia == k or ia == 0:
+            return self
+        shift = t[k] - t[ia]
+        eps = 1e-6 * min([shift] + [t[j + 1] - t[j] for j in range(k, min(k + 1, len(t) - 1))])
+        nt = list(t[:ia]) + [t[ia], t[ia] + eps] + [x - shift for x in t[k + 1:]]
+        nq = list(q[:ia]) + [0.0, q[k]] + list(q[k + 1:])
+        return WallLoad(self.z, tuple(nt), tuple(nq))
+
+    def positive_phase(self) -> "WallLoad":
+        """Return the load cut at the end of its positive phase (the first zero crossing after
+        the peak, interpolated), zero afterwards: the negative phase dropped, as in the
+        design P-I diagrams (it can drive the rebound past the inbound peak)."""
+        t, q = self.t, self.q
+        k = max(range(len(q)), key=q.__getitem__)
+        e = next((j for j in range(k + 1, len(q)) if q[j] < 0), None)
+        if e is None:
+            return self
+        tc = t[e - 1] + (t[e] - t[e - 1]) * q[e - 1] / (q[e - 1] - q[e])
+        nt, nq = list(t[:e]), list(q[:e])
+        if tc > nt[-1]:
+            nt.append(tc)
+            nq.append(0.0)
+        else:
+            nq[-1] = 0.0
+        return WallLoad(self.z, tuple(nt), tuple(nq))
+
     def scaled(self, w: float) -> tuple[list[float], list[float]]:
         """Hopkinson-Cranz: the history of w kg at the standoff z w^(1/3): (t w^(1/3), q)."""
         s = _positive("charge mass", w) ** (1 / 3)
@@ -267,7 +303,7 @@ def _run_sdof(mdl: Any, unzipdir: str, params: Mapping[str, Any], dts: Sequence[
 
 
 def charge_for_ductility(load: WallLoad, mu: float, structure: Mapping[str, Any],
-                         fmu: str | os.PathLike[str] | None = None, w_range: tuple[float, float] = (1e-3, 1e6),
+                         fmu: str | os.PathLike[str] | None = None, w_range: tuple[float, float] = (1e-6, 1e6),
                          rtol: float = 1e-3, unzipdir: str | None = None, max_segments: int = 2000) -> dict[str, Any]:
     """Find by bisection (on log W) the charge W (kg) whose Hopkinson-Cranz-scaled wall load
     (`load` at its z) gives the ductility `mu`. The ductility grows with W at a fixed z (the
@@ -364,9 +400,9 @@ class PiTask:
 def pi_diagram(z: Sequence[float], mu: Sequence[float], structure: Mapping[str, Any], *,
                particles: int = 10, sdof_fmu: str | os.PathLike[str] | None = None,
                cli: str | os.PathLike[str] | None = None, client: Any = None,
-               w_range: tuple[float, float] = (1e-3, 1e6), rtol: float = 1e-3, max_segments: int = 2000,
-               loads: Sequence[WallLoad] | None = None, plot: str | os.PathLike[str] | None = None,
-               ax: Any = None) -> "pd.DataFrame":
+               w_range: tuple[float, float] = (1e-6, 1e6), rtol: float = 1e-3, max_segments: int = 2000,
+               loads: Sequence[WallLoad] | None = None, sharp_front: bool = True, positive_phase: bool = True,
+               plot: str | os.PathLike[str] | None = None, ax: Any = None) -> "pd.DataFrame":
     """The iso-damage curves of `structure` (Sdof parameters: mass, stiffness,
     yield_resistance, area; optionally damping / damping_ratio) for the ductilities `mu`.
     For every scaled standoff in `z` (m/kg^(1/3)): one SphBlast run of 1 kg with a rigid wall
@@ -375,7 +411,9 @@ def pi_diagram(z: Sequence[float], mu: Sequence[float], structure: Mapping[str, 
     sphblast.sweep's task hook (`client` as in sweep: None = a local cluster). Returns one
     row per (z, mu): z, mu, charge_mass (kg; NaN if out of reach in w_range), standoff
     (m, z W^(1/3)), impulse (Pa s), peak_pressure (Pa), ductility (reached), evaluations,
-    bracketed, status, error. With `plot` (a .png path) or `ax` draws the curves in the
+    bracketed, status, error. sharp_front, positive_phase: idealise each 1 kg load first
+    (WallLoad.sharp_front, WallLoad.positive_phase; the impulse and peak reported are those of
+    the load applied). With `plot` (a .png path) or `ax` draws the curves in the
     (impulse, peak pressure) plane with the asymptotes (see plot_pi)."""
     from .sweeps import sweep
 
@@ -393,6 +431,8 @@ def pi_diagram(z: Sequence[float], mu: Sequence[float], structure: Mapping[str, 
         have = {ld.z for ld in loads}
         if not set(zs) <= have:
             raise ValueError(f"loads lack z = {sorted(set(zs) - have)}")
+    loads = [ld.sharp_front() if sharp_front else ld for ld in loads]
+    loads = [ld.positive_phase() if positive_phase else ld for ld in loads]
     task = PiTask(str(sdof), canon, tuple(loads), (float(w_range[0]), float(w_range[1])), float(rtol), int(max_segments))
     df = sweep({"z": zs, "mu": mus}, client=client, task=task)
     df["standoff"] = df["z"] * df["charge_mass"] ** (1 / 3)
