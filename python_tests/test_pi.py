@@ -156,3 +156,24 @@ def test_small_diagram_end_to_end(sdof_fmu):
     assert df["standoff"].tolist() == pytest.approx((df["z"] * df["charge_mass"] ** (1 / 3)).tolist())
     assert (df["impulse"] > pi.impulsive_asymptote(2.0, PANEL)).all()
     assert (df["peak_pressure"] > pi.quasi_static_asymptote(2.0, PANEL)).all()
+
+
+def test_sharp_front_and_positive_phase():
+    # A rise over 1 ... 1.5 ms to 1e5 Pa, a decay to 4e4 Pa at 3 ms, negative from 3.8 ms.
+    t = (0.0, 1e-3, 1.25e-3, 1.5e-3, 3e-3, 4e-3, 4.5e-3)
+    q = (0.0, 0.0, 5e4, 1e5, 4e4, -1e4, -2e4)
+    ld = pi.WallLoad(3.0, t, q)
+    s = ld.sharp_front()
+    # The rise is gone: the peak right at the arrival (1.25 ms, the first sample above 1e-3
+    # of the peak), the decay moved back by the 0.25 ms rise.
+    assert s.peak == 1e5
+    k = s.q.index(1e5)
+    assert s.t[k - 1] == 1.25e-3 and s.q[k - 1] == 0.0 and s.t[k] - 1.25e-3 < 1e-9
+    assert s.t[k + 1] == pytest.approx(3e-3 - 0.25e-3)
+    p = s.positive_phase()
+    # Cut at the zero crossing between 2.75 ms (4e4) and 3.75 ms (-1e4): at 3.55 ms.
+    assert p.t[-1] == pytest.approx(3.55e-3) and p.q[-1] == 0.0 and min(p.q) == 0.0
+    # Trapezoids: (1e5 + 4e4) / 2 over 1.5 ms, 4e4 / 2 over 0.8 ms.
+    assert p.impulse == pytest.approx(0.5 * (1e5 + 4e4) * 1.5e-3 + 0.5 * 4e4 * 0.8e-3, rel=1e-6)
+    # Idempotent, and a load already sharp / positive is returned unchanged.
+    assert p.sharp_front() == p and p.positive_phase() == p

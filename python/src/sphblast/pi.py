@@ -10,6 +10,10 @@ unchanged). That is what makes the sweep over charge mass cheap: a bisection on 
 the SDOF runs, never another blast run. The coupling is one-way: the wall is rigid, the
 structure's motion does not change the load.
 
+By default (pi_diagram) the load is idealised first: an instantaneous rise
+(WallLoad.sharp_front: the smeared numerical rise, scaled by W^(1/3), would otherwise load a
+structure gradually at large W) and the positive phase only (WallLoad.positive_phase).
+
 The structure. Sdof.fmu (see docs/sdof.md) gets the overpressure as a piecewise-constant
 input (one FMI step per interval of the history, the interval's mean pressure by trapezoids,
 so the impulse is kept; the FMU integrates exactly for a constant load), then one step of
