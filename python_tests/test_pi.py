@@ -177,3 +177,16 @@ def test_sharp_front_and_positive_phase():
     assert p.impulse == pytest.approx(0.5 * (1e5 + 4e4) * 1.5e-3 + 0.5 * 4e4 * 0.8e-3, rel=1e-6)
     # Idempotent, and a load already sharp / positive is returned unchanged.
     assert p.sharp_front() == p and p.positive_phase() == p
+
+
+def test_segments_keep_the_impulse_and_the_front():
+    load = friedlander_load(5.0, 2.0e5, 2.0e-3, n=3000).sharp_front().positive_phase()
+    for m in (10, 100, 5000):
+        dts, ps = pi._segments(load.t, load.q, m)
+        total = sum(d * p for d, p in zip(dts, ps))
+        assert total == pytest.approx(load.impulse, rel=1e-9)
+        assert len(dts) <= m + 1
+        # The quiet time before the arrival is one segment; the next one starts at the front.
+        assert dts[0] == pytest.approx(1e-3) and ps[0] == 0.0
+        # (native: the sharp front's own 1e-6-short interval at half the peak, then the peak)
+        assert max(ps[1:3]) > (0.9 if m > 10 else 0.5) * 2.0e5

@@ -243,20 +243,32 @@ def wall_load(z: float, particles: int = 10, cli: str | os.PathLike[str] | None 
 
 def _segments(t: Sequence[float], q: Sequence[float], max_segments: int) -> tuple[list[float], list[float]]:
     """Return (durations, pressures) of the piecewise-constant load with the trapezoid
-    impulse of (t, q) over each interval; at most max_segments intervals (uniform bins of
-    the cumulative impulse when the history has more), so the impulse is kept either way."""
+    impulse of (t, q) over each interval: one segment up to the sample before the first
+    non-zero pressure (the quiet time before arrival), then the history's own intervals, or
+    when there are more than max_segments of them, uniform bins of its cumulative impulse
+    from that sample on. The impulse is kept either way."""
     n = len(t) - 1
     cum = [0.0]
     for i in range(n):
         cum.append(cum[-1] + 0.5 * (q[i] + q[i + 1]) * (t[i + 1] - t[i]))
-    if n <= max_segments:
-        return [t[i + 1] - t[i] for i in range(n)], [(cum[i + 1] - cum[i]) / (t[i + 1] - t[i]) for i in range(n)]
+    top = max(abs(x) for x in q)
+    ia = next((i for i in range(len(q)) if abs(q[i]) > 1e-9 * top), 0)
+    s = max(ia - 1, 0)
+    dts: list[float] = []
+    ps: list[float] = []
+    if s > 0:
+        dts.append(t[s] - t[0])
+        ps.append((cum[s] - cum[0]) / dts[0])
+    if n - s <= max_segments:
+        dts += [t[i + 1] - t[i] for i in range(s, n)]
+        ps += [(cum[i + 1] - cum[i]) / (t[i + 1] - t[i]) for i in range(s, n)]
+        return dts, ps
     import numpy as np
 
-    grid = np.linspace(t[0], t[-1], max_segments + 1)
+    grid = np.linspace(t[s], t[-1], max_segments + 1)
     c = np.interp(grid, t, cum)
     dt = np.diff(grid)
-    return dt.tolist(), (np.diff(c) / dt).tolist()
+    return dts + dt.tolist(), ps + (np.diff(c) / dt).tolist()
 
 
 def sdof_ductility(t: Sequence[float], q: Sequence[float], structure: Mapping[str, Any],
