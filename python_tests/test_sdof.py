@@ -7,6 +7,7 @@ for the energy balance, checked at 1e-12.
 """
 
 import math
+import os
 import re
 import subprocess
 import tempfile
@@ -14,7 +15,7 @@ import zipfile
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import simulate_fmu, supported_platforms
 from fmpy.validation import validate_fmu
 
 from conftest import SDOF_BUILD_RECORD, Slave
@@ -179,6 +180,15 @@ def test_initial_displacement_beyond_yield_is_refused_at_exit_initialization(sdo
         s.exitInitializationMode()
     assert any("initial_displacement = 0.3 m is out of range" in m for m in s.errors()), s.log
     s.freeInstance()
+
+
+def test_platforms_include_win64(sdof_fmu):
+    """binaries/win64/Sdof.dll next to the .so (docs/windows.md, fmu/tests/win64.rs)."""
+    platforms = supported_platforms(sdof_fmu)
+    assert "linux64" in platforms
+    if "win64" not in platforms and os.environ.get("SPHBLAST_REQUIRE_WIN64") != "1":
+        pytest.skip(f"Sdof.fmu has no win64 binary (platforms {platforms}): see cargo fmu's warning")
+    assert "win64" in platforms, platforms
 
 
 def test_binary_exports_only_the_fmi2_functions(sdof_fmu):

@@ -1,13 +1,14 @@
 """The .fmu is valid (fmpy's XSD and semantic checks), its interface is the issue's, and its
 binary exports only fmi2* symbols and needs an old enough glibc."""
 
+import os
 import re
 import subprocess
 import tempfile
 import zipfile
 
 import pytest
-from fmpy import dump
+from fmpy import dump, supported_platforms
 from fmpy.validation import validate_fmu
 
 from conftest import BUILD_RECORD
@@ -98,6 +99,19 @@ def test_only_fmi2_symbols_are_exported(fmu):
     others = [s for s in syms if not s.startswith("fmi2")]
     assert others == []
     assert len(syms) == 44
+
+
+def test_platforms_include_win64(fmu):
+    """binaries/win64/SphBlast.dll next to the .so (docs/windows.md); fmu/tests/win64.rs checks
+    the DLL itself. A .fmu built without it (cargo fmu warned) skips here, unless
+    SPHBLAST_REQUIRE_WIN64=1 (scripts/test.sh)."""
+    platforms = supported_platforms(fmu)
+    assert "linux64" in platforms
+    if "win64" not in platforms and os.environ.get("SPHBLAST_REQUIRE_WIN64") != "1":
+        pytest.skip(f"the .fmu has no win64 binary (platforms {platforms}): see cargo fmu's warning")
+    assert "win64" in platforms, platforms
+    with zipfile.ZipFile(fmu) as z:
+        assert "binaries/win64/SphBlast.dll" in z.namelist()
 
 
 def test_glibc_requirement(fmu):

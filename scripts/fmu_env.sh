@@ -22,6 +22,17 @@ if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$want" ]]; then
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r "$req"
     echo "$want" > "$stamp"
 fi
+# The Rust target of the win64 DLLs that `cargo fmu` cross-links with zig (docs/windows.md).
+# Idempotent; where it cannot be installed `cargo fmu` writes linux64-only .fmu files with a
+# loud warning, or fails under SPHBLAST_REQUIRE_WIN64=1 (scripts/test.sh).
+win_target=x86_64-pc-windows-gnu
+if ! command -v rustup >/dev/null; then
+    echo "fmu_env: no rustup: cannot install the Rust target $win_target (the .fmu files get no win64 binaries)" >&2
+elif ! rustup target list --installed 2>/dev/null | grep -qx "$win_target"; then
+    echo "fmu_env: rustup target add $win_target" >&2
+    rustup target add "$win_target" >&2 ||
+        echo "fmu_env: could not install the Rust target $win_target (the .fmu files get no win64 binaries)" >&2
+fi
 if [[ $# -eq 0 ]]; then
     echo "$venv/bin/python"
 else

@@ -12,8 +12,10 @@ cd "$root"
 scripts/system_deps.sh libclang libtbb venv
 # libtbb12 is there now, so ecos' test must run, not skip (python_tests/test_ecos.py).
 export SPHBLAST_REQUIRE_ECOS=1
-# The Python environment: `cargo fmu` builds with cargo-zigbuild from it.
+# The Python environment: `cargo fmu` builds with cargo-zigbuild from it (fmu_env.sh also adds
+# the Rust target x86_64-pc-windows-gnu). Every .fmu must carry its win64 DLL here.
 scripts/fmu_env.sh >/dev/null
+export SPHBLAST_REQUIRE_WIN64=1
 export PATH="$root/.venv/bin:$PATH"
 cargo test
 # The criterion benchmarks, once each in test mode (so that they keep compiling and running).
@@ -24,4 +26,7 @@ cargo test --features team-stats --lib team::
 cargo run -q --example paired_scaling -- sod llf 1600
 cargo test --manifest-path sdof/Cargo.toml
 cargo fmu
+# The win64 DLLs of the .fmu: PE32+ x86-64, the fmi2 exports of the .so, system imports only;
+# one step under wine where wine is installed (fmu/tests/win64.rs).
+cargo test --manifest-path fmu/Cargo.toml --target-dir target/fmu-tool
 python -m pytest -q python_tests

@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! cargo fmu                      build the cdylibs, render the XML, zip the two .fmu
-//! cargo fmu -- --native          skip cargo-zigbuild (the .so then needs this machine's glibc)
+//! cargo fmu -- --native          skip cargo-zigbuild (the .so then needs this machine's glibc; no win64)
+//! cargo fmu -- --no-win64        linux64 binaries only (skip the Windows cross build)
 //! cargo fmu -- xml               print modelDescription.xml
 //! cargo fmu -- sdof-xml          print Sdof's modelDescription.xml
 //! cargo fmu -- variables-md      print the variable table (modelDescription/VARIABLES.md)
@@ -18,6 +19,12 @@
 //! A build record is written next to each .fmu (`SphBlast.build.txt`, `Sdof.build.txt`) for
 //! the tests. `Sdof.fmu` comes from the `sdof/` crate (its own workspace) the same way, its XML
 //! from `sdof::model_description`.
+//!
+//! Each .fmu also gets `binaries/win64/<id>.dll`, cross-compiled with `cargo zigbuild --target
+//! x86_64-pc-windows-gnu` and `-C target-feature=+crt-static` (no libgcc_s/libwinpthread DLLs;
+//! docs/windows.md). Without the Rust target (`rustup target add x86_64-pc-windows-gnu`, done by
+//! scripts/fmu_env.sh) or cargo-zigbuild the .fmu is written without win64 and the tool warns
+//! loudly, unless `SPHBLAST_REQUIRE_WIN64=1` (scripts/test.sh sets it): then it fails.
 
 mod pack;
 
@@ -28,6 +35,7 @@ use std::process::{Command, ExitCode};
 
 const ZIG_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
 const ZIG_TRIPLE: &str = "x86_64-unknown-linux-gnu";
+const WIN_TRIPLE: &str = "x86_64-pc-windows-gnu";
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu/ has a parent").to_path_buf()
@@ -63,26 +71,7 @@ fn run(cmd: &mut Command) -> Result<(), String> {
 fn build_lib(root: &Path, target_dir: &Path, manifest: &Path, lib: &str, zig: Option<&Path>) -> Result<(PathBuf, String), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     if let Some(zb) = zig {
-        let mut c = Command::new(zb);
-        c.arg("zigbuild")
-            .args(["--release", "--lib", "--target", ZIG_TARGET, "--manifest-path"])
-            .arg(manifest)
-            .arg("--target-dir")
-            .arg(target_dir);
-        // zig comes from the ziglang wheel: put the venv first so `python3 -m ziglang` finds it.
-        if let Some(bin) = zb.parent() {
-            let mut paths = vec![bin.to_path_buf()];
-            paths.extend(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()));
-            c.env("PATH", std::env::join_paths(paths).map_err(|e| e.to_string())?);
-        }
-        // Reproducible across checkouts: no absolute source paths in the binary; no symbol
-        // table beyond the dynamic one.
-        let home = std::env::var("CARGO_HOME").unwrap_or_else(|_| format!("{}/.cargo", std::env::var("HOME").unwrap_or_default()));
-        c.env(
-            format!("CARGO_TARGET_{}_RUSTFLAGS", ZIG_TRIPLE.to_uppercase().replace('-', "_")),
-            format!("--remap-path-prefix={}=/sphblast --remap-path-prefix={home}=/cargo -C strip=symbols", root.display()),
-        );
-        run(&mut c)?;
+        zigbuild(root, target_dir, manifest, zb, ZIG_TARGET, ZIG_TRIPLE, "")?;
         Ok((target_dir.join(ZIG_TRIPLE).join("release").join(lib), format!("zigbuild {ZIG_TARGET}")))
     } else {
         let mut c = Command::new(&cargo);
@@ -92,22 +81,103 @@ fn build_lib(root: &Path, target_dir: &Path, manifest: &Path, lib: &str, zig: Op
     }
 }
 
+/// `cargo zigbuild --release --lib --target <target>` of `manifest`, with the reproducibility
+/// flags (and `extra` rustflags) for `triple`.
+fn zigbuild(root: &Path, target_dir: &Path, manifest: &Path, zb: &Path, target: &str, triple: &str, extra: &str) -> Result<(), String> {
+    let mut c = Command::new(zb);
+    c.arg("zigbuild").args(["--release", "--lib", "--target", target, "--manifest-path"]).arg(manifest).arg("--target-dir").arg(target_dir);
+    // zig comes from the ziglang wheel: put the venv first so `python3 -m ziglang` finds it.
+    if let Some(bin) = zb.parent() {
+        let mut paths = vec![bin.to_path_buf()];
+        paths.extend(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()));
+        c.env("PATH", std::env::join_paths(paths).map_err(|e| e.to_string())?);
+    }
+    // Reproducible across checkouts: no absolute source paths in the binary; no symbol
+    // table beyond the dynamic one.
+    let home = std::env::var("CARGO_HOME").unwrap_or_else(|_| format!("{}/.cargo", std::env::var("HOME").unwrap_or_default()));
+    c.env(
+        format!("CARGO_TARGET_{}_RUSTFLAGS", triple.to_uppercase().replace('-', "_")),
+        format!("--remap-path-prefix={}=/sphblast --remap-path-prefix={home}=/cargo -C strip=symbols{extra}", root.display()),
+    );
+    run(&mut c)
+}
+
+/// Whether the Rust standard library for `triple` is installed (rustup's
+/// `<sysroot>/lib/rustlib/<triple>/lib`).
+fn rust_target_installed(triple: &str) -> bool {
+    let rustc = std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into());
+    let Ok(out) = Command::new(rustc).args(["--print", "sysroot"]).output() else { return false };
+    let sysroot = String::from_utf8_lossy(&out.stdout).trim().to_string();
+    out.status.success() && Path::new(&sysroot).join("lib/rustlib").join(triple).join("lib").is_dir()
+}
+
+/// The win64 DLL of `manifest` (its file name `dll`, e.g. `sphblast.dll`), or why there is none.
+/// Statically linked C runtime (`+crt-static`): the DLL imports only Windows system DLLs.
+fn build_win64(root: &Path, target_dir: &Path, manifest: &Path, dll: &str, zig: Option<&Path>) -> Result<PathBuf, String> {
+    let Some(zb) = zig else {
+        return Err("cargo-zigbuild is not available (or --native was given): it cross-links the win64 DLL with zig".into());
+    };
+    if !rust_target_installed(WIN_TRIPLE) {
+        return Err(format!(
+            "the Rust target {WIN_TRIPLE} is not installed: run `rustup target add {WIN_TRIPLE}` (scripts/fmu_env.sh does)"
+        ));
+    }
+    zigbuild(root, target_dir, manifest, zb, WIN_TRIPLE, WIN_TRIPLE, " -C target-feature=+crt-static")?;
+    Ok(target_dir.join(WIN_TRIPLE).join("release").join(dll))
+}
+
+/// The win64 DLL, or `None` with a loud warning, or an error when `SPHBLAST_REQUIRE_WIN64=1`.
+fn win64_or_warn(r: Result<PathBuf, String>, id: &str) -> Result<Option<PathBuf>, String> {
+    match r {
+        Ok(p) => Ok(Some(p)),
+        Err(why) if std::env::var("SPHBLAST_REQUIRE_WIN64").is_ok_and(|v| v == "1") => {
+            Err(format!("{id}.fmu needs binaries/win64 (SPHBLAST_REQUIRE_WIN64=1) but {why}"))
+        }
+        Err(why) => {
+            loud(&[
+                &format!("{id}.fmu is written WITHOUT binaries/win64 (linux64 only):"),
+                &why,
+                "Set SPHBLAST_REQUIRE_WIN64=1 to make this an error (scripts/test.sh does).",
+            ]);
+            Ok(None)
+        }
+    }
+}
+
 /// Zip `target/fmu/<id>.fmu` and write its build record `target/fmu/<id>.build.txt`.
-fn write_fmu(root: &Path, id: &str, xml: &str, lib: &Path, builder: &str, variables_md: &str) -> Result<(), String> {
+fn write_fmu(root: &Path, id: &str, xml: &str, lib: &Path, builder: &str, win64: Option<&Path>, variables_md: &str) -> Result<(), String> {
     let so = std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
-    let bytes = pack::fmu_bytes(xml, &so, id, variables_md).map_err(|e| format!("zip: {e}"))?;
+    let dll = match win64 {
+        Some(p) => Some(std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?),
+        None => None,
+    };
+    let mut libs: Vec<(&str, &str, &[u8])> = vec![("linux64", "so", &so)];
+    if let Some(d) = &dll {
+        libs.push(("win64", "dll", d));
+    }
+    let bytes = pack::fmu_bytes_multi(xml, &libs, id, variables_md).map_err(|e| format!("zip: {e}"))?;
     let out_dir = root.join("target/fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let out = out_dir.join(format!("{id}.fmu"));
     std::fs::write(&out, &bytes).map_err(|e| format!("{}: {e}", out.display()))?;
-    let record = format!("builder = {builder}\nlibrary = {}\nlibrary_bytes = {}\nfmu_bytes = {}\n", lib.display(), so.len(), bytes.len());
+    let mut record =
+        format!("builder = {builder}\nlibrary = {}\nlibrary_bytes = {}\nfmu_bytes = {}\n", lib.display(), so.len(), bytes.len());
+    match (win64, &dll) {
+        (Some(p), Some(d)) => record.push_str(&format!(
+            "win64_builder = zigbuild {WIN_TRIPLE} +crt-static\nwin64_library = {}\nwin64_library_bytes = {}\n",
+            p.display(),
+            d.len()
+        )),
+        _ => record.push_str("win64_library = none\n"),
+    }
     std::fs::write(out_dir.join(format!("{id}.build.txt")), record).map_err(|e| e.to_string())?;
     println!("{}", out.display());
-    eprintln!("cargo fmu: wrote {} ({} bytes; {builder}; library {} bytes)", out.display(), bytes.len(), so.len());
+    let win = dll.as_ref().map(|d| format!("; win64 DLL {} bytes", d.len())).unwrap_or_else(|| "; no win64".into());
+    eprintln!("cargo fmu: wrote {} ({} bytes; {builder}; library {} bytes{win})", out.display(), bytes.len(), so.len());
     Ok(())
 }
 
-fn build(native: bool) -> Result<(), String> {
+fn build(native: bool, no_win64: bool) -> Result<(), String> {
     let root = root();
     let target_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
     let zig = if native { None } else { find_zigbuild(&root) };
@@ -129,7 +199,13 @@ fn build(native: bool) -> Result<(), String> {
             "(or UPDATE_GOLDEN=1 cargo test --test fmi_model_description).",
         ]);
     }
-    write_fmu(&root, MODEL_IDENTIFIER, &xml, &lib, &builder, &variables_markdown())?;
+    let win = |manifest: &Path, dll: &str, id: &str| {
+        let r =
+            if no_win64 { Err("--no-win64 was given".to_string()) } else { build_win64(&root, &target_dir, manifest, dll, zig.as_deref()) };
+        win64_or_warn(r, id)
+    };
+    let dll = win(&root.join("Cargo.toml"), "sphblast.dll", MODEL_IDENTIFIER)?;
+    write_fmu(&root, MODEL_IDENTIFIER, &xml, &lib, &builder, dll.as_deref(), &variables_markdown())?;
     // Sdof.fmu: the structure to couple (sdof/, its own workspace), built the same way.
     let (lib, builder) = build_lib(&root, &target_dir, &root.join("sdof/Cargo.toml"), "libsdof.so", zig.as_deref())?;
     let xml = sdof::model_description::model_description();
@@ -140,7 +216,9 @@ fn build(native: bool) -> Result<(), String> {
             "UPDATE_GOLDEN=1 cargo test --manifest-path sdof/Cargo.toml --test fmi.",
         ]);
     }
-    write_fmu(&root, sdof::model_description::MODEL_IDENTIFIER, &xml, &lib, &builder, &sdof::variables::variables_markdown())
+    let sdof_id = sdof::model_description::MODEL_IDENTIFIER;
+    let dll = win(&root.join("sdof/Cargo.toml"), "sdof.dll", sdof_id)?;
+    write_fmu(&root, sdof_id, &xml, &lib, &builder, dll.as_deref(), &sdof::variables::variables_markdown())
 }
 
 fn main() -> ExitCode {
@@ -148,7 +226,7 @@ fn main() -> ExitCode {
     let native = args.iter().any(|a| a == "--native");
     let cmd = args.iter().find(|a| !a.starts_with("--")).map(String::as_str).unwrap_or("build");
     let r = match cmd {
-        "build" => build(native),
+        "build" => build(native, args.iter().any(|a| a == "--no-win64")),
         "xml" => {
             print!("{}", model_description());
             Ok(())

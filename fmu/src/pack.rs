@@ -28,8 +28,19 @@ pub fn library_suffix() -> &'static str {
 }
 
 /// The bytes of an .fmu: `modelDescription.xml`, `binaries/<platform>/<id>.<suffix>`,
-/// `resources/` and `documentation/variables.md`.
+/// `resources/` and `documentation/variables.md`, with this machine's platform folder.
 pub fn fmu_bytes(xml: &str, library: &[u8], model_identifier: &str, variables_md: &str) -> std::io::Result<Vec<u8>> {
+    fmu_bytes_multi(xml, &[(platform_folder(), library_suffix(), library)], model_identifier, variables_md)
+}
+
+/// The bytes of an .fmu with one library per platform: `(folder, suffix, bytes)`, e.g.
+/// `("linux64", "so", ..)` and `("win64", "dll", ..)`, in the order given.
+pub fn fmu_bytes_multi(
+    xml: &str,
+    libraries: &[(&str, &str, &[u8])],
+    model_identifier: &str,
+    variables_md: &str,
+) -> std::io::Result<Vec<u8>> {
     let mut z = ZipWriter::new(Cursor::new(Vec::new()));
     let file = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
@@ -41,10 +52,11 @@ pub fn fmu_bytes(xml: &str, library: &[u8], model_identifier: &str, variables_md
     z.start_file("modelDescription.xml", file)?;
     z.write_all(xml.as_bytes())?;
     z.add_directory("binaries/", dir)?;
-    let plat = platform_folder();
-    z.add_directory(format!("binaries/{plat}/"), dir)?;
-    z.start_file(format!("binaries/{plat}/{model_identifier}.{}", library_suffix()), exe)?;
-    z.write_all(library)?;
+    for (plat, suffix, library) in libraries {
+        z.add_directory(format!("binaries/{plat}/"), dir)?;
+        z.start_file(format!("binaries/{plat}/{model_identifier}.{suffix}"), exe)?;
+        z.write_all(library)?;
+    }
     z.add_directory("documentation/", dir)?;
     z.start_file("documentation/variables.md", file)?;
     z.write_all(variables_md.as_bytes())?;
