@@ -113,7 +113,7 @@ fn rust_target_installed(triple: &str) -> bool {
 
 /// The win64 DLL of `manifest` (its file name `dll`, e.g. `sphblast.dll`), or why there is none.
 /// Statically linked C runtime (`+crt-static`): the DLL imports only Windows system DLLs.
-fn build_win64(root: &Path, target_dir: &Path, manifest: &Path, dll: &str, zig: Option<&Path>) -> Result<PathBuf, String> {
+fn build_win64(root: &Path, target_dir: &Path, manifest: &Path, dll: &str, id: &str, zig: Option<&Path>) -> Result<PathBuf, String> {
     let Some(zb) = zig else {
         return Err("cargo-zigbuild is not available (or --native was given): it cross-links the win64 DLL with zig".into());
     };
@@ -122,7 +122,10 @@ fn build_win64(root: &Path, target_dir: &Path, manifest: &Path, dll: &str, zig: 
             "the Rust target {WIN_TRIPLE} is not installed: run `rustup target add {WIN_TRIPLE}` (scripts/fmu_env.sh does)"
         ));
     }
-    zigbuild(root, target_dir, manifest, zb, WIN_TRIPLE, WIN_TRIPLE, " -C target-feature=+crt-static")?;
+    // The export list: rustc's own (-Wl,list.def) does not reach zig's linker (docs/windows.md).
+    let def = root.join("fmu/win64").join(format!("{id}.def"));
+    let extra = format!(" -C target-feature=+crt-static -C link-arg={}", def.display());
+    zigbuild(root, target_dir, manifest, zb, WIN_TRIPLE, WIN_TRIPLE, &extra)?;
     Ok(target_dir.join(WIN_TRIPLE).join("release").join(dll))
 }
 
@@ -200,8 +203,11 @@ fn build(native: bool, no_win64: bool) -> Result<(), String> {
         ]);
     }
     let win = |manifest: &Path, dll: &str, id: &str| {
-        let r =
-            if no_win64 { Err("--no-win64 was given".to_string()) } else { build_win64(&root, &target_dir, manifest, dll, zig.as_deref()) };
+        let r = if no_win64 {
+            Err("--no-win64 was given".to_string())
+        } else {
+            build_win64(&root, &target_dir, manifest, dll, id, zig.as_deref())
+        };
         win64_or_warn(r, id)
     };
     let dll = win(&root.join("Cargo.toml"), "sphblast.dll", MODEL_IDENTIFIER)?;
