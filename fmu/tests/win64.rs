@@ -142,18 +142,36 @@ fn host_run(id: &str, host_args: &[&str]) {
     let g = guid(&xml);
     // A prefix of its own, kept in target/ (its first creation takes a while); no Mono/Gecko.
     let prefix = root().join("target/wine-prefix");
-    let on_wine = output(
-        Command::new("wine")
-            .arg(&exe)
-            .arg(format!("{id}.dll"))
-            .arg(&g)
-            .args(host_args)
+    let wine = |args: &[&std::ffi::OsStr]| {
+        let mut c = Command::new("wine");
+        c.args(args)
             .current_dir(&dir)
             .env("WINEPREFIX", &prefix)
             .env("WINEDEBUG", "-all")
             .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
-            .env_remove("DISPLAY"),
-    );
+            .env_remove("DISPLAY");
+        c
+    };
+    if !prefix.join("system.reg").is_file() {
+        output(&mut wine(&["wineboot".as_ref(), "-i".as_ref()]));
+    }
+    // Windows 10+ always has bcryptprimitives.dll (Rust's std imports ProcessPrng from it);
+    // older wine (8.0) has not: a test-only stand-in next to the host (fmu/host/bcryptprimitives.c).
+    if !prefix.join("drive_c/windows/system32/bcryptprimitives.dll").is_file() {
+        eprintln!("{id}: this wine has no bcryptprimitives.dll: the test-only stand-in fmu/host/bcryptprimitives.c is used");
+        let stub = root().join("fmu/host/bcryptprimitives.c");
+        output(
+            Command::new("python3")
+                .args(["-m", "ziglang", "cc", "-target", "x86_64-windows-gnu", "-O2", "-shared", "-o"])
+                .arg(dir.join("bcryptprimitives.dll"))
+                .arg(&stub)
+                .arg("-ladvapi32"),
+        );
+    }
+    let dll_name = format!("{id}.dll");
+    let mut run_args: Vec<&std::ffi::OsStr> = vec![exe.as_os_str(), dll_name.as_ref(), g.as_ref()];
+    run_args.extend(host_args.iter().map(|a| std::ffi::OsStr::new(*a)));
+    let on_wine = output(&mut wine(&run_args));
     let on_linux = output(Command::new(&native).arg(&so_path).arg(&g).args(host_args));
     let w: f64 = on_wine.lines().last().unwrap().trim().parse().unwrap_or_else(|_| panic!("wine printed {on_wine:?}"));
     let l: f64 = on_linux.parse().unwrap();
