@@ -8,7 +8,7 @@
 //! `SPHBLAST_REQUIRE_WIN64=1` (scripts/test.sh): then they fail. The wine run is skipped with
 //! a message where `wine` or zig is missing (also under `SPHBLAST_REQUIRE_WIN64=1`).
 
-use object::{Architecture, BinaryFormat, Object, ObjectSymbol};
+use object::{Architecture, BinaryFormat, Object};
 use std::collections::BTreeSet;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -52,7 +52,10 @@ fn fmu_parts(id: &str) -> Option<(String, Vec<u8>, Vec<u8>)> {
 /// export table).
 fn exports(bytes: &[u8]) -> BTreeSet<String> {
     let f = object::File::parse(bytes).expect("an object file");
-    f.exports().expect("exports").iter().map(|e| String::from_utf8(e.name().to_vec()).unwrap()).collect()
+    f.exports()
+        .expect("exports")
+        .map(|e| String::from_utf8(e.unwrap().name().name().expect("exported by name").to_vec()).unwrap())
+        .collect()
 }
 
 /// Windows system DLLs (lower case) that the DLL may import; `api-ms-win-*` API sets too.
@@ -83,8 +86,12 @@ fn check_dll(id: &str) {
     assert_eq!(win, linux, "{id}.dll exports exactly the fmi2* functions of {id}.so");
     assert!(xml.contains(&format!("modelIdentifier=\"{id}\"")));
 
-    let imports: BTreeSet<String> =
-        pe.imports().expect("imports").iter().map(|i| String::from_utf8(i.library().to_vec()).unwrap().to_ascii_lowercase()).collect();
+    let imports: BTreeSet<String> = pe
+        .imports()
+        .expect("imports")
+        .map(|i| i.unwrap())
+        .map(|i| String::from_utf8(i.library().to_vec()).unwrap().to_ascii_lowercase())
+        .collect();
     let foreign: Vec<&String> = imports.iter().filter(|l| !l.starts_with("api-ms-win-") && !SYSTEM_DLLS.contains(&l.as_str())).collect();
     assert!(foreign.is_empty(), "{id}.dll imports non-system DLLs {foreign:?} (all: {imports:?})");
     eprintln!("{id}.dll: PE32+ x86-64, {} bytes, exports {} fmi2 functions (= {id}.so), imports {imports:?}", dll.len(), win.len());
