@@ -1,0 +1,328 @@
+"""A blast on a panel: SphBlast.fmu coupled to Sdof.fmu in fmpy, libcosim and ecos.
+
+The system is examples/coupled/SystemStructure.ssd (SSP 1.0): SphBlast (scene free_air, 1 kg
+TNT, a wall at 5 m) and Sdof (a 1 m2 elastic-plastic panel), connected
+``blast.wall_pressure -> panel.pressure`` and ``panel.velocity -> blast.wall_velocity``.
+Every master runs it with the same fixed communication step h and the Jacobi scheme (what
+libcosim's and ecos' fixed-step algorithms do): over the step from t_k to t_k + h each FMU
+holds the other's outputs at t_k. The fmpy master reads the parameter values from the .ssd and
+drives the two FMUs of target/fmu with FMU2Slave; libcosim and ecos load the .ssp archive that
+``write_ssp`` packs (the .ssd with the FMUs under resources/).
+
+    python examples/coupled_blast_sdof.py                      fmpy, coupled and rigid: CSV, PNG, figures
+    python examples/coupled_blast_sdof.py --master libcosim    the same system in libcosim (or ecos)
+    python examples/coupled_blast_sdof.py --write-ssp F.ssp    only pack the archive
+
+See docs/coupled.md for the physics, the figures and the energy balance.
+"""
+
+import argparse
+import io
+import pathlib
+import re
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+SSD = ROOT / "examples" / "coupled" / "SystemStructure.ssd"
+FMU_DIR = ROOT / "target" / "fmu"
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+# Recorded at every communication point (component, variable).
+OUTPUTS = [
+    ("blast", "wall_pressure"),
+    ("blast", "wall_velocity"),
+    ("blast", "wall_position"),
+    ("blast", "wall_work"),
+    ("blast", "wall_impulse"),
+    ("blast", "wall_peak_pressure"),
+    ("blast", "wall_arrival_time"),
+    ("panel", "pressure"),
+    ("panel", "displacement"),
+    ("panel", "velocity"),
+    ("panel", "resistance"),
+    ("panel", "max_displacement"),
+    ("panel", "ductility"),
+    ("panel", "kinetic_energy"),
+    ("panel", "strain_energy"),
+    ("panel", "dissipated_energy"),
+    ("panel", "external_work"),
+]
+COLUMNS = [f"{c}.{v}" for c, v in OUTPUTS]
+
+
+def read_ssd(ssd=SSD):
+    """The system of an .ssd: ({component: (source, {parameter: value})}, [(from, to)]) with
+    values typed as in the file (ssv:Integer -> int, ssv:Real -> float) and connections as
+    ("component.variable", "component.variable")."""
+    root = ET.parse(ssd).getroot()
+    comps = {}
+    for c in root.iterfind("ssd:System/ssd:Elements/ssd:Component", NS):
+        params = {}
+        for p in c.iterfind(".//ssv:Parameter", NS):
+            (v,) = list(p)
+            kind = v.tag.split("}")[1]
+            params[p.get("name")] = int(v.get("value")) if kind == "Integer" else float(v.get("value"))
+        comps[c.get("name")] = (c.get("source"), params)
+    conns = [
+        (f"{e.get('startElement')}.{e.get('startConnector')}", f"{e.get('endElement')}.{e.get('endConnector')}")
+        for e in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)
+    ]
+    return comps, conns
+
+
+def parameters(overrides=None, ssd=SSD):
+    """{"component.parameter": value} of the .ssd, with `overrides` applied (same keys)."""
+    comps, _ = read_ssd(ssd)
+    out = {f"{c}.{k}": v for c, (_, ps) in comps.items() for k, v in ps.items()}
+    for k, v in (overrides or {}).items():
+        if k not in out and k.split(".", 1)[0] not in comps:
+            raise KeyError(f"{k}: no such component")
+        out[k] = v
+    return out
+
+
+def _ssd_with(overrides, ssd=SSD):
+    """The .ssd text with `overrides` ({"component.parameter": value}) in its parameter sets."""
+    tree = ET.parse(ssd)
+    for c in tree.getroot().iterfind("ssd:System/ssd:Elements/ssd:Component", NS):
+        pars = c.find(".//ssv:Parameters", NS)
+        for key, value in (overrides or {}).items():
+            comp, name = key.split(".", 1)
+            if comp != c.get("name"):
+                continue
+            p = next((p for p in pars if p.get("name") == name), None)
+            if p is None:
+                p = ET.SubElement(pars, f"{{{NS['ssv']}}}Parameter", name=name)
+                ET.SubElement(p, f"{{{NS['ssv']}}}{'Integer' if isinstance(value, int) else 'Real'}")
+            list(p)[0].set("value", repr(value))
+    for prefix, uri in NS.items():
+        ET.register_namespace(prefix, uri)
+    ET.register_namespace("ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon")
+    return ET.tostring(tree.getroot(), encoding="unicode", xml_declaration=True)
+
+
+def integer_enumerations(fmu_bytes):
+    """The .fmu with its Enumeration variables declared as Integer (same value references,
+    same binary). libcosim and ecos ignore FMI 2.0 Enumeration variables (they log a warning
+    and cannot set them), so they could not choose SphBlast's scene; as Integers they set them
+    with fmi2SetInteger, the call FMI 2.0 prescribes for an Enumeration anyway."""
+    src = zipfile.ZipFile(io.BytesIO(fmu_bytes))
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+        for info in src.infolist():
+            data = src.read(info)
+            if info.filename == "modelDescription.xml":
+                data = re.sub(r'<Enumeration declaredType="[^"]*"', "<Integer", data.decode()).encode()
+            dst.writestr(info, data)
+    return out.getvalue()
+
+
+def _check_enumerations(fmu, params, component):
+    """Every Integer given for an Enumeration of `fmu` is one of its items."""
+    from fmpy import read_model_description
+
+    for v in read_model_description(str(fmu)).modelVariables:
+        key = f"{component}.{v.name}"
+        if v.type == "Enumeration" and key in params:
+            items = {int(it.value): it.name for it in v.declaredType.items}
+            if params[key] not in items:
+                raise ValueError(f"{key} = {params[key]} is not an item of {v.declaredType.name}: {items}")
+
+
+def write_ssp(path, overrides=None, fmu_dir=FMU_DIR, ssd=SSD):
+    """Pack the .ssd (with `overrides`) and the FMUs of `fmu_dir` into the .ssp archive `path`."""
+    comps, _ = read_ssd(ssd)
+    params = parameters(overrides, ssd)
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", _ssd_with(overrides, ssd))
+        for name, (source, _) in comps.items():
+            fmu = pathlib.Path(fmu_dir) / pathlib.PurePosixPath(source).name
+            _check_enumerations(fmu, params, name)
+            z.writestr(source, integer_enumerations(fmu.read_bytes()))
+    return str(path)
+
+
+def run_fmpy(h, stop, overrides=None, rigid=False, fmu_dir=FMU_DIR, ssd=SSD):
+    """The system in fmpy (FMU2Slave), Jacobi with step h to `stop`; rigid: the wall_velocity
+    connection is left out (the wall stays at its standoff). Returns {"time": t_1..t_n,
+    column: values}."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    comps, conns = read_ssd(ssd)
+    params = parameters(overrides, ssd)
+    if rigid:
+        conns = [c for c in conns if c[1] != "blast.wall_velocity"]
+    slaves, vrs, types = {}, {}, {}
+    for name, (source, _) in comps.items():
+        fmu = str(pathlib.Path(fmu_dir) / pathlib.PurePosixPath(source).name)
+        md = read_model_description(fmu)
+        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        for v in md.modelVariables:
+            vrs[f"{name}.{v.name}"] = v.valueReference
+            types[f"{name}.{v.name}"] = v.type
+        slaves[name] = s
+    for key, value in params.items():
+        comp = slaves[key.split(".", 1)[0]]
+        if types[key] == "Real":
+            comp.setReal([vrs[key]], [float(value)])
+        else:
+            comp.setInteger([vrs[key]], [int(value)])
+    for s in slaves.values():
+        s.enterInitializationMode()
+    for s in slaves.values():
+        s.exitInitializationMode()
+
+    def get(key):
+        return slaves[key.split(".", 1)[0]].getReal([vrs[key]])[0]
+
+    n = int(round(stop / h))
+    rec = np.empty((n, len(COLUMNS)))
+    for k in range(n):
+        values = [get(src) for src, _ in conns]  # Jacobi: every output at t_k first
+        for (_, dst), x in zip(conns, values):
+            slaves[dst.split(".", 1)[0]].setReal([vrs[dst]], [x])
+        for s in slaves.values():
+            s.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        rec[k] = [get(c) for c in COLUMNS]
+    for s in slaves.values():
+        s.terminate()
+        s.freeInstance()
+    return {"time": h * np.arange(1, n + 1), **{c: rec[:, i] for i, c in enumerate(COLUMNS)}}
+
+
+def run_libcosim(ssp, h, stop):
+    """The .ssp archive in libcosim (libcosimpy), its fixed-step algorithm at step h."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    h_ns = int(round(h * 1e9))
+    assert abs(h_ns - h * 1e9) < 1e-6 * h_ns, "libcosim's steps are whole nanoseconds"
+    ex = CosimExecution.from_ssp_file(str(ssp), step_size=h_ns)
+    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
+    vrs = {f"{c}.{v.name.decode()}": v.reference for c, i in idx.items() for v in ex.slave_variables(i)}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    n = int(round(stop / h))
+    rec = np.empty((n, len(COLUMNS)))
+    for k in range(n):
+        assert ex.step(), f"libcosim step {k} failed"
+        rec[k] = [obs.last_real_values(idx[c], [vrs[f"{c}.{v}"]])[0] for c, v in OUTPUTS]
+    return {"time": h * np.arange(1, n + 1), **{c: rec[:, i] for i, c in enumerate(COLUMNS)}}
+
+
+def run_ecos(ssp, h, stop):
+    """The .ssp archive in ecos (ecospy), its fixed step h, parameter set "initial"."""
+    from ecospy import EcosSimulation
+
+    sim = EcosSimulation(ssp_path=str(ssp), step_size=h)
+    sim.init(parameter_set="initial")
+    n = int(round(stop / h))
+    rec = np.empty((n, len(COLUMNS)))
+    for k in range(n):
+        sim.step(1)
+        rec[k] = [sim.get_real(f"{c}::{v}") for c, v in OUTPUTS]
+    sim.terminate()
+    return {"time": h * np.arange(1, n + 1), **{c: rec[:, i] for i, c in enumerate(COLUMNS)}}
+
+
+def energy_balance(r, overrides=None):
+    """(work of the gas on the panel, energy in the panel) in J at the end of run r. The gas
+    side is SphBlast's wall work (J/m2, absolute face pressure times wall displacement) times
+    the panel area, less the ambient pressure's work behind the panel, p0 A (wall_position -
+    standoff), since Sdof is loaded by the overpressure; the panel side is Sdof's kinetic +
+    strain + dissipated energy."""
+    p = parameters(overrides)
+    area, p0, standoff = p["panel.area"], p["panel.ambient_pressure"], p["blast.wall.standoff"]
+    gas = area * (r["blast.wall_work"][-1] - p0 * (r["blast.wall_position"][-1] - standoff))
+    panel = r["panel.kinetic_energy"][-1] + r["panel.strain_energy"][-1] + r["panel.dissipated_energy"][-1]
+    return gas, panel
+
+
+def summary(r):
+    """The answers of a run: peak displacement (m), ductility, wall impulse (Pa s), peak wall
+    pressure (Pa)."""
+    return {
+        "max_displacement": r["panel.max_displacement"][-1],
+        "ductility": r["panel.ductility"][-1],
+        "wall_impulse": r["blast.wall_impulse"][-1],
+        "wall_peak_pressure": r["blast.wall_peak_pressure"][-1],
+    }
+
+
+def write_csv(path, r):
+    cols = ["time"] + COLUMNS
+    np.savetxt(path, np.column_stack([r[c] for c in cols]), delimiter=",", header=",".join(cols), comments="", fmt="%.17g")
+
+
+def plot(path, coupled, rigid, title, p0):
+    """Wall overpressure (over p0) and panel displacement against time, coupled and rigid."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
+    for r, label, style in ((rigid, "rigid wall (wall_velocity = 0)", "--"), (coupled, "coupled", "-")):
+        t = 1e3 * r["time"]
+        a.plot(t, 1e-3 * (r["blast.wall_pressure"] - p0), style, label=label)
+        b.plot(t, 1e3 * r["panel.displacement"], style, label=label)
+    a.set_ylabel("wall overpressure (kPa)")
+    b.set_ylabel("panel displacement (mm)")
+    b.set_xlabel("time (ms)")
+    a.set_title(title)
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--master", choices=["fmpy", "libcosim", "ecos"], default="fmpy")
+    ap.add_argument("--step", type=float, default=5e-6, help="communication step h in s (default 5e-6)")
+    ap.add_argument("--stop", type=float, default=None, help="stop time in s (default: the .ssd's)")
+    ap.add_argument("--set", action="append", default=[], metavar="COMP.VAR=VALUE", help="override a parameter of the .ssd")
+    ap.add_argument("--out", default=str(ROOT / "target" / "coupled"), help="directory of the CSV, PNG and .ssp")
+    ap.add_argument("--write-ssp", metavar="FILE", help="only write the .ssp archive")
+    a = ap.parse_args()
+    overrides = {}
+    for s in a.set:
+        k, v = s.split("=", 1)
+        overrides[k] = int(v) if re.fullmatch(r"[+-]?\d+", v) else float(v)
+    if a.write_ssp:
+        print(write_ssp(a.write_ssp, overrides))
+        return
+    stop = a.stop or float(ET.parse(SSD).getroot().find("ssd:DefaultExperiment", NS).get("stopTime"))
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    if a.master == "fmpy":
+        coupled = run_fmpy(a.step, stop, overrides)
+    else:
+        ssp = write_ssp(out / "blast_on_panel.ssp", overrides)
+        coupled = (run_libcosim if a.master == "libcosim" else run_ecos)(ssp, a.step, stop)
+    rigid = run_fmpy(a.step, stop, overrides, rigid=True)
+    write_csv(out / f"coupled_{a.master}.csv", coupled)
+    write_csv(out / "rigid_fmpy.csv", rigid)
+    png = out / "coupled_blast_sdof.png"
+    plot(png, coupled, rigid, f"1 kg TNT, wall at 5 m, panel T = 3 ms ({a.master}, Jacobi, h = {a.step * 1e6:g} us)", parameters(overrides)["panel.ambient_pressure"])
+    gas, panel = energy_balance(coupled, overrides)
+    print(f"{a.master}, Jacobi, h = {a.step:g} s, to {stop:g} s; CSV and {png.name} in {out}")
+    print(f"{'':22s}{'coupled':>14s}{'rigid':>14s}{'ratio':>8s}")
+    sc, sr = summary(coupled), summary(rigid)
+    for k, unit in (("max_displacement", "m"), ("ductility", ""), ("wall_impulse", "Pa s"), ("wall_peak_pressure", "Pa")):
+        print(f"{k + (' (' + unit + ')' if unit else ''):22s}{sc[k]:14.6g}{sr[k]:14.6g}{sc[k] / sr[k]:8.3f}")
+    print(f"energy: gas on the panel {gas:.6e} J, in the panel {panel:.6e} J, mismatch {(gas - panel) / panel:+.2e}")
+
+
+if __name__ == "__main__":
+    main()
