@@ -12,6 +12,7 @@ drives the two FMUs of target/fmu with FMU2Slave; libcosim and ecos load the .ss
     python examples/coupled_blast_sdof.py                      fmpy, coupled and rigid: CSV, PNG, figures
     python examples/coupled_blast_sdof.py --master libcosim    the same system in libcosim (or ecos)
     python examples/coupled_blast_sdof.py --write-ssp F.ssp    only pack the archive
+    python examples/coupled_blast_sdof.py --step 8e-6 --energy-table 5   the energy balance at h, h/2, ...
 
 See docs/coupled.md for the physics, the figures and the energy balance.
 """
@@ -134,33 +135,40 @@ def _check_enumerations(fmu, params, component):
                 raise ValueError(f"{key} = {params[key]} is not an item of {v.declaredType.name}: {items}")
 
 
-def write_ssp(path, overrides=None, fmu_dir=FMU_DIR, ssd=SSD):
-    """Pack the .ssd (with `overrides`) and the FMUs of `fmu_dir` into the .ssp archive `path`."""
+def fmu_paths(fmus=None, ssd=SSD):
+    """{component: .fmu path}: `fmus` where given, else target/fmu/ and the source's file name."""
+    comps, _ = read_ssd(ssd)
+    return {c: str((fmus or {}).get(c) or FMU_DIR / pathlib.PurePosixPath(src).name) for c, (src, _) in comps.items()}
+
+
+def write_ssp(path, overrides=None, fmus=None, ssd=SSD):
+    """Pack the .ssd (with `overrides`) and the FMUs (`fmu_paths(fmus)`) into the .ssp archive
+    `path`; returns its path."""
     comps, _ = read_ssd(ssd)
     params = parameters(overrides, ssd)
+    paths = fmu_paths(fmus, ssd)
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", _ssd_with(overrides, ssd))
         for name, (source, _) in comps.items():
-            fmu = pathlib.Path(fmu_dir) / pathlib.PurePosixPath(source).name
+            fmu = pathlib.Path(paths[name])
             _check_enumerations(fmu, params, name)
             z.writestr(source, integer_enumerations(fmu.read_bytes()))
     return str(path)
 
 
-def run_fmpy(h, stop, overrides=None, rigid=False, fmu_dir=FMU_DIR, ssd=SSD):
+def run_fmpy(h, stop, overrides=None, rigid=False, fmus=None, ssd=SSD):
     """The system in fmpy (FMU2Slave), Jacobi with step h to `stop`; rigid: the wall_velocity
     connection is left out (the wall stays at its standoff). Returns {"time": t_1..t_n,
     column: values}."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
-    comps, conns = read_ssd(ssd)
+    _, conns = read_ssd(ssd)
     params = parameters(overrides, ssd)
     if rigid:
         conns = [c for c in conns if c[1] != "blast.wall_velocity"]
     slaves, vrs, types = {}, {}, {}
-    for name, (source, _) in comps.items():
-        fmu = str(pathlib.Path(fmu_dir) / pathlib.PurePosixPath(source).name)
+    for name, fmu in fmu_paths(fmus, ssd).items():
         md = read_model_description(fmu)
         s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         s.instantiate()
@@ -274,6 +282,9 @@ def plot(path, coupled, rigid, title, p0):
         t = 1e3 * r["time"]
         a.plot(t, 1e-3 * (r["blast.wall_pressure"] - p0), style, label=label)
         b.plot(t, 1e3 * r["panel.displacement"], style, label=label)
+    arrival = coupled["blast.wall_arrival_time"][-1]
+    if arrival > 0:  # from just before the blast arrives
+        b.set_xlim(1e3 * arrival - 0.5, 1e3 * coupled["time"][-1])
     a.set_ylabel("wall overpressure (kPa)")
     b.set_ylabel("panel displacement (mm)")
     b.set_xlabel("time (ms)")
@@ -286,6 +297,21 @@ def plot(path, coupled, rigid, title, p0):
     plt.close(fig)
 
 
+def energy_table(h, levels, stop, overrides=None, fmus=None):
+    """Markdown rows of the energy balance at steps h, h/2, ... (`levels` of them), fmpy."""
+    rows = ["| h (us) | gas on the panel (J) | in the panel (J) | mismatch | order |", "|---|---|---|---|---|"]
+    prev = None
+    for k in range(levels):
+        step = h / 2**k
+        gas, panel = energy_balance(run_fmpy(step, stop, overrides, fmus=fmus), overrides)
+        err = (gas - panel) / panel
+        order = f"{np.log2(prev / abs(err)):.2f}" if prev else ""
+        rows.append(f"| {step * 1e6:g} | {gas:.6f} | {panel:.6f} | {err:+.3e} | {order} |")
+        print(rows[-1], flush=True)
+        prev = abs(err)
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--master", choices=["fmpy", "libcosim", "ecos"], default="fmpy")
@@ -293,7 +319,9 @@ def main():
     ap.add_argument("--stop", type=float, default=None, help="stop time in s (default: the .ssd's)")
     ap.add_argument("--set", action="append", default=[], metavar="COMP.VAR=VALUE", help="override a parameter of the .ssd")
     ap.add_argument("--out", default=str(ROOT / "target" / "coupled"), help="directory of the CSV, PNG and .ssp")
+    ap.add_argument("--png", help="the plot's path (default: in --out)")
     ap.add_argument("--write-ssp", metavar="FILE", help="only write the .ssp archive")
+    ap.add_argument("--energy-table", type=int, metavar="LEVELS", help="only print the energy balance at h, h/2, ... (fmpy)")
     a = ap.parse_args()
     overrides = {}
     for s in a.set:
@@ -303,6 +331,9 @@ def main():
         print(write_ssp(a.write_ssp, overrides))
         return
     stop = a.stop or float(ET.parse(SSD).getroot().find("ssd:DefaultExperiment", NS).get("stopTime"))
+    if a.energy_table:
+        energy_table(a.step, a.energy_table, stop, overrides)
+        return
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     if a.master == "fmpy":
@@ -313,10 +344,10 @@ def main():
     rigid = run_fmpy(a.step, stop, overrides, rigid=True)
     write_csv(out / f"coupled_{a.master}.csv", coupled)
     write_csv(out / "rigid_fmpy.csv", rigid)
-    png = out / "coupled_blast_sdof.png"
+    png = pathlib.Path(a.png or out / "coupled_blast_sdof.png")
     plot(png, coupled, rigid, f"1 kg TNT, wall at 5 m, panel T = 3 ms ({a.master}, Jacobi, h = {a.step * 1e6:g} us)", parameters(overrides)["panel.ambient_pressure"])
     gas, panel = energy_balance(coupled, overrides)
-    print(f"{a.master}, Jacobi, h = {a.step:g} s, to {stop:g} s; CSV and {png.name} in {out}")
+    print(f"{a.master}, Jacobi, h = {a.step:g} s, to {stop:g} s; CSV in {out}, plot {png}")
     print(f"{'':22s}{'coupled':>14s}{'rigid':>14s}{'ratio':>8s}")
     sc, sr = summary(coupled), summary(rigid)
     for k, unit in (("max_displacement", "m"), ("ductility", ""), ("wall_impulse", "Pa s"), ("wall_peak_pressure", "Pa")):
