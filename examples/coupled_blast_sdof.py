@@ -323,10 +323,15 @@ def main():
     ap.add_argument("--write-ssp", metavar="FILE", help="only write the .ssp archive")
     ap.add_argument("--energy-table", type=int, metavar="LEVELS", help="only print the energy balance at h, h/2, ... (fmpy)")
     a = ap.parse_args()
+    from fmpy import read_model_description
+
+    types = {f"{c}.{v.name}": v.type for c, f in fmu_paths().items() for v in read_model_description(f).modelVariables}
     overrides = {}
     for s in a.set:
         k, v = s.split("=", 1)
-        overrides[k] = int(v) if re.fullmatch(r"[+-]?\d+", v) else float(v)
+        if k not in types:
+            ap.error(f"--set {s}: no variable {k}")
+        overrides[k] = float(v) if types[k] == "Real" else int(v)
     if a.write_ssp:
         print(write_ssp(a.write_ssp, overrides))
         return

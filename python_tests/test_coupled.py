@@ -84,7 +84,7 @@ def test_ecos_from_the_ssp_agrees_with_fmpy(coupled, ssp):
 def test_the_moving_wall_takes_less_impulse_than_the_rigid_one(coupled, fmus):
     rigid = cbs.run_fmpy(H, STOP, OVERRIDES, rigid=True, fmus=fmus)
     c, r = cbs.summary(coupled), cbs.summary(rigid)
-    print(f"coupled / rigid: " + ", ".join(f"{k} {c[k] / r[k]:.4f}" for k in c))
+    print("coupled / rigid: " + ", ".join(f"{k} {c[k] / r[k]:.4f}" for k in c))
     assert np.all(rigid["blast.wall_velocity"] == 0.0) and rigid["blast.wall_work"][-1] == 0.0
     # The shock reaches a wall at rest in both, but its reflection builds up over a few
     # substeps (the smeared shock), while the panel starts to move: a peak overpressure lower by
