@@ -68,6 +68,9 @@ pub struct Values {
     /// free_air balloon: charge radius (−1 = automatic).
     #[serde(default = "auto_radius")]
     pub charge_radius: f64,
+    /// free_air: distance of the wall at standoff (0 = none).
+    #[serde(default)]
+    pub wall_standoff: f64,
     /// Probe positions (−1 = automatic).
     pub probe_position: [f64; PROBES],
     /// Input: cumulative charge energy.
@@ -119,6 +122,7 @@ impl Values {
             charge_model: 0,
             charge_mass: 0.0,
             charge_radius: 0.0,
+            wall_standoff: 0.0,
             probe_position: [0.0; PROBES],
             charge_energy: 0.0,
             wall_velocity: 0.0,
@@ -153,6 +157,7 @@ impl Values {
             Var::TubeLength => &mut self.tube_length,
             Var::ChargeMass => &mut self.charge_mass,
             Var::ChargeRadius => &mut self.charge_radius,
+            Var::WallStandoff => &mut self.wall_standoff,
             Var::ProbePosition(k) => &mut self.probe_position[k],
             Var::ChargeEnergy => &mut self.charge_energy,
             Var::WallVelocity => &mut self.wall_velocity,
@@ -173,6 +178,11 @@ impl Values {
             | Var::StepCount
             | Var::ClippedPairs
             | Var::WallPressure
+            | Var::WallPeakPressure
+            | Var::WallImpulse
+            | Var::WallArrivalTime
+            | Var::WallPosition
+            | Var::WallWork
             | Var::Probe(..) => return None,
         })
     }
@@ -204,6 +214,7 @@ impl Values {
             | Var::TubeLength
             | Var::ChargeMass
             | Var::ChargeRadius
+            | Var::WallStandoff
             | Var::ProbePosition(_)
             | Var::ChargeEnergy
             | Var::WallVelocity
@@ -215,6 +226,11 @@ impl Values {
             | Var::StepCount
             | Var::ClippedPairs
             | Var::WallPressure
+            | Var::WallPeakPressure
+            | Var::WallImpulse
+            | Var::WallArrivalTime
+            | Var::WallPosition
+            | Var::WallWork
             | Var::Probe(..) => return None,
         })
     }
@@ -319,8 +335,24 @@ pub struct Outputs {
     pub total_energy: f64,
     /// First interface, −1 if none.
     pub interface_position: f64,
-    /// Pressure next to the right end.
+    /// Right wall: the face pressure of the last substep; free right end: the pressure at
+    /// the last particle.
     pub wall_pressure: f64,
+    /// Largest wall pressure (0 without a right wall).
+    #[serde(default)]
+    pub wall_peak_pressure: f64,
+    /// Positive-phase impulse of the wall overpressure (0 without a right wall).
+    #[serde(default)]
+    pub wall_impulse: f64,
+    /// Arrival time at the wall (−1 before or without a right wall).
+    #[serde(default)]
+    pub wall_arrival_time: f64,
+    /// Position of the right wall (0 without one).
+    #[serde(default)]
+    pub wall_position: f64,
+    /// Work of the gas on the right wall per unit area, Σ p* u_w Δt (0 without one).
+    #[serde(default)]
+    pub wall_work: f64,
     /// Particle count.
     pub particle_count: i32,
     /// Substeps.
@@ -349,6 +381,7 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
         Var::TubeLength => values.tube_length,
         Var::ChargeMass => values.charge_mass,
         Var::ChargeRadius => values.charge_radius,
+        Var::WallStandoff => values.wall_standoff,
         Var::ProbePosition(k) => values.probe_position[k],
         Var::ChargeEnergy => values.charge_energy,
         Var::WallVelocity => values.wall_velocity,
@@ -357,6 +390,11 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
         Var::TotalEnergy => outputs.total_energy,
         Var::InterfacePosition => outputs.interface_position,
         Var::WallPressure => outputs.wall_pressure,
+        Var::WallPeakPressure => outputs.wall_peak_pressure,
+        Var::WallImpulse => outputs.wall_impulse,
+        Var::WallArrivalTime => outputs.wall_arrival_time,
+        Var::WallPosition => outputs.wall_position,
+        Var::WallWork => outputs.wall_work,
         Var::Probe(k, f) => {
             let p = &outputs.probes[k];
             match f {
@@ -419,6 +457,7 @@ pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
         | Var::TubeLength
         | Var::ChargeMass
         | Var::ChargeRadius
+        | Var::WallStandoff
         | Var::ProbePosition(_)
         | Var::ChargeEnergy
         | Var::WallVelocity
@@ -427,6 +466,11 @@ pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
         | Var::TotalEnergy
         | Var::InterfacePosition
         | Var::WallPressure
+        | Var::WallPeakPressure
+        | Var::WallImpulse
+        | Var::WallArrivalTime
+        | Var::WallPosition
+        | Var::WallWork
         | Var::Probe(..) => return None,
     })
 }
@@ -478,6 +522,9 @@ pub struct Run {
     pub released: f64,
     /// Has the scene a right wall?
     pub right_wall: bool,
+    /// The gauge on the right wall (scenes with one), fed the face pressure every substep.
+    #[serde(default)]
+    pub wall_gauge: Option<BlastProbe>,
     /// Messages for the log at initialisation (info).
     #[serde(default)]
     pub notes: Vec<String>,
@@ -534,6 +581,13 @@ impl Run {
                 variables::geometry_value(Geometry::Planar)
             ));
         }
+        if v.wall_standoff != 0.0 && kind != SceneKind::FreeAir {
+            return Err(format!(
+                "wall.standoff = {} but scene {} takes no wall at standoff (allowed: 0; > 0 only for free_air)",
+                v.wall_standoff,
+                kind.name()
+            ));
+        }
         let mut notes = Vec::new();
         let blast = if is_blast(kind) {
             let tnt = kind == SceneKind::FreeAir && charge_model == ChargeModel::Tnt;
@@ -577,7 +631,7 @@ impl Run {
                 ambient_density: free_air.then_some(v.ambient_density),
                 ambient_pressure: free_air.then_some(v.ambient_pressure),
                 far_spacing: None,
-                wall_standoff: None,
+                wall_standoff: (free_air && v.wall_standoff != 0.0).then_some(v.wall_standoff),
             }
         } else {
             BlastSpec::default()
@@ -603,7 +657,12 @@ impl Run {
             layout: None,
             piston_velocity: None,
         };
-        let mut scene = scenes::build(kind, &params).map_err(|e| e.to_string())?;
+        let mut scene = scenes::build(kind, &params).map_err(|e| match e {
+            SolverError::InvalidConfig { field, value, allowed } if field == "wall_standoff" => {
+                format!("wall.standoff = {value} m is out of range for this free_air charge (allowed: {allowed})")
+            }
+            e => e.to_string(),
+        })?;
         let (a, b) = if kind == SceneKind::Charge { (v.charge_width, v.tube_length) } else { scene.window };
         let (lo, hi) = if kind == SceneKind::Charge { (0.0, v.tube_length) } else { scene.window };
         // Radial scenes: automatic probe k at k/8 of the farthest probe radius of the scene
@@ -646,6 +705,7 @@ impl Run {
             .map_err(|e| e.to_string())?
             .try_into()
             .map_err(|_| "internal error: one probe per position expected".to_string())?;
+        let wall_gauge = if right_wall { Some(crate::probes::wall_gauge(&sim, ambient, false).map_err(|e| e.to_string())?) } else { None };
         Ok(Run {
             sim,
             kind,
@@ -655,6 +715,7 @@ impl Run {
             probes,
             released: v.charge_energy,
             right_wall,
+            wall_gauge,
             notes,
         })
     }
@@ -673,7 +734,7 @@ impl Run {
         if self.right_wall {
             self.sim.set_wall_velocity(false, wall_velocity)?;
         }
-        let rep = crate::probes::advance_with_probes(&mut self.sim, target, &mut self.probes)?;
+        let rep = crate::probes::advance_with_gauges(&mut self.sim, target, &mut self.probes, self.wall_gauge.as_mut())?;
         self.sim.set_heating(None)?;
         self.released = charge_energy;
         Ok(rep)
@@ -686,13 +747,28 @@ impl Run {
         let st = sim.stats();
         let n = sim.particles().len();
         let clamp = |x: u64| i32::try_from(x).unwrap_or(i32::MAX);
-        let wall_pressure = if n > 0 { sample(sim, sim.particles().x[n - 1][0]).p } else { 0.0 };
+        let wall = match (sim.boundaries().right, &self.wall_gauge) {
+            (crate::boundary::End::Wall { position, .. }, Some(g)) => Some((position, g)),
+            _ => None,
+        };
+        let wall_pressure = match wall {
+            // Before the first substep there is no face pressure yet: that of the particle
+            // next to the wall (the gas is at rest there).
+            Some(_) => sim.wall_pressure(false).unwrap_or_else(|| if n > 0 { sim.pressure(n - 1) } else { 0.0 }),
+            None if n > 0 => sample(sim, sim.particles().x[n - 1][0]).p,
+            None => 0.0,
+        };
         Outputs {
             total_mass: t.mass,
             total_momentum: t.momentum,
             total_energy: t.energy,
             interface_position: sim.interface_positions().first().copied().unwrap_or(-1.0),
             wall_pressure,
+            wall_peak_pressure: wall.map_or(0.0, |(_, g)| g.peak_pressure().max(wall_pressure)),
+            wall_impulse: wall.map_or(0.0, |(_, g)| g.impulse()),
+            wall_arrival_time: wall.map_or(-1.0, |(_, g)| g.arrival_time()),
+            wall_position: wall.map_or(0.0, |(x, _)| x),
+            wall_work: wall.map_or(0.0, |_| sim.wall_load(true).work),
             particle_count: clamp(n as u64),
             step_count: clamp(st.steps),
             clipped_pairs: clamp(st.clipped_pairs),

@@ -781,3 +781,104 @@ fn initial_outputs_are_available_in_initialization_mode() {
     let x = f.real(Var::InterfacePosition);
     assert!((x - 0.05).abs() < 1e-12, "{x}");
 }
+
+// --- the wall at standoff (free_air) ------------------------------------------------------
+
+/// free_air, 1 kg TNT sphere at `particles` shells per charge radius, a wall at `standoff`.
+fn free_air_wall(f: &Fmu, particles: i32, standoff: f64) {
+    use crate::geometry::Geometry;
+    use crate::scenes::ChargeModel;
+    assert_eq!(f.set_int(Var::Scene, variables::scene_value(SceneKind::FreeAir)), FMI2_OK);
+    assert_eq!(f.set_int(Var::Geometry, variables::geometry_value(Geometry::Spherical)), FMI2_OK);
+    assert_eq!(f.set_int(Var::ChargeModel, variables::charge_model_value(ChargeModel::Tnt)), FMI2_OK);
+    assert_eq!(f.set_int(Var::Particles, particles), FMI2_OK);
+    assert_eq!(f.set_real(Var::WallStandoff, standoff), FMI2_OK);
+}
+
+/// 1 kg TNT, a wall at rest at 5 m: the peak reflected overpressure within 10 % of
+/// Kingery-Bulmash's normally reflected P_r (70.0 kPa at Z = 5 m/kg^(1/3)); the wall does no work
+/// and stays at 5 m; the gauge's arrival lies inside the run and its impulse is positive.
+#[test]
+fn free_air_wall_at_standoff_sees_the_reflected_peak() {
+    use crate::reference::kingery_bulmash::KingeryBulmash;
+    let f = Fmu::new("wall");
+    free_air_wall(&f, 20, 5.0);
+    f.init(0.0, Some(0.01));
+    assert_eq!(f.real(Var::WallPosition), 5.0);
+    assert_eq!(f.real(Var::WallArrivalTime), -1.0);
+    assert!((f.real(Var::WallPressure) / 101_325.0 - 1.0).abs() < 1e-9, "{}", f.real(Var::WallPressure));
+    let h = 1e-3;
+    for k in 0..10 {
+        assert_eq!(f.step(k as f64 * h, h), FMI2_OK, "{:?}", f.messages());
+    }
+    let (kb_p, _) = KingeryBulmash::reflected(1.0, 5.0).unwrap();
+    let peak = f.real(Var::WallPeakPressure) - 101_325.0;
+    println!("wall at 5 m: peak overpressure {peak:.4e} Pa, KB P_r {kb_p:.4e} ({:.3})", peak / kb_p);
+    assert!((peak / kb_p - 1.0).abs() < 0.10, "{peak} against {kb_p}");
+    let ta = f.real(Var::WallArrivalTime);
+    assert!(ta > 0.0 && ta < 0.01, "{ta}");
+    assert!(f.real(Var::WallImpulse) > 0.0);
+    assert!(f.real(Var::WallPeakPressure) >= f.real(Var::WallPressure));
+    assert_eq!(f.real(Var::WallWork), 0.0);
+    assert_eq!(f.real(Var::WallPosition), 5.0);
+}
+
+/// A wall moving away at 20 m/s: at x = 5 + 20 t, and the gas does work on it at the pressure
+/// of the rarefaction it sends into the air at rest (the blast arrives later): the simple wave
+/// p = p0 (1 - (γ - 1) u_w / (2 c0))^(2γ/(γ - 1)), c0 = sqrt(γ p0 / ρ0), so W ≈ p u_w t
+/// (planar; the wall's radius 5 m is large against the 0.34 m the wave runs, hence 2 %).
+#[test]
+fn free_air_moving_wall_moves_and_takes_work() {
+    let f = Fmu::new("moving-wall");
+    free_air_wall(&f, 10, 5.0);
+    assert_eq!(f.set_real(Var::WallVelocity, 20.0), FMI2_OK);
+    let h = 2e-4;
+    f.init(0.0, Some(5.0 * h));
+    for k in 0..5 {
+        assert_eq!(f.step(k as f64 * h, h), FMI2_OK, "{:?}", f.messages());
+        let t = (k + 1) as f64 * h;
+        let x = f.real(Var::WallPosition);
+        assert!((x - (5.0 + 20.0 * t)).abs() < 1e-12, "{x} at {t}");
+    }
+    let w = f.real(Var::WallWork);
+    let (g, p0, rho0, u) = (1.4_f64, 101_325.0, 1.225, 20.0);
+    let c0 = (g * p0 / rho0).sqrt();
+    let p = p0 * (1.0 - 0.5 * (g - 1.0) * u / c0).powf(2.0 * g / (g - 1.0));
+    let expected = p * u * 5.0 * h;
+    println!("work on the receding wall {w:.6e} J/m2, simple-wave estimate {expected:.6e}");
+    assert!((w / expected - 1.0).abs() < 0.02, "{w} against {expected}");
+}
+
+/// wall.standoff is refused with a message: on a scene other than free_air, and inside
+/// 2 charge radii (the library's check, reworded with the FMU's name).
+#[test]
+fn a_bad_wall_standoff_is_an_error_naming_it() {
+    let f = Fmu::new("bad-wall");
+    assert_eq!(f.set_real(Var::WallStandoff, -1.0), FMI2_ERROR);
+    assert!(f.last_error().contains("wall.standoff = -1 is out of range"), "{}", f.last_error());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    for (sod_scene, standoff, msg) in
+        [(true, 3.0, "wall.standoff = 3 but scene sod"), (false, 0.05, "wall.standoff = 0.05 m is out of range")]
+    {
+        if sod_scene {
+            sod(&f, 50);
+            assert_eq!(f.set_real(Var::WallStandoff, standoff), FMI2_OK);
+        } else {
+            free_air_wall(&f, 10, standoff);
+        }
+        assert_eq!(f.setup(0.0, Some(1e-3)), FMI2_OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+        let m = f.last_error();
+        assert!(m.contains(msg) && m.contains("allowed"), "{m}");
+        assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    }
+    // Without a wall the wall outputs are 0 and -1.
+    sod(&f, 50);
+    f.init(0.0, Some(0.1));
+    assert_eq!(f.step(0.0, 0.1), FMI2_OK);
+    assert_eq!(
+        [Var::WallPeakPressure, Var::WallImpulse, Var::WallArrivalTime, Var::WallPosition, Var::WallWork].map(|v| f.real(v)),
+        [0.0, 0.0, -1.0, 0.0, 0.0]
+    );
+}

@@ -345,6 +345,7 @@ pub enum Var {
     ChargeModel,
     ChargeMass,
     ChargeRadius,
+    WallStandoff,
     ProbePosition(usize),
     ChargeEnergy,
     WallVelocity,
@@ -356,6 +357,11 @@ pub enum Var {
     StepCount,
     ClippedPairs,
     WallPressure,
+    WallPeakPressure,
+    WallImpulse,
+    WallArrivalTime,
+    WallPosition,
+    WallWork,
     Probe(usize, ProbeField),
 }
 
@@ -574,6 +580,15 @@ fn build_table() -> Vec<VarDef> {
             "free_air balloon: charge radius (> 0); -1 = automatic: the radius of a TNT charge of charge.mass \
              (0.0527 m for 1 kg spherical). Ignored by tnt (its radius follows from charge.mass)",
         ),
+        param(
+            Var::WallStandoff,
+            27,
+            "wall.standoff",
+            real(Some(0.0), pos, false, none, Some("m")),
+            "free_air scene: a rigid wall (plane, cylinder or sphere) at this distance R from the charge centre, the shells ending on it; \
+             0 = no wall (the only value the other scenes allow). R must lie beyond 2 charge radii and beyond every probe \
+             (automatic probes then lie within R). The wall_velocity input moves it; its load is in the wall_* outputs",
+        ),
     ];
     for k in 0..PROBES {
         v.push(param(
@@ -610,9 +625,10 @@ fn build_table() -> Vec<VarDef> {
         101,
         "wall_velocity",
         real(Some(0.0), none, false, none, Some("m/s")),
-        "Velocity of the right wall (charge and woodward_colella), applied over the next step; must stay 0 for scenes with a free right end",
+        "Velocity of the right wall (charge, woodward_colella, and free_air with wall.standoff > 0), positive away from the charge (+x), \
+         applied over the next step; must stay 0 for scenes with a free right end",
     ));
-    let outputs: [(Var, u32, &str, Kind, &str); 8] = [
+    let outputs: [(Var, u32, &str, Kind, &str); 13] = [
         (
             Var::TotalMass,
             200,
@@ -661,7 +677,46 @@ fn build_table() -> Vec<VarDef> {
             207,
             "wall_pressure",
             real(none, none, false, none, Some("Pa")),
-            "Kernel-interpolated pressure at the last particle next to the right end (the right wall for charge and woodward_colella)",
+            "Pressure on the right wall (charge, woodward_colella, free_air with wall.standoff > 0): the face pressure p* of the \
+             Riemann problem between the particle next to the wall and its mirror that the last substep applied to the wall \
+             (the pressure wall_work uses; 0 across a vacuum gap), at the start the pressure of that particle; \
+             scenes with a free right end: the kernel-interpolated pressure at the last particle",
+        ),
+        (
+            Var::WallPeakPressure,
+            208,
+            "wall_peak_pressure",
+            real(none, none, false, none, Some("Pa")),
+            "Largest wall_pressure so far (absolute, tracked at every substep); 0 for scenes with a free right end",
+        ),
+        (
+            Var::WallImpulse,
+            209,
+            "wall_impulse",
+            real(none, none, false, none, Some("Pa.s")),
+            "Positive-phase impulse on the right wall: integral of (wall_pressure - p_ambient) dt over its first positive phase, \
+             as for the probes (p_ambient = ambient.pressure for charge and free_air); 0 for scenes with a free right end",
+        ),
+        (
+            Var::WallArrivalTime,
+            210,
+            "wall_arrival_time",
+            real(none, none, false, none, Some("s")),
+            "First time wall_pressure - p_ambient exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before and for scenes with a free right end",
+        ),
+        (
+            Var::WallPosition,
+            211,
+            "wall_position",
+            real(none, none, false, none, Some("m")),
+            "Position of the right wall (x; the radius for free_air): its start (tube.length, wall.standoff) plus the integral of wall_velocity dt; 0 for scenes with a free right end",
+        ),
+        (
+            Var::WallWork,
+            212,
+            "wall_work",
+            real(none, none, false, none, Some("J/m2")),
+            "Work of the gas on the right wall per unit wall area, W = sum of p* u_w dt over the substeps (u_w = wall_velocity; 0 for a wall at rest); 0 for scenes with a free right end",
         ),
     ];
     for (var, vr, name, kind, d) in outputs {
