@@ -29,6 +29,8 @@ cargo test --features team-stats --lib team::
 cargo run -q --example paired_scaling -- sod llf 1600
 cargo test --manifest-path sdof/Cargo.toml
 cargo fmu
+# The release command line, which the P-I package tests run (python_tests/test_pi.py).
+cargo build --release --bin sphblast
 # The win64 DLLs of the .fmu: PE32+ x86-64, the fmi2 exports of the .so, system imports only;
 # one step under wine where wine is installed (fmu/tests/win64.rs).
 cargo test --manifest-path fmu/Cargo.toml --target-dir target/fmu-tool

@@ -15,7 +15,7 @@ use sphblast::fmi::variables::{ProbeField, Var, scene_value, variables_markdown,
 use sphblast::scenes::SceneKind;
 use std::path::PathBuf;
 
-/// The cdylib of this build: `cargo test` leaves it in target/<profile>/deps/ (FMI.md §1.3).
+/// The cdylib of this build: `cargo test` leaves it in target/<profile>/deps/ (docs/fmi.md).
 fn cdylib() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let deps = exe.parent().unwrap();

@@ -7,8 +7,7 @@
 //! `match` on [`Var`] in [`super::model`], so a variable that is added here and not handled
 //! there does not compile) and the Python tests (they read value references from the XML).
 //!
-//! Value references are pinned here, never derived from the order of the entries
-//! (STYLE.md §4 rule 6), in one namespace across base types (docs/fmi.md §2.1), so that a
+//! Value references are pinned here, never derived from the order of the entries, in one namespace across base types (docs/fmi.md §2.1), so that a
 //! `fmi2SetReal` on an Integer is detected:
 //!
 //! | range | what |
