@@ -128,3 +128,29 @@ class Slave:
 
     def __getattr__(self, k):
         return getattr(self.s, k)
+
+
+# Runs through the Integer twins of the Enumeration parameters (for libcosim and ecos, which
+# ignore Enumerations): name -> (twin settings, the same case through the Enumerations, one
+# communication step h). The items are read from the modelDescription.
+TWIN_OUT = ["total_mass", "total_energy", "probe[1].pressure", "probe[8].peak_pressure", "interface_position"]
+
+
+def twin_cases(enum):
+    e = enum
+    free_air = {"scene": e["scene"]["free_air"], "riemann_solver": e["riemann_solver"]["llf"],
+                "geometry": e["geometry"]["spherical"], "charge.model": e["charge.model"]["tnt"]}
+    sod = {"scene": e["scene"]["sod"], "riemann_solver": e["riemann_solver"]["exact"]}
+    twin = {"scene": "scene_id", "riemann_solver": "riemann_solver_id", "geometry": "geometry_id",
+            "charge.model": "charge_model_id"}
+    return {
+        "free_air_tnt_llf": ({twin[k]: v for k, v in free_air.items()} | {"particles": 10}, free_air | {"particles": 10}, 2e-4),
+        "sod_exact": ({twin[k]: v for k, v in sod.items()} | {"particles": 100}, sod | {"particles": 100}, 0.1),
+    }
+
+
+def fmpy_twin_reference(fmu, enums, h):
+    """fmpy's run of one step h through the Enumerations, with no stop time defined (as
+    libcosim and ecos call fmi2SetupExperiment), so that the scene is sized alike."""
+    return simulate_fmu(fmu, start_values=enums, stop_time=h, output_interval=h, set_stop_time=False,
+                        output=TWIN_OUT + ["particle_count"])

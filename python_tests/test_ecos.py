@@ -52,3 +52,25 @@ def test_ecos_gives_the_same_outputs_as_fmpy_and_after_a_reset(fmu):
     again = [sim.get_real(f"a::{n}") for n in OUT]
     np.testing.assert_allclose(again, got, rtol=1e-9)
     sim.terminate()
+
+
+@pytest.mark.parametrize("case", ["free_air_tnt_llf", "sod_exact"])
+def test_ecos_selects_scene_and_solver_through_the_integer_twins(fmu, enum, case):
+    """ecos ignores Enumerations; the Integer twins in a parameter set select the same case,
+    bitwise equal to fmpy's run through the Enumerations (one communication step from 0)."""
+    from conftest import TWIN_OUT, fmpy_twin_reference, twin_cases
+
+    twins, enums, h = twin_cases(enum)[case]
+    ss = EcosSimulationStructure()
+    ss.add_model("a", fmu)
+    ss.add_parameter_set("initial", {f"a::{k}": v for k, v in twins.items()})
+    sim = EcosSimulation(structure=ss, step_size=h)
+    sim.init(parameter_set="initial")
+    sim.step(1)
+    got = [sim.get_real(f"a::{n}") for n in TWIN_OUT]
+    count = sim.get_integer("a::particle_count")
+    assert sim.get_integer("a::scene_id") == twins["scene_id"]
+    sim.terminate()
+    ref = fmpy_twin_reference(fmu, enums, h)
+    assert got == [float(ref[n][-1]) for n in TWIN_OUT]
+    assert count == ref["particle_count"][-1]

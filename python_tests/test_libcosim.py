@@ -65,3 +65,30 @@ def test_libcosim_connection_moves_the_wall(fmu, vr):
     assert e_b == pytest.approx(e0, rel=1e-12), "the gas parted from the wall at once: no work"
     assert p_a == pytest.approx(101325.0, rel=1e-9)
     assert p_b < 0.9 * p_a, "the gas expands behind the receding wall"
+
+
+@pytest.mark.parametrize("case", ["free_air_tnt_llf", "sod_exact"])
+def test_libcosim_selects_scene_and_solver_through_the_integer_twins(fmu, vr, enum, case):
+    """libcosim ignores Enumerations; the Integer twins (scene_id, riemann_solver_id, ...)
+    select the same case, bitwise equal to fmpy's run through the Enumerations (one
+    communication step from 0: both masters pass the same t and h)."""
+    from conftest import TWIN_OUT, fmpy_twin_reference, twin_cases
+
+    twins, enums, h = twin_cases(enum)[case]
+    h_ns = round(h * 1e9)
+    ex = CosimExecution.from_step_size(step_size=h_ns)
+    s = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="twin"))
+    for name, value in twins.items():
+        assert ex.integer_initial_value(s, vr[name], value), name
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=h_ns)
+    got = obs.last_real_values(s, [vr[n] for n in TWIN_OUT])
+    count = obs.last_integer_values(s, [vr["particle_count"]])[0]
+    ref = fmpy_twin_reference(fmu, enums, h)
+    assert got == [float(ref[n][-1]) for n in TWIN_OUT]
+    assert count == ref["particle_count"][-1]
+    # Without the solver's twin (the default hllc) the outputs differ: the twin is not ignored.
+    hllc = {k: v for k, v in enums.items() if k != "riemann_solver"}
+    other = fmpy_twin_reference(fmu, hllc, h)
+    assert got != [float(other[n][-1]) for n in TWIN_OUT]

@@ -6,8 +6,8 @@
 //! handled (a new one that is not does not compile).
 
 use super::variables::{
-    self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, Kind, PROBES, ProbeField, Var, VarDef, charge_model_of, geometry_of, limiter_of,
-    mode_of, scene_of, solver_of,
+    self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, EnumType, Kind, PROBES, ProbeField, Var, VarDef, charge_model_of, geometry_of,
+    limiter_of, mode_of, scene_of, solver_of,
 };
 use crate::config::SchemeConfig;
 use crate::error::SolverError;
@@ -71,6 +71,10 @@ pub struct Values {
     /// free_air: distance of the wall at standoff (0 = none).
     #[serde(default)]
     pub wall_standoff: f64,
+    /// Integer twins of the Enumeration parameters, by position in [`EnumType::ALL`]
+    /// (0 = use the Enumeration).
+    #[serde(default)]
+    pub enum_ids: [i32; EnumType::ALL.len()],
     /// Probe positions (−1 = automatic).
     pub probe_position: [f64; PROBES],
     /// Input: cumulative charge energy.
@@ -123,6 +127,7 @@ impl Values {
             charge_mass: 0.0,
             charge_radius: 0.0,
             wall_standoff: 0.0,
+            enum_ids: [0; EnumType::ALL.len()],
             probe_position: [0.0; PROBES],
             charge_energy: 0.0,
             wall_velocity: 0.0,
@@ -170,6 +175,7 @@ impl Values {
             | Var::Order
             | Var::Limiter
             | Var::ChargeModel
+            | Var::EnumId(_)
             | Var::TotalMass
             | Var::TotalMomentum
             | Var::TotalEnergy
@@ -199,6 +205,7 @@ impl Values {
             Var::Order => &mut self.order,
             Var::Limiter => &mut self.limiter,
             Var::ChargeModel => &mut self.charge_model,
+            Var::EnumId(t) => &mut self.enum_ids[t.index()],
             Var::Cfl
             | Var::Gamma
             | Var::LeftDensity
@@ -233,6 +240,34 @@ impl Values {
             | Var::WallWork
             | Var::Probe(..) => return None,
         })
+    }
+
+    /// The values with every Integer twin that is set (≠ 0) in place of its Enumeration. A
+    /// twin and its Enumeration that are both set (the Enumeration away from its start value)
+    /// to different items are an error naming both.
+    pub fn resolved(&self) -> Result<Values, String> {
+        let mut out = self.clone();
+        for ty in EnumType::ALL {
+            let id = self.enum_ids[ty.index()];
+            if id == 0 {
+                continue;
+            }
+            let d = variables::variables().iter().find(|d| d.var == ty.var()).expect("the Enumeration parameter is in the table");
+            let Kind::Enumeration { start, .. } = d.kind else { unreachable!("an Enumeration") };
+            let slot = out.int_mut(ty.var()).expect("a settable Enumeration");
+            if *slot != start && *slot != id {
+                return Err(format!(
+                    "{} = {id} and {} = {} disagree: set one of them (leave {} = 0 or {} = {start}, its start value) or both to the same item",
+                    ty.twin_name(),
+                    d.name,
+                    *slot,
+                    ty.twin_name(),
+                    d.name
+                ));
+            }
+            *slot = id;
+        }
+        Ok(out)
     }
 
     /// The scene.
@@ -419,6 +454,7 @@ pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
         | Var::Order
         | Var::Limiter
         | Var::ChargeModel
+        | Var::EnumId(_)
         | Var::ParticleCount
         | Var::StepCount
         | Var::ClippedPairs => {
@@ -439,6 +475,7 @@ pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
         Var::Order => values.order,
         Var::Limiter => values.limiter,
         Var::ChargeModel => values.charge_model,
+        Var::EnumId(t) => values.enum_ids[t.index()],
         Var::ParticleCount => outputs.particle_count,
         Var::StepCount => outputs.step_count,
         Var::ClippedPairs => outputs.clipped_pairs,
@@ -549,6 +586,7 @@ impl Run {
     /// Build the scene from the parameter values, place the probes, deposit the initial
     /// charge energy. Errors name the offending parameter.
     pub fn new(v: &Values, start_time: f64, stop_time: Option<f64>) -> Result<Run, String> {
+        let v = &v.resolved()?;
         let kind = scene_of(v.scene).ok_or_else(|| format!("scene = {} is not a scene", v.scene))?;
         let solver = solver_of(v.riemann_solver).ok_or_else(|| format!("riemann_solver = {} is not a solver", v.riemann_solver))?;
         let mode = mode_of(v.mode).ok_or_else(|| format!("mode = {} is not a mode", v.mode))?;

@@ -882,3 +882,74 @@ fn a_bad_wall_standoff_is_an_error_naming_it() {
         [0.0, 0.0, -1.0, 0.0, 0.0]
     );
 }
+
+// --- Integer twins of the Enumeration parameters -------------------------------------------
+
+/// All outputs after one step of `h` with the given Integer settings.
+fn twin_outputs(name: &str, ints: &[(Var, i32)], h: f64) -> Vec<u64> {
+    let f = Fmu::new(name);
+    for &(var, x) in ints {
+        assert_eq!(f.set_int(var, x), FMI2_OK, "{var:?} = {x}: {}", f.last_error());
+    }
+    f.init(0.0, Some(h));
+    assert_eq!(f.step(0.0, h), FMI2_OK, "{:?}", f.messages());
+    f.outputs()
+}
+
+/// Each twin selects the same item as its Enumeration, bitwise; the runs differ from the
+/// defaults (so the twin is not ignored).
+#[test]
+fn integer_twins_select_the_same_items_as_the_enumerations() {
+    use crate::geometry::Geometry;
+    use crate::scenes::ChargeModel;
+    use variables::EnumType;
+    let id = |t: EnumType| Var::EnumId(t);
+    let free_air = [
+        (variables::scene_value(SceneKind::FreeAir), EnumType::Scene, Var::Scene),
+        (variables::solver_value(RiemannSolverKind::Llf), EnumType::RiemannSolver, Var::RiemannSolver),
+        (variables::geometry_value(Geometry::Spherical), EnumType::Geometry, Var::Geometry),
+        (variables::charge_model_value(ChargeModel::Tnt), EnumType::ChargeModel, Var::ChargeModel),
+        (variables::limiter_value(crate::config::Limiter::Minmod), EnumType::Limiter, Var::Limiter),
+    ];
+    let by_enum: Vec<(Var, i32)> = free_air.iter().map(|&(x, _, v)| (v, x)).chain([(Var::Particles, 10)]).collect();
+    let by_twin: Vec<(Var, i32)> = free_air.iter().map(|&(x, t, _)| (id(t), x)).chain([(Var::Particles, 10)]).collect();
+    // Both set to the same item is allowed.
+    let both: Vec<(Var, i32)> = by_enum.iter().chain(by_twin.iter()).copied().collect();
+    let a = twin_outputs("enum", &by_enum, 2e-4);
+    assert_eq!(a, twin_outputs("twin", &by_twin, 2e-4));
+    assert_eq!(a, twin_outputs("both", &both, 2e-4));
+    // Without the solver's twin (the default hllc) the run differs: the twin is not ignored.
+    let hllc: Vec<(Var, i32)> = by_twin.iter().copied().filter(|&(v, _)| v != id(EnumType::RiemannSolver)).collect();
+    assert_ne!(a, twin_outputs("hllc", &hllc, 2e-4));
+    // mode: paper at order 1 with hll.
+    let paper = variables::mode_value(crate::config::Mode::Paper);
+    let hll = variables::solver_value(RiemannSolverKind::Hll);
+    let base = [(Var::Scene, variables::scene_value(SceneKind::Sod)), (Var::Particles, 50), (Var::Order, 1), (Var::RiemannSolver, hll)];
+    let m_enum: Vec<_> = base.iter().copied().chain([(Var::Mode, paper)]).collect();
+    let m_twin: Vec<_> = base.iter().copied().chain([(id(EnumType::Mode), paper)]).collect();
+    assert_eq!(twin_outputs("mode-enum", &m_enum, 0.1), twin_outputs("mode-twin", &m_twin, 0.1));
+}
+
+#[test]
+fn integer_twins_are_range_checked_and_must_agree() {
+    use variables::EnumType;
+    let f = Fmu::new("twins");
+    for t in EnumType::ALL {
+        let n = t.items().len() as i32;
+        for bad in [-1, n + 1] {
+            assert_eq!(f.set_int(Var::EnumId(t), bad), FMI2_ERROR);
+            let m = f.last_error();
+            assert!(m.contains(&format!("{} = {bad} is out of range (allowed: 0 <= {} <= {n})", t.twin_name(), t.twin_name())), "{m}");
+            assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+        }
+    }
+    // scene = sod, scene_id = 2 (sjogreen): they disagree.
+    assert_eq!(f.set_int(Var::Scene, variables::scene_value(SceneKind::Sod)), FMI2_OK);
+    assert_eq!(f.set_int(Var::EnumId(EnumType::Scene), 2), FMI2_OK);
+    assert_eq!(f.setup(0.0, Some(0.1)), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+    let m = f.last_error();
+    assert!(m.contains("scene_id = 2 and scene = 1 disagree"), "{m}");
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+}

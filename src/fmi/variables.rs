@@ -15,6 +15,7 @@
 //! |---|---|
 //! | 0–29 | parameters |
 //! | 31–38 | `probe[k].position`, VR = 30 + k |
+//! | 40–45 | Integer twins of the Enumeration parameters, VR = 40 + position in [`EnumType::ALL`] |
 //! | 100–199 | inputs |
 //! | 200–299 | global outputs |
 //! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (k = 1..8, field 0..9) |
@@ -61,7 +62,7 @@ pub enum Initial {
 }
 
 /// The enumeration types of the FMU (declared in `<TypeDefinitions>`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum EnumType {
     /// The scenes of [`SceneKind::ALL`].
     Scene,
@@ -163,6 +164,35 @@ impl EnumType {
                     item(i, l.name(), d.to_string())
                 })
                 .collect(),
+        }
+    }
+
+    /// Position in [`EnumType::ALL`].
+    pub fn index(self) -> usize {
+        EnumType::ALL.iter().position(|&t| t == self).expect("type in ALL")
+    }
+
+    /// The Enumeration parameter of this type.
+    pub fn var(self) -> Var {
+        match self {
+            EnumType::Scene => Var::Scene,
+            EnumType::RiemannSolver => Var::RiemannSolver,
+            EnumType::Mode => Var::Mode,
+            EnumType::Geometry => Var::Geometry,
+            EnumType::ChargeModel => Var::ChargeModel,
+            EnumType::Limiter => Var::Limiter,
+        }
+    }
+
+    /// Name of its Integer twin ([`Var::EnumId`]).
+    pub fn twin_name(self) -> &'static str {
+        match self {
+            EnumType::Scene => "scene_id",
+            EnumType::RiemannSolver => "riemann_solver_id",
+            EnumType::Mode => "mode_id",
+            EnumType::Geometry => "geometry_id",
+            EnumType::ChargeModel => "charge_model_id",
+            EnumType::Limiter => "limiter_id",
         }
     }
 
@@ -346,6 +376,8 @@ pub enum Var {
     ChargeMass,
     ChargeRadius,
     WallStandoff,
+    /// The Integer twin of the Enumeration parameter of this type.
+    EnumId(EnumType),
     ProbePosition(usize),
     ChargeEnergy,
     WallVelocity,
@@ -604,6 +636,27 @@ fn build_table() -> Vec<VarDef> {
                  W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); \
                  explicit radii also size the modelled range",
                 n = k + 1
+            ),
+        ));
+    }
+    for ty in EnumType::ALL {
+        let e = v.iter().find(|d| d.var == ty.var()).expect("the Enumeration parameter is in the table");
+        let (name, start) = match e.kind {
+            Kind::Enumeration { start, .. } => (e.name.clone(), start),
+            _ => unreachable!("an Enumeration"),
+        };
+        let items = ty.items();
+        let list: Vec<String> = items.iter().map(|i| format!("{}={}", i.value, i.name)).collect();
+        v.push(param(
+            Var::EnumId(ty),
+            40 + ty.index() as u32,
+            ty.twin_name(),
+            Kind::Integer { start: Some(0), min: Some(0), max: Some(items.len() as i32) },
+            &format!(
+                "Integer twin of the Enumeration {name}, for masters that ignore Enumeration variables (libcosim, ecos): \
+                 0 = use {name}; else the item number ({}), which is then used; with {name} also set away from its start \
+                 value ({start}) to a different item, an error",
+                list.join(", ")
             ),
         ));
     }
