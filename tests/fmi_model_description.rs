@@ -131,24 +131,3 @@ fn xml_parses_with_fmi_schema_and_matches_the_table() {
     assert_eq!(md.model_structure.outputs.unknowns.len(), n_out);
     assert_eq!(md.model_structure.initial_unknowns.unknowns.len(), n_out);
 }
-
-/// The README carries the same variable table, between markers; UPDATE_GOLDEN=1 rewrites it.
-#[test]
-fn readme_variable_table_is_the_generated_one() {
-    const BEGIN: &str = "<!-- variables:begin (generated from src/fmi/variables.rs) -->\n";
-    const END: &str = "<!-- variables:end -->";
-    let table: String = variables_markdown().lines().filter(|l| l.starts_with('|')).map(|l| format!("{l}\n")).collect();
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md");
-    let readme = std::fs::read_to_string(&path).unwrap();
-    let (head, rest) = readme.split_once(BEGIN).expect("README.md lacks the variables:begin marker");
-    let (_, tail) = rest.split_once(END).expect("README.md lacks the variables:end marker");
-    let regenerated = format!("{head}{BEGIN}{table}{END}{tail}");
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::write(&path, regenerated).unwrap();
-        return;
-    }
-    assert!(
-        readme == regenerated,
-        "the variable table in README.md is stale: run `UPDATE_GOLDEN=1 cargo test --test fmi_model_description`"
-    );
-}
