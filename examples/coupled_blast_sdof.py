@@ -18,9 +18,7 @@ See docs/coupled.md for the physics, the figures and the energy balance.
 """
 
 import argparse
-import io
 import pathlib
-import re
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -107,34 +105,6 @@ def _ssd_with(overrides, ssd=SSD):
     return ET.tostring(tree.getroot(), encoding="unicode", xml_declaration=True)
 
 
-def integer_enumerations(fmu_bytes):
-    """The .fmu with its Enumeration variables declared as Integer (same value references,
-    same binary). libcosim and ecos ignore FMI 2.0 Enumeration variables (they log a warning
-    and cannot set them), so they could not choose SphBlast's scene; as Integers they set them
-    with fmi2SetInteger, the call FMI 2.0 prescribes for an Enumeration anyway."""
-    src = zipfile.ZipFile(io.BytesIO(fmu_bytes))
-    out = io.BytesIO()
-    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
-        for info in src.infolist():
-            data = src.read(info)
-            if info.filename == "modelDescription.xml":
-                data = re.sub(r'<Enumeration declaredType="[^"]*"', "<Integer", data.decode()).encode()
-            dst.writestr(info, data)
-    return out.getvalue()
-
-
-def _check_enumerations(fmu, params, component):
-    """Every Integer given for an Enumeration of `fmu` is one of its items."""
-    from fmpy import read_model_description
-
-    for v in read_model_description(str(fmu)).modelVariables:
-        key = f"{component}.{v.name}"
-        if v.type == "Enumeration" and key in params:
-            items = {int(it.value): it.name for it in v.declaredType.items}
-            if params[key] not in items:
-                raise ValueError(f"{key} = {params[key]} is not an item of {v.declaredType.name}: {items}")
-
-
 def fmu_paths(fmus=None, ssd=SSD):
     """{component: .fmu path}: `fmus` where given, else target/fmu/ and the source's file name."""
     comps, _ = read_ssd(ssd)
@@ -145,14 +115,11 @@ def write_ssp(path, overrides=None, fmus=None, ssd=SSD):
     """Pack the .ssd (with `overrides`) and the FMUs (`fmu_paths(fmus)`) into the .ssp archive
     `path`; returns its path."""
     comps, _ = read_ssd(ssd)
-    params = parameters(overrides, ssd)
     paths = fmu_paths(fmus, ssd)
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", _ssd_with(overrides, ssd))
         for name, (source, _) in comps.items():
-            fmu = pathlib.Path(paths[name])
-            _check_enumerations(fmu, params, name)
-            z.writestr(source, integer_enumerations(fmu.read_bytes()))
+            z.write(paths[name], source)
     return str(path)
 
 
