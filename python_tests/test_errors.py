@@ -31,7 +31,7 @@ def failing_run(fmu, **kw):
         ({"particles": 1}, "particles = 1 is out of range"),
         ({"cfl": 0.0}, "cfl = 0 is out of range"),
         ({"ambient.density": -1.0}, "ambient.density = -1 is out of range"),
-        ({"probe[3].position": 5.0}, "probe[3].position = 5 lies outside the charge domain [0, 2.5]"),
+        ({"probe[3].position": 5.0}, "probe[3].position = 5 is out of range (allowed: inside the charge domain [0, 2.5]"),
         ({"charge.width": 3.0}, "charge.width"),
         ({"order": 3}, "order = 3 is out of range (allowed: 1 <= order <= 2)"),
         ({"order": 2, "mode": 2, "riemann_solver": 2}, "mode = 2 (paper) is the paper's first-order scheme: set order = 1 (got 2)"),

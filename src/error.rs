@@ -52,6 +52,10 @@ pub enum SolverError {
         /// Current time.
         time: f64,
     },
+    /// Parameters that cannot be combined; the message names each of them with its value
+    /// and says what to set.
+    #[error("{0}")]
+    Conflict(String),
     /// A feature that is not available for the chosen combination.
     #[error("unsupported: {0}")]
     Unsupported(String),

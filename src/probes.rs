@@ -387,7 +387,19 @@ pub fn advance_with_gauges(
     sim: &mut Simulation,
     t: f64,
     probes: &mut [BlastProbe],
+    wall: Option<&mut BlastProbe>,
+) -> Result<AdvanceReport> {
+    advance_with_gauges_observed(sim, t, probes, wall, &mut |_| {})
+}
+
+/// [`advance_with_gauges`], calling `after` after every substep once the probes are updated
+/// (e.g. a progress display; it cannot change the simulation).
+pub fn advance_with_gauges_observed(
+    sim: &mut Simulation,
+    t: f64,
+    probes: &mut [BlastProbe],
     mut wall: Option<&mut BlastProbe>,
+    after: &mut (dyn FnMut(&Simulation) + Send),
 ) -> Result<AdvanceReport> {
     sim.advance_to_with(t, &mut |s, _| {
         for p in probes.iter_mut() {
@@ -396,6 +408,7 @@ pub fn advance_with_gauges(
         if let Some(g) = wall.as_deref_mut() {
             g.observe(s.time(), wall_state(s, s.wall_load(true).pressure));
         }
+        after(s);
     })
 }
 

@@ -158,7 +158,8 @@ impl CaseOutcome {
 /// Build `kind` at resolution `particles` (default scene parameters, η of `config`) and run it
 /// with `config` ([`run_scene`]).
 pub fn run_case(kind: SceneKind, config: SchemeConfig, particles: usize) -> Result<CaseOutcome> {
-    let params = SceneParams { particles, eta: config.eta, ..SceneParams::default() };
+    let t_end = (kind == SceneKind::Charge).then_some(scenes::BENCHMARK_CHARGE_T_END);
+    let params = SceneParams { particles, eta: config.eta, t_end, ..SceneParams::default() };
     let scene = scenes::build(kind, &params)?;
     run_scene(&scene, config, particles)
 }
@@ -170,11 +171,11 @@ pub fn run_hard_case(kind: SceneKind, solver: RiemannSolverKind, mode: Mode, par
 
 /// Run a built scene to its end time (see the module docs). Errors only for an invalid
 /// configuration or setup (`Simulation::new`); a failed run is an `Ok` outcome whose
-/// `result` is the failure. The charge scene gets [`crate::scenes::DEFAULT_CHARGE_ENERGY`] (the command line's default).
+/// `result` is the failure. The charge scene gets [`crate::scenes::BENCHMARK_CHARGE_ENERGY`].
 pub fn run_scene(scene: &Scene, config: SchemeConfig, particles: usize) -> Result<CaseOutcome> {
     let mut sim = Simulation::new(scene.setup.clone(), config)?;
     if let Some(m) = scene.charge_material {
-        sim.deposit_energy(m, crate::scenes::DEFAULT_CHARGE_ENERGY)?;
+        sim.deposit_energy(m, crate::scenes::BENCHMARK_CHARGE_ENERGY)?;
     }
     let t_end = scene.t_end;
     let start = Instant::now();

@@ -45,8 +45,8 @@ use std::time::Instant;
 pub const DEFAULT_LADDER: [usize; 6] = [100, 200, 400, 800, 1600, 3200];
 /// The ladder of `sphblast bench --quick`.
 pub const QUICK_LADDER: [usize; 3] = [100, 200, 400];
-/// Energy deposited in the charge scene (J/m²), the default of `sphblast run`.
-pub use crate::scenes::DEFAULT_CHARGE_ENERGY;
+/// Energy deposited in the charge scene (J/m²) of the benchmark.
+pub use crate::scenes::BENCHMARK_CHARGE_ENERGY as DEFAULT_CHARGE_ENERGY;
 /// Largest thread count of a ladder.
 pub const MAX_THREADS: usize = 1024;
 /// Largest number of timed repeats.
@@ -483,7 +483,8 @@ fn run_point(
 }
 
 fn build_scene(kind: SceneKind, particles: usize) -> Result<Scene> {
-    let params = SceneParams { particles, eta: SchemeConfig::default().eta, ..SceneParams::default() };
+    let t_end = (kind == SceneKind::Charge).then_some(scenes::BENCHMARK_CHARGE_T_END);
+    let params = SceneParams { particles, eta: SchemeConfig::default().eta, t_end, ..SceneParams::default() };
     scenes::build(kind, &params)
 }
 

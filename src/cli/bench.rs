@@ -116,7 +116,7 @@ fn spec_from_args(a: &BenchArgs) -> Result<LadderSpec, CliError> {
         repeats: a.repeats.unwrap_or(if a.quick { 1 } else { 3 }),
         repeat_below_seconds: a.repeat_below,
         threads: a.threads,
-        charge_energy: super::run::DEFAULT_CHARGE_ENERGY,
+        charge_energy: scenes::BENCHMARK_CHARGE_ENERGY,
         charge_reference: ChargeReference { factor: a.charge_reference_factor, ..ChargeReference::default() },
         profile_particles: Some(a.profile_particles),
     };

@@ -75,6 +75,44 @@ pub fn write_json(path: &Path, summary: &Summary) -> Result<(), CliError> {
     write_file(path, |w| writeln!(w, "{text}"))
 }
 
+/// The summary JSON on stdout (`--summary-json -`).
+pub fn print_json(summary: &Summary) -> Result<(), CliError> {
+    let text = serde_json::to_string_pretty(summary).map_err(|e| CliError::Failed(format!("JSON summary: {e}")))?;
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "{text}").and_then(|_| out.flush()).map_err(|e| CliError::io(Path::new("stdout"), e))
+}
+
+/// The times t0 + k dt (k = 0, 1, ...) up to `t_last` (a time within 1e-9 dt past it
+/// counts as reached, so that an end time that is a multiple of dt gets its row).
+pub fn grid_times(t0: f64, dt: f64, t_last: f64) -> Vec<f64> {
+    let n = ((t_last - t0) / dt + 1e-9).floor().max(0.0) as usize;
+    (0..=n).map(|k| t0 + k as f64 * dt).collect()
+}
+
+/// Linear interpolation of a history (t, p) at the increasing times `ts`, held constant
+/// beyond its first and last sample.
+pub fn resample(history: &[(f64, f64)], ts: &[f64]) -> Vec<f64> {
+    let mut j = 0;
+    ts.iter()
+        .map(|&t| {
+            while j + 1 < history.len() && history[j + 1].0 < t {
+                j += 1;
+            }
+            match (history.get(j), history.get(j + 1)) {
+                (Some(&(ta, pa)), Some(&(tb, pb))) if t > ta => {
+                    if t >= tb {
+                        pb
+                    } else {
+                        pa + (pb - pa) * (t - ta) / (tb - ta)
+                    }
+                }
+                (Some(&(_, pa)), _) => pa,
+                (None, _) => f64::NAN,
+            }
+        })
+        .collect()
+}
+
 /// Title of a profile plot.
 pub fn plot_title(s: &Summary) -> String {
     format!("{}: {} solver, {} mode, N = {} ({} particles), t = {}", s.scene, s.solver, s.mode, s.particles, s.particle_count, s.time)
@@ -184,11 +222,28 @@ pub fn probe_csv_header(probes: &[BlastProbe]) -> String {
 }
 
 /// The pressure histories of the probes, one row per sample time (all probes are sampled at
-/// the same times: the start and after every substep).
-pub fn write_probe_csv(path: &Path, probes: &[BlastProbe]) -> Result<(), CliError> {
+/// the same times: the start and after every substep). With `grid = Some((t0, dt))` one row
+/// per time of [`grid_times`] instead, linearly interpolated ([`resample`]).
+pub fn write_probe_csv(path: &Path, probes: &[BlastProbe], grid: Option<(f64, f64)>) -> Result<(), CliError> {
     let n = probes.first().map_or(0, |p| p.history().len());
     if let Some(p) = probes.iter().find(|p| p.history().len() != n || !p.records()) {
         return Err(CliError::Failed(format!("probe at {} has no complete pressure history", num(p.position()))));
+    }
+    if let Some((t0, dt)) = grid {
+        let t_last = probes.first().and_then(|p| p.history().last()).map_or(t0, |h| h.0);
+        let ts = grid_times(t0, dt, t_last);
+        let cols: Vec<Vec<f64>> = probes.iter().map(|p| resample(p.history(), &ts)).collect();
+        return write_file(path, |w| {
+            writeln!(w, "{}", probe_csv_header(probes))?;
+            for (i, t) in ts.iter().enumerate() {
+                write!(w, "{}", num(*t))?;
+                for c in &cols {
+                    write!(w, ",{}", num(c[i]))?;
+                }
+                writeln!(w)?;
+            }
+            Ok(())
+        });
     }
     write_file(path, |w| {
         writeln!(w, "{}", probe_csv_header(probes))?;
@@ -203,14 +258,23 @@ pub fn write_probe_csv(path: &Path, probes: &[BlastProbe]) -> Result<(), CliErro
     })
 }
 
-/// Write the wall gauge's pressure history (t, p) as CSV.
-pub fn write_wall_csv(path: &Path, gauge: &BlastProbe) -> Result<(), CliError> {
+/// Write the wall gauge's pressure history (t, p) as CSV: one row per sample, or with
+/// `grid = Some((t0, dt))` one per time of [`grid_times`] ([`resample`]).
+pub fn write_wall_csv(path: &Path, gauge: &BlastProbe, grid: Option<(f64, f64)>) -> Result<(), CliError> {
     if !gauge.records() {
         return Err(CliError::Failed("the wall gauge kept no pressure history".into()));
     }
+    let rows: Vec<(f64, f64)> = match grid {
+        Some((t0, dt)) => {
+            let ts = grid_times(t0, dt, gauge.history().last().map_or(t0, |h| h.0));
+            let ps = resample(gauge.history(), &ts);
+            ts.into_iter().zip(ps).collect()
+        }
+        None => gauge.history().to_vec(),
+    };
     write_file(path, |w| {
         writeln!(w, "t,p")?;
-        for (t, p) in gauge.history() {
+        for (t, p) in &rows {
             writeln!(w, "{},{}", num(*t), num(*p))?;
         }
         Ok(())
@@ -321,13 +385,23 @@ mod tests {
             std::fs::create_dir_all(&d).unwrap();
             let path = d.join("probes.csv");
             let pr = three();
-            write_probe_csv(&path, &pr).unwrap();
+            write_probe_csv(&path, &pr, None).unwrap();
             let text = std::fs::read_to_string(&path).unwrap();
             assert_eq!(probe_csv_header(&pr), "t,p@0.5,p@1,p@2.5");
             assert_eq!(text, "t,p@0.5,p@1,p@2.5\n0,1000,1000,1000\n1,1002,1002,1000.5\n3,998,1002,1000.25\n");
             // Probes without a history cannot be written.
             let bare = vec![BlastProbe::start(0.5, PA, 0.0, at(PA), false).unwrap()];
-            assert!(write_probe_csv(&path, &bare).unwrap_err().to_string().contains("no complete pressure history"));
+            assert!(write_probe_csv(&path, &bare, None).unwrap_err().to_string().contains("no complete pressure history"));
+            // Every 0.5 from 0 to 3: linear between the samples at 0, 1 and 3.
+            write_probe_csv(&path, &pr, Some((0.0, 0.5))).unwrap();
+            let text = std::fs::read_to_string(&path).unwrap();
+            let rows: Vec<&str> = text.lines().collect();
+            assert_eq!(rows.len(), 1 + 7, "{text}");
+            assert_eq!(rows[1], "0,1000,1000,1000");
+            assert_eq!(rows[2], "0.5,1001,1001,1000.25");
+            assert_eq!(rows[3], "1,1002,1002,1000.5");
+            assert_eq!(rows[4], "1.5,1001,1002,1000.4375");
+            assert_eq!(rows[7], "3,998,1002,1000.25");
             std::fs::remove_dir_all(&d).unwrap();
         }
     }

@@ -23,8 +23,13 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-/// Default energy of the `charge` scene (J/m²) when `--charge-energy` is not given.
+/// Default energy of the `charge` scene (J/m²) when `--charge-energy` is not given (the FMU's
+/// start value of `charge_energy`).
 pub use sphblast::scenes::DEFAULT_CHARGE_ENERGY;
+/// Largest number of rows `--probe-dt` may ask for.
+pub const MAX_PROBE_ROWS: f64 = 1.0e7;
+/// A run shows the progress bar once it has taken this long (s).
+pub const PROGRESS_AFTER: f64 = 2.0;
 /// Largest `--threads`.
 pub const MAX_THREADS: usize = 1024;
 
@@ -81,16 +86,27 @@ pub struct RunArgs {
     /// Write the particles (one row each, with the reference at their positions) as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
-    /// Write the run summary as JSON.
+    /// Write the run summary as JSON; `-` writes it to stdout, and everything else that
+    /// would go to stdout goes to stderr.
     #[arg(long, value_name = "FILE.json")]
     pub summary_json: Option<PathBuf>,
     /// Plot rho, u, p, eps against x (particles and reference) as a PNG.
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
-    /// Write the pressure history at every probe of the scene (columns t, then p at each probe;
-    /// s and Pa; one row at the start and one per substep) as CSV.
+    /// Write the pressure history at every probe (columns t, then p at each probe; s and Pa;
+    /// one row at the start and one per substep, or every --probe-dt) as CSV. A scene without
+    /// probes of its own (all but sedov and free_air) gets the FMU's 8 automatic probes.
     #[arg(long, value_name = "FILE.csv")]
     pub probe_csv: Option<PathBuf>,
+    /// With --probe-csv or --wall-csv: one row every DT seconds from the start time (t0, t0 +
+    /// DT, ... up to the end time), the pressures linearly interpolated between the substep
+    /// samples (the run itself is unchanged) [default: one row per substep].
+    #[arg(long, value_name = "DT", allow_hyphen_values = true)]
+    pub probe_dt: Option<f64>,
+    /// Never show the progress bar (it appears on stderr only when stderr is a terminal and
+    /// the run takes longer than 2 s).
+    #[arg(long)]
+    pub no_progress: bool,
     /// `free_air` with `--wall-standoff`: write the wall gauge's pressure history (columns t, p;
     /// s and absolute Pa; one row at the start and one per substep) as CSV.
     #[arg(long, value_name = "FILE.csv")]
@@ -122,8 +138,8 @@ pub struct RunArgs {
     #[arg(long, value_name = "M", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub tube_length: Option<f64>,
     /// `charge`, `sedov`, `free_air` balloon: energy deposited in the charge at t = 0, J/m2
-    /// (charge, planar), J/m (cylindrical), J (spherical) [default: charge 1e6; sedov 1;
-    /// balloon charge-mass x 4.184e6].
+    /// (charge, planar), J/m (cylindrical), J (spherical) [default: charge 1e8 (the FMU's
+    /// charge_energy); sedov 1; balloon charge-mass x 4.184e6].
     #[arg(long, value_name = "J", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub charge_energy: Option<f64>,
     /// `sedov`, `free_air`: symmetry; r is the distance from the centre plane, axis or point
@@ -244,7 +260,7 @@ impl RunSpec {
         let rd = RiemannSpec::default();
         let cd = ChargeSpec::default();
         let params = SceneParams {
-            particles: a.particles.unwrap_or(if a.scene == FreeAir { FREE_AIR_PARTICLES } else { SceneParams::default().particles }),
+            particles: a.particles.unwrap_or(if a.scene == FreeAir { FREE_AIR_PARTICLES } else { scenes::DEFAULT_PARTICLES }),
             gamma: a.gamma,
             t_end: a.t_end,
             riemann: RiemannSpec { left: a.left.unwrap_or(rd.left), right: a.right.unwrap_or(rd.right), x0: a.x0.unwrap_or(rd.x0) },
@@ -556,40 +572,104 @@ fn reference_name(r: &Reference) -> &'static str {
     }
 }
 
-/// Build, run and score a scene.
+/// What a run records besides the summary.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Recording {
+    /// Keep the pressure history of every probe.
+    pub probe_history: bool,
+    /// Keep the wall gauge's pressure history (free_air with a wall at standoff).
+    pub wall_history: bool,
+    /// Give a scene without probes of its own the FMU's [`scenes::PROBES`] automatic probes.
+    pub default_probes: bool,
+    /// Show a progress bar on stderr if it is a terminal and the run takes long.
+    pub progress: bool,
+}
+
+/// Build, run and score a scene (its own probes only, no histories, no progress bar).
 pub fn execute(spec: &RunSpec) -> Result<Outcome, CliError> {
-    execute_with(spec, false)
+    execute_recording(spec, Recording::default())
 }
 
 /// [`execute`], keeping the pressure history of every probe if `probe_history` (an error
 /// before the run if the scene has no probes).
+#[cfg(test)]
 pub fn execute_with(spec: &RunSpec, probe_history: bool) -> Result<Outcome, CliError> {
-    spec.validate()?;
-    let scene = scenes::build(spec.kind, &spec.params).map_err(rename_field)?;
-    if probe_history && scene.probes.is_empty() {
-        return Err(CliError::Usage(format!("--probe-csv: scene {} defines no probes", spec.kind.name())));
-    }
-    run_scene(spec, scene, probe_history, false)
+    execute_recording(spec, Recording { probe_history, ..Recording::default() })
 }
 
-/// [`execute_with`], also keeping the wall gauge's pressure history if `wall_history` (an
-/// error before the run if the run has no wall at standoff).
-pub fn execute_recording(spec: &RunSpec, probe_history: bool, wall_history: bool) -> Result<Outcome, CliError> {
-    if wall_history && (spec.kind != SceneKind::FreeAir || spec.params.blast.wall_standoff.is_none()) {
+/// Build and run a scene, recording what `rec` asks for. Errors before the run: a wall
+/// history without a wall at standoff, a probe history of a scene without probes (unless
+/// `rec.default_probes` gives it the automatic ones).
+pub fn execute_recording(spec: &RunSpec, rec: Recording) -> Result<Outcome, CliError> {
+    if rec.wall_history && (spec.kind != SceneKind::FreeAir || spec.params.blast.wall_standoff.is_none()) {
         return Err(CliError::Usage("--wall-csv needs --scene free_air with --wall-standoff".into()));
     }
     spec.validate()?;
-    let scene = scenes::build(spec.kind, &spec.params).map_err(rename_field)?;
-    if probe_history && scene.probes.is_empty() {
+    let mut scene = scenes::build(spec.kind, &spec.params).map_err(rename_field)?;
+    if rec.default_probes && scene.probes.is_empty() {
+        scene.probes = scenes::probe_positions(spec.kind, &spec.params, &scene, &[None; scenes::PROBES])?.to_vec();
+    }
+    if rec.probe_history && scene.probes.is_empty() {
         return Err(CliError::Usage(format!("--probe-csv: scene {} defines no probes", spec.kind.name())));
     }
-    run_scene(spec, scene, probe_history, wall_history)
+    run_scene_with(spec, scene, rec)
 }
 
 /// Run a built scene (`spec` gives the scheme, threads and charge energy), sampling its probes
 /// (and the wall gauge of a wall at standoff) after every substep; their histories are kept if
 /// `probe_history` (`wall_history`).
+#[cfg(test)]
 pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool, wall_history: bool) -> Result<Outcome, CliError> {
+    run_scene_with(spec, scene, Recording { probe_history, wall_history, ..Recording::default() })
+}
+
+/// A progress bar over the simulated time that stays hidden for the first
+/// [`PROGRESS_AFTER`] seconds, then draws on stderr (only if stderr is a terminal).
+struct Progress {
+    bar: indicatif::ProgressBar,
+    start: Instant,
+    t0: f64,
+    span: f64,
+    shown: bool,
+    calls: u32,
+}
+
+impl Progress {
+    const STEPS: u64 = 1000;
+
+    fn new(t0: f64, t_end: f64) -> Self {
+        let bar = indicatif::ProgressBar::with_draw_target(Some(Self::STEPS), indicatif::ProgressDrawTarget::hidden());
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {percent:>3}% t = {msg} (eta {eta})") {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        Progress { bar, start: Instant::now(), t0, span: t_end - t0, shown: false, calls: 0 }
+    }
+
+    /// After a substep at time t; looks at the clock every 16 calls.
+    fn tick(&mut self, t: f64) {
+        self.calls = self.calls.wrapping_add(1);
+        if self.calls % 16 != 0 {
+            return;
+        }
+        if !self.shown {
+            if self.start.elapsed().as_secs_f64() < PROGRESS_AFTER {
+                return;
+            }
+            self.shown = true;
+            self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        }
+        let f = if self.span > 0.0 { ((t - self.t0) / self.span).clamp(0.0, 1.0) } else { 1.0 };
+        self.bar.set_position((f * Self::STEPS as f64) as u64);
+        self.bar.set_message(format!("{t:.4e} s"));
+    }
+
+    fn finish(self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcome, CliError> {
+    let (probe_history, wall_history) = (rec.probe_history, rec.wall_history);
     let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
     let threads = match spec.threads {
         Some(n) => {
@@ -613,7 +693,15 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool, wall_history
         None => None,
     };
     let start = Instant::now();
-    probes::advance_with_gauges(&mut sim, scene.t_end, &mut probes, gauge.as_mut())?;
+    let terminal = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    if rec.progress && terminal {
+        let mut bar = Progress::new(sim.time(), scene.t_end);
+        let r = probes::advance_with_gauges_observed(&mut sim, scene.t_end, &mut probes, gauge.as_mut(), &mut |s| bar.tick(s.time()));
+        bar.finish();
+        r?;
+    } else {
+        probes::advance_with_gauges(&mut sim, scene.t_end, &mut probes, gauge.as_mut())?;
+    }
     let wall_seconds = start.elapsed().as_secs_f64();
     let stats = *sim.stats();
     let drift = sim.drift();
@@ -770,11 +858,29 @@ pub fn human_summary(s: &Summary) -> String {
     out
 }
 
+/// `--probe-dt`: finite, > 0, and at most [`MAX_PROBE_ROWS`] rows over the run.
+fn check_probe_dt(dt: f64, t0: f64, t_end: f64) -> Result<(), CliError> {
+    let span = t_end - t0;
+    if !(dt.is_finite() && dt > 0.0 && span / dt < MAX_PROBE_ROWS) {
+        return Err(SolverError::invalid(
+            "probe-dt",
+            dt,
+            format!("> 0 and finite, at least (t_end - t0)/{MAX_PROBE_ROWS:e} = {:e} s for this run", span / MAX_PROBE_ROWS),
+        )
+        .into());
+    }
+    Ok(())
+}
+
 pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     let spec = RunSpec::from_args(a)?;
     spec.validate()?;
+    let json_to_stdout = a.summary_json.as_deref() == Some(std::path::Path::new("-"));
     // Fail on unwritable outputs before a possibly long run.
-    for p in [&a.out, &a.summary_json, &a.probe_csv, &a.wall_csv].into_iter().flatten() {
+    for p in [&a.out, &a.probe_csv, &a.wall_csv].into_iter().flatten() {
+        output::check_output_path(p)?;
+    }
+    if let Some(p) = a.summary_json.as_ref().filter(|_| !json_to_stdout) {
         output::check_output_path(p)?;
     }
     if let Some(p) = &a.plot {
@@ -783,34 +889,57 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
             return Err(CliError::Usage(format!("--plot {}: the file name must end in .png", p.display())));
         }
     }
-    let outcome = execute_recording(&spec, a.probe_csv.is_some(), a.wall_csv.is_some())?;
-    print!("{}", human_summary(&outcome.summary));
+    if a.probe_dt.is_some() && a.probe_csv.is_none() && a.wall_csv.is_none() {
+        return Err(CliError::Usage("--probe-dt applies only with --probe-csv or --wall-csv".into()));
+    }
+    let rec = Recording {
+        probe_history: a.probe_csv.is_some(),
+        wall_history: a.wall_csv.is_some(),
+        default_probes: true,
+        progress: !a.no_progress,
+    };
+    if let Some(dt) = a.probe_dt {
+        // The end time is known once the scene is built; check what can be checked before.
+        let scene = scenes::build(spec.kind, &spec.params).map_err(rename_field)?;
+        check_probe_dt(dt, scene.setup.time, scene.t_end)?;
+    }
+    let outcome = execute_recording(&spec, rec)?;
+    // With the summary on stdout everything else goes to stderr.
+    let mut text = String::new();
+    text += &human_summary(&outcome.summary);
     if !outcome.probes.is_empty() {
-        print!("{}", output::probe_table(&outcome.probes, outcome.sim.geometry()));
-        print!("{}", kingery_bulmash_table(&outcome.summary.kingery_bulmash));
+        text += &output::probe_table(&outcome.probes, outcome.sim.geometry());
+        text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash);
     }
     if let Some(w) = &outcome.summary.wall {
-        print!("{}", wall_line(w));
+        text += &wall_line(w);
     }
+    let say = |s: &str| if json_to_stdout { eprint!("{s}") } else { print!("{s}") };
+    say(&text);
+    let t0 = outcome.scene.setup.time;
     if let Some(p) = &a.probe_csv {
-        output::write_probe_csv(p, &outcome.probes)?;
-        println!("wrote {}", p.display());
+        output::write_probe_csv(p, &outcome.probes, a.probe_dt.map(|dt| (t0, dt)))?;
+        say(&format!("wrote {}\n", p.display()));
     }
     if let (Some(p), Some(g)) = (&a.wall_csv, &outcome.wall) {
-        output::write_wall_csv(p, g)?;
-        println!("wrote {}", p.display());
+        output::write_wall_csv(p, g, a.probe_dt.map(|dt| (t0, dt)))?;
+        say(&format!("wrote {}\n", p.display()));
     }
     if let Some(p) = &a.out {
         output::write_csv(p, &outcome.sim, &outcome.scene)?;
-        println!("wrote {}", p.display());
+        say(&format!("wrote {}\n", p.display()));
     }
     if let Some(p) = &a.summary_json {
-        output::write_json(p, &outcome.summary)?;
-        println!("wrote {}", p.display());
+        if json_to_stdout {
+            output::print_json(&outcome.summary)?;
+        } else {
+            output::write_json(p, &outcome.summary)?;
+            say(&format!("wrote {}\n", p.display()));
+        }
     }
     if let Some(p) = &a.plot {
         output::write_plot(p, &outcome)?;
-        println!("wrote {}", p.display());
+        say(&format!("wrote {}\n", p.display()));
     }
     Ok(())
 }
@@ -819,8 +948,8 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
 mod tests {
     use super::*;
 
-    /// The run path of the command line on a scene with probes (none of the built-in scenes
-    /// defines any yet): the charge scene with probes at 0.5 and 1.0 m set by hand.
+    /// The run path of the command line on a scene with probes: the charge scene with probes
+    /// at 0.5 and 1.0 m set by hand.
     #[test]
     fn a_scene_with_probes_reports_them_in_the_summary_and_the_csv() {
         let mut spec = RunSpec::new(SceneKind::Charge, RiemannSolverKind::Hll, Mode::Corrected, 1, 200);
@@ -858,5 +987,38 @@ mod tests {
         let o = execute(&spec).unwrap();
         assert!(o.probes.is_empty());
         assert!(serde_json::to_value(&o.summary).unwrap().get("probes").is_none());
+    }
+
+    /// `sphblast run` gives a scene without probes the FMU's eight automatic ones: for sod
+    /// the midpoints of eighths of its window [0, 1], for charge of (charge.width, tube.length).
+    #[test]
+    fn scenes_without_probes_get_the_fmu_probe_positions() {
+        let rec = Recording { probe_history: true, default_probes: true, ..Recording::default() };
+        let spec = RunSpec::new(SceneKind::Sod, RiemannSolverKind::Hll, Mode::Corrected, 1, 50);
+        let o = execute_recording(&spec, rec).unwrap();
+        let xs: Vec<f64> = o.probes.iter().map(BlastProbe::position).collect();
+        assert_eq!(xs, (0..8).map(|k| (k as f64 + 0.5) / 8.0).collect::<Vec<_>>());
+        assert_eq!(o.probes[0].history().len() as u64, o.summary.steps + 1);
+        let mut spec = RunSpec::new(SceneKind::Charge, RiemannSolverKind::Hll, Mode::Corrected, 1, 40);
+        spec.params.t_end = Some(2e-5);
+        let o = execute_recording(&spec, rec).unwrap();
+        let (w, l) = (spec.params.charge.width, spec.params.charge.tube_length);
+        let xs: Vec<f64> = o.probes.iter().map(BlastProbe::position).collect();
+        assert_eq!(xs, (0..8).map(|k| sphblast::scenes::auto_probe(k, w, l)).collect::<Vec<_>>());
+        assert_eq!(xs[0], w + 0.5 * (l - w) / 8.0);
+        // Radial scenes keep their own probes.
+        let spec = RunSpec::new(SceneKind::Sedov, RiemannSolverKind::Hll, Mode::Corrected, 1, 20);
+        let own = scenes::build(spec.kind, &spec.params).unwrap().probes;
+        let o = execute_recording(&spec, Recording { default_probes: true, ..Recording::default() }).unwrap();
+        assert_eq!(o.probes.iter().map(BlastProbe::position).collect::<Vec<_>>(), own);
+    }
+
+    #[test]
+    fn probe_dt_must_be_positive_and_give_a_bounded_number_of_rows() {
+        for dt in [0.0, -1e-6, f64::NAN, f64::INFINITY, 1e-12] {
+            let e = check_probe_dt(dt, 0.0, 1e-3).unwrap_err().to_string();
+            assert!(e.contains("probe-dt") && e.contains("> 0 and finite") && e.contains("1e-10 s"), "{dt}: {e}");
+        }
+        assert!(check_probe_dt(1e-6, 0.0, 1e-3).is_ok());
     }
 }

@@ -10,10 +10,11 @@
 //! Everything that evolves lives in [`Core`], which is `Clone + Serialize`: FMU states are
 //! copies of it, and it holds no thread pool (the pool is re-attached after a restore).
 
-use super::model::{Outputs, Run, Values, check_int, check_real, get_int, get_real, is_step_failure};
+use super::model::{Outputs, Run, Values, check_int, check_real, fmi_message, is_step_failure};
 use super::model_description::{LOG_CATEGORIES, guid};
 use super::types::*;
 use super::variables::{BaseType, Causality, Var, by_vr};
+use crate::error::SolverError;
 use serde::{Deserialize, Serialize};
 use std::cell::UnsafeCell;
 use std::collections::HashSet;
@@ -192,6 +193,13 @@ pub type Op = Result<fmi2Status, Fail>;
 
 fn err<T>(msg: impl Into<String>) -> Result<T, Fail> {
     Err(Fail::Error(msg.into()))
+}
+
+/// A solver error becomes fmi2Error with its FMI log line ([`fmi_message`]).
+impl From<SolverError> for Fail {
+    fn from(e: SolverError) -> Self {
+        Fail::Error(fmi_message(&e))
+    }
 }
 
 /// A fall of charge_energy by at most this fraction is round-off of the master's input
@@ -481,7 +489,7 @@ impl Body {
 
     fn ensure_run(&mut self) -> Result<(), Fail> {
         if self.core.run.is_none() {
-            let run = Run::new(&self.core.values, self.core.start_time, self.core.stop_time).map_err(Fail::Error)?;
+            let run = Run::new(&self.core.values, self.core.start_time, self.core.stop_time)?;
             self.core.outputs = run.outputs();
             self.core.run = Some(run);
         }
@@ -539,7 +547,7 @@ impl Body {
         vrs: &[fmi2ValueReference],
         out: &mut [T],
         base: BaseType,
-        read: impl Fn(Var, &Values, &Outputs) -> Option<T>,
+        read: impl Fn(&super::variables::VarDef, &Values, &Outputs) -> Option<T>,
     ) -> Op {
         let needs_outputs = vrs.iter().any(|&vr| by_vr(vr).is_some_and(|d| d.causality == Causality::Output));
         if needs_outputs && self.core.fsm == Fsm::InitializationMode {
@@ -550,7 +558,7 @@ impl Body {
             if d.kind.base() != base {
                 return err(format!("{} (VR {vr}) is {:?}, not {:?}", d.name, d.kind.base(), base));
             }
-            match read(d.var, &self.core.values, &self.core.outputs) {
+            match read(d, &self.core.values, &self.core.outputs) {
                 Some(v) => out[i] = v,
                 None => return err(format!("{} (VR {vr}) cannot be read as {base:?}", d.name)),
             }
@@ -560,12 +568,12 @@ impl Body {
 
     /// fmi2GetReal.
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Op {
-        self.get(vrs, out, BaseType::Real, get_real)
+        self.get(vrs, out, BaseType::Real, |d, v, o| d.access.real(v, o))
     }
 
     /// fmi2GetInteger.
     pub fn get_integer(&mut self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Op {
-        self.get(vrs, out, BaseType::Integer, get_int)
+        self.get(vrs, out, BaseType::Integer, |d, v, o| d.access.int(v, o))
     }
 
     fn check_settable(&self, vr: fmi2ValueReference, base: BaseType) -> Result<&'static super::variables::VarDef, Fail> {
@@ -598,7 +606,7 @@ impl Body {
         self.set_values(|me, v| {
             for (&vr, &x) in vrs.iter().zip(vals) {
                 let d = me.check_settable(vr, BaseType::Real)?;
-                check_real(d, x).map_err(Fail::Error)?;
+                check_real(d, x)?;
                 if me.core.fsm == Fsm::StepComplete {
                     if d.var == Var::ChargeEnergy && x < v.charge_energy && v.charge_energy - x <= ROUND_OFF_FALL * v.charge_energy {
                         // Masters interpolating the input may jitter by an ulp: not a fall.
@@ -618,7 +626,7 @@ impl Body {
                         return err(format!("wall_velocity = {x} but scene {} has no right wall (it must stay 0)", run.kind.name()));
                     }
                 }
-                *v.real_mut(d.var).expect("settable Real") = x;
+                *d.access.real_mut(v).expect("settable Real") = x;
             }
             Ok(())
         })
@@ -629,8 +637,8 @@ impl Body {
         self.set_values(|me, v| {
             for (&vr, &x) in vrs.iter().zip(vals) {
                 let d = me.check_settable(vr, BaseType::Integer)?;
-                check_int(d, x).map_err(Fail::Error)?;
-                *v.int_mut(d.var).expect("settable Integer") = x;
+                check_int(d, x)?;
+                *d.access.int_mut(v).expect("settable Integer") = x;
             }
             Ok(())
         })
@@ -693,10 +701,11 @@ impl Body {
             Err(e) if is_step_failure(&e) => {
                 self.core.fsm = Fsm::StepFailed;
                 Err(Fail::Discard(format!(
-                    "step {t} -> {target} failed and was discarded ({e}); the instance is unchanged at t = {now}: restore a state with fmi2SetFMUstate to retry, e.g. with a smaller step"
+                    "step {t} -> {target} failed and was discarded ({}); the instance is unchanged at t = {now}: restore a state with fmi2SetFMUstate to retry, e.g. with a smaller step",
+                    fmi_message(&e)
                 )))
             }
-            Err(e) => err(format!("step {t} -> {target}: {e}")),
+            Err(e) => err(format!("step {t} -> {target}: {}", fmi_message(&e))),
         }
     }
 

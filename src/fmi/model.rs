@@ -1,13 +1,13 @@
 //! The FMU's model in plain Rust, without any FFI: parameter and input values, the running
 //! simulation with its probes, and the outputs. Only the public solver API is used
-//! ([`crate::scenes::build`], [`Simulation`]); there is no physics here.
-//!
-//! Get/set dispatch is an exhaustive `match` on [`Var`], so every variable of the table is
-//! handled (a new one that is not does not compile).
+//! ([`crate::scenes::build`], [`crate::scenes::probe_positions`], [`Simulation`]): the
+//! variables are mapped to [`SceneParams`] here, every rule of how a scene is built lives in
+//! [`crate::scenes`]. Get/set dispatch goes through the [`variables::Access`] of each row of
+//! the table. Errors are [`SolverError`]s up to the FMI boundary ([`fmi_message`]).
 
 use super::variables::{
-    self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, EnumType, Kind, PROBES, ProbeField, Var, VarDef, charge_model_of, geometry_of,
-    limiter_of, mode_of, scene_of, solver_of,
+    self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, EnumType, Kind, PROBES, Var, VarDef, charge_model_of, geometry_of, limiter_of,
+    mode_of, scene_of, solver_of,
 };
 use crate::config::SchemeConfig;
 use crate::error::SolverError;
@@ -134,9 +134,9 @@ impl Values {
         };
         for d in variables::variables() {
             match d.kind {
-                Kind::Real { start: Some(s), .. } => *v.real_mut(d.var).expect("Real start value of a settable variable") = s,
+                Kind::Real { start: Some(s), .. } => *d.access.real_mut(&mut v).expect("Real start value of a settable variable") = s,
                 Kind::Integer { start: Some(s), .. } | Kind::Enumeration { start: s, .. } if d.causality != Causality::Output => {
-                    *v.int_mut(d.var).expect("Integer start value of a settable variable") = s
+                    *d.access.int_mut(&mut v).expect("Integer start value of a settable variable") = s
                 }
                 _ => {}
             }
@@ -146,106 +146,18 @@ impl Values {
 
     /// The storage of a settable Real (parameters and inputs); None for outputs and Integers.
     pub fn real_mut(&mut self, var: Var) -> Option<&mut f64> {
-        Some(match var {
-            Var::Cfl => &mut self.cfl,
-            Var::Gamma => &mut self.gamma,
-            Var::LeftDensity => &mut self.left[0],
-            Var::LeftVelocity => &mut self.left[1],
-            Var::LeftPressure => &mut self.left[2],
-            Var::RightDensity => &mut self.right[0],
-            Var::RightVelocity => &mut self.right[1],
-            Var::RightPressure => &mut self.right[2],
-            Var::DiaphragmPosition => &mut self.diaphragm_position,
-            Var::ChargeWidth => &mut self.charge_width,
-            Var::AmbientDensity => &mut self.ambient_density,
-            Var::AmbientPressure => &mut self.ambient_pressure,
-            Var::TubeLength => &mut self.tube_length,
-            Var::ChargeMass => &mut self.charge_mass,
-            Var::ChargeRadius => &mut self.charge_radius,
-            Var::WallStandoff => &mut self.wall_standoff,
-            Var::ProbePosition(k) => &mut self.probe_position[k],
-            Var::ChargeEnergy => &mut self.charge_energy,
-            Var::WallVelocity => &mut self.wall_velocity,
-            Var::Scene
-            | Var::RiemannSolver
-            | Var::Mode
-            | Var::Particles
-            | Var::Threads
-            | Var::Geometry
-            | Var::Order
-            | Var::Limiter
-            | Var::ChargeModel
-            | Var::EnumId(_)
-            | Var::TotalMass
-            | Var::TotalMomentum
-            | Var::TotalEnergy
-            | Var::InterfacePosition
-            | Var::ParticleCount
-            | Var::StepCount
-            | Var::ClippedPairs
-            | Var::WallPressure
-            | Var::WallPeakPressure
-            | Var::WallImpulse
-            | Var::WallArrivalTime
-            | Var::WallPosition
-            | Var::WallWork
-            | Var::Probe(..) => return None,
-        })
+        variables::by_var(var).access.real_mut(self)
     }
 
     /// The storage of a settable Integer or Enumeration; None otherwise.
     pub fn int_mut(&mut self, var: Var) -> Option<&mut i32> {
-        Some(match var {
-            Var::Scene => &mut self.scene,
-            Var::RiemannSolver => &mut self.riemann_solver,
-            Var::Mode => &mut self.mode,
-            Var::Particles => &mut self.particles,
-            Var::Threads => &mut self.threads,
-            Var::Geometry => &mut self.geometry,
-            Var::Order => &mut self.order,
-            Var::Limiter => &mut self.limiter,
-            Var::ChargeModel => &mut self.charge_model,
-            Var::EnumId(t) => &mut self.enum_ids[t.index()],
-            Var::Cfl
-            | Var::Gamma
-            | Var::LeftDensity
-            | Var::LeftVelocity
-            | Var::LeftPressure
-            | Var::RightDensity
-            | Var::RightVelocity
-            | Var::RightPressure
-            | Var::DiaphragmPosition
-            | Var::ChargeWidth
-            | Var::AmbientDensity
-            | Var::AmbientPressure
-            | Var::TubeLength
-            | Var::ChargeMass
-            | Var::ChargeRadius
-            | Var::WallStandoff
-            | Var::ProbePosition(_)
-            | Var::ChargeEnergy
-            | Var::WallVelocity
-            | Var::TotalMass
-            | Var::TotalMomentum
-            | Var::TotalEnergy
-            | Var::InterfacePosition
-            | Var::ParticleCount
-            | Var::StepCount
-            | Var::ClippedPairs
-            | Var::WallPressure
-            | Var::WallPeakPressure
-            | Var::WallImpulse
-            | Var::WallArrivalTime
-            | Var::WallPosition
-            | Var::WallWork
-            | Var::Probe(..) => return None,
-        })
+        variables::by_var(var).access.int_mut(self)
     }
 
     /// The values with every Integer twin that is set (≠ 0) in place of its Enumeration. A
     /// twin and its Enumeration that are both set (the Enumeration away from its start value)
     /// to different items are an error naming both.
-    pub fn resolved(&self) -> Result<Values, String> {
+    pub fn resolved(&self) -> Result<Values, SolverError> {
         let mut out = self.clone();
         for ty in EnumType::ALL {
             let id = self.enum_ids[ty.index()];
@@ -256,14 +168,14 @@ impl Values {
             let Kind::Enumeration { start, .. } = d.kind else { unreachable!("an Enumeration") };
             let slot = out.int_mut(ty.var()).expect("a settable Enumeration");
             if *slot != start && *slot != id {
-                return Err(format!(
+                return Err(SolverError::Conflict(format!(
                     "{} = {id} and {} = {} disagree: set one of them (leave {} = 0 or {} = {start}, its start value) or both to the same item",
                     ty.twin_name(),
                     d.name,
                     *slot,
                     ty.twin_name(),
                     d.name
-                ));
+                )));
             }
             *slot = id;
         }
@@ -276,48 +188,45 @@ impl Values {
     }
 }
 
-/// Check a Real against the table's type and range. The message names the variable, the
-/// value and the allowed range.
-pub fn check_real(d: &VarDef, x: f64) -> Result<(), String> {
+/// The allowed range of a Real of the table, in words (`> 0 and <= 1`).
+fn real_range(d: &VarDef) -> String {
+    let Kind::Real { min, min_exclusive, max, .. } = d.kind else { return String::new() };
+    let lo = match min {
+        Some(m) if min_exclusive => format!("> {m}"),
+        Some(m) => format!(">= {m}"),
+        None => String::new(),
+    };
+    let hi = max.map(|m| format!("<= {m}")).unwrap_or_default();
+    [lo, hi].into_iter().filter(|s| !s.is_empty()).collect::<Vec<_>>().join(" and ")
+}
+
+/// Check a Real against the table's type and range. The error names the variable, the value
+/// and the allowed range.
+pub fn check_real(d: &VarDef, x: f64) -> Result<(), SolverError> {
     let Kind::Real { min, min_exclusive, max, .. } = d.kind else {
-        return Err(format!("{} (VR {}) is not a Real; use fmi2SetInteger", d.name, d.vr));
+        return Err(SolverError::Unsupported(format!("{} (VR {}) is not a Real; use fmi2SetInteger", d.name, d.vr)));
     };
-    if !x.is_finite() {
-        return Err(format!("{} = {x} is not a finite number", d.name));
-    }
-    let range = || {
-        let lo = match min {
-            Some(m) if min_exclusive => format!("> {m}"),
-            Some(m) => format!(">= {m}"),
-            None => String::new(),
-        };
-        let hi = max.map(|m| format!("<= {m}")).unwrap_or_default();
-        [lo, hi].into_iter().filter(|s| !s.is_empty()).collect::<Vec<_>>().join(" and ")
-    };
-    if let Some(m) = min
-        && (x < m || (min_exclusive && x == m))
-    {
-        return Err(format!("{} = {x} is out of range (allowed: {})", d.name, range()));
-    }
-    if let Some(m) = max
-        && x > m
-    {
-        return Err(format!("{} = {x} is out of range (allowed: {})", d.name, range()));
+    if !x.is_finite() || min.is_some_and(|m| x < m || (min_exclusive && x == m)) || max.is_some_and(|m| x > m) {
+        let range = real_range(d);
+        return Err(SolverError::invalid(&d.name, x, if range.is_empty() { "a finite number".to_string() } else { range }));
     }
     Ok(())
 }
 
 /// Check an Integer or Enumeration value against the table.
-pub fn check_int(d: &VarDef, x: i32) -> Result<(), String> {
+pub fn check_int(d: &VarDef, x: i32) -> Result<(), SolverError> {
     match d.kind {
         Kind::Integer { min, max, .. } => {
             if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                return Err(format!(
-                    "{} = {x} is out of range (allowed: {} <= {} <= {})",
-                    d.name,
-                    min.map(|m| m.to_string()).unwrap_or("-inf".into()),
-                    d.name,
-                    max.map(|m| m.to_string()).unwrap_or("inf".into())
+                return Err(SolverError::invalid(
+                    &d.name,
+                    x,
+                    format!(
+                        "{} <= {} <= {}",
+                        min.map(|m| m.to_string()).unwrap_or("-inf".into()),
+                        d.name,
+                        max.map(|m| m.to_string()).unwrap_or("inf".into())
+                    ),
                 ));
             }
             Ok(())
@@ -326,11 +235,40 @@ pub fn check_int(d: &VarDef, x: i32) -> Result<(), String> {
             if ty.contains(x) {
                 Ok(())
             } else {
-                let items: Vec<String> = ty.items().iter().map(|i| format!("{}={}", i.value, i.name)).collect();
-                Err(format!("{} = {x} is not an item of {} ({})", d.name, ty.type_name(), items.join(", ")))
+                Err(SolverError::invalid(&d.name, x, enum_items(ty)))
             }
         }
-        Kind::Real { .. } => Err(format!("{} (VR {}) is a Real; use fmi2SetReal", d.name, d.vr)),
+        Kind::Real { .. } => Err(SolverError::Unsupported(format!("{} (VR {}) is a Real; use fmi2SetReal", d.name, d.vr))),
+    }
+}
+
+/// The items of an enumeration type in words: `an item of Limiter (1=minmod, 2=van_leer, 3=mc)`.
+fn enum_items(ty: EnumType) -> String {
+    let items: Vec<String> = ty.items().iter().map(|i| format!("{}={}", i.value, i.name)).collect();
+    format!("an item of {} ({})", ty.type_name(), items.join(", "))
+}
+
+/// Library parameter names that the FMU spells differently, with the unit its message adds.
+const FMU_NAMES: [(&str, &str, &str); 2] = [("wall_standoff", "wall.standoff", " m"), ("probe_radii", "probe[k].position", "")];
+
+/// The log line of a solver error at the FMI boundary. A bad value reads
+/// `name = value is out of range (allowed: ...)` in the FMU's variable names (a NaN or an
+/// infinity: `is not a finite number`); an Enumeration value that is not an item reads
+/// `name = value is not an item of Type (...)`.
+pub fn fmi_message(e: &SolverError) -> String {
+    match e {
+        SolverError::InvalidConfig { field, value, allowed } => {
+            let (name, unit) =
+                FMU_NAMES.iter().find(|(lib, _, _)| lib == field).map_or((field.as_str(), ""), |(_, fmu, unit)| (*fmu, *unit));
+            if let Some(items) = allowed.strip_prefix("an item of ") {
+                format!("{name} = {value} is not an item of {items}")
+            } else if value.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
+                format!("{name} = {value} is not a finite number (allowed: {allowed})")
+            } else {
+                format!("{name} = {value}{unit} is out of range (allowed: {allowed})")
+            }
+        }
+        e => e.to_string(),
     }
 }
 
@@ -398,118 +336,15 @@ pub struct Outputs {
     pub probes: [ProbeOutputs; PROBES],
 }
 
-/// Read any variable: parameters and inputs from `values`, outputs from `outputs`.
+/// Read a Real variable: parameters and inputs from `values`, outputs from `outputs`; None
+/// for an Integer or Enumeration.
 pub fn get_real(var: Var, values: &Values, outputs: &Outputs) -> Option<f64> {
-    Some(match var {
-        Var::Cfl => values.cfl,
-        Var::Gamma => values.gamma,
-        Var::LeftDensity => values.left[0],
-        Var::LeftVelocity => values.left[1],
-        Var::LeftPressure => values.left[2],
-        Var::RightDensity => values.right[0],
-        Var::RightVelocity => values.right[1],
-        Var::RightPressure => values.right[2],
-        Var::DiaphragmPosition => values.diaphragm_position,
-        Var::ChargeWidth => values.charge_width,
-        Var::AmbientDensity => values.ambient_density,
-        Var::AmbientPressure => values.ambient_pressure,
-        Var::TubeLength => values.tube_length,
-        Var::ChargeMass => values.charge_mass,
-        Var::ChargeRadius => values.charge_radius,
-        Var::WallStandoff => values.wall_standoff,
-        Var::ProbePosition(k) => values.probe_position[k],
-        Var::ChargeEnergy => values.charge_energy,
-        Var::WallVelocity => values.wall_velocity,
-        Var::TotalMass => outputs.total_mass,
-        Var::TotalMomentum => outputs.total_momentum,
-        Var::TotalEnergy => outputs.total_energy,
-        Var::InterfacePosition => outputs.interface_position,
-        Var::WallPressure => outputs.wall_pressure,
-        Var::WallPeakPressure => outputs.wall_peak_pressure,
-        Var::WallImpulse => outputs.wall_impulse,
-        Var::WallArrivalTime => outputs.wall_arrival_time,
-        Var::WallPosition => outputs.wall_position,
-        Var::WallWork => outputs.wall_work,
-        Var::Probe(k, f) => {
-            let p = &outputs.probes[k];
-            match f {
-                ProbeField::Pressure => p.pressure,
-                ProbeField::Density => p.density,
-                ProbeField::Velocity => p.velocity,
-                ProbeField::PeakPressure => p.peak_pressure,
-                ProbeField::Impulse => p.impulse,
-                ProbeField::ArrivalTime => p.arrival_time,
-                ProbeField::PositiveDuration => p.positive_duration,
-                ProbeField::PeakUnderpressure => p.peak_underpressure,
-                ProbeField::NegativeImpulse => p.negative_impulse,
-                ProbeField::NegativeDuration => p.negative_duration,
-            }
-        }
-        Var::Scene
-        | Var::RiemannSolver
-        | Var::Mode
-        | Var::Particles
-        | Var::Threads
-        | Var::Geometry
-        | Var::Order
-        | Var::Limiter
-        | Var::ChargeModel
-        | Var::EnumId(_)
-        | Var::ParticleCount
-        | Var::StepCount
-        | Var::ClippedPairs => {
-            return None;
-        }
-    })
+    variables::by_var(var).access.real(values, outputs)
 }
 
-/// Read an Integer or Enumeration variable.
+/// Read an Integer or Enumeration variable; None for a Real.
 pub fn get_int(var: Var, values: &Values, outputs: &Outputs) -> Option<i32> {
-    Some(match var {
-        Var::Scene => values.scene,
-        Var::RiemannSolver => values.riemann_solver,
-        Var::Mode => values.mode,
-        Var::Particles => values.particles,
-        Var::Threads => values.threads,
-        Var::Geometry => values.geometry,
-        Var::Order => values.order,
-        Var::Limiter => values.limiter,
-        Var::ChargeModel => values.charge_model,
-        Var::EnumId(t) => values.enum_ids[t.index()],
-        Var::ParticleCount => outputs.particle_count,
-        Var::StepCount => outputs.step_count,
-        Var::ClippedPairs => outputs.clipped_pairs,
-        Var::Cfl
-        | Var::Gamma
-        | Var::LeftDensity
-        | Var::LeftVelocity
-        | Var::LeftPressure
-        | Var::RightDensity
-        | Var::RightVelocity
-        | Var::RightPressure
-        | Var::DiaphragmPosition
-        | Var::ChargeWidth
-        | Var::AmbientDensity
-        | Var::AmbientPressure
-        | Var::TubeLength
-        | Var::ChargeMass
-        | Var::ChargeRadius
-        | Var::WallStandoff
-        | Var::ProbePosition(_)
-        | Var::ChargeEnergy
-        | Var::WallVelocity
-        | Var::TotalMass
-        | Var::TotalMomentum
-        | Var::TotalEnergy
-        | Var::InterfacePosition
-        | Var::WallPressure
-        | Var::WallPeakPressure
-        | Var::WallImpulse
-        | Var::WallArrivalTime
-        | Var::WallPosition
-        | Var::WallWork
-        | Var::Probe(..) => return None,
-    })
+    variables::by_var(var).access.int(values, outputs)
 }
 
 /// Base type of a VR's variable, for error messages.
@@ -567,35 +402,23 @@ pub struct Run {
     pub notes: Vec<String>,
 }
 
-/// Is the scene a free-end shock tube whose particle range is sized by its end time?
-/// Is the scene one of the radial blasts (x is the radius, geometry any)?
-fn is_blast(kind: SceneKind) -> bool {
-    matches!(kind, SceneKind::Sedov | SceneKind::FreeAir)
-}
-
-fn sized_by_end_time(kind: SceneKind) -> bool {
-    !matches!(kind, SceneKind::WoodwardColella | SceneKind::Charge)
-}
-
-/// Automatic probe positions over the window (a, b).
-pub fn auto_probe(k: usize, a: f64, b: f64) -> f64 {
-    a + (k as f64 + 0.5) * (b - a) / PROBES as f64
-}
-
 impl Run {
     /// Build the scene from the parameter values, place the probes, deposit the initial
     /// charge energy. Errors name the offending parameter.
-    pub fn new(v: &Values, start_time: f64, stop_time: Option<f64>) -> Result<Run, String> {
+    pub fn new(v: &Values, start_time: f64, stop_time: Option<f64>) -> Result<Run, SolverError> {
         let v = &v.resolved()?;
-        let kind = scene_of(v.scene).ok_or_else(|| format!("scene = {} is not a scene", v.scene))?;
-        let solver = solver_of(v.riemann_solver).ok_or_else(|| format!("riemann_solver = {} is not a solver", v.riemann_solver))?;
-        let mode = mode_of(v.mode).ok_or_else(|| format!("mode = {} is not a mode", v.mode))?;
-        let limiter = limiter_of(v.limiter).ok_or_else(|| format!("limiter = {} is not a limiter", v.limiter))?;
-        let order = u8::try_from(v.order).map_err(|_| format!("order = {} is out of range (1 or 2)", v.order))?;
+        let item = |ty: EnumType, x: i32| SolverError::invalid(variables::by_var(ty.var()).name.as_str(), x, enum_items(ty));
+        let kind = scene_of(v.scene).ok_or_else(|| item(EnumType::Scene, v.scene))?;
+        let solver = solver_of(v.riemann_solver).ok_or_else(|| item(EnumType::RiemannSolver, v.riemann_solver))?;
+        let mode = mode_of(v.mode).ok_or_else(|| item(EnumType::Mode, v.mode))?;
+        let limiter = limiter_of(v.limiter).ok_or_else(|| item(EnumType::Limiter, v.limiter))?;
+        let geometry = geometry_of(v.geometry).ok_or_else(|| item(EnumType::Geometry, v.geometry))?;
+        let charge_model = charge_model_of(v.charge_model).ok_or_else(|| item(EnumType::ChargeModel, v.charge_model))?;
+        let order = u8::try_from(v.order).map_err(|_| SolverError::invalid("order", v.order, "1 or 2"))?;
         let config = SchemeConfig { solver, mode, cfl: v.cfl, order, limiter, ..Default::default() };
         if mode == crate::config::Mode::Paper && (order != 1 || solver == RiemannSolverKind::Hllc) {
             // The defaults (order 2, hllc) are not the paper's scheme: say what to set.
-            return Err(format!(
+            return Err(SolverError::Conflict(format!(
                 "mode = {} (paper) is the paper's first-order scheme: set order = 1 (got {}) and riemann_solver = {}, {} or {} (llf, hll, exact; got {}, {})",
                 v.mode,
                 v.order,
@@ -604,31 +427,30 @@ impl Run {
                 variables::solver_value(RiemannSolverKind::Exact),
                 v.riemann_solver,
                 solver.name()
-            ));
+            )));
         }
-        config.validate().map_err(|e| e.to_string())?;
-        let geometry = geometry_of(v.geometry).ok_or_else(|| format!("geometry = {} is not a geometry", v.geometry))?;
-        let charge_model =
-            charge_model_of(v.charge_model).ok_or_else(|| format!("charge.model = {} is not a charge model", v.charge_model))?;
-        if !is_blast(kind) && geometry != Geometry::Planar {
-            return Err(format!(
+        config.validate()?;
+        if scenes::check_geometry(kind, geometry).is_err() {
+            return Err(SolverError::Conflict(format!(
                 "geometry = {} ({}) but scene {} is planar: set geometry = {} (planar); only sedov and free_air take other geometries",
                 v.geometry,
                 geometry.name(),
                 kind.name(),
                 variables::geometry_value(Geometry::Planar)
-            ));
+            )));
         }
         if v.wall_standoff != 0.0 && kind != SceneKind::FreeAir {
-            return Err(format!(
+            return Err(SolverError::Conflict(format!(
                 "wall.standoff = {} but scene {} takes no wall at standoff (allowed: 0; > 0 only for free_air)",
                 v.wall_standoff,
                 kind.name()
-            ));
+            )));
         }
+        let given: [Option<f64>; PROBES] = std::array::from_fn(|k| Some(v.probe_position[k]).filter(|&x| x != AUTO_PROBE));
         let mut notes = Vec::new();
-        let blast = if is_blast(kind) {
-            let tnt = kind == SceneKind::FreeAir && charge_model == ChargeModel::Tnt;
+        let blast = if kind.is_radial() {
+            let free_air = kind == SceneKind::FreeAir;
+            let tnt = free_air && charge_model == ChargeModel::Tnt;
             if tnt {
                 notes.push(format!(
                     "free_air with charge.model = tnt: the energy comes from the JWL products of charge.mass = {} {}; the charge_energy input ({}) is ignored",
@@ -637,7 +459,6 @@ impl Run {
                     v.charge_energy
                 ));
             }
-            let free_air = kind == SceneKind::FreeAir;
             if free_air && v.particles > 100 {
                 notes.push(format!(
                     "free_air with particles = {}: that many shells across the charge radius; the cost grows like N^2 (1 kg TNT to Z = 20 takes 17 CPU s at 20 and 75 s at 40)",
@@ -651,14 +472,16 @@ impl Run {
                 ));
             }
             if free_air && !tnt && !(v.charge_radius == AUTO_RADIUS || (v.charge_radius.is_finite() && v.charge_radius > 0.0)) {
-                return Err(format!("charge.radius = {} is out of range (allowed: > 0, or -1 for automatic)", v.charge_radius));
+                return Err(SolverError::invalid("charge.radius", v.charge_radius, "> 0, or -1 for automatic"));
             }
-            let explicit: Vec<f64> = v.probe_position.iter().copied().filter(|&x| x != AUTO_PROBE).collect();
-            for (k, &x) in v.probe_position.iter().enumerate() {
-                if x != AUTO_PROBE && !(x.is_finite() && x > 0.0) {
-                    return Err(format!("probe[{}].position = {x} is out of range (allowed: a radius > 0, or -1 for automatic)", k + 1));
+            for (k, g) in given.iter().enumerate() {
+                if let Some(x) = *g
+                    && !(x.is_finite() && x > 0.0)
+                {
+                    return Err(SolverError::invalid(format!("probe[{}].position", k + 1), x, "a radius > 0, or -1 for automatic"));
                 }
             }
+            let explicit: Vec<f64> = given.iter().flatten().copied().collect();
             BlastSpec {
                 geometry,
                 charge_model,
@@ -674,13 +497,13 @@ impl Run {
         } else {
             BlastSpec::default()
         };
+        // Scenes sized by their end time get the experiment's duration. The others do not
+        // depend on it; a t_end that matches no tabulated reference keeps `build` from
+        // preparing a reference the FMU never uses.
         let duration = stop_time.map(|s| s - start_time);
-        // Tube scenes size their particle range by the end time: give them the experiment's
-        // duration. The others do not depend on it; a t_end that matches no tabulated
-        // reference keeps `build` from preparing a reference the FMU never uses.
-        let t_end = if sized_by_end_time(kind) { duration.filter(|d| *d > 0.0) } else { Some(f64::MAX) };
+        let t_end = if kind.sized_by_end_time() { duration.filter(|d| *d > 0.0) } else { Some(f64::MAX) };
         let params = SceneParams {
-            particles: usize::try_from(v.particles).map_err(|_| format!("particles = {} is out of range", v.particles))?,
+            particles: usize::try_from(v.particles).map_err(|_| SolverError::invalid("particles", v.particles, ">= 2"))?,
             gamma: v.gamma,
             t_end,
             riemann: RiemannSpec { left: v.left, right: v.right, x0: v.diaphragm_position },
@@ -695,61 +518,37 @@ impl Run {
             layout: None,
             piston_velocity: None,
         };
-        let mut scene = scenes::build(kind, &params).map_err(|e| match e {
-            SolverError::InvalidConfig { field, value, allowed } if field == "wall_standoff" => {
-                format!("wall.standoff = {value} m is out of range for this free_air charge (allowed: {allowed})")
-            }
-            e => e.to_string(),
-        })?;
-        let (a, b) = if kind == SceneKind::Charge { (v.charge_width, v.tube_length) } else { scene.window };
-        let (lo, hi) = if kind == SceneKind::Charge { (0.0, v.tube_length) } else { scene.window };
-        // Radial scenes: automatic probe k at k/8 of the farthest probe radius of the scene
-        // (the explicit ones if any, else the scene's defaults).
-        let r_far = scene.probes.iter().copied().fold(0.0, f64::max);
-        let mut xs = [0.0; PROBES];
-        for (k, x) in xs.iter_mut().enumerate() {
-            let given = v.probe_position[k];
-            *x = if given != AUTO_PROBE {
-                given
-            } else if is_blast(kind) {
-                r_far * (k + 1) as f64 / PROBES as f64
-            } else {
-                auto_probe(k, a, b)
-            };
-            if given != AUTO_PROBE && !(given >= lo && given <= hi) {
-                return Err(format!(
-                    "probe[{}].position = {given} lies outside the {} domain [{lo}, {hi}] (use -1 for automatic placement)",
-                    k + 1,
-                    kind.name()
-                ));
-            }
-        }
+        let mut scene = scenes::build(kind, &params)?;
+        let xs = scenes::probe_positions(kind, &params, &scene, &given)?;
         let right_wall = matches!(scene.setup.boundaries.right, crate::boundary::End::Wall { .. });
         if v.wall_velocity != 0.0 && !right_wall {
-            return Err(format!("wall_velocity = {} but scene {} has no right wall (it must stay 0)", v.wall_velocity, kind.name()));
+            return Err(SolverError::Conflict(format!(
+                "wall_velocity = {} but scene {} has no right wall (it must stay 0)",
+                v.wall_velocity,
+                kind.name()
+            )));
         }
         scene.setup.time = start_time;
-        let mut sim = Simulation::new(scene.setup, config).map_err(|e| e.to_string())?;
+        let mut sim = Simulation::new(scene.setup, config)?;
         if right_wall && v.wall_velocity != 0.0 {
-            sim.set_wall_velocity(false, v.wall_velocity).map_err(|e| e.to_string())?;
+            sim.set_wall_velocity(false, v.wall_velocity)?;
         }
         if let Some(m) = scene.charge_material
             && v.charge_energy > 0.0
         {
-            sim.deposit_energy(m, v.charge_energy).map_err(|e| e.to_string())?;
+            sim.deposit_energy(m, v.charge_energy)?;
         }
         let ambient = scene.ambient_pressure;
-        let probes: [BlastProbe; PROBES] = crate::probes::probes_at(&sim, &xs, ambient, false)
-            .map_err(|e| e.to_string())?
+        let probes: [BlastProbe; PROBES] = crate::probes::probes_at(&sim, &xs, ambient, false)?
             .try_into()
-            .map_err(|_| "internal error: one probe per position expected".to_string())?;
-        let wall_gauge = if right_wall { Some(crate::probes::wall_gauge(&sim, ambient, false).map_err(|e| e.to_string())?) } else { None };
+            .map_err(|_| SolverError::Unsupported("internal error: one probe per position expected".into()))?;
+        let wall_gauge = if right_wall { Some(crate::probes::wall_gauge(&sim, ambient, false)?) } else { None };
         Ok(Run {
             sim,
             kind,
             charge_material: scene.charge_material,
             ambient,
-            modelled_until: if sized_by_end_time(kind) { Some(start_time + scene.t_end) } else { None },
+            modelled_until: kind.sized_by_end_time().then_some(start_time + scene.t_end),
             probes,
             released: v.charge_energy,
             right_wall,

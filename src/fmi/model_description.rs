@@ -20,7 +20,7 @@ pub const MODEL_NAME: &str = "SphBlast";
 /// Default experiment of the default `charge` scene (measured at 400 particles/m): the shock
 /// passes the farthest automatic probe (x = 2.347 m) at t = 0.292 ms and reaches the wall at
 /// 2.5 m near 0.32 ms; its reflection is back at that probe only between 0.375 and 0.40 ms.
-pub const DEFAULT_STOP_TIME: f64 = 3.5e-4;
+pub const DEFAULT_STOP_TIME: f64 = crate::scenes::DEFAULT_CHARGE_T_END;
 /// Default communication step.
 pub const DEFAULT_STEP_SIZE: f64 = 5e-6;
 

@@ -375,7 +375,7 @@ fn bad_values_are_refused_with_a_message_and_no_side_effect() {
     assert_eq!(f.setup(0.0, None), FMI2_OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
-    assert!(f.last_error().contains("probe[3].position = 1.5 lies outside"), "{}", f.last_error());
+    assert!(f.last_error().contains("probe[3].position = 1.5 is out of range (allowed: inside the charge domain"), "{}", f.last_error());
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
     // Fixed parameters cannot change after initialisation; a falling charge_energy is an error.
     small_charge(&f);

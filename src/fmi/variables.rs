@@ -3,9 +3,10 @@
 //!
 //! Everything else is derived from it: `modelDescription.xml` and the variable table in
 //! `modelDescription/VARIABLES.md` ([`super::model_description`]), the start values of a new
-//! instance ([`super::model::Values::from_table`]), the get/set dispatch (an exhaustive
-//! `match` on [`Var`] in [`super::model`], so a variable that is added here and not handled
-//! there does not compile) and the Python tests (they read value references from the XML).
+//! instance ([`super::model::Values::from_table`]), the get/set dispatch (each row carries its
+//! [`Access`]: the field of the values or outputs it reads and writes) and the Python tests
+//! (they read value references from the XML). Start values are the library's defaults
+//! ([`crate::scenes`], [`SchemeConfig::default`]), which the command line uses too.
 //!
 //! Value references are pinned here, never derived from the order of the entries, in one namespace across base types (docs/fmi.md §2.1), so that a
 //! `fmi2SetReal` on an Integer is detected:
@@ -19,15 +20,16 @@
 //! | 200–299 | global outputs |
 //! | 1000–1089 | probe outputs, VR = 1000 + 10 k + field (k = 1..8, field 0..9) |
 
-use crate::config::{Limiter, Mode};
+use super::model::{Outputs, Values};
+use crate::config::{Limiter, Mode, SchemeConfig};
 use crate::geometry::Geometry;
 use crate::riemann::RiemannSolverKind;
-use crate::scenes::{ChargeModel, SceneKind};
+use crate::scenes::{self, BlastSpec, ChargeModel, ChargeSpec, RiemannSpec, SceneKind};
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
 /// Number of probes.
-pub const PROBES: usize = 8;
+pub const PROBES: usize = scenes::PROBES;
 
 /// Who sets or reads a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -331,6 +333,22 @@ pub enum ProbeField {
 }
 
 impl ProbeField {
+    /// Read this field of probe k (0-based) from the outputs.
+    pub fn getter(self) -> fn(&Outputs, usize) -> f64 {
+        match self {
+            ProbeField::Pressure => |o, k| o.probes[k].pressure,
+            ProbeField::Density => |o, k| o.probes[k].density,
+            ProbeField::Velocity => |o, k| o.probes[k].velocity,
+            ProbeField::PeakPressure => |o, k| o.probes[k].peak_pressure,
+            ProbeField::Impulse => |o, k| o.probes[k].impulse,
+            ProbeField::ArrivalTime => |o, k| o.probes[k].arrival_time,
+            ProbeField::PositiveDuration => |o, k| o.probes[k].positive_duration,
+            ProbeField::PeakUnderpressure => |o, k| o.probes[k].peak_underpressure,
+            ProbeField::NegativeImpulse => |o, k| o.probes[k].negative_impulse,
+            ProbeField::NegativeDuration => |o, k| o.probes[k].negative_duration,
+        }
+    }
+
     /// All fields, in VR order (field index = VR offset).
     pub const ALL: [ProbeField; 10] = [
         ProbeField::Pressure,
@@ -396,10 +414,136 @@ pub enum Var {
     Probe(usize, ProbeField),
 }
 
+/// Where the value of a variable lives: a field of [`Values`] (parameters and inputs, read
+/// and written) or of [`Outputs`] (read only). `index` is passed to the accessor: the probe
+/// (0-based) of the per-probe variables, the position in [`EnumType::ALL`] of an Integer
+/// twin, else 0. The get/set functions of the FMU dispatch through it and nothing else.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// A settable Real.
+    Real {
+        /// Read it.
+        get: fn(&Values, usize) -> f64,
+        /// Its storage.
+        set: fn(&mut Values, usize) -> &mut f64,
+        /// Passed to `get` and `set`.
+        index: usize,
+    },
+    /// A settable Integer or Enumeration.
+    Int {
+        /// Read it.
+        get: fn(&Values, usize) -> i32,
+        /// Its storage.
+        set: fn(&mut Values, usize) -> &mut i32,
+        /// Passed to `get` and `set`.
+        index: usize,
+    },
+    /// A Real output.
+    OutReal {
+        /// Read it.
+        get: fn(&Outputs, usize) -> f64,
+        /// Passed to `get`.
+        index: usize,
+    },
+    /// An Integer output.
+    OutInt {
+        /// Read it.
+        get: fn(&Outputs) -> i32,
+    },
+}
+
+impl std::fmt::Debug for Access {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Access::Real { index, .. } => write!(f, "Real[{index}]"),
+            Access::Int { index, .. } => write!(f, "Int[{index}]"),
+            Access::OutReal { index, .. } => write!(f, "OutReal[{index}]"),
+            Access::OutInt { .. } => write!(f, "OutInt"),
+        }
+    }
+}
+
+/// Two accessors are equal if they are of one kind with one index (function pointers are not
+/// compared: their addresses are not unique).
+impl PartialEq for Access {
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Access::Real { index: a, .. }, Access::Real { index: b, .. })
+            | (Access::Int { index: a, .. }, Access::Int { index: b, .. })
+            | (Access::OutReal { index: a, .. }, Access::OutReal { index: b, .. }) => a == b,
+            (Access::OutInt { .. }, Access::OutInt { .. }) => true,
+            _ => false,
+        }
+    }
+}
+
+impl Access {
+    /// Read a Real (parameter, input or output); None for an Integer.
+    pub fn real(&self, values: &Values, outputs: &Outputs) -> Option<f64> {
+        match *self {
+            Access::Real { get, index, .. } => Some(get(values, index)),
+            Access::OutReal { get, index } => Some(get(outputs, index)),
+            Access::Int { .. } | Access::OutInt { .. } => None,
+        }
+    }
+
+    /// Read an Integer or Enumeration; None for a Real.
+    pub fn int(&self, values: &Values, outputs: &Outputs) -> Option<i32> {
+        match *self {
+            Access::Int { get, index, .. } => Some(get(values, index)),
+            Access::OutInt { get } => Some(get(outputs)),
+            Access::Real { .. } | Access::OutReal { .. } => None,
+        }
+    }
+
+    /// The storage of a settable Real; None for outputs and Integers.
+    pub fn real_mut<'a>(&self, values: &'a mut Values) -> Option<&'a mut f64> {
+        match *self {
+            Access::Real { set, index, .. } => Some(set(values, index)),
+            _ => None,
+        }
+    }
+
+    /// The storage of a settable Integer or Enumeration; None otherwise.
+    pub fn int_mut<'a>(&self, values: &'a mut Values) -> Option<&'a mut i32> {
+        match *self {
+            Access::Int { set, index, .. } => Some(set(values, index)),
+            _ => None,
+        }
+    }
+}
+
+/// [`Access::Real`] of a field of [`Values`] (`real!(left[0])`).
+macro_rules! real {
+    ($($f:tt)+) => {
+        Access::Real { get: |v, _| v.$($f)+, set: |v, _| &mut v.$($f)+, index: 0 }
+    };
+}
+/// [`Access::Int`] of a field of [`Values`].
+macro_rules! int {
+    ($f:ident) => {
+        Access::Int { get: |v, _| v.$f, set: |v, _| &mut v.$f, index: 0 }
+    };
+}
+/// [`Access::OutReal`] of a field of [`Outputs`].
+macro_rules! out_real {
+    ($f:ident) => {
+        Access::OutReal { get: |o, _| o.$f, index: 0 }
+    };
+}
+/// [`Access::OutInt`] of a field of [`Outputs`].
+macro_rules! out_int {
+    ($f:ident) => {
+        Access::OutInt { get: |o| o.$f }
+    };
+}
+
 /// One row of the table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VarDef {
-    /// Which variable (the get/set dispatch matches on it).
+    /// Where its value lives (the get/set dispatch).
+    pub access: Access,
+    /// Which variable (for the few rules that name one, e.g. a falling `charge_energy`).
     pub var: Var,
     /// Value reference (pinned).
     pub vr: u32,
@@ -429,10 +573,10 @@ pub const UNITS: [(&str, [i32; 3]); 8] = [
     ("J/m2", [1, 0, -2]),
 ];
 
-/// Default number of particles (per unit length at the left density; per metre for `charge`).
-pub const DEFAULT_PARTICLES: i32 = 400;
-/// Default charge energy (J/m²).
-pub const DEFAULT_CHARGE_ENERGY: f64 = 1.0e8;
+/// Start value of `particles` (per unit length at the left density; per metre for `charge`).
+pub const DEFAULT_PARTICLES: i32 = scenes::DEFAULT_PARTICLES as i32;
+/// Start value of the `charge_energy` input (J/m² for the default scene `charge`).
+pub const DEFAULT_CHARGE_ENERGY: f64 = scenes::DEFAULT_CHARGE_ENERGY;
 /// Start value of the probe positions meaning "automatic".
 pub const AUTO_PROBE: f64 = -1.0;
 /// Start value of `charge.radius` meaning "the radius of a TNT charge of `charge.mass`".
@@ -442,8 +586,9 @@ fn real(start: Option<f64>, min: Option<f64>, min_exclusive: bool, max: Option<f
     Kind::Real { start, min, min_exclusive, max, unit }
 }
 
-fn param(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
+fn param(access: Access, var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
     VarDef {
+        access,
         var,
         vr,
         name: name.to_string(),
@@ -455,8 +600,9 @@ fn param(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef
     }
 }
 
-fn input(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
+fn input(access: Access, var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
     VarDef {
+        access,
         var,
         vr,
         name: name.to_string(),
@@ -468,9 +614,10 @@ fn input(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef
     }
 }
 
-fn output(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
+fn output(access: Access, var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDef {
     let variability = if kind.base() == BaseType::Real { Variability::Continuous } else { Variability::Discrete };
     VarDef {
+        access,
         var,
         vr,
         name: name.to_string(),
@@ -483,11 +630,15 @@ fn output(var: Var, vr: u32, name: &str, kind: Kind, description: &str) -> VarDe
 }
 
 fn build_table() -> Vec<VarDef> {
+    // Start values: the defaults of the library, which the command line uses too.
+    let cfg = SchemeConfig::default();
+    let (rs, cs, bs) = (RiemannSpec::default(), ChargeSpec::default(), BlastSpec::default());
     let pos = Some(0.0);
     let none: Option<f64> = None;
     let nu: Option<&'static str> = None;
     let mut v = vec![
         param(
+            int!(scene),
             Var::Scene,
             0,
             "scene",
@@ -495,14 +646,23 @@ fn build_table() -> Vec<VarDef> {
             "Scene (initial-value problem); the Toro shock tubes are dimensionless, charge is in SI units",
         ),
         param(
+            int!(riemann_solver),
             Var::RiemannSolver,
             1,
             "riemann_solver",
-            Kind::Enumeration { ty: EnumType::RiemannSolver, start: solver_value(crate::config::SchemeConfig::default().solver) },
+            Kind::Enumeration { ty: EnumType::RiemannSolver, start: solver_value(cfg.solver) },
             "Riemann solver of the pair interaction",
         ),
-        param(Var::Mode, 2, "mode", Kind::Enumeration { ty: EnumType::Mode, start: mode_value(Mode::Corrected) }, "Gradient weight mode"),
         param(
+            int!(mode),
+            Var::Mode,
+            2,
+            "mode",
+            Kind::Enumeration { ty: EnumType::Mode, start: mode_value(cfg.mode) },
+            "Gradient weight mode",
+        ),
+        param(
+            int!(particles),
             Var::Particles,
             3,
             "particles",
@@ -510,21 +670,24 @@ fn build_table() -> Vec<VarDef> {
             "Resolution, as on the command line: particles per unit length at the left-state density (per metre for charge); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2)",
         ),
         param(
+            int!(threads),
             Var::Threads,
             4,
             "threads",
             Kind::Integer { start: Some(1), min: Some(1), max: Some(256) },
             "Worker threads of this instance's own pool (joined in fmi2FreeInstance; at most the machine's logical CPUs share the pair loop, from 512 particles on); outputs are bitwise identical for any value",
         ),
-        param(Var::Cfl, 5, "cfl", real(Some(0.25), pos, true, Some(1.0), nu), "Acoustic Courant number, 0 < cfl <= 1"),
+        param(real!(cfl), Var::Cfl, 5, "cfl", real(Some(cfg.cfl), pos, true, Some(1.0), nu), "Acoustic Courant number, 0 < cfl <= 1"),
         param(
+            real!(gamma),
             Var::Gamma,
             6,
             "gamma",
-            real(Some(1.4), Some(1.0), true, Some(10.0), nu),
+            real(Some(scenes::DEFAULT_GAMMA), Some(1.0), true, Some(10.0), nu),
             "Ratio of specific heats of every gas, 1 < gamma <= 10",
         ),
         param(
+            int!(geometry),
             Var::Geometry,
             7,
             "geometry",
@@ -532,78 +695,130 @@ fn build_table() -> Vec<VarDef> {
             "Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point); every other scene is planar and requires planar",
         ),
         param(
+            int!(order),
             Var::Order,
             8,
             "order",
-            Kind::Integer { start: Some(crate::config::SchemeConfig::default().order as i32), min: Some(1), max: Some(2) },
+            Kind::Integer { start: Some(cfg.order as i32), min: Some(1), max: Some(2) },
             "Order of accuracy: 1 (piecewise-constant pair states) or 2 (the default: limited linear reconstruction with a MUSCL-Hancock predictor, mode corrected; mode paper needs order = 1)",
         ),
         param(
+            int!(limiter),
             Var::Limiter,
             9,
             "limiter",
-            Kind::Enumeration { ty: EnumType::Limiter, start: limiter_value(crate::config::SchemeConfig::default().limiter) },
+            Kind::Enumeration { ty: EnumType::Limiter, start: limiter_value(cfg.limiter) },
             "Slope limiter of order 2",
         ),
-        param(Var::LeftDensity, 10, "left.density", real(Some(1.0), pos, true, none, nu), "riemann scene: left density (> 0)"),
-        param(Var::LeftVelocity, 11, "left.velocity", real(Some(0.0), none, false, none, nu), "riemann scene: left velocity"),
-        param(Var::LeftPressure, 12, "left.pressure", real(Some(1.0), pos, false, none, nu), "riemann scene: left pressure (>= 0)"),
-        param(Var::RightDensity, 13, "right.density", real(Some(0.125), pos, true, none, nu), "riemann scene: right density (> 0)"),
-        param(Var::RightVelocity, 14, "right.velocity", real(Some(0.0), none, false, none, nu), "riemann scene: right velocity"),
-        param(Var::RightPressure, 15, "right.pressure", real(Some(0.1), pos, false, none, nu), "riemann scene: right pressure (>= 0)"),
         param(
+            real!(left[0]),
+            Var::LeftDensity,
+            10,
+            "left.density",
+            real(Some(rs.left[0]), pos, true, none, nu),
+            "riemann scene: left density (> 0)",
+        ),
+        param(
+            real!(left[1]),
+            Var::LeftVelocity,
+            11,
+            "left.velocity",
+            real(Some(rs.left[1]), none, false, none, nu),
+            "riemann scene: left velocity",
+        ),
+        param(
+            real!(left[2]),
+            Var::LeftPressure,
+            12,
+            "left.pressure",
+            real(Some(rs.left[2]), pos, false, none, nu),
+            "riemann scene: left pressure (>= 0)",
+        ),
+        param(
+            real!(right[0]),
+            Var::RightDensity,
+            13,
+            "right.density",
+            real(Some(rs.right[0]), pos, true, none, nu),
+            "riemann scene: right density (> 0)",
+        ),
+        param(
+            real!(right[1]),
+            Var::RightVelocity,
+            14,
+            "right.velocity",
+            real(Some(rs.right[1]), none, false, none, nu),
+            "riemann scene: right velocity",
+        ),
+        param(
+            real!(right[2]),
+            Var::RightPressure,
+            15,
+            "right.pressure",
+            real(Some(rs.right[2]), pos, false, none, nu),
+            "riemann scene: right pressure (>= 0)",
+        ),
+        param(
+            real!(diaphragm_position),
             Var::DiaphragmPosition,
             16,
             "diaphragm_position",
-            real(Some(0.5), none, false, none, nu),
+            real(Some(rs.x0), none, false, none, nu),
             "riemann scene: initial discontinuity position x0",
         ),
         param(
+            real!(charge_width),
             Var::ChargeWidth,
             20,
             "charge.width",
-            real(Some(0.05), pos, true, none, Some("m")),
+            real(Some(cs.width), pos, true, none, Some("m")),
             "charge scene: width of the charge next to the reflecting wall at x = 0 (> 0, < tube.length, >= 2 particle spacings)",
         ),
         param(
+            real!(ambient_density),
             Var::AmbientDensity,
             21,
             "ambient.density",
-            real(Some(1.225), pos, true, none, Some("kg/m3")),
+            real(Some(cs.ambient_density), pos, true, none, Some("kg/m3")),
             "charge scene: ambient (and charge) gas density; free_air: air density (> 0). Not used by sedov (rho0 = 1)",
         ),
         param(
+            real!(ambient_pressure),
             Var::AmbientPressure,
             22,
             "ambient.pressure",
-            real(Some(101325.0), pos, true, none, Some("Pa")),
+            real(Some(cs.ambient_pressure), pos, true, none, Some("Pa")),
             "charge and free_air scenes: ambient pressure (> 0). Not used by sedov (p0 = 1e-6 E/R^j)",
         ),
         param(
+            real!(tube_length),
             Var::TubeLength,
             23,
             "tube.length",
-            real(Some(2.5), pos, true, none, Some("m")),
+            real(Some(cs.tube_length), pos, true, none, Some("m")),
             "charge scene: tube length; a reflecting wall closes the tube there (> 0)",
         ),
         param(
+            int!(charge_model),
             Var::ChargeModel,
             24,
             "charge.model",
-            Kind::Enumeration { ty: EnumType::ChargeModel, start: charge_model_value(ChargeModel::Tnt) },
+            Kind::Enumeration { ty: EnumType::ChargeModel, start: charge_model_value(bs.charge_model) },
             "free_air scene: tnt (JWL products at 1630 kg/m3 with E0 = 7 GJ/m3, energy from charge.mass; the charge_energy input is ignored) \
              or balloon (ideal gas at ambient density, radius charge.radius, energy from the charge_energy input)",
         ),
         param(
+            real!(charge_mass),
             Var::ChargeMass,
             25,
             "charge.mass",
-            real(Some(1.0), pos, true, none, nu),
+            real(Some(bs.charge_mass), pos, true, none, nu),
             "free_air scene: charge mass in kg (spherical), kg/m (cylindrical), kg/m2 (planar), > 0; tnt: sets the charge radius \
              (m = 4/3 pi r^3 1630 kg/m3, pi r^2 1630, r 1630) and energy; balloon: sets the automatic charge.radius. \
              Automatic probes scale with its cube root",
         ),
         param(
+            real!(charge_radius),
             Var::ChargeRadius,
             26,
             "charge.radius",
@@ -612,6 +827,7 @@ fn build_table() -> Vec<VarDef> {
              (0.0527 m for 1 kg spherical). Ignored by tnt (its radius follows from charge.mass)",
         ),
         param(
+            real!(wall_standoff),
             Var::WallStandoff,
             27,
             "wall.standoff",
@@ -623,6 +839,7 @@ fn build_table() -> Vec<VarDef> {
     ];
     for k in 0..PROBES {
         v.push(param(
+            Access::Real { get: |v, k| v.probe_position[k], set: |v, k| &mut v.probe_position[k], index: k },
             Var::ProbePosition(k),
             31 + k as u32,
             &format!("probe[{}].position", k + 1),
@@ -647,6 +864,7 @@ fn build_table() -> Vec<VarDef> {
         let items = ty.items();
         let list: Vec<String> = items.iter().map(|i| format!("{}={}", i.value, i.name)).collect();
         v.push(param(
+            Access::Int { get: |v, i| v.enum_ids[i], set: |v, i| &mut v.enum_ids[i], index: ty.index() },
             Var::EnumId(ty),
             40 + ty.index() as u32,
             ty.twin_name(),
@@ -660,6 +878,7 @@ fn build_table() -> Vec<VarDef> {
         ));
     }
     v.push(input(
+        real!(charge_energy),
         Var::ChargeEnergy,
         100,
         "charge_energy",
@@ -673,6 +892,7 @@ fn build_table() -> Vec<VarDef> {
          (the energy comes from the JWL products; logged at initialisation)",
     ));
     v.push(input(
+        real!(wall_velocity),
         Var::WallVelocity,
         101,
         "wall_velocity",
@@ -680,8 +900,9 @@ fn build_table() -> Vec<VarDef> {
         "Velocity of the right wall (charge, woodward_colella, and free_air with wall.standoff > 0), positive away from the charge (+x), \
          applied over the next step; must stay 0 for scenes with a free right end",
     ));
-    let outputs: [(Var, u32, &str, Kind, &str); 13] = [
+    let outputs: [(Access, Var, u32, &str, Kind, &str); 13] = [
         (
+            out_real!(total_mass),
             Var::TotalMass,
             200,
             "total_mass",
@@ -689,6 +910,7 @@ fn build_table() -> Vec<VarDef> {
             "Total mass of the active particles: kg/m2 (planar), kg/m (cylindrical), kg (spherical)",
         ),
         (
+            out_real!(total_momentum),
             Var::TotalMomentum,
             201,
             "total_momentum",
@@ -696,6 +918,7 @@ fn build_table() -> Vec<VarDef> {
             "Total momentum of the active particles: Pa.s (planar); in radial geometry the sum of m u along r (not a conserved quantity)",
         ),
         (
+            out_real!(total_energy),
             Var::TotalEnergy,
             202,
             "total_energy",
@@ -703,6 +926,7 @@ fn build_table() -> Vec<VarDef> {
             "Total (internal + kinetic) energy of the active particles: J/m2 (planar), J/m (cylindrical), J (spherical); for charge = initial gas energy + charge energy deposited so far + wall work",
         ),
         (
+            out_real!(interface_position),
             Var::InterfacePosition,
             203,
             "interface_position",
@@ -710,14 +934,23 @@ fn build_table() -> Vec<VarDef> {
             "Position of the first material interface (charge: charge gas | ambient; tubes: the contact), -1 if none",
         ),
         (
+            out_int!(particle_count),
             Var::ParticleCount,
             204,
             "particle_count",
             Kind::Integer { start: None, min: None, max: None },
             "Number of particles (active and buffer)",
         ),
-        (Var::StepCount, 205, "step_count", Kind::Integer { start: None, min: None, max: None }, "Solver substeps taken so far"),
         (
+            out_int!(step_count),
+            Var::StepCount,
+            205,
+            "step_count",
+            Kind::Integer { start: None, min: None, max: None },
+            "Solver substeps taken so far",
+        ),
+        (
+            out_int!(clipped_pairs),
             Var::ClippedPairs,
             206,
             "clipped_pairs",
@@ -725,6 +958,7 @@ fn build_table() -> Vec<VarDef> {
             "Pair interactions whose p* was clipped at 0 so far",
         ),
         (
+            out_real!(wall_pressure),
             Var::WallPressure,
             207,
             "wall_pressure",
@@ -735,6 +969,7 @@ fn build_table() -> Vec<VarDef> {
              scenes with a free right end: the kernel-interpolated pressure at the last particle",
         ),
         (
+            out_real!(wall_peak_pressure),
             Var::WallPeakPressure,
             208,
             "wall_peak_pressure",
@@ -742,6 +977,7 @@ fn build_table() -> Vec<VarDef> {
             "Largest wall_pressure so far (absolute, tracked at every substep); 0 for scenes with a free right end",
         ),
         (
+            out_real!(wall_impulse),
             Var::WallImpulse,
             209,
             "wall_impulse",
@@ -750,6 +986,7 @@ fn build_table() -> Vec<VarDef> {
              as for the probes (p_ambient = ambient.pressure for charge and free_air); 0 for scenes with a free right end",
         ),
         (
+            out_real!(wall_arrival_time),
             Var::WallArrivalTime,
             210,
             "wall_arrival_time",
@@ -757,6 +994,7 @@ fn build_table() -> Vec<VarDef> {
             "First time wall_pressure - p_ambient exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before and for scenes with a free right end",
         ),
         (
+            out_real!(wall_position),
             Var::WallPosition,
             211,
             "wall_position",
@@ -764,6 +1002,7 @@ fn build_table() -> Vec<VarDef> {
             "Position of the right wall (x; the radius for free_air): its start (tube.length, wall.standoff) plus the integral of wall_velocity dt; 0 for scenes with a free right end",
         ),
         (
+            out_real!(wall_work),
             Var::WallWork,
             212,
             "wall_work",
@@ -771,8 +1010,8 @@ fn build_table() -> Vec<VarDef> {
             "Work of the gas on the right wall per unit wall area, W = sum of p* u_w dt over the substeps (u_w = wall_velocity; 0 for a wall at rest); 0 for scenes with a free right end",
         ),
     ];
-    for (var, vr, name, kind, d) in outputs {
-        v.push(output(var, vr, name, kind, d));
+    for (access, var, vr, name, kind, d) in outputs {
+        v.push(output(access, var, vr, name, kind, d));
     }
     for k in 0..PROBES {
         for (j, f) in ProbeField::ALL.into_iter().enumerate() {
@@ -813,6 +1052,7 @@ fn build_table() -> Vec<VarDef> {
                 ),
             };
             v.push(output(
+                Access::OutReal { get: f.getter(), index: k },
                 Var::Probe(k, f),
                 1000 + 10 * (k as u32 + 1) + j as u32,
                 &format!("probe[{}].{field}", k + 1),
@@ -842,9 +1082,16 @@ pub fn by_name(name: &str) -> Option<&'static VarDef> {
     variables().iter().find(|d| d.name == name)
 }
 
+/// The row of a variable.
+pub fn by_var(var: Var) -> &'static VarDef {
+    static INDEX: OnceLock<HashMap<Var, usize>> = OnceLock::new();
+    let idx = INDEX.get_or_init(|| variables().iter().enumerate().map(|(i, d)| (d.var, i)).collect());
+    &variables()[*idx.get(&var).expect("every Var is in the table")]
+}
+
 /// Value reference of a variable.
 pub fn vr_of(var: Var) -> u32 {
-    variables().iter().find(|d| d.var == var).map(|d| d.vr).expect("every Var is in the table")
+    by_var(var).vr
 }
 
 /// The table as a Markdown table (`modelDescription/VARIABLES.md`).

@@ -234,6 +234,19 @@ impl SceneKind {
         }
     }
 
+    /// Is the scene one of the radial blasts (`sedov`, `free_air`: x is the radius r, any
+    /// geometry)?
+    pub fn is_radial(self) -> bool {
+        matches!(self, SceneKind::Sedov | SceneKind::FreeAir)
+    }
+
+    /// Does the scene size its particle range by its end time (the free-end shock tubes
+    /// model only the gas their waves reach by then, `piston` and the radial blasts place
+    /// their far wall beyond the waves)? `charge` and `woodward_colella` have fixed walls.
+    pub fn sized_by_end_time(self) -> bool {
+        !matches!(self, SceneKind::WoodwardColella | SceneKind::Charge)
+    }
+
     /// The ratio of specific heats that defines the scene, if it has one of its own (Leblanc
     /// and Noh: 5/3). See [`SceneParams::gamma`] for how it combines with the parameter.
     pub fn own_gamma(self) -> Option<f64> {
@@ -353,7 +366,7 @@ pub struct SceneParams {
 impl Default for SceneParams {
     fn default() -> Self {
         SceneParams {
-            particles: 400,
+            particles: DEFAULT_PARTICLES,
             gamma: DEFAULT_GAMMA,
             t_end: None,
             riemann: RiemannSpec::default(),
@@ -507,9 +520,90 @@ fn check_state(name: &str, s: [f64; 3]) -> Result<()> {
     Ok(())
 }
 
-/// Energy deposited in the `charge` scene (J/m²) by the command line, the benchmark and the
-/// stability runs when none is given (the FMU's `charge_energy` input has its own default).
-pub const DEFAULT_CHARGE_ENERGY: f64 = 1.0e6;
+/// Energy deposited in the `charge` scene (J/m²) when none is given: the command line's
+/// default and the start value of the FMU's `charge_energy` input.
+pub const DEFAULT_CHARGE_ENERGY: f64 = 1.0e8;
+/// End time of the `charge` scene when none is given (s): the command line's default and the
+/// stop time of the FMU's default experiment. With [`DEFAULT_CHARGE_ENERGY`] the planar Sedov
+/// shock R(t) = 1.229 (E t²/ρ0)^(1/3) reaches the wall at 2.5 m near 3.2e-4 s.
+pub const DEFAULT_CHARGE_T_END: f64 = 3.5e-4;
+/// Energy of the `charge` scene in the work-precision benchmark and the stability runs
+/// (J/m²); their reports are measured with it.
+pub const BENCHMARK_CHARGE_ENERGY: f64 = 1.0e6;
+/// End time of the `charge` scene in the work-precision benchmark and the stability runs (s).
+pub const BENCHMARK_CHARGE_T_END: f64 = 1.0e-3;
+/// Default resolution of [`SceneParams::particles`] (the command line's default and the
+/// start value of the FMU's `particles`; `free_air` on the command line:
+/// [`blast::FREE_AIR_PARTICLES`]).
+pub const DEFAULT_PARTICLES: usize = 400;
+/// Number of probes the FMU has, and the command line places on a scene that defines none.
+pub const PROBES: usize = 8;
+
+/// Automatic position of probe k (0-based) of [`PROBES`] evenly spaced probes over (a, b):
+/// x_k = a + (k + 1/2)(b − a)/8, the midpoints of eight equal parts.
+pub fn auto_probe(k: usize, a: f64, b: f64) -> f64 {
+    a + (k as f64 + 0.5) * (b - a) / PROBES as f64
+}
+
+/// The interval (a, b) over which the automatic probes of a planar scene are spread: the
+/// gas outside the charge for `charge` (charge.width, tube.length), else the scene's window.
+pub fn probe_window(kind: SceneKind, params: &SceneParams, scene: &Scene) -> (f64, f64) {
+    if kind == SceneKind::Charge { (params.charge.width, params.charge.tube_length) } else { scene.window }
+}
+
+/// The [`PROBES`] probe positions of a built scene. `given[k]` is an explicit position, or
+/// `None` for automatic placement:
+///
+/// * radial scenes (`sedov`, `free_air`): automatic probe k at (k + 1)/8 of the farthest probe
+///   radius of the scene ([`Scene::probes`]: the explicit radii if any were given, else the
+///   scene's own); explicit radii must be > 0 (they are also the scene's probe radii);
+/// * planar scenes: automatic probe k at [`auto_probe`] over [`probe_window`]; an explicit
+///   position must lie in the scene's window (for `charge` [0, tube.length]).
+///
+/// The error names the probe (`probe[k].position`, k from 1), the value and the range.
+pub fn probe_positions(kind: SceneKind, params: &SceneParams, scene: &Scene, given: &[Option<f64>; PROBES]) -> Result<[f64; PROBES]> {
+    let (a, b) = probe_window(kind, params, scene);
+    let (lo, hi) = scene.window;
+    let r_far = scene.probes.iter().copied().fold(0.0, f64::max);
+    let mut xs = [0.0; PROBES];
+    for (k, x) in xs.iter_mut().enumerate() {
+        let field = || format!("probe[{}].position", k + 1);
+        *x = match given[k] {
+            Some(g) if kind.is_radial() => {
+                if !(g.is_finite() && g > 0.0) {
+                    return Err(SolverError::invalid(field(), g, "a radius > 0, or -1 for automatic"));
+                }
+                g
+            }
+            Some(g) => {
+                if !(g >= lo && g <= hi) {
+                    return Err(SolverError::invalid(
+                        field(),
+                        g,
+                        format!("inside the {} domain [{lo}, {hi}], or -1 for automatic", kind.name()),
+                    ));
+                }
+                g
+            }
+            None if kind.is_radial() => r_far * (k + 1) as f64 / PROBES as f64,
+            None => auto_probe(k, a, b),
+        };
+    }
+    Ok(xs)
+}
+
+/// A scene's geometry must be planar unless the scene is radial ([`SceneKind::is_radial`]).
+pub fn check_geometry(kind: SceneKind, geometry: crate::geometry::Geometry) -> Result<()> {
+    if kind.is_radial() || geometry == crate::geometry::Geometry::Planar {
+        Ok(())
+    } else {
+        Err(SolverError::invalid(
+            "geometry",
+            geometry.name(),
+            format!("planar for scene {} (only sedov and free_air take other geometries)", kind.name()),
+        ))
+    }
+}
 
 /// Largest particle count a scene may create (memory guard).
 pub const MAX_PARTICLES: usize = 20_000_000;
@@ -561,7 +655,7 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             let behind = post_shock_state(ahead, MACH100_MACH, g);
             tube(behind, ahead, 0.005, 0.2)
         }
-        SceneKind::Charge => charge(n, g, &params.charge, params.t_end.unwrap_or(1e-3)),
+        SceneKind::Charge => charge(n, g, &params.charge, params.t_end.unwrap_or(DEFAULT_CHARGE_T_END)),
         SceneKind::Sedov => blast::sedov(params),
         SceneKind::FreeAir => blast::free_air(params),
         SceneKind::Piston => piston(n, g, params.piston_velocity.unwrap_or(DEFAULT_PISTON_VELOCITY), params.t_end, params.eta),
