@@ -297,25 +297,178 @@ fn table_writes_markdown_rows() {
     assert!(!o.status.success() && stderr(&o).contains("particles: 1"));
 }
 
+/// The rows of a CSV file after its header, as numbers.
+fn csv_rows(path: &PathBuf) -> (String, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().to_string();
+    (header, lines.map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect()).collect())
+}
+
+/// Every scene has probes: a scene without its own gets the FMU's eight automatic ones
+/// (x_k = a + (k + 1/2)(b - a)/8 over its window, for charge over (charge.width, tube.length)).
 #[test]
-fn probe_csv_needs_a_scene_with_probes_and_a_writable_path() {
+fn probe_csv_works_on_every_scene_at_the_fmu_positions() {
     let d = scratch("probe-csv");
     let csv = d.join("probes.csv");
-    // sod defines no probes: asking for their histories is a usage error (exit 2), before the
-    // run. (The output with probes is tested in src/cli/run.rs on a scene given probes by hand.)
-    let o = sphblast(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", csv.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("--probe-csv: scene sod defines no probes"), "{}", stderr(&o));
-    assert!(!csv.exists());
+    let js = d.join("s.json");
+    let o =
+        ok(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", csv.to_str().unwrap(), "--summary-json", js.to_str().unwrap()]);
+    assert!(stdout(&o).contains("peak overpressure"), "{}", stdout(&o));
+    let (header, rows) = csv_rows(&csv);
+    let xs: Vec<f64> = header.split(',').skip(1).map(|c| c.strip_prefix("p@").unwrap().parse().unwrap()).collect();
+    assert_eq!(xs, (0..8).map(|k| (k as f64 + 0.5) / 8.0).collect::<Vec<_>>(), "{header}");
+    let s = json(&js);
+    assert_eq!(rows.len() as u64, s["steps"].as_u64().unwrap() + 1, "one row at the start and one per substep");
+    assert_eq!(s["probes"].as_array().unwrap().len(), 8);
+    assert_eq!(rows[0][0], 0.0);
+    assert_eq!(rows.last().unwrap()[0], 0.25);
+    // charge (refused before): its probes lie in the gas outside the charge.
+    let o = ok(&["run", "--scene", "charge", "--particles", "40", "--t-end", "1e-4", "--probe-csv", csv.to_str().unwrap()]);
+    let (header, rows) = csv_rows(&csv);
+    let (w, l) = (0.05, 2.5);
+    let xs: Vec<f64> = header.split(',').skip(1).map(|c| c.strip_prefix("p@").unwrap().parse().unwrap()).collect();
+    assert_eq!(xs, (0..8).map(|k| w + (k as f64 + 0.5) * (l - w) / 8.0).collect::<Vec<_>>(), "{header}");
+    assert!(rows.iter().all(|r| r.len() == 9), "{}", stdout(&o));
     let missing = d.join("no-such-dir").join("p.csv");
     let o = sphblast(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", missing.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
-    // Without probes the summary has no probe list and no probe table is printed.
+}
+
+/// `--probe-dt`: rows at t = k dt, each the linear interpolation of the substep samples of the
+/// same run; the wall gauge's CSV too. Bad values exit 2 naming the value and the range.
+#[test]
+fn probe_dt_gives_evenly_spaced_rows_interpolated_from_the_substeps() {
+    let d = scratch("probe-dt");
+    let (every, grid) = (d.join("every.csv"), d.join("grid.csv"));
+    ok(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", every.to_str().unwrap()]);
+    ok(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", grid.to_str().unwrap(), "--probe-dt", "0.01"]);
+    let (h1, sub) = csv_rows(&every);
+    let (h2, rows) = csv_rows(&grid);
+    assert_eq!(h1, h2);
+    // t_end = 0.25 = 25 dt: 26 rows, the last one at the end time.
+    assert_eq!(rows.len(), 26);
+    for (k, r) in rows.iter().enumerate() {
+        let t = k as f64 * 0.01;
+        assert_eq!(r[0], t);
+        let j = sub.iter().rposition(|s| s[0] <= t).unwrap();
+        for c in 1..r.len() {
+            let want = if sub[j][0] == t || j + 1 == sub.len() {
+                sub[j][c]
+            } else {
+                let (a, b) = (&sub[j], &sub[j + 1]);
+                a[c] + (b[c] - a[c]) * (t - a[0]) / (b[0] - a[0])
+            };
+            assert!((r[c] - want).abs() <= 1e-14 * want.abs(), "t = {t}, column {c}: {} against {want}", r[c]);
+        }
+    }
+    assert!(sub.len() > rows.len(), "the substeps are finer than dt ({} rows)", sub.len());
+    let wall = d.join("wall.csv");
+    ok(&[
+        "run",
+        "--scene",
+        "free_air",
+        "--particles",
+        "8",
+        "--geometry",
+        "planar",
+        "--wall-standoff",
+        "2",
+        "--t-end",
+        "2e-3",
+        "--wall-csv",
+        wall.to_str().unwrap(),
+        "--probe-dt",
+        "1e-4",
+    ]);
+    let (h, rows) = csv_rows(&wall);
+    assert_eq!(h, "t,p");
+    assert_eq!(rows.len(), 21);
+    assert!(rows.iter().enumerate().all(|(k, r)| r[0] == k as f64 * 1e-4 && r[1] > 0.0), "{rows:?}");
+    for (dt, msg) in [("0", "probe-dt: 0"), ("-1e-3", "probe-dt: -0.001"), ("nan", "probe-dt: NaN"), ("1e-12", "probe-dt: 0.000000000001")]
+    {
+        let o = sphblast(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", grid.to_str().unwrap(), "--probe-dt", dt]);
+        assert_eq!(o.status.code(), Some(2), "{dt}: {}", stderr(&o));
+        assert!(stderr(&o).contains(msg) && stderr(&o).contains("> 0 and finite"), "{dt}: {}", stderr(&o));
+    }
+    let o = sphblast(&["run", "--scene", "sod", "--particles", "50", "--probe-dt", "0.01"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--probe-dt applies only with --probe-csv or --wall-csv"), "{}", stderr(&o));
+}
+
+/// `--summary-json -`: stdout holds the JSON and nothing else; the rest goes to stderr.
+#[test]
+fn summary_json_dash_writes_only_the_json_to_stdout() {
+    let d = scratch("json-stdout");
+    let csv = d.join("p.csv");
+    let o = ok(&["run", "--scene", "sod", "--particles", "50", "--summary-json", "-", "--out", csv.to_str().unwrap()]);
+    let s: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("stdout is one JSON document");
+    assert_eq!(s["scene"], "sod");
+    assert!(stderr(&o).contains("sod | solver hllc") && stderr(&o).contains("wrote"), "{}", stderr(&o));
+    assert!(csv.exists());
+    assert!(!d.join("-").exists());
+}
+
+/// The start value of a variable in the committed modelDescription.xml.
+fn fmu_start(xml: &str, name: &str) -> f64 {
+    let at = xml.find(&format!("name=\"{name}\"")).unwrap_or_else(|| panic!("{name} in the XML"));
+    let rest = &xml[at..];
+    let s = &rest[rest.find("start=\"").expect("a start value") + 7..];
+    s[..s.find('"').unwrap()].parse().unwrap()
+}
+
+/// The command line's charge scene is the FMU's default: energy, geometry, gas, resolution,
+/// scheme and the end time of the default experiment.
+#[test]
+fn charge_defaults_are_the_fmu_start_values() {
+    let xml = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml")).unwrap();
+    let d = scratch("charge-defaults");
     let js = d.join("s.json");
-    let o = ok(&["run", "--scene", "sod", "--particles", "50", "--summary-json", js.to_str().unwrap()]);
-    assert!(!stdout(&o).contains("peak overpressure"));
-    assert!(json(&js).get("probes").is_none());
+    ok(&["run", "--scene", "charge", "--t-end", "1e-5", "--summary-json", js.to_str().unwrap()]);
+    let s = json(&js);
+    assert_eq!(s["charge_energy"].as_f64().unwrap(), fmu_start(&xml, "charge_energy"));
+    assert_eq!(s["charge_energy"].as_f64().unwrap(), 1e8);
+    assert_eq!(s["deposited_energy"].as_f64().unwrap(), 1e8);
+    for (json_name, fmu_name) in [
+        ("width", "charge.width"),
+        ("tube_length", "tube.length"),
+        ("ambient_density", "ambient.density"),
+        ("ambient_pressure", "ambient.pressure"),
+    ] {
+        assert_eq!(s["charge"][json_name].as_f64().unwrap(), fmu_start(&xml, fmu_name), "{json_name}");
+    }
+    assert_eq!(s["particles"].as_f64().unwrap(), fmu_start(&xml, "particles"));
+    assert_eq!(s["cfl"].as_f64().unwrap(), fmu_start(&xml, "cfl"));
+    assert_eq!(s["gamma"].as_f64().unwrap(), fmu_start(&xml, "gamma"));
+    assert_eq!(s["order"].as_f64().unwrap(), fmu_start(&xml, "order"));
+    ok(&["run", "--scene", "charge", "--particles", "40", "--summary-json", js.to_str().unwrap()]);
+    let stop = xml.find("stopTime=\"").map(|i| &xml[i + 10..]).map(|r| r[..r.find('"').unwrap()].parse::<f64>().unwrap()).unwrap();
+    assert_eq!(json(&js)["t_end"].as_f64().unwrap(), stop);
+}
+
+/// The progress bar draws on a terminal (here a pseudo-terminal from `script`, with the
+/// delay set to 0), never into a pipe, and not with --no-progress.
+#[test]
+fn progress_bar_only_on_a_terminal() {
+    let run = [BIN, "run", "--scene", "sod", "--particles", "200"];
+    let o = Command::new(BIN).args(&run[1..]).env("SPHBLAST_PROGRESS_AFTER", "0").output().unwrap();
+    assert!(o.status.success() && !stderr(&o).contains("(eta"), "{}", stderr(&o));
+    if !std::path::Path::new("/usr/bin/script").exists() {
+        eprintln!("no /usr/bin/script: the terminal half of this test is skipped");
+        return;
+    }
+    let pty = |extra: &str| {
+        let cmd = format!("{} {extra}", run.join(" "));
+        let o = Command::new("/usr/bin/script").args(["-qec", &cmd, "/dev/null"]).env("SPHBLAST_PROGRESS_AFTER", "0").output().unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        stdout(&o)
+    };
+    let shown = pty("");
+    assert!(shown.contains("(eta") && shown.contains("t = "), "{shown}");
+    assert!(shown.contains("sod | solver"), "{shown}");
+    let quiet = pty("--no-progress");
+    assert!(!quiet.contains("(eta") && quiet.contains("sod | solver"), "{quiet}");
 }
 
 /// Each blast flag with a scene it does not apply to, and bad blast values: exit 2, naming

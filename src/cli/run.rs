@@ -628,6 +628,8 @@ pub fn run_scene(spec: &RunSpec, scene: Scene, probe_history: bool, wall_history
 struct Progress {
     bar: indicatif::ProgressBar,
     start: Instant,
+    last: Instant,
+    after: f64,
     t0: f64,
     span: f64,
     shown: bool,
@@ -642,25 +644,31 @@ impl Progress {
         if let Ok(style) = indicatif::ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {percent:>3}% t = {msg} (eta {eta})") {
             bar.set_style(style.progress_chars("=> "));
         }
-        Progress { bar, start: Instant::now(), t0, span: t_end - t0, shown: false, calls: 0 }
+        // The delay can be set (in seconds) for a check of the bar on a terminal.
+        let after = std::env::var("SPHBLAST_PROGRESS_AFTER").ok().and_then(|s| s.parse::<f64>().ok()).unwrap_or(PROGRESS_AFTER);
+        let now = Instant::now();
+        Progress { bar, start: now, last: now, after, t0, span: t_end - t0, shown: false, calls: 0 }
     }
 
-    /// After a substep at time t; looks at the clock every 16 calls.
+    /// After a substep at time t; looks at the clock every 16 calls and redraws at most 10
+    /// times a second.
     fn tick(&mut self, t: f64) {
         self.calls = self.calls.wrapping_add(1);
         if self.calls % 16 != 0 {
             return;
         }
+        let now = Instant::now();
+        if now.duration_since(self.start).as_secs_f64() < self.after || (self.shown && now.duration_since(self.last).as_secs_f64() < 0.1) {
+            return;
+        }
+        self.last = now;
         if !self.shown {
-            if self.start.elapsed().as_secs_f64() < PROGRESS_AFTER {
-                return;
-            }
             self.shown = true;
             self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
         }
         let f = if self.span > 0.0 { ((t - self.t0) / self.span).clamp(0.0, 1.0) } else { 1.0 };
-        self.bar.set_position((f * Self::STEPS as f64) as u64);
         self.bar.set_message(format!("{t:.4e} s"));
+        self.bar.set_position((f * Self::STEPS as f64) as u64);
     }
 
     fn finish(self) {
