@@ -108,7 +108,7 @@ pub struct RunArgs {
     #[arg(long)]
     pub no_progress: bool,
     /// `free_air` with `--wall-standoff`: write the wall gauge's pressure history (columns t, p;
-    /// s and absolute Pa; one row at the start and one per substep) as CSV.
+    /// s and absolute Pa; one row at the start and one per substep, or every --probe-dt) as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub wall_csv: Option<PathBuf>,
     /// `piston` scene: piston velocity V, dimensionless like the gas (1, 0, 1) at rest

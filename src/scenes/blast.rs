@@ -1,4 +1,4 @@
-//! The radial blast scenes `sedov` and `free_air` (issue 5): a charge at the centre r = 0
+//! The radial blast scenes `sedov` and `free_air`: a charge at the centre r = 0
 //! (a wall at rest, the centre plane, axis or point) of a planar, cylindrical or spherical
 //! problem, and an outer wall that no wave reaches before the end time.
 //!

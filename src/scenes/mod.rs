@@ -26,7 +26,7 @@
 //!
 //! The radial scenes `sedov` and `free_air` are described in [`blast`].
 //!
-//! **The hard cases** ([`HARD_CASES`], issue 4) add to Toro 1-5 and Woodward-Colella:
+//! **The hard cases** ([`HARD_CASES`]) add to Toro 1-5 and Woodward-Colella:
 //!
 //! * `leblanc`: Leblanc's tube on [0, 9] with x0 = 3 and t = 6, scaled by 1/9 to [0, 1]
 //!   (x0 = 1/3, t_end = 2/3; the Euler equations are invariant under x, t → x/9, t/9). With
@@ -280,7 +280,7 @@ pub const BENCHMARK_SCENES: [SceneKind; 7] = [
     SceneKind::Charge,
 ];
 
-/// The hard cases (issue 4): every one must finish with ρ > 0, p ≥ 0 and finite values, or
+/// The hard cases: every one must finish with ρ > 0, p ≥ 0 and finite values, or
 /// stop with a clear error. Reported by `sphblast bench` with each solver.
 pub const HARD_CASES: &[SceneKind] = &[
     SceneKind::Sod,
