@@ -364,28 +364,23 @@ fn probe_dt_gives_evenly_spaced_rows_interpolated_from_the_substeps() {
         }
     }
     assert!(sub.len() > rows.len(), "the substeps are finer than dt ({} rows)", sub.len());
-    let wall = d.join("wall.csv");
-    ok(&[
-        "run",
-        "--scene",
-        "free_air",
-        "--particles",
-        "8",
-        "--geometry",
-        "planar",
-        "--wall-standoff",
-        "2",
-        "--t-end",
-        "2e-3",
-        "--wall-csv",
-        wall.to_str().unwrap(),
-        "--probe-dt",
-        "1e-4",
-    ]);
+    // The wall gauge: rows every 1e-4 s up to the scene's end time, the peak among them no
+    // higher than the gauge's (a peak between two grid times is missed, never exceeded).
+    let (wall, js) = (d.join("wall.csv"), d.join("wall.json"));
+    let args = ["run", "--scene", "free_air", "--particles", "10", "--wall-standoff", "3", "--threads", "1", "--probe-dt", "1e-4"];
+    let mut a = args.to_vec();
+    a.extend(["--wall-csv", wall.to_str().unwrap(), "--summary-json", js.to_str().unwrap()]);
+    ok(&a);
+    let j = json(&js);
     let (h, rows) = csv_rows(&wall);
     assert_eq!(h, "t,p");
-    assert_eq!(rows.len(), 21);
-    assert!(rows.iter().enumerate().all(|(k, r)| r[0] == k as f64 * 1e-4 && r[1] > 0.0), "{rows:?}");
+    let t_end = j["t_end"].as_f64().unwrap();
+    assert_eq!(rows.len(), (t_end / 1e-4 + 1e-9).floor() as usize + 1);
+    assert!(rows.iter().enumerate().all(|(k, r)| r[0] == k as f64 * 1e-4), "{rows:?}");
+    assert_eq!(rows[0][1], 101325.0);
+    let peak = rows.iter().map(|r| r[1]).fold(f64::MIN, f64::max);
+    let gauge = j["wall"]["wall_peak_pressure"].as_f64().unwrap();
+    assert!(peak <= gauge && peak > 101325.0 + 0.1 * (gauge - 101325.0), "{peak} against {gauge}");
     for (dt, msg) in [("0", "probe-dt: 0"), ("-1e-3", "probe-dt: -0.001"), ("nan", "probe-dt: NaN"), ("1e-12", "probe-dt: 0.000000000001")]
     {
         let o = sphblast(&["run", "--scene", "sod", "--particles", "50", "--probe-csv", grid.to_str().unwrap(), "--probe-dt", dt]);
