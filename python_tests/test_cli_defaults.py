@@ -4,7 +4,8 @@ FMU's default experiment (charge_energy 1e8 J/m2, stop time 3.5e-4 s, the 8 auto
 The two runs are not bitwise equal: the FMU's substeps land on its communication points
 (every 5 us), the command line's only on the end time. The probes' arrival times and peak
 pressures of the two therefore agree to the time-stepping difference, not exactly; the
-bounds below are several times the differences measured at 100 particles/m.
+bounds below (ARRIVAL_TOL, PEAK_TOL) are about three times the differences measured at
+100 particles/m.
 """
 
 import json
@@ -38,7 +39,7 @@ def test_cli_charge_defaults_are_the_fmu_start_values(fmu, cli_summary):
     by = {v.name: v for v in md.modelVariables}
     s = cli_summary
     assert s["charge_energy"] == float(by["charge_energy"].start) == 1e8
-    assert s["t_end"] == md.defaultExperiment.stopTime
+    assert s["t_end"] == float(md.defaultExperiment.stopTime)
     for key, name in [("width", "charge.width"), ("tube_length", "tube.length"),
                       ("ambient_density", "ambient.density"), ("ambient_pressure", "ambient.pressure")]:
         assert s["charge"][key] == float(by[name].start), key
@@ -62,5 +63,8 @@ def test_cli_and_fmu_probe_the_same_points_and_see_the_same_blast(fmu, cli_summa
     assert rel_p.max() < PEAK_TOL, rel_p
 
 
-ARRIVAL_TOL = 0.02
-PEAK_TOL = 0.05
+# Measured at N = 100: arrival times within 3.1e-3 (the farthest probe; the others within
+# 1.6e-4), peak pressures within 1.6e-3. A 100 times smaller charge energy (the command line's
+# old default) moves the arrivals by a factor of about 10.
+ARRIVAL_TOL = 1e-2
+PEAK_TOL = 5e-3
