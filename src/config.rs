@@ -35,10 +35,11 @@ impl Mode {
 
 /// Slope limiter of the second-order reconstruction (the face form, src/scheme/face.rs).
 ///
-/// Each acts on the two one-sided slopes of a particle, s1 across the face being
-/// reconstructed and s2 across its other face (at an end of the particles, where there is no
-/// other face, s2 = 2 s_c − s1 from the renormalised SPH gradient s_c), and gives 0 when they
-/// differ in sign:
+/// Each acts on the two one-sided slopes of a particle's characteristic field (the slopes of
+/// ρ, u, p projected on the waves +c, −c and the contact, src/scheme/face.rs), s1 across the
+/// face being reconstructed and s2 across its other face (at an end of the particles, where
+/// there is no other face, from s2 = 2 s_c − s1 with the renormalised SPH gradient s_c), and
+/// gives 0 when they differ in sign:
 ///
 /// ```text
 ///   minmod:   sgn · min(|s1|, |s2|)

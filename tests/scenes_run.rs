@@ -164,15 +164,23 @@ fn supersonic_uniform_flow_stays_uniform() {
     }
 }
 
+/// The known defect of order 1 (the pair form, docs/benchmarks/hard_cases.md, "Uniform
+/// supersonic flow"): its volume row is not zeroth-order consistent, so uniform supersonic flow
+/// turns into O(1) density noise. Until that is fixed this test bounds the defect: measured at
+/// N = 400, u = −4, p = 0.4 (Mach 5.35), t = 0.1, max |ρ − 1| = 1.77 (LLF), 3.56 (HLL), 7.29
+/// (exact); the bounds are 1.25 times those, so a worsening fails, and the run must finish.
+/// hllc at order 1 (the face form) must stay at round-off.
+/// (Round-off, like the subsonic test, is the goal; then this becomes `d < 1e-10`.)
 #[test]
-#[ignore = "known defect of order 1 (the pair form, docs/benchmarks/hard_cases.md, \"Uniform supersonic flow\"): fails until its volume equation is zeroth-order consistent"]
-fn supersonic_uniform_flow_stays_uniform_at_order_1() {
-    // Measured at N = 400, u = −4, p = 0.4 (Mach 5.35), t = 0.1: max |rho − 1| = 1.77 (LLF),
-    // 3.56 (HLL), 7.29 (exact); it must be round-off, like the subsonic test.
-    for solver in RiemannSolverKind::ALL {
+fn supersonic_uniform_flow_at_order_1_stays_within_its_known_defect() {
+    for (solver, measured) in [(RiemannSolverKind::Llf, 1.77), (RiemannSolverKind::Hll, 3.56), (RiemannSolverKind::Exact, 7.29)] {
         let d = uniform_flow_deviation(-4.0, 0.4, 0.1, solver, 400);
-        assert!(matches!(d, Ok(d) if d < 1e-10), "{}: max |rho - 1| = {d:?}", solver.name());
+        eprintln!("{}: max |rho - 1| = {d:?} (measured {measured})", solver.name());
+        assert!(matches!(d, Ok(d) if d < 1.25 * measured), "{}: max |rho - 1| = {d:?}, bound {}", solver.name(), 1.25 * measured);
     }
+    // hllc at order 1 runs the face form, which is frame independent: round-off.
+    let d = uniform_flow_deviation(-4.0, 0.4, 0.1, RiemannSolverKind::Hllc, 400);
+    assert!(matches!(d, Ok(d) if d < 1e-12), "hllc: max |rho - 1| = {d:?}");
 }
 
 #[test]

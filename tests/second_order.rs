@@ -114,26 +114,26 @@ fn order_2_conserves_mass_momentum_and_energy() {
 
 /// (scene, layout, solver, L1(ρ) measured at N = 400 with the default MC limiter, CFL 0.25).
 const MEASURED_400: &[(SceneKind, Layout, RiemannSolverKind, f64)] = &[
-    (SceneKind::Sod, Layout::EqualSpacing, Llf, 2.135e-03),
-    (SceneKind::Sod, Layout::EqualSpacing, Hll, 2.122e-03),
-    (SceneKind::Sod, Layout::EqualSpacing, Exact, 1.559e-03),
-    (SceneKind::Sod, Layout::EqualSpacing, Hllc, 1.524e-03),
-    (SceneKind::BlastLeft, Layout::EqualMass, Llf, 1.341e-02),
-    (SceneKind::BlastLeft, Layout::EqualMass, Hll, 1.346e-02),
-    (SceneKind::BlastLeft, Layout::EqualMass, Exact, 5.081e-03),
-    (SceneKind::BlastLeft, Layout::EqualMass, Hllc, 5.335e-03),
-    (SceneKind::BlastRight, Layout::EqualMass, Llf, 1.363e-02),
-    (SceneKind::BlastRight, Layout::EqualMass, Hll, 1.364e-02),
-    (SceneKind::BlastRight, Layout::EqualMass, Exact, 3.524e-03),
-    (SceneKind::BlastRight, Layout::EqualMass, Hllc, 3.786e-03),
-    (SceneKind::Collision, Layout::EqualMass, Llf, 5.040e-02),
-    (SceneKind::Collision, Layout::EqualMass, Hll, 4.214e-02),
-    (SceneKind::Collision, Layout::EqualMass, Exact, 2.312e-02),
-    (SceneKind::Collision, Layout::EqualMass, Hllc, 2.081e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Llf, 3.914e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Hll, 3.930e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Exact, 1.291e-02),
-    (SceneKind::WoodwardColella, Layout::EqualMass, Hllc, 1.359e-02),
+    (SceneKind::Sod, Layout::EqualSpacing, Llf, 2.184e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Hll, 2.151e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Exact, 1.135e-03),
+    (SceneKind::Sod, Layout::EqualSpacing, Hllc, 1.118e-03),
+    (SceneKind::BlastLeft, Layout::EqualMass, Llf, 1.802e-02),
+    (SceneKind::BlastLeft, Layout::EqualMass, Hll, 1.598e-02),
+    (SceneKind::BlastLeft, Layout::EqualMass, Exact, 4.201e-03),
+    (SceneKind::BlastLeft, Layout::EqualMass, Hllc, 3.969e-03),
+    (SceneKind::BlastRight, Layout::EqualMass, Llf, 1.628e-02),
+    (SceneKind::BlastRight, Layout::EqualMass, Hll, 1.620e-02),
+    (SceneKind::BlastRight, Layout::EqualMass, Exact, 4.664e-03),
+    (SceneKind::BlastRight, Layout::EqualMass, Hllc, 4.443e-03),
+    (SceneKind::Collision, Layout::EqualMass, Llf, 5.427e-02),
+    (SceneKind::Collision, Layout::EqualMass, Hll, 5.279e-02),
+    (SceneKind::Collision, Layout::EqualMass, Exact, 2.579e-02),
+    (SceneKind::Collision, Layout::EqualMass, Hllc, 2.724e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Llf, 4.257e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Hll, 4.201e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Exact, 1.107e-02),
+    (SceneKind::WoodwardColella, Layout::EqualMass, Hllc, 1.097e-02),
 ];
 
 /// The second-order grid code of issue 16 (clawpack classic, Roe, MC, CFL 0.9) at 400 cells.
@@ -174,7 +174,7 @@ fn order_of(ns: &[usize], errs: &[f64]) -> f64 {
 
 #[test]
 fn sod_converges_at_order_near_one() {
-    // Measured over N = 800, 1600, 3200 (equal masses): HLL 0.92, hllc 1.05, exact 1.06 (a
+    // Measured over N = 800, 1600, 3200 (equal masses): HLL 0.93, hllc 1.05, exact 1.04 (a
     // first-order scheme: 0.49-0.62 with LLF/HLL). Discontinuities bound L1 convergence to
     // order 1.
     let ns = [800, 1600, 3200];
@@ -183,16 +183,21 @@ fn sod_converges_at_order_near_one() {
         let q = order_of(&ns, &errs);
         assert!(q > floor, "{}: observed order {q:.3} <= {floor} ({errs:?})", solver.name());
     }
+    // With equal spacing (the layout of the grid anchor), the default solver: measured 0.96.
+    let es = |n| SceneParams { layout: Some(Layout::EqualSpacing), ..params(n) };
+    let errs: Vec<f64> = ns.iter().map(|&n| run(SceneKind::Sod, es(n), order2(Hllc), 0.0).1.rho).collect();
+    let q = order_of(&ns, &errs);
+    assert!(q > 0.9, "hllc, equal spacing: observed order {q:.3} <= 0.9 ({errs:?})");
 }
 
 #[test]
 fn contacts_stay_sharp() {
     // Sod at N = 800 with equal spacing (777 particles), the default MC limiter: the particles
-    // on the contact's ε ramp (10-90 % of the jump) and the ε overshoot, measured 8 / +0.11 %
-    // (LLF, HLL), 1 / +4.18 % (exact), 1 / +1.74 % (hllc: the start-up error of the first
-    // steps, the same at N = 400, 800, 1600; van Leer's limiter +2.48 %). The first-order pair
-    // form spreads it over 21 particles with LLF/HLL.
-    for (solver, width, overshoot) in [(Llf, 8, 0.0011), (Hll, 8, 0.0011), (Exact, 1, 0.0418), (Hllc, 1, 0.0175)] {
+    // on the contact's ε ramp (10-90 % of the jump) and the ε overshoot, measured 9 / +0.045 %
+    // (LLF), 9 / +0.062 % (HLL), 0 / +4.61 % (exact), 0 / +0.96 % (hllc: the start-up error of
+    // the first steps, the same at N = 400, 800, 1600, 3200). The first-order pair form spreads
+    // it over 21 particles with LLF/HLL.
+    for (solver, width, overshoot) in [(Llf, 9, 4.506e-4), (Hll, 9, 6.212e-4), (Exact, 0, 0.0461), (Hllc, 0, 0.0096)] {
         let p = SceneParams { layout: Some(Layout::EqualSpacing), ..params(800) };
         let scene = scenes::build(SceneKind::Sod, &p).unwrap();
         let mut sim = Simulation::new(scene.setup.clone(), order2(solver)).unwrap();
@@ -204,6 +209,10 @@ fn contacts_stay_sharp() {
         if solver == Hllc {
             // The issue's target for the contact-keeping solver: at most 4 particles, 2 %.
             assert!(w <= 4 && o <= 0.02, "hllc: {w} particles, overshoot {o:.4}");
+        }
+        if matches!(solver, Llf | Hll) {
+            // The issue's target for the diffusive solvers: overshoot at most 1 %.
+            assert!(o <= 0.01, "{}: overshoot {o:.4}", solver.name());
         }
     }
 }

@@ -55,30 +55,42 @@
 //! ```
 //!
 //! (a ghost's is the mirror of its source's: ρ and p slopes change sign, u's does not; a
-//! frozen slot's is 0). At the face between a and b = a + 1, each side's face lies half its
-//! thickness away (δ = ℓ/2, the cell picture), and each side limits its slope with the
-//! one-sided slope across the face s1 = (q_b − q_a)/(x_b − x_a) and the one-sided slope s2
-//! across its other face (to a − 1 for a, to b + 1 for b): s = lim(s1, s2)
-//! ([`crate::config::Limiter`]), so a slot's slope is the same at both its faces and the
-//! reconstruction is TVD. Only a slot at an end of the slot array, which has no other face,
-//! takes s2 = 2 s_c − s1 from its SPH slope s_c. (Taking s2 = 2 s_c − s1 everywhere lets a
-//! kernel-wide gradient reach an undisturbed particle next to a strong shock, whose face
-//! state then undershoots: a precursor runs ahead of the shock; docs/benchmarks/second_order.md,
-//! "Slopes and limiter".) The face
-//! states, advanced by half a step (MUSCL-Hancock, in the Lagrangian frame: no advection term,
-//! so nothing depends on the frame), are
+//! frozen slot's is 0). At the face between a and b = a + 1, each side takes two one-sided
+//! slopes of (ρ, u, p): g1 = (q_b − q_a)/(x_b − x_a) across the face and g2 across its other
+//! face (to a − 1 for a, to b + 1 for b); only a slot at an end of the slot array, which has
+//! no other face, takes g2 = 2 g_c − g1 from its SPH slope g_c. (Taking g2 = 2 g_c − g1
+//! everywhere lets a kernel-wide gradient reach an undisturbed particle next to a strong
+//! shock, whose face state then undershoots: a precursor runs ahead of the shock;
+//! docs/benchmarks/second_order.md, "Slopes and limiter".)
+//!
+//! The slopes are limited per characteristic field of the Lagrangian system
+//! ρ_t + ρ u_x = 0, u_t + p_x/ρ = 0, p_t + ρc² u_x = 0 (waves +c, −c, 0 relative to the gas;
+//! right eigenvectors r± = (±ρ/c, 1, ±ρc), r0 = (1, 0, 0)), projected with the slot's own ρ
+//! and c:
 //!
 //! ```text
-//!   ρ_f = ρ ± s_ρ δ − ½Δt ρ s_u
-//!   u_f = u ± s_u δ − ½Δt s_p / ρ
-//!   p_f = p ± s_p δ − ½Δt ρc² s_u          (+ for a, − for b)
+//!   α± = ½(g_u ± g_p/(ρc)),   α0 = g_ρ − g_p/c²,   a_k = lim(α_k(g1), α_k(g2))
 //! ```
 //!
-//! with ε_f and c_f from the material's EOS. If either face state has ρ_f ≤ 0, p_f < 0 or is
-//! not finite, the face uses the first-order states (counted in [`Rates::fallbacks`]). The
-//! predictor needs Δt before the fluxes: it is the CFL step of the pairs (which reads only
-//! the states), and if the volume or dissipation limit of the fluxes is stricter the fluxes
-//! are evaluated again with that step.
+//! ([`crate::config::Limiter`]), so a slot's slopes are the same at both its faces and a
+//! contact (α0) is limited apart from the sound waves. The face lies half the slot's
+//! thickness away, δ = ℓ/2 (the particle sits midway between its faces, see Positions). The face
+//! state advanced by half a step keeps only the waves that reach the face in that time, each
+//! taken at the foot of its characteristic (characteristic tracing in the Lagrangian frame:
+//! no advection term, so nothing depends on the frame):
+//!
+//! ```text
+//!   left partner a (face at +δ):   q_f = q + max(0, δ − ½Δt c) a_+ r_+ + δ a_0 r_0
+//!   right partner b (face at −δ):  q_f = q − max(0, δ − ½Δt c) a_− r_− − δ a_0 r_0
+//! ```
+//!
+//! A slot without a sound speed (ρc = 0, a cold gas) takes the primitive slopes lim(g1, g2)
+//! and the MUSCL-Hancock predictor ρ_f = ρ ± g_ρ δ − ½Δt ρ g_u, u_f = u ± g_u δ − ½Δt g_p/ρ,
+//! p_f = p ± g_p δ − ½Δt ρc² g_u. ε_f and c_f come from the material's EOS. If either face
+//! state has ρ_f ≤ 0, p_f < 0 or is not finite, the face uses the first-order states (counted
+//! in [`Rates::fallbacks`]). The predictor needs Δt before the fluxes: it is the CFL step of
+//! the pairs (which reads only the states), and if the volume or dissipation limit of the
+//! fluxes is stricter the fluxes are evaluated again with that step.
 //!
 //! # Positions
 //!
@@ -155,7 +167,7 @@ impl FluxCtx<'_> {
     /// The face state of slot `s`: `sign` +1 for the left partner (its face is to its right),
     /// −1 for the right one; `None` if not physical.
     #[inline(always)]
-    fn face_state(&self, s: usize, sign: f64, d: f64, s1: [f64; 3], lim: Limiter) -> Option<SideState> {
+    fn face_state(&self, s: usize, sign: f64, s1: [f64; 3], lim: Limiter) -> Option<SideState> {
         let st = &self.st[s].side;
         // The other side's one-sided slope: across the slot's other face (to s − 1 for the
         // left partner, s + 1 for the right one); at the end of the slots, 2 s_c − s1.
@@ -171,14 +183,35 @@ impl FluxCtx<'_> {
                 [2.0 * g[0] - s1[0], 2.0 * g[1] - s1[1], 2.0 * g[2] - s1[2]]
             }
         };
-        let mut sl = [0.0; 3];
-        for q in 0..3 {
-            sl[q] = lim.apply(s1[q], s2[q]);
-        }
-        let (half, hdt) = (0.5 * sign * d, 0.5 * self.dt);
-        let rho = st.rho + sl[0] * half - hdt * st.rho * sl[1];
-        let u = st.u + sl[1] * half - hdt * sl[2] * st.tau;
-        let p = st.p + sl[2] * half - hdt * st.rho * st.c * st.c * sl[1];
+        // The face lies half the slot's thickness from its centre (each particle sits midway
+        // between its two faces).
+        let half = 0.5 * sign * self.st[s].v;
+        let hdt = 0.5 * self.dt;
+        let imp = st.rho * st.c;
+        let (rho, u, p) = if imp > 0.0 && imp.is_finite() {
+            // Characteristic slopes (waves +c, −c, 0; module docs).
+            let (iz, ic2) = (1.0 / imp, 1.0 / (st.c * st.c));
+            let wave = |g: [f64; 3]| [0.5 * (g[1] + g[2] * iz), 0.5 * (g[1] - g[2] * iz), g[0] - g[2] * ic2];
+            let (w1, w2) = (wave(s1), wave(s2));
+            let a = [lim.apply(w1[0], w2[0]), lim.apply(w1[1], w2[1]), lim.apply(w1[2], w2[2])];
+            // Only the waves that reach the face: +c and the contact for the left partner,
+            // −c and the contact for the right one, each from the foot of its characteristic.
+            let reach = fmax(half.abs() - hdt * st.c, 0.0);
+            let (fp, fm) = if sign > 0.0 { (reach * a[0], 0.0) } else { (0.0, -reach * a[1]) };
+            let f0 = half * a[2];
+            (st.rho + st.rho / st.c * (fp - fm) + f0, st.u + fp + fm, st.p + imp * (fp - fm))
+        } else {
+            // No sound speed (a cold gas): the primitive slopes, MUSCL-Hancock.
+            let mut sl = [0.0; 3];
+            for q in 0..3 {
+                sl[q] = lim.apply(s1[q], s2[q]);
+            }
+            (
+                st.rho + sl[0] * half - hdt * st.rho * sl[1],
+                st.u + sl[1] * half - hdt * sl[2] * st.tau,
+                st.p + sl[2] * half - hdt * st.rho * st.c * st.c * sl[1],
+            )
+        };
         if !(rho > 0.0 && p >= 0.0 && u.is_finite() && rho.is_finite() && p.is_finite()) {
             return None;
         }
@@ -198,7 +231,7 @@ impl FluxCtx<'_> {
         let d = self.st[b].x - self.st[a].x;
         let inv = 1.0 / d;
         let s1 = [(sb.rho - sa.rho) * inv, (sb.u - sa.u) * inv, (sb.p - sa.p) * inv];
-        match (self.face_state(a, 1.0, d, s1, lim), self.face_state(b, -1.0, d, s1, lim)) {
+        match (self.face_state(a, 1.0, s1, lim), self.face_state(b, -1.0, s1, lim)) {
             (Some(l), Some(r)) => (l, r, false),
             _ => (*sa, *sb, true),
         }
