@@ -48,29 +48,30 @@ fn gas_front(sim: &Simulation) -> f64 {
     sim.particles().x[0][0] - 0.5 * sim.thickness(0)
 }
 
-/// Measured L1 (ρ, u, p) at N = 400 (docs/benchmarks/piston.md).
+/// Measured L1 (ρ, u, p) at N = 400 (docs/benchmarks/piston.md; the order-2 rows with the
+/// characteristic face states of src/scheme/face.rs, from `convergence_table`).
 fn measured(v: f64, solver: RiemannSolverKind, order: u8) -> [f64; 3] {
     let table: &[(f64, RiemannSolverKind, u8, [f64; 3])] = &[
-        (SHOCK, Llf, 2, [8.562e-4, 7.094e-4, 1.314e-3]),
-        (SHOCK, Hll, 2, [8.251e-4, 6.869e-4, 1.283e-3]),
-        (SHOCK, Exact, 2, [1.032e-3, 6.139e-4, 1.167e-3]),
-        (SHOCK, Hllc, 2, [1.037e-3, 6.015e-4, 1.136e-3]),
+        (SHOCK, Llf, 2, [1.192e-3, 9.391e-4, 1.818e-3]),
+        (SHOCK, Hll, 2, [1.070e-3, 8.457e-4, 1.640e-3]),
+        (SHOCK, Exact, 2, [9.610e-4, 7.083e-4, 1.363e-3]),
+        (SHOCK, Hllc, 2, [9.750e-4, 7.102e-4, 1.367e-3]),
         (SHOCK, Llf, 1, [2.926e-3, 2.745e-3, 4.546e-3]),
         (SHOCK, Hll, 1, [2.722e-3, 2.306e-3, 4.311e-3]),
         (SHOCK, Exact, 1, [2.502e-3, 2.038e-3, 3.834e-3]),
         (SHOCK, Hllc, 1, [2.806e-3, 2.402e-3, 3.938e-3]),
-        (FAN, Llf, 2, [9.670e-4, 1.649e-3, 9.522e-4]),
-        (FAN, Hll, 2, [9.710e-4, 1.657e-3, 9.539e-4]),
-        (FAN, Exact, 2, [1.050e-3, 1.543e-3, 9.556e-4]),
-        (FAN, Hllc, 2, [9.674e-4, 1.654e-3, 9.467e-4]),
+        (FAN, Llf, 2, [8.681e-4, 1.526e-3, 8.305e-4]),
+        (FAN, Hll, 2, [8.627e-4, 1.517e-3, 8.267e-4]),
+        (FAN, Exact, 2, [6.438e-4, 9.572e-4, 5.655e-4]),
+        (FAN, Hllc, 2, [7.446e-4, 1.344e-3, 7.233e-4]),
         (FAN, Llf, 1, [5.498e-3, 8.788e-3, 5.929e-3]),
         (FAN, Hll, 1, [5.488e-3, 8.770e-3, 5.919e-3]),
         (FAN, Exact, 1, [5.293e-3, 8.383e-3, 5.573e-3]),
         (FAN, Hllc, 1, [5.835e-3, 9.371e-3, 5.794e-3]),
-        (VACUUM, Llf, 2, [5.143e-4, 6.758e-3, 2.502e-4]),
-        (VACUUM, Hll, 2, [5.106e-4, 6.813e-3, 2.501e-4]),
-        (VACUUM, Exact, 2, [3.950e-4, 1.244e-2, 2.412e-4]),
-        (VACUUM, Hllc, 2, [4.025e-4, 1.322e-2, 2.479e-4]),
+        (VACUUM, Llf, 2, [3.093e-4, 1.018e-2, 2.253e-4]),
+        (VACUUM, Hll, 2, [3.077e-4, 1.033e-2, 2.163e-4]),
+        (VACUUM, Exact, 2, [2.510e-4, 1.066e-2, 1.567e-4]),
+        (VACUUM, Hllc, 2, [2.640e-4, 9.595e-3, 2.018e-4]),
         // Order 1 of llf, hll, exact is the pair form, which does not converge into vacuum
         // (as in the `vacuum` scene): a regression bound only.
         (VACUUM, Llf, 1, [5.129e-2, 1.735e-2, 3.673e-2]),
