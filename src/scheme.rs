@@ -75,10 +75,9 @@
 //!    for the ledger, which the leader sums in particle order after the job.
 //!
 //! A hand-over between jobs costs the leader's wait, its sequential work and the worker's
-//! first reads of the new job; a barrier costs a cache-line transfer each way (about 1.5 against
-//! 0.35 µs on the project's machine, `team-stats`), so the step is one job. A transfer takes
-//! about 130-190 ns on that machine (`examples/core_to_core`), and a phase that starts after
-//! a meeting first reads what the other core wrote, so the values told at a barrier travel
+//! first reads of the new job; a barrier costs a cache-line transfer each way (measured with `team-stats` and
+//! `examples/core_to_core`: docs/benchmarks/throughput.md), so the step is one job, and a phase
+//! that starts after a meeting first reads what the other core wrote, so the values told at a barrier travel
 //! with its count.
 //!
 //! The pair order is (a, b) lexicographic, so every slot receives its contributions in the
@@ -280,8 +279,8 @@ impl SlotRates {
     }
 
     /// Keep the pair's CFL step if it is the smallest so far (a NaN step sets no limit). One
-    /// `minsd`: the pair that sets the step is data, and the branch of a compare-and-keep
-    /// was mispredicted about once per particle-step (cachegrind's branch simulation).
+    /// `minsd`: which pair sets the step is data-dependent, so a compare-and-keep branch would
+    /// be mispredicted about once per particle-step.
     #[inline(always)]
     fn cfl_pair(&mut self, pf: &PairFlux) {
         self.cfl_dt = fmin(pf.dt, self.cfl_dt);

@@ -137,11 +137,8 @@
 //! 1e-9 to 60 %, strong jumps, perturbed Toro 1-5, near vacuum, vacuum) against a bisection
 //! to adjacent doubles on the textbook f: worst relative p* error 4.7e-11.
 //!
-//! Cost (criterion medians, `cargo bench --bench pair_flux`, docs/benchmarks/pair_flux.md;
-//! shared 2-core VM): 26.1 ns per pair on 1270 pairs of real SPH states (Sod and blast at
-//! t_end), 7.7x LLF (was 48 ns, 14x); 70 ns on the 68 synthetic pairs (mostly 13-63 % jumps,
-//! general path), 21.6x LLF (was 102 ns, 31x). By path: equal states ≈ 4 ns, tier 1 ≈ 14-17 ns,
-//! tiers 2-4 ≈ 22-37 ns, general path ≈ 60-120 ns (LLF 3.4 ns, HLL 9.6 ns).
+//! Its cost per pair against LLF and HLL, by path: `cargo bench --bench pair_flux`
+//! (docs/benchmarks/pair_flux.md).
 
 // `!(x > 0.0)` is deliberate: NaN counts as "not positive" (e.g. a NaN density is vacuum).
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
