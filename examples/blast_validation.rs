@@ -20,7 +20,7 @@
 use sphblast::config::SchemeConfig;
 use sphblast::diagnostics;
 use sphblast::geometry::Geometry;
-use sphblast::plot::{LogLogSeries, plot_loglog_styled};
+use sphblast::plot::{LineStyle, LogLogSeries, plot_loglog_styled};
 use sphblast::probes;
 use sphblast::reference::kingery_bulmash::KingeryBulmash;
 use sphblast::riemann::RiemannSolverKind;
@@ -166,7 +166,7 @@ fn main() {
         label: "Kingery-Bulmash".into(),
         points: Z.iter().zip(&kb).map(|(&z, k)| (z, k.peak_overpressure / 1e3)).collect(),
         color: Some((0, 0, 0)),
-        dashed: false,
+        style: LineStyle::Solid,
     });
     let mut summary = String::new();
     // Peak overpressures of the default solver per N (the convergence table below).
@@ -243,8 +243,8 @@ fn main() {
             // Plot the default solver only, one colour per N.
             if solver == RiemannSolverKind::Hllc {
                 let color = Some([(31, 119, 180), (214, 39, 40), (44, 160, 44)][nc.iter().position(|&m| m == n).unwrap_or(0) % 3]);
-                peak_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: pts, color, dashed: false });
-                ratio_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: rpts, color, dashed: false });
+                peak_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: pts, color, style: LineStyle::Solid });
+                ratio_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: rpts, color, style: LineStyle::Solid });
             }
         }
     }
@@ -313,7 +313,7 @@ fn main() {
         eprintln!("far spacing {kappa}: {:.1} s", r.cpu);
         let palette = [(148, 103, 189), (255, 127, 14), (140, 86, 75), (23, 190, 207), (0, 0, 0)];
         let color = Some(palette[kappas.iter().position(|&(m, k)| m == n && k == kappa).unwrap_or(0) % palette.len()]);
-        ratio_series.push(LogLogSeries { label: format!("hllc N = {n}, κ = {kappa}"), points: rpts, color, dashed: true });
+        ratio_series.push(LogLogSeries { label: format!("hllc N = {n}, κ = {kappa}"), points: rpts, color, style: LineStyle::Dashed });
     }
     writeln!(md).unwrap();
     writeln!(md, "![peak overpressure](blast_kb_peak.png)\n\n![ratio](blast_kb_ratio.png)\n").unwrap();

@@ -269,7 +269,7 @@ pub fn plot_loglog<S: AsRef<str>>(
 ) -> Result<(), PlotError> {
     let styled: Vec<LogLogSeries> = series
         .iter()
-        .map(|(l, pts)| LogLogSeries { label: l.as_ref().to_string(), points: pts.clone(), color: None, dashed: false })
+        .map(|(l, pts)| LogLogSeries { label: l.as_ref().to_string(), points: pts.clone(), color: None, style: LineStyle::Solid })
         .collect();
     loglog(path, title, xlabel, ylabel, &styled, SeriesLabelPosition::UpperRight)
 }
@@ -283,8 +283,20 @@ pub struct LogLogSeries {
     pub points: Vec<(f64, f64)>,
     /// Colour (RGB); `None` takes the next palette colour.
     pub color: Option<(u8, u8, u8)>,
-    /// Dashed line (with hollow markers) instead of a solid one (with filled markers).
-    pub dashed: bool,
+    /// Line style: solid (with filled markers), dashed or dotted (with hollow markers).
+    pub style: LineStyle,
+}
+
+/// The line of a [`LogLogSeries`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LineStyle {
+    /// A solid line with filled markers.
+    #[default]
+    Solid,
+    /// A dashed line (10 px dashes, 6 px gaps) with hollow markers.
+    Dashed,
+    /// A dotted line (3 px dashes, 5 px gaps) with hollow markers.
+    Dotted,
 }
 
 /// Like [`plot_loglog`], with a colour and a dash per series (e.g. a colour per solver and
@@ -346,11 +358,16 @@ fn loglog(
             let color = rgb(s.color.unwrap_or(PALETTE[k % PALETTE.len()]));
             let line = color.stroke_width(2);
             let label = if pts.is_empty() { format!("{} (no data)", s.label) } else { s.label.clone() };
-            if s.dashed {
+            if let Some((dash, gap)) = match s.style {
+                LineStyle::Dashed => Some((10, 6)),
+                LineStyle::Dotted => Some((3, 5)),
+                LineStyle::Solid => None,
+            } {
                 chart
-                    .draw_series(DashedLineSeries::new(pts.iter().copied(), 10, 6, line))?
+                    .draw_series(DashedLineSeries::new(pts.iter().copied(), dash, gap, line))?
                     .label(label)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 9, y)], line));
+                    // The legend shows one dash: 9 px for dashed, 3 px for dotted.
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + dash.min(9) as i32, y)], line));
                 chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.stroke_width(2))))?;
             } else {
                 chart
@@ -454,7 +471,12 @@ mod tests {
         let styled: Vec<LogLogSeries> = series
             .iter()
             .enumerate()
-            .map(|(k, (l, p))| LogLogSeries { label: l.to_string(), points: p.clone(), color: None, dashed: k % 2 == 1 })
+            .map(|(k, (l, p))| LogLogSeries {
+                label: l.to_string(),
+                points: p.clone(),
+                color: None,
+                style: if k % 2 == 1 { LineStyle::Dashed } else { LineStyle::Solid },
+            })
             .collect();
         let spath = dir.join("styled.png");
         plot_loglog_styled(&spath, "styled", "CPU s", "L1(ρ)", &styled).unwrap();

@@ -2,8 +2,8 @@
 //! gradient mode over a ladder of resolutions, with the error, the cost and the counters of
 //! each run, and the analyses of the report written by `sphblast bench`.
 //!
-//! A ladder runs at one order of accuracy ([`LadderSpec::order`]: 1, the paper's pair form,
-//! or 2, the face form), recorded with every run and in the CSV's `order` column.
+//! A ladder runs a list of [`Variant`]s (solver, mode, order of accuracy: 1, the paper's pair
+//! form, or 2, the face form), each recorded with every run and in the CSV's `order` column.
 //!
 //! For each run (scene, solver, mode, N) the runner records, at the scene's end time:
 //!
@@ -61,13 +61,15 @@ pub struct ChargeReference {
     pub solver: RiemannSolverKind,
     /// Mode of the refined run.
     pub mode: Mode,
+    /// Order of accuracy of the refined run.
+    pub order: u8,
     /// Its resolution as a multiple of the finest ladder resolution (2..=16).
     pub factor: usize,
 }
 
 impl Default for ChargeReference {
     fn default() -> Self {
-        ChargeReference { solver: RiemannSolverKind::Exact, mode: Mode::Corrected, factor: 4 }
+        ChargeReference { solver: RiemannSolverKind::Exact, mode: Mode::Corrected, order: 1, factor: 4 }
     }
 }
 
@@ -76,12 +78,8 @@ impl Default for ChargeReference {
 pub struct LadderSpec {
     /// Scenes, in report order.
     pub scenes: Vec<SceneKind>,
-    /// Solvers.
-    pub solvers: Vec<RiemannSolverKind>,
-    /// Modes.
-    pub modes: Vec<Mode>,
-    /// Order of accuracy of every run (1: the paper's pair form, 2: the face form).
-    pub order: u8,
+    /// The (solver, mode, order) series, in report order ([`LadderSpec::variants_for`]).
+    pub variants: Vec<Variant>,
     /// Resolutions, strictly increasing.
     pub particles: Vec<usize>,
     /// Timed runs per point (the median is reported), 1..=[`MAX_REPEATS`].
@@ -102,9 +100,7 @@ impl Default for LadderSpec {
     fn default() -> Self {
         LadderSpec {
             scenes: scenes::BENCHMARK_SCENES.to_vec(),
-            solvers: RiemannSolverKind::PAPER.to_vec(),
-            modes: Mode::ALL.to_vec(),
-            order: 1,
+            variants: LadderSpec::variants_for(&[1], None, &Mode::ALL),
             particles: DEFAULT_LADDER.to_vec(),
             repeats: 3,
             repeat_below_seconds: 2.0,
@@ -116,23 +112,111 @@ impl Default for LadderSpec {
     }
 }
 
+/// One series of a ladder: a solver in one mode at one order of accuracy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Variant {
+    /// Riemann solver.
+    pub solver: RiemannSolverKind,
+    /// Gradient mode.
+    pub mode: Mode,
+    /// Order of accuracy (1: the paper's pair form, 2: the face form).
+    pub order: u8,
+}
+
+impl Variant {
+    /// The scheme of this variant: the product's defaults (CFL, limiter, kernel) with this
+    /// solver, mode and order.
+    pub fn config(self) -> SchemeConfig {
+        SchemeConfig { solver: self.solver, mode: self.mode, order: self.order, ..SchemeConfig::default() }
+    }
+    /// "solver mode oK", e.g. "hll corrected o2".
+    pub fn name(self) -> String {
+        format!("{} {} o{}", self.solver.name(), self.mode.name(), self.order)
+    }
+}
+
+/// The default solvers of a ladder at `order`: the paper's three (LLF, HLL, exact), and at
+/// order 2 also the contact-keeping HLLC.
+pub fn default_solvers(order: u8) -> Vec<RiemannSolverKind> {
+    let mut v = RiemannSolverKind::PAPER.to_vec();
+    if order == 2 {
+        v.push(RiemannSolverKind::Hllc);
+    }
+    v
+}
+
 impl LadderSpec {
+    /// The variants of `orders` × `solvers` ([`default_solvers`] of each order if `None`) ×
+    /// `modes`, in that nesting, leaving out the combinations that are not a valid scheme
+    /// (order 2 or hllc with mode paper). An order with none left gets no variant;
+    /// [`LadderSpec::validate`] refuses an empty list.
+    pub fn variants_for(orders: &[u8], solvers: Option<&[RiemannSolverKind]>, modes: &[Mode]) -> Vec<Variant> {
+        let mut out = Vec::new();
+        for &order in orders {
+            let solvers = solvers.map_or_else(|| default_solvers(order), <[_]>::to_vec);
+            for &solver in &solvers {
+                for &mode in modes {
+                    let v = Variant { solver, mode, order };
+                    if v.config().validate().is_ok() && !out.contains(&v) {
+                        out.push(v);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The distinct solvers of the variants, in first-appearance order.
+    pub fn solvers(&self) -> Vec<RiemannSolverKind> {
+        let mut v: Vec<RiemannSolverKind> = Vec::new();
+        for x in &self.variants {
+            if !v.contains(&x.solver) {
+                v.push(x.solver);
+            }
+        }
+        v
+    }
+
+    /// The distinct (order, mode) groups of the variants: by decreasing order, modes in
+    /// first-appearance order.
+    pub fn groups(&self) -> Vec<(u8, Mode)> {
+        let mut v: Vec<(u8, Mode)> = Vec::new();
+        for x in &self.variants {
+            if !v.contains(&(x.order, x.mode)) {
+                v.push((x.order, x.mode));
+            }
+        }
+        v.sort_by_key(|g| std::cmp::Reverse(g.0));
+        v
+    }
+
+    /// The distinct orders of the variants, increasing.
+    pub fn orders(&self) -> Vec<u8> {
+        let mut v: Vec<u8> = self.variants.iter().map(|x| x.order).collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+
+    /// The variant of (solver, order, mode) if the ladder runs it.
+    pub fn variant(&self, solver: RiemannSolverKind, order: u8, mode: Mode) -> Option<Variant> {
+        self.variants.iter().copied().find(|v| v.solver == solver && v.order == order && v.mode == mode)
+    }
+
     /// Check every field against its allowed range.
     pub fn validate(&self) -> Result<()> {
         if self.scenes.is_empty() {
             return Err(SolverError::invalid("scene", "(none)", "at least one scene"));
         }
-        if self.solvers.is_empty() {
-            return Err(SolverError::invalid("solver", "(none)", "at least one solver"));
+        if self.variants.is_empty() {
+            return Err(SolverError::invalid("solver", "(none)", "at least one valid (solver, mode, order)"));
         }
-        if self.modes.is_empty() {
-            return Err(SolverError::invalid("mode", "(none)", "at least one mode"));
-        }
-        // Every (solver, mode) must be a valid scheme at this order (order 1|2, no order 2
-        // or hllc with mode paper): the same check as a single run's.
-        for &solver in &self.solvers {
-            for &mode in &self.modes {
-                SchemeConfig { solver, mode, order: self.order, ..SchemeConfig::default() }.validate()?;
+        // Every variant must be a valid scheme (order 1|2, no order 2 or hllc with mode
+        // paper): the same check as a single run's.
+        for (k, v) in self.variants.iter().enumerate() {
+            v.config().validate()?;
+            if self.variants[..k].contains(v) {
+                return Err(SolverError::invalid("solver", v.name(), "each (solver, mode, order) once"));
             }
         }
         if self.particles.is_empty() {
@@ -226,6 +310,10 @@ pub struct RunRecord {
 }
 
 impl RunRecord {
+    /// The (solver, mode, order) of the run.
+    pub fn variant(&self) -> Variant {
+        Variant { solver: self.solver, mode: self.mode, order: self.order }
+    }
     /// Whether the run reached its end time.
     pub fn ok(&self) -> bool {
         self.error.is_none()
@@ -261,6 +349,8 @@ pub struct Profile {
     pub solver: RiemannSolverKind,
     /// Mode.
     pub mode: Mode,
+    /// Order of accuracy.
+    pub order: u8,
     /// Resolution N.
     pub particles: usize,
     /// Time of the profiles.
@@ -305,15 +395,15 @@ pub struct LadderResult {
 }
 
 impl LadderResult {
-    /// The successful runs of one (scene, solver, mode), by increasing N.
-    pub fn series(&self, scene: SceneKind, solver: RiemannSolverKind, mode: Mode) -> Vec<&RunRecord> {
-        series(&self.records, scene, solver, mode)
+    /// The successful runs of one (scene, variant), by increasing N.
+    pub fn series(&self, scene: SceneKind, variant: Variant) -> Vec<&RunRecord> {
+        series(&self.records, scene, variant)
     }
 }
 
-/// The successful runs of one (scene, solver, mode) among `records`, by increasing N.
-pub fn series(records: &[RunRecord], scene: SceneKind, solver: RiemannSolverKind, mode: Mode) -> Vec<&RunRecord> {
-    let mut v: Vec<&RunRecord> = records.iter().filter(|r| r.scene == scene && r.solver == solver && r.mode == mode && r.ok()).collect();
+/// The successful runs of one (scene, variant) among `records`, by increasing N.
+pub fn series(records: &[RunRecord], scene: SceneKind, variant: Variant) -> Vec<&RunRecord> {
+    let mut v: Vec<&RunRecord> = records.iter().filter(|r| r.scene == scene && r.variant() == variant && r.ok()).collect();
     v.sort_by_key(|r| r.particles);
     v
 }
@@ -420,18 +510,17 @@ fn reference_name(r: &Reference, self_convergence: bool) -> &'static str {
     }
 }
 
-/// Run one (scene, solver, mode) point: the first run, then repeats if it was short.
-#[allow(clippy::too_many_arguments)]
+/// Run one (scene, variant) point: the first run, then repeats if it was short.
 fn run_point(
     scene: &Scene,
-    solver: RiemannSolverKind,
-    mode: Mode,
+    variant: Variant,
     particles: usize,
     spec: &LadderSpec,
     pool: &Arc<rayon::ThreadPool>,
     self_convergence: bool,
 ) -> Result<(RunRecord, Simulation)> {
-    let config = SchemeConfig { solver, mode, order: spec.order, ..SchemeConfig::default() };
+    let Variant { solver, mode, order } = variant;
+    let config = variant.config();
     let first = run_once(scene, config, pool, spec.charge_energy)?;
     let (mut walls, mut cpus) = (vec![first.wall], vec![first.cpu]);
     if first.error.is_none() && spec.repeats > 1 && first.wall < spec.repeat_below_seconds {
@@ -456,7 +545,7 @@ fn run_point(
         scene: scene.kind,
         solver,
         mode,
-        order: spec.order,
+        order,
         particles,
         particle_count: p.len(),
         active_particles: p.active_count(),
@@ -526,7 +615,8 @@ pub fn particles_as_table(sim: &Simulation, window: (f64, f64), gamma: f64) -> F
     FvSolution { x_min: a, x_max: b, gamma, time: sim.time(), steps: sim.stats().steps as usize, x, rho, u, p: pr }
 }
 
-fn profile_of(sim: &Simulation, scene: &Scene, solver: RiemannSolverKind, mode: Mode, particles: usize) -> Profile {
+fn profile_of(sim: &Simulation, scene: &Scene, v: Variant, particles: usize) -> Profile {
+    let Variant { solver, mode, order } = v;
     let p = sim.particles();
     let mut x = Vec::new();
     let mut y = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
@@ -554,7 +644,7 @@ fn profile_of(sim: &Simulation, scene: &Scene, solver: RiemannSolverKind, mode: 
             }
         }
     }
-    Profile { scene: scene.kind, solver, mode, particles, time: sim.time(), x, y, reference_x: rx, reference_y: ry }
+    Profile { scene: scene.kind, solver, mode, order, particles, time: sim.time(), x, y, reference_x: rx, reference_y: ry }
 }
 
 /// The ladder resolution nearest (in ln N) to `wanted`.
@@ -584,6 +674,8 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
         RssMeasure::Unavailable
     };
     let profile_n = spec.profile_particles.and_then(|n| nearest_resolution(&spec.particles, n));
+    // Profiles of the first (order, mode) group: the highest order's first mode.
+    let profile_group = spec.groups().first().copied();
     let mut records = Vec::new();
     let mut profiles = Vec::new();
     let mut charge_reference_run = None;
@@ -595,7 +687,8 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
             let cr = spec.charge_reference;
             let n_ref = finest * cr.factor;
             let scene = build_scene(kind, n_ref)?;
-            let (rec, sim) = run_point(&scene, cr.solver, cr.mode, n_ref, &LadderSpec { repeats: 1, ..spec.clone() }, &pool, false)?;
+            let v = Variant { solver: cr.solver, mode: cr.mode, order: cr.order };
+            let (rec, sim) = run_point(&scene, v, n_ref, &LadderSpec { repeats: 1, ..spec.clone() }, &pool, false)?;
             progress(&rec);
             if rec.ok() {
                 let table = particles_as_table(&sim, scene.window, SceneParams::default().gamma);
@@ -603,20 +696,18 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
             }
             charge_reference_run = Some(rec);
         }
-        for &solver in &spec.solvers {
-            for &mode in &spec.modes {
-                for &n in &spec.particles {
-                    let mut scene = build_scene(kind, n)?;
-                    if let Some(r) = &refined {
-                        scene.reference = r.clone();
-                    }
-                    let (rec, sim) = run_point(&scene, solver, mode, n, spec, &pool, refined.is_some())?;
-                    progress(&rec);
-                    if Some(n) == profile_n && mode == spec.modes[0] && rec.ok() {
-                        profiles.push(profile_of(&sim, &scene, solver, mode, n));
-                    }
-                    records.push(rec);
+        for &v in &spec.variants {
+            for &n in &spec.particles {
+                let mut scene = build_scene(kind, n)?;
+                if let Some(r) = &refined {
+                    scene.reference = r.clone();
                 }
+                let (rec, sim) = run_point(&scene, v, n, spec, &pool, refined.is_some())?;
+                progress(&rec);
+                if Some(n) == profile_n && Some((v.order, v.mode)) == profile_group && rec.ok() {
+                    profiles.push(profile_of(&sim, &scene, v, n));
+                }
+                records.push(rec);
             }
         }
     }
@@ -628,18 +719,14 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
 #[allow(clippy::too_many_arguments)]
 pub fn run_single(
     kind: SceneKind,
-    solver: RiemannSolverKind,
-    mode: Mode,
-    order: u8,
+    variant: Variant,
     particles: usize,
     threads: usize,
     charge_energy: f64,
 ) -> Result<(RunRecord, Simulation)> {
     let spec = LadderSpec {
         scenes: vec![kind],
-        solvers: vec![solver],
-        modes: vec![mode],
-        order,
+        variants: vec![variant],
         particles: vec![particles],
         repeats: 1,
         threads,
@@ -654,7 +741,7 @@ pub fn run_single(
             .map_err(|e| SolverError::Unsupported(format!("cannot start {threads} threads: {e}")))?,
     );
     let scene = build_scene(kind, particles)?;
-    run_point(&scene, solver, mode, particles, &spec, &pool, false)
+    run_point(&scene, variant, particles, &spec, &pool, false)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -794,32 +881,26 @@ pub struct Headline {
     /// Target L1(ρ): the smallest [`round_up`] value ≥ the least accurate series' best error,
     /// so that every series reaches it within the ladder.
     pub target: f64,
-    /// The (solver, mode) whose best error set the target.
-    pub set_by: (RiemannSolverKind, Mode),
-    /// Per (solver, mode), in the spec's order.
-    pub entries: Vec<(RiemannSolverKind, Mode, Reach)>,
+    /// The variant whose best error set the target.
+    pub set_by: Variant,
+    /// Per variant, in the given order.
+    pub entries: Vec<(Variant, Reach)>,
 }
 
-/// The headline of `scene` over `records` for these solvers and modes; `None` if no series
-/// has an L1 error.
-pub fn headline(records: &[RunRecord], scene: SceneKind, solvers: &[RiemannSolverKind], modes: &[Mode]) -> Option<Headline> {
-    let mut worst: Option<(f64, RiemannSolverKind, Mode)> = None;
-    for &s in solvers {
-        for &m in modes {
-            let best = series(records, scene, s, m).iter().filter_map(|r| r.l1.map(|l| l.rho)).fold(f64::INFINITY, f64::min);
-            if best.is_finite() && worst.is_none_or(|w| best > w.0) {
-                worst = Some((best, s, m));
-            }
+/// The headline of `scene` over `records` for these variants; `None` if no series has an L1
+/// error.
+pub fn headline(records: &[RunRecord], scene: SceneKind, variants: &[Variant]) -> Option<Headline> {
+    let mut worst: Option<(f64, Variant)> = None;
+    for &v in variants {
+        let best = series(records, scene, v).iter().filter_map(|r| r.l1.map(|l| l.rho)).fold(f64::INFINITY, f64::min);
+        if best.is_finite() && worst.is_none_or(|w| best > w.0) {
+            worst = Some((best, v));
         }
     }
-    let (best, s, m) = worst?;
+    let (best, set_by) = worst?;
     let target = round_up(best);
-    let entries = solvers
-        .iter()
-        .flat_map(|&s| modes.iter().map(move |&m| (s, m)))
-        .map(|(s, m)| (s, m, reach(&series(records, scene, s, m), target)))
-        .collect();
-    Some(Headline { scene, target, set_by: (s, m), entries })
+    let entries = variants.iter().map(|&v| (v, reach(&series(records, scene, v), target))).collect();
+    Some(Headline { scene, target, set_by, entries })
 }
 
 /// The relative density jump |ρ*_L − ρ*_R| / max(ρ*_L, ρ*_R) across the contact of a scene's

@@ -8,7 +8,7 @@
 use sphblast::config::Mode;
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::SceneKind;
-use sphblast::work_precision::{self as wp, LadderResult, LadderSpec, Reach, Variable};
+use sphblast::work_precision::{self as wp, LadderResult, LadderSpec, Reach, Variable, Variant};
 use std::path::PathBuf;
 use std::process::Command;
 use std::sync::OnceLock;
@@ -20,8 +20,7 @@ fn ladder() -> &'static LadderResult {
     L.get_or_init(|| {
         let spec = LadderSpec {
             scenes: vec![SceneKind::Sod, SceneKind::BlastLeft],
-            solvers: RiemannSolverKind::PAPER.to_vec(),
-            modes: vec![Mode::Corrected],
+            variants: LadderSpec::variants_for(&[1], None, &[Mode::Corrected]),
             particles: LADDER.to_vec(),
             repeats: 1,
             threads: 1,
@@ -61,10 +60,15 @@ fn every_run_finishes_physical_and_conserving() {
 }
 
 #[test]
+fn o1(solver: RiemannSolverKind) -> Variant {
+    Variant { solver, mode: Mode::Corrected, order: 1 }
+}
+
+#[test]
 fn orders_and_errors_within_measured_bounds() {
     let l = ladder();
     for (scene, solver, min_order, max_l1) in BOUNDS {
-        let s = l.series(scene, solver, Mode::Corrected);
+        let s = l.series(scene, o1(solver));
         assert_eq!(s.len(), LADDER.len());
         // Errors fall with every doubling.
         for w in s.windows(2) {
@@ -87,7 +91,7 @@ fn contact_spikes_as_the_paper_says() {
     let l = ladder();
     for scene in [SceneKind::Sod, SceneKind::BlastLeft] {
         for solver in RiemannSolverKind::PAPER {
-            for r in l.series(scene, solver, Mode::Corrected) {
+            for r in l.series(scene, o1(solver)) {
                 let o = r.eps_overshoot.unwrap();
                 if solver == RiemannSolverKind::Exact {
                     // Measured +7.9 % (sod) and +5.1..5.3 % (blast_left) at every N.
@@ -105,18 +109,18 @@ fn contact_spikes_as_the_paper_says() {
 fn headline_targets_are_reached_within_the_ladder() {
     let l = ladder();
     for scene in [SceneKind::Sod, SceneKind::BlastLeft] {
-        let h = wp::headline(&l.records, scene, &RiemannSolverKind::PAPER, &[Mode::Corrected]).unwrap();
+        let h = wp::headline(&l.records, scene, &l.spec.variants).unwrap();
         // The least accurate series sets the target: its best error is at most the target.
-        let best = l.series(scene, h.set_by.0, h.set_by.1).iter().map(|r| r.l1.unwrap().rho).fold(f64::INFINITY, f64::min);
+        let best = l.series(scene, h.set_by).iter().map(|r| r.l1.unwrap().rho).fold(f64::INFINITY, f64::min);
         assert!(best <= h.target && h.target <= 1.5 * best, "{}: target {} best {best}", scene.name(), h.target);
-        for (s, m, reach) in &h.entries {
+        for (v, reach) in &h.entries {
             match *reach {
                 Reach::Interpolated { particles, cpu_seconds } => {
-                    assert!((100.0..=400.0).contains(&particles), "{} {}: N {particles}", s.name(), m.name());
+                    assert!((100.0..=400.0).contains(&particles), "{}: N {particles}", v.name());
                     assert!(cpu_seconds > 0.0);
                 }
                 Reach::AtCoarsest { particles, .. } => assert_eq!(particles, 100.0),
-                Reach::NotReached { best } => panic!("{} {} {}: not reached (best {best})", scene.name(), s.name(), m.name()),
+                Reach::NotReached { best } => panic!("{} {}: not reached (best {best})", scene.name(), v.name()),
             }
         }
     }
@@ -250,6 +254,9 @@ fn bad_bench_values_name_the_value_and_range() {
         (vec!["--charge-reference-factor", "1"], vec!["charge-reference-factor", "2 <= factor <= 16"]),
         (vec!["--repeat-below", "-1"], vec!["repeat-below", ">= 0"]),
         (vec!["--scene", "nowhere"], vec!["nowhere", "sod"]),
+        (vec!["--order", "3"], vec!["order", "3", "1 or 2"]),
+        (vec!["--order", "1,1"], vec!["order", "each order once"]),
+        (vec!["--order", "2", "--mode", "paper"], vec!["order", "2", "--mode corrected"]),
     ] {
         let o = Command::new(BIN).arg("bench").args(&args).arg("--out-dir").arg(&dir).output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
@@ -267,9 +274,7 @@ fn bad_bench_values_name_the_value_and_range() {
 fn an_order_2_ladder_records_its_order_and_beats_order_1() {
     let spec = LadderSpec {
         scenes: vec![SceneKind::Sod],
-        solvers: vec![RiemannSolverKind::Hll, RiemannSolverKind::Hllc],
-        modes: vec![Mode::Corrected],
-        order: 2,
+        variants: LadderSpec::variants_for(&[2], Some(&[RiemannSolverKind::Hll, RiemannSolverKind::Hllc]), &[Mode::Corrected]),
         particles: vec![100, 200],
         repeats: 1,
         profile_particles: None,
@@ -290,7 +295,64 @@ fn an_order_2_ladder_records_its_order_and_beats_order_1() {
     let n200 = |records: &[wp::RunRecord], s| records.iter().find(|r| r.solver == s && r.particles == 200).unwrap().l1.unwrap().rho;
     assert!(n200(&l2.records, RiemannSolverKind::Hll) < 0.6 * n200(&ladder().records, RiemannSolverKind::Hll));
     // Order 2 needs mode corrected, and only 1 and 2 exist: refused before anything runs.
-    for bad in [LadderSpec { modes: vec![Mode::Paper], ..spec.clone() }, LadderSpec { order: 3, ..spec.clone() }] {
+    let paper2 = Variant { solver: RiemannSolverKind::Hll, mode: Mode::Paper, order: 2 };
+    let order3 = Variant { solver: RiemannSolverKind::Hll, mode: Mode::Corrected, order: 3 };
+    for bad in [vec![paper2], vec![order3], vec![], vec![spec.variants[0], spec.variants[0]]] {
+        let bad = LadderSpec { variants: bad, ..spec.clone() };
         assert!(bad.validate().is_err(), "{bad:?}");
     }
+    // The variant lists leave out what is not a scheme: paper mode at order 2, hllc with paper.
+    let both = LadderSpec::variants_for(&[1, 2], None, &Mode::ALL);
+    let names: Vec<String> = both.iter().map(|v| v.name()).collect();
+    assert_eq!(
+        names,
+        [
+            "llf corrected o1",
+            "llf paper o1",
+            "hll corrected o1",
+            "hll paper o1",
+            "exact corrected o1",
+            "exact paper o1",
+            "llf corrected o2",
+            "hll corrected o2",
+            "exact corrected o2",
+            "hllc corrected o2"
+        ]
+    );
+}
+
+#[test]
+fn bench_with_two_orders_keys_every_table_by_order() {
+    let dir = scratch("orders");
+    let o = Command::new(BIN)
+        .args(["bench", "--scene", "sod", "--solver", "hll", "--order", "1,2", "--particles", "100,200,400", "--repeats", "1"])
+        .args(["--no-scaling", "--profile-particles", "100", "--out-dir"])
+        .arg(&dir)
+        .arg("--pair-costs")
+        .arg(dir.join("absent"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("work_precision.csv")).unwrap();
+    let header = wp::parse_csv_line(csv.lines().next().unwrap());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let rows: Vec<Vec<String>> = csv.lines().skip(1).map(wp::parse_csv_line).collect();
+    // hll corrected and paper at order 1, hll corrected at order 2, three N each.
+    assert_eq!(rows.len(), 3 * 3, "{csv}");
+    let keys: Vec<(String, String)> = rows.iter().map(|r| (r[col("mode")].clone(), r[col("order")].clone())).collect();
+    for (mode, order, count) in [("corrected", "1", 3), ("paper", "1", 3), ("corrected", "2", 3)] {
+        assert_eq!(keys.iter().filter(|k| k.0 == mode && k.1 == order).count(), count, "{mode} {order}: {csv}");
+    }
+    let md = std::fs::read_to_string(dir.join("work_precision.md")).unwrap();
+    // The anchor table: sod's grid error and time, one row per (order, mode).
+    assert!(md.contains("## Headline: CPU time to reach the grid code's 400-cell error"), "{md}");
+    for row in
+        ["| sod | 1.13e-3 | 0.009 | 2 | corrected |", "| sod | 1.13e-3 | 0.009 | 1 | corrected |", "| sod | 1.13e-3 | 0.009 | 1 | paper |"]
+    {
+        assert!(md.contains(row), "no '{row}' in the report");
+    }
+    // The per-run table of the scene names the order of every run.
+    assert!(md.contains("| hll | corrected | 2 | 400 |"), "{md}");
+    assert!(md.contains("| hll | paper | 1 | 100 |"), "{md}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -12,12 +12,14 @@ use super::args::{mode_parser, parse_count, scene_parser, solver_parser};
 use super::machine;
 use clap::Args;
 use sphblast::SolverError;
-use sphblast::config::{Mode, SchemeConfig};
-use sphblast::plot::{LogLogSeries, Series, plot_loglog_styled, plot_profiles};
+use sphblast::config::Mode;
+use sphblast::plot::{LineStyle, LogLogSeries, Series, plot_loglog_styled, plot_profiles};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{self, SceneKind};
 use sphblast::simulation::Simulation;
-use sphblast::work_precision::{self as wp, ChargeReference, Headline, LadderResult, LadderSpec, Reach, RssMeasure, RunRecord, Variable};
+use sphblast::work_precision::{
+    self as wp, ChargeReference, Headline, LadderResult, LadderSpec, Reach, RssMeasure, RunRecord, Variable, Variant,
+};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -48,16 +50,17 @@ pub struct BenchArgs {
     /// woodward_colella, charge].
     #[arg(long, value_parser = scene_parser(), value_delimiter = ',')]
     pub scene: Vec<SceneKind>,
-    /// Only these solvers [default: the paper's, llf,hll,exact; hllc runs with mode corrected only].
+    /// Only these solvers [default: the paper's, llf,hll,exact, and at order 2 also hllc].
+    /// Combinations that are not a valid scheme (hllc or order 2 with mode paper) are left out.
     #[arg(long, value_parser = solver_parser(), value_delimiter = ',')]
     pub solver: Vec<RiemannSolverKind>,
-    /// Only these modes [default: both].
+    /// Only these modes [default: both; order 2 runs mode corrected only].
     #[arg(long, value_parser = mode_parser(), value_delimiter = ',')]
     pub mode: Vec<Mode>,
-    /// Order of accuracy of every run: 1 (the paper's pair form) or 2 (the face form; needs
-    /// --mode corrected).
-    #[arg(long, value_name = "1|2", default_value_t = 1)]
-    pub order: u8,
+    /// Orders of accuracy, each run with every solver and mode: 1 (the paper's pair form), 2
+    /// (the face form; mode corrected only), or both (`--order 1,2`).
+    #[arg(long, value_name = "1|2,...", value_delimiter = ',', default_values_t = [1u8])]
+    pub order: Vec<u8>,
     /// Timed runs per point; the median wall and CPU time are reported [default: 3; with
     /// --quick 1]. Only runs shorter than --repeat-below are repeated.
     #[arg(long, value_name = "K", value_parser = parse_count, allow_hyphen_values = true)]
@@ -107,17 +110,37 @@ fn spec_from_args(a: &BenchArgs) -> Result<LadderSpec, CliError> {
     } else {
         wp::DEFAULT_LADDER.to_vec()
     };
+    for &o in &a.order {
+        if !(o == 1 || o == 2) {
+            return Err(SolverError::invalid("order", o as f64, "1 or 2 (a list: 1,2)").into());
+        }
+    }
+    if let Some(w) = a.order.iter().enumerate().find(|(k, o)| a.order[..*k].contains(o)) {
+        return Err(SolverError::invalid("order", *w.1 as f64, "each order once").into());
+    }
+    let modes = if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() };
+    let solvers = (!a.solver.is_empty()).then_some(a.solver.as_slice());
+    let variants = LadderSpec::variants_for(&a.order, solvers, &modes);
+    for &o in &a.order {
+        if !variants.iter().any(|v| v.order == o) {
+            return Err(SolverError::invalid(
+                "order",
+                o as f64,
+                "an order with at least one valid solver and mode (order 2 and hllc need --mode corrected)",
+            )
+            .into());
+        }
+    }
+    let max_order = a.order.iter().copied().max().unwrap_or(1);
     let spec = LadderSpec {
         scenes: if a.scene.is_empty() { scenes::BENCHMARK_SCENES.to_vec() } else { a.scene.clone() },
-        solvers: if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() },
-        modes: if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() },
-        order: a.order,
+        variants,
         particles,
         repeats: a.repeats.unwrap_or(if a.quick { 1 } else { 3 }),
         repeat_below_seconds: a.repeat_below,
         threads: a.threads,
         charge_energy: super::run::DEFAULT_CHARGE_ENERGY,
-        charge_reference: ChargeReference { factor: a.charge_reference_factor, ..ChargeReference::default() },
+        charge_reference: ChargeReference { factor: a.charge_reference_factor, order: max_order, ..ChargeReference::default() },
         profile_particles: Some(a.profile_particles),
     };
     spec.validate()?;
@@ -174,10 +197,6 @@ fn secs(v: f64) -> String {
 
 fn md_escape(s: &str) -> String {
     s.replace('|', "\\|").replace('\n', " ")
-}
-
-fn name(solver: RiemannSolverKind, mode: Mode) -> String {
-    format!("{} {}", solver.name(), mode.name())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -262,10 +281,10 @@ fn read_group_costs(dir: &Path, group: &str) -> Result<Vec<PairCost>, String> {
 // ---------------------------------------------------------------------------------------
 // Hard cases, CFL table, thread scaling.
 
-/// One cell of the largest-stable-CFL table: scene, solver, mode, result, seconds.
-type CflCell = (SceneKind, RiemannSolverKind, Mode, Result<f64, String>, f64);
-/// The exact solver's overshoot per N of one (scene, mode).
-type ExactOvershoots = (SceneKind, Mode, Vec<(usize, f64)>);
+/// One cell of the largest-stable-CFL table: scene, variant, result, seconds.
+type CflCell = (SceneKind, Variant, Result<f64, String>, f64);
+/// The exact solver's overshoot per N of one (scene, order, mode).
+type ExactOvershoots = (SceneKind, u8, Mode, Vec<(usize, f64)>);
 
 struct HardCases {
     particles: Vec<usize>,
@@ -278,35 +297,30 @@ fn hard_cases(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Result
     let kinds: Vec<SceneKind> = scenes::HARD_CASES.iter().copied().filter(|k| a.scene.is_empty() || a.scene.contains(k)).collect();
     let mut rows = Vec::new();
     for &kind in &kinds {
-        for &solver in &spec.solvers {
-            for &mode in &spec.modes {
-                for &n in &a.hard_particles {
-                    let reuse = ladder.records.iter().find(|r| r.scene == kind && r.solver == solver && r.mode == mode && r.particles == n);
-                    let (rec, reused) = match reuse {
-                        Some(r) => (r.clone(), true),
-                        None => {
-                            let (r, _) = wp::run_single(kind, solver, mode, spec.order, n, spec.threads, spec.charge_energy)?;
-                            (r, false)
-                        }
-                    };
-                    eprintln!("hard case {}: {}", rec.label(), rec.error.as_deref().unwrap_or("ok"));
-                    rows.push((rec, reused));
-                }
+        for &v in &spec.variants {
+            for &n in &a.hard_particles {
+                let reuse = ladder.records.iter().find(|r| r.scene == kind && r.variant() == v && r.particles == n);
+                let (rec, reused) = match reuse {
+                    Some(r) => (r.clone(), true),
+                    None => {
+                        let (r, _) = wp::run_single(kind, v, n, spec.threads, spec.charge_energy)?;
+                        (r, false)
+                    }
+                };
+                eprintln!("hard case {}: {}", rec.label(), rec.error.as_deref().unwrap_or("ok"));
+                rows.push((rec, reused));
             }
         }
     }
     let n = a.hard_particles[0];
     let mut cfl = Vec::new();
     for &kind in &kinds {
-        for &solver in &spec.solvers {
-            for &mode in &spec.modes {
-                let t = Instant::now();
-                let cfg = SchemeConfig { solver, mode, order: spec.order, ..SchemeConfig::default() };
-                let r = sphblast::stability::largest_stable_cfl_with(kind, cfg, n).map(|s| s.cfl).map_err(|e| e.to_string());
-                let dt = t.elapsed().as_secs_f64();
-                eprintln!("largest stable CFL {} {} {} N={n}: {r:?} ({dt:.1} s)", kind.name(), solver.name(), mode.name());
-                cfl.push((kind, solver, mode, r, dt));
-            }
+        for &v in &spec.variants {
+            let t = Instant::now();
+            let r = sphblast::stability::largest_stable_cfl_with(kind, v.config(), n).map(|s| s.cfl).map_err(|e| e.to_string());
+            let dt = t.elapsed().as_secs_f64();
+            eprintln!("largest stable CFL {} {} N={n}: {r:?} ({dt:.1} s)", kind.name(), v.name());
+            cfl.push((kind, v, r, dt));
         }
     }
     Ok(HardCases { particles: a.hard_particles.clone(), rows, cfl_particles: n, cfl })
@@ -339,7 +353,7 @@ fn thread_scaling(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Re
     let mut runs = Vec::new();
     let mut first: Option<Simulation> = None;
     for t in threads {
-        let (r, sim) = wp::run_single(base.scene, base.solver, base.mode, spec.order, base.particles, t, spec.charge_energy)?;
+        let (r, sim) = wp::run_single(base.scene, base.variant(), base.particles, t, spec.charge_energy)?;
         // The same L1, steps and drifts as the ladder's run, and the same final state, bit for
         // bit, as the first thread count's run.
         let identical = r.l1 == base.l1
@@ -367,17 +381,27 @@ fn solver_color(s: RiemannSolverKind) -> (u8, u8, u8) {
     }
 }
 
-/// The reference mark of the work-precision plots: a second-order grid code (clawpack 5.14
-/// classic, Roe solver, MC limiter, CFL 0.9) on the same problem with 400 cells, one core of
-/// the project's 2-core VM (CPU seconds, L1 ρ), as measured for issue 16; `None` where not measured
-/// (blast_right's error is known, 2.77e-2, its time is not).
+/// The grid anchor: a second-order grid code (clawpack 5.14 classic, Roe solver, MC limiter,
+/// CFL 0.9) on the same problem with 400 cells, one core of the project's 2-core VM: (CPU
+/// seconds, L1 ρ); the CPU time is NaN where it was not measured (blast_right).
 fn grid_anchor_400(kind: SceneKind) -> Option<(f64, f64)> {
     match kind {
         SceneKind::Sod => Some((0.009, 1.13e-3)),
         SceneKind::BlastLeft => Some((0.020, 2.75e-2)),
+        SceneKind::BlastRight => Some((f64::NAN, 2.77e-2)),
         SceneKind::Collision => Some((0.041, 0.114)),
         SceneKind::WoodwardColella => Some((0.054, 0.098)),
         _ => None,
+    }
+}
+
+/// The line style of a variant in the work-precision plots: order 2 solid, order 1 dashed
+/// (mode corrected) or dotted (mode paper).
+fn variant_style(v: Variant) -> LineStyle {
+    match (v.order, v.mode) {
+        (2, _) => LineStyle::Solid,
+        (_, Mode::Corrected) => LineStyle::Dashed,
+        _ => LineStyle::Dotted,
     }
 }
 
@@ -386,19 +410,17 @@ fn write_plots(dir: &Path, ladder: &LadderResult) -> Result<Vec<String>, CliErro
     let mut written = Vec::new();
     for &kind in &spec.scenes {
         let mut series = Vec::new();
-        for &s in &spec.solvers {
-            for &m in &spec.modes {
-                let points: Vec<(f64, f64)> =
-                    ladder.series(kind, s, m).iter().filter_map(|r| r.l1.map(|l| (r.cpu_seconds, l.rho))).collect();
-                series.push(LogLogSeries { label: name(s, m), points, color: Some(solver_color(s)), dashed: m != spec.modes[0] });
-            }
+        for &v in &spec.variants {
+            let points: Vec<(f64, f64)> = ladder.series(kind, v).iter().filter_map(|r| r.l1.map(|l| (r.cpu_seconds, l.rho))).collect();
+            series.push(LogLogSeries { label: v.name(), points, color: Some(solver_color(v.solver)), style: variant_style(v) });
         }
-        if let Some((time, l1)) = grid_anchor_400(kind) {
+        // The anchor's mark where its CPU time is known.
+        if let Some((time, l1)) = grid_anchor_400(kind).filter(|a| a.0.is_finite()) {
             series.push(LogLogSeries {
                 label: "grid code, 400 cells".into(),
                 points: vec![(time, l1)],
                 color: Some((0, 0, 0)),
-                dashed: false,
+                style: LineStyle::Solid,
             });
         }
         if series.iter().any(|s| !s.points.is_empty()) {
@@ -414,7 +436,13 @@ fn write_plots(dir: &Path, ladder: &LadderResult) -> Result<Vec<String>, CliErro
                 let label = match kind {
                     SceneKind::Charge => {
                         let cr = spec.charge_reference;
-                        format!("reference: SPH {} {} N = {}", cr.solver.name(), cr.mode.name(), spec.particles.last().unwrap() * cr.factor)
+                        format!(
+                            "reference: SPH {} {} order {} N = {}",
+                            cr.solver.name(),
+                            cr.mode.name(),
+                            cr.order,
+                            spec.particles.last().unwrap() * cr.factor
+                        )
                     }
                     SceneKind::WoodwardColella => "reference (fine-grid MUSCL-Hancock)".into(),
                     _ => "exact solution".into(),
@@ -425,7 +453,8 @@ fn write_plots(dir: &Path, ladder: &LadderResult) -> Result<Vec<String>, CliErro
                 s.push(Series::points(format!("SPH {}", p.solver.name()), p.x.clone(), p.y.clone()).with_color(solver_color(p.solver)));
             }
             let path = dir.join(format!("profile_{}.png", kind.name()));
-            let title = format!("{}: {} mode, N = {}, t = {}", kind.name(), first.mode.name(), first.particles, first.time);
+            let title =
+                format!("{}: order {}, {} mode, N = {}, t = {}", kind.name(), first.order, first.mode.name(), first.particles, first.time);
             plot_profiles(&path, &title, &s)?;
             written.push(path.file_name().unwrap().to_string_lossy().into_owned());
         }
@@ -459,38 +488,116 @@ fn reach_cell(r: &Reach) -> String {
     }
 }
 
-fn headline_section(md: &mut String, c: &Context, heads: &[(Mode, Headline)]) {
-    let spec = &c.ladder.spec;
-    md.push_str("## Headline: cost to reach a given accuracy\n\n");
-    md.push_str(
-        "Per scene and mode the target L1(ρ) is the smallest round value (a multiple of 0.5·10^k) at or above the best \
-         error over the ladder of the least accurate solver, so every solver reaches it within the ladder. Each cell: the \
-         particles N and the CPU seconds that solver needs to reach it, interpolated log-log between the two ladder points \
-         that bracket it (\"≤\": already at the coarsest resolution; no extrapolation).\n\n",
-    );
-    md.push_str("| scene | mode | target L1(ρ) | set by |");
-    for &s in &spec.solvers {
-        let _ = write!(md, " {}: N (CPU s) |", s.name());
+fn reach_cpu(r: &Reach) -> Option<f64> {
+    match *r {
+        Reach::AtCoarsest { cpu_seconds, .. } | Reach::Interpolated { cpu_seconds, .. } => Some(cpu_seconds).filter(|c| c.is_finite()),
+        Reach::NotReached { .. } => None,
     }
-    md.push_str(" cheapest |\n|---|---|---:|---|");
-    for _ in &spec.solvers {
+}
+
+/// The table of the issue-16 goal: per scene with a grid anchor, each variant's CPU time to
+/// reach the anchor's 400-cell L1(ρ) and its ratio to the anchor's CPU time.
+fn anchor_section(md: &mut String, c: &Context) {
+    let spec = &c.ladder.spec;
+    let solvers = spec.solvers();
+    let scenes: Vec<(SceneKind, (f64, f64))> = spec.scenes.iter().filter_map(|&k| grid_anchor_400(k).map(|a| (k, a))).collect();
+    if scenes.is_empty() {
+        return;
+    }
+    md.push_str(
+        "## Headline: CPU time to reach the grid code's 400-cell error
+
+",
+    );
+    md.push_str(
+        "The anchor: a second-order grid code (clawpack 5.14 classic, Roe solver, MC limiter, CFL 0.9) on the same problem \
+         with 400 cells, one core of this 2-core machine. Each cell: the particles N and the CPU seconds that variant needs \
+         to reach the anchor's L1(ρ) (interpolated log-log between the two ladder points that bracket it; \"≤\": already \
+         at the coarsest resolution; no extrapolation), and **×r**, that CPU time over the anchor's (the goal is r ≤ 2; \
+         blast_right's anchor time was not measured). \"not reached\": the best L1(ρ) over the ladder.\n\n",
+    );
+    md.push_str("| scene | anchor L1(ρ) | anchor CPU s | order | mode |");
+    for &s in &solvers {
+        let _ = write!(md, " {} |", s.name());
+    }
+    md.push_str(" cheapest (× anchor) |\n|---|---:|---:|---:|---|");
+    for _ in &solvers {
         md.push_str("---:|");
     }
     md.push_str("---|\n");
-    for (m, h) in heads {
-        let _ = write!(md, "| {} | {} | {} | {} |", h.scene.name(), m.name(), e2(h.target), h.set_by.0.name());
-        for (_, _, r) in &h.entries {
-            let _ = write!(md, " {} |", reach_cell(r));
+    for (kind, (time, l1)) in scenes {
+        for (order, mode) in spec.groups() {
+            let _ = write!(md, "| {} | {} | {} | {order} | {} |", kind.name(), e2(l1), secs(time), mode.name());
+            let mut best: Option<(RiemannSolverKind, f64)> = None;
+            for &s in &solvers {
+                let Some(v) = spec.variant(s, order, mode) else {
+                    md.push_str(" · |");
+                    continue;
+                };
+                let r = wp::reach(&c.ladder.series(kind, v), l1);
+                let ratio = reach_cpu(&r).map(|cpu| cpu / time);
+                match ratio {
+                    Some(x) if x.is_finite() => {
+                        let _ = write!(md, " {} **×{}** |", reach_cell(&r), ratio_text(x));
+                    }
+                    _ => {
+                        let _ = write!(md, " {} |", reach_cell(&r));
+                    }
+                }
+                if let Some(cpu) = reach_cpu(&r)
+                    && best.is_none_or(|b| cpu < b.1)
+                {
+                    best = Some((s, cpu));
+                }
+            }
+            let _ = writeln!(
+                md,
+                " {} |",
+                best.map_or(DASH.into(), |b| if time.is_finite() {
+                    format!("{} (×{})", b.0.name(), ratio_text(b.1 / time))
+                } else {
+                    b.0.name().to_string()
+                })
+            );
         }
-        let best = h
-            .entries
-            .iter()
-            .filter_map(|(s, _, r)| match *r {
-                Reach::AtCoarsest { cpu_seconds, .. } | Reach::Interpolated { cpu_seconds, .. } => Some((s, cpu_seconds)),
-                Reach::NotReached { .. } => None,
-            })
-            .filter(|x| x.1.is_finite())
-            .min_by(|x, y| x.1.total_cmp(&y.1));
+    }
+    md.push_str("\n(\"·\": that solver does not run in this mode and order.)\n\n");
+}
+
+fn ratio_text(x: f64) -> String {
+    if x >= 10.0 { format!("{x:.0}") } else { format!("{x:.1}") }
+}
+
+fn headline_section(md: &mut String, c: &Context, heads: &[((u8, Mode), Headline)]) {
+    let spec = &c.ladder.spec;
+    let solvers = spec.solvers();
+    md.push_str("## Cost to reach a given accuracy\n\n");
+    md.push_str(
+        "Per scene, order and mode the target L1(ρ) is the smallest round value (a multiple of 0.5·10^k) at or above the best \
+         error over the ladder of the least accurate solver, so every solver reaches it within the ladder. Each cell: the \
+         particles N and the CPU seconds that solver needs to reach it, interpolated log-log between the two ladder points \
+         that bracket it (\"≤\": already at the coarsest resolution; no extrapolation; \"·\": not run in this mode and order).\n\n",
+    );
+    md.push_str("| scene | order | mode | target L1(ρ) | set by |");
+    for &s in &solvers {
+        let _ = write!(md, " {}: N (CPU s) |", s.name());
+    }
+    md.push_str(" cheapest |\n|---|---:|---|---:|---|");
+    for _ in &solvers {
+        md.push_str("---:|");
+    }
+    md.push_str("---|\n");
+    for ((order, m), h) in heads {
+        let _ = write!(md, "| {} | {order} | {} | {} | {} |", h.scene.name(), m.name(), e2(h.target), h.set_by.solver.name());
+        for &s in &solvers {
+            match h.entries.iter().find(|(v, _)| v.solver == s) {
+                Some((_, r)) => {
+                    let _ = write!(md, " {} |", reach_cell(r));
+                }
+                None => md.push_str(" · |"),
+            }
+        }
+        let best = h.entries.iter().filter_map(|(v, r)| reach_cpu(r).map(|c| (v.solver, c))).min_by(|x, y| x.1.total_cmp(&y.1));
         let _ = writeln!(md, " {} |", best.map_or(DASH.into(), |b| b.0.name().to_string()));
     }
     md.push('\n');
@@ -505,30 +612,31 @@ fn orders_section(md: &mut String, c: &Context) {
          doubling, log₂(L1(N/2)/L1(N)). charge: self-convergence against the refined run.\n",
         spec.particles.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", ")
     );
-    md.push_str("| scene | solver | mode | q ρ | last ρ | q u | q p | q ε | last ε |\n|---|---|---|---:|---:|---:|---:|---:|---:|\n");
+    md.push_str(
+        "| scene | solver | mode | order | q ρ | last ρ | q u | q p | q ε | last ε |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
     for &kind in &spec.scenes {
-        for &s in &spec.solvers {
-            for &m in &spec.modes {
-                let ser = c.ladder.series(kind, s, m);
-                if ser.iter().all(|r| r.l1.is_none()) {
-                    continue;
-                }
-                let o = |v| wp::series_order(&ser, v);
-                let (rho, eps) = (o(Variable::Rho), o(Variable::Eps));
-                let _ = writeln!(
-                    md,
-                    "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-                    kind.name(),
-                    s.name(),
-                    m.name(),
-                    opt2(rho.least_squares),
-                    opt2(rho.last_doubling),
-                    opt2(o(Variable::U).least_squares),
-                    opt2(o(Variable::P).least_squares),
-                    opt2(eps.least_squares),
-                    opt2(eps.last_doubling)
-                );
+        for &v in &spec.variants {
+            let ser = c.ladder.series(kind, v);
+            if ser.iter().all(|r| r.l1.is_none()) {
+                continue;
             }
+            let o = |x| wp::series_order(&ser, x);
+            let (rho, eps) = (o(Variable::Rho), o(Variable::Eps));
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                kind.name(),
+                v.solver.name(),
+                v.mode.name(),
+                v.order,
+                opt2(rho.least_squares),
+                opt2(rho.last_doubling),
+                opt2(o(Variable::U).least_squares),
+                opt2(o(Variable::P).least_squares),
+                opt2(eps.least_squares),
+                opt2(eps.last_doubling)
+            );
         }
     }
     md.push('\n');
@@ -552,22 +660,25 @@ fn claims_section(md: &mut String, c: &Context) {
         "CPU nanoseconds per particle-step (total CPU seconds / total active-particle × steps over the ladder; the pair \
          loop dominates it, but the per-particle update and pair search are the same for every solver):\n\n",
     );
-    md.push_str("| scene | mode |");
-    for &s in &spec.solvers {
+    let solvers = spec.solvers();
+    md.push_str("| scene | order | mode |");
+    for &s in &solvers {
         let _ = write!(md, " {} |", s.name());
     }
-    md.push_str(" cheapest |\n|---|---|");
-    for _ in &spec.solvers {
+    md.push_str(" cheapest |\n|---|---:|---|");
+    for _ in &solvers {
         md.push_str("---:|");
     }
     md.push_str("---|\n");
     let (mut llf_wins, mut total) = (0, 0);
     for &kind in &spec.scenes {
-        for &m in &spec.modes {
-            let costs: Vec<(RiemannSolverKind, Option<f64>)> =
-                spec.solvers.iter().map(|&s| (s, cpu_per_particle_step(&c.ladder.series(kind, s, m)))).collect();
+        for (order, m) in spec.groups() {
+            let costs: Vec<(RiemannSolverKind, Option<f64>)> = solvers
+                .iter()
+                .map(|&s| (s, spec.variant(s, order, m).and_then(|v| cpu_per_particle_step(&c.ladder.series(kind, v)))))
+                .collect();
             let cheapest = costs.iter().filter_map(|(s, v)| v.map(|v| (s, v))).min_by(|a, b| a.1.total_cmp(&b.1));
-            let _ = write!(md, "| {} | {} |", kind.name(), m.name());
+            let _ = write!(md, "| {} | {order} | {} |", kind.name(), m.name());
             for (_, v) in &costs {
                 let _ = write!(md, " {} |", v.map_or(DASH.into(), |v| format!("{v:.0}")));
             }
@@ -580,10 +691,10 @@ fn claims_section(md: &mut String, c: &Context) {
     }
     let _ = writeln!(
         md,
-        "\n**Verdict:** LLF is the cheapest per particle-step in {llf_wins} of {total} (scene, mode) series{}. \
+        "\n**Verdict:** LLF is the cheapest per particle-step in {llf_wins} of {total} (scene, order, mode) series{}. \
          Per pair flux alone see [Cost of one pair interaction](#cost-of-one-pair-interaction). The cheapest way to reach \
          a given accuracy is a different question: see the headline table (a more accurate solver can need fewer particles).\n",
-        if spec.solvers.contains(&RiemannSolverKind::Llf) { "" } else { " (LLF was not run)" }
+        if solvers.contains(&RiemannSolverKind::Llf) { "" } else { " (LLF was not run)" }
     );
 
     // 2. Contact spikes.
@@ -595,12 +706,12 @@ fn claims_section(md: &mut String, c: &Context) {
          and every N:\n",
         100.0 * SPIKE_THRESHOLD
     );
-    md.push_str("| scene | mode | N |");
-    for &s in &spec.solvers {
+    md.push_str("| scene | order | mode | N |");
+    for &s in &solvers {
         let _ = write!(md, " {} |", s.name());
     }
-    md.push_str("\n|---|---|---:|");
-    for _ in &spec.solvers {
+    md.push_str("\n|---|---:|---|---:|");
+    for _ in &solvers {
         md.push_str("---:|");
     }
     md.push('\n');
@@ -612,16 +723,18 @@ fn claims_section(md: &mut String, c: &Context) {
         if trivial && recs.iter().any(|r| r.scene == kind && r.eps_overshoot.is_some()) {
             trivial_scenes.push(kind.name());
         }
-        for &m in &spec.modes {
-            if !recs.iter().any(|r| r.scene == kind && r.mode == m && r.eps_overshoot.is_some()) {
+        for (order, m) in spec.groups() {
+            if !recs.iter().any(|r| r.scene == kind && r.mode == m && r.order == order && r.eps_overshoot.is_some()) {
                 continue;
             }
             let mut ex = Vec::new();
             for &n in &spec.particles {
                 let label = if trivial { format!("{} ¹", kind.name()) } else { kind.name().to_string() };
-                let _ = write!(md, "| {label} | {} | {n} |", m.name());
-                for &s in &spec.solvers {
-                    let r = recs.iter().find(|r| r.scene == kind && r.mode == m && r.solver == s && r.particles == n && r.ok());
+                let _ = write!(md, "| {label} | {order} | {} | {n} |", m.name());
+                for &s in &solvers {
+                    let r = recs
+                        .iter()
+                        .find(|r| r.scene == kind && r.mode == m && r.order == order && r.solver == s && r.particles == n && r.ok());
                     let o = r.and_then(|r| r.eps_overshoot);
                     let cell = pct(o);
                     let bold = o.is_some_and(|o| o > SPIKE_THRESHOLD);
@@ -640,7 +753,7 @@ fn claims_section(md: &mut String, c: &Context) {
                 md.push('\n');
             }
             if !trivial {
-                exact_rows.push((kind, m, ex));
+                exact_rows.push((kind, order, m, ex));
             }
         }
     }
@@ -672,12 +785,15 @@ fn claims_section(md: &mut String, c: &Context) {
 
     // 3. Exact spikes persist.
     md.push_str("### 3. The exact solver's spikes persist under refinement\n\n");
-    if exact_rows.iter().all(|r| r.2.len() < 2) {
+    if exact_rows.iter().all(|r| r.3.len() < 2) {
         md.push_str("Not checked: fewer than two exact-solver resolutions with a contact.\n\n");
     } else {
-        md.push_str("| scene | mode | overshoot at the coarsest N | at the finest N | finest / coarsest | persists |\n|---|---|---:|---:|---:|---|\n");
+        md.push_str(
+            "| scene | order | mode | overshoot at the coarsest N | at the finest N | finest / coarsest | persists |\n\
+             |---|---:|---|---:|---:|---:|---|\n",
+        );
         let (mut persists, mut checked) = (0, 0);
-        for (kind, m, ex) in &exact_rows {
+        for (kind, order, m, ex) in &exact_rows {
             if ex.len() < 2 {
                 continue;
             }
@@ -688,7 +804,7 @@ fn claims_section(md: &mut String, c: &Context) {
             persists += yes as usize;
             let _ = writeln!(
                 md,
-                "| {} | {} | {} (N = {}) | {} (N = {}) | {} | {} |",
+                "| {} | {order} | {} | {} (N = {}) | {} (N = {}) | {} | {} |",
                 kind.name(),
                 m.name(),
                 pct(Some(a.1)),
@@ -702,7 +818,7 @@ fn claims_section(md: &mut String, c: &Context) {
         let _ = writeln!(
             md,
             "\n**Verdict:** the exact solver's spike persists (above {:.0} % at the finest N and at least half its height at \
-             the coarsest) in {persists} of {checked} (scene, mode) series.\n",
+             the coarsest) in {persists} of {checked} (scene, order, mode) series.\n",
             100.0 * SPIKE_THRESHOLD
         );
     }
@@ -778,65 +894,54 @@ fn throughput_section(md: &mut String, c: &Context) {
         if spec.threads == 1 { "" } else { "s" }
     );
     md.push_str(
-        "| solver | mode | median particle-steps/s | min | max | median CPU ns per particle-step |\n|---|---|---:|---:|---:|---:|\n",
+        "| solver | mode | order | median particle-steps/s | min | max | median CPU ns per particle-step |\n\
+         |---|---|---:|---:|---:|---:|---:|\n",
     );
-    for &s in &spec.solvers {
-        for &m in &spec.modes {
-            let mut v: Vec<f64> = recs
-                .iter()
-                .filter(|r| r.ok() && r.solver == s && r.mode == m && r.cpu_seconds >= MIN_TIMED_CPU)
-                .map(|r| r.particle_steps_per_second())
-                .collect();
-            let mut ns: Vec<f64> = recs
-                .iter()
-                .filter(|r| r.ok() && r.solver == s && r.mode == m && r.cpu_seconds >= MIN_TIMED_CPU)
-                .map(|r| r.cpu_ns_per_particle_step())
-                .collect();
-            if v.is_empty() {
-                continue;
-            }
-            v.sort_by(f64::total_cmp);
-            ns.sort_by(f64::total_cmp);
-            let _ = writeln!(
-                md,
-                "| {} | {} | {} | {} | {} | {:.0} |",
-                s.name(),
-                m.name(),
-                e2(v[v.len() / 2]),
-                e2(v[0]),
-                e2(v[v.len() - 1]),
-                ns[ns.len() / 2]
-            );
+    for &x in &spec.variants {
+        let timed = || recs.iter().filter(|r| r.ok() && r.variant() == x && r.cpu_seconds >= MIN_TIMED_CPU);
+        let mut v: Vec<f64> = timed().map(|r| r.particle_steps_per_second()).collect();
+        let mut ns: Vec<f64> = timed().map(|r| r.cpu_ns_per_particle_step()).collect();
+        if v.is_empty() {
+            continue;
         }
+        v.sort_by(f64::total_cmp);
+        ns.sort_by(f64::total_cmp);
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {:.0} |",
+            x.solver.name(),
+            x.mode.name(),
+            x.order,
+            e2(v[v.len() / 2]),
+            e2(v[0]),
+            e2(v[v.len() - 1]),
+            ns[ns.len() / 2]
+        );
     }
     md.push_str(
         "\nGrowth of the CPU time with resolution: the exponent k of CPU ∝ N^k (least squares over the timed runs). \
          Particles ∝ N and steps ∝ N (CFL), so k ≈ 2 means a constant cost per particle-step.\n\n",
     );
     md.push_str("| scene |");
-    for &s in &spec.solvers {
-        for &m in &spec.modes {
-            let _ = write!(md, " {} |", name(s, m));
-        }
+    for &v in &spec.variants {
+        let _ = write!(md, " {} |", v.name());
     }
     md.push_str("\n|---|");
-    for _ in 0..spec.solvers.len() * spec.modes.len() {
+    for _ in &spec.variants {
         md.push_str("---:|");
     }
     md.push('\n');
     for &kind in &spec.scenes {
         let _ = write!(md, "| {} |", kind.name());
-        for &s in &spec.solvers {
-            for &m in &spec.modes {
-                let pts: Vec<(f64, f64)> = c
-                    .ladder
-                    .series(kind, s, m)
-                    .iter()
-                    .filter(|r| r.cpu_seconds >= MIN_TIMED_CPU)
-                    .map(|r| (r.particles as f64, 1.0 / r.cpu_seconds))
-                    .collect();
-                let _ = write!(md, " {} |", opt2(wp::convergence_order(&pts).least_squares));
-            }
+        for &v in &spec.variants {
+            let pts: Vec<(f64, f64)> = c
+                .ladder
+                .series(kind, v)
+                .iter()
+                .filter(|r| r.cpu_seconds >= MIN_TIMED_CPU)
+                .map(|r| (r.particles as f64, 1.0 / r.cpu_seconds))
+                .collect();
+            let _ = write!(md, " {} |", opt2(wp::convergence_order(&pts).least_squares));
         }
         md.push('\n');
     }
@@ -904,11 +1009,12 @@ fn scene_sections(md: &mut String, c: &Context) {
                     let _ = writeln!(
                         md,
                         "No exact solution: the L1 figures are **self-convergence errors** against a refined SPH run ({} solver, \
-                         {} mode, N = {} = {}× the finest ladder resolution, {} particles, {} steps, {} CPU s{}), interpolated \
+                         {} mode, order {}, N = {} = {}× the finest ladder resolution, {} particles, {} steps, {} CPU s{}), interpolated \
                          linearly between its particles. Charge energy {} J/m². The reference shares the exact solver's own \
                          structure (sharp contact, its spike), which favours the exact solver in these figures.\n",
                         r.solver.name(),
                         r.mode.name(),
+                        r.order,
                         r.particles,
                         spec.charge_reference.factor,
                         r.particle_count,
@@ -927,15 +1033,16 @@ fn scene_sections(md: &mut String, c: &Context) {
             }
         }
         md.push_str("\n\n");
-        md.push_str("| solver | mode | N | particles | steps | L1 ρ | L1 u | L1 p | L1 ε | ε overshoot | CPU s | wall s | particle-steps/s | clipped pairs | p floors | outcome |\n");
-        md.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+        md.push_str("| solver | mode | order | N | particles | steps | L1 ρ | L1 u | L1 p | L1 ε | ε overshoot | CPU s | wall s | particle-steps/s | clipped pairs | p floors | outcome |\n");
+        md.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
         for r in c.ladder.records.iter().filter(|r| r.scene == kind) {
             let l = |v: Variable| r.l1.map_or(DASH.into(), |l| e3(v.of(&l)));
             let _ = writeln!(
                 md,
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 r.solver.name(),
                 r.mode.name(),
+                r.order,
                 r.particles,
                 r.particle_count,
                 r.steps,
@@ -965,8 +1072,8 @@ fn hard_section(md: &mut String, h: &HardCases) {
          (or last) state. Runs that are also ladder points are taken from the ladder.\n",
         h.particles.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(" and ")
     );
-    md.push_str("| scene | solver | mode | N | outcome | physical | min ρ | min p | L1 ρ | L1 u | L1 p | L1 ε | steps | clipped pairs | p floors |\n");
-    md.push_str("|---|---|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    md.push_str("| scene | solver | mode | order | N | outcome | physical | min ρ | min p | L1 ρ | L1 u | L1 p | L1 ε | steps | clipped pairs | p floors |\n");
+    md.push_str("|---|---|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     let mut bad = 0;
     for (r, _) in &h.rows {
         let l = |v: Variable| r.l1.map_or(DASH.into(), |l| e3(v.of(&l)));
@@ -976,10 +1083,11 @@ fn hard_section(md: &mut String, h: &HardCases) {
         }
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.scene.name(),
             r.solver.name(),
             r.mode.name(),
+            r.order,
             r.particles,
             r.error.as_ref().map_or("ok".into(), |e| format!("error: {}", md_escape(e))),
             if physical { "yes" } else { "**no**" },
@@ -1005,17 +1113,17 @@ fn hard_section(md: &mut String, h: &HardCases) {
     );
     let _ = writeln!(
         md,
-        "### Largest stable CFL number\n\n`sphblast::stability::largest_stable_cfl(scene, solver, mode, {})`; a cell shows \
+        "### Largest stable CFL number\n\n`sphblast::stability::largest_stable_cfl_with(scene, config, {})`; a cell shows \
          the value or the error the function returned, and the seconds the call took.\n",
         h.cfl_particles
     );
-    md.push_str("| scene | solver | mode | largest stable CFL | s |\n|---|---|---|---|---:|\n");
-    for (k, s, m, r, t) in &h.cfl {
+    md.push_str("| scene | solver | mode | order | largest stable CFL | s |\n|---|---|---|---:|---|---:|\n");
+    for (k, v, r, t) in &h.cfl {
         let cell = match r {
-            Ok(v) => format!("{v:.3}"),
+            Ok(x) => format!("{x:.3}"),
             Err(e) => md_escape(e),
         };
-        let _ = writeln!(md, "| {} | {} | {} | {cell} | {} |", k.name(), s.name(), m.name(), secs(*t));
+        let _ = writeln!(md, "| {} | {} | {} | {} | {cell} | {} |", k.name(), v.solver.name(), v.mode.name(), v.order, secs(*t));
     }
     md.push('\n');
 }
@@ -1038,17 +1146,22 @@ fn report(c: &Context) -> String {
     );
     let _ = writeln!(
         md,
-        "Every scene ({}) with every solver ({}) and mode ({}) at order {} ({}) at N = {} particles per unit length \
-         (per metre for charge), {} thread{} of the pair loop. Times are of the time integration only (scene set-up and \
-         scoring excluded): wall seconds and process CPU seconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`), {}. The \
-         plots draw the first mode solid, the second dashed, and a black mark where a second-order grid code (clawpack \
-         classic, Roe, MC, CFL 0.9, 400 cells, one core of the 2-core VM of issue 16) stands. All data: \
-         [work_precision.csv](work_precision.csv).\n",
+        "Every scene ({}) with {} at N = {} particles per unit length (per metre for charge), {} thread{} of the pair \
+         loop. Order 1 is the paper's pair form, order 2 the face form with limited reconstruction (MC limiter). Times \
+         are of the time integration only (scene set-up and scoring excluded): wall seconds and process CPU seconds, {}. \
+         The plots draw a colour per solver, order 2 solid, order 1 dashed (mode corrected) or dotted (mode paper), and a \
+         black mark where a second-order grid code (clawpack classic, Roe, MC, CFL 0.9, 400 cells, one core of this \
+         2-core machine) stands. All data: [work_precision.csv](work_precision.csv).\n",
         spec.scenes.iter().map(|k| k.name()).collect::<Vec<_>>().join(", "),
-        spec.solvers.iter().map(|s| s.name()).collect::<Vec<_>>().join(", "),
-        spec.modes.iter().map(|m| m.name()).collect::<Vec<_>>().join(", "),
-        spec.order,
-        if spec.order == 1 { "the paper's pair form" } else { "the face form with limited reconstruction" },
+        spec.orders()
+            .iter()
+            .map(|&o| {
+                let sv: Vec<String> =
+                    spec.variants.iter().filter(|v| v.order == o).map(|v| format!("{} {}", v.solver.name(), v.mode.name())).collect();
+                format!("at order {o} {}", sv.join(", "))
+            })
+            .collect::<Vec<_>>()
+            .join("; "),
         spec.particles.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
         spec.threads,
         if spec.threads == 1 { "" } else { "s" },
@@ -1070,12 +1183,17 @@ fn report(c: &Context) -> String {
     if !failed.is_empty() {
         let _ = writeln!(md, "**{} run(s) failed:** {}.\n", failed.len(), failed.iter().map(|r| r.label()).collect::<Vec<_>>().join(", "));
     }
-    let heads: Vec<(Mode, Headline)> = spec
+    let groups = spec.groups();
+    let heads: Vec<((u8, Mode), Headline)> = spec
         .scenes
         .iter()
-        .flat_map(|&k| spec.modes.iter().map(move |&m| (k, m)))
-        .filter_map(|(k, m)| wp::headline(&c.ladder.records, k, &spec.solvers, &[m]).map(|h| (m, h)))
+        .flat_map(|&k| groups.iter().map(move |&g| (k, g)))
+        .filter_map(|(k, (o, m))| {
+            let vs: Vec<Variant> = spec.variants.iter().copied().filter(|v| v.order == o && v.mode == m).collect();
+            wp::headline(&c.ladder.records, k, &vs).map(|h| ((o, m), h))
+        })
         .collect();
+    anchor_section(&mut md, c);
     headline_section(&mut md, c, &heads);
     orders_section(&mut md, c);
     claims_section(&mut md, c);
