@@ -20,16 +20,25 @@
 use sphblast::config::SchemeConfig;
 use sphblast::diagnostics;
 use sphblast::geometry::Geometry;
-use sphblast::plot::{LineStyle, LogLogSeries, plot_loglog_styled};
 use sphblast::probes;
 use sphblast::reference::kingery_bulmash::KingeryBulmash;
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::blast::{BlastSpec, ChargeModel, measured_shock_radius};
 use sphblast::scenes::{self, Reference, SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
-use sphblast::work_precision::process_cpu_seconds;
 use std::fmt::Write;
 use std::path::Path;
+
+// The binary's plotting module (plotters, embedded font), shared with the command line.
+#[allow(dead_code)]
+#[path = "../src/cli/plot.rs"]
+mod plot;
+use plot::{LineStyle, LogLogSeries, plot_loglog_styled};
+
+/// Process CPU seconds (every thread).
+fn process_cpu_seconds() -> f64 {
+    cpu_time::ProcessTime::try_now().map_or(f64::NAN, |t| t.as_duration().as_secs_f64())
+}
 
 const Z: [f64; 11] = [1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0, 15.0, 20.0, 30.0, 40.0];
 

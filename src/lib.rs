@@ -26,8 +26,10 @@
 //! exact. Each pair flux is computed once and added to both partners with opposite sign, so
 //! mass, momentum and total energy are conserved to round-off.
 //!
-//! The crate is a plain library; the command line (`sphblast`) and the FMI 2.0 FMU
-//! (`src/fmi/`) are thin layers over [`simulation::Simulation`] and [`scenes`].
+//! The crate is a plain library; the command line (`sphblast`, feature `cli`, with the
+//! benchmark and plotting tooling in its own modules) and the FMI 2.0 FMU (`src/fmi/`,
+//! feature `fmi`) are thin layers over [`simulation::Simulation`] and [`scenes`]. Without
+//! default features the library is the solver alone (docs/library.md).
 
 #![deny(missing_docs)]
 // `!(x > 0.0)` is how the code rejects NaN together with the out-of-range values; the
@@ -39,12 +41,12 @@ pub mod config;
 pub mod diagnostics;
 pub mod eos;
 pub mod error;
+#[cfg(feature = "fmi")]
 pub mod fmi;
 pub mod geometry;
 pub mod kernel;
 pub(crate) mod num;
 pub mod particles;
-pub mod plot;
 pub mod probes;
 pub mod reference;
 pub mod riemann;
@@ -54,6 +56,5 @@ pub mod simulation;
 pub mod stability;
 pub mod state;
 mod team;
-pub mod work_precision;
 
 pub use error::{Result, SolverError};

@@ -60,6 +60,13 @@ fn loud(lines: &[&str]) {
     eprintln!();
 }
 
+/// The cargo feature flags of `manifest`'s cdylib: the solver's package builds its FMI exports
+/// only (`--no-default-features --features fmi`: no command line, plotting or bench tooling in
+/// the FMU); the other packages (sdof) build with their defaults.
+fn feature_args(root: &Path, manifest: &Path) -> &'static [&'static str] {
+    if manifest == root.join("Cargo.toml") { &["--no-default-features", "--features", "fmi"] } else { &[] }
+}
+
 fn run(cmd: &mut Command) -> Result<(), String> {
     eprintln!("cargo fmu: running {cmd:?}");
     let st = cmd.status().map_err(|e| format!("cannot run {cmd:?}: {e}"))?;
@@ -76,6 +83,7 @@ fn build_lib(root: &Path, target_dir: &Path, manifest: &Path, lib: &str, zig: Op
     } else {
         let mut c = Command::new(&cargo);
         c.args(["build", "--release", "--lib", "--manifest-path"]).arg(manifest).arg("--target-dir").arg(target_dir);
+        c.args(feature_args(root, manifest));
         run(&mut c)?;
         Ok((target_dir.join("release").join(lib), "native".to_string()))
     }
@@ -86,6 +94,7 @@ fn build_lib(root: &Path, target_dir: &Path, manifest: &Path, lib: &str, zig: Op
 fn zigbuild(root: &Path, target_dir: &Path, manifest: &Path, zb: &Path, target: &str, triple: &str, extra: &str) -> Result<(), String> {
     let mut c = Command::new(zb);
     c.arg("zigbuild").args(["--release", "--lib", "--target", target, "--manifest-path"]).arg(manifest).arg("--target-dir").arg(target_dir);
+    c.args(feature_args(root, manifest));
     // zig comes from the ziglang wheel: put the venv first so `python3 -m ziglang` finds it.
     if let Some(bin) = zb.parent() {
         let mut paths = vec![bin.to_path_buf()];

@@ -1,6 +1,6 @@
 //! `sphblast bench`: the work-precision report (issue 4).
 //!
-//! Runs the ladder of [`sphblast::work_precision`] (every benchmark scene × solver × mode ×
+//! Runs the ladder of [`super::lab::work_precision`] (every benchmark scene × solver × mode ×
 //! resolution), then optionally the hard cases and the largest-stable-CFL table, a thread
 //! scaling check, reads the criterion pair-flux costs, and writes into the output directory:
 //! `work_precision.csv` (one row per run), `work_precision.md` (the report),
@@ -9,17 +9,17 @@
 
 use super::CliError;
 use super::args::{mode_parser, parse_count, scene_parser, solver_parser};
+use super::lab::work_precision::{
+    self as wp, ChargeReference, Headline, LadderResult, LadderSpec, Reach, RssMeasure, RunRecord, Variable, Variant,
+};
 use super::machine;
+use super::plot::{LineStyle, LogLogSeries, Series, plot_loglog_styled, plot_profiles};
 use clap::Args;
 use sphblast::SolverError;
 use sphblast::config::Mode;
-use sphblast::plot::{LineStyle, LogLogSeries, Series, plot_loglog_styled, plot_profiles};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{self, SceneKind};
 use sphblast::simulation::Simulation;
-use sphblast::work_precision::{
-    self as wp, ChargeReference, Headline, LadderResult, LadderSpec, Reach, RssMeasure, RunRecord, Variable, Variant,
-};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -1227,7 +1227,8 @@ pub fn bench_command(a: &BenchArgs) -> Result<(), CliError> {
     let plots = write_plots(&a.out_dir, &ladder)?;
     let (cpu_model, cpus) = (machine::cpu_model(), machine::logical_cpus());
     let csv_path = a.out_dir.join("work_precision.csv");
-    std::fs::write(&csv_path, wp::csv(&ladder.records, &date, &cpu_model, cpus)).map_err(|e| CliError::io(&csv_path, e))?;
+    let text = wp::csv(&ladder.records, &date, &cpu_model, cpus).map_err(|e| CliError::io(&csv_path, e.into()))?;
+    std::fs::write(&csv_path, text).map_err(|e| CliError::io(&csv_path, e))?;
     let ctx = Context {
         command: command.join(" "),
         date,

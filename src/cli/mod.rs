@@ -2,14 +2,16 @@
 
 mod args;
 mod bench;
+mod lab;
 mod machine;
 mod output;
+mod plot;
 mod run;
 mod table;
 
 use clap::{Parser, Subcommand};
+use plot::PlotError;
 use sphblast::SolverError;
-use sphblast::plot::PlotError;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 

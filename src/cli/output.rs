@@ -1,10 +1,10 @@
 //! CSV, JSON and PNG outputs of a run.
 
 use super::CliError;
+use super::plot::{Series, plot_profiles};
 use super::run::{Outcome, Summary};
 use sphblast::geometry::Geometry;
 use sphblast::particles::Role;
-use sphblast::plot::{Series, plot_profiles};
 use sphblast::probes::BlastProbe;
 use sphblast::scenes::Scene;
 use sphblast::simulation::Simulation;

@@ -5,8 +5,8 @@
 //! licence), through plotters' `ab_glyph` backend: no system font library or installed font is
 //! needed at build or run time.
 //!
-//! ```no_run
-//! use sphblast::plot::{plot_loglog, plot_profiles, Series};
+//! ```text
+//! use plot::{plot_loglog, plot_profiles, Series};
 //! let x: Vec<f64> = (0..100).map(|i| i as f64 / 99.0).collect();
 //! let y = [x.clone(), x.clone(), x.clone(), x.clone()];
 //! plot_profiles("p.png".as_ref(), "demo", &[Series::points("particles", x.clone(), y.clone()), Series::line("exact", x, y)]).unwrap();
@@ -260,6 +260,7 @@ fn snap(v: f64, span: f64) -> f64 {
 /// `path`. Points with x ≤ 0 or y ≤ 0 (or not finite) are left out; the axes span the rest,
 /// widened to at least a factor 10 with some padding. For work-precision diagrams
 /// (x = wall time, y = L1 error) and convergence plots (x = N, y = L1 error).
+#[cfg(test)]
 pub fn plot_loglog<S: AsRef<str>>(
     path: &Path,
     title: &str,

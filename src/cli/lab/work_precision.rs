@@ -1,4 +1,4 @@
-//! Work-precision benchmark (issue 4): every benchmark scene with every Riemann solver and
+//! Work-precision benchmark: every benchmark scene with every Riemann solver and
 //! gradient mode over a ladder of resolutions, with the error, the cost and the counters of
 //! each run, and the analyses of the report written by `sphblast bench`.
 //!
@@ -29,14 +29,14 @@
 //! interval [N_k, N_{k+1}] where L1(ρ) falls below the target, interpolated linearly in
 //! (ln L1, ln N) and (ln L1, ln CPU).
 
-use crate::config::{Mode, SchemeConfig};
-use crate::diagnostics::{self, L1};
-use crate::error::{Result, SolverError};
-use crate::particles::Role;
-use crate::reference::finite_volume::FvSolution;
-use crate::riemann::RiemannSolverKind;
-use crate::scenes::{self, Reference, Scene, SceneKind, SceneParams};
-use crate::simulation::{Drift, Simulation};
+use sphblast::config::{Mode, SchemeConfig};
+use sphblast::diagnostics::{self, L1};
+use sphblast::error::{Result, SolverError};
+use sphblast::particles::Role;
+use sphblast::reference::finite_volume::FvSolution;
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{self, Reference, Scene, SceneKind, SceneParams};
+use sphblast::simulation::{Drift, Simulation};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::time::Instant;
@@ -46,7 +46,7 @@ pub const DEFAULT_LADDER: [usize; 6] = [100, 200, 400, 800, 1600, 3200];
 /// The ladder of `sphblast bench --quick`.
 pub const QUICK_LADDER: [usize; 3] = [100, 200, 400];
 /// Energy deposited in the charge scene (J/m²), the default of `sphblast run`.
-pub use crate::scenes::DEFAULT_CHARGE_ENERGY;
+pub use sphblast::scenes::DEFAULT_CHARGE_ENERGY;
 /// Largest thread count of a ladder.
 pub const MAX_THREADS: usize = 1024;
 /// Largest number of timed repeats.
@@ -390,8 +390,6 @@ pub struct LadderResult {
     pub charge_reference_run: Option<RunRecord>,
     /// How RSS was measured.
     pub rss: RssMeasure,
-    /// Wall seconds of the whole ladder (references included).
-    pub elapsed_seconds: f64,
 }
 
 impl LadderResult {
@@ -411,19 +409,10 @@ pub fn series(records: &[RunRecord], scene: SceneKind, variant: Variant) -> Vec<
 // ---------------------------------------------------------------------------------------
 // Measuring.
 
-/// Process CPU time in seconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`: every thread of
-/// the process), NaN where unavailable.
+/// Process CPU time in seconds (every thread of the process; `cpu_time::ProcessTime`, i.e.
+/// `clock_gettime(CLOCK_PROCESS_CPUTIME_ID)` on Unix), NaN where unavailable.
 pub fn process_cpu_seconds() -> f64 {
-    #[cfg(unix)]
-    {
-        let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-        // SAFETY: clock_gettime writes one timespec through a valid pointer.
-        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-        if rc == 0 {
-            return ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9;
-        }
-    }
-    f64::NAN
+    cpu_time::ProcessTime::try_now().map_or(f64::NAN, |t| t.as_duration().as_secs_f64())
 }
 
 /// Reset the process's peak-RSS high-water mark (Linux only); whether it worked.
@@ -431,25 +420,12 @@ fn reset_peak_rss() -> bool {
     cfg!(target_os = "linux") && std::fs::write("/proc/self/clear_refs", "5").is_ok()
 }
 
-/// Peak resident set size of the process (KiB): VmHWM on Linux, else `getrusage`.
+/// Peak resident set size of the process (KiB): VmHWM of /proc/self/status (Linux); `None`
+/// elsewhere.
 pub fn peak_rss_kib() -> Option<u64> {
-    if let Ok(status) = std::fs::read_to_string("/proc/self/status")
-        && let Some(v) = status.lines().find_map(|l| l.strip_prefix("VmHWM:"))
-        && let Some(kib) = v.trim().trim_end_matches("kB").trim().parse::<u64>().ok()
-    {
-        return Some(kib);
-    }
-    #[cfg(unix)]
-    {
-        // SAFETY: getrusage fills one zero-initialised rusage struct.
-        let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
-        if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut ru) } == 0 {
-            // KiB on Linux, bytes on macOS.
-            let v = ru.ru_maxrss as u64;
-            return Some(if cfg!(target_os = "macos") { v / 1024 } else { v });
-        }
-    }
-    None
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let v = status.lines().find_map(|l| l.strip_prefix("VmHWM:"))?;
+    v.trim().trim_end_matches("kB").trim().parse::<u64>().ok()
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -659,7 +635,6 @@ pub fn nearest_resolution(ladder: &[usize], wanted: usize) -> Option<usize> {
 /// `progress` called after every run (and after the charge reference run).
 pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Result<LadderResult> {
     spec.validate()?;
-    let start = Instant::now();
     let pool = Arc::new(
         rayon::ThreadPoolBuilder::new()
             .num_threads(spec.threads)
@@ -711,7 +686,7 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
             }
         }
     }
-    Ok(LadderResult { spec: spec.clone(), records, profiles, charge_reference_run, rss, elapsed_seconds: start.elapsed().as_secs_f64() })
+    Ok(LadderResult { spec: spec.clone(), records, profiles, charge_reference_run, rss })
 }
 
 /// Run one point outside a ladder (hard cases, thread scaling): one timed run on a pool of
@@ -788,8 +763,6 @@ pub enum Variable {
 }
 
 impl Variable {
-    /// All four.
-    pub const ALL: [Variable; 4] = [Variable::Rho, Variable::U, Variable::P, Variable::Eps];
     /// The component of `l`.
     pub fn of(self, l: &L1) -> f64 {
         match self {
@@ -797,15 +770,6 @@ impl Variable {
             Variable::U => l.u,
             Variable::P => l.p,
             Variable::Eps => l.eps,
-        }
-    }
-    /// Symbol.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            Variable::Rho => "ρ",
-            Variable::U => "u",
-            Variable::P => "p",
-            Variable::Eps => "ε",
         }
     }
 }
@@ -938,28 +902,19 @@ pub const CSV_HEADER: &str = "scene,solver,mode,order,particles,particle_count,a
 particle_steps_per_s,cpu_ns_per_particle_step,threads,l1_rho,l1_u,l1_p,l1_eps,eps_overshoot,clipped_pairs,pressure_floors,\
 mass_drift,momentum_drift,energy_drift,min_rho,min_p,peak_rss_kib,reference,date,cpu_model,logical_cpus";
 
-/// Number of columns of [`CSV_HEADER`].
-pub fn csv_columns() -> usize {
-    CSV_HEADER.split(',').count()
-}
-
-/// A CSV field: quoted (RFC 4180) if it holds a comma, quote or line break.
-pub fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
-}
-
 fn g(v: f64) -> String {
     if v.is_finite() { format!("{v:e}") } else { String::new() }
 }
 
-/// One CSV row (no line break) of `r`, with the date and machine of the ladder.
-pub fn csv_row(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) -> String {
+/// The CSV fields of `r`, with the date and machine of the ladder (the columns of
+/// [`CSV_HEADER`]).
+pub fn csv_fields(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) -> Vec<String> {
     let l1 = |v: Variable| r.l1.map_or(String::new(), |l| g(v.of(&l)));
     let outcome = match &r.error {
         None => "ok".to_string(),
         Some(e) => format!("error: {e}"),
     };
-    let fields: Vec<String> = vec![
+    vec![
         r.scene.name().into(),
         r.solver.name().into(),
         r.mode.name().into(),
@@ -967,7 +922,7 @@ pub fn csv_row(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) 
         r.particles.to_string(),
         r.particle_count.to_string(),
         r.active_particles.to_string(),
-        csv_field(&outcome),
+        outcome,
         r.steps.to_string(),
         g(r.t_end),
         g(r.wall_seconds),
@@ -990,45 +945,27 @@ pub fn csv_row(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) 
         g(r.min_p),
         r.peak_rss_kib.map_or(String::new(), |v| v.to_string()),
         r.reference.into(),
-        csv_field(date),
-        csv_field(cpu_model),
+        date.into(),
+        cpu_model.into(),
         logical_cpus.to_string(),
-    ];
-    fields.join(",")
+    ]
 }
 
-/// The whole CSV: header and one row per record, each line ending in '\n'.
-pub fn csv(records: &[RunRecord], date: &str, cpu_model: &str, logical_cpus: usize) -> String {
-    let mut s = String::from(CSV_HEADER);
-    s.push('\n');
+/// The whole CSV (RFC 4180 quoting where a field needs it, `csv` crate): the header and one
+/// row per record, each line ending in '\n'.
+pub fn csv(records: &[RunRecord], date: &str, cpu_model: &str, logical_cpus: usize) -> std::result::Result<String, csv::Error> {
+    let mut w = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(Vec::new());
+    w.write_record(CSV_HEADER.split(','))?;
     for r in records {
-        s += &csv_row(r, date, cpu_model, logical_cpus);
-        s.push('\n');
+        w.write_record(csv_fields(r, date, cpu_model, logical_cpus))?;
     }
-    s
+    let bytes = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
-/// Split one CSV line into fields (RFC 4180 quoting), for checks and readers.
-pub fn parse_csv_line(line: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut cur = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                cur.push('"');
-                chars.next();
-            }
-            ('"', true) => quoted = false,
-            ('"', false) if cur.is_empty() => quoted = true,
-            (',', false) => out.push(std::mem::take(&mut cur)),
-            (c, _) => cur.push(c),
-        }
-    }
-    out.push(cur);
-    out
-}
+#[cfg(test)]
+#[path = "ladder_tests.rs"]
+mod ladder_tests;
 
 #[cfg(test)]
 mod tests {
@@ -1059,10 +996,23 @@ mod tests {
     }
 
     #[test]
-    fn csv_quoting_round_trips() {
-        let f = csv_field("Intel(R) Xeon(R), 2 \"cores\"");
-        assert_eq!(parse_csv_line(&format!("a,{f},b")), vec!["a", "Intel(R) Xeon(R), 2 \"cores\"", "b"]);
-        assert_eq!(csv_field("plain"), "plain");
+    fn csv_quotes_only_what_needs_it_and_reads_back() {
+        let (records, _) = run_single(SceneKind::Sod, Variant { solver: RiemannSolverKind::Llf, mode: Mode::Paper, order: 1 }, 20, 1, 0.0)
+            .map(|(r, s)| (vec![r], s))
+            .unwrap();
+        let model = "Intel(R) Xeon(R), 2 \"cores\"";
+        let text = csv(&records, "2026-12-24 01:00 UTC", model, 2).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some(CSV_HEADER));
+        let row = lines.next().unwrap();
+        // The model's comma and quotes are quoted (RFC 4180), the plain fields are not.
+        assert!(row.starts_with("sod,llf,paper,1,20,"), "{row}");
+        assert!(row.ends_with(",exact_riemann,2026-12-24 01:00 UTC,\"Intel(R) Xeon(R), 2 \"\"cores\"\"\",2"), "{row}");
+        let mut rd = csv::Reader::from_reader(text.as_bytes());
+        let back: Vec<csv::StringRecord> = rd.records().collect::<std::result::Result<_, _>>().unwrap();
+        assert_eq!(back.len(), 1);
+        assert_eq!(back[0].len(), CSV_HEADER.split(',').count());
+        assert_eq!(&back[0][CSV_HEADER.split(',').position(|h| h == "cpu_model").unwrap()], model);
     }
 
     #[test]
