@@ -1,4 +1,4 @@
-//! `sphblast bench`: the work-precision report (issue 4).
+//! `sphblast bench`: the work-precision report.
 //!
 //! Runs the ladder of [`super::lab::work_precision`] (every benchmark scene × solver × mode ×
 //! resolution), then optionally the hard cases and the largest-stable-CFL table, a thread
