@@ -20,16 +20,25 @@
 use sphblast::config::SchemeConfig;
 use sphblast::diagnostics;
 use sphblast::geometry::Geometry;
-use sphblast::plot::{LogLogSeries, plot_loglog_styled};
 use sphblast::probes;
 use sphblast::reference::kingery_bulmash::KingeryBulmash;
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::blast::{BlastSpec, ChargeModel, measured_shock_radius};
 use sphblast::scenes::{self, Reference, SceneKind, SceneParams};
 use sphblast::simulation::Simulation;
-use sphblast::work_precision::process_cpu_seconds;
 use std::fmt::Write;
 use std::path::Path;
+
+// The binary's plotting module (plotters, embedded font), shared with the command line.
+#[allow(dead_code)]
+#[path = "../src/cli/plot.rs"]
+mod plot;
+use plot::{LineStyle, LogLogSeries, plot_loglog_styled};
+
+/// Process CPU seconds (every thread).
+fn process_cpu_seconds() -> f64 {
+    cpu_time::ProcessTime::try_now().map_or(f64::NAN, |t| t.as_duration().as_secs_f64())
+}
 
 const Z: [f64; 11] = [1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0, 15.0, 20.0, 30.0, 40.0];
 
@@ -166,7 +175,7 @@ fn main() {
         label: "Kingery-Bulmash".into(),
         points: Z.iter().zip(&kb).map(|(&z, k)| (z, k.peak_overpressure / 1e3)).collect(),
         color: Some((0, 0, 0)),
-        dashed: false,
+        style: LineStyle::Solid,
     });
     let mut summary = String::new();
     // Peak overpressures of the default solver per N (the convergence table below).
@@ -243,8 +252,8 @@ fn main() {
             // Plot the default solver only, one colour per N.
             if solver == RiemannSolverKind::Hllc {
                 let color = Some([(31, 119, 180), (214, 39, 40), (44, 160, 44)][nc.iter().position(|&m| m == n).unwrap_or(0) % 3]);
-                peak_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: pts, color, dashed: false });
-                ratio_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: rpts, color, dashed: false });
+                peak_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: pts, color, style: LineStyle::Solid });
+                ratio_series.push(LogLogSeries { label: format!("hllc N = {n}"), points: rpts, color, style: LineStyle::Solid });
             }
         }
     }
@@ -313,7 +322,7 @@ fn main() {
         eprintln!("far spacing {kappa}: {:.1} s", r.cpu);
         let palette = [(148, 103, 189), (255, 127, 14), (140, 86, 75), (23, 190, 207), (0, 0, 0)];
         let color = Some(palette[kappas.iter().position(|&(m, k)| m == n && k == kappa).unwrap_or(0) % palette.len()]);
-        ratio_series.push(LogLogSeries { label: format!("hllc N = {n}, κ = {kappa}"), points: rpts, color, dashed: true });
+        ratio_series.push(LogLogSeries { label: format!("hllc N = {n}, κ = {kappa}"), points: rpts, color, style: LineStyle::Dashed });
     }
     writeln!(md).unwrap();
     writeln!(md, "![peak overpressure](blast_kb_peak.png)\n\n![ratio](blast_kb_ratio.png)\n").unwrap();

@@ -1,9 +1,9 @@
-//! Work-precision benchmark (issue 4): every benchmark scene with every Riemann solver and
+//! Work-precision benchmark: every benchmark scene with every Riemann solver and
 //! gradient mode over a ladder of resolutions, with the error, the cost and the counters of
 //! each run, and the analyses of the report written by `sphblast bench`.
 //!
-//! A ladder runs at one order of accuracy ([`LadderSpec::order`]: 1, the paper's pair form,
-//! or 2, the face form), recorded with every run and in the CSV's `order` column.
+//! A ladder runs a list of [`Variant`]s (solver, mode, order of accuracy: 1, the paper's pair
+//! form, or 2, the face form), each recorded with every run and in the CSV's `order` column.
 //!
 //! For each run (scene, solver, mode, N) the runner records, at the scene's end time:
 //!
@@ -29,14 +29,14 @@
 //! interval [N_k, N_{k+1}] where L1(ρ) falls below the target, interpolated linearly in
 //! (ln L1, ln N) and (ln L1, ln CPU).
 
-use crate::config::{Mode, SchemeConfig};
-use crate::diagnostics::{self, L1};
-use crate::error::{Result, SolverError};
-use crate::particles::Role;
-use crate::reference::finite_volume::FvSolution;
-use crate::riemann::RiemannSolverKind;
-use crate::scenes::{self, Reference, Scene, SceneKind, SceneParams};
-use crate::simulation::{Drift, Simulation};
+use sphblast::config::{Mode, SchemeConfig};
+use sphblast::diagnostics::{self, L1};
+use sphblast::error::{Result, SolverError};
+use sphblast::particles::Role;
+use sphblast::reference::finite_volume::FvSolution;
+use sphblast::riemann::RiemannSolverKind;
+use sphblast::scenes::{self, Reference, Scene, SceneKind, SceneParams};
+use sphblast::simulation::{Drift, Simulation};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::time::Instant;
@@ -46,7 +46,7 @@ pub const DEFAULT_LADDER: [usize; 6] = [100, 200, 400, 800, 1600, 3200];
 /// The ladder of `sphblast bench --quick`.
 pub const QUICK_LADDER: [usize; 3] = [100, 200, 400];
 /// Energy deposited in the charge scene (J/m²) of the benchmark.
-pub use crate::scenes::BENCHMARK_CHARGE_ENERGY as DEFAULT_CHARGE_ENERGY;
+pub use sphblast::scenes::BENCHMARK_CHARGE_ENERGY as DEFAULT_CHARGE_ENERGY;
 /// Largest thread count of a ladder.
 pub const MAX_THREADS: usize = 1024;
 /// Largest number of timed repeats.
@@ -61,13 +61,15 @@ pub struct ChargeReference {
     pub solver: RiemannSolverKind,
     /// Mode of the refined run.
     pub mode: Mode,
+    /// Order of accuracy of the refined run.
+    pub order: u8,
     /// Its resolution as a multiple of the finest ladder resolution (2..=16).
     pub factor: usize,
 }
 
 impl Default for ChargeReference {
     fn default() -> Self {
-        ChargeReference { solver: RiemannSolverKind::Exact, mode: Mode::Corrected, factor: 4 }
+        ChargeReference { solver: RiemannSolverKind::Exact, mode: Mode::Corrected, order: 1, factor: 4 }
     }
 }
 
@@ -76,12 +78,8 @@ impl Default for ChargeReference {
 pub struct LadderSpec {
     /// Scenes, in report order.
     pub scenes: Vec<SceneKind>,
-    /// Solvers.
-    pub solvers: Vec<RiemannSolverKind>,
-    /// Modes.
-    pub modes: Vec<Mode>,
-    /// Order of accuracy of every run (1: the paper's pair form, 2: the face form).
-    pub order: u8,
+    /// The (solver, mode, order) series, in report order ([`LadderSpec::variants_for`]).
+    pub variants: Vec<Variant>,
     /// Resolutions, strictly increasing.
     pub particles: Vec<usize>,
     /// Timed runs per point (the median is reported), 1..=[`MAX_REPEATS`].
@@ -102,9 +100,7 @@ impl Default for LadderSpec {
     fn default() -> Self {
         LadderSpec {
             scenes: scenes::BENCHMARK_SCENES.to_vec(),
-            solvers: RiemannSolverKind::PAPER.to_vec(),
-            modes: Mode::ALL.to_vec(),
-            order: 1,
+            variants: LadderSpec::variants_for(&[1], None, &Mode::ALL),
             particles: DEFAULT_LADDER.to_vec(),
             repeats: 3,
             repeat_below_seconds: 2.0,
@@ -116,23 +112,111 @@ impl Default for LadderSpec {
     }
 }
 
+/// One series of a ladder: a solver in one mode at one order of accuracy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Variant {
+    /// Riemann solver.
+    pub solver: RiemannSolverKind,
+    /// Gradient mode.
+    pub mode: Mode,
+    /// Order of accuracy (1: the paper's pair form, 2: the face form).
+    pub order: u8,
+}
+
+impl Variant {
+    /// The scheme of this variant: the product's defaults (CFL, limiter, kernel) with this
+    /// solver, mode and order.
+    pub fn config(self) -> SchemeConfig {
+        SchemeConfig { solver: self.solver, mode: self.mode, order: self.order, ..SchemeConfig::default() }
+    }
+    /// "solver mode oK", e.g. "hll corrected o2".
+    pub fn name(self) -> String {
+        format!("{} {} o{}", self.solver.name(), self.mode.name(), self.order)
+    }
+}
+
+/// The default solvers of a ladder at `order`: the paper's three (LLF, HLL, exact), and at
+/// order 2 also the contact-keeping HLLC.
+pub fn default_solvers(order: u8) -> Vec<RiemannSolverKind> {
+    let mut v = RiemannSolverKind::PAPER.to_vec();
+    if order == 2 {
+        v.push(RiemannSolverKind::Hllc);
+    }
+    v
+}
+
 impl LadderSpec {
+    /// The variants of `orders` × `solvers` ([`default_solvers`] of each order if `None`) ×
+    /// `modes`, in that nesting, leaving out the combinations that are not a valid scheme
+    /// (order 2 or hllc with mode paper). An order with none left gets no variant;
+    /// [`LadderSpec::validate`] refuses an empty list.
+    pub fn variants_for(orders: &[u8], solvers: Option<&[RiemannSolverKind]>, modes: &[Mode]) -> Vec<Variant> {
+        let mut out = Vec::new();
+        for &order in orders {
+            let solvers = solvers.map_or_else(|| default_solvers(order), <[_]>::to_vec);
+            for &solver in &solvers {
+                for &mode in modes {
+                    let v = Variant { solver, mode, order };
+                    if v.config().validate().is_ok() && !out.contains(&v) {
+                        out.push(v);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The distinct solvers of the variants, in first-appearance order.
+    pub fn solvers(&self) -> Vec<RiemannSolverKind> {
+        let mut v: Vec<RiemannSolverKind> = Vec::new();
+        for x in &self.variants {
+            if !v.contains(&x.solver) {
+                v.push(x.solver);
+            }
+        }
+        v
+    }
+
+    /// The distinct (order, mode) groups of the variants: by decreasing order, modes in
+    /// first-appearance order.
+    pub fn groups(&self) -> Vec<(u8, Mode)> {
+        let mut v: Vec<(u8, Mode)> = Vec::new();
+        for x in &self.variants {
+            if !v.contains(&(x.order, x.mode)) {
+                v.push((x.order, x.mode));
+            }
+        }
+        v.sort_by_key(|g| std::cmp::Reverse(g.0));
+        v
+    }
+
+    /// The distinct orders of the variants, increasing.
+    pub fn orders(&self) -> Vec<u8> {
+        let mut v: Vec<u8> = self.variants.iter().map(|x| x.order).collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+
+    /// The variant of (solver, order, mode) if the ladder runs it.
+    pub fn variant(&self, solver: RiemannSolverKind, order: u8, mode: Mode) -> Option<Variant> {
+        self.variants.iter().copied().find(|v| v.solver == solver && v.order == order && v.mode == mode)
+    }
+
     /// Check every field against its allowed range.
     pub fn validate(&self) -> Result<()> {
         if self.scenes.is_empty() {
             return Err(SolverError::invalid("scene", "(none)", "at least one scene"));
         }
-        if self.solvers.is_empty() {
-            return Err(SolverError::invalid("solver", "(none)", "at least one solver"));
+        if self.variants.is_empty() {
+            return Err(SolverError::invalid("solver", "(none)", "at least one valid (solver, mode, order)"));
         }
-        if self.modes.is_empty() {
-            return Err(SolverError::invalid("mode", "(none)", "at least one mode"));
-        }
-        // Every (solver, mode) must be a valid scheme at this order (order 1|2, no order 2
-        // or hllc with mode paper): the same check as a single run's.
-        for &solver in &self.solvers {
-            for &mode in &self.modes {
-                SchemeConfig { solver, mode, order: self.order, ..SchemeConfig::default() }.validate()?;
+        // Every variant must be a valid scheme (order 1|2, no order 2 or hllc with mode
+        // paper): the same check as a single run's.
+        for (k, v) in self.variants.iter().enumerate() {
+            v.config().validate()?;
+            if self.variants[..k].contains(v) {
+                return Err(SolverError::invalid("solver", v.name(), "each (solver, mode, order) once"));
             }
         }
         if self.particles.is_empty() {
@@ -226,6 +310,10 @@ pub struct RunRecord {
 }
 
 impl RunRecord {
+    /// The (solver, mode, order) of the run.
+    pub fn variant(&self) -> Variant {
+        Variant { solver: self.solver, mode: self.mode, order: self.order }
+    }
     /// Whether the run reached its end time.
     pub fn ok(&self) -> bool {
         self.error.is_none()
@@ -261,6 +349,8 @@ pub struct Profile {
     pub solver: RiemannSolverKind,
     /// Mode.
     pub mode: Mode,
+    /// Order of accuracy.
+    pub order: u8,
     /// Resolution N.
     pub particles: usize,
     /// Time of the profiles.
@@ -300,20 +390,18 @@ pub struct LadderResult {
     pub charge_reference_run: Option<RunRecord>,
     /// How RSS was measured.
     pub rss: RssMeasure,
-    /// Wall seconds of the whole ladder (references included).
-    pub elapsed_seconds: f64,
 }
 
 impl LadderResult {
-    /// The successful runs of one (scene, solver, mode), by increasing N.
-    pub fn series(&self, scene: SceneKind, solver: RiemannSolverKind, mode: Mode) -> Vec<&RunRecord> {
-        series(&self.records, scene, solver, mode)
+    /// The successful runs of one (scene, variant), by increasing N.
+    pub fn series(&self, scene: SceneKind, variant: Variant) -> Vec<&RunRecord> {
+        series(&self.records, scene, variant)
     }
 }
 
-/// The successful runs of one (scene, solver, mode) among `records`, by increasing N.
-pub fn series(records: &[RunRecord], scene: SceneKind, solver: RiemannSolverKind, mode: Mode) -> Vec<&RunRecord> {
-    let mut v: Vec<&RunRecord> = records.iter().filter(|r| r.scene == scene && r.solver == solver && r.mode == mode && r.ok()).collect();
+/// The successful runs of one (scene, variant) among `records`, by increasing N.
+pub fn series(records: &[RunRecord], scene: SceneKind, variant: Variant) -> Vec<&RunRecord> {
+    let mut v: Vec<&RunRecord> = records.iter().filter(|r| r.scene == scene && r.variant() == variant && r.ok()).collect();
     v.sort_by_key(|r| r.particles);
     v
 }
@@ -321,19 +409,10 @@ pub fn series(records: &[RunRecord], scene: SceneKind, solver: RiemannSolverKind
 // ---------------------------------------------------------------------------------------
 // Measuring.
 
-/// Process CPU time in seconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`: every thread of
-/// the process), NaN where unavailable.
+/// Process CPU time in seconds (every thread of the process; `cpu_time::ProcessTime`, i.e.
+/// `clock_gettime(CLOCK_PROCESS_CPUTIME_ID)` on Unix), NaN where unavailable.
 pub fn process_cpu_seconds() -> f64 {
-    #[cfg(unix)]
-    {
-        let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-        // SAFETY: clock_gettime writes one timespec through a valid pointer.
-        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-        if rc == 0 {
-            return ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9;
-        }
-    }
-    f64::NAN
+    cpu_time::ProcessTime::try_now().map_or(f64::NAN, |t| t.as_duration().as_secs_f64())
 }
 
 /// Reset the process's peak-RSS high-water mark (Linux only); whether it worked.
@@ -341,25 +420,12 @@ fn reset_peak_rss() -> bool {
     cfg!(target_os = "linux") && std::fs::write("/proc/self/clear_refs", "5").is_ok()
 }
 
-/// Peak resident set size of the process (KiB): VmHWM on Linux, else `getrusage`.
+/// Peak resident set size of the process (KiB): VmHWM of /proc/self/status (Linux); `None`
+/// elsewhere.
 pub fn peak_rss_kib() -> Option<u64> {
-    if let Ok(status) = std::fs::read_to_string("/proc/self/status")
-        && let Some(v) = status.lines().find_map(|l| l.strip_prefix("VmHWM:"))
-        && let Some(kib) = v.trim().trim_end_matches("kB").trim().parse::<u64>().ok()
-    {
-        return Some(kib);
-    }
-    #[cfg(unix)]
-    {
-        // SAFETY: getrusage fills one zero-initialised rusage struct.
-        let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
-        if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut ru) } == 0 {
-            // KiB on Linux, bytes on macOS.
-            let v = ru.ru_maxrss as u64;
-            return Some(if cfg!(target_os = "macos") { v / 1024 } else { v });
-        }
-    }
-    None
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let v = status.lines().find_map(|l| l.strip_prefix("VmHWM:"))?;
+    v.trim().trim_end_matches("kB").trim().parse::<u64>().ok()
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -420,18 +486,17 @@ fn reference_name(r: &Reference, self_convergence: bool) -> &'static str {
     }
 }
 
-/// Run one (scene, solver, mode) point: the first run, then repeats if it was short.
-#[allow(clippy::too_many_arguments)]
+/// Run one (scene, variant) point: the first run, then repeats if it was short.
 fn run_point(
     scene: &Scene,
-    solver: RiemannSolverKind,
-    mode: Mode,
+    variant: Variant,
     particles: usize,
     spec: &LadderSpec,
     pool: &Arc<rayon::ThreadPool>,
     self_convergence: bool,
 ) -> Result<(RunRecord, Simulation)> {
-    let config = SchemeConfig { solver, mode, order: spec.order, ..SchemeConfig::default() };
+    let Variant { solver, mode, order } = variant;
+    let config = variant.config();
     let first = run_once(scene, config, pool, spec.charge_energy)?;
     let (mut walls, mut cpus) = (vec![first.wall], vec![first.cpu]);
     if first.error.is_none() && spec.repeats > 1 && first.wall < spec.repeat_below_seconds {
@@ -456,7 +521,7 @@ fn run_point(
         scene: scene.kind,
         solver,
         mode,
-        order: spec.order,
+        order,
         particles,
         particle_count: p.len(),
         active_particles: p.active_count(),
@@ -527,7 +592,8 @@ pub fn particles_as_table(sim: &Simulation, window: (f64, f64), gamma: f64) -> F
     FvSolution { x_min: a, x_max: b, gamma, time: sim.time(), steps: sim.stats().steps as usize, x, rho, u, p: pr }
 }
 
-fn profile_of(sim: &Simulation, scene: &Scene, solver: RiemannSolverKind, mode: Mode, particles: usize) -> Profile {
+fn profile_of(sim: &Simulation, scene: &Scene, v: Variant, particles: usize) -> Profile {
+    let Variant { solver, mode, order } = v;
     let p = sim.particles();
     let mut x = Vec::new();
     let mut y = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
@@ -555,7 +621,7 @@ fn profile_of(sim: &Simulation, scene: &Scene, solver: RiemannSolverKind, mode: 
             }
         }
     }
-    Profile { scene: scene.kind, solver, mode, particles, time: sim.time(), x, y, reference_x: rx, reference_y: ry }
+    Profile { scene: scene.kind, solver, mode, order, particles, time: sim.time(), x, y, reference_x: rx, reference_y: ry }
 }
 
 /// The ladder resolution nearest (in ln N) to `wanted`.
@@ -570,7 +636,6 @@ pub fn nearest_resolution(ladder: &[usize], wanted: usize) -> Option<usize> {
 /// `progress` called after every run (and after the charge reference run).
 pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Result<LadderResult> {
     spec.validate()?;
-    let start = Instant::now();
     let pool = Arc::new(
         rayon::ThreadPoolBuilder::new()
             .num_threads(spec.threads)
@@ -585,6 +650,8 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
         RssMeasure::Unavailable
     };
     let profile_n = spec.profile_particles.and_then(|n| nearest_resolution(&spec.particles, n));
+    // Profiles of the first (order, mode) group: the highest order's first mode.
+    let profile_group = spec.groups().first().copied();
     let mut records = Vec::new();
     let mut profiles = Vec::new();
     let mut charge_reference_run = None;
@@ -596,7 +663,8 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
             let cr = spec.charge_reference;
             let n_ref = finest * cr.factor;
             let scene = build_scene(kind, n_ref)?;
-            let (rec, sim) = run_point(&scene, cr.solver, cr.mode, n_ref, &LadderSpec { repeats: 1, ..spec.clone() }, &pool, false)?;
+            let v = Variant { solver: cr.solver, mode: cr.mode, order: cr.order };
+            let (rec, sim) = run_point(&scene, v, n_ref, &LadderSpec { repeats: 1, ..spec.clone() }, &pool, false)?;
             progress(&rec);
             if rec.ok() {
                 let table = particles_as_table(&sim, scene.window, SceneParams::default().gamma);
@@ -604,24 +672,22 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
             }
             charge_reference_run = Some(rec);
         }
-        for &solver in &spec.solvers {
-            for &mode in &spec.modes {
-                for &n in &spec.particles {
-                    let mut scene = build_scene(kind, n)?;
-                    if let Some(r) = &refined {
-                        scene.reference = r.clone();
-                    }
-                    let (rec, sim) = run_point(&scene, solver, mode, n, spec, &pool, refined.is_some())?;
-                    progress(&rec);
-                    if Some(n) == profile_n && mode == spec.modes[0] && rec.ok() {
-                        profiles.push(profile_of(&sim, &scene, solver, mode, n));
-                    }
-                    records.push(rec);
+        for &v in &spec.variants {
+            for &n in &spec.particles {
+                let mut scene = build_scene(kind, n)?;
+                if let Some(r) = &refined {
+                    scene.reference = r.clone();
                 }
+                let (rec, sim) = run_point(&scene, v, n, spec, &pool, refined.is_some())?;
+                progress(&rec);
+                if Some(n) == profile_n && Some((v.order, v.mode)) == profile_group && rec.ok() {
+                    profiles.push(profile_of(&sim, &scene, v, n));
+                }
+                records.push(rec);
             }
         }
     }
-    Ok(LadderResult { spec: spec.clone(), records, profiles, charge_reference_run, rss, elapsed_seconds: start.elapsed().as_secs_f64() })
+    Ok(LadderResult { spec: spec.clone(), records, profiles, charge_reference_run, rss })
 }
 
 /// Run one point outside a ladder (hard cases, thread scaling): one timed run on a pool of
@@ -629,18 +695,14 @@ pub fn run_ladder(spec: &LadderSpec, progress: &mut dyn FnMut(&RunRecord)) -> Re
 #[allow(clippy::too_many_arguments)]
 pub fn run_single(
     kind: SceneKind,
-    solver: RiemannSolverKind,
-    mode: Mode,
-    order: u8,
+    variant: Variant,
     particles: usize,
     threads: usize,
     charge_energy: f64,
 ) -> Result<(RunRecord, Simulation)> {
     let spec = LadderSpec {
         scenes: vec![kind],
-        solvers: vec![solver],
-        modes: vec![mode],
-        order,
+        variants: vec![variant],
         particles: vec![particles],
         repeats: 1,
         threads,
@@ -655,7 +717,7 @@ pub fn run_single(
             .map_err(|e| SolverError::Unsupported(format!("cannot start {threads} threads: {e}")))?,
     );
     let scene = build_scene(kind, particles)?;
-    run_point(&scene, solver, mode, particles, &spec, &pool, false)
+    run_point(&scene, variant, particles, &spec, &pool, false)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -702,8 +764,6 @@ pub enum Variable {
 }
 
 impl Variable {
-    /// All four.
-    pub const ALL: [Variable; 4] = [Variable::Rho, Variable::U, Variable::P, Variable::Eps];
     /// The component of `l`.
     pub fn of(self, l: &L1) -> f64 {
         match self {
@@ -711,15 +771,6 @@ impl Variable {
             Variable::U => l.u,
             Variable::P => l.p,
             Variable::Eps => l.eps,
-        }
-    }
-    /// Symbol.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            Variable::Rho => "ρ",
-            Variable::U => "u",
-            Variable::P => "p",
-            Variable::Eps => "ε",
         }
     }
 }
@@ -795,32 +846,26 @@ pub struct Headline {
     /// Target L1(ρ): the smallest [`round_up`] value ≥ the least accurate series' best error,
     /// so that every series reaches it within the ladder.
     pub target: f64,
-    /// The (solver, mode) whose best error set the target.
-    pub set_by: (RiemannSolverKind, Mode),
-    /// Per (solver, mode), in the spec's order.
-    pub entries: Vec<(RiemannSolverKind, Mode, Reach)>,
+    /// The variant whose best error set the target.
+    pub set_by: Variant,
+    /// Per variant, in the given order.
+    pub entries: Vec<(Variant, Reach)>,
 }
 
-/// The headline of `scene` over `records` for these solvers and modes; `None` if no series
-/// has an L1 error.
-pub fn headline(records: &[RunRecord], scene: SceneKind, solvers: &[RiemannSolverKind], modes: &[Mode]) -> Option<Headline> {
-    let mut worst: Option<(f64, RiemannSolverKind, Mode)> = None;
-    for &s in solvers {
-        for &m in modes {
-            let best = series(records, scene, s, m).iter().filter_map(|r| r.l1.map(|l| l.rho)).fold(f64::INFINITY, f64::min);
-            if best.is_finite() && worst.is_none_or(|w| best > w.0) {
-                worst = Some((best, s, m));
-            }
+/// The headline of `scene` over `records` for these variants; `None` if no series has an L1
+/// error.
+pub fn headline(records: &[RunRecord], scene: SceneKind, variants: &[Variant]) -> Option<Headline> {
+    let mut worst: Option<(f64, Variant)> = None;
+    for &v in variants {
+        let best = series(records, scene, v).iter().filter_map(|r| r.l1.map(|l| l.rho)).fold(f64::INFINITY, f64::min);
+        if best.is_finite() && worst.is_none_or(|w| best > w.0) {
+            worst = Some((best, v));
         }
     }
-    let (best, s, m) = worst?;
+    let (best, set_by) = worst?;
     let target = round_up(best);
-    let entries = solvers
-        .iter()
-        .flat_map(|&s| modes.iter().map(move |&m| (s, m)))
-        .map(|(s, m)| (s, m, reach(&series(records, scene, s, m), target)))
-        .collect();
-    Some(Headline { scene, target, set_by: (s, m), entries })
+    let entries = variants.iter().map(|&v| (v, reach(&series(records, scene, v), target))).collect();
+    Some(Headline { scene, target, set_by, entries })
 }
 
 /// The relative density jump |ρ*_L − ρ*_R| / max(ρ*_L, ρ*_R) across the contact of a scene's
@@ -858,28 +903,19 @@ pub const CSV_HEADER: &str = "scene,solver,mode,order,particles,particle_count,a
 particle_steps_per_s,cpu_ns_per_particle_step,threads,l1_rho,l1_u,l1_p,l1_eps,eps_overshoot,clipped_pairs,pressure_floors,\
 mass_drift,momentum_drift,energy_drift,min_rho,min_p,peak_rss_kib,reference,date,cpu_model,logical_cpus";
 
-/// Number of columns of [`CSV_HEADER`].
-pub fn csv_columns() -> usize {
-    CSV_HEADER.split(',').count()
-}
-
-/// A CSV field: quoted (RFC 4180) if it holds a comma, quote or line break.
-pub fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
-}
-
 fn g(v: f64) -> String {
     if v.is_finite() { format!("{v:e}") } else { String::new() }
 }
 
-/// One CSV row (no line break) of `r`, with the date and machine of the ladder.
-pub fn csv_row(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) -> String {
+/// The CSV fields of `r`, with the date and machine of the ladder (the columns of
+/// [`CSV_HEADER`]).
+pub fn csv_fields(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) -> Vec<String> {
     let l1 = |v: Variable| r.l1.map_or(String::new(), |l| g(v.of(&l)));
     let outcome = match &r.error {
         None => "ok".to_string(),
         Some(e) => format!("error: {e}"),
     };
-    let fields: Vec<String> = vec![
+    vec![
         r.scene.name().into(),
         r.solver.name().into(),
         r.mode.name().into(),
@@ -887,7 +923,7 @@ pub fn csv_row(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) 
         r.particles.to_string(),
         r.particle_count.to_string(),
         r.active_particles.to_string(),
-        csv_field(&outcome),
+        outcome,
         r.steps.to_string(),
         g(r.t_end),
         g(r.wall_seconds),
@@ -910,45 +946,27 @@ pub fn csv_row(r: &RunRecord, date: &str, cpu_model: &str, logical_cpus: usize) 
         g(r.min_p),
         r.peak_rss_kib.map_or(String::new(), |v| v.to_string()),
         r.reference.into(),
-        csv_field(date),
-        csv_field(cpu_model),
+        date.into(),
+        cpu_model.into(),
         logical_cpus.to_string(),
-    ];
-    fields.join(",")
+    ]
 }
 
-/// The whole CSV: header and one row per record, each line ending in '\n'.
-pub fn csv(records: &[RunRecord], date: &str, cpu_model: &str, logical_cpus: usize) -> String {
-    let mut s = String::from(CSV_HEADER);
-    s.push('\n');
+/// The whole CSV (RFC 4180 quoting where a field needs it, `csv` crate): the header and one
+/// row per record, each line ending in '\n'.
+pub fn csv(records: &[RunRecord], date: &str, cpu_model: &str, logical_cpus: usize) -> std::result::Result<String, csv::Error> {
+    let mut w = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(Vec::new());
+    w.write_record(CSV_HEADER.split(','))?;
     for r in records {
-        s += &csv_row(r, date, cpu_model, logical_cpus);
-        s.push('\n');
+        w.write_record(csv_fields(r, date, cpu_model, logical_cpus))?;
     }
-    s
+    let bytes = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
-/// Split one CSV line into fields (RFC 4180 quoting), for checks and readers.
-pub fn parse_csv_line(line: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut cur = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                cur.push('"');
-                chars.next();
-            }
-            ('"', true) => quoted = false,
-            ('"', false) if cur.is_empty() => quoted = true,
-            (',', false) => out.push(std::mem::take(&mut cur)),
-            (c, _) => cur.push(c),
-        }
-    }
-    out.push(cur);
-    out
-}
+#[cfg(test)]
+#[path = "ladder_tests.rs"]
+mod ladder_tests;
 
 #[cfg(test)]
 mod tests {
@@ -979,10 +997,23 @@ mod tests {
     }
 
     #[test]
-    fn csv_quoting_round_trips() {
-        let f = csv_field("Intel(R) Xeon(R), 2 \"cores\"");
-        assert_eq!(parse_csv_line(&format!("a,{f},b")), vec!["a", "Intel(R) Xeon(R), 2 \"cores\"", "b"]);
-        assert_eq!(csv_field("plain"), "plain");
+    fn csv_quotes_only_what_needs_it_and_reads_back() {
+        let (records, _) = run_single(SceneKind::Sod, Variant { solver: RiemannSolverKind::Llf, mode: Mode::Paper, order: 1 }, 20, 1, 0.0)
+            .map(|(r, s)| (vec![r], s))
+            .unwrap();
+        let model = "Intel(R) Xeon(R), 2 \"cores\"";
+        let text = csv(&records, "2026-12-24 01:00 UTC", model, 2).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some(CSV_HEADER));
+        let row = lines.next().unwrap();
+        // The model's comma and quotes are quoted (RFC 4180), the plain fields are not.
+        assert!(row.starts_with("sod,llf,paper,1,20,"), "{row}");
+        assert!(row.ends_with(",exact_riemann,2026-12-24 01:00 UTC,\"Intel(R) Xeon(R), 2 \"\"cores\"\"\",2"), "{row}");
+        let mut rd = csv::Reader::from_reader(text.as_bytes());
+        let back: Vec<csv::StringRecord> = rd.records().collect::<std::result::Result<_, _>>().unwrap();
+        assert_eq!(back.len(), 1);
+        assert_eq!(back[0].len(), CSV_HEADER.split(',').count());
+        assert_eq!(&back[0][CSV_HEADER.split(',').position(|h| h == "cpu_model").unwrap()], model);
     }
 
     #[test]
