@@ -12,9 +12,9 @@
 //!
 //! `cargo run --release --example paired_scaling -- sod llf 3200 [t_end]`
 //!
-//! The one-thread side runs while the team's second thread spins on its own core, waiting
-//! for the next step, which may then find it yielding (after about 4096 spins): that can
-//! only make the two-thread side look slower. The two copies share
+//! The one-thread side runs while the team's second thread waits for the next step, which
+//! may then find it asleep (it sleeps once its spin of a few µs is over): that can only make
+//! the two-thread side look slower. The two copies share
 //! the first core's cache, which makes the one-thread side slower once they outgrow it: the
 //! one-thread copy is then run again alone, and its median step printed beside the paired
 //! one (sod and woodward_colella: 0-3 % less alone up to 5400 particles, 7 % at 12800).

@@ -1,14 +1,14 @@
 //! A team of threads that stays in one parallel region for a whole advance.
 //!
 //! A step of the scheme is one parallel job of 30-300 µs at the sizes the scenes use, with
-//! barriers between its phases (load, neighbours, edge pairs, fluxes, update). Handing each job to a thread pool as a
-//! fork-join wakes the sleeping workers every time, which costs tens of microseconds on a
-//! virtual machine and ate the gain of a second thread (docs/benchmarks/throughput.md). Here
-//! the workers enter one region per [`crate::simulation::Simulation::advance_to`] (a rayon
-//! broadcast on the simulation's pool) and wait for work by spinning on an atomic
-//! generation counter; the leader (the thread that advances the simulation) publishes a job,
-//! runs block 0 itself and waits for the others. A hand-over costs two cache-line transfers
-//! instead of a wake-up.
+//! barriers between its phases (load, neighbours, edge pairs, fluxes, update). Handing each
+//! job to a thread pool as a fork-join wakes the sleeping workers every time, which costs tens
+//! of microseconds on a virtual machine and ate the gain of a second thread
+//! (docs/benchmarks/throughput.md). Here the workers enter one region per
+//! [`crate::simulation::Simulation::advance_to`] (a rayon broadcast on the simulation's pool)
+//! and wait for work on an atomic job count; the leader (the thread that advances the
+//! simulation) publishes a job, runs block 0 itself and waits for the others. A hand-over
+//! between consecutive steps costs two cache-line transfers instead of a wake-up.
 //!
 //! * Each job is `Fn(block)`; block `k` runs on thread `k`, every block index exactly once
 //!   per [`Team::run`] (the contract [`Blocks::get`] relies on).
@@ -16,320 +16,73 @@
 //!   so the combination must be commutative and associative (minimum with a total order,
 //!   integer sums, maxima): the result is then the same for any thread count and timing.
 //! * Inside a job the blocks can wait for each other ([`Team::barrier_on`]): a barrier costs
-//!   a cache-line transfer each way and no sequential work of the leader, where a hand-over
-//!   also costs the leader's wait, its work between jobs and the worker's first reads of the
-//!   new job (about 1.5 µs against 0.3 µs on the project's machine, `team-stats`).
-//! * A worker spins with `spin_loop` for a short while and then yields its core at every
-//!   check, so a team larger than the machine, or a leader busy with sequential work (an
-//!   observer writing a file), does not starve other threads.
+//!   a cache-line transfer each way and no sequential work of the leader.
+//! * Every wait spins for at most [`sync::SPIN`] and then sleeps on the team's condition
+//!   variable until the word it waits for changes (src/team/protocol.rs): a worker stays
+//!   asleep while the leader works alone (an observer sampling probes, a file written), and
+//!   teams of several instances in one process, more threads than cores, take turns on the
+//!   cores instead of spinning against each other.
 //! * A panic in a block is caught on its thread and resumed on the leader once every block
 //!   has finished; a panic of the leader outside a job stops the workers (a drop guard), so
 //!   nothing hangs and rayon carries the panic to the caller.
+//!
+//! The protocol (src/team/protocol.rs) is compiled against [`sync`] here and against loom's
+//! types by `tests/team_loom.rs`, which checks its interleavings.
 
-use std::any::Any;
-use std::cell::UnsafeCell;
 use std::marker::PhantomData;
-use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+#[cfg(test)]
+use std::sync::atomic::AtomicBool;
 
-type Job<'a> = &'a (dyn Fn(usize) + Sync);
+mod protocol;
 
-/// State shared by the leader and the workers of one region.
-struct Shared {
-    threads: usize,
-    /// Bumped by the leader for every job; a worker runs a job when it differs from the
-    /// count of jobs it has seen.
-    generation: AtomicUsize,
-    /// Workers that finished the current job.
-    done: AtomicUsize,
-    /// Set when the leader leaves the region.
-    stop: AtomicBool,
-    /// Blocks of the current job.
-    blocks: AtomicUsize,
-    /// The current job, with its lifetime erased (see [`Team::run`]).
-    job: UnsafeCell<Option<Job<'static>>>,
-    /// First panic of a worker in the current job.
-    panic: Mutex<Option<Box<dyn Any + Send>>>,
-    /// Per thread, the barriers its block has passed: `(epoch << 6) | count` for the count
-    /// in the job of that epoch (see [`Team::barrier_on`]; these are [`Team::arrive`]'s).
-    passed: Box<[Padded<AtomicUsize>]>,
-    /// Set when a block of the current job panicked: blocks waiting at a barrier leave it.
-    abort: Padded<AtomicBool>,
-    /// The current job's number, unique in the process (all teams' jobs are numbered in the
-    /// order they start): a barrier count `(epoch << 6) | count` left anywhere by an earlier
-    /// job, of this team or another, is smaller than any of this job's.
-    epoch: AtomicUsize,
-}
+pub(crate) use protocol::{PAR_MIN, Team};
+use protocol::{Shared, StopOnDrop, work};
 
-/// Jobs started in the process (see `Shared::epoch`).
-static JOBS: AtomicUsize = AtomicUsize::new(0);
+/// What the protocol is built from: std's atomics, mutex and condition variable, and a spin
+/// budget measured on the clock.
+mod sync {
+    pub(super) use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicUsize, Ordering};
+    pub(super) use std::sync::{Condvar, Mutex, MutexGuard};
+    use std::time::{Duration, Instant};
 
-/// A value alone on its cache lines.
-#[repr(align(128))]
-struct Padded<T>(T);
+    /// How long a thread spins on a word before it sleeps: longer than the leader's work
+    /// between the steps of an advance and a barrier's usual wait (about a microsecond each),
+    /// short against a wake-up (tens of µs on a virtual machine) and a time slice.
+    pub(crate) const SPIN: Duration = Duration::from_micros(5);
 
-/// What [`Team::wait_for`] waits for (0: nothing, one block or one thread).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Ticket(usize);
-
-/// The payload of a block that left a barrier because another block panicked ([`Team::run`]
-/// resumes the first real panic instead).
-struct Aborted;
-
-// SAFETY: `job` is written only by the leader while no worker reads it (before the
-// generation bump that publishes it with Release ordering, and after every worker has
-// reported `done` with Release ordering); workers read it only in between.
-unsafe impl Sync for Shared {}
-
-/// Busy-wait with a bounded number of spins, then yield at every check.
-struct Spin(u32);
-
-impl Spin {
-    const SPINS: u32 = 1 << 12;
-    #[inline]
-    fn wait(&mut self) {
-        if self.0 < Self::SPINS {
-            self.0 += 1;
-            std::hint::spin_loop();
-        } else {
-            std::thread::yield_now();
-        }
-    }
-}
-
-/// Handle of a team for the leader: the thread count and [`Team::run`].
-pub(crate) struct Team<'a> {
-    shared: Option<&'a Shared>,
-    threads: usize,
-}
-
-/// Fewest slots for which a job is split into blocks over the threads of a team (below it
-/// a block per thread is too short to pay for the hand-over; docs/benchmarks/throughput.md).
-pub(crate) const PAR_MIN: usize = 512;
-
-impl Team<'static> {
-    /// One thread: jobs run inline.
-    pub(crate) const SOLO: Team<'static> = Team { shared: None, threads: 1 };
-}
-
-impl Team<'_> {
-    /// Threads of the team (the leader included).
-    #[inline]
-    pub(crate) fn threads(&self) -> usize {
-        self.threads
+    /// The spin of one wait: [`Spin::spin`] pauses once while the budget lasts.
+    pub(super) struct Spin {
+        n: u32,
+        start: Option<Instant>,
     }
 
-    /// Blocks of a job over `n` items: one per thread (at most one per item), or a single
-    /// block for one thread or fewer than [`PAR_MIN`] items.
-    #[inline]
-    pub(crate) fn blocks(&self, n: usize) -> usize {
-        if self.threads <= 1 || n < PAR_MIN { 1 } else { n.div_ceil(n.div_ceil(self.threads)) }
-    }
+    impl Spin {
+        #[inline]
+        pub(super) fn new() -> Spin {
+            Spin { n: 0, start: None }
+        }
 
-    /// Run `job(k)` for every block k < `blocks` (at most the thread count), block k on
-    /// thread k, and return when all have finished.
-    pub(crate) fn run(&self, blocks: usize, job: &(dyn Fn(usize) + Sync)) {
-        let s = match self.shared {
-            Some(s) if blocks > 1 => s,
-            _ => {
-                (0..blocks).for_each(job);
-                return;
-            }
-        };
-        assert!(blocks <= s.threads, "a team of {} threads cannot run {blocks} blocks", s.threads);
-        // SAFETY: no worker reads `job` now (all finished the previous job). The erased
-        // lifetime does not outlive `job`: we wait below until every worker has finished
-        // with it and clear it before returning, also when a block panicked.
-        unsafe {
-            *s.job.get() = Some(std::mem::transmute::<Job<'_>, Job<'static>>(job));
-        }
-        s.blocks.store(blocks, Ordering::Relaxed);
-        s.done.store(0, Ordering::Relaxed);
-        s.abort.0.store(false, Ordering::Relaxed);
-        #[cfg(feature = "team-stats")]
-        stats::start();
-        s.epoch.store(JOBS.fetch_add(1, Ordering::Relaxed) + 1, Ordering::Relaxed);
-        s.generation.fetch_add(1, Ordering::Release);
-        #[cfg(feature = "team-stats")]
-        let t0 = std::time::Instant::now();
-        let mine = catch_unwind(AssertUnwindSafe(|| job(0)));
-        if mine.is_err() {
-            // Blocks waiting for this one at a barrier leave it.
-            s.abort.0.store(true, Ordering::Release);
-        }
-        #[cfg(feature = "team-stats")]
-        let t1 = std::time::Instant::now();
-        let mut spin = Spin(0);
-        while s.done.load(Ordering::Acquire) < s.threads - 1 {
-            spin.wait();
-        }
-        #[cfg(feature = "team-stats")]
-        {
-            stats::lead(t1 - t0, t1.elapsed());
-            stats::end();
-        }
-        // SAFETY: every worker has finished with the job (Acquire above).
-        unsafe {
-            *s.job.get() = None;
-        }
-        let theirs = s.panic.lock().unwrap_or_else(|e| e.into_inner()).take();
-        match (mine, theirs) {
-            // The leader only left a barrier for a worker's panic: resume that one.
-            (Err(p), Some(q)) if p.is::<Aborted>() => resume_unwind(q),
-            (Err(p), _) => resume_unwind(p),
-            (Ok(()), Some(q)) => resume_unwind(q),
-            (Ok(()), None) => {}
-        }
-    }
-
-    /// Block `block` waits until every block of the current job (`blocks` of them, as passed
-    /// to [`Team::run`]) has called this; a no-op for one block or one thread. Everything a
-    /// block wrote before the barrier is visible to every block after it.
-    ///
-    /// The counts live where `count(j)` says (block j's counter, which only block j writes),
-    /// e.g. in the cache line that carries what the block tells the others at that barrier,
-    /// so that the wait brings the values too. The counters may hold counts of earlier jobs
-    /// of any team (they are older than this job's, see `Shared::epoch`), so they can live in
-    /// scratch that outlives the team.
-    ///
-    /// Every block must call it the same number of times on the same counters (all blocks of
-    /// a job run at once, block k on thread k, so they can wait for each other). If a block
-    /// panics, the others leave the barrier by unwinding too, and the first real panic
-    /// reaches the caller.
-    pub(crate) fn barrier_on<'c>(&self, block: usize, blocks: usize, count: impl Fn(usize) -> &'c AtomicUsize) {
-        let ticket = self.arrive_on(count(block), blocks);
-        for j in 0..blocks {
-            if j != block {
-                self.wait_on(count(j), ticket);
-            }
-        }
-    }
-
-    /// Half a barrier on the team's own counters: block `block` announces that it has reached
-    /// this point (everything it wrote before is visible to a block that waits for it with
-    /// [`Team::wait_for`] and the returned ticket); it does not wait.
-    pub(crate) fn arrive(&self, block: usize, blocks: usize) -> Ticket {
-        match self.shared {
-            Some(s) => self.arrive_on(&s.passed[block].0, blocks),
-            None => Ticket(0),
-        }
-    }
-
-    fn arrive_on(&self, mine: &AtomicUsize, blocks: usize) -> Ticket {
-        let s = match self.shared {
-            Some(s) if blocks > 1 => s,
-            _ => return Ticket(0),
-        };
-        // Each block announces its count on its own line and waits for the others' (one
-        // transfer each way, no shared counter). Counts of earlier jobs are smaller.
-        let epoch = s.epoch.load(Ordering::Relaxed);
-        let last = mine.load(Ordering::Relaxed);
-        let next = if last >> 6 == epoch { last + 1 } else { (epoch << 6) | 1 };
-        debug_assert!(next & 63 != 0, "at most 63 barriers per job");
-        mine.store(next, Ordering::Release);
-        Ticket(next)
-    }
-
-    /// The second half: wait until block `other` has arrived where the caller's `ticket` was
-    /// taken (the same count of [`Team::arrive`] calls in this job).
-    pub(crate) fn wait_for(&self, other: usize, ticket: Ticket) {
-        if let Some(s) = self.shared {
-            self.wait_on(&s.passed[other].0, ticket);
-        }
-    }
-
-    fn wait_on(&self, theirs: &AtomicUsize, ticket: Ticket) {
-        let Some(s) = self.shared else { return };
-        if ticket.0 == 0 {
-            return;
-        }
-        #[cfg(feature = "team-stats")]
-        let t0 = std::time::Instant::now();
-        let mut spin = Spin(0);
-        while theirs.load(Ordering::Acquire) < ticket.0 {
-            if s.abort.0.load(Ordering::Acquire) {
-                resume_unwind(Box::new(Aborted));
-            }
-            spin.wait();
-        }
-        #[cfg(feature = "team-stats")]
-        stats::barrier(t0.elapsed());
-    }
-
-    /// [`Team::run`] with a result per block, combined with `combine` in completion order:
-    /// `combine` must be commutative and associative for the result to be deterministic.
-    pub(crate) fn run_reduce<R: Send>(
-        &self,
-        blocks: usize,
-        identity: R,
-        job: impl Fn(usize) -> R + Sync,
-        combine: impl Fn(R, R) -> R + Sync,
-    ) -> R {
-        if self.shared.is_none() || blocks <= 1 {
-            return (0..blocks).map(job).fold(identity, combine);
-        }
-        let acc = Mutex::new(Some(identity));
-        self.run(blocks, &|k| {
-            let r = job(k);
-            let mut g = acc.lock().unwrap_or_else(|e| e.into_inner());
-            if let Some(a) = g.take() {
-                *g = Some(combine(a, r));
-            }
-        });
-        acc.into_inner().unwrap_or_else(|e| e.into_inner()).expect("every block combined its result")
-    }
-}
-
-/// The loop of a worker: run the blocks of each published job until the leader leaves.
-fn work(s: &Shared, index: usize) {
-    let mut seen = 0usize;
-    loop {
-        let mut spin = Spin(0);
-        while s.generation.load(Ordering::Acquire) == seen {
-            if s.stop.load(Ordering::Acquire) {
-                return;
-            }
-            spin.wait();
-        }
-        seen += 1;
-        // SAFETY: published by the leader before the generation bump (Acquire above); it
-        // stays valid until we report `done`.
-        let job = unsafe { *s.job.get() };
-        #[cfg(feature = "team-stats")]
-        let t0 = std::time::Instant::now();
-        let result = match job {
-            Some(job) if index < s.blocks.load(Ordering::Relaxed) => catch_unwind(AssertUnwindSafe(|| job(index))),
-            _ => Ok(()),
-        };
-        #[cfg(feature = "team-stats")]
-        stats::worker(t0.elapsed());
-        if let Err(p) = result {
-            if !p.is::<Aborted>() {
-                let mut g = s.panic.lock().unwrap_or_else(|e| e.into_inner());
-                if g.is_none() {
-                    *g = Some(p);
+        /// Pause once and return true, or false once [`SPIN`] has passed since the first
+        /// call (the clock is read every 16 pauses, about 0.6 µs).
+        #[inline]
+        pub(super) fn spin(&mut self) -> bool {
+            if self.n.is_multiple_of(16) {
+                let now = Instant::now();
+                let start = *self.start.get_or_insert(now);
+                if now - start > SPIN {
+                    return false;
                 }
             }
-            // Blocks waiting for this one at a barrier leave it.
-            s.abort.0.store(true, Ordering::Release);
+            self.n += 1;
+            std::hint::spin_loop();
+            true
         }
-        s.done.fetch_add(1, Ordering::Release);
-    }
-}
-
-/// Sets the stop flag when the leader leaves the region, also by a panic.
-struct StopOnDrop<'a>(&'a Shared);
-
-impl Drop for StopOnDrop<'_> {
-    fn drop(&mut self) {
-        self.0.stop.store(true, Ordering::Release);
     }
 }
 
 /// Run `body` as the leader of a team made of the threads of `pool` (rayon's global pool if
-/// `None`), at most as many as the machine has logical CPUs (spinning threads beyond that
-/// would only take turns on the cores; the extra pool threads leave the region at once);
+/// `None`), at most as many as the machine has logical CPUs (threads beyond that would only
+/// take turns on the cores; the extra pool threads leave the region at once);
 /// with one thread, or `solo`, the body runs on the calling thread with [`Team::SOLO`].
 ///
 /// The body also runs alone when the caller is itself a worker of that pool (for the global
@@ -348,26 +101,15 @@ pub(crate) fn with_team<R: Send>(pool: Option<&rayon::ThreadPool>, solo: bool, b
         stats::report();
         return r;
     }
-    let shared = Shared {
-        threads,
-        generation: AtomicUsize::new(0),
-        done: AtomicUsize::new(0),
-        stop: AtomicBool::new(false),
-        blocks: AtomicUsize::new(0),
-        job: UnsafeCell::new(None),
-        panic: Mutex::new(None),
-        passed: (0..threads).map(|_| Padded(AtomicUsize::new(0))).collect(),
-        abort: Padded(AtomicBool::new(false)),
-        epoch: AtomicUsize::new(0),
-    };
-    let body = Mutex::new(Some(body));
-    let out = Mutex::new(None);
+    let shared = Shared::new(threads);
+    let body = std::sync::Mutex::new(Some(body));
+    let out = std::sync::Mutex::new(None);
     let region = |ctx: rayon::BroadcastContext<'_>| {
         if ctx.index() == 0 {
             let _stop = StopOnDrop(&shared);
             let b = body.lock().unwrap_or_else(|e| e.into_inner()).take();
             if let Some(b) = b {
-                let r = b(&Team { shared: Some(&shared), threads });
+                let r = b(&Team::lead(&shared));
                 *out.lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
             }
         } else if ctx.index() < threads {
@@ -418,6 +160,8 @@ pub(crate) mod stats {
     /// block waited for), and their total in ns.
     static BARRIERS: AtomicU64 = ZERO;
     static BARRIER_WAIT: AtomicU64 = ZERO;
+    /// Waits that outlasted the spin and slept (all threads).
+    static SLEEPS: AtomicU64 = ZERO;
     /// Every step's samples, for means and medians (a contended host stretches a few steps by
     /// milliseconds: the means move, the medians hardly): the leader's step periods (start of
     /// one job to the start of the next, its sequential work included) and each block row's
@@ -504,6 +248,11 @@ pub(crate) mod stats {
         lock(&PHASE_SAMPLES[!leader as usize]).push(secs.map(|s| (s * 1e9) as u64));
     }
 
+    /// A thread spun for [`super::sync::SPIN`] and went to sleep.
+    pub(super) fn slept() {
+        SLEEPS.fetch_add(1, Relaxed);
+    }
+
     pub(super) fn barrier(wait: Duration) {
         BARRIERS.fetch_add(1, Relaxed);
         BARRIER_WAIT.fetch_add(wait.as_nanos() as u64, Relaxed);
@@ -543,6 +292,10 @@ pub(crate) mod stats {
                     med[0], med[1], med[2], med[3], med[4]
                 );
             }
+        }
+        let sleeps = take(&SLEEPS);
+        if print {
+            eprintln!("team sleeps: {sleeps} waits outlasted the spin");
         }
         let (barriers, barrier_wait) = (take(&BARRIERS), take(&BARRIER_WAIT));
         if print && barriers > 0.0 {
@@ -589,7 +342,7 @@ pub(crate) static OVERSUBSCRIBE: AtomicBool = AtomicBool::new(false);
 /// every `Simulation::step` paid, 15 % of a step of 1400 particles).
 fn cpu_cap() -> usize {
     #[cfg(test)]
-    if OVERSUBSCRIBE.load(Ordering::Relaxed) {
+    if OVERSUBSCRIBE.load(std::sync::atomic::Ordering::Relaxed) {
         return usize::MAX;
     }
     static CAP: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
@@ -693,15 +446,8 @@ impl<'a, T> Blocks<'a, T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    impl Team<'_> {
-        /// A barrier on the team's own counters (those of [`Team::arrive`]).
-        fn barrier(&self, block: usize, blocks: usize) {
-            if let Some(s) = self.shared {
-                self.barrier_on(block, blocks, |j| &s.passed[j].0);
-            }
-        }
-    }
+    use std::panic::{AssertUnwindSafe, catch_unwind};
+    use std::sync::atomic::{AtomicUsize, Ordering};
 
     fn pool(n: usize) -> rayon::ThreadPool {
         rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap()
@@ -849,6 +595,42 @@ mod tests {
             assert_eq!(msg.downcast_ref::<String>().map(String::as_str), Some(format!("block {bad} failed").as_str()));
         }
         assert_eq!(with_team(Some(&p), false, |team| team.run_reduce(2, 0, |k| k + 1, |a, b| a + b)), 3);
+    }
+
+    /// A run gives the same bits on 1 to 8 threads, as many blocks as threads (the team may be
+    /// larger than the machine here: most waits then outlast the spin and sleep), with
+    /// several `advance_to` calls (one region each) and an observer that works alone between
+    /// the steps.
+    #[test]
+    fn one_to_eight_threads_give_identical_bits() {
+        use crate::config::SchemeConfig;
+        use crate::scenes::{SceneKind, SceneParams, build};
+        use crate::simulation::Simulation;
+        OVERSUBSCRIBE.store(true, std::sync::atomic::Ordering::Relaxed);
+        let scene = build(SceneKind::WoodwardColella, &SceneParams { particles: 4800, ..Default::default() }).unwrap();
+        let run = |threads: usize| {
+            let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig::first_order()).unwrap();
+            assert!(sim.live_particles() >= PAR_MIN, "{} particles: one block", sim.live_particles());
+            sim.set_thread_pool(Some(std::sync::Arc::new(pool(threads))));
+            let mut work = 0u64;
+            for k in 1..=4 {
+                sim.advance_to(0.0002 * k as f64).unwrap();
+                sim.advance_to_with(0.0002 * k as f64 + 0.0001, &mut |s, _| {
+                    // Sequential work of the leader alone, longer than the spin.
+                    let t = std::time::Instant::now();
+                    while t.elapsed() < 4 * sync::SPIN {
+                        work += s.particles().x.len() as u64;
+                    }
+                })
+                .unwrap();
+            }
+            assert!(work > 0 && sim.stats().steps > 40);
+            sim
+        };
+        let one = run(1);
+        for threads in 2..=8 {
+            assert!(run(threads) == one, "{threads} threads: the state differs from one thread's");
+        }
     }
 
     #[test]

@@ -269,15 +269,21 @@ fn plot_writes_a_png() {
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
 }
 
+/// 2000 particles per unit length give sod 1125 particles, past the 512 slots from which the
+/// pair loop splits a step into a block per thread (at most the machine's logical CPUs).
 #[test]
 fn one_and_two_threads_give_the_same_csv() {
     let d = scratch("threads");
     let csv = |n: &str| {
         let p = d.join(format!("t{n}.csv"));
-        ok(&["run", "--scene", "sod", "--particles", "200", "--threads", n, "--out", p.to_str().unwrap()]);
+        ok(&["run", "--scene", "sod", "--particles", "2000", "--threads", n, "--out", p.to_str().unwrap()]);
         std::fs::read(p).unwrap()
     };
-    assert_eq!(csv("1"), csv("2"));
+    let one = csv("1");
+    let rows = one.iter().filter(|&&b| b == b'\n').count();
+    assert!(rows > 1024, "{rows} CSV lines: one block");
+    assert_eq!(csv("2"), one);
+    assert_eq!(csv("8"), one);
 }
 
 #[test]

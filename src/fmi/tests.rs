@@ -675,21 +675,33 @@ fn charge_energy_bookkeeping_is_exact() {
     assert!(f.real(Var::Probe(0, ProbeField::PeakPressure)) > 1e6);
 }
 
+/// The pair loop splits a job into one block per thread from `team::PAR_MIN` slots on: a
+/// charge of 1600 live particles runs in as many blocks as threads, 2 to 8 (the team may be
+/// larger than the machine here), so a block edge that changes a sum shows in the outputs.
 #[test]
 fn outputs_do_not_depend_on_the_thread_count() {
+    crate::team::OVERSUBSCRIBE.store(true, std::sync::atomic::Ordering::Relaxed);
     let run = |threads: i32| {
         let f = Fmu::new("threads");
-        small_charge(&f);
+        assert_eq!(f.set_int(Var::Particles, 1600), FMI2_OK);
+        assert_eq!(f.set_real(Var::TubeLength, 1.0), FMI2_OK);
         assert_eq!(f.set_int(Var::Threads, threads), FMI2_OK);
         f.init(0.0, None);
-        for k in 0..3 {
+        let live = || {
+            let inst = unsafe { &*(f.c as *const Instance) };
+            unsafe { (*inst.body.get()).core.run.as_ref().map_or(0, |r| r.sim.live_particles()) }
+        };
+        assert!(live() >= 2 * crate::team::PAR_MIN, "{} live particles: one block", live());
+        for k in 0..4 {
             assert_eq!(f.step(k as f64 * 2e-6, 2e-6), FMI2_OK);
         }
+        assert!(f.int(Var::StepCount) > 40, "{} substeps", f.int(Var::StepCount));
         f.outputs()
     };
     let one = run(1);
-    assert_eq!(run(2), one);
-    assert_eq!(run(3), one);
+    for threads in [2, 3, 4, 8] {
+        assert_eq!(run(threads), one, "{threads} threads");
+    }
 }
 
 fn sod_outputs(name: &str, particles: i32) -> Vec<u64> {
