@@ -269,8 +269,9 @@ fn plot_writes_a_png() {
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
 }
 
-/// 2000 particles per unit length give sod 1125 particles, past the 512 slots from which the
-/// pair loop splits a step into a block per thread (at most the machine's logical CPUs).
+/// 2000 particles per unit length give sod 911 particles (the gas its waves reach), past the
+/// 512 slots from which the pair loop splits a step into a block per thread (at most the
+/// machine's logical CPUs).
 #[test]
 fn one_and_two_threads_give_the_same_csv() {
     let d = scratch("threads");
@@ -281,7 +282,7 @@ fn one_and_two_threads_give_the_same_csv() {
     };
     let one = csv("1");
     let rows = one.iter().filter(|&&b| b == b'\n').count();
-    assert!(rows > 1024, "{rows} CSV lines: one block");
+    assert!(rows > 1 + 512, "{rows} CSV lines: one block");
     assert_eq!(csv("2"), one);
     assert_eq!(csv("8"), one);
 }
