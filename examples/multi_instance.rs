@@ -5,9 +5,10 @@
 //!
 //! `cargo run --release --example multi_instance -- <instances> <threads> [particles] [stop_time]`
 //!
-//! Every instance runs the default scene (`charge`) with the given resolution (`particles`,
-//! per metre; 1600 unless given) from 0 to `stop_time` (the model description's default
-//! experiment unless given) in communication steps of the default experiment's step size.
+//! Every instance runs the default scene (`charge`) in the pair form (order 1, HLL: the face
+//! form of order 2 runs on one thread) with the given resolution (`particles`, per metre;
+//! 1600 unless given) from 0 to `stop_time` (the model description's default experiment
+//! unless given) in communication steps of the default experiment's step size.
 //! Prints one line: the configuration, the wall time of the whole batch, each instance's wall
 //! time, and whether every instance's Real outputs at the end are bitwise those of the first
 //! (they run the same model, so they must be). Exit 1 if an FMI call fails or they differ.
@@ -66,8 +67,7 @@ fn check(status: fmi2Status, what: &str, who: usize) {
 }
 
 /// One instance from instantiation to the stop time.
-fn run(who: usize, vr_particles: u32, vr_threads: u32, outputs: &[u32], settings: (i32, i32, f64, f64)) -> Run {
-    let (particles, threads, stop, h) = settings;
+fn run(who: usize, ints: (&[u32], &[i32]), outputs: &[u32], (stop, h): (f64, f64)) -> Run {
     let cb = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -86,7 +86,7 @@ fn run(who: usize, vr_particles: u32, vr_threads: u32, outputs: &[u32], settings
     // SAFETY (every call below): `c` is a live instance of this thread; the arrays passed
     // hold `n` values each.
     unsafe {
-        check(fmi2SetInteger(c, [vr_particles, vr_threads].as_ptr(), 2, [particles, threads].as_ptr()), "fmi2SetInteger", who);
+        check(fmi2SetInteger(c, ints.0.as_ptr(), ints.0.len(), ints.1.as_ptr()), "fmi2SetInteger", who);
         check(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, stop), "fmi2SetupExperiment", who);
         check(fmi2EnterInitializationMode(c), "fmi2EnterInitializationMode", who);
         check(fmi2ExitInitializationMode(c), "fmi2ExitInitializationMode", who);
@@ -132,14 +132,19 @@ fn main() {
     );
     let vars = variables(&xml);
     let vr = |n: &str| vars.iter().find(|v| v.0 == n).map(|v| v.1).unwrap_or_else(|| fail(&format!("no variable {n:?}")));
-    let (vr_particles, vr_threads) = (vr("particles"), vr("threads"));
+    // The pair form (order 1, HLL; the face form of order 2 runs on one thread).
+    let hll =
+        xml.find("<Item name=\"hll\"").and_then(|i| attr(&xml[i..], "value")?.parse::<i32>().ok()).unwrap_or_else(|| fail("no solver hll"));
+    let vrs = [vr("particles"), vr("threads"), vr("order"), vr("riemann_solver")];
+    let values = [particles, threads, 1, hll];
     let outputs: Vec<u32> = vars.iter().filter(|v| v.2 == "output" && v.3 == "Real").map(|v| v.1).collect();
     let t0 = Instant::now();
     let runs: Vec<Run> = std::thread::scope(|s| {
         let hs: Vec<_> = (0..instances)
             .map(|i| {
                 let outputs = &outputs;
-                s.spawn(move || run(i, vr_particles, vr_threads, outputs, (particles, threads, stop, h)))
+                let ints = (&vrs[..], &values[..]);
+                s.spawn(move || run(i, ints, outputs, (stop, h)))
             })
             .collect();
         hs.into_iter().map(|h| h.join().unwrap_or_else(|_| fail("an instance's thread panicked"))).collect()
@@ -148,7 +153,7 @@ fn main() {
     let same = runs.iter().all(|r| r.outputs == runs[0].outputs);
     let each: Vec<String> = runs.iter().map(|r| format!("{:.2}", r.wall)).collect();
     println!(
-        "instances {instances} threads {threads} particles/m {particles} stop {stop} step {h}: batch {wall:.2} s, instances [{}] s, {} Real outputs {}",
+        "instances {instances} threads {threads} particles/m {particles} order 1 hll stop {stop} step {h}: batch {wall:.2} s, instances [{}] s, {} Real outputs {}",
         each.join(", "),
         outputs.len(),
         if same { "bitwise equal" } else { "DIFFER" }

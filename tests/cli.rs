@@ -270,14 +270,28 @@ fn plot_writes_a_png() {
 }
 
 /// 2000 particles per unit length give sod 911 particles (the gas its waves reach), past the
-/// 512 slots from which the pair loop splits a step into a block per thread (at most the
-/// machine's logical CPUs).
+/// 512 slots from which the pair loop (order 1; the face form of order 2 runs on one thread)
+/// splits a step into a block per thread (at most the machine's logical CPUs).
 #[test]
 fn one_and_two_threads_give_the_same_csv() {
     let d = scratch("threads");
     let csv = |n: &str| {
         let p = d.join(format!("t{n}.csv"));
-        ok(&["run", "--scene", "sod", "--particles", "2000", "--threads", n, "--out", p.to_str().unwrap()]);
+        ok(&[
+            "run",
+            "--scene",
+            "sod",
+            "--order",
+            "1",
+            "--solver",
+            "hll",
+            "--particles",
+            "2000",
+            "--threads",
+            n,
+            "--out",
+            p.to_str().unwrap(),
+        ]);
         std::fs::read(p).unwrap()
     };
     let one = csv("1");

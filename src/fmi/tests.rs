@@ -675,9 +675,10 @@ fn charge_energy_bookkeeping_is_exact() {
     assert!(f.real(Var::Probe(0, ProbeField::PeakPressure)) > 1e6);
 }
 
-/// The pair loop splits a job into one block per thread from `team::PAR_MIN` slots on: a
-/// charge of 1600 live particles runs in as many blocks as threads, 2 to 8 (the team may be
-/// larger than the machine here), so a block edge that changes a sum shows in the outputs.
+/// The pair loop (order 1) splits a job into one block per thread from `team::PAR_MIN` slots
+/// on: a charge of 1600 live particles runs in as many blocks as threads, 2 to 8 (the team
+/// may be larger than the machine here), so a block edge that changes a sum shows in the
+/// outputs.
 #[test]
 fn outputs_do_not_depend_on_the_thread_count() {
     crate::team::OVERSUBSCRIBE.store(true, std::sync::atomic::Ordering::Relaxed);
@@ -685,6 +686,9 @@ fn outputs_do_not_depend_on_the_thread_count() {
         let f = Fmu::new("threads");
         assert_eq!(f.set_int(Var::Particles, 1600), FMI2_OK);
         assert_eq!(f.set_real(Var::TubeLength, 1.0), FMI2_OK);
+        // The pair form (order 1, a pair solver): the face form runs on one thread.
+        assert_eq!(f.set_int(Var::Order, 1), FMI2_OK);
+        assert_eq!(f.set_int(Var::RiemannSolver, variables::solver_value(RiemannSolverKind::Hll)), FMI2_OK);
         assert_eq!(f.set_int(Var::Threads, threads), FMI2_OK);
         f.init(0.0, None);
         let live = || {
