@@ -73,3 +73,15 @@ impl SolverError {
 
 /// Result alias of the library.
 pub type Result<T> = std::result::Result<T, SolverError>;
+
+/// The message of a caught panic's payload (`&str` or `String`, as `panic!` makes them), or
+/// "(non-string panic payload)"; for the places that turn a panic into an error.
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(non-string panic payload)".to_string()
+    }
+}

@@ -78,10 +78,6 @@ fn scenes_with_reference(particles: usize) -> Result<Vec<SceneKind>, CliError> {
     Ok(out)
 }
 
-fn panic_message(e: &(dyn std::any::Any + Send)) -> String {
-    e.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| e.downcast_ref::<String>().cloned()).unwrap_or_else(|| "panic".into())
-}
-
 pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     if let Some(p) = &a.out {
         super::output::check_output_path(p)?;
@@ -150,7 +146,7 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
                     }
                     Err(p) => {
                         failures += 1;
-                        let m = panic_message(p.as_ref());
+                        let m = sphblast::error::panic_message(p.as_ref());
                         eprintln!("panicked: {m}");
                         format!(
                             "| {} | {} | {} | – | panicked: {} | | | | | | |",

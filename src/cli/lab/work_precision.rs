@@ -440,11 +440,6 @@ fn median(v: &mut [f64]) -> f64 {
     }
 }
 
-fn panic_text(e: &(dyn std::any::Any + Send)) -> String {
-    let m = e.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| e.downcast_ref::<String>().cloned());
-    format!("panicked: {}", m.unwrap_or_else(|| "(no message)".into()))
-}
-
 struct Timed {
     sim: Simulation,
     error: Option<String>,
@@ -469,7 +464,7 @@ fn run_once(scene: &Scene, config: SchemeConfig, pool: &Arc<rayon::ThreadPool>, 
     let error = match result {
         Ok(Ok(_)) => None,
         Ok(Err(e)) => Some(e.to_string()),
-        Err(p) => Some(panic_text(p.as_ref())),
+        Err(p) => Some(format!("panicked: {}", sphblast::error::panic_message(p.as_ref()))),
     };
     Ok(Timed { sim, error, wall, cpu, rss })
 }
