@@ -1,4 +1,4 @@
-//! The hard cases of issue 4 and the stability limit of the scheme: [`run_case`] runs one
+//! The hard cases and the stability limit of the scheme: [`run_case`] runs one
 //! scene with one scheme configuration and reports how it ended; [`largest_stable_cfl`]
 //! bisects the CFL number.
 //!

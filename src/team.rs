@@ -1,6 +1,6 @@
 //! A team of threads that stays in one parallel region for a whole advance.
 //!
-//! A step of the scheme is one parallel job of 30-300 µs at the sizes the scenes use, with
+//! A step of the scheme is one short parallel job at the sizes the scenes use, with
 //! barriers between its phases (load, neighbours, edge pairs, fluxes, update). Handing each
 //! job to a thread pool as a fork-join wakes the sleeping workers every time, which costs tens
 //! of microseconds on a virtual machine and ate the gain of a second thread
@@ -63,7 +63,7 @@ mod sync {
         }
 
         /// Pause once and return true, or false once [`SPIN`] has passed since the first
-        /// call (the clock is read every 16 pauses, about 0.6 µs).
+        /// call (the clock is read every 16 pauses).
         #[inline]
         pub(super) fn spin(&mut self) -> bool {
             if self.n.is_multiple_of(16) {
@@ -338,8 +338,8 @@ pub(crate) mod stats {
 pub(crate) static OVERSUBSCRIBE: AtomicBool = AtomicBool::new(false);
 
 /// The largest team: the logical CPUs of the machine, read once per process
-/// (`available_parallelism` opens and reads the cgroup files on Linux: about 10 µs, which
-/// every `Simulation::step` paid, 15 % of a step of 1400 particles).
+/// (`available_parallelism` opens and reads the cgroup files on Linux, a cost that a step must
+/// not pay).
 fn cpu_cap() -> usize {
     #[cfg(test)]
     if OVERSUBSCRIBE.load(std::sync::atomic::Ordering::Relaxed) {
