@@ -68,13 +68,7 @@ fn check(status: fmi2Status, what: &str, who: usize) {
 
 /// One instance from instantiation to the stop time.
 fn run(who: usize, ints: (&[u32], &[i32]), outputs: &[u32], (stop, h): (f64, f64)) -> Run {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let cb = fmi2CallbackFunctions::NONE;
     let name = CString::new(format!("inst{who}")).unwrap();
     let g = CString::new(guid()).unwrap();
     let t0 = Instant::now();

@@ -22,13 +22,7 @@ use std::ffi::CString;
 use std::time::Instant;
 
 fn fmu_run(scene: SceneKind, particles: i32, stop: f64, steps: usize) -> (f64, u64) {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let cb = fmi2CallbackFunctions::NONE;
     let g = CString::new(guid()).unwrap();
     let c = unsafe { fmi2Instantiate(c"bench".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
     assert!(!c.is_null());

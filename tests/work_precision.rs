@@ -79,17 +79,18 @@ fn bench_command_writes_the_report() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `sphblast bench ARGS --out-dir DIR --pair-costs DIR/absent` (no criterion results).
+fn bench_without_criterion(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
+    Command::new(BIN).arg("bench").args(args).arg("--out-dir").arg(dir).arg("--pair-costs").arg(dir.join("absent")).output().unwrap()
+}
+
 #[test]
 fn bench_without_pair_costs_says_so() {
     let dir = scratch("nocost");
-    let o = Command::new(BIN)
-        .args(["bench", "--scene", "sod", "--solver", "llf", "--mode", "paper", "--particles", "100,200", "--repeats", "1"])
-        .args(["--no-scaling", "--out-dir"])
-        .arg(&dir)
-        .arg("--pair-costs")
-        .arg(dir.join("absent"))
-        .output()
-        .unwrap();
+    let o = bench_without_criterion(
+        &dir,
+        &["--scene", "sod", "--solver", "llf", "--mode", "paper", "--particles", "100,200", "--repeats", "1", "--no-scaling"],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let md = std::fs::read_to_string(dir.join("work_precision.md")).unwrap();
     assert!(md.contains("Not measured: no criterion results"), "{md}");
@@ -126,14 +127,24 @@ fn bad_bench_values_name_the_value_and_range() {
 #[test]
 fn bench_with_two_orders_keys_every_table_by_order() {
     let dir = scratch("orders");
-    let o = Command::new(BIN)
-        .args(["bench", "--scene", "sod", "--solver", "hll", "--order", "1,2", "--particles", "100,200,400", "--repeats", "1"])
-        .args(["--no-scaling", "--profile-particles", "100", "--out-dir"])
-        .arg(&dir)
-        .arg("--pair-costs")
-        .arg(dir.join("absent"))
-        .output()
-        .unwrap();
+    let o = bench_without_criterion(
+        &dir,
+        &[
+            "--scene",
+            "sod",
+            "--solver",
+            "hll",
+            "--order",
+            "1,2",
+            "--particles",
+            "100,200,400",
+            "--repeats",
+            "1",
+            "--no-scaling",
+            "--profile-particles",
+            "100",
+        ],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(dir.join("work_precision.csv")).unwrap();
     let (header, rows) = csv_rows(&csv);

@@ -104,6 +104,18 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
+impl fmi2CallbackFunctions {
+    /// No logger, the system allocator, no step notification: what a host that wants no
+    /// callbacks passes (the instance then logs nothing).
+    pub const NONE: fmi2CallbackFunctions = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+}
+
 /// `fmi2EventInfo` (Model Exchange; only used by the `fmi2NewDiscreteStates` stub).
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
