@@ -687,6 +687,9 @@ impl LoadCtx<'_> {
 /// range filled by its own loop. `(n_left, n, frozen_from)`: the left ghosts, the live
 /// particles and the first frozen one; `walls`: the mirror (position, velocity) of each
 /// end. Returns the number of pressures floored.
+/// A wall end of the slot range: its position and velocity (`None`: a free end).
+type WallAt = Option<(f64, f64)>;
+
 #[inline(always)]
 fn load_range(
     ctx: &LoadCtx,
@@ -694,7 +697,7 @@ fn load_range(
     st: &mut [SlotState],
     (n_left, n, frozen_from): (usize, usize, usize),
     role: &[Role],
-    (left, right): (Option<(f64, f64)>, Option<(f64, f64)>),
+    (left, right): (WallAt, WallAt),
 ) -> u64 {
     let mut floors = 0;
     let end = start + st.len();

@@ -98,6 +98,8 @@ fn check_l1_and_wall(v: f64, order: u8) {
         let got = [r.l1.rho, r.l1.u, r.l1.p];
         let tol = measured(v, solver, order).map(|m| HEADROOM * m);
         for (k, name) in ["rho", "u", "p"].iter().enumerate() {
+            // Negated on purpose: a NaN error fails the check.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
             if !(got[k] <= tol[k]) {
                 failures.push(format!("V {v} {solver:?} order {order}: L1 {name} {:.3e} > {:.3e}", got[k], tol[k]));
             }
@@ -120,6 +122,8 @@ fn check_order(v: f64, order: u8, solvers: &[RiemannSolverKind], vars: &[usize],
         let (ea, eb) = ([a.rho, a.u, a.p], [b.rho, b.u, b.p]);
         for &k in vars {
             let q = (ea[k] / eb[k]).log2();
+            // Negated on purpose: a NaN order fails the check.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
             if !(q >= min) {
                 failures.push(format!("V {v} {solver:?} order {order}: variable {k} observed order {q:.3} < {min}"));
             }

@@ -301,7 +301,6 @@ impl RunSpec {
             volume_limit: a.volume_limit.unwrap_or(base.volume_limit),
             order: a.order.unwrap_or(base.order),
             limiter: a.limiter,
-            ..base
         };
         let rd = RiemannSpec::default();
         let cd = ChargeSpec::default();
@@ -707,7 +706,7 @@ impl Progress {
     /// times a second.
     fn tick(&mut self, t: f64) {
         self.calls = self.calls.wrapping_add(1);
-        if self.calls % 16 != 0 {
+        if !self.calls.is_multiple_of(16) {
             return;
         }
         let now = Instant::now();
