@@ -114,6 +114,7 @@ fn run_interaction(c: &mut Criterion) {
             active_front: None,
             merge: None,
             afterburn: None,
+            burn: None,
         };
         let mut s = Simulation::new(setup, SchemeConfig { solver, ..SchemeConfig::first_order() }).expect("simulation");
         s.set_thread_pool(Some(one.clone()));

@@ -48,6 +48,7 @@ fn main() {
         active_front: None,
         merge: None,
         afterburn: None,
+        burn: None,
     };
     let mut setup = setup;
     if std::env::var("FRONT").is_ok() {

@@ -58,6 +58,7 @@ fn main() {
             trail_fraction: 0.0,
         }),
         afterburn: None,
+        burn: None,
     };
     let mut sim = Simulation::new(setup, SchemeConfig { solver, ..Default::default() }).unwrap();
     let probes = [0.5, 1.0, 2.0, 5.0, 10.0].into_iter().filter(|&x| x < 0.8 * r_out).collect::<Vec<_>>();

@@ -95,11 +95,12 @@ def test_free_air_tnt_negative_phase(fmu, enum):
 # Kingery-Bulmash free-air curves (UFC 3-340-02) for 1 kg TNT at Z = 1, 2, 5, 10 m/kg^(1/3):
 # peak overpressure (kPa), arrival time (ms), positive impulse (kPa ms).
 KB = {1.0: (934.9, 0.532, 174.5), 2.0: (194.7, 1.944, 92.1), 5.0: (31.30, 8.995, 40.6), 10.0: (11.09, 22.72, 21.1)}
-# The FMU's defaults (order 2, hllc, MC, far spacing 0.000625) at particles = 20, measured
-# (arrival threshold 0.1 % of p_a): peak / KB, arrival / KB and impulse / KB below.
-MEASURED_PEAK = {1.0: 1.000, 2.0: 0.867, 5.0: 0.948, 10.0: 0.932}
-MEASURED_ARRIVAL = {1.0: 0.957, 2.0: 1.012, 5.0: 1.008, 10.0: 1.002}
-MEASURED_IMPULSE = {1.0: 0.704, 2.0: 0.779, 5.0: 0.804, 10.0: 0.783}
+# The FMU's defaults (order 2, hllc, hybrid limiter, far spacing 0.000625, the charge
+# detonated by the programmed burn) at particles = 20, measured (arrival threshold 0.1 % of
+# p_a): peak / KB, arrival / KB and impulse / KB below.
+MEASURED_PEAK = {1.0: 0.979, 2.0: 0.862, 5.0: 0.943, 10.0: 0.935}
+MEASURED_ARRIVAL = {1.0: 0.976, 2.0: 1.019, 5.0: 1.010, 10.0: 1.003}
+MEASURED_IMPULSE = {1.0: 0.699, 2.0: 0.780, 5.0: 0.804, 10.0: 0.784}
 
 
 def test_free_air_tnt_against_kingery_bulmash(fmu, enum):
@@ -115,14 +116,14 @@ def test_free_air_tnt_against_kingery_bulmash(fmu, enum):
         arrival = r[f"probe[{k}].arrival_time"][-1] / (ta_kb * 1e-3)
         impulse = r[f"probe[{k}].impulse"][-1] / i_kb
         print(f"r = {radius} m: peak {peak:.3f}, arrival {arrival:.3f}, impulse {impulse:.3f} of Kingery-Bulmash")
-        # The measured ratios within 3 % (1 % for the arrival), and the arrival within 6 % of
-        # KB (the smeared front reaches 0.1 % of p_a 5.4 % early at Z = 1).
+        # The measured ratios within 3 % (1 % for the arrival), and the arrival within 3 % of
+        # KB (issue 17's target; 2.4 % early at Z = 1, where at rest it was 4.3 % early).
         assert abs(peak / MEASURED_PEAK[radius] - 1) < 0.03, (radius, peak)
-        # Issue 17's target, 10 % of KB, holds at Z = 1, 5, 10; not at Z = 2 (0.867; converged
-        # about 0.87 there: docs/blast_validation.md).
+        # Issue 17's target, 10 % of KB, holds at Z = 1, 5, 10; not at Z = 2 (0.862; converged
+        # about 0.88 there: docs/blast_validation.md).
         if radius != 2.0:
             assert abs(peak - 1) < 0.10, (radius, peak)
-        assert abs(arrival / MEASURED_ARRIVAL[radius] - 1) < 0.01 and abs(arrival - 1) < 0.06, (radius, arrival)
+        assert abs(arrival / MEASURED_ARRIVAL[radius] - 1) < 0.01 and abs(arrival - 1) < 0.03, (radius, arrival)
         assert abs(impulse / MEASURED_IMPULSE[radius] - 1) < 0.03, (radius, impulse)
 
 
@@ -143,8 +144,9 @@ def test_free_air_tnt_afterburn_strengthens_the_blast(fmu, enum):
     summaries: x1.110 / x1.080; sphblast N = 10: x1.111 / x1.083), and the total energy
     grows by 0.25 E0 / rho0 = 1.0736 MJ; on sod it is an error naming it."""
     names = ["probe[1].peak_pressure", "probe[1].impulse", "total_energy"]
+    # Released at rest, as in the reference's afterburn runs.
     sv = {"geometry": enum["geometry"]["spherical"], "charge.model": enum["charge.model"]["tnt"], "charge.mass": 1.0,
-          "probe[1].position": 2.0, "particles": 10}
+          "probe[1].position": 2.0, "particles": 10, "charge.programmed_burn": 0}
     window = {"charge.afterburn_start": 5e-5, "charge.afterburn_end": 5e-4}
     plain = run(fmu, scene=enum["scene"]["free_air"], stop=4e-3, interval=1e-3, outputs=names, start_values=sv)
     burnt = run(fmu, scene=enum["scene"]["free_air"], stop=4e-3, interval=1e-3, outputs=names,

@@ -29,17 +29,20 @@ pub struct L1 {
 /// L1 errors of the simulation's current state against `reference` over `window`,
 /// Σ_i ℓ_i |f_i − f_ref(x_i)| / (b − a) with ℓ_i the particle thickness (radial geometry: the
 /// norm along r, not a volume integral), or
-/// `None` if the reference is not available at this time.
+/// `None` if the reference is not available at this time, or if no particle lies in the
+/// window (the waves have left it: an L1 of 0 would read as an exact answer).
 pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) -> Option<L1> {
     let t = sim.time();
     let p = sim.particles();
     let (a, b) = window;
     let mut e = L1::default();
+    let mut inside = 0usize;
     for i in 0..p.len() {
         let x = p.x[i][0];
         if x < a || x > b {
             continue;
         }
+        inside += 1;
         let r = reference.sample(x, t)?;
         // Weight: the particle's extent along x or r (its volume in planar geometry), so the
         // norm is ∫|e| dr / (b − a) in every geometry.
@@ -48,6 +51,9 @@ pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) ->
         e.u += v * (p.u[i][0] - r.u).abs();
         e.p += v * (sim.pressure(i) - r.p).abs();
         e.eps += v * (p.eps(i) - r.eps).abs();
+    }
+    if inside == 0 {
+        return None;
     }
     let len = b - a;
     Some(L1 { rho: e.rho / len, u: e.u / len, p: e.p / len, eps: e.eps / len })

@@ -197,6 +197,10 @@ impl Jwl {
         Jwl { rho0: 1630.0, a: 371.2e9, b: 3.231e9, r1: 4.15, r2: 0.95, omega: 0.30, e0: 7.0e9 }
     }
 
+    /// TNT's detonation velocity D_CJ (m/s) and Chapman-Jouguet pressure p_CJ (Pa) in the LLNL
+    /// handbook, the data of [`Jwl::tnt`]'s fit (a programmed burn's front speed and CJ volume).
+    pub const TNT_DETONATION: (f64, f64) = (6930.0, 21.0e9);
+
     /// ε0 = E0/ρ0, the specific internal energy of the products of a constant-volume detonation.
     pub fn initial_specific_energy(&self) -> f64 {
         self.e0 / self.rho0

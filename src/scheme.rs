@@ -588,6 +588,9 @@ struct Source {
     m: f64,
     x: f64,
     material: u16,
+    /// Burn fraction F of a programmed burn (1: no burn, or burnt): p = F p_EOS, c = c_EOS
+    /// ([`crate::simulation::ProgrammedBurn`]).
+    burn: f64,
 }
 
 /// What the load phase of [`Work::evaluate`] derives a slot state from.
@@ -605,6 +608,8 @@ struct LoadCtx<'a> {
     /// Velocity of the frame the slot states are expressed in (the pair form's wall frame,
     /// see [`wall_frame`]; 0: the lab frame).
     frame: f64,
+    /// Burn fraction per particle while a programmed burn goes on (`None`: F = 1 for all).
+    burn: Option<&'a [f64]>,
 }
 
 /// The frame of the pair form: the velocity V_w of a planar left wall that retreats from the
@@ -645,15 +650,22 @@ impl LoadCtx<'_> {
     /// u_w if `mirror` is `Some((x_w, u_w))`); whether its pressure had to be floored.
     #[inline(always)]
     fn derive(&self, o: &mut SlotState, i: usize, slot: Slot, mirror: Option<(f64, f64)>) -> bool {
-        let src =
-            Source { rho: self.rho[i], u: self.u[i][0], energy: self.energy[i], m: self.m[i], x: self.x[i][0], material: self.material[i] };
+        let src = Source {
+            rho: self.rho[i],
+            u: self.u[i][0],
+            energy: self.energy[i],
+            m: self.m[i],
+            x: self.x[i][0],
+            material: self.material[i],
+            burn: self.burn.map_or(1.0, |b| b[i]),
+        };
         self.derive_from(o, src, slot, mirror)
     }
 
     /// [`LoadCtx::derive`] from the particle's values.
     #[inline(always)]
     fn derive_from(&self, o: &mut SlotState, src: Source, slot: Slot, mirror: Option<(f64, f64)>) -> bool {
-        let Source { rho, u, energy, m, x, material } = src;
+        let Source { rho, u, energy, m, x, material, burn } = src;
         let tau = 1.0 / rho;
         let eps = energy - 0.5 * u * u;
         let (u, energy, mirror) = if self.frame == 0.0 {
@@ -677,19 +689,27 @@ impl LoadCtx<'_> {
                 (2.0 * xw - x, ug, eps + 0.5 * ug * ug)
             }
         };
-        *o = SlotState { side: SideState::new(rho, u, p, c, e_total, gamma), x, v, area, h: self.eta * v, slot };
+        let mut side = SideState::new(rho, u, p, c, e_total, gamma);
+        // A programmed burn's unburnt share: p = F p_EOS, while the sound speed and the shock
+        // slope stay those of the full EOS (the unburnt explosive answers a compression with
+        // the products' impedance, as the solid it is, instead of as a gas without pressure;
+        // F = 1 leaves the bits alone).
+        if burn < 1.0 {
+            side.p *= burn;
+        }
+        *o = SlotState { side, x, v, area, h: self.eta * v, slot };
         floored
     }
 }
+
+/// A wall end of the slot range: its position and velocity (`None`: a free end).
+type WallAt = Option<(f64, f64)>;
 
 /// The load phase over slots `start..start + st.len()`: left-wall ghosts (mirrors of the
 /// particles next to the wall, in increasing x), real particles, right-wall ghosts, each
 /// range filled by its own loop. `(n_left, n, frozen_from)`: the left ghosts, the live
 /// particles and the first frozen one; `walls`: the mirror (position, velocity) of each
 /// end. Returns the number of pressures floored.
-/// A wall end of the slot range: its position and velocity (`None`: a free end).
-type WallAt = Option<(f64, f64)>;
-
 #[inline(always)]
 fn load_range(
     ctx: &LoadCtx,
@@ -724,7 +744,7 @@ fn load_range(
             Role::Active => Slot::Active(i as u32),
             Role::Frozen => Slot::Frozen(i as u32),
         };
-        let src = Source { rho, u: u[0], energy, m, x: x[0], material };
+        let src = Source { rho, u: u[0], energy, m, x: x[0], material, burn: ctx.burn.map_or(1.0, |b| b[i]) };
         floors += ctx.derive_from(o, src, slot, None) as u64;
     }
     for (o, s) in st_g.iter_mut().zip(r1..) {
@@ -753,6 +773,8 @@ pub(crate) struct StepInput<'a> {
     pub frozen_from: usize,
     /// How the step goes on once the rates are known.
     pub advance: Advance,
+    /// The burn fraction of every particle while a programmed burn goes on (`None`: none).
+    pub burn: Option<&'a [f64]>,
 }
 
 /// The time step from the stable one, and the update's heating: what every block of the
@@ -1054,7 +1076,7 @@ impl Work {
         F: Fn(&SideState, &SideState) -> InterfaceFlux + Sync,
     {
         let n_left = self.lay_out(parts, inp, team);
-        let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, .. } = *inp;
+        let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, burn, .. } = *inp;
         let n = live;
         let radial = geometry.is_radial();
         let frame = wall_frame(bnd, geometry, parts, materials);
@@ -1170,7 +1192,7 @@ impl Work {
                 if load {
                     // Every particle up to `live` (a ghost's source may be in another block).
                     let (rho, u, energy, x) = unsafe { (rho_b.view(), u_b.view(), e_b.view(), x_b.view()) };
-                    let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial, eta, frame };
+                    let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial, eta, frame, burn };
                     let (f, (h, l)) = unsafe { fill(&ctx, start, st_b.get(k), geo_b.get(k), lsuf_b.get(k)) };
                     r.floors = f;
                     exchange[k].h_max.store(h.to_bits(), Relaxed);

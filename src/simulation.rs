@@ -45,6 +45,89 @@ pub struct Setup {
     /// afterburning option).
     #[serde(default)]
     pub afterburn: Option<Afterburn>,
+    /// Detonate one material's particles from the centre instead of releasing them at rest
+    /// (the `free_air` TNT charge's programmed-burn option).
+    #[serde(default)]
+    pub burn: Option<ProgrammedBurn>,
+}
+
+/// A programmed burn of a high explosive (Wilkins' lighting-time and volume burn, the burn of
+/// the JWL charges of hydrocodes): the explosive's particles (material `material`, laid out
+/// from the centre r = 0, the centre plane or axis, outward, uniform at ρ0 at the start) hold
+/// their detonation energy from the start as internal energy, and their pressure is
+/// F p_EOS(ρ, ε) with the burn fraction
+///
+/// ```text
+///   F = clamp(max((t − t_l) D / (w Δr0), (1 − V) / (1 − V_CJ)), 0, 1),
+///   t_l = t_i + r0 / D,   V = ρ0 / ρ,   V_CJ = 1 − p_CJ / (ρ0 D²),   w = BURN_WIDTH = 1.5,
+/// ```
+///
+/// r0 and Δr0 the initial centre radius and thickness of the particle (from its mass
+/// coordinate: the explosive's mass inside it over ρ0), t_i the ignition time: the
+/// detonation front runs out from the centre at D and spreads over 1.5 initial shells, and
+/// an explosive compressed ahead of it burns with its compression (F = 1 at the CJ volume).
+/// Its sound speed stays c_EOS (the unburnt explosive answers a compression with the
+/// products' impedance, like the solid it is, rather than as a gas without pressure, which
+/// the ambient air would squeeze), and F never falls once reached. Energy is
+/// conserved as without the burn (the energy is there from the start; the burn only decides
+/// when it does work). Once every particle has F = 1 the run proceeds as an ordinary JWL
+/// run, bitwise. While the burn goes on, the step is at most CFL · Δr0,min / D.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ProgrammedBurn {
+    /// The explosive's material.
+    pub material: u16,
+    /// Detonation velocity D (m/s).
+    pub detonation_velocity: f64,
+    /// Density ρ0 of the unreacted explosive (kg/m³).
+    pub rho0: f64,
+    /// Chapman-Jouguet pressure p_CJ (Pa).
+    pub cj_pressure: f64,
+    /// Ignition time t_i at the centre (s).
+    pub ignition: f64,
+}
+
+/// Width of the programmed burn's lighting front in initial shells ([`ProgrammedBurn`]).
+pub const BURN_WIDTH: f64 = 1.5;
+
+impl ProgrammedBurn {
+    /// Relative volume of the Chapman-Jouguet state, V_CJ = 1 − p_CJ/(ρ0 D²).
+    pub fn cj_volume(&self) -> f64 {
+        1.0 - self.cj_pressure / (self.rho0 * self.detonation_velocity * self.detonation_velocity)
+    }
+
+    fn validate(&self, materials: usize) -> Result<()> {
+        let bad = |what: &str, v: f64, range: &str| Err(SolverError::invalid(format!("programmed burn {what}"), v, range.to_string()));
+        if self.material as usize >= materials {
+            return Err(SolverError::invalid("programmed burn material", self.material, format!("< {materials}")));
+        }
+        if !(self.detonation_velocity > 0.0 && self.detonation_velocity.is_finite()) {
+            return bad("detonation velocity", self.detonation_velocity, "> 0 and finite (m/s)");
+        }
+        if !(self.rho0 > 0.0 && self.rho0.is_finite()) {
+            return bad("density", self.rho0, "> 0 and finite (kg/m3)");
+        }
+        let v = self.cj_volume();
+        if !(self.cj_pressure > 0.0 && v > 0.0 && v < 1.0) {
+            return bad("CJ pressure", self.cj_pressure, "> 0 and below rho0 D^2");
+        }
+        if !self.ignition.is_finite() {
+            return bad("ignition time", self.ignition, "finite (s)");
+        }
+        Ok(())
+    }
+
+    /// Per explosive particle (in order from the centre): its lighting time t_l, its initial
+    /// thickness Δr0 (from the mass coordinate, as laid out at ρ0).
+    fn lighting<'a>(&'a self, p: &'a Particles<1>, geometry: Geometry) -> impl Iterator<Item = (usize, f64, f64)> + 'a {
+        let (mut w, mut r_in) = (0.0, 0.0);
+        (0..p.len()).filter(move |&i| p.material[i] == self.material).map(move |i| {
+            w += p.m[i] / self.rho0;
+            let r_out = geometry.outer_radius(0.0, w);
+            let (r0, dr) = (0.5 * (r_in + r_out), r_out - r_in);
+            r_in = r_out;
+            (i, self.ignition + r0 / self.detonation_velocity, dr)
+        })
+    }
 }
 
 /// Energy released into the particles of one material at a constant rate over a time
@@ -164,7 +247,17 @@ impl MergeRule {
 impl Setup {
     /// A planar setup at t = 0 without an active front or merging (the shock tubes).
     pub fn planar(particles: Particles<1>, materials: Vec<Material>, boundaries: Boundaries) -> Self {
-        Setup { particles, materials, boundaries, time: 0.0, geometry: Geometry::Planar, active_front: None, merge: None, afterburn: None }
+        Setup {
+            particles,
+            materials,
+            boundaries,
+            time: 0.0,
+            geometry: Geometry::Planar,
+            active_front: None,
+            merge: None,
+            afterburn: None,
+            burn: None,
+        }
     }
 }
 
@@ -353,6 +446,18 @@ pub struct Simulation {
     heating: Option<Heating>,
     #[serde(default)]
     afterburn: Option<Afterburn>,
+    #[serde(default)]
+    burn: Option<ProgrammedBurn>,
+    /// While the burn goes on: the time every explosive particle is lit through (F = 1 from
+    /// the lighting alone) and the thinnest explosive shell Δr0 (bounds the step).
+    #[serde(default)]
+    burn_end: f64,
+    #[serde(default)]
+    burn_dr_min: f64,
+    /// The burn fraction F of every particle at the current time and state while the burn
+    /// goes on (1 for the other materials); empty once it is over.
+    #[serde(default)]
+    burn_frac: Vec<f64>,
     /// Largest smoothing length of the current state (bounds the interpolation scan).
     h_max: f64,
     geometry: Geometry,
@@ -383,6 +488,8 @@ impl PartialEq for Simulation {
             && self.ledger == o.ledger
             && self.heating == o.heating
             && self.afterburn == o.afterburn
+            && self.burn == o.burn
+            && self.burn_frac.iter().map(|f| f.to_bits()).eq(o.burn_frac.iter().map(|f| f.to_bits()))
             && self.geometry == o.geometry
             && self.active_front == o.active_front
             && self.merge == o.merge
@@ -395,7 +502,10 @@ impl Simulation {
     /// Create a simulation, checking the setup and the configuration.
     pub fn new(setup: Setup, config: SchemeConfig) -> Result<Self> {
         config.validate()?;
-        let Setup { mut particles, materials, boundaries, time, geometry, active_front, merge, afterburn } = setup;
+        let Setup { mut particles, materials, boundaries, time, geometry, active_front, merge, afterburn, burn } = setup;
+        if let Some(b) = &burn {
+            b.validate(materials.len())?;
+        }
         if let Some(a) = &afterburn {
             if a.material as usize >= materials.len() {
                 return Err(SolverError::invalid("afterburn material", a.material, format!("< {}", materials.len())));
@@ -496,6 +606,10 @@ impl Simulation {
             ledger: Ledger::default(),
             heating: None,
             afterburn,
+            burn,
+            burn_end: f64::NEG_INFINITY,
+            burn_dr_min: f64::INFINITY,
+            burn_frac: Vec::new(),
             h_max: 0.0,
             geometry,
             active_front,
@@ -509,6 +623,14 @@ impl Simulation {
         if sim.active_front.is_some() {
             sim.live = 0;
             sim.advance_front();
+        }
+        if let Some(b) = sim.burn {
+            let d = b.detonation_velocity;
+            for (_, t_l, dr) in b.lighting(&sim.particles, geometry) {
+                sim.burn_end = sim.burn_end.max(t_l + BURN_WIDTH * dr / d);
+                sim.burn_dr_min = sim.burn_dr_min.min(dr);
+            }
+            sim.update_burn();
         }
         sim.ledger.initial = sim.totals();
         sim.update_h_max();
@@ -604,7 +726,40 @@ impl Simulation {
     /// Pressure of particle i from its EOS (floored at 0).
     pub fn pressure(&self, i: usize) -> f64 {
         let eos = self.materials[self.particles.material[i] as usize].eos.as_dyn();
-        eos.pressure(self.particles.rho[i], self.particles.eps(i)).max(0.0)
+        let p = eos.pressure(self.particles.rho[i], self.particles.eps(i)).max(0.0);
+        match self.burn_frac.get(i) {
+            Some(&f) if f < 1.0 => f * p,
+            _ => p,
+        }
+    }
+
+    /// The burn fraction F of particle i of a programmed burn ([`ProgrammedBurn`]): 1 without
+    /// one, once it is over, and for the other materials.
+    pub fn burn_fraction(&self, i: usize) -> f64 {
+        self.burn_frac.get(i).copied().unwrap_or(1.0)
+    }
+
+    /// The burn fractions at the current time and state while a programmed burn goes on
+    /// (emptied once every explosive particle is lit through).
+    fn update_burn(&mut self) {
+        let Some(b) = self.burn else { return };
+        self.burn_frac.clear();
+        if self.time >= self.burn_end {
+            return;
+        }
+        let p = &self.particles;
+        // Once burnt, a shell stays burnt: F never falls (kept by index while the particles
+        // keep their number; a merge during the burn starts the fractions afresh).
+        let prev = std::mem::take(&mut self.burn_frac);
+        let keep = prev.len() == p.len();
+        self.burn_frac.resize(p.len(), 1.0);
+        let (d, v_cj) = (b.detonation_velocity, b.cj_volume());
+        for (i, t_l, dr) in b.lighting(p, self.geometry) {
+            let lit = (self.time - t_l) * d / (BURN_WIDTH * dr);
+            let pressed = (1.0 - b.rho0 / p.rho[i]) / (1.0 - v_cj);
+            let was = if keep { prev[i] } else { 0.0 };
+            self.burn_frac[i] = lit.max(pressed).clamp(0.0, 1.0).max(was);
+        }
     }
 
     /// Smoothing length of particle i: h = η ℓ_i with ℓ_i its thickness (its volume in
@@ -949,6 +1104,12 @@ impl Simulation {
             }),
             _ => None,
         };
+        // While a programmed burn goes on, its front moves at most CFL · Δr0,min per step.
+        let burning = !self.burn_frac.is_empty();
+        let dt_cap = match self.burn {
+            Some(b) if burning => dt_cap.min(self.config.cfl * self.burn_dr_min / b.detonation_velocity),
+            _ => dt_cap,
+        };
         let advance = Advance { dt_cap, halve_if_close, dt_first, heat };
         let input = StepInput {
             materials: &self.materials,
@@ -959,6 +1120,7 @@ impl Simulation {
             live,
             frozen_from,
             advance,
+            burn: burning.then_some(&self.burn_frac[..]),
         };
         let Evaluated { rates, floors, updated } = self.work.evaluate(&mut self.particles, &input, &self.config, team);
         let dt_stable = rates.dt;
@@ -982,7 +1144,9 @@ impl Simulation {
             });
         };
         debug_assert_eq!(advance.dt(dt_stable), Some(dt));
-        if dt_first.is_none() {
+        // (A step without a stable limit, e.g. a charge not yet lit by its programmed burn next
+        // to frozen air, sets no bound: the first finite one does.)
+        if dt_first.is_none() && dt_stable.is_finite() {
             self.stats.dt_first = dt_stable;
         }
         // Boundary fluxes into the ledger, in particle order (the update phase left each
@@ -1073,6 +1237,9 @@ impl Simulation {
             && self.stats.steps.is_multiple_of(MergeRule::EVERY)
         {
             self.merge_thin(rule, frozen_from);
+        }
+        if burning {
+            self.update_burn();
         }
         Ok(StepInfo { dt, dt_stable, limit: rates.limit })
     }

@@ -93,7 +93,13 @@ fn it_strengthens_the_blast_as_the_independent_code_does() {
         let (a, b) = (with_ab.iter().find(|x| x.0 == r).unwrap(), without.iter().find(|x| x.0 == r).unwrap());
         (a.1 / b.1, a.2 / b.2)
     };
-    let b = |a: Option<AfterburnSpec>| BlastSpec { probe_radii: Some(radii.to_vec()), afterburn: a, ..BlastSpec::default() };
+    // Released at rest, as in the reference's afterburn runs.
+    let b = |a: Option<AfterburnSpec>| BlastSpec {
+        probe_radii: Some(radii.to_vec()),
+        afterburn: a,
+        programmed_burn: Some(false),
+        ..BlastSpec::default()
+    };
     let t_end = Some(13e-3);
     let (_, plain) = run(10, b(None), t_end);
     let (_, burnt) = run(10, b(Some(AfterburnSpec { energy_density: 0.25 * E0, start: 5e-5, end: 5e-4 })), t_end);

@@ -239,7 +239,7 @@ fn bad_values_exit_nonzero_naming_the_value_and_range() {
         (&["--left", "1,0"], &["1,0", "3 comma-separated"]),
         (&["--right", "1,0,x"], &["1,0,x", "'x'"]),
         (&["--left", "1,nan,1"], &["left (u): NaN", "finite"]),
-        (&["--left", "-1,0,1"], &["left (rho): -1", "> 0"]),
+        (&["--left", "-1,0,1"], &["left (rho): -1", "1e-15 <= density <= 1e15"]),
         (&["--x0", "inf"], &["x0: inf", "finite"]),
         (&["--charge-energy", "1"], &["--charge-energy", "charge"]),
     ];
@@ -520,6 +520,12 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
             &["--scene", "free_air", "--afterburn-energy", "1e9", "--afterburn-start", "2e-3", "--afterburn-end", "1e-3"],
             &["afterburn-end: 0.001", "> the start of the release (0.002 s)"],
         ),
+        (&["--scene", "sedov", "--programmed-burn"], &["--programmed-burn applies only to --scene free_air", "got --scene sedov"]),
+        (
+            &["--scene", "free_air", "--charge-model", "balloon", "--programmed-burn", "true"],
+            &["--programmed-burn applies only to --charge-model tnt"],
+        ),
+        (&["--scene", "free_air", "--programmed-burn", "maybe"], &["invalid value 'maybe' for '--programmed-burn [<BOOL>]'"]),
     ];
     for (extra, expect) in cases {
         let mut args = vec!["run", "--particles", "20"];
@@ -531,9 +537,10 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
             assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
         }
     }
-    // The exact solver cannot take the JWL products: a clear refusal (exit 1), not numbers.
+    // The exact solver cannot take the JWL products: a clear refusal of the arguments (exit 2),
+    // not numbers.
     let o = sphblast(&["run", "--scene", "free_air", "--particles", "10", "--solver", "exact"]);
-    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("exact Riemann solver needs ideal-gas") && stderr(&o).contains("use llf, hll or hllc"), "{}", stderr(&o));
 }
 
@@ -745,4 +752,60 @@ fn wall_csv_writes_the_wall_pressure_history() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("--wall-csv needs --scene free_air with --wall-standoff"), "{}", stderr(&o));
     assert!(!other.exists());
+}
+
+/// Found by an outside user's audit (2026-12-24), each a wrong or falsely perfect answer
+/// with exit 0 before: a boosted Riemann problem is scored in its own frame (its L1 equals
+/// the one at rest to round-off, instead of 0 once the waves left a window fixed in the
+/// lab); a huge end time is refused instead of wrapping the particle count to 10 particles;
+/// extreme states are refused; the pair form's Sedov shock radius is the shock's, not the
+/// half-crossing of its hot centre (it was −74 %); an unwritable output path and a
+/// combination the library does not run exit 2 before the run.
+#[test]
+fn audit_findings_stay_fixed() {
+    let l1 = |u: &str| {
+        let left = format!("1,{u},1");
+        let right = format!("0.125,{u},0.1");
+        let o = ok(&["run", "--scene", "riemann", "--particles", "200", "--left", &left, "--right", &right, "--summary-json", "-"]);
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        v["l1"]["rho"].as_f64().expect("an L1 for the boosted problem")
+    };
+    let rest = l1("0");
+    assert!(rest > 1e-4, "{rest}");
+    for u in ["5", "-20"] {
+        let e = l1(u);
+        assert!((e / rest - 1.0).abs() < 1e-9, "boost {u}: L1 rho {e} against {rest} at rest");
+    }
+    for (args, expect) in [
+        (&["run", "--scene", "sod", "--t-end", "1e17"][..], "this scene would need 7.9319e19 by t_end = 100000000000000000 s"),
+        (&["run", "--scene", "riemann", "--left", "1e300,0,1"][..], "left (rho): 1e300 (allowed: 1e-15 <= density <= 1e15)"),
+        (&["run", "--scene", "riemann", "--x0", "1e17"][..], "|x0| <= 1e6"),
+        (&["run", "--scene", "sod", "--solver", "hllc", "--mode", "paper"][..], "hllc"),
+        (&["run", "--scene", "sod", "--particles", "50", "--out", "/proc/no/x.csv"][..], "/proc/no"),
+        (&["run", "--scene", "sod", "--particles", "50", "--summary-json", "/proc/x.json"][..], "cannot write /proc/x.json"),
+    ] {
+        let o = sphblast(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(expect), "{args:?}: '{expect}' not in {}", stderr(&o));
+        assert!(stdout(&o).is_empty(), "{args:?}: refused before the run, no summary");
+    }
+    let o = ok(&[
+        "run",
+        "--scene",
+        "sedov",
+        "--geometry",
+        "spherical",
+        "--solver",
+        "llf",
+        "--mode",
+        "paper",
+        "--particles",
+        "200",
+        "--summary-json",
+        "-",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let (r, exact) = (v["shock_radius"].as_f64().unwrap(), v["shock_radius_exact"].as_f64().unwrap());
+    // Measured +0.71 %.
+    assert!((r / exact - 1.0).abs() < 0.02, "pair-form Sedov shock radius {r} against {exact}");
 }

@@ -48,6 +48,7 @@ fn closed(geometry: Geometry, particles: Particles<1>, r_out: f64) -> Setup {
         active_front: None,
         merge: None,
         afterburn: None,
+        burn: None,
     }
 }
 
@@ -227,6 +228,7 @@ fn tnt_in_air(nc: usize, r_out: f64, merge: bool) -> Simulation {
             trail_fraction: 0.0,
         }),
         afterburn: None,
+        burn: None,
     };
     Simulation::new(setup, SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() }).unwrap()
 }

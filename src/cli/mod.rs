@@ -65,7 +65,12 @@ pub enum CliError {
 impl CliError {
     fn exit_code(&self) -> ExitCode {
         match self {
-            CliError::Usage(_) | CliError::Solver(SolverError::InvalidConfig { .. }) => ExitCode::from(2),
+            // A bad value, or a combination of options the library does not run (a solver with
+            // a mode or a material it does not take): the arguments, not the run.
+            CliError::Usage(_)
+            | CliError::Solver(SolverError::InvalidConfig { .. } | SolverError::Unsupported(_) | SolverError::Conflict(_)) => {
+                ExitCode::from(2)
+            }
             _ => ExitCode::from(1),
         }
     }

@@ -31,7 +31,18 @@ pub fn check_output_path(path: &Path) -> Result<(), CliError> {
     {
         return Err(CliError::Usage(format!("cannot write {}: directory {} does not exist", path.display(), dir.display())));
     }
-    Ok(())
+    // Open it for writing (without truncating an existing file; a file created only for the
+    // test is removed again): a read-only place or a missing permission shows now, not
+    // after the run.
+    let existed = path.exists();
+    match std::fs::OpenOptions::new().write(true).create(true).truncate(false).open(path) {
+        Ok(_) if !existed => {
+            let _ = std::fs::remove_file(path);
+            Ok(())
+        }
+        Ok(_) => Ok(()),
+        Err(e) => Err(CliError::Usage(format!("cannot write {}: {e}", path.display()))),
+    }
 }
 
 fn write_file(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), CliError> {

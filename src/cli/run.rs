@@ -77,7 +77,9 @@ pub struct RunArgs {
     /// End time [default: the scene's own].
     #[arg(long, value_name = "T", allow_hyphen_values = true)]
     pub t_end: Option<f64>,
-    /// Smoothing kernel.
+    /// Smoothing kernel: the pair weights of mode paper; mode corrected uses it only for the
+    /// SPH slopes of the two end particles (and the probes' interpolation), so most of its
+    /// runs do not change with it.
     #[arg(long, value_parser = kernel_parser(), default_value = SchemeConfig::default().kernel.name())]
     pub kernel: KernelKind,
     /// Smoothing-length factor eta in h = eta m / rho (0.8 <= eta <= 4).
@@ -187,6 +189,12 @@ pub struct RunArgs {
     /// `free_air` tnt with --afterburn-energy: end of the release, s (> --afterburn-start; required).
     #[arg(long, value_name = "S", allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
     pub afterburn_end: Option<f64>,
+    /// `free_air` tnt: `true` detonates the charge from its centre (a programmed burn at
+    /// D = 6930 m/s), `false` releases the products at rest at once (a constant-volume
+    /// detonation); `--programmed-burn` alone means true [default: true for tnt]. It changes
+    /// the near field (Z < 1) most.
+    #[arg(long, value_name = "BOOL", num_args = 0..=1, default_missing_value = "true", help_heading = "Scenes sedov, free_air")]
+    pub programmed_burn: Option<bool>,
 }
 
 /// A fully specified run.
@@ -242,6 +250,7 @@ impl RunSpec {
                 ("--afterburn-energy", a.afterburn_energy.is_some()),
                 ("--afterburn-start", a.afterburn_start.is_some()),
                 ("--afterburn-end", a.afterburn_end.is_some()),
+                ("--programmed-burn", a.programmed_burn.is_some()),
             ],
             &[FreeAir],
         )?;
@@ -262,6 +271,10 @@ impl RunSpec {
                 Some(AfterburnSpec { energy_density: q, start: start.unwrap_or(0.0), end })
             }
         };
+        let programmed_burn = a.programmed_burn;
+        if programmed_burn == Some(true) && charge_model != ChargeModel::Tnt {
+            return Err(CliError::Usage("--programmed-burn applies only to --charge-model tnt (the detonation of the charge)".into()));
+        }
         if a.scene == FreeAir && charge_model == ChargeModel::Tnt {
             if a.charge_radius.is_some() {
                 return Err(CliError::Usage(
@@ -290,6 +303,7 @@ impl RunSpec {
             far_spacing: a.far_spacing,
             wall_standoff: a.wall_standoff,
             afterburn,
+            programmed_burn,
         };
         let base = SchemeConfig::for_mode(a.mode);
         let config = SchemeConfig {
@@ -468,8 +482,8 @@ pub struct Summary {
     pub geometry: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub blast: Option<BlastSpec>,
-    /// sedov: the numerical shock radius at the end time (where p falls through half its
-    /// peak overpressure, outside the peak; [`scenes::measured_shock_radius`]).
+    /// sedov: the numerical shock radius at the end time (where p falls through half the
+    /// outermost pressure peak's overpressure, outside it; [`scenes::measured_shock_radius`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shock_radius: Option<f64>,
     /// sedov: the exact shock radius at the end time.
@@ -782,7 +796,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         t_end: scene.t_end,
         time: sim.time(),
         wall_seconds,
-        l1: diagnostics::l1_errors(&sim, &scene.reference, scene.window),
+        l1: diagnostics::l1_errors(&sim, &scene.reference, scene.window_at(sim.time())),
         eps_overshoot: diagnostics::contact_eps_overshoot(&sim, &scene.reference),
         contact_particles: diagnostics::contact_width(&sim, &scene.reference),
         mass_drift: drift.mass,
@@ -799,7 +813,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         volume_limit: spec.config.volume_limit,
         gamma: spec.params.gamma,
         threads,
-        window: scene.window,
+        window: scene.window_at(sim.time()),
         reference: reference_name(&scene.reference),
         riemann: (spec.kind == SceneKind::Riemann).then_some(spec.params.riemann),
         charge: (spec.kind == SceneKind::Charge).then_some(spec.params.charge),
@@ -890,7 +904,10 @@ pub fn human_summary(s: &Summary) -> String {
             }
             out += "\n";
         }
-        None => out += "L1: no reference for this scene\n",
+        None if s.reference == "none" => out += "L1: no reference for this scene\n",
+        None => {
+            out += &format!("L1: none (no reference at this end time, or no particle in the window [{}, {}])\n", s.window.0, s.window.1)
+        }
     }
     out += &format!(
         "drift: mass {:.2e}  momentum {:.2e}  energy {:.2e} | clipped pairs {} | pressure floors {}\n",

@@ -80,6 +80,10 @@ pub struct Values {
     /// free_air tnt: end of the afterburn release.
     #[serde(default)]
     pub afterburn_end: f64,
+    /// free_air tnt: 1 = detonate the charge from its centre (programmed burn), 0 = release
+    /// the products at rest, −1 = the scene's default (the burn for tnt).
+    #[serde(default = "auto_burn")]
+    pub programmed_burn: i32,
     /// Integer twins of the Enumeration parameters, by position in [`EnumType::ALL`]
     /// (0 = use the Enumeration).
     #[serde(default)]
@@ -111,6 +115,10 @@ fn auto_radius() -> f64 {
     AUTO_RADIUS
 }
 
+fn auto_burn() -> i32 {
+    -1
+}
+
 impl Values {
     /// All start values, read from the table.
     pub fn from_table() -> Self {
@@ -139,6 +147,7 @@ impl Values {
             afterburn_energy: 0.0,
             afterburn_start: 0.0,
             afterburn_end: 0.0,
+            programmed_burn: -1,
             enum_ids: [0; EnumType::ALL.len()],
             probe_position: [0.0; PROBES],
             charge_energy: 0.0,
@@ -437,16 +446,26 @@ impl Run {
         let order = u8::try_from(v.order).map_err(|_| SolverError::invalid("order", v.order, "1 or 2"))?;
         let config = SchemeConfig { solver, cfl: v.cfl, order, limiter, ..SchemeConfig::for_mode(mode) };
         if mode == crate::config::Mode::Paper && (order != 1 || solver == RiemannSolverKind::Hllc) {
-            // The defaults (order 2, hllc) are not the paper's scheme: say what to set.
+            // The defaults (order 2, hllc) are not the paper's scheme: say what to set, naming
+            // only what is wrong.
+            let mut set = Vec::new();
+            if order != 1 {
+                set.push(format!("order = 1 (got {})", v.order));
+            }
+            if solver == RiemannSolverKind::Hllc {
+                set.push(format!(
+                    "riemann_solver = {}, {} or {} (llf, hll, exact; got {}, {})",
+                    variables::solver_value(RiemannSolverKind::Llf),
+                    variables::solver_value(RiemannSolverKind::Hll),
+                    variables::solver_value(RiemannSolverKind::Exact),
+                    v.riemann_solver,
+                    solver.name()
+                ));
+            }
             return Err(SolverError::Conflict(format!(
-                "mode = {} (paper) is the paper's first-order scheme: set order = 1 (got {}) and riemann_solver = {}, {} or {} (llf, hll, exact; got {}, {})",
+                "mode = {} (paper) is the paper's first-order scheme: set {}",
                 v.mode,
-                v.order,
-                variables::solver_value(RiemannSolverKind::Llf),
-                variables::solver_value(RiemannSolverKind::Hll),
-                variables::solver_value(RiemannSolverKind::Exact),
-                v.riemann_solver,
-                solver.name()
+                set.join(" and ")
             )));
         }
         config.validate()?;
@@ -470,6 +489,12 @@ impl Run {
             return Err(SolverError::Conflict(format!(
                 "charge.afterburn_energy = {} but only free_air with charge.model = tnt has an afterburn (allowed: 0 here)",
                 v.afterburn_energy
+            )));
+        }
+        if v.programmed_burn == 1 && !(kind == SceneKind::FreeAir && charge_model == ChargeModel::Tnt) {
+            return Err(SolverError::Conflict(format!(
+                "charge.programmed_burn = {} but only free_air with charge.model = tnt has a programmed burn (allowed: -1 or 0 here)",
+                v.programmed_burn
             )));
         }
         let given: [Option<f64>; PROBES] = std::array::from_fn(|k| Some(v.probe_position[k]).filter(|&x| x != AUTO_PROBE));
@@ -570,6 +595,8 @@ impl Run {
                     start: v.afterburn_start,
                     end: v.afterburn_end,
                 }),
+                // 1 only on free_air tnt (refused above elsewhere); -1: the scene's default.
+                programmed_burn: (v.programmed_burn >= 0).then_some(v.programmed_burn == 1),
             }
         } else {
             BlastSpec::default()

@@ -70,7 +70,7 @@ pub fn render(guid: &str) -> String {
         w,
         r#"<fmiModelDescription fmiVersion="2.0" modelName="{MODEL_NAME}" guid="{guid}" description="{}" author="sphblast contributors" version="{}" license="MIT OR Apache-2.0" generationTool="sphblast {} (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
         esc(
-            "Godunov-type SPH (Sirotkin & Yoh 2013) planar blast-wave and shock-tube solver: charge_energy in, probe pressure histories out"
+            "Godunov-type SPH (Sirotkin & Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out"
         ),
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_VERSION"),

@@ -966,6 +966,62 @@ fn afterburn_state_round_trip_is_bitwise() {
     assert_eq!(unsafe { fmi2FreeFMUstate(g.c, &mut s2) }, FMI2_OK);
 }
 
+/// charge.programmed_burn: -1 (the start value) detonates free_air tnt from its centre as 1
+/// does, 0 releases the products at rest (another run), and a state saved while the burn goes
+/// on (its burn fractions are part of it) continues bitwise after a serialization; 1 is
+/// refused on other scenes, and 2 is out of range.
+#[test]
+fn programmed_burn_is_the_default_and_round_trips_mid_burn() {
+    let f = Fmu::new("burn");
+    let h = 2e-6;
+    let run = |burn: i32| {
+        free_air_wall(&f, 10, 0.0);
+        assert_eq!(f.set_int(Var::ProgrammedBurn, burn), FMI2_OK);
+        f.init(0.0, Some(1e-4));
+        for k in 0..4 {
+            assert_eq!(f.step(k as f64 * h, h), FMI2_OK, "{:?}", f.messages());
+        }
+        let out = f.outputs();
+        assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+        out
+    };
+    let (auto, on, off) = (run(-1), run(1), run(0));
+    assert_eq!(auto, on, "-1 is the burn for tnt");
+    assert_ne!(auto, off, "0 is the start at rest");
+    // A state in the middle of the burn (the front needs 7.6 µs to cross the charge).
+    free_air_wall(&f, 10, 0.0);
+    f.init(0.0, Some(1e-4));
+    assert_eq!(f.step(0.0, h), FMI2_OK);
+    let s = save(&f);
+    for k in 1..4 {
+        assert_eq!(f.step(k as f64 * h, h), FMI2_OK);
+    }
+    let a = f.outputs();
+    let bytes = serialize(&f, s);
+    let g = Fmu::new("burn-b");
+    let mut s2: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s2) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s2) }, FMI2_OK);
+    for k in 1..4 {
+        assert_eq!(g.step(k as f64 * h, h), FMI2_OK);
+    }
+    assert_eq!(g.outputs(), a, "a state saved mid-burn continues bitwise");
+    let (mut s, mut s2) = (s, s2);
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2FreeFMUstate(g.c, &mut s2) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    assert_eq!(f.set_int(Var::ProgrammedBurn, 2), FMI2_ERROR);
+    assert!(f.last_error().contains("charge.programmed_burn = 2 is out of range"), "{}", f.last_error());
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    sod(&f, 50);
+    assert_eq!(f.set_int(Var::ProgrammedBurn, 1), FMI2_OK);
+    assert_eq!(f.setup(0.0, Some(1e-3)), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+    let m = f.last_error();
+    assert!(m.contains("charge.programmed_burn = 1 but only free_air with charge.model = tnt"), "{m}");
+}
+
 /// wall.standoff is refused with a message: on a scene other than free_air, and inside
 /// 2 charge radii (the library's check, reworded with the FMU's name).
 #[test]

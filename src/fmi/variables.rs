@@ -397,6 +397,7 @@ pub enum Var {
     AfterburnEnergy,
     AfterburnStart,
     AfterburnEnd,
+    ProgrammedBurn,
     /// The Integer twin of the Enumeration parameter of this type.
     EnumId(EnumType),
     ProbePosition(usize),
@@ -877,6 +878,17 @@ fn build_table() -> Vec<VarDef> {
             real(Some(0.0), pos, false, none, Some("s")),
             "free_air tnt with charge.afterburn_energy > 0: end of the afterburn release (> charge.afterburn_start)",
         ),
+        param(
+            int!(programmed_burn),
+            Var::ProgrammedBurn,
+            50,
+            "charge.programmed_burn",
+            Kind::Integer { start: Some(-1), min: Some(-1), max: Some(1) },
+            "free_air tnt: 1 = detonate the charge from its centre (a programmed burn: each shell lit at r/D with TNT's \
+             D = 6930 m/s, the front spread over 1.5 shells, or burnt by compression to the CJ volume; the energy is the same), \
+             0 = release the products at rest at once (a constant-volume detonation), -1 = automatic: 1 for tnt (the default), \
+             none for balloon and the other scenes, which allow -1 or 0",
+        ),
     ];
     for k in 0..PROBES {
         v.push(param(
@@ -932,14 +944,17 @@ fn build_table() -> Vec<VarDef> {
          a rise during a step is deposited uniformly over that step. Ignored by the other scenes and by free_air tnt \
          (the energy comes from the JWL products; logged at initialisation)",
     ));
+    /// Largest speed of the moving wall away from the gas, m/s.
+    const WALL_SPEED_MAX: f64 = 1e6;
     v.push(input(
         real!(wall_velocity),
         Var::WallVelocity,
         101,
         "wall_velocity",
-        real(Some(0.0), none, false, none, Some("m/s")),
+        real(Some(0.0), none, false, Some(WALL_SPEED_MAX), Some("m/s")),
         "Velocity of the right wall (charge, woodward_colella, and free_air with wall.standoff > 0), positive away from the charge (+x), \
-         applied over the next step; must stay 0 for scenes with a free right end",
+         applied over the next step; must stay 0 for scenes with a free right end; at most 1e6 m/s away from the gas (faster, \
+         the vacuum it opens only costs steps; into the gas a wall far faster than its sound makes the step fail: fmi2Discard)",
     ));
     let outputs: [(Access, Var, u32, &str, Kind, &str); 14] = [
         (

@@ -24,10 +24,16 @@
 //! p_a = 101325 Pa), two materials (0 = products or balloon gas, 1 = air) so the interface is
 //! tracked.
 //!
-//! * `tnt`: TNT products at rest with the JWL EOS of the LLNL handbook (`Jwl::tnt`) at
-//!   ρ0 = 1630 kg/m³ and ε0 = E0/ρ0 (instantaneous detonation), radius from the mass:
-//!   m = 4/3 π r_c³ ρ0 (kg), m' = π r_c² ρ0 (kg/m), m'' = r_c ρ0 (kg/m²). The exact Riemann
-//!   solver refuses the JWL material (use llf, hll or hllc).
+//! * `tnt`: TNT with the JWL EOS of the LLNL handbook (`Jwl::tnt`) at ρ0 = 1630 kg/m³ and
+//!   ε0 = E0/ρ0, radius from the mass: m = 4/3 π r_c³ ρ0 (kg), m' = π r_c² ρ0 (kg/m),
+//!   m'' = r_c ρ0 (kg/m²). By default the charge is detonated from its centre (the centre
+//!   plane or axis) by a programmed burn at TNT's D = 6930 m/s and p_CJ = 21 GPa
+//!   ([`crate::simulation::ProgrammedBurn`]): each shell is lit at r/D and its pressure rises
+//!   over 1.5 shells, or earlier by its compression. `programmed_burn = Some(false)` releases
+//!   the products at rest at once instead (a constant-volume detonation: the same energy, a
+//!   weaker first shock near the charge; 1 kg at Z = 0.2: peak 0.69 of KB at rest against
+//!   1.00 detonated, converged in docs/benchmarks/blast_reference/). The exact Riemann solver
+//!   refuses the JWL material (use llf, hll or hllc).
 //! * `balloon`: an ideal gas (γ) sphere, cylinder or slab of radius r_c at the ambient state,
 //!   plus E = `charge_energy` deposited as internal energy (by the caller, like `charge`).
 //!   Defaults: r_c = the radius of a TNT charge of `charge_mass` (0.0527 m for 1 kg), E =
@@ -75,7 +81,7 @@ use crate::geometry::Geometry;
 use crate::particles::{Particles, Role};
 use crate::reference::kingery_bulmash::{KingeryBulmash, TNT_SPECIFIC_ENERGY};
 use crate::reference::sedov::SedovSolution;
-use crate::simulation::{ActiveFront, Afterburn, MergeRule, Setup, Simulation};
+use crate::simulation::{ActiveFront, Afterburn, MergeRule, ProgrammedBurn, Setup, Simulation};
 use crate::state::Primitive;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -87,7 +93,8 @@ use std::f64::consts::PI;
 pub enum ChargeModel {
     /// An ideal-gas sphere, cylinder or slab holding `charge_energy`.
     Balloon,
-    /// TNT detonation products (JWL), instantaneous detonation.
+    /// TNT (JWL products), detonated from the centre by a programmed burn (or released at
+    /// rest, [`BlastSpec::programmed_burn`]).
     #[default]
     Tnt,
 }
@@ -156,6 +163,13 @@ pub struct BlastSpec {
     /// for their afterburning in air ([`AfterburnSpec`]); `None` = none.
     #[serde(default)]
     pub afterburn: Option<AfterburnSpec>,
+    /// `free_air` tnt: `Some(true)` detonates the charge from its centre (a programmed burn
+    /// at TNT's D = 6930 m/s, [`crate::simulation::ProgrammedBurn`]), `Some(false)` releases
+    /// the products at rest at once (a constant-volume detonation); `None` = the default, the
+    /// programmed burn for tnt (a balloon has none). Must not be `Some(true)` for a balloon or
+    /// sedov.
+    #[serde(default)]
+    pub programmed_burn: Option<bool>,
 }
 
 /// `free_air` tnt: `energy_density` (J per m³ of the unreacted charge, the Eadd of the
@@ -215,6 +229,7 @@ impl Default for BlastSpec {
             far_spacing: None,
             wall_standoff: None,
             afterburn: None,
+            programmed_burn: None,
         }
     }
 }
@@ -343,6 +358,9 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
             "unset for sedov (p0 = 1e-6 E/R^j, R the exact shock radius at t_end)",
         ));
     }
+    if b.programmed_burn == Some(true) {
+        return Err(SolverError::invalid("charge.programmed_burn", true, "unset or false for sedov (free_air tnt only)"));
+    }
     if let Some(a) = b.afterburn {
         return Err(SolverError::invalid("charge.afterburn_energy", a.energy_density, "unset for sedov (free_air tnt only)"));
     }
@@ -384,6 +402,7 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
             active_front: Some(ActiveFront::new(ambient, (g * p0 / rho0).sqrt())),
             merge: None,
             afterburn: None,
+            burn: None,
         },
         t_end,
         window: (0.0, r_out),
@@ -455,6 +474,16 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
         }
         Some(a) => return Err(SolverError::invalid("charge.afterburn_energy", a.energy_density, "unset for a balloon (tnt only)")),
         None => None,
+    };
+    let burn = match (b.programmed_burn, b.charge_model) {
+        (Some(false), _) | (None, ChargeModel::Balloon) => None,
+        (Some(true) | None, ChargeModel::Tnt) => {
+            let (d, p_cj) = Jwl::TNT_DETONATION;
+            Some(ProgrammedBurn { material: 0, detonation_velocity: d, rho0: jwl.rho0, cj_pressure: p_cj, ignition: 0.0 })
+        }
+        (Some(true), ChargeModel::Balloon) => {
+            return Err(SolverError::invalid("charge.programmed_burn", true, "unset or false for a balloon (tnt only)"));
+        }
     };
     let probes = match (&b.probe_radii, b.wall_standoff) {
         (Some(v), _) => v.clone(),
@@ -542,6 +571,7 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
                 trail_fraction: TRAIL_MERGE_FRACTION,
             }),
             afterburn,
+            burn,
         },
         t_end,
         window: (0.0, r_out),
@@ -554,24 +584,28 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
     })
 }
 
-/// The numerical shock radius of a blast: the outermost radius, outside the pressure
-/// maximum, where p falls through p_a + (p_max − p_a)/2 (linear between the two particles
-/// that bracket the crossing); `None` if the pressure is nowhere above ambient.
+/// The numerical shock radius of a blast: where the pressure falls through
+/// p_a + (p_peak − p_a)/2 outside the outermost pressure peak (linear between the two particles
+/// that bracket the crossing); `None` if the pressure is nowhere above ambient. The peak is
+/// found from the outside in: the outermost particle whose excess over p_a reaches
+/// [`SHOCK_PEAK_SHARE`] of the largest excess, then inward while the pressure still rises. So
+/// a pressure maximum elsewhere (the centre of a pair-form run, heated by its wall) does not
+/// stand in for the shock's; where the shock's peak is the largest pressure (every
+/// face-form run) this is the outermost crossing of half the maximum.
 pub fn measured_shock_radius(sim: &Simulation, p_ambient: f64) -> Option<f64> {
     let parts = sim.particles();
     let n = parts.len();
-    let (mut imax, mut pmax) = (0, f64::NEG_INFINITY);
-    for i in 0..n {
-        let pi = sim.pressure(i);
-        if pi > pmax {
-            (imax, pmax) = (i, pi);
-        }
-    }
+    let pmax = (0..n).map(|i| sim.pressure(i)).fold(f64::NEG_INFINITY, f64::max);
     if pmax.partial_cmp(&p_ambient) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
-    let half = p_ambient + 0.5 * (pmax - p_ambient);
-    for i in imax + 1..n {
+    let floor = p_ambient + SHOCK_PEAK_SHARE * (pmax - p_ambient);
+    let mut k = (0..n).rev().find(|&i| sim.pressure(i) >= floor)?;
+    while k > 0 && sim.pressure(k - 1) >= sim.pressure(k) {
+        k -= 1;
+    }
+    let half = p_ambient + 0.5 * (sim.pressure(k) - p_ambient);
+    for i in k + 1..n {
         let (p0, p1) = (sim.pressure(i - 1), sim.pressure(i));
         if p1 < half {
             let (x0, x1) = (parts.x[i - 1][0], parts.x[i][0]);
@@ -580,3 +614,7 @@ pub fn measured_shock_radius(sim: &Simulation, p_ambient: f64) -> Option<f64> {
     }
     Some(parts.x[n - 1][0])
 }
+
+/// [`measured_shock_radius`]: the share of the largest pressure excess above which the
+/// outermost particle counts as on the shock.
+pub const SHOCK_PEAK_SHARE: f64 = 0.1;

@@ -562,22 +562,50 @@ impl Scene {
         }
         Ok(sim)
     }
+
+    /// The evaluation window at time t: [`Scene::window`], moved by U t for a `riemann`
+    /// problem whose two states share the velocity U (a boosted problem: the window stays
+    /// on the waves in the gas's own frame, as the exact solution moves by U t; a window left
+    /// behind would hold no particle and score a false L1 of 0).
+    pub fn window_at(&self, t: f64) -> (f64, f64) {
+        let (a, b) = self.window;
+        match &self.reference {
+            Reference::Riemann(r) if self.kind == SceneKind::Riemann && r.left.u == r.right.u && r.left.u != 0.0 => {
+                let shift = r.left.u * t;
+                (a + shift, b + shift)
+            }
+            _ => (a, b),
+        }
+    }
 }
 
 fn check_gamma(gamma: f64) -> Result<()> {
     if gamma.is_finite() && gamma > 1.0 && gamma <= 10.0 { Ok(()) } else { Err(SolverError::invalid("gamma", gamma, "1 < gamma <= 10")) }
 }
 
+/// Largest magnitude of a shock-tube state's density, velocity and pressure, and of the
+/// diaphragm position: beyond it the layout's spacings and the wave speeds leave the range
+/// where the particles' positions keep their digits (a density of 1e300 put every particle
+/// beyond 1e147).
+pub const STATE_LIMIT: f64 = 1e15;
+
+/// A value for an error message: exponent form far from 1 (1e300 is not 301 digits).
+fn shown(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&a) { format!("{v}") } else { format!("{v:e}") }
+}
+
 fn check_state(name: &str, s: [f64; 3]) -> Result<()> {
     let [rho, u, p] = s;
-    if !(rho.is_finite() && rho > 0.0) {
-        return Err(SolverError::invalid(format!("{name}.density"), rho, "> 0 and finite"));
+    let lim = STATE_LIMIT;
+    if !(rho.is_finite() && rho > 0.0 && (1.0 / lim..=lim).contains(&rho)) {
+        return Err(SolverError::invalid(format!("{name}.density"), shown(rho), format!("{:e} <= density <= {lim:e}", 1.0 / lim)));
     }
-    if !u.is_finite() {
-        return Err(SolverError::invalid(format!("{name}.velocity"), u, "finite"));
+    if !(u.is_finite() && u.abs() <= lim) {
+        return Err(SolverError::invalid(format!("{name}.velocity"), shown(u), format!("finite, |u| <= {lim:e}")));
     }
-    if !(p.is_finite() && p >= 0.0) {
-        return Err(SolverError::invalid(format!("{name}.pressure"), p, ">= 0 and finite"));
+    if !(p.is_finite() && p >= 0.0 && p <= lim) {
+        return Err(SolverError::invalid(format!("{name}.pressure"), shown(p), format!("0 <= p <= {lim:e}")));
     }
     Ok(())
 }
@@ -683,6 +711,19 @@ pub fn check_geometry(kind: SceneKind, geometry: crate::geometry::Geometry) -> R
 /// Largest particle count a scene may create (memory guard).
 pub const MAX_PARTICLES: usize = 20_000_000;
 
+/// The error of a scene whose particle count (`total`, grown with the distance the waves
+/// travel by `t_end`) exceeds [`MAX_PARTICLES`]: it names both the resolution and the end
+/// time, either of which sets it.
+fn too_many_for(n: usize, total: f64, t_end: f64) -> SolverError {
+    SolverError::invalid(
+        "particles",
+        n,
+        format!(
+            "a value giving at most {MAX_PARTICLES} particles (this scene would need {total:.4e} by t_end = {t_end} s: lower N or t_end)"
+        ),
+    )
+}
+
 /// Build a scene.
 pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
     let n = params.particles;
@@ -710,8 +751,8 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             let s = &params.riemann;
             check_state("left", s.left)?;
             check_state("right", s.right)?;
-            if !s.x0.is_finite() {
-                return Err(SolverError::invalid("diaphragm_position", s.x0, "finite"));
+            if !(s.x0.is_finite() && s.x0.abs() <= 1e6) {
+                return Err(SolverError::invalid("diaphragm_position", shown(s.x0), "finite, |x0| <= 1e6"));
             }
             tube(s.left, s.right, 0.2, s.x0)
         }
@@ -843,18 +884,14 @@ fn riemann_tube(
     let margin_r = margin_fraction * travel_r + 3.0 * SUPPORT * eta * dx_r + 3.0 * diff_r;
     let buffer_l = 2.0 * SUPPORT * eta * dx_l;
     let buffer_r = 2.0 * SUPPORT * eta * dx_r;
-    let n_act_l = ((travel_l + margin_l) / dx_l).ceil() as usize;
-    let n_act_r = ((travel_r + margin_r) / dx_r).ceil() as usize;
-    let n_buf_l = (buffer_l / dx_l).ceil() as usize;
-    let n_buf_r = (buffer_r / dx_r).ceil() as usize;
-    let total = n_act_l + n_act_r + n_buf_l + n_buf_r;
-    if total > MAX_PARTICLES {
-        return Err(SolverError::invalid(
-            "particles",
-            n,
-            format!("a value giving at most {MAX_PARTICLES} particles (this scene would need {total})"),
-        ));
+    // Counted in f64 (a huge t_end must not wrap an integer sum) and checked before the casts
+    // (NaN fails the check too).
+    let counts = [(travel_l + margin_l) / dx_l, (travel_r + margin_r) / dx_r, buffer_l / dx_l, buffer_r / dx_r].map(f64::ceil);
+    let total: f64 = counts.iter().sum();
+    if !(total <= MAX_PARTICLES as f64) {
+        return Err(too_many_for(n, total, t_end));
     }
+    let [n_act_l, n_act_r, n_buf_l, n_buf_r] = counts.map(|c| c as usize);
     // Two materials with the same EOS, so that the contact is tracked as an interface.
     let materials = vec![Material::ideal("left", gamma), Material::ideal("right", gamma)];
     let mut p = Particles::<1>::default();
@@ -937,12 +974,8 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
     let margin = 0.1 * travel + 3.0 * SUPPORT * eta * dx + 3.0 * (c_post * eta * dx * t_end).sqrt();
     let n_act = ((travel + margin) / dx).ceil();
     let n_buf = (2.0 * SUPPORT * eta).ceil();
-    if n_act + n_buf > MAX_PARTICLES as f64 {
-        return Err(SolverError::invalid(
-            "particles",
-            n,
-            format!("a value giving at most {MAX_PARTICLES} particles (this scene would need {})", n_act + n_buf),
-        ));
+    if !(n_act + n_buf <= MAX_PARTICLES as f64) {
+        return Err(too_many_for(n, n_act + n_buf, t_end));
     }
     let (n_act, n_buf) = (n_act as usize, n_buf as usize);
     let up = noh.upstream();
@@ -1045,12 +1078,8 @@ fn piston(n: usize, gamma: f64, v: f64, t_end: Option<f64>, eta: f64) -> Result<
     let c_max = exact.star().map_or(c0, |s| (gamma * s.p / s.rho).sqrt().max(c0));
     let margin = 0.1 * travel + 3.0 * SUPPORT * eta * dx + 3.0 * (c_max * eta * dx * t_end).sqrt();
     let total = ((travel + margin) / dx).ceil();
-    if total > MAX_PARTICLES as f64 {
-        return Err(SolverError::invalid(
-            "particles",
-            n,
-            format!("a value giving at most {MAX_PARTICLES} particles (this scene would need {total})"),
-        ));
+    if !(total <= MAX_PARTICLES as f64) {
+        return Err(too_many_for(n, total, t_end));
     }
     let total = total as usize;
     let rest = exact.at_rest();

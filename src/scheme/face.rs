@@ -281,6 +281,10 @@ struct FluxCtx<'a> {
     /// Order 2.
     second: bool,
     dt: f64,
+    /// Burn fraction per particle while a programmed burn goes on: a face next to a slot
+    /// that is still burning (F < 1) takes the first-order states (not a fallback: the
+    /// burning slots are the detonation front).
+    burn: Option<&'a [f64]>,
 }
 
 impl FluxCtx<'_> {
@@ -339,6 +343,11 @@ impl FluxCtx<'_> {
     fn states<const LEAN: bool>(&self, a: usize, b: usize) -> (SideState, SideState, bool) {
         let (sa, sb) = (&self.st[a].side, &self.st[b].side);
         if !self.second {
+            return (*sa, *sb, false);
+        }
+        if let Some(f) = self.burn
+            && (f[self.st[a].slot.particle()] < 1.0 || f[self.st[b].slot.particle()] < 1.0)
+        {
             return (*sa, *sb, false);
         }
         match (self.face_state::<LEAN>(a, 1.0), self.face_state::<LEAN>(b, -1.0)) {
@@ -744,7 +753,7 @@ impl Work {
         let on_team = timed && self.par.team(total);
         let blocks = if on_team { team.blocks(total) } else { 1 };
         self.partition(total, blocks);
-        let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, .. } = *inp;
+        let StepInput { materials, bnd, eta, geometry, live, frozen_from, advance, burn, .. } = *inp;
         let n = live;
         let radial = geometry.is_radial();
         let wall = |e: End| match e {
@@ -819,7 +828,7 @@ impl Work {
             {
                 // Every particle up to `live` (a ghost's source may be in another block).
                 let (rho, u, energy, x) = unsafe { (rho_b.view(), u_b.view(), e_b.view(), x_b.view()) };
-                let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial, eta, frame: 0.0 };
+                let ctx = LoadCtx { rho, u, energy, m, x, material, materials, geometry, radial, eta, frame: 0.0, burn };
                 let st = unsafe { st_b.get(k) };
                 r.floors = load_range(&ctx, start, st, (n_left, n, frozen_from), role, (left, right));
                 let (mut hmax, mut lmin) = (0.0f64, f64::INFINITY);
@@ -915,7 +924,7 @@ impl Work {
                 {
                     let slopes = if c0 < c1 { unsafe { slopes_b.range(c0, c1 + 1) } } else { &[] };
                     let mat = unsafe { mat_b.view() };
-                    let ctx = FluxCtx { st, slopes, base: c0, materials, mat, second: limiter.is_some(), dt: dt_pred };
+                    let ctx = FluxCtx { st, slopes, base: c0, materials, mat, second: limiter.is_some(), dt: dt_pred, burn };
                     let (first, cuts) = unsafe { (first_b.get(k), cuts_b.get(k)) };
                     let free;
                     (clipped, fallbacks, free) =

@@ -62,8 +62,9 @@
  *   f'(V) = A exp(-R1V)[w/(R1V^2) - R1 + w/V] + B exp(-R2V)[w/(R2V^2) - R2 + w/V]
  * Ideal gas: p = (g-1) rho e, c^2 = g p / rho.
  *
- * Probes at fixed Eulerian radii: p linearly interpolated between the two zone
- * centres bracketing R, every time step.  Per probe: peak dp, arrival t_a
+ * Probes at fixed Eulerian radii (1, 1.5, 2, 3, 5, 7, 10, 15, 20, 30, 40 m; with the
+ * environment variable NEAR set: 0.2, 0.3, 0.4, 0.5, 0.7, 1, 1.5 m): p linearly
+ * interpolated between the two zone centres bracketing R, every time step.  Per probe: peak dp, arrival t_a
  * (first dp > 1e-3 p0, interpolated), positive duration (first later dp<=0,
  * interpolated), positive impulse (trapezoid).
  */
@@ -195,7 +196,11 @@ static inline double visc(double d, double cs, double du)
 }
 
 #define NPROBE 11
-static const double PR[NPROBE] = {1, 1.5, 2, 3, 5, 7, 10, 15, 20, 30, 40};
+/* Probe radii (m, = Z for 1 kg): the far set, or with the environment variable NEAR=1 the
+   near field (the first seven used). */
+static const double PR_FAR[NPROBE] = {1, 1.5, 2, 3, 5, 7, 10, 15, 20, 30, 40};
+static const double PR_NEAR[NPROBE] = {0.2, 0.3, 0.4, 0.5, 0.7, 1, 1.5, 0, 0, 0, 0};
+static const double *PR = PR_FAR;
 typedef struct {
     int k;            /* zone index: centre_k <= R < centre_{k+1} */
     int state;        /* 0 wait, 1 positive phase, 2 done */
@@ -382,7 +387,8 @@ int main(int argc, char **argv)
 
     /* ---------- probes ---------- */
     Probe pb[NPROBE];
-    int np = (mode == 2) ? 0 : NPROBE;
+    if (getenv("NEAR")) PR = PR_NEAR;
+    int np = (mode == 2) ? 0 : (PR == PR_NEAR ? 7 : NPROBE);
     gpb = pb; gnp = np;
     for (int k = 0; k < np; k++) {
         memset(&pb[k], 0, sizeof(Probe));

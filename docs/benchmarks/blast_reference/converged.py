@@ -1,7 +1,7 @@
 """Tables of README.md from results/*_summary.txt: the peak overpressure per level and the
 converged estimate of peak, arrival, positive duration and impulse.
 
-    python3 converged.py [results_dir]
+    python3 converged.py [results_dir [det]]
 
 Converged estimate over the three finest far-field spacings (α = 5e-4, 2.5e-4, 1.25e-4: L4,
 L5, L6): with f1, f2, f3 the values and r = (f3 − f2)/(f2 − f1), Richardson
@@ -12,7 +12,12 @@ import os
 import sys
 
 here = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
-LEVELS = ["tnt_L1", "tnt_L2", "tnt_L3", "tnt_L4", "tnt_L5", "tnt_N400_a1.25e-4"]  # L1 ... L6
+# `converged.py results det`: the charge detonated by the programmed burn (mode 3), whose
+# levels L3 ... L6 exist; the estimate uses L4, L5, L6 in both families.
+if len(sys.argv) > 2 and sys.argv[2] == "det":
+    LEVELS = ["det_L3", "det_L3", "det_L3", "det_L4", "det_L5", "det_L6"]  # L1, L2 stand in as L3
+else:
+    LEVELS = ["tnt_L1", "tnt_L2", "tnt_L3", "tnt_L4", "tnt_L5", "tnt_N400_a1.25e-4"]  # L1 ... L6
 Z = [1, 1.5, 2, 3, 5, 7, 10, 15, 20, 30, 40]
 
 

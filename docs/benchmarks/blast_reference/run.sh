@@ -37,6 +37,14 @@ run 3 200 0.0005 2 0.1 0.4 55 0.125 "$out/det_L4" 0.5
 run 3 400 0.00025 2 0.1 0.4 55 0.125 "$out/det_L5" 0.5
 run 3 800 0.00025 2 0.1 0.4 55 0.125 "$out/det_N800_a2.5e-4" 0.5
 run 3 400 0.000125 2 0.1 0.4 55 0.125 "$out/det_L6" 0.5
+# The near field (NEAR=1: probes at 0.2, 0.3, 0.4, 0.5, 0.7, 1, 1.5 m), detonated and at rest,
+# to 3 m and 3 ms.
+for m in 3 0; do
+    n=$([ "$m" = 3 ] && echo det || echo rest)
+    NEAR=1 run "$m" 100 0.001 2 0.1 0.4 3 0.003 "$out/near_${n}_L3" 0.5
+    NEAR=1 run "$m" 200 0.0005 2 0.1 0.4 3 0.003 "$out/near_${n}_L4" 0.5
+    NEAR=1 run "$m" 400 0.00025 2 0.1 0.4 3 0.003 "$out/near_${n}_L5" 0.5
+done
 # Equilibrium air (mode 4; mode 5 detonated) instead of the gamma = 1.4 gas; to 12 m and
 # 16 ms the probes to Z = 5 read the same as in the full domain (checked at L3: identical).
 run 4 50 0.002 2 0.1 0.4 55 0.125 "$out/air_L2" 0.5

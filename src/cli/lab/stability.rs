@@ -194,7 +194,7 @@ pub fn run_scene(scene: &Scene, config: SchemeConfig, particles: usize) -> Resul
     let stepped = advance_with_budget(&mut sim, t_end, &mut limited_by);
     let wall_seconds = start.elapsed().as_secs_f64();
     let result = stepped.and_then(|()| final_check(&sim)).map(|(min_rho, min_p)| Finished {
-        l1: l1_errors(&sim, &scene.reference, scene.window),
+        l1: l1_errors(&sim, &scene.reference, scene.window_at(sim.time())),
         min_rho,
         min_p,
     });

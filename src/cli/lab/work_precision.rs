@@ -529,7 +529,7 @@ fn run_point(
         cpu_seconds: median(&mut cpus),
         timed_runs,
         threads: spec.threads,
-        l1: if ok { diagnostics::l1_errors(&sim, &scene.reference, scene.window) } else { None },
+        l1: if ok { diagnostics::l1_errors(&sim, &scene.reference, scene.window_at(sim.time())) } else { None },
         eps_overshoot: if ok { diagnostics::contact_eps_overshoot(&sim, &scene.reference) } else { None },
         clipped_pairs: stats.clipped_pairs,
         pressure_floors: stats.pressure_floors,
