@@ -44,6 +44,22 @@ pub enum SolverError {
         /// The particle that set the limit.
         particle: usize,
     },
+    /// The run would take more steps than its budget ([`crate::simulation::Simulation::set_step_budget`]).
+    #[error(
+        "at its current step ({dt:.3e} s at t = {time:.6e}) the run would take about {projected:.2e} steps to t = {target}, beyond the budget of {budget} (steps usually grow as a blast spreads, so this may overstate it): lower the end time, the distances or the resolution, or raise the budget"
+    )]
+    StepBudget {
+        /// Steps taken plus the time left over the last step.
+        projected: f64,
+        /// The budget.
+        budget: u64,
+        /// Target time of the advance.
+        target: f64,
+        /// Simulation time.
+        time: f64,
+        /// The last step.
+        dt: f64,
+    },
     /// The requested target time lies before the current time.
     #[error("target time {target} lies before the current time {time}")]
     TimeBeforeCurrent {

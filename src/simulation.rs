@@ -86,6 +86,9 @@ pub struct ProgrammedBurn {
     pub ignition: f64,
 }
 
+/// Substeps between two checks of the step budget ([`Simulation::set_step_budget`]).
+pub const BUDGET_CHECK: u64 = 100;
+
 /// Width of the programmed burn's lighting front in initial shells ([`ProgrammedBurn`]).
 pub const BURN_WIDTH: f64 = 1.5;
 
@@ -468,6 +471,10 @@ pub struct Simulation {
     /// The load on the two ends (left, right) by the gas.
     #[serde(default)]
     walls: [WallLoad; 2],
+    /// Largest number of steps a run may take ([`Simulation::set_step_budget`]; `None`: no
+    /// limit). Configuration of the caller, not state.
+    #[serde(skip)]
+    step_budget: Option<u64>,
     /// Suffix maxima of h over the particles (kept for the dormant ones), rebuilt on demand.
     #[serde(skip)]
     h_suffix: Vec<f64>,
@@ -616,6 +623,7 @@ impl Simulation {
             merge,
             live: n,
             walls: [WallLoad::default(); 2],
+            step_budget: None,
             h_suffix: Vec::new(),
             work: Work::default(),
             pool: None,
@@ -743,22 +751,25 @@ impl Simulation {
     /// (emptied once every explosive particle is lit through).
     fn update_burn(&mut self) {
         let Some(b) = self.burn else { return };
-        self.burn_frac.clear();
         if self.time >= self.burn_end {
+            self.burn_frac.clear();
             return;
         }
-        let p = &self.particles;
-        // Once burnt, a shell stays burnt: F never falls (kept by index while the particles
-        // keep their number; a merge during the burn starts the fractions afresh).
-        let prev = std::mem::take(&mut self.burn_frac);
-        let keep = prev.len() == p.len();
-        self.burn_frac.resize(p.len(), 1.0);
+        let (p, frac) = (&self.particles, &mut self.burn_frac);
+        // Once burnt, a shell stays burnt: F never falls (kept in place while the particles
+        // keep their number, so a step allocates nothing; a merge during the burn starts the
+        // fractions afresh).
+        let keep = frac.len() == p.len();
+        if !keep {
+            frac.clear();
+            frac.resize(p.len(), 1.0);
+        }
         let (d, v_cj) = (b.detonation_velocity, b.cj_volume());
         for (i, t_l, dr) in b.lighting(p, self.geometry) {
             let lit = (self.time - t_l) * d / (BURN_WIDTH * dr);
             let pressed = (1.0 - b.rho0 / p.rho[i]) / (1.0 - v_cj);
-            let was = if keep { prev[i] } else { 0.0 };
-            self.burn_frac[i] = lit.max(pressed).clamp(0.0, 1.0).max(was);
+            let was = if keep { frac[i] } else { 0.0 };
+            frac[i] = lit.max(pressed).clamp(0.0, 1.0).max(was);
         }
     }
 
@@ -1297,8 +1308,24 @@ impl Simulation {
             rep.dt_min = rep.dt_min.min(info.dt);
             rep.dt_max = rep.dt_max.max(info.dt);
             observer(self, &info);
+            if let Some(budget) = self.step_budget
+                && rep.substeps.is_multiple_of(BUDGET_CHECK)
+            {
+                let projected = self.stats.steps as f64 + (t - self.time) / info.dt;
+                if projected > budget as f64 {
+                    return Err(SolverError::StepBudget { projected, budget, target: t, time: self.time, dt: info.dt });
+                }
+            }
         }
         Ok(rep)
+    }
+
+    /// Stop an advance with [`SolverError::StepBudget`] once the steps taken plus the time left
+    /// over the last step exceed `budget` (checked every [`BUDGET_CHECK`] substeps; `None`: no
+    /// limit, the default). A caller that would rather refuse a run of 1e12 steps (a probe a
+    /// million kilometres away) than start it sets one; the command line sets 1e8.
+    pub fn set_step_budget(&mut self, budget: Option<u64>) {
+        self.step_budget = budget;
     }
 
     /// [`Simulation::advance_to_with`] without an observer.

@@ -808,4 +808,11 @@ fn audit_findings_stay_fixed() {
     let (r, exact) = (v["shock_radius"].as_f64().unwrap(), v["shock_radius_exact"].as_f64().unwrap());
     // Measured +0.71 %.
     assert!((r / exact - 1.0).abs() < 0.02, "pair-form Sedov shock radius {r} against {exact}");
+    // A probe a million kilometres away (t_end 6e6 s) is refused by the step budget after
+    // 100 steps instead of running for ever; `--max-steps` takes a whole number.
+    let o = sphblast(&["run", "--scene", "free_air", "--probe-radii", "1e9"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("beyond the budget of 100000000"), "{}", stderr(&o));
+    let o = sphblast(&["run", "--scene", "free_air", "--probe-radii", "1e9", "--max-steps", "-3"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }

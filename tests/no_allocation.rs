@@ -130,5 +130,16 @@ fn no_substep_calls_the_allocator() {
             ));
         }
     }
+    // free_air's programmed burn: the second half of 12 µs holds the end of the burn (its
+    // front reaches the surface of a 1 kg charge at 7.6 µs), where the burn fractions are
+    // updated every step.
+    let params = SceneParams { particles: 20, t_end: Some(1.2e-5), ..Default::default() };
+    let (marks, substeps, _, _) = calls_per_step(SceneKind::FreeAir, &params, Hllc, 1, corrected, 2);
+    let total: u64 = marks.iter().sum();
+    println!("FreeAir Hllc (programmed burn): {substeps} substeps, {total} allocator calls");
+    assert!(substeps > 10, "{substeps} substeps");
+    if total > 0 {
+        failures.push(format!("FreeAir Hllc (programmed burn): {total} allocator calls in {} substeps", marks.len()));
+    }
     assert!(failures.is_empty(), "{failures:#?}");
 }

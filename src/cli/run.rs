@@ -26,6 +26,10 @@ use std::time::Instant;
 
 /// Largest number of rows `--probe-dt` may ask for.
 pub const MAX_PROBE_ROWS: f64 = 1.0e7;
+/// Default of `--max-steps`: at the 0.1-1 ms of a step of a few thousand particles, a day or
+/// more of CPU.
+pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
+
 /// A run shows the progress bar once it has taken this long (s).
 pub const PROGRESS_AFTER: f64 = 2.0;
 /// Largest `--threads`.
@@ -189,6 +193,11 @@ pub struct RunArgs {
     /// `free_air` tnt with --afterburn-energy: end of the release, s (> --afterburn-start; required).
     #[arg(long, value_name = "S", allow_hyphen_values = true, help_heading = "Scenes sedov, free_air")]
     pub afterburn_end: Option<f64>,
+    /// Refuse to go on once the run would take more steps than this (the steps taken plus the
+    /// time left over the last step, checked every 100 steps): an end time or a distance
+    /// far beyond what the resolution can reach stops in seconds instead of running for days.
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_STEPS)]
+    pub max_steps: u64,
     /// `free_air` tnt: `true` detonates the charge from its centre (a programmed burn at
     /// D = 6930 m/s), `false` releases the products at rest at once (a constant-volume
     /// detonation); `--programmed-burn` alone means true [default: true for tnt]. It changes
@@ -204,6 +213,8 @@ pub struct RunSpec {
     pub params: SceneParams,
     pub config: SchemeConfig,
     pub threads: Option<usize>,
+    /// Step budget of the run ([`Simulation::set_step_budget`]).
+    pub max_steps: Option<u64>,
     /// Energy deposited into the charge material at t = 0 (charge scene only).
     pub charge_energy: Option<f64>,
 }
@@ -215,7 +226,7 @@ impl RunSpec {
         let config = SchemeConfig { solver, order, ..SchemeConfig::for_mode(mode) };
         let params = SceneParams { particles, eta: config.eta, ..SceneParams::for_scene(kind) };
         let charge_energy = if kind == SceneKind::Charge { kind.defaults().charge_energy } else { None };
-        RunSpec { kind, params, config, threads: None, charge_energy }
+        RunSpec { kind, params, config, threads: None, max_steps: None, charge_energy }
     }
 
     fn from_args(a: &RunArgs) -> Result<Self, CliError> {
@@ -335,7 +346,7 @@ impl RunSpec {
             piston_velocity: a.piston_velocity,
         };
         let charge_energy = if a.scene == SceneKind::Charge { a.charge_energy.or(sd.charge_energy) } else { None };
-        Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, charge_energy })
+        Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, max_steps: Some(a.max_steps), charge_energy })
     }
 
     /// Range checks that the library does not do (or does only later).
@@ -745,6 +756,7 @@ impl Progress {
 fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcome, CliError> {
     let (probe_history, wall_history) = (rec.probe_history, rec.wall_history);
     let mut sim = Simulation::new(scene.setup.clone(), spec.config).map_err(rename_field)?;
+    sim.set_step_budget(spec.max_steps);
     let threads = match spec.threads {
         Some(n) => {
             let pool = rayon::ThreadPoolBuilder::new()

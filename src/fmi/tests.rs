@@ -988,7 +988,8 @@ fn programmed_burn_is_the_default_and_round_trips_mid_burn() {
     let (auto, on, off) = (run(-1), run(1), run(0));
     assert_eq!(auto, on, "-1 is the burn for tnt");
     assert_ne!(auto, off, "0 is the start at rest");
-    // A state in the middle of the burn (the front needs 7.6 µs to cross the charge).
+    // A state in the middle of the burn (the front crosses the charge in r_c/D, several steps
+    // of h here).
     free_air_wall(&f, 10, 0.0);
     f.init(0.0, Some(1e-4));
     assert_eq!(f.step(0.0, h), FMI2_OK);
