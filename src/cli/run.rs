@@ -26,8 +26,8 @@ use std::time::Instant;
 
 /// Largest number of rows `--probe-dt` may ask for.
 pub const MAX_PROBE_ROWS: f64 = 1.0e7;
-/// Default of `--max-steps`: at the 0.1-1 ms of a step of a few thousand particles, a day or
-/// more of CPU.
+/// Default of `--max-steps`: some 300 times the steps of the longest default run (planar
+/// free_air, about 3e5).
 pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 
 /// A run shows the progress bar once it has taken this long (s).
