@@ -6,6 +6,13 @@
 
 use thiserror::Error;
 
+/// A number for a message or a table: the shortest round-trip decimal, in exponent form for
+/// very small or large magnitudes (1e300 is not 301 digits).
+pub fn shown(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&a) { format!("{v}") } else { format!("{v:e}") }
+}
+
 /// Everything that can go wrong in the solver library.
 #[derive(Debug, Clone, Error, PartialEq)]
 #[non_exhaustive]

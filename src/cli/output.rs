@@ -14,10 +14,10 @@ use std::path::Path;
 /// Header of the particle CSV (the public interface: keep it).
 pub const CSV_HEADER: &str = "x,rho,u,p,eps,m,h,material,rho_ref,u_ref,p_ref,eps_ref";
 
-/// Shortest round-trip decimal, in exponent form for very small or large magnitudes.
+/// Shortest round-trip decimal, in exponent form for very small or large magnitudes
+/// ([`sphblast::error::shown`]).
 pub fn num(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&a) { format!("{v}") } else { format!("{v:e}") }
+    sphblast::error::shown(v)
 }
 
 /// Fail early if `path` cannot be created (missing directory, or a directory itself).

@@ -282,8 +282,7 @@ impl RunSpec {
                 Some(AfterburnSpec { energy_density: q, start: start.unwrap_or(0.0), end })
             }
         };
-        let programmed_burn = a.programmed_burn;
-        if programmed_burn == Some(true) && charge_model != ChargeModel::Tnt {
+        if a.programmed_burn == Some(true) && charge_model != ChargeModel::Tnt {
             return Err(CliError::Usage("--programmed-burn applies only to --charge-model tnt (the detonation of the charge)".into()));
         }
         if a.scene == FreeAir && charge_model == ChargeModel::Tnt {
@@ -314,7 +313,7 @@ impl RunSpec {
             far_spacing: a.far_spacing,
             wall_standoff: a.wall_standoff,
             afterburn,
-            programmed_burn,
+            programmed_burn: a.programmed_burn,
         };
         let base = SchemeConfig::for_mode(a.mode);
         let config = SchemeConfig {

@@ -546,6 +546,17 @@ fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
     buf
 }
 
+/// A second instance `name` (never initialised) set to the state `s` of `f`, serialized and
+/// deserialized; with the deserialized state, for the caller to free.
+fn resumed(f: &Fmu, s: fmi2FMUstate, name: &str) -> (Fmu, fmi2FMUstate) {
+    let bytes = serialize(f, s);
+    let g = Fmu::new(name);
+    let mut s2: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s2) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s2) }, FMI2_OK);
+    (g, s2)
+}
+
 #[test]
 fn state_round_trip_is_bitwise_and_serializes_into_another_instance() {
     let f = Fmu::new("state-a");
@@ -567,11 +578,7 @@ fn state_round_trip_is_bitwise_and_serializes_into_another_instance() {
     }
     assert_eq!(f.outputs(), a, "restore + same steps = same bits");
     // Serialized into a second instance (which was never initialised).
-    let bytes = serialize(&f, s);
-    let g = Fmu::new("state-b");
-    let mut s2: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s2) }, FMI2_OK);
-    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s2) }, FMI2_OK);
+    let (g, s2) = resumed(&f, s, "state-b");
     assert_eq!(g.fsm(), Fsm::StepComplete);
     assert_eq!(g.set_real(Var::ChargeEnergy, 1.5e8), FMI2_OK);
     for k in 1..4 {
@@ -952,11 +959,7 @@ fn afterburn_state_round_trip_is_bitwise() {
         assert_eq!(f.step(k as f64 * h, h), FMI2_OK);
     }
     assert_eq!(f.outputs(), a, "restore + same steps = same bits");
-    let bytes = serialize(&f, s);
-    let g = Fmu::new("afterburn-state-b");
-    let mut s2: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s2) }, FMI2_OK);
-    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s2) }, FMI2_OK);
+    let (g, s2) = resumed(&f, s, "afterburn-state-b");
     for k in 2..6 {
         assert_eq!(g.step(k as f64 * h, h), FMI2_OK);
     }
@@ -998,11 +1001,7 @@ fn programmed_burn_is_the_default_and_round_trips_mid_burn() {
         assert_eq!(f.step(k as f64 * h, h), FMI2_OK);
     }
     let a = f.outputs();
-    let bytes = serialize(&f, s);
-    let g = Fmu::new("burn-b");
-    let mut s2: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s2) }, FMI2_OK);
-    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s2) }, FMI2_OK);
+    let (g, s2) = resumed(&f, s, "burn-b");
     for k in 1..4 {
         assert_eq!(g.step(k as f64 * h, h), FMI2_OK);
     }

@@ -589,23 +589,21 @@ fn check_gamma(gamma: f64) -> Result<()> {
 /// beyond 1e147).
 pub const STATE_LIMIT: f64 = 1e15;
 
-/// A value for an error message: exponent form far from 1 (1e300 is not 301 digits).
-fn shown(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&a) { format!("{v}") } else { format!("{v:e}") }
-}
-
 fn check_state(name: &str, s: [f64; 3]) -> Result<()> {
     let [rho, u, p] = s;
     let lim = STATE_LIMIT;
     if !(rho.is_finite() && rho > 0.0 && (1.0 / lim..=lim).contains(&rho)) {
-        return Err(SolverError::invalid(format!("{name}.density"), shown(rho), format!("{:e} <= density <= {lim:e}", 1.0 / lim)));
+        return Err(SolverError::invalid(
+            format!("{name}.density"),
+            crate::error::shown(rho),
+            format!("{:e} <= density <= {lim:e}", 1.0 / lim),
+        ));
     }
     if !(u.is_finite() && u.abs() <= lim) {
-        return Err(SolverError::invalid(format!("{name}.velocity"), shown(u), format!("finite, |u| <= {lim:e}")));
+        return Err(SolverError::invalid(format!("{name}.velocity"), crate::error::shown(u), format!("finite, |u| <= {lim:e}")));
     }
     if !(p.is_finite() && p >= 0.0 && p <= lim) {
-        return Err(SolverError::invalid(format!("{name}.pressure"), shown(p), format!("0 <= p <= {lim:e}")));
+        return Err(SolverError::invalid(format!("{name}.pressure"), crate::error::shown(p), format!("0 <= p <= {lim:e}")));
     }
     Ok(())
 }
@@ -752,7 +750,7 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             check_state("left", s.left)?;
             check_state("right", s.right)?;
             if !(s.x0.is_finite() && s.x0.abs() <= 1e6) {
-                return Err(SolverError::invalid("diaphragm_position", shown(s.x0), "finite, |x0| <= 1e6"));
+                return Err(SolverError::invalid("diaphragm_position", crate::error::shown(s.x0), "finite, |x0| <= 1e6"));
             }
             tube(s.left, s.right, 0.2, s.x0)
         }
