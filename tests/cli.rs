@@ -593,6 +593,16 @@ fn free_air_tnt_runs() {
     let s = json(&js);
     assert_eq!(s["time"].as_f64(), Some(2e-4));
     assert_eq!(s["blast"]["charge_model"], "tnt");
+    // The summary records what was run, defaults filled in: 1 kg at 1630 kg/m³ is a sphere
+    // of (3/(4π 1630))^(1/3) m holding the JWL E0 = 7e9 J/m³ × its volume, detonated.
+    let b = &s["blast"];
+    let r_c = (3.0 / (4.0 * std::f64::consts::PI * 1630.0)).cbrt();
+    assert!((b["charge_radius"].as_f64().unwrap() / r_c - 1.0).abs() < 1e-12, "{b}");
+    assert!((b["charge_energy"].as_f64().unwrap() / (7e9 / 1630.0) - 1.0).abs() < 1e-12, "{b}");
+    assert_eq!((b["ambient_density"].as_f64(), b["ambient_pressure"].as_f64()), (Some(1.225), Some(101325.0)), "{b}");
+    assert_eq!(b["programmed_burn"], true, "{b}");
+    assert_eq!(b["probe_radii"].as_array().unwrap().len(), s["probes"].as_array().unwrap().len(), "{b}");
+    assert!(b["far_spacing"].as_f64().unwrap() > 0.0 && b["outer_radius"].as_f64().unwrap() > 10.0, "{b}");
     assert_eq!(s["interface_positions"].as_array().unwrap().len(), 1);
     let x = s["interface_positions"][0].as_f64().unwrap();
     assert!(x > 0.0527 && x < 1.0, "the products expand: interface at {x}");

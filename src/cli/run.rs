@@ -17,7 +17,7 @@ use sphblast::probes::{self, BlastProbe, ProbeSummary};
 use sphblast::reference::kingery_bulmash::KingeryBulmash;
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{
-    self, AfterburnSpec, BlastSpec, ChargeModel, ChargeSpec, Layout, Reference, RiemannSpec, Scene, SceneKind, SceneParams,
+    self, AfterburnSpec, BlastSpec, ChargeModel, ChargeSpec, Layout, Reference, ResolvedBlast, RiemannSpec, Scene, SceneKind, SceneParams,
 };
 use sphblast::simulation::Simulation;
 use std::path::PathBuf;
@@ -490,8 +490,11 @@ pub struct Summary {
     pub wall: Option<WallSummary>,
     /// planar, cylindrical or spherical.
     pub geometry: &'static str,
+    /// sedov and free_air: what the scene was built with, every default filled in (the
+    /// charge's radius and energy, the ambient state, the far-field spacing, whether the
+    /// charge detonates, the probes, the outer radius, the shells).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub blast: Option<BlastSpec>,
+    pub blast: Option<ResolvedBlast>,
     /// sedov: the numerical shock radius at the end time (where p falls through half the
     /// outermost pressure peak's overpressure, outside it; [`scenes::measured_shock_radius`]).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -876,7 +879,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
             _ => None,
         },
         geometry: sim.geometry().name(),
-        blast: matches!(spec.kind, SceneKind::Sedov | SceneKind::FreeAir).then(|| spec.params.blast.clone()),
+        blast: scene.blast.clone(),
         shock_radius: match scene.reference {
             Reference::Sedov(_) => scenes::measured_shock_radius(&sim, scene.ambient_pressure),
             _ => None,

@@ -172,6 +172,42 @@ pub struct BlastSpec {
     pub programmed_burn: Option<bool>,
 }
 
+/// The values a radial scene was built with: those given in its [`BlastSpec`] and the
+/// defaults that filled in the rest ([`Scene::blast`]; the run summary's `blast` block).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ResolvedBlast {
+    /// Symmetry.
+    pub geometry: Geometry,
+    /// `free_air`: the charge; `None` for sedov.
+    pub charge_model: Option<ChargeModel>,
+    /// `free_air`: charge mass (kg, kg/m or kg/m² by geometry); `None` for sedov.
+    pub charge_mass: Option<f64>,
+    /// Radius of the charge (`free_air`; tnt: from its mass at 1630 kg/m³) or of sedov's
+    /// energy core (its first shells), m.
+    pub charge_radius: f64,
+    /// Energy released: the JWL E0 of the charge (tnt), the balloon's or sedov's energy.
+    pub charge_energy: f64,
+    /// Ambient density.
+    pub ambient_density: f64,
+    /// Ambient pressure (sedov: 1e-6 E/R^j).
+    pub ambient_pressure: f64,
+    /// `free_air`: the largest relative shell width Δr/r far from the charge; `None` for
+    /// sedov (uniform shells).
+    pub far_spacing: Option<f64>,
+    /// `free_air`: the wall at standoff, if any.
+    pub wall_standoff: Option<f64>,
+    /// `free_air` tnt: the afterburn, if any.
+    pub afterburn: Option<AfterburnSpec>,
+    /// Whether the charge is detonated from its centre (a programmed burn).
+    pub programmed_burn: bool,
+    /// The probes' radii.
+    pub probe_radii: Vec<f64>,
+    /// The outer wall (or the wall at standoff), m.
+    pub outer_radius: f64,
+    /// Shells at the start.
+    pub shells: usize,
+}
+
 /// `free_air` tnt: `energy_density` (J per m³ of the unreacted charge, the Eadd of the
 /// commercial codes' JWL afterburn option) released into the products at a constant rate
 /// from `start` to `end` (s). The products of TNT (CO, C, H₂) can release about twice the
@@ -410,6 +446,22 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
         charge_material: Some(0),
         charge_energy: Some(energy),
         ambient_pressure: p0,
+        blast: Some(ResolvedBlast {
+            geometry,
+            charge_model: None,
+            charge_mass: None,
+            charge_radius: edges[SEDOV_CORE_SHELLS],
+            charge_energy: energy,
+            ambient_density: rho0,
+            ambient_pressure: p0,
+            far_spacing: None,
+            wall_standoff: None,
+            afterburn: None,
+            programmed_burn: false,
+            probe_radii: probes.clone(),
+            outer_radius: r_out,
+            shells: count,
+        }),
         probes,
         layout: None,
     })
@@ -550,6 +602,7 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
         |k| if k < n { 0 } else { 1 },
     );
     let ambient = Primitive { rho: rho_a, u: 0.0, p: p_a, eps: eps_a };
+    let (has_afterburn, has_burn) = (afterburn.is_some(), burn.is_some());
     Ok(Scene {
         kind: SceneKind::FreeAir,
         setup: Setup {
@@ -579,6 +632,22 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
         charge_material: (b.charge_model == ChargeModel::Balloon).then_some(0),
         charge_energy: (b.charge_model == ChargeModel::Balloon).then_some(energy),
         ambient_pressure: p_a,
+        blast: Some(ResolvedBlast {
+            geometry,
+            charge_model: Some(b.charge_model),
+            charge_mass: Some(mass),
+            charge_radius: r_c,
+            charge_energy: energy,
+            ambient_density: rho_a,
+            ambient_pressure: p_a,
+            far_spacing: Some(kappa),
+            wall_standoff: b.wall_standoff,
+            afterburn: b.afterburn.filter(|_| has_afterburn),
+            programmed_burn: has_burn,
+            probe_radii: probes.clone(),
+            outer_radius: r_out,
+            shells: edges.len() - 1,
+        }),
         probes,
         layout: None,
     })

@@ -74,7 +74,7 @@ use std::sync::{Arc, OnceLock};
 
 pub mod blast;
 use crate::reference::sedov::SedovSolution;
-pub use blast::{AfterburnSpec, BlastSpec, ChargeModel, measured_shock_radius};
+pub use blast::{AfterburnSpec, BlastSpec, ChargeModel, ResolvedBlast, measured_shock_radius};
 
 /// The scenes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -544,6 +544,9 @@ pub struct Scene {
     pub charge_energy: Option<f64>,
     /// Ambient pressure (for overpressure-based probe outputs).
     pub ambient_pressure: f64,
+    /// The radial scenes (`sedov`, `free_air`): the values they were built with, defaults
+    /// filled in; `None` for the others.
+    pub blast: Option<ResolvedBlast>,
     /// Probe positions (x or r) of the scene, empty if it defines none.
     pub probes: Vec<f64>,
     /// Particle layout of a shock tube ([`Layout`]); `None` for the other scenes.
@@ -913,6 +916,7 @@ fn riemann_tube(
         charge_material: None,
         charge_energy: None,
         ambient_pressure: right.p.min(left.p),
+        blast: None,
         probes: Vec::new(),
         layout: Some(spacing),
     })
@@ -949,6 +953,7 @@ fn woodward_colella(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
         charge_material: None,
         charge_energy: None,
         ambient_pressure: 0.01,
+        blast: None,
         probes: Vec::new(),
         layout: None,
     })
@@ -992,6 +997,7 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
         charge_material: None,
         charge_energy: None,
         ambient_pressure: noh.p0,
+        blast: None,
         probes: Vec::new(),
         layout: None,
     })
@@ -1044,6 +1050,7 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
         charge_material: Some(1),
         charge_energy: None,
         ambient_pressure: c.ambient_pressure,
+        blast: None,
         probes: Vec::new(),
         layout: None,
     })
@@ -1096,6 +1103,7 @@ fn piston(n: usize, gamma: f64, v: f64, t_end: Option<f64>, eta: f64) -> Result<
         charge_material: None,
         charge_energy: None,
         ambient_pressure: rest.p,
+        blast: None,
         probes: Vec::new(),
         layout: None,
     })
