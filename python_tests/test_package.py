@@ -151,7 +151,11 @@ def test_simulate_equals_simulate_fmu_and_takes_item_names(fmu):
     ({"riemann_solver": "roe"}, ["riemann_solver", "hllc (4)"]),
     ({"particles": 1}, ["particles", "[2, 10000000]"]),
     ({"particles": 2.5}, ["particles", "integer"]),
-    ({"cfl": 1.5}, ["cfl", "[0, 1]"]),
+    ({"cfl": 1.5}, ["cfl", "(0, 1]"]),
+    # FMI's min is inclusive; the FMU's vendor annotation says 0 itself is refused.
+    ({"cfl": 0.0}, ["cfl", "(0, 1]"]),
+    ({"gamma": 1.0}, ["gamma", "(1, 10]"]),
+    ({"charge.mass": 0.0}, ["charge.mass", "(0, inf)"]),
     ({"cfl": float("nan")}, ["cfl"]),
     ({"total_energy": 1.0}, ["total_energy", "output"]),
     ({"no_such": 1.0}, ["no_such", "not a variable"]),
@@ -253,11 +257,11 @@ def test_a_bad_grid_value_is_refused_before_anything_runs(fmu, cluster, tmp_path
         return dask_scheduler.transition_counter
 
     n0 = cluster.client.run_on_scheduler(transitions)
-    bad = {"scene": ["sod"], "particles": [100, 150, 200], "cfl": [0.2, 1.7]}
+    bad = {"scene": ["sod"], "particles": [100, 150, 200], "cfl": [0.2, 0.0]}
     with pytest.raises(sphblast.ParameterError) as e:
         sphblast.sweep(bad, client=cluster.address, out=out, fmu=fmu, stop_time=STOP, step=STEP)
     msg = str(e.value)
-    assert "cfl = 1.7" in msg and "[0, 1]" in msg and "nothing run" in msg, msg
+    assert "cfl = 0.0" in msg and "(0, 1]" in msg and "nothing run" in msg, msg
     assert out.read_bytes() == before, "the results file was touched"
     assert cluster.client.run_on_scheduler(transitions) == n0, "something was submitted"
 

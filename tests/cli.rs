@@ -414,7 +414,7 @@ fn summary_json_dash_writes_only_the_json_to_stdout() {
 
 /// The start value of a variable in the committed modelDescription.xml.
 fn fmu_start(xml: &str, name: &str) -> f64 {
-    let at = xml.find(&format!("name=\"{name}\"")).unwrap_or_else(|| panic!("{name} in the XML"));
+    let at = xml.find(&format!("<ScalarVariable name=\"{name}\"")).unwrap_or_else(|| panic!("{name} in the XML"));
     let rest = &xml[at..];
     let s = &rest[rest.find("start=\"").expect("a start value") + 7..];
     s[..s.find('"').unwrap()].parse().unwrap()

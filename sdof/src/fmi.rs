@@ -51,6 +51,8 @@ pub type fmi2StatusKind = c_uint;
 
 /// fmi2OK.
 pub const OK: fmi2Status = 0;
+/// fmi2Warning.
+pub const WARNING: fmi2Status = 1;
 /// fmi2Discard.
 pub const DISCARD: fmi2Status = 2;
 /// fmi2Error.
@@ -269,12 +271,17 @@ struct Instance {
     logging: bool,
     /// Bit k: LOG_CATEGORIES[k] enabled (with `logging`).
     categories: u32,
+    /// The stop time of fmi2SetupExperiment, if defined: no step may end after it (FMI 2.0,
+    /// fmi2SetupExperiment: "If the environment tries to compute past stopTime the FMU has
+    /// to return fmi2Error"). Not part of an FMU state; fmi2Reset clears it.
+    stop_time: Option<f64>,
     s: Snapshot,
 }
 
 impl Instance {
     fn log(&self, status: fmi2Status, category: &str, msg: &str) {
-        let always = status >= DISCARD;
+        // A status other than fmi2OK is always told (as SphBlast.fmu does).
+        let always = status >= WARNING;
         let k = LOG_CATEGORIES.iter().position(|(n, _)| *n == category).unwrap_or(0);
         if !(always || self.logging && self.categories & (1 << k) != 0) {
             return;
@@ -424,7 +431,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return fail(&format!("GUID {g:?} does not match this binary's {:?}: modelDescription.xml and binary differ", guid()));
         }
         let inst =
-            Box::new(Instance { magic: MAGIC, name, callbacks: cb, logging: loggingOn != 0, categories: u32::MAX, s: Snapshot::new() });
+            Box::new(Instance { magic: MAGIC, name, callbacks: cb, logging: loggingOn != 0, categories: u32::MAX, stop_time: None, s: Snapshot::new() });
         inst.log(OK, "logEvents", &format!("fmi2Instantiate: Sdof {} instantiated", guid()));
         Box::into_raw(inst) as fmi2Component
     }));
@@ -471,7 +478,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-/// `fmi2SetupExperiment`: the start time (tolerance and stop time are not used).
+/// `fmi2SetupExperiment`: the start time, and the stop time no step may pass (the tolerance
+/// is not used).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
@@ -490,6 +498,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
             return error(format!("stopTime = {stopTime} is before startTime = {startTime}"));
         }
         inst.s.start_time = startTime;
+        inst.stop_time = (stopTimeDefined != 0).then_some(stopTime);
         Ok(OK)
     })
 }
@@ -540,6 +549,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2Reset", ANY, |inst| {
         inst.s = Snapshot::new();
+        inst.stop_time = None;
         Ok(OK)
     })
 }
@@ -789,6 +799,12 @@ pub unsafe extern "C" fn fmi2DoStep(
         let now = inst.s.state.time;
         if !(t.is_finite() && (t - now).abs() <= 1e-9 * now.abs() + 1e-6 * h) {
             return error(format!("currentCommunicationPoint = {t} s is not the FMU's time {now} s (the end of the previous step)"));
+        }
+        // The same round-off allowance for the end of the step against the stop time.
+        if let Some(stop) = inst.stop_time
+            && t + h > stop + 1e-9 * stop.abs() + 1e-6 * h
+        {
+            return error(format!("the step to {} s goes past the stop time {stop} s of fmi2SetupExperiment", t + h));
         }
         inst.s.state.time = t;
         let f = inst.s.force();

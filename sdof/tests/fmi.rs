@@ -268,3 +268,29 @@ fn model_description_matches_golden_and_the_fmi2_rules() {
         assert!(xml.contains(&format!(r#"name="{name}""#)), "{name}");
     }
 }
+
+/// FMI 2.0, fmi2SetupExperiment: "If the environment tries to compute past stopTime the FMU
+/// has to return fmi2Error." A step that ends on the stop time (within round-off of the
+/// master's clock) is taken; one past it is an error that names both times; fmi2Reset
+/// forgets the stop time.
+#[test]
+fn a_step_past_the_stop_time_is_an_error() {
+    let f = Fmu::new("stop");
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(f.0, 0, 0.0, 0.0, 1, 1e-3), OK);
+        assert_eq!(fmi2EnterInitializationMode(f.0), OK);
+        assert_eq!(fmi2ExitInitializationMode(f.0), OK);
+        let h = 1e-4;
+        let mut t = 0.0;
+        for _ in 0..10 {
+            assert_eq!(fmi2DoStep(f.0, t, h, 1), OK);
+            t += h; // accumulated: within round-off of 1e-3 after ten steps
+        }
+        assert_eq!(fmi2DoStep(f.0, t, h, 1), ERROR);
+        let m = messages("goes past the stop time");
+        assert!(m.iter().any(|m| m.0 == ERROR && m.2.contains("0.001")), "{m:?}");
+        assert_eq!(fmi2Reset(f.0), OK);
+        assert_eq!(f.init(), OK);
+        assert_eq!(fmi2DoStep(f.0, 0.0, 5e-3, 1), OK, "no stop time after the reset");
+    }
+}

@@ -336,7 +336,9 @@ impl Header {
     /// The logger is always called with the format "%s".
     pub fn log(&self, status: fmi2Status, cat: Cat, msg: &str) {
         let Some(logger) = self.logger else { return };
-        let on = status >= FMI2_ERROR
+        // A status other than fmi2OK is always told, whatever loggingOn and the categories:
+        // a master that sees fmi2Warning, fmi2Discard or fmi2Error must be able to say why.
+        let on = status >= FMI2_WARNING
             || (self.logging_on.load(Ordering::Relaxed) && self.categories.load(Ordering::Relaxed) & (1 << cat as u32) != 0);
         if !on {
             return;
@@ -608,14 +610,19 @@ impl Body {
                 let d = me.check_settable(vr, BaseType::Real)?;
                 check_real(d, x)?;
                 if me.core.fsm == Fsm::StepComplete {
-                    if d.var == Var::ChargeEnergy && x < v.charge_energy && v.charge_energy - x <= ROUND_OFF_FALL * v.charge_energy {
+                    // A fall is measured against what the steps have released so far, not the
+                    // last value set: a master may set an input any number of times before
+                    // the step that uses it (FMI 2.0; Simulink's minor steps, an iterating
+                    // master), so 3e8 then 2.5e8 after a step at 2e8 is a rise to 2.5e8.
+                    let released = me.core.run.as_ref().map_or(v.charge_energy, |r| r.released);
+                    if d.var == Var::ChargeEnergy && x < released && released - x <= ROUND_OFF_FALL * released {
                         // Masters interpolating the input may jitter by an ulp: not a fall.
+                        *d.access.real_mut(v).expect("settable Real") = released;
                         continue;
                     }
-                    if d.var == Var::ChargeEnergy && x < v.charge_energy {
+                    if d.var == Var::ChargeEnergy && x < released {
                         return err(format!(
-                            "charge_energy must not fall: {x} J/m2 < {} J/m2 given before (it is the cumulative energy released); nothing was applied",
-                            v.charge_energy
+                            "charge_energy must not fall: {x} < {released} released by the steps so far (J/m2, J/m or J by geometry; it is the cumulative energy released); nothing was applied"
                         ));
                     }
                     if d.var == Var::WallVelocity

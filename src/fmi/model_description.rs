@@ -2,7 +2,8 @@
 //!
 //! The writer is our own (fmi-schema 0.8 cannot write valid FMI 2.0, docs/fmi.md §2.2). Element
 //! order follows the XSD: CoSimulation, UnitDefinitions, TypeDefinitions, LogCategories,
-//! DefaultExperiment, ModelVariables, ModelStructure (Outputs, InitialUnknowns).
+//! DefaultExperiment, VendorAnnotations, ModelVariables, ModelStructure (Outputs,
+//! InitialUnknowns).
 //!
 //! The GUID is a stable hash (FNV-1a 64 with two seeds, never `DefaultHasher`) of the XML
 //! rendered with an empty guid, so a `modelDescription.xml` that does not match the binary is
@@ -16,6 +17,9 @@ use std::sync::OnceLock;
 pub const MODEL_IDENTIFIER: &str = "SphBlast";
 /// `modelName`.
 pub const MODEL_NAME: &str = "SphBlast";
+/// The `Tool` of our `VendorAnnotations`: in its `Bounds`, `ExclusiveMin` elements name the
+/// Real variables whose `min` is itself refused (`x > min`), with that `min`.
+pub const VENDOR_TOOL: &str = "sphblast";
 
 /// Default experiment of the default `charge` scene (measured at 400 particles/m): the shock
 /// passes the farthest automatic probe (x = 2.347 m) at t = 0.292 ms and reaches the wall at
@@ -112,6 +116,21 @@ pub fn render(guid: &str) -> String {
         fmt_real(DEFAULT_STOP_TIME),
         fmt_real(DEFAULT_STEP_SIZE)
     );
+    // FMI 2.0's min is inclusive; the variables that refuse their min itself (a CFL number,
+    // a density, γ: "> 0", "> 1") say so to tools that read this annotation (the Python
+    // package checks values before a run); masters ignore it.
+    let _ = writeln!(w, "  <VendorAnnotations>");
+    // The XSD lets a Tool hold one element (xs:any, maxOccurs 1): one <Bounds> around them.
+    let _ = writeln!(w, r#"    <Tool name="{VENDOR_TOOL}">"#);
+    let _ = writeln!(w, "      <Bounds>");
+    for d in variables() {
+        if let Kind::Real { min: Some(m), min_exclusive: true, .. } = d.kind {
+            let _ = writeln!(w, r#"        <ExclusiveMin name="{}" value="{}"/>"#, esc(&d.name), fmt_real(m));
+        }
+    }
+    let _ = writeln!(w, "      </Bounds>");
+    let _ = writeln!(w, "    </Tool>");
+    let _ = writeln!(w, "  </VendorAnnotations>");
     let _ = writeln!(w, "  <ModelVariables>");
     let mut outputs = Vec::new();
     for (i, d) in variables().iter().enumerate() {

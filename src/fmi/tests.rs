@@ -392,6 +392,22 @@ fn bad_values_are_refused_with_a_message_and_no_side_effect() {
     let m = f.last_error();
     assert!(m.contains("charge_energy must not fall") && m.contains("50000000") && m.contains("100000000"), "{m}");
     assert_eq!(f.real(Var::ChargeEnergy), 1e8);
+    // A fall is against what the steps released, not the last value set: before a step a
+    // master may set the input again, lower (3e8, then 2.5e8: the step releases up to 2.5e8).
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    small_charge(&f);
+    f.init(0.0, None);
+    assert_eq!(f.step(0.0, 1e-6), FMI2_OK);
+    let e0 = f.real(Var::TotalEnergy);
+    assert_eq!(f.set_real(Var::ChargeEnergy, 3e8), FMI2_OK);
+    assert_eq!(f.set_real(Var::ChargeEnergy, 2.5e8), FMI2_OK, "{}", f.last_error());
+    assert_eq!(f.step(1e-6, 1e-6), FMI2_OK);
+    // The second step released 2.5e8 − 1e8 (walls at rest: the rest is conserved to round-off).
+    let e1 = f.real(Var::TotalEnergy);
+    assert!(((e1 - e0) / 1.5e8 - 1.0).abs() < 1e-12, "released {} instead of 1.5e8", e1 - e0);
+    assert_eq!(f.set_real(Var::ChargeEnergy, 2.4e8), FMI2_ERROR);
+    let m = f.last_error();
+    assert!(m.contains("charge_energy must not fall") && m.contains("240000000") && m.contains("250000000"), "{m}");
 }
 
 #[test]
@@ -1126,4 +1142,19 @@ fn integer_twins_are_range_checked_and_must_agree() {
     let m = f.last_error();
     assert!(m.contains("scene_id = 2 and scene = 1 disagree"), "{m}");
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+}
+
+/// Every status other than fmi2OK comes with a message, whatever the logging switch and
+/// the categories (docs/fmi.md §4): an unknown category is a warning that names it, also
+/// when it leaves no category enabled and when logging is off.
+#[test]
+fn a_warning_is_told_whatever_the_logging_switch() {
+    let f = Fmu::new("warn");
+    for on in [1, 0] {
+        let cats = [c"bogusCategory".as_ptr()];
+        assert_eq!(unsafe { fmi2SetDebugLogging(f.c, on, 1, cats.as_ptr()) }, FMI2_WARNING);
+        let log = f.env.log.lock().unwrap();
+        let told = log.iter().filter(|(s, _, m)| *s == FMI2_WARNING && m.contains("bogusCategory")).count();
+        assert_eq!(told, if on == 1 { 1 } else { 2 }, "loggingOn = {on}: {log:?}");
+    }
 }

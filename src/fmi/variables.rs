@@ -902,7 +902,7 @@ fn build_table() -> Vec<VarDef> {
                  (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window \
                  (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = {n}/8 of the farthest \
                  explicit probe radius, or without one of the scene's farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), \
-                 W the TNT mass or charge_energy/4.184 MJ; sedov: 0.9 x the exact shock radius at the stop time); \
+                 W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); \
                  explicit radii also size the modelled range",
                 n = k + 1
             ),
@@ -937,8 +937,8 @@ fn build_table() -> Vec<VarDef> {
         "charge_energy",
         real(Some(default_charge_energy()), pos, false, none, nu),
         "charge, sedov and free_air balloon: energy released by the charge so far, in J (spherical), J/m (cylindrical), \
-         J/m2 (planar, per unit cross-section in x >= 0) (cumulative; a fall is an error, \
-         except a round-off jitter of at most 1e-12 relative, which is ignored). \
+         J/m2 (planar, per unit cross-section in x >= 0) (cumulative; a value below what the steps have released so far is an error, \
+         except a round-off jitter of at most 1e-12 relative, which is ignored; before a step it may be set again, lower too). \
          Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas \
          (sedov: the 4 innermost shells; it also sizes the scene and its exact reference, so it must be > 0 there; the command line's default E for sedov is 1, the start value is the charge scene's); \
          a rise during a step is deposited uniformly over that step. Ignored by the other scenes and by free_air tnt \

@@ -9,6 +9,7 @@ case.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import tomllib
 import warnings
@@ -62,10 +63,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     bad = failed(df)
     for _, r in bad.iterrows():
         print(f"sphblast-sweep: case {r['case']} failed: {r['error']}", file=sys.stderr)
-    if a.out:
-        print(f"{len(df)} cases, {len(df) - len(bad)} ok, {len(bad)} failed -> {a.out}")
-    else:
-        df.to_csv(sys.stdout, index=False)
+    try:
+        if a.out:
+            print(f"{len(df)} cases, {len(df) - len(bad)} ok, {len(bad)} failed -> {a.out}")
+        else:
+            df.to_csv(sys.stdout, index=False)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # The reader went away (`sphblast-sweep grid.toml | head`): the results are in --out
+        # or were not wanted; no traceback, and no second error when Python flushes at exit.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     return 1 if len(bad) else 0
 
 

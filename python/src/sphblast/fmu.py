@@ -15,9 +15,11 @@ import os
 import shutil
 import tempfile
 import threading
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping
+from xml.etree import ElementTree
 
 from fmpy import extract, read_model_description
 
@@ -69,6 +71,7 @@ class Variable:
     min: float | None
     max: float | None
     items: dict[str, int] = field(default_factory=dict)  # Enumeration: item name -> value
+    min_exclusive: bool = False  # min itself refused (x > min), from the FMU's vendor annotation
 
     def allowed(self) -> str:
         """Return a human-readable statement of the values this variable accepts."""
@@ -78,12 +81,32 @@ class Variable:
             fmt = (lambda x: str(int(x))) if self.type == "Integer" else (lambda x: f"{x:g}")
             lo = "-inf" if self.min is None else fmt(self.min)
             hi = "inf" if self.max is None else fmt(self.max)
-            return f"{'a real' if self.type == 'Real' else 'an integer'} in [{lo}, {hi}]"
+            left = "(" if self.min is None or self.min_exclusive else "["
+            right = ")" if self.max is None else "]"
+            return f"{'a real' if self.type == 'Real' else 'an integer'} in {left}{lo}, {hi}{right}"
         return "a bool" if self.type == "Boolean" else "a string"
 
 
 def _num(x: Any) -> float | None:
     return None if x is None else float(x)
+
+
+VENDOR_TOOL = "sphblast"
+
+
+def _exclusive_minimums(path: str | os.PathLike[str]) -> dict[str, float]:
+    """The Real variables whose min is itself refused, from the FMU's
+    <VendorAnnotations><Tool name="sphblast"><Bounds><ExclusiveMin name=.. value=../> (FMI 2.0's min
+    is inclusive); {} for an FMU without them (Sdof.fmu)."""
+    p = Path(path)
+    if p.is_dir():
+        text = (p / "modelDescription.xml").read_bytes()
+    else:
+        with zipfile.ZipFile(p) as z:
+            text = z.read("modelDescription.xml")
+    root = ElementTree.fromstring(text)
+    return {e.get("name", ""): float(e.get("value", "nan"))
+            for e in root.iterfind(f"VendorAnnotations/Tool[@name='{VENDOR_TOOL}']/Bounds/ExclusiveMin")}
 
 
 class Model:
@@ -101,6 +124,7 @@ class Model:
         self.stop_time: float | None = float(de.stopTime) if de is not None and de.stopTime is not None else None
         self.step: float | None = float(de.stepSize) if de is not None and de.stepSize is not None else None
         self.variables: dict[str, Variable] = {}
+        exclusive = _exclusive_minimums(path)
         for v in md.modelVariables:
             items = {}
             if v.type == "Enumeration":
@@ -108,7 +132,8 @@ class Model:
             lo = v.min if v.min is not None else getattr(v.declaredType, "min", None)
             hi = v.max if v.max is not None else getattr(v.declaredType, "max", None)
             self.variables[v.name] = Variable(v.name, int(v.valueReference), v.type, v.causality, v.variability,
-                                              v.start, _num(lo), _num(hi), items)
+                                              v.start, _num(lo), _num(hi), items,
+                                              min_exclusive=v.name in exclusive and _num(lo) == exclusive[v.name])
         self.parameters = [n for n, v in self.variables.items()
                            if v.causality in ("parameter", "input") and v.variability != "constant"]
         self.outputs = [n for n, v in self.variables.items() if v.causality == "output"]
@@ -151,7 +176,7 @@ class Model:
             x = float(value)
             if not math.isfinite(x):
                 raise bad
-        if (v.min is not None and x < v.min) or (v.max is not None and x > v.max):
+        if (v.min is not None and (x < v.min or (v.min_exclusive and x == v.min))) or (v.max is not None and x > v.max):
             raise bad
         return x
 
