@@ -1,5 +1,6 @@
 //! Fine-grid Eulerian finite-volume reference solver for the 1D Euler equations of an
-//! ideal gas, used where no closed-form solution exists (Woodward-Colella blast waves).
+//! ideal gas, used where no closed-form solution exists (Woodward-Colella blast waves, the
+//! Shu-Osher shock / entropy-wave interaction).
 //!
 //! The solver is deliberately self-contained: it shares no code with the SPH scheme or
 //! with the Riemann solvers of [`crate::riemann`], so that agreement between the two is
@@ -64,8 +65,10 @@
 //! piecewise constant), conservative restriction to a coarser grid, L1 differences and a
 //! CSV round trip. [`woodward_colella_reference`] returns the stored high-resolution
 //! reference of the Woodward-Colella problem (`data/reference/woodward_colella.csv`, made
-//! by `tests/woodward_colella_reference.rs`, see `data/reference/README.md`), embedded in
-//! the library so that no file is needed at run time.
+//! by `tests/woodward_colella_reference.rs`, see `data/reference/README.md`), and
+//! [`shu_osher_reference`] that of the Shu-Osher problem (`data/reference/shu_osher.csv`,
+//! made by `tests/shu_osher_reference.rs`), both embedded in the library so that no file is
+//! needed at run time.
 
 use crate::error::{Result, SolverError};
 use crate::state::Primitive;
@@ -922,10 +925,62 @@ pub fn solve_woodward_colella(cells: usize, options: FvOptions) -> Result<FvSolu
 /// at particle positions.
 pub fn woodward_colella_reference() -> FvSolution {
     static TABLE: std::sync::OnceLock<FvSolution> = std::sync::OnceLock::new();
-    TABLE
-        .get_or_init(|| {
-            FvSolution::from_csv(include_str!("../../data/reference/woodward_colella.csv"))
-                .expect("embedded data/reference/woodward_colella.csv is valid (checked by tests)")
-        })
-        .clone()
+    embedded(&TABLE, include_str!("../../data/reference/woodward_colella.csv"))
+}
+
+/// A table embedded from `data/reference/`, parsed once into `cell`.
+fn embedded(cell: &'static std::sync::OnceLock<FvSolution>, csv: &'static str) -> FvSolution {
+    cell.get_or_init(|| FvSolution::from_csv(csv).expect("the embedded tables of data/reference/ are valid (checked by tests)")).clone()
+}
+
+/// Ratio of specific heats of the Shu-Osher problem.
+pub const SHU_OSHER_GAMMA: f64 = 1.4;
+/// Final time of the Shu-Osher problem.
+pub const SHU_OSHER_TIME: f64 = 1.8;
+/// Position of the Mach-3 shock at t = 0.
+pub const SHU_OSHER_SHOCK: f64 = -4.0;
+/// The state behind the shock, (ρ, u, p) (Shu & Osher 1989): a Mach-3 shock into (1, 0, 1).
+pub const SHU_OSHER_LEFT: [f64; 3] = [3.857143, 2.629369, 10.333333];
+/// Amplitude and wavenumber of the density wave ahead of the shock, ρ = 1 + A sin(k x).
+pub const SHU_OSHER_WAVE: (f64, f64) = (0.2, 5.0);
+
+/// Initial condition of the Shu-Osher shock / entropy-wave interaction (Shu & Osher 1989,
+/// J. Comput. Phys. 83): on x < −4 the post-shock state [`SHU_OSHER_LEFT`], on x ≥ −4 gas at
+/// rest, p = 1, with the density wave ρ = 1 + 0.2 sin(5x). The domain is [−5, 5], the time
+/// 1.8; the inflow on the left is supersonic (u − c = 0.69 > 0), so that end stays at the
+/// post-shock state.
+pub fn shu_osher_initial(x: f64) -> Primitive {
+    let [rho, u, p] = if x < SHU_OSHER_SHOCK {
+        SHU_OSHER_LEFT
+    } else {
+        let (a, k) = SHU_OSHER_WAVE;
+        [1.0 + a * (k * x).sin(), 0.0, 1.0]
+    };
+    Primitive { rho, u, p, eps: p / ((SHU_OSHER_GAMMA - 1.0) * rho) }
+}
+
+/// Finite-volume solution of the Shu-Osher problem on [−5, 5] (transmissive ends) at
+/// t = 1.8 with `cells` cells.
+pub fn solve_shu_osher(cells: usize, options: FvOptions) -> Result<FvSolution> {
+    solve_with(
+        -5.0,
+        5.0,
+        cells,
+        shu_osher_initial,
+        SHU_OSHER_GAMMA,
+        FvBoundary::Transmissive,
+        FvBoundary::Transmissive,
+        SHU_OSHER_TIME,
+        options,
+    )
+}
+
+/// The stored high-resolution reference of the Shu-Osher problem at t = 1.8: cell averages
+/// on 16000 cells of a 64000-cell run of this solver (MUSCL-Hancock + HLLC, van Leer limiter
+/// on characteristic variables, CFL 0.8), embedded from `data/reference/shu_osher.csv` (its
+/// header and `data/reference/README.md` record how it was made and the measured
+/// convergence).
+pub fn shu_osher_reference() -> FvSolution {
+    static TABLE: std::sync::OnceLock<FvSolution> = std::sync::OnceLock::new();
+    embedded(&TABLE, include_str!("../../data/reference/shu_osher.csv"))
 }

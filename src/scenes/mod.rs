@@ -62,7 +62,10 @@ use crate::error::{Result, SolverError};
 use crate::geometry::Geometry;
 use crate::kernel::SUPPORT;
 use crate::particles::{Particles, Role};
-use crate::reference::finite_volume::{FvSolution, woodward_colella_reference};
+use crate::reference::finite_volume::{
+    FvSolution, SHU_OSHER_GAMMA, SHU_OSHER_LEFT, SHU_OSHER_SHOCK, SHU_OSHER_TIME, SHU_OSHER_WAVE, shu_osher_reference,
+    woodward_colella_reference,
+};
 use crate::reference::piston::Piston;
 use crate::reference::riemann::ExactRiemann;
 use crate::riemann::exact::GasSide;
@@ -112,6 +115,8 @@ pub enum SceneKind {
     FreeAir,
     /// A piston (the left wall) moving at constant velocity into or out of gas at rest.
     Piston,
+    /// The Shu-Osher problem: a Mach-3 shock running into a density wave.
+    ShuOsher,
 }
 
 impl SceneKind {
@@ -137,12 +142,13 @@ impl SceneKind {
         SceneKind::FreeAir,
     ];
 
-    /// Scenes outside the FMU's enumeration ([`SceneKind::ALL`]): `piston` (its moving wall is
-    /// the left end, the FMU's `wall_velocity` input moves the right one).
-    pub const NOT_IN_FMU: [SceneKind; 1] = [SceneKind::Piston];
+    /// Scenes outside the FMU's enumeration ([`SceneKind::ALL`]): `piston` and `shu_osher`
+    /// (their moving wall is the left end, the FMU's `wall_velocity` input moves the right
+    /// one; neither is a load a co-simulation takes).
+    pub const NOT_IN_FMU: [SceneKind; 2] = [SceneKind::Piston, SceneKind::ShuOsher];
 
     /// Every scene: [`SceneKind::ALL`], then [`SceneKind::NOT_IN_FMU`].
-    pub const EVERY: [SceneKind; 16] = [
+    pub const EVERY: [SceneKind; 17] = [
         SceneKind::Sod,
         SceneKind::Sjogreen,
         SceneKind::BlastLeft,
@@ -159,6 +165,7 @@ impl SceneKind {
         SceneKind::Sedov,
         SceneKind::FreeAir,
         SceneKind::Piston,
+        SceneKind::ShuOsher,
     ];
 
     /// Name as on the command line.
@@ -180,6 +187,7 @@ impl SceneKind {
             SceneKind::Sedov => "sedov",
             SceneKind::FreeAir => "free_air",
             SceneKind::Piston => "piston",
+            SceneKind::ShuOsher => "shu_osher",
         }
     }
 
@@ -229,6 +237,9 @@ impl SceneKind {
             }
             SceneKind::FreeAir => {
                 "charge in free air (planar/cylindrical/spherical): tnt (JWL, 1 kg) or balloon at r = 0 in air (1.225 kg/m3, 101325 Pa), N shells across the charge radius, then growing; probes 1, 2, 5, 10 m; t_end = KB t_a + 2 t_o at the farthest probe"
+            }
+            SceneKind::ShuOsher => {
+                "Shu-Osher shock / entropy-wave interaction: a Mach-3 shock at x = -4, (rho, u, p) = (3.857143, 2.629369, 10.333333) behind it, (1 + 0.2 sin 5x, 0, 1) ahead, on [-5, 5] (the inflow held by a piston moving with it), t_end = 1.8; fine-grid MUSCL-Hancock reference"
             }
             SceneKind::Piston => {
                 "planar piston: gas (1, 0, 1) at rest on x > 0, the left wall moves from x = 0 at piston_velocity V (default 1, > 0 into the gas: shock; < 0: fan; <= -2c/(gamma-1): vacuum gap), t_end = 0.8 / leading wave speed, wall at rest beyond the waves; exact piston reference and wall pressure"
@@ -776,7 +787,70 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
         SceneKind::Sedov => blast::sedov(params),
         SceneKind::FreeAir => blast::free_air(params),
         SceneKind::Piston => piston(n, g, params.piston_velocity.unwrap_or(DEFAULT_PISTON_VELOCITY), params.t_end, params.eta),
+        SceneKind::ShuOsher => shu_osher(n, g, params.t_end.unwrap_or(SHU_OSHER_TIME)),
     }
+}
+
+/// The Shu-Osher problem (Shu & Osher 1989): on [−5, 5] a Mach-3 shock at x = −4 with the
+/// post-shock state (ρ, u, p) = [`SHU_OSHER_LEFT`] behind it runs into gas at rest, p = 1,
+/// with the density wave ρ = 1 + 0.2 sin(5x); t_end = 1.8. A grid code holds the left end at
+/// the inflow state; here the gas that flows in by t_end is there from the start, on
+/// [−5 − u_L t_end, −4], pushed by a piston (the left wall) moving at u_L, so the gas on
+/// [−5, 5] at t_end is the grid code's. (The inflow is supersonic, u_L − c_L = 0.69: no wave
+/// runs upstream, and the piston sees the uniform state.) Equal spacing 1/N everywhere, the
+/// masses the densities' integrals over the cells: ρ_L/N behind the shock,
+/// ∫ (1 + 0.2 sin 5x) dx = Δx − 0.04 (cos 5b − cos 5a) over each cell [a, b] ahead of it. A
+/// wall at rest at x = 5, which the shock (at x ≈ 2.4 at t_end) does not reach. Reference:
+/// the stored fine-grid table at t = 1.8 and γ = 1.4 ([`shu_osher_reference`]), L1 over
+/// [−5, 5].
+fn shu_osher(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
+    if !(t_end > 0.0 && t_end <= 2.0 * SHU_OSHER_TIME) {
+        return Err(SolverError::invalid("t_end", t_end, format!("0 < t_end <= {} for shu_osher", 2.0 * SHU_OSHER_TIME)));
+    }
+    let dx = 1.0 / n as f64;
+    let [rho_l, u_l, p_l] = SHU_OSHER_LEFT;
+    let x_piston = -5.0 - u_l * t_end;
+    let n_left = ((SHU_OSHER_SHOCK - x_piston) / dx).ceil();
+    let n_right = ((5.0 - SHU_OSHER_SHOCK) / dx).round();
+    if !(n_left + n_right <= MAX_PARTICLES as f64) {
+        return Err(too_many_for(n, n_left + n_right, t_end));
+    }
+    let (n_left, n_right) = (n_left as usize, n_right as usize);
+    // The piston stands a whole number of cells behind the shock.
+    let x_piston = SHU_OSHER_SHOCK - n_left as f64 * dx;
+    let dx_r = (5.0 - SHU_OSHER_SHOCK) / n_right as f64;
+    let materials = vec![Material::ideal("gas", gamma)];
+    let mut p = Particles::<1>::default();
+    for k in 0..n_left {
+        let x = x_piston + (k as f64 + 0.5) * dx;
+        p.push(SVector::from([x]), SVector::from([u_l]), rho_l * dx, rho_l, p_l / ((gamma - 1.0) * rho_l), 0, Role::Active);
+    }
+    let (amp, wave) = SHU_OSHER_WAVE;
+    for k in 0..n_right {
+        let (a, b) = (SHU_OSHER_SHOCK + k as f64 * dx_r, SHU_OSHER_SHOCK + (k + 1) as f64 * dx_r);
+        let m = dx_r - amp / wave * ((wave * b).cos() - (wave * a).cos());
+        let rho = m / dx_r;
+        p.push(SVector::from([0.5 * (a + b)]), SVector::from([0.0]), m, rho, 1.0 / ((gamma - 1.0) * rho), 0, Role::Active);
+    }
+    static SO: OnceLock<Arc<FvSolution>> = OnceLock::new();
+    let reference = if (t_end - SHU_OSHER_TIME).abs() < 1e-12 && gamma == SHU_OSHER_GAMMA {
+        Reference::Table { t: SHU_OSHER_TIME, solution: SO.get_or_init(|| Arc::new(shu_osher_reference())).clone() }
+    } else {
+        Reference::None
+    };
+    Ok(Scene {
+        kind: SceneKind::ShuOsher,
+        setup: Setup::planar(p, materials, Boundaries { left: End::Wall { position: x_piston, velocity: u_l }, right: End::wall(5.0) }),
+        t_end,
+        window: (-5.0, 5.0),
+        reference,
+        charge_material: None,
+        charge_energy: None,
+        ambient_pressure: 1.0,
+        blast: None,
+        probes: Vec::new(),
+        layout: None,
+    })
 }
 
 /// Diaphragm position of the `leblanc` scene (Leblanc's x0 = 3 on [0, 9], scaled by 1/9).
