@@ -94,3 +94,14 @@ fn a_grid_code_at_the_same_spacing_has_the_larger_density_error() {
     );
     assert!(sph[0] < 0.5 * d[0] && sph[2] < d[2], "SPH {sph:?} against the grid code's {d:?}");
 }
+
+/// An end time past the shock's arrival at the right wall is refused with the allowed range;
+/// one that is not the reference's runs without a reference.
+#[test]
+fn end_times_are_checked() {
+    let p = |t: f64| SceneParams { particles: 50, t_end: Some(t), ..SceneParams::default() };
+    let e = scenes::build(SceneKind::ShuOsher, &p(3.0)).unwrap_err().to_string();
+    assert!(e.contains("t_end") && e.contains("2.4"), "{e}");
+    let s = scenes::build(SceneKind::ShuOsher, &p(2.4)).unwrap();
+    assert!(matches!(s.reference, scenes::Reference::None));
+}

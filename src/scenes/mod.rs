@@ -803,9 +803,19 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
 /// wall at rest at x = 5, which the shock (at x ≈ 2.4 at t_end) does not reach. Reference:
 /// the stored fine-grid table at t = 1.8 and γ = 1.4 ([`shu_osher_reference`]), L1 over
 /// [−5, 5].
+/// Latest end time of the `shu_osher` scene: the shock (x = −4 + 3.55 t) is then at 4.5,
+/// short of the wall at x = 5.
+pub const SHU_OSHER_MAX_T_END: f64 = 2.4;
+
 fn shu_osher(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
-    if !(t_end > 0.0 && t_end <= 2.0 * SHU_OSHER_TIME) {
-        return Err(SolverError::invalid("t_end", t_end, format!("0 < t_end <= {} for shu_osher", 2.0 * SHU_OSHER_TIME)));
+    if !(t_end > 0.0 && t_end <= SHU_OSHER_MAX_T_END) {
+        return Err(SolverError::invalid(
+            "t_end",
+            t_end,
+            format!(
+                "0 < t_end <= {SHU_OSHER_MAX_T_END} for shu_osher (the shock, at 3.55 per unit time, reaches the wall at x = 5 at t = 2.53)"
+            ),
+        ));
     }
     let dx = 1.0 / n as f64;
     let [rho_l, u_l, p_l] = SHU_OSHER_LEFT;
