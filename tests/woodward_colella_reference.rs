@@ -238,7 +238,7 @@ fn csv_round_trip_and_sampling() {
 fn stored_table_is_woodward_colella() {
     let r = woodward_colella_reference();
     let file = FvSolution::from_csv(&std::fs::read_to_string(TABLE_PATH).unwrap()).unwrap();
-    assert_eq!(r, file, "embedded table differs from {TABLE_PATH}: rebuild");
+    assert_eq!(*r, file, "embedded table differs from {TABLE_PATH}: rebuild");
     assert_eq!(r.cells(), TABLE_CELLS);
     assert_eq!((r.x_min, r.x_max, r.gamma, r.time), (0.0, 1.0, 1.4, 0.038));
     // Mass is conserved exactly by the walls: it must still be 1 (to the 9 stored digits).

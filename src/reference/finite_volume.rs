@@ -73,6 +73,7 @@
 use crate::error::{Result, SolverError};
 use crate::state::Primitive;
 use serde::{Deserialize, Serialize};
+use std::sync::{Arc, OnceLock};
 
 /// Boundary condition at one end of the finite-volume grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -923,14 +924,16 @@ pub fn solve_woodward_colella(cells: usize, options: FvOptions) -> Result<FvSolu
 /// `data/reference/woodward_colella.csv` (its header and `data/reference/README.md` record
 /// how it was made and the measured convergence). Use [`FvSolution::sample`] to evaluate it
 /// at particle positions.
-pub fn woodward_colella_reference() -> FvSolution {
-    static TABLE: std::sync::OnceLock<FvSolution> = std::sync::OnceLock::new();
+pub fn woodward_colella_reference() -> Arc<FvSolution> {
+    static TABLE: OnceLock<Arc<FvSolution>> = OnceLock::new();
     embedded(&TABLE, include_str!("../../data/reference/woodward_colella.csv"))
 }
 
-/// A table embedded from `data/reference/`, parsed once into `cell`.
-fn embedded(cell: &'static std::sync::OnceLock<FvSolution>, csv: &'static str) -> FvSolution {
-    cell.get_or_init(|| FvSolution::from_csv(csv).expect("the embedded tables of data/reference/ are valid (checked by tests)")).clone()
+/// A table embedded from `data/reference/`, parsed once into `cell` and shared from there
+/// (the scenes hold the same `Arc`, no copy).
+fn embedded(cell: &'static OnceLock<Arc<FvSolution>>, csv: &'static str) -> Arc<FvSolution> {
+    cell.get_or_init(|| Arc::new(FvSolution::from_csv(csv).expect("the embedded tables of data/reference/ are valid (checked by tests)")))
+        .clone()
 }
 
 /// Ratio of specific heats of the Shu-Osher problem.
@@ -980,7 +983,7 @@ pub fn solve_shu_osher(cells: usize, options: FvOptions) -> Result<FvSolution> {
 /// on characteristic variables, CFL 0.8), embedded from `data/reference/shu_osher.csv` (its
 /// header and `data/reference/README.md` record how it was made and the measured
 /// convergence).
-pub fn shu_osher_reference() -> FvSolution {
-    static TABLE: std::sync::OnceLock<FvSolution> = std::sync::OnceLock::new();
+pub fn shu_osher_reference() -> Arc<FvSolution> {
+    static TABLE: OnceLock<Arc<FvSolution>> = OnceLock::new();
     embedded(&TABLE, include_str!("../../data/reference/shu_osher.csv"))
 }

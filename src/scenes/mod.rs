@@ -73,7 +73,7 @@ use crate::simulation::{Setup, Simulation};
 use crate::state::Primitive;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 pub mod blast;
 use crate::reference::sedov::SedovSolution;
@@ -842,9 +842,8 @@ fn shu_osher(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
         let rho = m / dx_r;
         p.push(SVector::from([0.5 * (a + b)]), SVector::from([0.0]), m, rho, 1.0 / ((gamma - 1.0) * rho), 0, Role::Active);
     }
-    static SO: OnceLock<Arc<FvSolution>> = OnceLock::new();
     let reference = if (t_end - SHU_OSHER_TIME).abs() < 1e-12 && gamma == SHU_OSHER_GAMMA {
-        Reference::Table { t: SHU_OSHER_TIME, solution: SO.get_or_init(|| Arc::new(shu_osher_reference())).clone() }
+        Reference::Table { t: SHU_OSHER_TIME, solution: shu_osher_reference() }
     } else {
         Reference::None
     };
@@ -1022,9 +1021,8 @@ fn woodward_colella(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
         };
         p.push(SVector::from([x]), SVector::from([0.0]), dx, 1.0, pr / ((gamma - 1.0) * 1.0), mat, Role::Active);
     }
-    static WC: OnceLock<Arc<FvSolution>> = OnceLock::new();
     let reference = if (t_end - 0.038).abs() < 1e-12 && gamma == 1.4 {
-        Reference::Table { t: 0.038, solution: WC.get_or_init(|| Arc::new(woodward_colella_reference())).clone() }
+        Reference::Table { t: 0.038, solution: woodward_colella_reference() }
     } else {
         Reference::None
     };
