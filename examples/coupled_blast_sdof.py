@@ -1,4 +1,4 @@
-"""A blast on a panel: SphBlast.fmu coupled to Sdof.fmu in fmpy, libcosim and ecos.
+"""A blast on a panel: SphBlast.fmu coupled to Sdof.fmu in fmpy, libcosim, ecos and an FMU Container.
 
 The system is examples/coupled/SystemStructure.ssd (SSP 1.0): SphBlast (scene free_air, 1 kg
 TNT, a wall at 5 m) and Sdof (a 1 m2 elastic-plastic panel), connected
@@ -7,10 +7,13 @@ Every master runs it with the same fixed communication step h and the Jacobi sch
 libcosim's and ecos' fixed-step algorithms do): over the step from t_k to t_k + h each FMU
 holds the other's outputs at t_k. The fmpy master reads the parameter values from the .ssd and
 drives the two FMUs of target/fmu with FMU2Slave; libcosim and ecos load the .ssp archive that
-``write_ssp`` packs (the .ssd with the FMUs under resources/).
+``write_ssp`` packs (the .ssd with the FMUs under resources/). The FMU Manipulation Toolbox's
+fmucontainer packs the same system, from a JSON description written from the .ssd
+(``write_container``), into one co-simulation FMU whose C runtime steps the two; fmpy steps
+that container.
 
     python examples/coupled_blast_sdof.py                      fmpy, coupled and rigid: CSV, PNG, figures
-    python examples/coupled_blast_sdof.py --master libcosim    the same system in libcosim (or ecos)
+    python examples/coupled_blast_sdof.py --master libcosim    the same system in libcosim (or ecos, fmucontainer)
     python examples/coupled_blast_sdof.py --write-ssp F.ssp    only pack the archive
     python examples/coupled_blast_sdof.py --step 8e-6 --energy-table 5   the energy balance at h, h/2, ...
     python examples/coupled_blast_sdof.py --coupling extrapolated ...    inputs extrapolated to each step's midpoint
@@ -231,6 +234,98 @@ def run_ecos(ssp, h, stop):
     return {"time": h * np.arange(1, n + 1), **{c: rec[:, i] for i, c in enumerate(COLUMNS)}}
 
 
+def container_description(h, overrides=None, rigid=False, ssd=SSD):
+    """The system as an FMU Container description (FMU Manipulation Toolbox, JSON): the two
+    FMUs under their component names (blast.fmu, panel.fmu), the .ssd's connections as links
+    (rigid: without the wall_velocity one), its parameter values as start values, and every
+    recorded variable of OUTPUTS exposed as "component.variable". The container's own step is h
+    and its default (parallel) schedule is Jacobi: each embedded FMU holds the other's outputs
+    of the start of the step, as in `run_fmpy`."""
+    comps, conns = read_ssd(ssd)
+    if rigid:
+        conns = [c for c in conns if c[1] != "blast.wall_velocity"]
+
+    def port(key):
+        comp, var = key.split(".", 1)
+        return [f"{comp}.fmu", var]
+
+    return {
+        "name": "blast_on_panel.fmu",
+        "step_size": h,
+        "auto_link": False,
+        "auto_input": False,
+        "auto_output": False,
+        "auto_parameter": False,
+        "fmu": [f"{c}.fmu" for c in comps],
+        "link": [port(src) + port(dst) for src, dst in conns],
+        "start": [port(k) + [repr(v)] for k, v in parameters(overrides, ssd).items()],
+        "output": [[f"{c}.fmu", v, container_port(c, v)] for c, v in container_outputs(ssd)],
+    }
+
+
+def container_outputs(ssd=SSD):
+    """The (component, variable) of OUTPUTS that a container can expose: its embedded FMUs'
+    outputs (an input, the end of a connection, is not a port the container may publish)."""
+    ends = {dst for _, dst in read_ssd(ssd)[1]}
+    return [(c, v) for c, v in OUTPUTS if f"{c}.{v}" not in ends]
+
+
+def container_port(comp, var):
+    """The container's name of an exposed output: "blast_wall_pressure" for blast.wall_pressure
+    (the container itself names the local variable of a link "blast.wall_pressure")."""
+    return f"{comp}_{var}"
+
+
+def write_container(directory, h, overrides=None, rigid=False, fmus=None, ssd=SSD):
+    """Build the system as one FMU Container (`container_description`) in `directory` with the
+    toolbox's fmucontainer command; returns the container .fmu's path. The container is a
+    co-simulation FMU whose own C runtime instantiates, initialises and steps the two FMUs."""
+    import json
+    import shutil
+    import subprocess
+    import sys
+
+    d = pathlib.Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    for comp, path in fmu_paths(fmus, ssd).items():
+        shutil.copyfile(path, d / f"{comp}.fmu")
+    desc = d / "blast_on_panel.json"
+    desc.write_text(json.dumps(container_description(h, overrides, rigid, ssd), indent=1))
+    cmd = [sys.executable, "-m", "fmu_manipulation_toolbox.cli.fmucontainer", "-container", desc.name, "-fmu-directory", str(d)]
+    done = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
+    fmu = d / "blast_on_panel.fmu"
+    if done.returncode != 0 or not fmu.exists():
+        raise RuntimeError(f"fmucontainer failed ({done.returncode}):\n{done.stdout}{done.stderr}")
+    return str(fmu)
+
+
+def run_fmucontainer(container, h, stop):
+    """The FMU Container `container` (`write_container`, built with the same h) stepped by
+    fmpy at h to `stop`: one doStep of the container is one step of its embedded FMUs. Returns
+    the columns of `container_outputs` (not the connected inputs) and "time"."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(container)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(container), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="system")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    n = int(round(stop / h))
+    ports = container_outputs()
+    columns = [f"{c}.{v}" for c, v in ports]
+    refs = [vr[container_port(c, v)] for c, v in ports]
+    rec = np.empty((n, len(columns)))
+    for k in range(n):
+        s.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        rec[k] = s.getReal(refs)
+    s.terminate()
+    s.freeInstance()
+    return {"time": h * np.arange(1, n + 1), **{c: rec[:, i] for i, c in enumerate(columns)}}
+
+
 def energy_balance(r, overrides=None):
     """(work of the gas on the panel, energy in the panel) in J at the end of run r. The gas
     side is SphBlast's wall work (J/m2, absolute face pressure times wall displacement) times
@@ -256,7 +351,7 @@ def summary(r):
 
 
 def write_csv(path, r):
-    cols = ["time"] + COLUMNS
+    cols = ["time"] + [c for c in COLUMNS if c in r]
     np.savetxt(path, np.column_stack([r[c] for c in cols]), delimiter=",", header=",".join(cols), comments="", fmt="%.17g")
 
 
@@ -304,7 +399,7 @@ def energy_table(h, levels, stop, overrides=None, fmus=None, coupling="jacobi"):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--master", choices=["fmpy", "libcosim", "ecos"], default="fmpy")
+    ap.add_argument("--master", choices=["fmpy", "libcosim", "ecos", "fmucontainer"], default="fmpy")
     ap.add_argument("--step", type=float, default=5e-6, help="communication step h in s (default 5e-6)")
     ap.add_argument("--stop", type=float, default=None, help="stop time in s (default: the .ssd's)")
     ap.add_argument("--set", action="append", default=[], metavar="COMP.VAR=VALUE", help="override a parameter of the .ssd")
@@ -338,9 +433,11 @@ def main():
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     if a.coupling != "jacobi" and a.master != "fmpy":
-        ap.error(f"--coupling {a.coupling}: only the fmpy master extrapolates (libcosim and ecos run Jacobi)")
+        ap.error(f"--coupling {a.coupling}: only the fmpy master extrapolates (libcosim, ecos and the FMU Container run Jacobi)")
     if a.master == "fmpy":
         coupled = run_fmpy(a.step, stop, overrides, coupling=a.coupling)
+    elif a.master == "fmucontainer":
+        coupled = run_fmucontainer(write_container(out / "container", a.step, overrides), a.step, stop)
     else:
         ssp = write_ssp(out / "blast_on_panel.ssp", overrides)
         coupled = (run_libcosim if a.master == "libcosim" else run_ecos)(ssp, a.step, stop)

@@ -1,6 +1,7 @@
 """The coupled example (examples/coupled_blast_sdof.py, docs/coupled.md): SphBlast.fmu (1 kg
 TNT, a wall at 5 m) and Sdof.fmu (a panel) exchanging wall_pressure -> pressure and
-velocity -> wall_velocity, Jacobi at a fixed communication step, in fmpy, libcosim and ecos.
+velocity -> wall_velocity, Jacobi at a fixed communication step, in fmpy, libcosim, ecos and
+an FMU Container (FMU Manipulation Toolbox) stepped by fmpy.
 
 At a coarse resolution (particles = 10) and to a stop time just past the positive phase:
 the three masters give the same time series; the moving wall takes less impulse than the rigid
@@ -79,6 +80,21 @@ def test_ecos_from_the_ssp_agrees_with_fmpy(coupled, ssp):
             raise
         pytest.skip(f"ecospy not usable here (install the system's libtbb12): {e}")
     _agree(coupled, cbs.run_ecos(ssp, H, STOP), "ecos")
+
+
+def test_an_fmu_container_agrees_with_fmpy_to_the_bit(coupled, fmus, tmp_path):
+    """The same system packed by the FMU Manipulation Toolbox's fmucontainer into one FMU, whose
+    own C runtime (not fmpy) instantiates, initialises and steps SphBlast and Sdof, Jacobi at
+    its step h, and which fmpy steps at h. Both masters hand the FMUs the same values at the
+    same communication points k h, so every recorded output agrees bitwise (measured: max
+    difference 0 in every column)."""
+    container = cbs.write_container(tmp_path, H, OVERRIDES, fmus=fmus)
+    got = cbs.run_fmucontainer(container, H, STOP)
+    assert set(COMPARED) <= set(got)
+    np.testing.assert_array_equal(got["time"], coupled["time"])
+    for c in got:
+        np.testing.assert_array_equal(got[c], coupled[c], err_msg=c)
+    print(f"fmucontainer vs fmpy: {len(got) - 1} outputs over {len(got['time'])} steps, bitwise equal")
 
 
 def test_the_moving_wall_takes_less_impulse_than_the_rigid_one(coupled, fmus):

@@ -4,6 +4,7 @@ binary exports only fmi2* symbols and needs an old enough glibc."""
 import os
 import re
 import subprocess
+import sys
 import tempfile
 import zipfile
 
@@ -129,3 +130,37 @@ def test_glibc_requirement(fmu):
     if "zigbuild" not in record:
         pytest.skip(f"native build (not cargo-zigbuild): needs GLIBC_{'.'.join(map(str, highest))}; run scripts/fmu_env.sh cargo fmu")
     assert highest <= (2, 17)
+
+
+def _toolbox_check(path):
+    """The FMU Manipulation Toolbox's checker (`fmutool -input F -check`: the FMI 2.0 XSD and
+    its semantic rules, a second implementation besides fmpy's): its log lines."""
+    done = subprocess.run(
+        [sys.executable, "-m", "fmu_manipulation_toolbox.cli.fmutool", "-input", str(path), "-check"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    return (done.stdout + done.stderr).splitlines()
+
+
+@pytest.mark.parametrize("which", ["fmu", "sdof_fmu"])
+def test_the_fmu_manipulation_toolbox_checker_finds_nothing(which, request):
+    log = _toolbox_check(request.getfixturevalue(which))
+    bad = [line for line in log if line.startswith(("ERROR", "CRITICAL", "WARNING"))]
+    assert bad == [], "\n".join(log)
+    assert any("compliant with FMI-2.0" in line for line in log), "\n".join(log)
+    assert any("No semantic error" in line for line in log), "\n".join(log)
+
+
+def test_the_toolbox_checker_sees_a_broken_description(sdof_fmu, tmp_path):
+    """The negative control of the check above: the same Sdof.fmu without its guid attribute."""
+    broken = tmp_path / "broken.fmu"
+    with zipfile.ZipFile(sdof_fmu) as src, zipfile.ZipFile(broken, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "modelDescription.xml":
+                data = re.sub(rb' guid="[^"]*"', b"", data, count=1)
+            dst.writestr(item, data)
+    log = _toolbox_check(broken)
+    assert any(line.startswith("ERROR") for line in log), "\n".join(log)
