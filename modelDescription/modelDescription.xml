@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{3ca636ce-2f1e-83e9-4a83-bc5a50c9bda6}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{a168e9fc-9a30-1248-be34-b08c5a52e3b3}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -48,6 +48,7 @@
     </SimpleType>
     <SimpleType name="Geometry" description="Symmetry of the problem: planar slabs, cylindrical rings or spherical shells">
       <Enumeration>
+        <Item name="default" value="0" description="the scene&apos;s own, as on the command line: spherical for sedov and free_air, planar for every other scene (the start value)"/>
         <Item name="planar" value="1" description="plane symmetry (x &gt;= 0 next to a wall or the centre plane); energies J/m2, masses kg/m2"/>
         <Item name="cylindrical" value="2" description="line symmetry, r = distance from the axis; energies J/m, masses kg/m"/>
         <Item name="spherical" value="3" description="point symmetry, r = distance from the centre; energies J, masses kg"/>
@@ -88,6 +89,7 @@
         <ExclusiveMin name="ambient.pressure" value="0.0"/>
         <ExclusiveMin name="tube.length" value="0.0"/>
         <ExclusiveMin name="charge.mass" value="0.0"/>
+        <Gap name="particles" first="0" last="1"/>
       </Bounds>
     </Tool>
   </VendorAnnotations>
@@ -105,8 +107,8 @@
       <Enumeration declaredType="Mode" start="1"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="particles" valueReference="3" description="Resolution, as on the command line: particles per unit length (per metre for charge; shock tubes: on the left side with equal masses, on the denser side in the geometric layout of sod and riemann, on both sides in leblanc&apos;s equal spacing); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2; the command line&apos;s default for free_air is 20, the start value is the charge scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="2" max="10000000" start="400"/>
+    <ScalarVariable name="particles" valueReference="3" description="Resolution, as on the command line: particles per unit length (per metre for charge; shock tubes: on the left side with equal masses, on the denser side in the geometric layout of sod and riemann, on both sides in leblanc&apos;s equal spacing); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2); -1 (the start value) = the scene&apos;s own default, as on the command line: 400, and 20 for free_air; 0 and 1 are refused" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="-1" max="10000000" start="-1"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="threads" valueReference="4" description="Worker threads of this instance&apos;s own pool (joined in fmi2FreeInstance; at most the machine&apos;s logical CPUs share the pair loop, from 512 particles on, where the measured step times say it pays); outputs are bitwise identical for any value" causality="parameter" variability="fixed" initial="exact">
@@ -121,8 +123,8 @@
       <Real min="1.0" max="10.0" start="1.4"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="geometry" valueReference="7" description="Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point; the command line&apos;s default for them is spherical, the start value is the charge scene&apos;s); every other scene is planar and requires planar" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Geometry" start="1"/>
+    <ScalarVariable name="geometry" valueReference="7" description="Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point); default (the start value) = the scene&apos;s own, as on the command line: spherical for sedov and free_air, planar for every other scene, which requires planar" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Geometry" start="0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="order" valueReference="8" description="Order of accuracy: 1 (piecewise-constant states at the faces) or 2 (the default: limited linear reconstruction, slopes limited per characteristic and traced to the half step); both frame independent in mode corrected; mode paper needs order = 1" causality="parameter" variability="fixed" initial="exact">
@@ -253,7 +255,7 @@
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="geometry_id" valueReference="43" description="Integer twin of the Enumeration geometry, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use geometry; else the item number (1=planar, 2=cylindrical, 3=spherical), which is then used; with geometry also set away from its start value (1) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="geometry_id" valueReference="43" description="Integer twin of the Enumeration geometry, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use geometry; else the item number (1=planar, 2=cylindrical, 3=spherical), which is then used; with geometry also set away from its start value (0) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <!-- index 42 -->

@@ -70,13 +70,12 @@ ARRIVAL_TOL = 1e-2
 PEAK_TOL = 5e-3
 
 
-def test_sedov_with_the_three_start_values_set_is_the_cli_default_run(fmu):
-    """sedov's defaults differ from the FMU's start values (the charge scene's) in geometry and
-    charge energy (docs/cli.md): set those and the FMU builds the scene the command line runs
-    by default, the same shells holding the same energy. particles is given to both (the
-    command line's default for sedov equals the start value)."""
-    n = 50
-    out = subprocess.run([str(CLI), "run", "--scene", "sedov", "--particles", str(n), "--summary-json", "-"],
+def test_sedov_with_its_charge_energy_set_is_the_cli_default_run(fmu):
+    """sedov's geometry and resolution start as the scene's own defaults (geometry "default",
+    particles -1), as on the command line; only the charge_energy input starts at the charge
+    scene's value (docs/cli.md). Set it and the FMU builds the scene the command line runs by
+    default, the same shells holding the same energy."""
+    out = subprocess.run([str(CLI), "run", "--scene", "sedov", "--summary-json", "-"],
                          check=True, capture_output=True, text=True).stdout
     s = json.loads(out)
     assert s["geometry"] == "spherical"
@@ -85,9 +84,7 @@ def test_sedov_with_the_three_start_values_set_is_the_cli_default_run(fmu):
     items = {v.name: {i.name: int(i.value) for i in v.declaredType.items}
              for v in md.modelVariables if v.declaredType is not None and v.type == "Enumeration"}
     r = run(fmu, scene=items["scene"]["sedov"], stop=s["t_end"], interval=s["t_end"] / 2,
-            outputs=["total_energy", "particle_count"],
-            start_values={"geometry": items["geometry"][s["geometry"]], "charge_energy": s["charge_energy"],
-                          "particles": s["particles"]})
+            outputs=["total_energy", "particle_count"], start_values={"charge_energy": s["charge_energy"]})
     assert int(r["particle_count"][0]) == s["particle_count"]
     # The gas's own energy is p0 = 1e-6 E/R^3 over 1.25^3 of the shock sphere's volume: ~1e-5 E.
     assert abs(r["total_energy"][-1] / s["charge_energy"] - 1) < 1e-4, r["total_energy"][-1]

@@ -150,6 +150,7 @@ def test_simulate_equals_simulate_fmu_and_takes_item_names(fmu):
     ({"scene": 99}, ["scene", "one of"]),
     ({"riemann_solver": "roe"}, ["riemann_solver", "hllc (4)"]),
     ({"particles": 1}, ["particles", "[2, 10000000]"]),
+    ({"particles": 0}, ["particles", "-1 or in [2, 10000000]"]),
     ({"particles": 2.5}, ["particles", "integer"]),
     ({"cfl": 1.5}, ["cfl", "(0, 1]"]),
     # FMI's min is inclusive; the FMU's vendor annotation says 0 itself is refused.
@@ -182,7 +183,9 @@ def test_a_failing_case_is_reported_not_dropped(fmu, cluster):
         df = sphblast.sweep(grid, client=cluster.address, fmu=fmu, stop_time=STOP, step=STEP)
     assert df["status"].tolist() == ["ok", "error"]
     assert "geometry" in df["error"].iloc[1] and "planar" in df["error"].iloc[1], df["error"].iloc[1]
-    assert df["geometry"].tolist() == ["planar", "spherical"]
+    # The parameter values as given: the first case leaves geometry at its start value, "default"
+    # (the scene's own, planar for sod).
+    assert df["geometry"].tolist() == ["default", "spherical"]
     assert np.isnan(df["total_energy"].iloc[1]) and np.isfinite(df["total_energy"].iloc[0])
 
 

@@ -69,8 +69,13 @@ def test_interface_names_and_unique_value_references(md):
     # New solvers are appended too (hllc: 4).
     assert [it.name for it in by["riemann_solver"].declaredType.items] == ["llf", "hll", "exact", "hllc"]
     assert [it.name for it in by["mode"].declaredType.items] == ["corrected", "paper"]
-    assert [it.name for it in by["geometry"].declaredType.items] == ["planar", "cylindrical", "spherical"]
-    assert by["geometry"].start == "1", "planar, so that the default charge scene runs"
+    # The item values of planar, cylindrical, spherical never change; "default" (0, the start
+    # value) is each scene's own geometry, as on the command line.
+    assert [(it.name, int(it.value)) for it in by["geometry"].declaredType.items] == [
+        ("default", 0), ("planar", 1), ("cylindrical", 2), ("spherical", 3)]
+    assert by["geometry"].start == "0"
+    # -1: each scene's own resolution, as on the command line.
+    assert (by["particles"].start, by["particles"].min) == ("-1", "-1")
     assert [it.name for it in by["charge.model"].declaredType.items] == ["balloon", "tnt"]
     assert "J (spherical), J/m (cylindrical), J/m2 (planar" in by["charge_energy"].description
     for v in md.modelVariables:

@@ -238,6 +238,13 @@ pub fn check_real(d: &VarDef, x: f64) -> Result<(), SolverError> {
 pub fn check_int(d: &VarDef, x: i32) -> Result<(), SolverError> {
     match d.kind {
         Kind::Integer { min, max, .. } => {
+            if let Some((a, b)) = variables::integer_gap(d.var)
+                && (a..=b).contains(&x)
+            {
+                let hi = max.map(|m| m.to_string()).unwrap_or("inf".into());
+                let lo = min.map(|m| m.to_string()).unwrap_or("-inf".into());
+                return Err(SolverError::invalid(&d.name, x, format!("{lo}, or {} <= {} <= {hi}", b + 1, d.name)));
+            }
             if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
                 return Err(SolverError::invalid(
                     &d.name,
@@ -441,7 +448,11 @@ impl Run {
         let solver = solver_of(v.riemann_solver).ok_or_else(|| item(EnumType::RiemannSolver, v.riemann_solver))?;
         let mode = mode_of(v.mode).ok_or_else(|| item(EnumType::Mode, v.mode))?;
         let limiter = limiter_of(v.limiter).ok_or_else(|| item(EnumType::Limiter, v.limiter))?;
-        let geometry = geometry_of(v.geometry).ok_or_else(|| item(EnumType::Geometry, v.geometry))?;
+        // "default" (the start value): the scene's own, as on the command line.
+        let geometry = match v.geometry {
+            variables::DEFAULT_GEOMETRY => kind.defaults().geometry,
+            g => geometry_of(g).ok_or_else(|| item(EnumType::Geometry, g))?,
+        };
         let charge_model = charge_model_of(v.charge_model).ok_or_else(|| item(EnumType::ChargeModel, v.charge_model))?;
         let order = u8::try_from(v.order).map_err(|_| SolverError::invalid("order", v.order, "1 or 2"))?;
         let config = SchemeConfig { solver, cfl: v.cfl, order, limiter, ..SchemeConfig::for_mode(mode) };
@@ -526,28 +537,9 @@ impl Run {
                     v.particles
                 ));
             }
-            // The start values are the default scene's; say where this scene's own default (the
-            // command line's) differs and the master left the start value.
+            // The charge_energy input starts at the default scene's value; say where this
+            // scene's own default (the command line's) differs and the master left it.
             let own = kind.defaults();
-            if v.particles == start.particles && own.particles != start.particles as usize {
-                notes.push(format!(
-                    "{}: particles = {} is the start value (the default of {}); the scene's own default, as on the command line, is {}",
-                    kind.name(),
-                    v.particles,
-                    scenes::DEFAULT_SCENE.name(),
-                    own.particles
-                ));
-            }
-            if v.geometry == start.geometry && own.geometry != geometry {
-                notes.push(format!(
-                    "{}: geometry = {} ({}) is the start value; the scene's own default, as on the command line, is {} ({})",
-                    kind.name(),
-                    v.geometry,
-                    geometry.name(),
-                    variables::geometry_value(own.geometry),
-                    own.geometry.name()
-                ));
-            }
             if let Some(e) = own.charge_energy
                 && !tnt
                 && v.charge_energy == start.charge_energy
@@ -607,7 +599,13 @@ impl Run {
         let duration = stop_time.map(|s| s - start_time);
         let t_end = if kind.sized_by_end_time() { duration.filter(|d| *d > 0.0) } else { Some(f64::MAX) };
         let params = SceneParams {
-            particles: usize::try_from(v.particles).map_err(|_| SolverError::invalid("particles", v.particles, ">= 2"))?,
+            particles: match v.particles {
+                variables::AUTO_PARTICLES => kind.defaults().particles,
+                n => usize::try_from(n)
+                    .ok()
+                    .filter(|&n| n >= 2)
+                    .ok_or_else(|| SolverError::invalid("particles", n, "-1 (the scene's default), or 2 <= particles <= 10000000"))?,
+            },
             gamma: v.gamma,
             t_end,
             riemann: RiemannSpec { left: v.left, right: v.right, x0: v.diaphragm_position },

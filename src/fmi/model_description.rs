@@ -18,7 +18,8 @@ pub const MODEL_IDENTIFIER: &str = "SphBlast";
 /// `modelName`.
 pub const MODEL_NAME: &str = "SphBlast";
 /// The `Tool` of our `VendorAnnotations`: in its `Bounds`, `ExclusiveMin` elements name the
-/// Real variables whose `min` is itself refused (`x > min`), with that `min`.
+/// Real variables whose `min` is itself refused (`x > min`), with that `min`, and `Gap`
+/// elements the Integers that refuse the values `first..=last` inside their `[min, max]`.
 pub const VENDOR_TOOL: &str = "sphblast";
 
 /// Default experiment of the default `charge` scene (measured at 400 particles/m): the shock
@@ -126,6 +127,13 @@ pub fn render(guid: &str) -> String {
     for d in variables() {
         if let Kind::Real { min: Some(m), min_exclusive: true, .. } = d.kind {
             let _ = writeln!(w, r#"        <ExclusiveMin name="{}" value="{}"/>"#, esc(&d.name), fmt_real(m));
+        }
+    }
+    // Integers that refuse the values first..=last inside [min, max] (particles: 0 and 1,
+    // between -1 = the scene's default and 2).
+    for d in variables() {
+        if let Some((first, last)) = crate::fmi::variables::integer_gap(d.var) {
+            let _ = writeln!(w, r#"        <Gap name="{}" first="{first}" last="{last}"/>"#, esc(&d.name));
         }
     }
     let _ = writeln!(w, "      </Bounds>");

@@ -1120,12 +1120,50 @@ fn integer_twins_select_the_same_items_as_the_enumerations() {
     assert_eq!(twin_outputs("mode-enum", &m_enum, 0.1), twin_outputs("mode-twin", &m_twin, 0.1));
 }
 
+/// The start values of `particles` (-1) and `geometry` (default) are each scene's own
+/// defaults, as on the command line: free_air with nothing else set runs spherical at 20
+/// shells per charge radius, bitwise as with both set; the tubes run planar at 400; 0 and 1
+/// particles are refused with the allowed values.
+#[test]
+fn particles_and_geometry_start_as_the_scenes_own_defaults() {
+    use crate::geometry::Geometry;
+    let free_air = variables::scene_value(SceneKind::FreeAir);
+    let own = SceneKind::FreeAir.defaults();
+    assert_eq!((own.geometry, own.particles), (Geometry::Spherical, 20));
+    let implicit = twin_outputs("implicit", &[(Var::Scene, free_air)], 2e-4);
+    let explicit =
+        [(Var::Scene, free_air), (Var::Geometry, variables::geometry_value(Geometry::Spherical)), (Var::Particles, own.particles as i32)];
+    assert_eq!(implicit, twin_outputs("explicit", &explicit, 2e-4));
+    // Not what planar or another resolution gives.
+    let planar = [(Var::Scene, free_air), (Var::Geometry, variables::geometry_value(Geometry::Planar)), (Var::Particles, 20)];
+    assert_ne!(implicit, twin_outputs("planar", &planar, 2e-4));
+    assert_ne!(implicit, twin_outputs("n10", &[(Var::Scene, free_air), (Var::Particles, 10)], 2e-4));
+    // sod: planar at 400 per unit length, the command line's defaults.
+    let sod = variables::scene_value(SceneKind::Sod);
+    let f = Fmu::new("sod-default");
+    assert_eq!(f.set_int(Var::Scene, sod), FMI2_OK);
+    assert_eq!(f.setup(0.0, Some(0.2)), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_OK, "{:?}", f.messages());
+    let params = SceneParams { particles: SceneKind::Sod.defaults().particles, t_end: Some(0.2), ..Default::default() };
+    let scene = crate::scenes::build(SceneKind::Sod, &params).unwrap();
+    let sim = Simulation::new(scene.setup, SchemeConfig::default()).unwrap();
+    assert_eq!(f.int(Var::ParticleCount) as usize, sim.particles().len());
+    // 0 and 1 fall in the gap between -1 and 2.
+    for bad in [0, 1] {
+        let f = Fmu::new("gap");
+        assert_eq!(f.set_int(Var::Particles, bad), FMI2_ERROR);
+        let m = f.last_error();
+        assert!(m.contains(&format!("particles = {bad} is out of range (allowed: -1, or 2 <= particles <= 10000000)")), "{m}");
+    }
+}
+
 #[test]
 fn integer_twins_are_range_checked_and_must_agree() {
     use variables::EnumType;
     let f = Fmu::new("twins");
     for t in EnumType::ALL {
-        let n = t.items().len() as i32;
+        let n = t.max_value();
         for bad in [-1, n + 1] {
             assert_eq!(f.set_int(Var::EnumId(t), bad), FMI2_ERROR);
             let m = f.last_error();

@@ -138,18 +138,20 @@ impl EnumType {
                     item(i, k.name(), d.to_string())
                 })
                 .collect(),
-            EnumType::Geometry => Geometry::ALL
-                .iter()
-                .enumerate()
-                .map(|(i, g)| {
-                    let d = match g {
-                        Geometry::Planar => "plane symmetry (x >= 0 next to a wall or the centre plane); energies J/m2, masses kg/m2",
-                        Geometry::Cylindrical => "line symmetry, r = distance from the axis; energies J/m, masses kg/m",
-                        Geometry::Spherical => "point symmetry, r = distance from the centre; energies J, masses kg",
-                    };
-                    item(i, g.name(), d.to_string())
-                })
-                .collect(),
+            EnumType::Geometry => std::iter::once(EnumItem {
+                name: "default",
+                value: DEFAULT_GEOMETRY,
+                description: "the scene's own, as on the command line: spherical for sedov and free_air, planar for every other scene (the start value)".to_string(),
+            })
+            .chain(Geometry::ALL.iter().enumerate().map(|(i, g)| {
+                let d = match g {
+                    Geometry::Planar => "plane symmetry (x >= 0 next to a wall or the centre plane); energies J/m2, masses kg/m2",
+                    Geometry::Cylindrical => "line symmetry, r = distance from the axis; energies J/m, masses kg/m",
+                    Geometry::Spherical => "point symmetry, r = distance from the centre; energies J, masses kg",
+                };
+                item(i, g.name(), d.to_string())
+            }))
+            .collect(),
             EnumType::ChargeModel => {
                 ChargeModel::ALL.iter().enumerate().map(|(i, m)| item(i, m.name(), m.description().to_string())).collect()
             }
@@ -202,6 +204,11 @@ impl EnumType {
     pub fn contains(self, v: i32) -> bool {
         self.items().iter().any(|it| it.value == v)
     }
+
+    /// The largest item value.
+    pub fn max_value(self) -> i32 {
+        self.items().iter().map(|it| it.value).max().expect("an Enumeration has items")
+    }
 }
 
 /// Enumeration value of a scene.
@@ -233,10 +240,14 @@ pub fn mode_of(v: i32) -> Option<Mode> {
 pub fn geometry_value(g: Geometry) -> i32 {
     Geometry::ALL.iter().position(|&s| s == g).expect("geometry in ALL") as i32 + 1
 }
-/// Geometry of an enumeration value.
+/// Geometry of an enumeration value (None for [`DEFAULT_GEOMETRY`], which the scene resolves,
+/// and for a value that is no item).
 pub fn geometry_of(v: i32) -> Option<Geometry> {
     usize::try_from(v - 1).ok().and_then(|i| Geometry::ALL.get(i).copied())
 }
+/// The `geometry` item "default" (the start value): the scene's own geometry, as on the
+/// command line ([`SceneKind::defaults`]).
+pub const DEFAULT_GEOMETRY: i32 = 0;
 /// Enumeration value of a limiter.
 pub fn limiter_value(l: Limiter) -> i32 {
     Limiter::ALL.iter().position(|&s| s == l).expect("limiter in ALL") as i32 + 1
@@ -585,9 +596,18 @@ pub const UNITS: [(&str, [i32; 3]); 9] = [
 fn start_scene() -> scenes::SceneDefaults {
     scenes::DEFAULT_SCENE.defaults()
 }
-/// Start value of `particles`: the default scene's resolution (per metre for `charge`).
-pub fn default_particles() -> i32 {
-    i32::try_from(start_scene().particles).expect("a default resolution within i32")
+/// Start value of `particles` meaning "the scene's own default, as on the command line"
+/// ([`SceneKind::defaults`]: 400 per unit length for the tubes and `charge`, 20 shells across
+/// the charge radius for `free_air`).
+pub const AUTO_PARTICLES: i32 = -1;
+/// The Integer values inside `[min, max]` that a variable refuses, as (first, last): FMI 2.0
+/// has no way to say so but this table and the vendor annotation ([`super::model_description`]).
+pub fn integer_gap(var: Var) -> Option<(i32, i32)> {
+    match var {
+        // -1 = the scene's default; a run needs at least 2.
+        Var::Particles => Some((0, 1)),
+        _ => None,
+    }
 }
 /// Start value of the `charge_energy` input: the default scene's charge energy (J/m² for `charge`).
 pub fn default_charge_energy() -> f64 {
@@ -682,8 +702,8 @@ fn build_table() -> Vec<VarDef> {
             Var::Particles,
             3,
             "particles",
-            Kind::Integer { start: Some(default_particles()), min: Some(2), max: Some(10_000_000) },
-            "Resolution, as on the command line: particles per unit length (per metre for charge; shock tubes: on the left side with equal masses, on the denser side in the geometric layout of sod and riemann, on both sides in leblanc's equal spacing); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2; the command line's default for free_air is 20, the start value is the charge scene's)",
+            Kind::Integer { start: Some(AUTO_PARTICLES), min: Some(AUTO_PARTICLES), max: Some(10_000_000) },
+            "Resolution, as on the command line: particles per unit length (per metre for charge; shock tubes: on the left side with equal masses, on the denser side in the geometric layout of sod and riemann, on both sides in leblanc's equal spacing); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2); -1 (the start value) = the scene's own default, as on the command line: 400, and 20 for free_air; 0 and 1 are refused",
         ),
         param(
             int!(threads),
@@ -707,8 +727,8 @@ fn build_table() -> Vec<VarDef> {
             Var::Geometry,
             7,
             "geometry",
-            Kind::Enumeration { ty: EnumType::Geometry, start: geometry_value(start_scene().geometry) },
-            "Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point; the command line's default for them is spherical, the start value is the charge scene's); every other scene is planar and requires planar",
+            Kind::Enumeration { ty: EnumType::Geometry, start: DEFAULT_GEOMETRY },
+            "Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point); default (the start value) = the scene's own, as on the command line: spherical for sedov and free_air, planar for every other scene, which requires planar",
         ),
         param(
             int!(order),
@@ -915,13 +935,14 @@ fn build_table() -> Vec<VarDef> {
             _ => unreachable!("an Enumeration"),
         };
         let items = ty.items();
-        let list: Vec<String> = items.iter().map(|i| format!("{}={}", i.value, i.name)).collect();
+        // (An item 0, geometry's "default", is what twin 0 gives anyway: through the Enumeration.)
+        let list: Vec<String> = items.iter().filter(|i| i.value != 0).map(|i| format!("{}={}", i.value, i.name)).collect();
         v.push(param(
             Access::Int { get: |v, i| v.enum_ids[i], set: |v, i| &mut v.enum_ids[i], index: ty.index() },
             Var::EnumId(ty),
             40 + ty.index() as u32,
             ty.twin_name(),
-            Kind::Integer { start: Some(0), min: Some(0), max: Some(items.len() as i32) },
+            Kind::Integer { start: Some(0), min: Some(0), max: Some(ty.max_value()) },
             &format!(
                 "Integer twin of the Enumeration {name}, for masters that ignore Enumeration variables (libcosim, ecos): \
                  0 = use {name}; else the item number ({}), which is then used; with {name} also set away from its start \

@@ -72,6 +72,7 @@ class Variable:
     max: float | None
     items: dict[str, int] = field(default_factory=dict)  # Enumeration: item name -> value
     min_exclusive: bool = False  # min itself refused (x > min), from the FMU's vendor annotation
+    gap: tuple[int, int] | None = None  # Integer values first..last refused inside [min, max] (vendor annotation)
 
     def allowed(self) -> str:
         """Return a human-readable statement of the values this variable accepts."""
@@ -83,6 +84,9 @@ class Variable:
             hi = "inf" if self.max is None else fmt(self.max)
             left = "(" if self.min is None or self.min_exclusive else "["
             right = ")" if self.max is None else "]"
+            if self.gap is not None:  # e.g. particles: -1 (the scene's default) or [2, 10000000]
+                below = ", ".join(str(k) for k in range(int(self.min), self.gap[0])) if self.min is not None else ""
+                return f"an integer: {below} or in [{self.gap[1] + 1}, {hi}{right}"
             return f"{'a real' if self.type == 'Real' else 'an integer'} in {left}{lo}, {hi}{right}"
         return "a bool" if self.type == "Boolean" else "a string"
 
@@ -94,19 +98,23 @@ def _num(x: Any) -> float | None:
 VENDOR_TOOL = "sphblast"
 
 
-def _exclusive_minimums(path: str | os.PathLike[str]) -> dict[str, float]:
-    """The Real variables whose min is itself refused, from the FMU's
-    <VendorAnnotations><Tool name="sphblast"><Bounds><ExclusiveMin name=.. value=../> (FMI 2.0's min
-    is inclusive); {} for an FMU without them (Sdof.fmu)."""
+def _bounds(path: str | os.PathLike[str]) -> tuple[dict[str, float], dict[str, tuple[int, int]]]:
+    """What FMI 2.0's min and max cannot say, from the FMU's
+    <VendorAnnotations><Tool name="sphblast"><Bounds>: the Real variables whose min is itself
+    refused (<ExclusiveMin name=.. value=../>; FMI 2.0's min is inclusive) and the Integers that
+    refuse first..last inside [min, max] (<Gap name=.. first=.. last=../>); ({}, {}) for an FMU
+    without them (Sdof.fmu)."""
     p = Path(path)
     if p.is_dir():
         text = (p / "modelDescription.xml").read_bytes()
     else:
         with zipfile.ZipFile(p) as z:
             text = z.read("modelDescription.xml")
+    bounds = f"VendorAnnotations/Tool[@name='{VENDOR_TOOL}']/Bounds"
     root = ElementTree.fromstring(text)
-    return {e.get("name", ""): float(e.get("value", "nan"))
-            for e in root.iterfind(f"VendorAnnotations/Tool[@name='{VENDOR_TOOL}']/Bounds/ExclusiveMin")}
+    exclusive = {e.get("name", ""): float(e.get("value", "nan")) for e in root.iterfind(f"{bounds}/ExclusiveMin")}
+    gaps = {e.get("name", ""): (int(e.get("first", "0")), int(e.get("last", "-1"))) for e in root.iterfind(f"{bounds}/Gap")}
+    return exclusive, gaps
 
 
 class Model:
@@ -124,7 +132,7 @@ class Model:
         self.stop_time: float | None = float(de.stopTime) if de is not None and de.stopTime is not None else None
         self.step: float | None = float(de.stepSize) if de is not None and de.stepSize is not None else None
         self.variables: dict[str, Variable] = {}
-        exclusive = _exclusive_minimums(path)
+        exclusive, gaps = _bounds(path)
         for v in md.modelVariables:
             items = {}
             if v.type == "Enumeration":
@@ -133,7 +141,8 @@ class Model:
             hi = v.max if v.max is not None else getattr(v.declaredType, "max", None)
             self.variables[v.name] = Variable(v.name, int(v.valueReference), v.type, v.causality, v.variability,
                                               v.start, _num(lo), _num(hi), items,
-                                              min_exclusive=v.name in exclusive and _num(lo) == exclusive[v.name])
+                                              min_exclusive=v.name in exclusive and _num(lo) == exclusive[v.name],
+                                              gap=gaps.get(v.name) if v.type == "Integer" else None)
         self.parameters = [n for n, v in self.variables.items()
                            if v.causality in ("parameter", "input") and v.variability != "constant"]
         self.outputs = [n for n, v in self.variables.items() if v.causality == "output"]
@@ -177,6 +186,8 @@ class Model:
             if not math.isfinite(x):
                 raise bad
         if (v.min is not None and (x < v.min or (v.min_exclusive and x == v.min))) or (v.max is not None and x > v.max):
+            raise bad
+        if v.gap is not None and v.gap[0] <= x <= v.gap[1]:
             raise bad
         return x
 
