@@ -28,13 +28,20 @@ pub struct L1 {
 
 /// L1 errors of the simulation's current state against `reference` over `window`,
 /// Σ_i ℓ_i |f_i − f_ref(x_i)| / (b − a) with ℓ_i the particle thickness (radial geometry: the
-/// norm along r, not a volume integral), or
-/// `None` if the reference is not available at this time, or if no particle lies in the
-/// window (the waves have left it: an L1 of 0 would read as an exact answer).
+/// norm along r, not a volume integral): the reference is sampled at each particle's centre
+/// x_i and weighted by the particle's extent (a midpoint rule over its cell, not the integral
+/// of |f_h − f_ref| over the cell, which differs where the reference varies inside a cell: at
+/// a shock, or across a wide rarefied particle), or
+/// `None` if the reference is not available at this time, if no particle lies in the
+/// window (the waves have left it: an L1 of 0 would read as an exact answer), or if the
+/// window is not a finite interval a < b.
 pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) -> Option<L1> {
     let t = sim.time();
     let p = sim.particles();
     let (a, b) = window;
+    if !(a.is_finite() && b.is_finite() && a < b) {
+        return None;
+    }
     let mut e = L1::default();
     let mut inside = 0usize;
     for i in 0..p.len() {

@@ -22,9 +22,26 @@
 //! ```
 //!
 //! where (u*, p*, (pu)*) is the interface flux of the Riemann problem between j (left) and
-//! i (right) along e_ij = (x_i − x_j)/r_ij, from one of three solvers ([`riemann`]): LLF, HLL or
-//! exact. Each pair flux is computed once and added to both partners with opposite sign, so
-//! mass, momentum and total energy are conserved to round-off.
+//! i (right) along e_ij = (x_i − x_j)/r_ij, from one of four solvers ([`riemann`]): LLF, HLL,
+//! exact, or a contact-keeping Lagrangian HLLC (the default). Each pair flux is computed once
+//! and added to both partners with opposite sign, so mass, momentum and total energy are
+//! conserved to round-off. That is the paper's pair form (`Mode::Paper`, first order).
+//!
+//! The default scheme (`Mode::Corrected`, [`config::SchemeConfig::default`]) is its
+//! Lagrangian finite-volume reading, the face form: between neighbouring particles i and
+//! i + 1 lies a face whose Riemann problem gives (u*, p*, (pu)*), and a particle changes by
+//! the difference of its two faces, per unit mass (planar; the radial geometries carry the
+//! face areas A and the pressure source p (A_{i+½} − A_{i−½})):
+//!
+//! ```text
+//!   m_i dV_i/dt = u*_{i+½} − u*_{i−½},   m_i du_i/dt = −(p*_{i+½} − p*_{i−½}),
+//!   m_i dE_i/dt = −((pu)*_{i+½} − (pu)*_{i−½}),
+//! ```
+//!
+//! independent of the frame (a uniform flow gives equal faces). At order 2 (the default) the
+//! two face states are reconstructed linearly, limited per characteristic field and traced to
+//! the half step (`scheme`'s face module; docs/method.md). Mass is exact and momentum and
+//! total energy telescope, conserved to round-off.
 //!
 //! The crate is a plain library; the command line (`sphblast`, feature `cli`, with the
 //! benchmark and plotting tooling in its own modules) and the FMI 2.0 FMU (`src/fmi/`,
@@ -57,3 +74,7 @@ pub mod state;
 mod team;
 
 pub use error::{Result, SolverError};
+/// The linear-algebra crate of the particle vectors ([`particles::Particles`] holds
+/// `nalgebra::SVector<f64, D>`), re-exported so that a hand-made [`simulation::Setup`] needs no
+/// dependency of its own on a matching version.
+pub use nalgebra;

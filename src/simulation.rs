@@ -561,6 +561,32 @@ impl Simulation {
                 ));
             }
         }
+        for m in &materials {
+            if let crate::eos::Eos::Ideal(g) = &m.eos
+                && !(g.gamma > 1.0 && g.gamma <= 10.0)
+            {
+                return Err(SolverError::invalid(format!("material '{}' gamma", m.name), g.gamma, "1 < gamma <= 10"));
+            }
+        }
+        // A γ-law gas's internal energy is ≥ 0 (up to the round-off of E − u²/2).
+        for i in 0..n {
+            let kinetic = 0.5 * particles.u[i][0] * particles.u[i][0];
+            let eps = particles.energy[i] - kinetic;
+            let ideal = matches!(materials.get(particles.material[i] as usize).map(|m| &m.eos), Some(crate::eos::Eos::Ideal(_)));
+            if ideal && eps < -1e-12 * kinetic {
+                return Err(SolverError::invalid(format!("particle {i} internal energy"), eps, ">= 0 (E >= u^2/2)"));
+            }
+        }
+        // The paper's pair form does not hold the JWL products of a charge against the centre:
+        // the first particle crosses r = 0 after about 1.6 ms (1 kg TNT), every solver.
+        if config.mode == crate::config::Mode::Paper
+            && let Some(m) = materials.iter().find(|m| matches!(m.eos, crate::eos::Eos::Jwl(_)))
+        {
+            return Err(SolverError::Unsupported(format!(
+                "mode paper (the paper's pair form) does not run the JWL products of material '{}' (a TNT charge): its first particle crosses the centre within milliseconds; use mode corrected",
+                m.name
+            )));
+        }
         if config.solver == crate::riemann::RiemannSolverKind::Exact
             && let Some(m) = materials.iter().find(|m| m.eos.as_dyn().ideal_gamma().is_none())
         {
@@ -732,6 +758,11 @@ impl Simulation {
     }
 
     /// Pressure of particle i from its EOS (floored at 0).
+    ///
+    /// # Panics
+    ///
+    /// If `i` is not below `self.particles().len()` (as slice indexing does; the per-particle
+    /// accessors `burn_fraction`, `smoothing_length` and `thickness` too).
     pub fn pressure(&self, i: usize) -> f64 {
         let eos = self.materials[self.particles.material[i] as usize].eos.as_dyn();
         let p = eos.pressure(self.particles.rho[i], self.particles.eps(i)).max(0.0);
@@ -1088,6 +1119,9 @@ impl Simulation {
 
     /// One time step of at most `dt_cap`.
     pub fn step(&mut self, dt_cap: f64) -> Result<StepInfo> {
+        if !(dt_cap > 0.0) {
+            return Err(SolverError::invalid("dt_cap", dt_cap, "> 0 (f64::INFINITY: no cap)"));
+        }
         let pool = self.pool.clone();
         let solo = self.particles.len() < self.par_min();
         with_team(pool.as_deref(), solo, |team| self.step_inner(dt_cap, false, team))

@@ -440,7 +440,9 @@ fn charge_defaults_are_the_fmu_start_values() {
     ] {
         assert_eq!(s["charge"][json_name].as_f64().unwrap(), fmu_start(&xml, fmu_name), "{json_name}");
     }
-    assert_eq!(s["particles"].as_f64().unwrap(), fmu_start(&xml, "particles"));
+    // The FMU's particles start at -1, "the scene's own default": the command line's.
+    assert_eq!(fmu_start(&xml, "particles"), -1.0);
+    assert_eq!(s["particles"].as_f64().unwrap(), SceneKind::Charge.defaults().particles as f64);
     assert_eq!(s["cfl"].as_f64().unwrap(), fmu_start(&xml, "cfl"));
     assert_eq!(s["gamma"].as_f64().unwrap(), fmu_start(&xml, "gamma"));
     assert_eq!(s["order"].as_f64().unwrap(), fmu_start(&xml, "order"));
@@ -825,4 +827,131 @@ fn audit_findings_stay_fixed() {
     assert!(stderr(&o).contains("beyond the budget of 100000000"), "{}", stderr(&o));
     let o = sphblast(&["run", "--scene", "free_air", "--probe-radii", "1e9", "--max-steps", "-3"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+/// Flags that would be ignored, outputs that would overwrite each other, and `-` where only a
+/// file makes sense are refused (exit 2, the flag named); mode paper refuses a TNT charge
+/// before the run instead of failing in it.
+#[test]
+fn flags_that_would_be_ignored_or_clobber_an_output_are_refused() {
+    let d = scratch("refused");
+    let o_csv = d.join("o.csv");
+    let o = o_csv.to_str().unwrap();
+    let cases: &[(&[&str], &[&str])] = &[
+        (&["--scene", "sedov", "--layout", "equal_mass"], &["--layout applies only to --scene sod", "got --scene sedov"]),
+        (&["--scene", "charge", "--layout", "geometric"], &["--layout applies only to", "got --scene charge"]),
+        (&["--scene", "sod", "--order", "1", "--limiter", "minmod"], &["--limiter applies only to --order 2", "--order 1"]),
+        (&["--scene", "sod", "--mode", "paper", "--limiter", "mc"], &["--limiter applies only to --order 2", "--mode paper"]),
+        (&["--scene", "sod", "--out", o, "--probe-csv", o], &["--probe-csv", "is also the path of --out"]),
+        (&["--scene", "sod", "--out", o, "--summary-json", o], &["--summary-json", "is also the path of --out"]),
+        (&["--scene", "sod", "--out", "-"], &["--out -", "only --summary-json takes - (stdout)"]),
+        (&["--scene", "sod", "--probe-csv", "-"], &["--probe-csv -"]),
+        (&["--scene", "free_air", "--mode", "paper"], &["mode paper", "JWL", "use mode corrected"]),
+    ];
+    for (extra, expect) in cases {
+        let mut args = vec!["run", "--particles", "20"];
+        args.extend_from_slice(extra);
+        let out = sphblast(&args);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        for e in *expect {
+            assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
+        }
+        assert!(!o_csv.exists(), "{args:?} wrote {o}");
+    }
+    // A tube takes --layout, order 2 takes --limiter, distinct files are fine.
+    let js = d.join("s.json");
+    ok(&[
+        "run",
+        "--scene",
+        "sod",
+        "--particles",
+        "50",
+        "--layout",
+        "equal_mass",
+        "--limiter",
+        "minmod",
+        "--out",
+        o,
+        "--summary-json",
+        js.to_str().unwrap(),
+    ]);
+    assert!(o_csv.exists() && js.exists());
+}
+
+/// A reader that closes stdout early (`sphblast ... | head -1`) ends the printing, not the
+/// command: no panic, exit 0, and the files are written.
+#[test]
+fn a_closed_stdout_pipe_ends_the_printing_quietly() {
+    use std::process::Stdio;
+    let d = scratch("pipe");
+    let js = d.join("s.json");
+    let csv = d.join("p.csv");
+    let mut child = Command::new(BIN)
+        .args(["run", "--scene", "sod", "--particles", "400", "--out", csv.to_str().unwrap(), "--summary-json", js.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start sphblast");
+    // Close the read end before the run prints (it computes first).
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
+    assert!(js.exists() && csv.exists());
+    // The summary to a closed stdout too.
+    let mut child = Command::new(BIN)
+        .args(["run", "--scene", "sod", "--particles", "400", "--summary-json", "-"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start sphblast");
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+/// The summary's gamma is the one the run used: noh and leblanc are defined with 5/3; a value
+/// other than 1.4 replaces it.
+#[test]
+fn the_summary_reports_the_gamma_the_run_used() {
+    for scene in ["noh", "leblanc"] {
+        let s: serde_json::Value =
+            serde_json::from_str(&stdout(&ok(&["run", "--scene", scene, "--particles", "50", "--summary-json", "-"]))).unwrap();
+        assert_eq!(s["gamma"].as_f64().unwrap(), 5.0 / 3.0, "{scene}");
+        let s: serde_json::Value =
+            serde_json::from_str(&stdout(&ok(&["run", "--scene", scene, "--particles", "50", "--gamma", "1.3", "--summary-json", "-"])))
+                .unwrap();
+        assert_eq!(s["gamma"].as_f64().unwrap(), 1.3, "{scene}");
+    }
+    let s: serde_json::Value =
+        serde_json::from_str(&stdout(&ok(&["run", "--scene", "sod", "--particles", "50", "--summary-json", "-"]))).unwrap();
+    assert_eq!(s["gamma"].as_f64().unwrap(), 1.4);
+}
+
+/// Before the blast arrives a Kingery-Bulmash row has no ratios (null, not 0); a probe outside
+/// the curves' range is named in a note instead of silently left out.
+#[test]
+fn kingery_bulmash_rows_before_arrival_and_out_of_range() {
+    let s: serde_json::Value =
+        serde_json::from_str(&stdout(&ok(&["run", "--scene", "free_air", "--particles", "10", "--t-end", "1e-7", "--summary-json", "-"])))
+            .unwrap();
+    let kb = &s["kingery_bulmash"][0];
+    assert!(kb["peak_ratio"].is_null() && kb["arrival_ratio"].is_null(), "{kb}");
+    let o = ok(&["run", "--scene", "free_air", "--particles", "10", "--probe-radii", "1,50", "--t-end", "2e-3"]);
+    let out = stdout(&o);
+    assert!(out.contains("not compared with Kingery-Bulmash: the probes at r = 50 m"), "{out}");
+}
+
+/// `table --solver hllc` runs hllc in mode corrected only (it has no pair form), as its help
+/// says, instead of a failed paper row.
+#[test]
+fn table_runs_hllc_in_mode_corrected_only() {
+    let o = ok(&["table", "--scene", "sod", "--particles", "50", "--solver", "hllc"]);
+    let out = stdout(&o);
+    assert!(out.contains("| sod | hllc | corrected |"), "{out}");
+    assert!(!out.contains("paper"), "{out}");
+    let o = sphblast(&["table", "--scene", "sod", "--particles", "50", "--threads", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("threads") && !stderr(&o).contains("sod llf"), "{}", stderr(&o));
 }

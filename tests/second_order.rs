@@ -160,7 +160,8 @@ fn grid_anchor_400(kind: SceneKind) -> f64 {
 #[test]
 fn order_2_l1_density_at_400() {
     for &(kind, layout, solver, measured) in MEASURED_400 {
-        let p = SceneParams { layout: Some(layout), ..params(400) };
+        // (woodward_colella has its own layout: equal masses.)
+        let p = SceneParams { layout: kind.takes_layout().then_some(layout), ..params(400) };
         let (_, l1, _) = run(kind, p, order2(solver), 0.0);
         let what = format!("{} {} {}", kind.name(), solver.name(), layout.name());
         assert!(l1.rho < 1.25 * measured, "{what}: L1(rho) = {:.4e} >= 1.25 x measured {measured:.4e}", l1.rho);
@@ -362,7 +363,7 @@ fn print_second_order_table() {
     println!("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for &(kind, layout, solver, _) in MEASURED_400 {
         for order in [1u8, 2] {
-            let p = SceneParams { layout: Some(layout), ..params(400) };
+            let p = SceneParams { layout: kind.takes_layout().then_some(layout), ..params(400) };
             let cfg = SchemeConfig { solver, order, ..SchemeConfig::default() };
             let (sim, l, steps) = run(kind, p, cfg, 0.0);
             println!(

@@ -1258,9 +1258,15 @@ pub fn bench_command(a: &BenchArgs) -> Result<(), CliError> {
     };
     let md_path = a.out_dir.join("work_precision.md");
     std::fs::write(&md_path, report(&ctx)).map_err(|e| CliError::io(&md_path, e))?;
-    println!("wrote {} and {} ({} runs, {:.0} s)", csv_path.display(), md_path.display(), ladder.records.len(), ctx.total_seconds);
+    super::output::say(&format!(
+        "wrote {} and {} ({} runs, {:.0} s)\n",
+        csv_path.display(),
+        md_path.display(),
+        ladder.records.len(),
+        ctx.total_seconds
+    ));
     for p in &ctx.plots {
-        println!("wrote {}", a.out_dir.join(p).display());
+        super::output::say(&format!("wrote {}\n", a.out_dir.join(p).display()));
     }
     Ok(())
 }

@@ -86,11 +86,40 @@ pub fn write_json(path: &Path, summary: &Summary) -> Result<(), CliError> {
     write_file(path, |w| writeln!(w, "{text}"))
 }
 
-/// The summary JSON on stdout (`--summary-json -`).
+/// The summary JSON on stdout (`--summary-json -`); a reader that closed the pipe early
+/// (`| head`) is not an error.
 pub fn print_json(summary: &Summary) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(summary).map_err(|e| CliError::Failed(format!("JSON summary: {e}")))?;
+    stdout(&format!("{text}\n")).map_err(|e| CliError::io(Path::new("stdout"), e))
+}
+
+/// Whether a write to stdout found the pipe closed (then nothing more is written there).
+static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Writes `s` to stdout. A pipe closed by its reader (`sphblast scenes | head -1`) ends the
+/// printing, quietly, and not the command: the files it writes are still written (Rust's
+/// `print!` would panic there). Other write errors are returned.
+pub fn stdout(s: &str) -> std::io::Result<()> {
+    use std::sync::atomic::Ordering::Relaxed;
+    if STDOUT_CLOSED.load(Relaxed) {
+        return Ok(());
+    }
     let mut out = std::io::stdout().lock();
-    writeln!(out, "{text}").and_then(|_| out.flush()).map_err(|e| CliError::io(Path::new("stdout"), e))
+    match out.write_all(s.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            STDOUT_CLOSED.store(true, Relaxed);
+            Ok(())
+        }
+        r => r,
+    }
+}
+
+/// [`stdout`] for the human-readable lines, whose loss (a full disk behind a redirection)
+/// is reported on stderr but does not fail the command.
+pub fn say(s: &str) {
+    if let Err(e) = stdout(s) {
+        eprintln!("warning: writing to stdout: {e}");
+    }
 }
 
 /// The times t0 + k dt (k = 0, 1, ...) up to `t_last` (a time within 1e-9 dt past it

@@ -68,9 +68,9 @@ pub struct RunArgs {
     /// [default: sod and riemann geometric, leblanc equal_spacing, the others equal_mass].
     #[arg(long, value_parser = layout_parser())]
     pub layout: Option<Layout>,
-    /// Slope limiter of --order 2.
-    #[arg(long, value_parser = limiter_parser(), default_value = SchemeConfig::default().limiter.name())]
-    pub limiter: Limiter,
+    /// Slope limiter of --order 2 (refused at order 1, which has none) [default: hybrid].
+    #[arg(long, value_parser = limiter_parser())]
+    pub limiter: Option<Limiter>,
     /// Acoustic Courant number (0 < cfl <= 1) [default: 0.5; with `--mode paper` 0.25].
     #[arg(long, allow_hyphen_values = true)]
     pub cfl: Option<f64>,
@@ -89,7 +89,9 @@ pub struct RunArgs {
     /// Smoothing-length factor eta in h = eta m / rho (0.8 <= eta <= 4).
     #[arg(long, default_value_t = SchemeConfig::default().eta, allow_hyphen_values = true)]
     pub eta: f64,
-    /// Ratio of specific heats of every material (1 < gamma <= 10).
+    /// Ratio of specific heats of every material (1 < gamma <= 10); leblanc and noh are
+    /// defined with 5/3, which a value other than 1.4 replaces (the summary's `gamma` is the
+    /// one the run used).
     #[arg(long, default_value_t = SceneParams::default().gamma, allow_hyphen_values = true)]
     pub gamma: f64,
     /// Threads of the pair loop [default: rayon's global pool, one per CPU].
@@ -241,6 +243,34 @@ impl RunSpec {
         };
         use SceneKind::{Charge, FreeAir, Piston, Riemann, Sedov};
         used(&[("--piston-velocity", a.piston_velocity.is_some())], &[Piston])?;
+        let tubes: Vec<SceneKind> = SceneKind::ALL.iter().copied().filter(|k| k.takes_layout()).collect();
+        used(&[("--layout", a.layout.is_some())], &tubes)?;
+        // Every file output its own path; `-` (stdout) only for the summary.
+        let files = [
+            ("--out", &a.out),
+            ("--probe-csv", &a.probe_csv),
+            ("--wall-csv", &a.wall_csv),
+            ("--plot", &a.plot),
+            ("--summary-json", &a.summary_json),
+        ];
+        let mut seen: Vec<(&str, PathBuf)> = Vec::new();
+        for (flag, path) in files {
+            let Some(path) = path else { continue };
+            if path.as_os_str() == "-" {
+                if flag == "--summary-json" {
+                    continue;
+                }
+                return Err(CliError::Usage(format!("{flag} -: {flag} writes a file; only --summary-json takes - (stdout)")));
+            }
+            let full = std::path::absolute(path).unwrap_or_else(|_| path.clone());
+            if let Some((other, _)) = seen.iter().find(|(_, p)| *p == full) {
+                return Err(CliError::Usage(format!(
+                    "{flag} {} is also the path of {other}: give each output its own file",
+                    path.display()
+                )));
+            }
+            seen.push((flag, full));
+        }
         used(&[("--left", a.left.is_some()), ("--right", a.right.is_some()), ("--x0", a.x0.is_some())], &[Riemann])?;
         used(&[("--charge-width", a.charge_width.is_some()), ("--tube-length", a.tube_length.is_some())], &[Charge])?;
         used(&[("--ambient-density", a.ambient_density.is_some())], &[Charge, Sedov, FreeAir])?;
@@ -324,8 +354,12 @@ impl RunSpec {
             cfl: a.cfl.unwrap_or(base.cfl),
             volume_limit: a.volume_limit.unwrap_or(base.volume_limit),
             order: a.order.unwrap_or(base.order),
-            limiter: a.limiter,
+            limiter: a.limiter.unwrap_or(base.limiter),
         };
+        if a.limiter.is_some() && config.order == 1 {
+            let why = if a.order.is_some() { "--order 1" } else { "--mode paper's order 1" };
+            return Err(CliError::Usage(format!("--limiter applies only to --order 2 ({why} has no reconstruction to limit)")));
+        }
         let rd = RiemannSpec::default();
         let cd = ChargeSpec::default();
         let params = SceneParams {
@@ -485,6 +519,10 @@ pub struct Summary {
     /// absent otherwise.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub kingery_bulmash: Vec<KbComparison>,
+    /// The probe radii (m) that [`Summary::kingery_bulmash`] leaves out (Z outside the curves),
+    /// for the printed table's note; not in the JSON.
+    #[serde(skip)]
+    pub kingery_bulmash_left_out: Vec<f64>,
     /// free_air with a wall at standoff: its load.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub wall: Option<WallSummary>,
@@ -559,8 +597,8 @@ fn wall_line(w: &WallSummary) -> String {
 
 /// One probe of a spherical TNT free_air run against Kingery-Bulmash (SI units): the curves'
 /// values at the probe's scaled distance and the run's value over them (`None` while the run
-/// has no value: before arrival, or the positive phase still going on for duration and
-/// impulse).
+/// has no value: peak and arrival before arrival, duration and impulse while the positive
+/// phase goes on).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct KbComparison {
     pub position: f64,
@@ -570,7 +608,7 @@ pub struct KbComparison {
     pub arrival_time: f64,
     pub positive_duration: f64,
     pub impulse: f64,
-    pub peak_ratio: f64,
+    pub peak_ratio: Option<f64>,
     pub arrival_ratio: Option<f64>,
     pub duration_ratio: Option<f64>,
     pub impulse_ratio: Option<f64>,
@@ -591,7 +629,7 @@ fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> Vec<KbComparison> {
                 arrival_time: kb.arrival_time,
                 positive_duration: kb.positive_duration,
                 impulse: kb.impulse,
-                peak_ratio: p.peak_overpressure() / kb.peak_overpressure,
+                peak_ratio: p.arrived().then(|| p.peak_overpressure() / kb.peak_overpressure),
                 arrival_ratio: p.arrived().then(|| p.arrival_time() / kb.arrival_time),
                 duration_ratio: ended.then(|| p.positive_duration() / kb.positive_duration),
                 impulse_ratio: ended.then(|| p.impulse() / kb.impulse),
@@ -600,10 +638,22 @@ fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> Vec<KbComparison> {
         .collect()
 }
 
-/// The table of [`KbComparison`] rows printed after the probe table.
-pub fn kingery_bulmash_table(rows: &[KbComparison]) -> String {
+/// The table of [`KbComparison`] rows printed after the probe table, and a note on the
+/// probes it leaves out (`left_out`, m).
+pub fn kingery_bulmash_table(rows: &[KbComparison], left_out: &[f64]) -> String {
+    let note = if left_out.is_empty() {
+        String::new()
+    } else {
+        let rs: Vec<String> = left_out.iter().map(|&r| output::num(r)).collect();
+        format!(
+            "not compared with Kingery-Bulmash: the probes at r = {} m (their Z lies outside the curves' {} <= Z <= {} m/kg^(1/3))\n",
+            rs.join(", "),
+            KingeryBulmash::Z_MIN,
+            KingeryBulmash::Z_MAX
+        )
+    };
     if rows.is_empty() {
-        return String::new();
+        return note;
     }
     let r = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |v| format!("{v:.3}"));
     let mut out = String::from("against Kingery-Bulmash (spherical TNT in free air; ratio = this run / KB):\n");
@@ -613,11 +663,11 @@ pub fn kingery_bulmash_table(rows: &[KbComparison]) -> String {
     );
     for k in rows {
         out += &format!(
-            "{:>10}  {:>8.3}  {:>12.4e}  {:>6.3}  {:>10.4e}  {:>6}  {:>10.4e}  {:>6}  {:>12.4e}  {:>6}\n",
+            "{:>10}  {:>8.3}  {:>12.4e}  {:>6}  {:>10.4e}  {:>6}  {:>10.4e}  {:>6}  {:>12.4e}  {:>6}\n",
             output::num(k.position),
             k.scaled_distance,
             k.peak_overpressure,
-            k.peak_ratio,
+            r(k.peak_ratio),
             k.arrival_time,
             r(k.arrival_ratio),
             k.positive_duration,
@@ -626,7 +676,7 @@ pub fn kingery_bulmash_table(rows: &[KbComparison]) -> String {
             r(k.impulse_ratio)
         );
     }
-    out
+    out + &note
 }
 
 /// A finished run.
@@ -825,7 +875,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         cfl: spec.config.cfl,
         eta: spec.config.eta,
         volume_limit: spec.config.volume_limit,
-        gamma: spec.params.gamma,
+        gamma: spec.kind.effective_gamma(spec.params.gamma),
         threads,
         window: scene.window_at(sim.time()),
         reference: reference_name(&scene.reference),
@@ -850,6 +900,12 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
             let b = &spec.params.blast;
             let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
             if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes) } else { Vec::new() }
+        },
+        kingery_bulmash_left_out: {
+            let b = &spec.params.blast;
+            let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
+            let kept = |r: f64| KingeryBulmash::free_air(b.charge_mass, r).is_ok();
+            if tnt_sphere { probes.iter().map(BlastProbe::position).filter(|&r| !kept(r)).collect() } else { Vec::new() }
         },
         wall: match (standoff, &gauge) {
             (Some(r0), Some(g)) => {
@@ -1001,12 +1057,12 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     text += &human_summary(&outcome.summary);
     if !outcome.probes.is_empty() {
         text += &output::probe_table(&outcome.probes, outcome.sim.geometry());
-        text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash);
+        text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash, &outcome.summary.kingery_bulmash_left_out);
     }
     if let Some(w) = &outcome.summary.wall {
         text += &wall_line(w);
     }
-    let say = |s: &str| if json_to_stdout { eprint!("{s}") } else { print!("{s}") };
+    let say = |s: &str| if json_to_stdout { eprint!("{s}") } else { output::say(s) };
     say(&text);
     let t0 = outcome.scene.setup.time;
     if let Some(p) = &a.probe_csv {

@@ -21,14 +21,14 @@ pub struct ScenesArgs {
 pub fn scenes(a: &ScenesArgs) -> Result<(), CliError> {
     let width = SceneKind::EVERY.iter().map(|k| k.name().len()).max().unwrap_or(0);
     if a.markdown {
-        println!("| scene | description |\n|---|---|");
+        super::output::say("| scene | description |\n|---|---|\n");
         for k in SceneKind::EVERY {
-            println!("| `{}` | {} |", k.name(), k.description().replace('|', "\\|"));
+            super::output::say(&format!("| `{}` | {} |\n", k.name(), k.description().replace('|', "\\|")));
         }
     } else {
-        println!("{:width$}  description", "scene");
+        super::output::say(&format!("{:width$}  description\n", "scene"));
         for k in SceneKind::EVERY {
-            println!("{:width$}  {}", k.name(), k.description());
+            super::output::say(&format!("{:width$}  {}\n", k.name(), k.description()));
         }
     }
     Ok(())
@@ -82,6 +82,11 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     if let Some(p) = &a.out {
         super::output::check_output_path(p)?;
     }
+    if let Some(n) = a.threads
+        && !(1..=super::run::MAX_THREADS).contains(&n)
+    {
+        return Err(sphblast::SolverError::invalid("threads", n, format!("1 <= threads <= {}", super::run::MAX_THREADS)).into());
+    }
     let kinds = if a.scene.is_empty() { scenes_with_reference(a.particles)? } else { a.scene.clone() };
     let solvers = if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() };
     let modes = if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() };
@@ -106,6 +111,10 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     for &kind in &kinds {
         for &solver in &solvers {
             for &mode in &modes {
+                // hllc has no pair form: mode corrected only (as in the help and the bench).
+                if solver == RiemannSolverKind::Hllc && mode == Mode::Paper {
+                    continue;
+                }
                 let order = if mode == Mode::Paper { 1 } else { a.order };
                 let mut spec = RunSpec::new(kind, solver, mode, order, a.particles);
                 spec.threads = a.threads;
@@ -162,7 +171,7 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
             }
         }
     }
-    print!("{md}");
+    super::output::say(&md);
     if let Some(p) = &a.out {
         std::fs::write(p, &md).map_err(|e| CliError::io(p, e))?;
         eprintln!("wrote {}", p.display());

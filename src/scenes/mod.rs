@@ -285,6 +285,14 @@ impl SceneKind {
         SceneDefaults { particles, geometry, charge_energy, layout }
     }
 
+    /// Is the scene a shock tube laid out by [`SceneParams::layout`] (the Riemann problems:
+    /// sod, sjogreen, blast_left, blast_right, collision, riemann, leblanc, vacuum, blast_1e10,
+    /// mach100)? The others have layouts of their own.
+    pub fn takes_layout(self) -> bool {
+        use SceneKind::*;
+        matches!(self, Sod | Sjogreen | BlastLeft | BlastRight | Collision | Riemann | Leblanc | Vacuum | Blast1e10 | Mach100)
+    }
+
     /// Does the scene size its particle range by its end time (the free-end shock tubes
     /// model only the gas their waves reach by then, `piston` and the radial blasts place
     /// their far wall beyond the waves)? `charge` and `woodward_colella` have fixed walls.
@@ -743,6 +751,17 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
         return Err(SolverError::invalid("particles", n, "2 <= particles <= 10000000"));
     }
     check_gamma(params.gamma)?;
+    if !(params.eta.is_finite() && (0.8..=4.0).contains(&params.eta)) {
+        return Err(SolverError::invalid("eta", params.eta, "0.8 <= eta <= 4"));
+    }
+    // A parameter of another scene is an error, not silently dropped (`blast` excepted: its
+    // defaults are those of the radial scenes, which read it).
+    if params.layout.is_some() && !kind.takes_layout() {
+        return Err(SolverError::Conflict(format!("layout applies only to the shock tubes, not to scene {}", kind.name())));
+    }
+    if params.piston_velocity.is_some() && kind != SceneKind::Piston {
+        return Err(SolverError::Conflict(format!("piston_velocity applies only to scene piston, not to {}", kind.name())));
+    }
     if let Some(t) = params.t_end
         && !(t.is_finite() && t > 0.0)
     {
