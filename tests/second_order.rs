@@ -477,3 +477,36 @@ fn hybrid_limiter_removes_the_noise_behind_shocks_and_narrows_diffused_contacts(
     let (w_mc, w_hybrid) = (width(Limiter::Mc), width(Limiter::Hybrid));
     assert!(w_hybrid <= 3 && w_mc >= 6, "HLL contact: {w_mc} particles with mc, {w_hybrid} with hybrid");
 }
+
+/// A double rarefaction that opens vacuum, (1, ∓5, 0.4) on either side of x0 = 0.5 to
+/// t = 0.08 (the exact vacuum spans |x − 0.5| < 0.101): the face between the two gases splits
+/// into two free surfaces, so a gap opens (no particle spans x0), nothing crosses it
+/// (momentum and energy to round-off), and L1(u), which the two innermost particles held at
+/// O(1) while they kept a common face (0.99 at N = 800 with hllc), is small and falls with N.
+/// Measured at N = 200 / 400 / 800 (L1 u): llf 1.267e-2 / 9.909e-3 / 8.656e-3, hll 1.745e-2 /
+/// 1.178e-2 / 8.363e-3, exact 1.050e-1 / 4.159e-2 / 1.574e-2, hllc 1.083e-1 / 3.759e-2 /
+/// 1.200e-2; L1 ρ 2.8e-3 to 3.4e-3 at N = 800 (4.9e-3 to 5.3e-3 with the common face).
+#[test]
+fn vacuum_opens_between_two_free_surfaces() {
+    let measured_800 = [(Llf, 8.656e-3), (Hll, 8.363e-3), (Exact, 1.574e-2), (Hllc, 1.200e-2)];
+    let spec = RiemannSpec { left: [1.0, -5.0, 0.4], right: [1.0, 5.0, 0.4], x0: 0.5 };
+    for (solver, l1u_800) in measured_800 {
+        let mut l1u = Vec::new();
+        for n in [200, 800] {
+            let p = SceneParams { particles: n, riemann: spec, t_end: Some(0.08), ..SceneParams::default() };
+            let (sim, l1, _) = run(SceneKind::Riemann, p, order2(solver), 0.0);
+            let d = sim.drift();
+            assert!(d.momentum.abs() < 1e-13 && d.energy.abs() < 1e-13, "{} N = {n}: drift {d:?}", solver.name());
+            // The gap: the last left particle's right face and the first right particle's
+            // left face lie apart, on either side of x0.
+            let ps = sim.particles();
+            let k = (0..ps.len()).filter(|&i| ps.x[i][0] < 0.5).max().unwrap();
+            let (right_face, left_face) = (ps.x[k][0] + 0.5 * sim.thickness(k), ps.x[k + 1][0] - 0.5 * sim.thickness(k + 1));
+            assert!(right_face < 0.45 && left_face > 0.55, "{} N = {n}: faces {right_face} | {left_face}", solver.name());
+            l1u.push(l1.u);
+        }
+        println!("{}: L1 u {:.3e} (N = 200), {:.3e} (N = 800)", solver.name(), l1u[0], l1u[1]);
+        assert!(l1u[1] < 1.25 * l1u_800, "{}: L1 u {:.4e} at N = 800, measured {l1u_800:.4e}", solver.name(), l1u[1]);
+        assert!(l1u[1] < 0.8 * l1u[0], "{}: L1 u does not fall with N: {l1u:?}", solver.name());
+    }
+}

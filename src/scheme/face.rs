@@ -39,6 +39,20 @@
 //! The particle at an end without a neighbour slot (a free end without a buffer) has a free
 //! surface there: p* = 0, (pu)* = 0, and the face moves with the particle.
 //!
+//! Where vacuum opens between two planar particles, the face splits into two free surfaces
+//! (`face_fluxes`): when the gases' escape fronts separate,
+//!
+//! ```text
+//!   S_L = u_L + 2 c_L/(Γ_L − 1)  ≤  S_R = u_R − 2 c_R/(Γ_R − 1)      (Γ = γ for a γ-law gas)
+//! ```
+//!
+//! (the Riemann problem's vacuum condition, from the two particles' states), and for as long
+//! as their faces do not touch, the face carries p* = 0 and (pu)* = 0, the left partner's
+//! side moves at S_L and the right partner's at S_R, and the right partner is placed from its
+//! own moved position. No mass, momentum or energy crosses it. A common face there (u* of the
+//! Riemann solver, p* clipped to 0) kept the two innermost particles glued at x0, each
+//! spanning the vacuum and part of its fan.
+//!
 //! Why the nearest neighbours and not every kernel pair: a face carrying the normalised,
 //! kernel-weighted mean of the fluxes of every pair spanning it is frame independent and
 //! conservative too, but its long pairs spread a wave over two faces and weaken a wall's push
@@ -140,7 +154,9 @@ struct FacePair {
 }
 
 /// The flux through one face, area included (see the module docs): A u*_V, u*_V, p*,
-/// A (pu)* and A w_LR.
+/// A (pu)* and A w_LR, as the left partner sees it; `v_r`, `u_r` are the volume flux and the
+/// face velocity the right partner sees, the same but at a face that vacuum has opened
+/// (`open`: two free surfaces, [`face_fluxes`]).
 #[derive(Debug, Clone, Copy, Default)]
 struct CutFlux {
     v: f64,
@@ -149,6 +165,26 @@ struct CutFlux {
     p: f64,
     e: f64,
     d: f64,
+    v_r: f64,
+    u_r: f64,
+    open: bool,
+}
+
+impl CutFlux {
+    /// A face shared by its two partners (volume flux `v`, velocity `u`).
+    #[inline(always)]
+    fn shared(v: f64, u: f64, p: f64, e: f64, d: f64) -> Self {
+        CutFlux { v, u, p, e, d, v_r: v, u_r: u, open: false }
+    }
+}
+
+/// The speed 2c/(Γ − 1) at which a gas escapes into vacuum ahead of its state (the edge of
+/// the rarefaction of a γ-law gas, Γ = γ; other materials with their Γ = ρc²/p), or infinity
+/// where Γ ≤ 1 (no vacuum ever opens).
+#[inline(always)]
+fn escape_speed(s: &SideState) -> f64 {
+    let big_gamma = 4.0 * s.shock - 1.0;
+    if big_gamma > 1.0 { 2.0 * s.c / (big_gamma - 1.0) } else { f64::INFINITY }
 }
 
 /// Fewest slots for which a face-form step is split into blocks over the threads of a team
@@ -534,11 +570,26 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux, const LEAN: bool>
         }
         let (l, r, fell) = if first { (st[a].side, st[b].side, false) } else { ctx.states::<LEAN>(a, b) };
         fallbacks += fell as u64;
-        let mut f = solver(&l, &r);
         let (ga, gb) = (st[a].slot.is_ghost(), st[b].slot.is_ghost());
+        // Planar, between two particles: vacuum opens where the gases' escape fronts separate,
+        // u_L + 2c_L/(Γ_L − 1) ≤ u_R − 2c_R/(Γ_R − 1) (the Riemann problem's vacuum condition),
+        // and stays open while the particles' faces do not touch. The face is then two free
+        // surfaces: p = 0 and (pu) = 0 on both sides, each partner's face moving at its own
+        // escape front (the exact solution's vacuum edge), so that a particle next to the
+        // vacuum holds only its own gas; mass, momentum and energy are untouched (no flux).
+        if !radial && !ga && !gb {
+            let (sa, sb) = (&st[a], &st[b]);
+            let gap = (sb.x - 0.5 * sb.v) - (sa.x + 0.5 * sa.v);
+            let (s_l, s_r) = (sa.side.u + escape_speed(&sa.side), sb.side.u - escape_speed(&sb.side));
+            if s_l <= s_r || gap > 1e-9 * (sa.v + sb.v) {
+                *o = CutFlux { v: s_l, u: s_l, v_r: s_r, u_r: s_r, open: true, ..CutFlux::default() };
+                continue;
+            }
+        }
+        let mut f = solver(&l, &r);
         if !radial && ga && !gb && !(f.p > 0.0) && r.u > l.u {
             let g = &st[b];
-            *o = CutFlux { v: g.area * g.side.u, u: g.side.u, ..CutFlux::default() };
+            *o = CutFlux::shared(g.area * g.side.u, g.side.u, 0.0, 0.0, 0.0);
             left_free = true;
             continue;
         }
@@ -554,7 +605,7 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux, const LEAN: bool>
         } else {
             geometry.area(0.5 * (st[a].x + st[b].x).abs())
         };
-        *o = CutFlux { v: area * f.u_v, u: f.u_v, p: f.p, e: area * f.pu, d: area * f.dissipation };
+        *o = CutFlux::shared(area * f.u_v, f.u_v, f.p, area * f.pu, area * f.dissipation);
     }
     (clipped, fallbacks, left_free)
 }
@@ -579,16 +630,17 @@ fn slot_rates(
         }
         // An end without a neighbour slot is a free surface.
         let au = st[s].area * st[s].side.u;
-        let free = CutFlux { v: au, u: st[s].side.u, ..CutFlux::default() };
+        let free = CutFlux::shared(au, st[s].side.u, 0.0, 0.0, 0.0);
         let lo = if s > 0 { &cuts[s - 1] } else { &free };
         let hi = if s + 1 < n { &cuts[s] } else { &free };
         let (vol, thick) = (st[s].v * st[s].area, st[s].v);
         let (inv_v, inv_l) = (1.0 / vol, 1.0 / thick);
-        r.divu = (hi.v - lo.v) * inv_v;
+        // (The slot is the right partner of its left face `lo`.)
+        r.divu = (hi.v - lo.v_r) * inv_v;
         r.gradp = (hi.p - lo.p) * inv_l;
         r.divpu = (hi.e - lo.e) * inv_v;
         r.diss = (hi.d + lo.d) * inv_v;
-        r.xvel = 0.5 * (lo.u + hi.u);
+        r.xvel = 0.5 * (lo.u_r + hi.u);
         r.bnd_gradp = 0.0;
         r.bnd_divpu = 0.0;
         if s + 1 < n && !st[s + 1].slot.is_active() {
@@ -624,6 +676,7 @@ fn place_between_faces(
     geometry: Geometry,
     eta: f64,
     left_wall: Option<f64>,
+    open_left: impl Fn(usize) -> bool,
 ) -> f64 {
     let mut h_max: f64 = 0.0;
     let mut r_in: Option<f64> = left_wall;
@@ -632,6 +685,10 @@ fn place_between_faces(
         if role[i] != Role::Active {
             r_in = Some(x[i][0] + 0.5 * geometry.thickness(v, x[i][0]));
             continue;
+        }
+        // A face that vacuum opened: a free left face, from the particle's moved position.
+        if open_left(i) {
+            r_in = None;
         }
         let start = match r_in {
             Some(r) => r,
@@ -1055,7 +1112,10 @@ impl Work {
         // The placement between the faces: a chain from the left, on the leader.
         // A left wall that the gas has left does not place it: its left face is free.
         let left_wall = left.filter(|_| !r.left_free).map(|(position, velocity)| position + dt * velocity);
-        let h = place_between_faces(&mut x[..n], (&m[..n], &rho[..n], &role[..n]), geometry, eta, left_wall);
+        // Particle i is slot n_left + i; its left face is face n_left + i − 1.
+        let cuts = &self.face.cuts;
+        let open_left = |i: usize| i >= 1 && cuts.get(n_left + i - 1).is_some_and(|c| c.open);
+        let h = place_between_faces(&mut x[..n], (&m[..n], &rho[..n], &role[..n]), geometry, eta, left_wall, open_left);
         // The largest η ℓ over the placed particles and the updated ones (their volume at
         // the moved position): an updated particle's thickness only where its cheap upper
         // bound reaches the largest so far.
