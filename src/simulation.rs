@@ -1431,15 +1431,20 @@ mod tests {
         assert!(crate::scheme::STRIDE_RETRIES.load(std::sync::atomic::Ordering::Relaxed) > 0, "no split step outgrew the neighbour stride");
         // The face form (mode corrected): order 2 (the default, hllc, and exact with minmod)
         // and order 1 between walls (woodward_colella); the positivity fallback of order 2
-        // (faces flagged to first order, in the blocks of both their slots) in the vacuum
-        // scene; spherical (sedov; free_air, with its active front and merging: tests/determinism.rs).
+        // (faces flagged to first order, in the blocks of both their slots) in a double
+        // rarefaction just short of vacuum (u = ∓3.5, p = 0.4: Δu = 7 < 2(c_L + c_R)/(γ − 1) =
+        // 7.48), and the faces that vacuum splits into two free surfaces in the vacuum scene;
+        // spherical (sedov; free_air, with its active front and merging: tests/determinism.rs).
         let order1 = SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::first_order() };
         let exact = SchemeConfig { solver: RiemannSolverKind::Exact, limiter: crate::config::Limiter::Minmod, ..SchemeConfig::default() };
         let vacuum = SceneParams { particles: 12000, ..Default::default() };
+        let near_vacuum = crate::scenes::RiemannSpec { left: [1.0, -3.5, 0.4], right: [1.0, 3.5, 0.4], x0: 0.5 };
+        let near_vacuum = SceneParams { particles: 12000, riemann: near_vacuum, ..Default::default() };
         for (kind, params, name, cfg) in [
             (SceneKind::WoodwardColella, &params, "order 2 hllc", SchemeConfig::default()),
             (SceneKind::WoodwardColella, &params, "order 2 exact minmod", exact),
             (SceneKind::WoodwardColella, &params, "order 1 hll", order1),
+            (SceneKind::Riemann, &near_vacuum, "order 2 hllc", SchemeConfig::default()),
             (SceneKind::Vacuum, &vacuum, "order 2 hllc", SchemeConfig::default()),
             (SceneKind::Noh, &params, "order 2 hllc", SchemeConfig::default()),
         ] {
@@ -1449,8 +1454,16 @@ mod tests {
             let mut three = Simulation::new(scene.setup, cfg).unwrap();
             assert!(three.particles().len() > 2 * crate::scheme::FACE_PAR_MIN, "{kind:?}: {} particles", three.particles().len());
             skewed_splits(&mut one, &mut three, 300, &format!("face form {kind:?} {name}"));
+            if kind == SceneKind::Riemann {
+                // Measured: 87 faces over the 300 steps.
+                assert!(one.stats().limited_pairs > 40, "{kind:?}: {} faces fell back to first order", one.stats().limited_pairs);
+            }
             if kind == SceneKind::Vacuum {
-                assert!(one.stats().limited_pairs > 100, "{kind:?}: {} faces fell back to first order", one.stats().limited_pairs);
+                // The two innermost particles are apart: the face between them opened.
+                let p = one.particles();
+                let k = (0..p.len()).filter(|&i| p.x[i][0] < 0.5).max().unwrap();
+                let gap = (p.x[k + 1][0] - 0.5 * one.thickness(k + 1)) - (p.x[k][0] + 0.5 * one.thickness(k));
+                assert!(gap > 0.0, "{kind:?}: no gap ({gap})");
             }
         }
         let params = SceneParams { particles: 3000, ..SceneParams::for_scene(SceneKind::Sedov) };

@@ -208,7 +208,9 @@ fn charge_and_riemann_scenes_take_their_parameters() {
 #[test]
 fn bad_values_exit_nonzero_naming_the_value_and_range() {
     let cases: &[(&[&str], &[&str])] = &[
-        (&["--particles", "1"], &["invalid value for particles: 1", "2 <= particles <= 10000000"]),
+        (&["--particles", "1"], &["invalid value '1' for '--particles <N>'", "2 <= N <= 10000000"]),
+        (&["--particles", "-5"], &["invalid value '-5' for '--particles <N>'", "2 <= N <= 10000000"]),
+        (&["--threads", "0"], &["invalid value '0' for '--threads <N>'", "1 <= N <= 1024"]),
         (&["--particles", "-5"], &["-5", "whole number"]),
         (&["--solver", "foo"], &["foo", "llf", "hll", "exact"]),
         (&["--mode", "bar"], &["bar", "corrected", "paper"]),
@@ -217,7 +219,6 @@ fn bad_values_exit_nonzero_naming_the_value_and_range() {
         (&["--gamma", "1"], &["gamma: 1", "1 < gamma <= 10"]),
         (&["--eta", "-1"], &["eta: -1", "0.8 <= eta <= 4"]),
         (&["--t-end", "0"], &["t-end: 0", "> 0"]),
-        (&["--threads", "0"], &["threads: 0", "1 <= threads"]),
         (&["--x0", "0.3"], &["--x0", "riemann"]),
         (&["--plot", "out.jpg"], &["out.jpg", ".png"]),
     ];
@@ -301,7 +302,7 @@ fn table_writes_markdown_rows() {
     assert_eq!(rows.len(), 2, "{text}");
     assert!(rows[0].contains("| llf | corrected |") && rows[1].contains("| hll | corrected |"));
     let o = sphblast(&["table", "--particles", "1"]);
-    assert!(!o.status.success() && stderr(&o).contains("particles: 1"));
+    assert!(o.status.code() == Some(2) && stderr(&o).contains("2 <= N <= 10000000"), "{}", stderr(&o));
 }
 
 /// The rows of a CSV file after its header, as numbers.

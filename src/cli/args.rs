@@ -77,6 +77,24 @@ pub fn parse_count(s: &str) -> Result<usize, String> {
     }
 }
 
+/// `--particles`: a whole number 2 ..= 10000000 (the range the scenes take), said in the
+/// parser's message instead of the generic "whole number".
+pub fn parse_particles(s: &str) -> Result<usize, String> {
+    match parse_count(s) {
+        Ok(n) if (2..=10_000_000).contains(&n) => Ok(n),
+        _ => Err("expected a whole number with 2 <= N <= 10000000".into()),
+    }
+}
+
+/// `--threads`: a whole number 1 ..= [`super::run::MAX_THREADS`].
+pub fn parse_threads(s: &str) -> Result<usize, String> {
+    let max = super::run::MAX_THREADS;
+    match parse_count(s) {
+        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        _ => Err(format!("expected a whole number with 1 <= N <= {max}")),
+    }
+}
+
 /// `--order`: 1 or 2.
 pub fn parse_order(s: &str) -> Result<u8, String> {
     match s.trim() {
@@ -101,6 +119,13 @@ mod tests {
         assert!(parse_count("-5").is_err());
         assert!(parse_count("2.5").is_err());
         assert!(parse_count("nan").is_err());
+        assert_eq!(parse_particles("2"), Ok(2));
+        for bad in ["-5", "1", "0", "1e8", "x"] {
+            assert_eq!(parse_particles(bad), Err("expected a whole number with 2 <= N <= 10000000".to_string()), "{bad}");
+        }
+        assert_eq!(parse_threads("1"), Ok(1));
+        assert!(parse_threads("0").unwrap_err().contains("1 <= N <= 1024"));
+        assert!(parse_threads("-1").unwrap_err().contains("1 <= N <= 1024"));
         assert_eq!(parse_list("1, 2,5"), Ok(vec![1.0, 2.0, 5.0]));
         assert!(parse_list("1,,2").unwrap_err().contains("value 2"));
     }

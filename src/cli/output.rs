@@ -126,7 +126,8 @@ pub fn say(s: &str) {
 /// counts as reached, so that an end time that is a multiple of dt gets its row).
 pub fn grid_times(t0: f64, dt: f64, t_last: f64) -> Vec<f64> {
     let n = ((t_last - t0) / dt + 1e-9).floor().max(0.0) as usize;
-    (0..=n).map(|k| t0 + k as f64 * dt).collect()
+    // (t_last itself where the grid's last time rounds past it: 0.21, not 0.21000000000000002.)
+    (0..=n).map(|k| (t0 + k as f64 * dt).min(t_last)).collect()
 }
 
 /// Linear interpolation of a history (t, p) at the increasing times `ts`, held constant

@@ -2,8 +2,8 @@
 
 use super::CliError;
 use super::args::{
-    charge_model_parser, geometry_parser, kernel_parser, layout_parser, limiter_parser, mode_parser, parse_count, parse_list, parse_order,
-    parse_state, scene_parser, solver_parser,
+    charge_model_parser, geometry_parser, kernel_parser, layout_parser, limiter_parser, mode_parser, parse_list, parse_order,
+    parse_particles, parse_state, parse_threads, scene_parser, solver_parser,
 };
 use super::output;
 use clap::Args;
@@ -50,7 +50,7 @@ pub struct RunArgs {
     /// masses, on both sides with equal spacing, on the denser side with the geometric
     /// layout); sedov: shells across the shock radius; free_air: shells across the charge
     /// radius (the cost grows like N²) [default: 400; free_air: 20].
-    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", value_parser = parse_particles, allow_hyphen_values = true)]
     pub particles: Option<usize>,
     /// `corrected` (the frame-independent face form, at both orders) or `paper` (the paper's
     /// pair form with its gradient factor 2, order 1).
@@ -95,7 +95,7 @@ pub struct RunArgs {
     #[arg(long, default_value_t = SceneParams::default().gamma, allow_hyphen_values = true)]
     pub gamma: f64,
     /// Threads of the pair loop [default: rayon's global pool, one per CPU].
-    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", value_parser = parse_threads, allow_hyphen_values = true)]
     pub threads: Option<usize>,
     /// Write the particles (one row each, with the reference at their positions) as CSV.
     #[arg(long, value_name = "FILE.csv")]
@@ -774,7 +774,18 @@ impl Progress {
             bar.set_style(style.progress_chars("=> "));
         }
         // The delay can be set (in seconds) for a check of the bar on a terminal.
-        let after = std::env::var("SPHBLAST_PROGRESS_AFTER").ok().and_then(|s| s.parse::<f64>().ok()).unwrap_or(PROGRESS_AFTER);
+        let after = match std::env::var("SPHBLAST_PROGRESS_AFTER") {
+            Ok(v) => match v.trim().parse::<f64>() {
+                Ok(x) if x.is_finite() && x >= 0.0 => x,
+                _ => {
+                    eprintln!(
+                        "warning: SPHBLAST_PROGRESS_AFTER = {v:?} is not a number of seconds >= 0; the bar appears after {PROGRESS_AFTER} s"
+                    );
+                    PROGRESS_AFTER
+                }
+            },
+            Err(_) => PROGRESS_AFTER,
+        };
         let now = Instant::now();
         Progress { bar, start: now, last: now, after, t0, span: t_end - t0, shown: false, calls: 0 }
     }

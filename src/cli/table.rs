@@ -1,7 +1,7 @@
 //! `sphblast scenes` and `sphblast table`.
 
 use super::CliError;
-use super::args::{mode_parser, parse_count, parse_order, scene_parser, solver_parser};
+use super::args::{mode_parser, parse_order, parse_particles, parse_threads, scene_parser, solver_parser};
 use super::machine;
 use super::run::{RunSpec, execute};
 use clap::Args;
@@ -37,7 +37,7 @@ pub fn scenes(a: &ScenesArgs) -> Result<(), CliError> {
 #[derive(Debug, Clone, Args)]
 pub struct TableArgs {
     /// Resolution N of every run.
-    #[arg(long, value_name = "N", default_value_t = SceneParams::default().particles, value_parser = parse_count, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", default_value_t = SceneParams::default().particles, value_parser = parse_particles, allow_hyphen_values = true)]
     pub particles: usize,
     /// Also write the markdown table to this file.
     #[arg(long, value_name = "FILE.md")]
@@ -57,7 +57,7 @@ pub struct TableArgs {
     #[arg(long, value_name = "1|2", default_value_t = 1, value_parser = parse_order, allow_hyphen_values = true)]
     pub order: u8,
     /// Threads of the pair loop [default: rayon's global pool].
-    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", value_parser = parse_threads, allow_hyphen_values = true)]
     pub threads: Option<usize>,
 }
 
