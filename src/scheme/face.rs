@@ -46,12 +46,12 @@
 //!   S_L = u_L + 2 c_L/(Γ_L − 1)  ≤  S_R = u_R − 2 c_R/(Γ_R − 1)      (Γ = γ for a γ-law gas)
 //! ```
 //!
-//! (the Riemann problem's vacuum condition, from the two particles' states), and for as long
-//! as their faces do not touch, the face carries p* = 0 and (pu)* = 0, the left partner's
-//! side moves at S_L and the right partner's at S_R, and the right partner is placed from its
-//! own moved position. No mass, momentum or energy crosses it. A common face there (u* of the
-//! Riemann solver, p* clipped to 0) kept the two innermost particles glued at x0, each
-//! spanning the vacuum and part of its fan.
+//! (the Riemann problem's vacuum condition, from the two particles' states), the face
+//! carries p* = 0 and (pu)* = 0, the left partner's side moves at S_L and the right partner's
+//! at S_R, and the right partner is placed from its own moved position. No mass, momentum or
+//! energy crosses it. Where the condition fails again the face is shared, and the placement
+//! closes the gap. A common face there (u* of the Riemann solver, p* clipped to 0) kept the
+//! two innermost particles glued at x0, each spanning the vacuum and part of its fan.
 //!
 //! Why the nearest neighbours and not every kernel pair: a face carrying the normalised,
 //! kernel-weighted mean of the fluxes of every pair spanning it is frame independent and
@@ -572,16 +572,16 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux, const LEAN: bool>
         fallbacks += fell as u64;
         let (ga, gb) = (st[a].slot.is_ghost(), st[b].slot.is_ghost());
         // Planar, between two particles: vacuum opens where the gases' escape fronts separate,
-        // u_L + 2c_L/(Γ_L − 1) ≤ u_R − 2c_R/(Γ_R − 1) (the Riemann problem's vacuum condition),
-        // and stays open while the particles' faces do not touch. The face is then two free
-        // surfaces: p = 0 and (pu) = 0 on both sides, each partner's face moving at its own
-        // escape front (the exact solution's vacuum edge), so that a particle next to the
-        // vacuum holds only its own gas; mass, momentum and energy are untouched (no flux).
+        // u_L + 2c_L/(Γ_L − 1) ≤ u_R − 2c_R/(Γ_R − 1) (the Riemann problem's vacuum condition,
+        // from the two particles' states). The face is then two free surfaces: p = 0 and
+        // (pu) = 0 on both sides, each partner's face moving at its own escape front (the
+        // exact solution's vacuum edge), so that a particle next to the vacuum holds only its
+        // own gas; mass, momentum and energy are untouched (no flux). Where the condition no
+        // longer holds the face is shared again (the chain of faces closes the gap).
         if !radial && !ga && !gb {
             let (sa, sb) = (&st[a], &st[b]);
-            let gap = (sb.x - 0.5 * sb.v) - (sa.x + 0.5 * sa.v);
             let (s_l, s_r) = (sa.side.u + escape_speed(&sa.side), sb.side.u - escape_speed(&sb.side));
-            if s_l <= s_r || gap > 1e-9 * (sa.v + sb.v) {
+            if s_l <= s_r {
                 *o = CutFlux { v: s_l, u: s_l, v_r: s_r, u_r: s_r, open: true, ..CutFlux::default() };
                 continue;
             }
