@@ -578,7 +578,7 @@ impl Simulation {
             }
         }
         // The paper's pair form does not hold the JWL products of a charge against the centre:
-        // the first particle crosses r = 0 after about 1.6 ms (1 kg TNT), every solver.
+        // its first particle crosses r = 0, with every solver (docs/cli.md, "Exit status").
         if config.mode == crate::config::Mode::Paper
             && let Some(m) = materials.iter().find(|m| matches!(m.eos, crate::eos::Eos::Jwl(_)))
         {

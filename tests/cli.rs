@@ -52,6 +52,18 @@ fn ok(args: &[&str]) -> Output {
     o
 }
 
+/// `sphblast run --particles 20 <extra>` exits 2 with every one of `expect` in its stderr.
+fn refused(extra: &[&str], expect: &[&str]) {
+    let mut args = vec!["run", "--particles", "20"];
+    args.extend_from_slice(extra);
+    let o = sphblast(&args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    for e in expect {
+        assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
+    }
+}
+
 fn json(path: &PathBuf) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
@@ -531,14 +543,7 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
         (&["--scene", "free_air", "--programmed-burn", "maybe"], &["invalid value 'maybe' for '--programmed-burn [<BOOL>]'"]),
     ];
     for (extra, expect) in cases {
-        let mut args = vec!["run", "--particles", "20"];
-        args.extend_from_slice(extra);
-        let o = sphblast(&args);
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        for e in *expect {
-            assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
-        }
+        refused(extra, expect);
     }
     // The exact solver cannot take the JWL products: a clear refusal of the arguments (exit 2),
     // not numbers.
@@ -850,15 +855,8 @@ fn flags_that_would_be_ignored_or_clobber_an_output_are_refused() {
         (&["--scene", "free_air", "--mode", "paper"], &["mode paper", "JWL", "use mode corrected"]),
     ];
     for (extra, expect) in cases {
-        let mut args = vec!["run", "--particles", "20"];
-        args.extend_from_slice(extra);
-        let out = sphblast(&args);
-        let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        for e in *expect {
-            assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
-        }
-        assert!(!o_csv.exists(), "{args:?} wrote {o}");
+        refused(extra, expect);
+        assert!(!o_csv.exists(), "{extra:?} wrote {o}");
     }
     // A tube takes --layout, order 2 takes --limiter, distinct files are fine.
     let js = d.join("s.json");
@@ -885,31 +883,31 @@ fn flags_that_would_be_ignored_or_clobber_an_output_are_refused() {
 #[test]
 fn a_closed_stdout_pipe_ends_the_printing_quietly() {
     use std::process::Stdio;
+    // `sphblast <args>` with stdout's read end closed before the run prints (it computes first).
+    let with_closed_stdout = |args: &[&str]| {
+        let mut child = Command::new(BIN).args(args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("start sphblast");
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{args:?}: {}", stderr(&o));
+    };
     let d = scratch("pipe");
     let js = d.join("s.json");
     let csv = d.join("p.csv");
-    let mut child = Command::new(BIN)
-        .args(["run", "--scene", "sod", "--particles", "400", "--out", csv.to_str().unwrap(), "--summary-json", js.to_str().unwrap()])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start sphblast");
-    // Close the read end before the run prints (it computes first).
-    drop(child.stdout.take());
-    let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
+    with_closed_stdout(&[
+        "run",
+        "--scene",
+        "sod",
+        "--particles",
+        "400",
+        "--out",
+        csv.to_str().unwrap(),
+        "--summary-json",
+        js.to_str().unwrap(),
+    ]);
     assert!(js.exists() && csv.exists());
     // The summary to a closed stdout too.
-    let mut child = Command::new(BIN)
-        .args(["run", "--scene", "sod", "--particles", "400", "--summary-json", "-"])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start sphblast");
-    drop(child.stdout.take());
-    let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    with_closed_stdout(&["run", "--scene", "sod", "--particles", "400", "--summary-json", "-"]);
 }
 
 /// The summary's gamma is the one the run used: noh and leblanc are defined with 5/3; a value

@@ -614,13 +614,18 @@ pub struct KbComparison {
     pub impulse_ratio: Option<f64>,
 }
 
-/// [`KbComparison`] rows of the probes of a spherical TNT charge of `mass` kg.
-fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> Vec<KbComparison> {
-    probes
+/// [`KbComparison`] rows of the probes of a spherical TNT charge of `mass` kg, and the radii
+/// of the probes the curves do not reach.
+fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> (Vec<KbComparison>, Vec<f64>) {
+    let mut left_out = Vec::new();
+    let rows = probes
         .iter()
         .filter_map(|p| {
-            let kb = KingeryBulmash::free_air(mass, p.position()).ok()?;
-            let z = KingeryBulmash::scaled_distance(mass, p.position()).ok()?;
+            let (Ok(kb), Ok(z)) = (KingeryBulmash::free_air(mass, p.position()), KingeryBulmash::scaled_distance(mass, p.position()))
+            else {
+                left_out.push(p.position());
+                return None;
+            };
             let ended = p.phase_ended();
             Some(KbComparison {
                 position: p.position(),
@@ -635,7 +640,8 @@ fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> Vec<KbComparison> {
                 impulse_ratio: ended.then(|| p.impulse() / kb.impulse),
             })
         })
-        .collect()
+        .collect();
+    (rows, left_out)
 }
 
 /// The table of [`KbComparison`] rows printed after the probe table, and a note on the
@@ -855,6 +861,11 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
     let stats = *sim.stats();
     let drift = sim.drift();
     let p = sim.particles();
+    let (kingery_bulmash, kingery_bulmash_left_out) = {
+        let b = &spec.params.blast;
+        let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
+        if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes) } else { Default::default() }
+    };
     let summary = Summary {
         scene: spec.kind.name(),
         solver: spec.config.solver.name(),
@@ -907,17 +918,8 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
             _ => None,
         },
         probes: probes.iter().map(BlastProbe::summary).collect(),
-        kingery_bulmash: {
-            let b = &spec.params.blast;
-            let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
-            if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes) } else { Vec::new() }
-        },
-        kingery_bulmash_left_out: {
-            let b = &spec.params.blast;
-            let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
-            let kept = |r: f64| KingeryBulmash::free_air(b.charge_mass, r).is_ok();
-            if tnt_sphere { probes.iter().map(BlastProbe::position).filter(|&r| !kept(r)).collect() } else { Vec::new() }
-        },
+        kingery_bulmash,
+        kingery_bulmash_left_out,
         wall: match (standoff, &gauge) {
             (Some(r0), Some(g)) => {
                 let b = &spec.params.blast;

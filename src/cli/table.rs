@@ -82,11 +82,6 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     if let Some(p) = &a.out {
         super::output::check_output_path(p)?;
     }
-    if let Some(n) = a.threads
-        && !(1..=super::run::MAX_THREADS).contains(&n)
-    {
-        return Err(sphblast::SolverError::invalid("threads", n, format!("1 <= threads <= {}", super::run::MAX_THREADS)).into());
-    }
     let kinds = if a.scene.is_empty() { scenes_with_reference(a.particles)? } else { a.scene.clone() };
     let solvers = if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() };
     let modes = if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() };

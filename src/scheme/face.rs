@@ -582,6 +582,7 @@ fn face_fluxes<F: Fn(&SideState, &SideState) -> InterfaceFlux, const LEAN: bool>
             let (sa, sb) = (&st[a], &st[b]);
             let (s_l, s_r) = (sa.side.u + escape_speed(&sa.side), sb.side.u - escape_speed(&sb.side));
             if s_l <= s_r {
+                // (Planar: the face's area is 1, so the volume fluxes are the velocities.)
                 *o = CutFlux { v: s_l, u: s_l, v_r: s_r, u_r: s_r, open: true, ..CutFlux::default() };
                 continue;
             }
