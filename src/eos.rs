@@ -49,9 +49,22 @@ pub struct IdealGas {
 }
 
 impl IdealGas {
-    /// A γ-law gas. γ must be > 1 (checked by the scene builders).
+    /// The range of γ every builder of a γ-law gas accepts: 1 < γ ≤ [`IdealGas::GAMMA_MAX`].
+    pub const GAMMA_MAX: f64 = 10.0;
+
+    /// A γ-law gas. γ must lie in (1, [`IdealGas::GAMMA_MAX`]] ([`IdealGas::check_gamma`]:
+    /// the scene builders and `Simulation::new` check it).
     pub fn new(gamma: f64) -> Self {
         IdealGas { gamma }
+    }
+
+    /// `gamma` within (1, [`IdealGas::GAMMA_MAX`]], else an error naming `field`.
+    pub fn check_gamma(field: impl Into<String>, gamma: f64) -> crate::Result<()> {
+        if gamma.is_finite() && gamma > 1.0 && gamma <= Self::GAMMA_MAX {
+            Ok(())
+        } else {
+            Err(crate::SolverError::invalid(field, gamma, "1 < gamma <= 10"))
+        }
     }
 
     /// Sound speed from ε alone, c = sqrt(γ (γ − 1) max(ε, 0)) (= sqrt(γ p / ρ) without a

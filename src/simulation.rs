@@ -562,10 +562,8 @@ impl Simulation {
             }
         }
         for m in &materials {
-            if let crate::eos::Eos::Ideal(g) = &m.eos
-                && !(g.gamma > 1.0 && g.gamma <= 10.0)
-            {
-                return Err(SolverError::invalid(format!("material '{}' gamma", m.name), g.gamma, "1 < gamma <= 10"));
+            if let crate::eos::Eos::Ideal(g) = &m.eos {
+                crate::eos::IdealGas::check_gamma(format!("material '{}' gamma", m.name), g.gamma)?;
             }
         }
         // A γ-law gas's internal energy is ≥ 0 (up to the round-off of E − u²/2).

@@ -77,12 +77,14 @@ pub fn parse_count(s: &str) -> Result<usize, String> {
     }
 }
 
-/// `--particles`: a whole number 2 ..= 10000000 (the range the scenes take), said in the
-/// parser's message instead of the generic "whole number".
+/// `--particles`: a whole number in the range the scenes take
+/// ([`sphblast::scenes::RESOLUTION`]), said in the parser's message instead of the generic
+/// "whole number".
 pub fn parse_particles(s: &str) -> Result<usize, String> {
+    let range = sphblast::scenes::RESOLUTION;
     match parse_count(s) {
-        Ok(n) if (2..=10_000_000).contains(&n) => Ok(n),
-        _ => Err("expected a whole number with 2 <= N <= 10000000".into()),
+        Ok(n) if range.contains(&n) => Ok(n),
+        _ => Err(format!("expected a whole number with {} <= N <= {}", range.start(), range.end())),
     }
 }
 

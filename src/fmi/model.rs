@@ -599,12 +599,12 @@ impl Run {
         let duration = stop_time.map(|s| s - start_time);
         let t_end = if kind.sized_by_end_time() { duration.filter(|d| *d > 0.0) } else { Some(f64::MAX) };
         let params = SceneParams {
+            // (-1: the scene's default; other values as set, range-checked when set and by
+            // `scenes::build`.)
             particles: match v.particles {
                 variables::AUTO_PARTICLES => kind.defaults().particles,
                 n => usize::try_from(n)
-                    .ok()
-                    .filter(|&n| n >= 2)
-                    .ok_or_else(|| SolverError::invalid("particles", n, "-1 (the scene's default), or 2 <= particles <= 10000000"))?,
+                    .map_err(|_| SolverError::invalid("particles", n, "-1 (the scene's default), or a resolution >= 2"))?,
             },
             gamma: v.gamma,
             t_end,

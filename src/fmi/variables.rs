@@ -604,8 +604,8 @@ pub const AUTO_PARTICLES: i32 = -1;
 /// has no way to say so but this table and the vendor annotation ([`super::model_description`]).
 pub fn integer_gap(var: Var) -> Option<(i32, i32)> {
     match var {
-        // -1 = the scene's default; a run needs at least 2.
-        Var::Particles => Some((0, 1)),
+        // -1 = the scene's default; below the resolutions the scenes take.
+        Var::Particles => Some((0, *scenes::RESOLUTION.start() as i32 - 1)),
         _ => None,
     }
 }
@@ -702,7 +702,7 @@ fn build_table() -> Vec<VarDef> {
             Var::Particles,
             3,
             "particles",
-            Kind::Integer { start: Some(AUTO_PARTICLES), min: Some(AUTO_PARTICLES), max: Some(10_000_000) },
+            Kind::Integer { start: Some(AUTO_PARTICLES), min: Some(AUTO_PARTICLES), max: Some(*scenes::RESOLUTION.end() as i32) },
             "Resolution, as on the command line: particles per unit length (per metre for charge; shock tubes: on the left side with equal masses, on the denser side in the geometric layout of sod and riemann, on both sides in leblanc's equal spacing); sedov: shells across the shock radius; free_air: shells across the charge radius (20-40 typical, the cost grows like N^2); -1 (the start value) = the scene's own default, as on the command line: 400, and 20 for free_air; 0 and 1 are refused",
         ),
         param(

@@ -602,7 +602,7 @@ impl Scene {
 }
 
 fn check_gamma(gamma: f64) -> Result<()> {
-    if gamma.is_finite() && gamma > 1.0 && gamma <= 10.0 { Ok(()) } else { Err(SolverError::invalid("gamma", gamma, "1 < gamma <= 10")) }
+    crate::eos::IdealGas::check_gamma("gamma", gamma)
 }
 
 /// Largest magnitude of a shock-tube state's density, velocity and pressure, and of the
@@ -731,6 +731,19 @@ pub fn check_geometry(kind: SceneKind, geometry: crate::geometry::Geometry) -> R
 /// Largest particle count a scene may create (memory guard).
 pub const MAX_PARTICLES: usize = 20_000_000;
 
+/// The range of the resolution N ([`SceneParams::particles`]) every scene takes; the command
+/// line's `--particles` and the FMU's `particles` say the same.
+pub const RESOLUTION: std::ops::RangeInclusive<usize> = 2..=10_000_000;
+
+/// `n` within [`RESOLUTION`], else an error that says the range.
+pub fn check_resolution(n: usize) -> Result<()> {
+    if RESOLUTION.contains(&n) {
+        Ok(())
+    } else {
+        Err(SolverError::invalid("particles", n, format!("{} <= particles <= {}", RESOLUTION.start(), RESOLUTION.end())))
+    }
+}
+
 /// The error of a scene whose particle count (`total`, grown with the distance the waves
 /// travel by `t_end`) exceeds [`MAX_PARTICLES`]: it names both the resolution and the end
 /// time, either of which sets it.
@@ -747,9 +760,7 @@ fn too_many_for(n: usize, total: f64, t_end: f64) -> SolverError {
 /// Build a scene.
 pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
     let n = params.particles;
-    if !(2..=10_000_000).contains(&n) {
-        return Err(SolverError::invalid("particles", n, "2 <= particles <= 10000000"));
-    }
+    check_resolution(n)?;
     check_gamma(params.gamma)?;
     if !(params.eta.is_finite() && (0.8..=4.0).contains(&params.eta)) {
         return Err(SolverError::invalid("eta", params.eta, "0.8 <= eta <= 4"));
@@ -810,6 +821,10 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
     }
 }
 
+/// Latest end time of the `shu_osher` scene: the shock (x = −4 + 3.55 t) is then at 4.5,
+/// short of the wall at x = 5.
+pub const SHU_OSHER_MAX_T_END: f64 = 2.4;
+
 /// The Shu-Osher problem (Shu & Osher 1989): on [−5, 5] a Mach-3 shock at x = −4 with the
 /// post-shock state (ρ, u, p) = [`SHU_OSHER_LEFT`] behind it runs into gas at rest, p = 1,
 /// with the density wave ρ = 1 + 0.2 sin(5x); t_end = 1.8. A grid code holds the left end at
@@ -822,10 +837,6 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
 /// wall at rest at x = 5, which the shock (at x ≈ 2.4 at t_end) does not reach. Reference:
 /// the stored fine-grid table at t = 1.8 and γ = 1.4 ([`shu_osher_reference`]), L1 over
 /// [−5, 5].
-/// Latest end time of the `shu_osher` scene: the shock (x = −4 + 3.55 t) is then at 4.5,
-/// short of the wall at x = 5.
-pub const SHU_OSHER_MAX_T_END: f64 = 2.4;
-
 fn shu_osher(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
     if !(t_end > 0.0 && t_end <= SHU_OSHER_MAX_T_END) {
         return Err(SolverError::invalid(

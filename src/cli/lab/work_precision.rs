@@ -224,9 +224,7 @@ impl LadderSpec {
             return Err(SolverError::invalid("particles", "(none)", "at least one resolution"));
         }
         for &n in &self.particles {
-            if !(2..=10_000_000).contains(&n) {
-                return Err(SolverError::invalid("particles", n, "2 <= particles <= 10000000"));
-            }
+            sphblast::scenes::check_resolution(n)?;
         }
         if let Some(w) = self.particles.windows(2).find(|w| w[1] <= w[0]) {
             return Err(SolverError::invalid("particles", format!("{},{}", w[0], w[1]), "a strictly increasing list"));
