@@ -38,13 +38,16 @@ impl Mode {
 /// ρ, u, p projected on the waves +c, −c and the contact, src/scheme/face.rs), s1 across the
 /// face being reconstructed and s2 across its other face (at an end of the particles, where
 /// there is no other face, from s2 = 2 s_c − s1 with the renormalised SPH gradient s_c), and
-/// gives 0 when they differ in sign:
+/// gives 0 when they differ in sign. The bounds k1, k2 of each face are 2 (the face value,
+/// ℓ/2 away, may reach the neighbour's value) except at a wall face, where they are 1 (the
+/// face value may reach the midpoint between the particle and its mirror image, not the
+/// image's value: src/scheme/face.rs, `face_bound`); every limiter is clipped by them:
 ///
 /// ```text
 ///   minmod:   sgn · min(|s1|, |s2|)
 ///   van_leer: 2 s1 s2 / (s1 + s2)
-///   mc:       sgn · min(2|s1|, 2|s2|, |s1 + s2|/2)      (monotonised central)
-///   superbee: sgn · max(min(2|s1|, |s2|), min(|s1|, 2|s2|))  (the contact wave of hybrid only)
+///   mc:       sgn · min(k1|s1|, k2|s2|, |s1 + s2|/2)      (monotonised central)
+///   superbee: sgn · max(min(k1|s1|, |s2|), min(|s1|, k2|s2|))  (the contact wave of hybrid only)
 ///   hybrid:   per characteristic field: the two sound waves mc, or van_leer in a particle
 ///             inside a compressive shock (u_{i+1} < u_{i−1} and
 ///             |p_{i+1} − p_{i−1}| > SHOCK_PRESSURE_JUMP · min(p_{i±1})); the contact
@@ -105,38 +108,34 @@ impl Limiter {
         }
     }
     /// The limited slope of the contact (entropy) wave: superbee for [`Limiter::Hybrid`],
-    /// [`Limiter::apply`] for the others.
+    /// [`Limiter::apply`] for the others; `k1`, `k2` as there.
     #[inline(always)]
-    pub fn contact(self, s1: f64, s2: f64) -> f64 {
+    pub fn contact(self, s1: f64, s2: f64, k1: f64, k2: f64) -> f64 {
         match self {
             Limiter::Hybrid if s1 * s2 > 0.0 => {
                 let (a, b) = (s1.abs(), s2.abs());
-                (2.0 * a).min(b).max(a.min(2.0 * b)).copysign(s1)
+                (k1 * a).min(b).max(a.min(k2 * b)).copysign(s1)
             }
             Limiter::Hybrid => 0.0,
-            l => l.apply(s1, s2),
+            l => l.apply(s1, s2, k1, k2),
         }
     }
-    /// The limited slope of the one-sided slopes `s1` and `s2` (away from shocks).
+    /// The limited slope of the one-sided slopes `s1` and `s2` (away from shocks), with the
+    /// bounds `k1`, `k2` of the two faces: |slope| ≤ min(k1|s1|, k2|s2|), the factor 2 of MC
+    /// and superbee. With k = 2 (every face but a wall's) the four limiters are the textbook
+    /// ones bit for bit (van Leer and minmod never reach the bound); k < 2 clips them all.
     #[inline(always)]
-    pub fn apply(self, s1: f64, s2: f64) -> f64 {
+    pub fn apply(self, s1: f64, s2: f64, k1: f64, k2: f64) -> f64 {
         if !(s1 * s2 > 0.0) {
             return 0.0;
         }
-        match self {
-            Limiter::Minmod => {
-                if s1.abs() < s2.abs() {
-                    s1
-                } else {
-                    s2
-                }
-            }
-            Limiter::VanLeer => 2.0 * s1 * s2 / (s1 + s2),
-            Limiter::Mc | Limiter::Hybrid => {
-                let m = (2.0 * s1.abs()).min(2.0 * s2.abs()).min(0.5 * (s1 + s2).abs());
-                m.copysign(s1)
-            }
-        }
+        let bound = (k1 * s1.abs()).min(k2 * s2.abs());
+        let m = match self {
+            Limiter::Minmod => s1.abs().min(s2.abs()),
+            Limiter::VanLeer => 2.0 * s1.abs() * s2.abs() / (s1.abs() + s2.abs()),
+            Limiter::Mc | Limiter::Hybrid => 0.5 * (s1 + s2).abs(),
+        };
+        m.min(bound).copysign(s1)
     }
 }
 

@@ -344,18 +344,31 @@ fn fmt_outcome(o: &CaseOutcome) -> String {
 #[test]
 #[ignore = "measurement for docs/benchmarks/hard_cases.md (minutes in release)"]
 fn measure_hard_cases() {
+    // HARD_CASES_ORDER=2: the defaults (order 2, hybrid limiter, CFL 0.5, mode corrected) with
+    // every solver, hllc included; otherwise the first-order scheme of issue 4 with the paper's
+    // three solvers in both modes (HARD_CASES_MODES=corrected: that mode only).
+    let second_order = std::env::var("HARD_CASES_ORDER").as_deref() == Ok("2");
     let modes: Vec<Mode> = match std::env::var("HARD_CASES_MODES").as_deref() {
+        _ if second_order => vec![Mode::Corrected],
         Ok("corrected") => vec![Mode::Corrected],
         _ => Mode::ALL.to_vec(),
+    };
+    let solvers: &[RiemannSolverKind] = if second_order { &RiemannSolverKind::ALL } else { &RiemannSolverKind::PAPER };
+    let scheme = |solver: RiemannSolverKind, mode: Mode| {
+        if second_order {
+            SchemeConfig { solver, ..SchemeConfig::default() }
+        } else {
+            SchemeConfig { solver, ..SchemeConfig::first_order_in(mode) }
+        }
     };
     let mut md = String::new();
     md += "| scene | solver | mode | N | particles | result | L1 ρ | L1 u | L1 p | L1 ε | steps | limited by cfl/volume/dissipation | clipped pairs | pressure floors | min ρ | min p | wall s |\n";
     md += "|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for n in [400, 800] {
         for &kind in HARD_CASES {
-            for solver in RiemannSolverKind::PAPER {
+            for &solver in solvers {
                 for &mode in &modes {
-                    let o = run_case(kind, SchemeConfig { solver, ..SchemeConfig::first_order_in(mode) }, n).unwrap();
+                    let o = run_case(kind, scheme(solver, mode), n).unwrap();
                     let row = fmt_outcome(&o);
                     eprintln!("{row}");
                     md += &row;
@@ -378,9 +391,9 @@ fn measure_hard_cases() {
             SceneKind::Mach100,
         ];
         for kind in cfl_scenes {
-            for solver in RiemannSolverKind::PAPER {
+            for &solver in solvers {
                 for &mode in &modes {
-                    let base = SchemeConfig { solver, ..SchemeConfig::first_order_in(mode) };
+                    let base = scheme(solver, mode);
                     let at1 = run_case(kind, SchemeConfig { cfl: 1.0, ..base }, 400).unwrap();
                     let row = match largest_stable_cfl_with(kind, base, 400) {
                         Ok(s) => format!(

@@ -114,3 +114,42 @@ fn a_moving_wall_takes_the_work_the_gas_loses() {
     assert!((w + inflow).abs() <= 1e-12 * w, "{w} against {inflow}");
     assert!(sim.drift().energy.abs() < 1e-12, "{:e}", sim.drift().energy);
 }
+
+/// Walls close to the charge (1 kg TNT, 0.2-0.5 m, N = 20 and 40): the wall pressure does not
+/// dip below the ambient one before the reflected shock, and the wall's positive-phase
+/// impulse is the integral of its own recorded history over the positive phase that starts
+/// with the shock. (Before the wall face's limiter bound and the layout's last shells were
+/// mended, a dip of 0.4-3 kPa ahead of the shock, after a rise above the arrival threshold,
+/// ended the "first positive phase" there: the reported impulse at 0.5 m was 6e-4 Pa s for
+/// about 2600.)
+#[test]
+fn a_close_wall_is_loaded_by_the_shock_alone() {
+    for (n, r) in [(20, 0.2), (20, 0.3), (20, 0.5), (40, 0.4)] {
+        let b = BlastSpec { wall_standoff: Some(r), ..BlastSpec::default() };
+        let s = scenes::build(SceneKind::FreeAir, &SceneParams { particles: n, blast: b, ..SceneParams::default() }).unwrap();
+        let mut sim = s.start(SchemeConfig::default()).unwrap();
+        let mut gauge = probes::wall_gauge(&sim, s.ambient_pressure, true).unwrap();
+        probes::advance_with_gauges(&mut sim, s.t_end, &mut [], Some(&mut gauge)).unwrap();
+        let h = gauge.history();
+        let peak = h.iter().map(|&(_, p)| p - P0).fold(f64::MIN, f64::max);
+        // The shock: the first sample above 5 % of the peak overpressure.
+        let i0 = h.iter().position(|&(_, p)| p - P0 > 0.05 * peak).unwrap();
+        let dip = h[..i0].iter().map(|&(_, p)| p - P0).fold(0.0, f64::min);
+        let mut own = 0.0;
+        for w in h[i0.saturating_sub(1)..].windows(2) {
+            if w[1].1 <= P0 {
+                break;
+            }
+            own += 0.5 * (w[0].1 + w[1].1 - 2.0 * P0).max(0.0) * (w[1].0 - w[0].0);
+        }
+        let (_, kb_i) = KingeryBulmash::reflected(1.0, r).unwrap();
+        println!(
+            "N = {n}, R = {r} m: lowest overpressure before the shock {dip:.3e} Pa, impulse {:.5e} Pa s, own integral {own:.5e}, KB {kb_i:.4e}",
+            gauge.impulse()
+        );
+        // Measured: no dip at all (0 Pa) and the two integrals within 3e-4.
+        assert!(dip > -1e-6 * P0, "N = {n}, R = {r}: the wall pressure fell {dip} Pa below ambient before the shock");
+        assert!((gauge.impulse() / own - 1.0).abs() < 0.01, "N = {n}, R = {r}: impulse {} against {own}", gauge.impulse());
+        assert!(gauge.impulse() > 0.5 * kb_i, "N = {n}, R = {r}: impulse {} against KB {kb_i}", gauge.impulse());
+    }
+}

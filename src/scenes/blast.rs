@@ -288,6 +288,9 @@ pub const AIR_PRESSURE: f64 = 101_325.0;
 pub const UNIFORM_RADII: f64 = 2.0;
 /// `free_air`: width ratio of neighbouring shells in the transition zone.
 pub const GROWTH: f64 = 1.01;
+/// `free_air` with a wall at standoff: how many of the last shells are widened so that the
+/// last one ends on the wall (each by at most 1/WALL_STRETCH, see `free_air`).
+pub const WALL_STRETCH: usize = 10;
 /// `free_air`: two neighbouring shells are merged when together thinner than this fraction
 /// of the target spacing max(Δ0, κ r) ([`MergeRule`]): shock-compressed air (1/6 of its
 /// width at γ = 1.4, two shells 1/3) is left alone.
@@ -580,10 +583,22 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
         }
     }
     if b.wall_standoff.is_some() {
-        // The last edge on the wall; a last shell thinner than half its neighbour joins it.
+        // The last edge on the wall, and no shell thinner than the one before it: the edge
+        // that passed the wall goes, and the last WALL_STRETCH air shells are widened by one
+        // factor f = (R − r_s)/(r_last − r_s) ≤ 1 + 1/WALL_STRETCH (r_s their inner edge,
+        // r_last the last edge short of the wall) so that the last one ends on it. (A thinner
+        // last shell let the reconstructed face state of its thicker neighbour pass its own
+        // value when the shock reached that neighbour: the wall pressure dipped by up to 3 %
+        // of the ambient pressure just before the shock arrived.)
+        edges.pop();
         let k = edges.len() - 1;
-        if k >= 2 && r_out - edges[k - 1] < 0.5 * (edges[k - 1] - edges[k - 2]) {
-            edges.remove(k - 1);
+        if r_out > edges[k] {
+            // The air shells start at edge n (the charge's radius).
+            let s = k.saturating_sub(WALL_STRETCH).max(n);
+            let (r_s, f) = (edges[s], (r_out - edges[s]) / (edges[k] - edges[s]));
+            for e in &mut edges[s + 1..k] {
+                *e = r_s + (*e - r_s) * f;
+            }
         }
         *edges.last_mut().expect("edges") = r_out;
     }

@@ -251,25 +251,42 @@ fn face_slope(st: &[SlotState], c: usize) -> [f64; 3] {
 }
 
 /// The limited slopes of a slot from its one-sided slopes across its right face (`g_hi`)
-/// and its left face (`g_lo`). The limiters are symmetric in their two slopes, so a slot's
-/// slopes serve both its faces (as the left partner its first slope is across its right
-/// face, as the right partner across its left face).
+/// and its left face (`g_lo`), with the limiter's bounds `k` = (k_hi, k_lo) of those faces
+/// ([`face_bound`], [`Limiter::apply`]). The limiters are symmetric in their two slopes, so a
+/// slot's slopes serve both its faces (as the left partner its first slope is across its
+/// right face, as the right partner across its left face).
 #[inline(always)]
-fn slot_slope(side: &SideState, g_hi: [f64; 3], g_lo: [f64; 3], lim: Limiter, shock: bool) -> SlotSlopes {
+fn slot_slope(side: &SideState, g_hi: [f64; 3], g_lo: [f64; 3], lim: Limiter, shock: bool, k: (f64, f64)) -> SlotSlopes {
     let imp = side.rho * side.c;
     let sound = if shock { lim.in_shock() } else { lim };
+    let (k1, k2) = k;
     if imp > 0.0 && imp.is_finite() {
         // Characteristic slopes (waves +c, −c, 0; module docs).
         let (iz, ic2) = (1.0 / imp, 1.0 / (side.c * side.c));
         let wave = |g: [f64; 3]| [0.5 * (g[1] + g[2] * iz), 0.5 * (g[1] - g[2] * iz), g[0] - g[2] * ic2];
         let (w1, w2) = (wave(g_hi), wave(g_lo));
-        let a = [sound.apply(w1[0], w2[0]), sound.apply(w1[1], w2[1]), lim.contact(w1[2], w2[2])];
+        let a = [sound.apply(w1[0], w2[0], k1, k2), sound.apply(w1[1], w2[1], k1, k2), lim.contact(w1[2], w2[2], k1, k2)];
         SlotSlopes { a, rc: side.rho / side.c, imp }
     } else {
         // No sound speed (a cold gas): the primitive slopes, MUSCL-Hancock.
-        let a = [sound.apply(g_hi[0], g_lo[0]), sound.apply(g_hi[1], g_lo[1]), sound.apply(g_hi[2], g_lo[2])];
+        let a = [sound.apply(g_hi[0], g_lo[0], k1, k2), sound.apply(g_hi[1], g_lo[1], k1, k2), sound.apply(g_hi[2], g_lo[2], k1, k2)];
         SlotSlopes { a, rc: 0.0, imp: 0.0 }
     }
+}
+
+/// The limiter's bound k of the face between slots `c` and `c + 1` for slot `s` (one of the
+/// two; [`Limiter::apply`]): 2 (the face value ℓ/2 · slope may reach the neighbour's value on
+/// equal spacing), but d/ℓ at a wall face (a real slot and its mirror ghost, d the distance
+/// between their centres, ℓ the thickness of `s`: d = ℓ, so k = 1): there the face value may
+/// reach the midpoint of the slot's and its mirror's values, which is what the face carries
+/// (u relative to the wall is 0 there), but not the mirror's value. With k = 2 a particle
+/// that the smeared foot of an incoming shock had set moving toward the wall at u reached
+/// u_f = 0 and p_f = p − ρc u at the wall face in the characteristic reconstruction, so the
+/// wall pressure p_f + ρc u_f dipped below the ambient one just before the shock arrived (by
+/// 2 kPa at a 0.5 m wall, 1 kg TNT), which ended the wall's positive phase there.
+#[inline(always)]
+fn face_bound(st: &[SlotState], c: usize, s: usize) -> f64 {
+    if st[c].slot.is_ghost() != st[c + 1].slot.is_ghost() { (st[c + 1].x - st[c].x) / st[s].v } else { 2.0 }
 }
 
 /// The limited slopes of the slots `s0..s1`, none at an end of the slot array (0 < s0,
@@ -286,7 +303,7 @@ fn interior_slopes(st: &[SlotState], (s0, s1): (usize, usize), lim: Limiter, out
         // shock's limiter.
         let (a, b) = (&st[s - 1].side, &st[s + 1].side);
         let shock = switched && b.u < a.u && (b.p - a.p).abs() > SHOCK_PRESSURE_JUMP * a.p.min(b.p);
-        *o = slot_slope(&st[s].side, g_hi, g_lo, lim, shock);
+        *o = slot_slope(&st[s].side, g_hi, g_lo, lim, shock, (face_bound(st, s, s), face_bound(st, s - 1, s)));
         g_lo = g_hi;
     }
 }
@@ -297,10 +314,10 @@ fn end_slot_slopes(st: &[SlotState], s: usize, sph: [f64; 3], lim: Limiter) -> S
     let reflect = |g: [f64; 3]| [2.0 * sph[0] - g[0], 2.0 * sph[1] - g[1], 2.0 * sph[2] - g[2]];
     if s == 0 {
         let g_hi = face_slope(st, 0);
-        slot_slope(&st[0].side, g_hi, reflect(g_hi), lim, false)
+        slot_slope(&st[0].side, g_hi, reflect(g_hi), lim, false, (face_bound(st, 0, 0), 2.0))
     } else {
         let g_lo = face_slope(st, s - 1);
-        slot_slope(&st[s].side, reflect(g_lo), g_lo, lim, false)
+        slot_slope(&st[s].side, reflect(g_lo), g_lo, lim, false, (2.0, face_bound(st, s - 1, s)))
     }
 }
 
