@@ -63,6 +63,14 @@ def test_interface(sdof_md):
     assert [u.variable.name for u in md.initialUnknowns] == OUTPUTS
     vrs = [v.valueReference for v in md.modelVariables]
     assert len(set(vrs)) == len(vrs)
+    # The physical ranges (docs/sdof.md), positive minima where the model needs > 0.
+    ranges = {"mass": (1e-6, 1e12), "stiffness": (1e-3, 1e15), "damping": (0.0, 1e15), "damping_ratio": (0.0, 100.0),
+              "yield_resistance": (1e-6, 1e30), "area": (1e-6, 1e6)}
+    for p, (lo, hi) in ranges.items():
+        assert (float(by[p].min), float(by[p].max)) == (lo, hi), p
+        assert lo <= float(by[p].start) <= hi, p
+    for p in ["ambient_pressure", "initial_displacement", "initial_velocity", "pressure"]:
+        assert by[p].min is None and by[p].max is None, p
 
 
 def test_step_load_elastic_vs_closed_form(sdof_fmu, sdof_md):
@@ -155,8 +163,10 @@ def test_energy_balance_random_pressures(sdof_fmu, sdof_md):
 
 @pytest.mark.parametrize(
     "name,value,why",
-    [("mass", 0.0, "> 0"), ("stiffness", -1.0, "> 0"), ("yield_resistance", 0.0, "> 0"), ("area", -2.0, "> 0"),
-     ("damping", -0.5, ">= 0"), ("pressure", float("nan"), "finite")],
+    [("mass", 0.0, "[1e-6, 1e12] kg"), ("stiffness", -1.0, "[0.001, 1e15] N/m"), ("yield_resistance", 0.0, "[1e-6, 1e30] N"),
+     ("area", -2.0, "[1e-6, 1e6] m2"), ("damping", -0.5, "[0, 1e15] N.s/m"), ("pressure", float("nan"), "finite"),
+     # values that made fmi2DoStep run for seconds to forever before the ranges
+     ("mass", 1e-300, "[1e-6, 1e12] kg"), ("damping_ratio", 1e8, "[0, 100]")],
 )
 def test_bad_parameter_is_an_error_naming_it(sdof_fmu, sdof_md, name, value, why):
     with pytest.raises(Exception):
@@ -208,3 +218,70 @@ def test_binary_exports_only_the_fmi2_functions(sdof_fmu):
     record = SDOF_BUILD_RECORD.read_text() if SDOF_BUILD_RECORD.is_file() else ""
     if "zigbuild" in record:
         assert glibc <= (2, 17)
+
+
+def test_a_step_needing_too_much_work_is_discarded(sdof_fmu, sdof_md):
+    """The defaults (T = 62.8 ms) over one step of 1e6 s: 6.4e7 quarter periods, more than the
+    250 000 pieces one step may take: fmi2Discard naming the cause, the state unchanged."""
+    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
+    s = slave(sdof_fmu, sdof_md, "work")
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.setReal([vr["pressure"]], [2.0e4])
+    with pytest.raises(Exception, match="status 2"):
+        s.doStep(0.0, 1e6)
+    msgs = [m for (st, c, m) in s.log if st == 2 and c == "logStatusDiscard"]
+    assert len(msgs) == 1 and "needs more than the 250000 pieces of work" in msgs[0] and "quarter period" in msgs[0], s.log
+    assert s.getReal([vr["displacement"], vr["velocity"]]) == [0.0, 0.0]
+    s.freeInstance()
+
+
+def test_an_unknown_log_category_is_a_warning(sdof_fmu, sdof_md):
+    s = slave(sdof_fmu, sdof_md, "cats")
+    s.setDebugLogging(True, ["logEvents", "noSuchCategory"])
+    assert [(st, c) for (st, c, m) in s.log if "noSuchCategory" in m] == [(1, "logStatusWarning")], s.log
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 1e-3)
+    s.terminate()
+    s.freeInstance()
+
+
+@pytest.mark.parametrize("rel,ok", [(0.0, True), (5e-13, True), (1e-9, False), (1e-6, False)])
+def test_a_step_past_the_stop_time_is_an_error(sdof_fmu, sdof_md, rel, ok):
+    """Only round-off (relative 1e-12) past the stop time of fmi2SetupExperiment."""
+    s = slave(sdof_fmu, sdof_md, "stop")
+    s.setupExperiment(startTime=0.0, stopTime=1e-3)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    if ok:
+        s.doStep(0.0, 1e-3 * (1 + rel))
+    else:
+        with pytest.raises(Exception, match="status 3"):
+            s.doStep(0.0, 1e-3 * (1 + rel))
+        assert any("goes past the stop time 0.001 s" in m for m in s.errors()), s.log
+    s.freeInstance()
+
+
+def test_a_corrupted_serialized_state_is_refused(sdof_fmu, sdof_md):
+    """Serialized states carry an FNV-1a 64 checksum: a flipped bit is fmi2Error."""
+    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
+    s = slave(sdof_fmu, sdof_md, "state")
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.setReal([vr["pressure"]], [8.0e4])
+    for i in range(20):
+        s.doStep(i * 1e-3, 1e-3)
+    state = s.getFMUstate()
+    b = s.serializeFMUstate(state)
+    assert len(b) == 184
+    s.setFMUstate(s.deSerializeFMUstate(b))
+    bad = bytearray(b)
+    bad[16] ^= 0x04  # a bit of the mass
+    with pytest.raises(Exception, match="status 3"):
+        s.deSerializeFMUstate(bytes(bad))
+    assert any("the serialized state is corrupted" in m for m in s.errors()), s.log
+    s.freeInstance()

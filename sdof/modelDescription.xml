@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Sdof" guid="{dc922321-dbaa-7f46-f40c-328c61092831}" description="Single-degree-of-freedom elastic-perfectly-plastic structure (UFC 3-340-02 / Biggs), integrated exactly for a pressure held constant over each step: pressure in, displacement and velocity out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sdof 0.1.0 (sdof/src/model_description.rs)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Sdof" guid="{4bf4c6c0-7b2b-bf14-0e88-56161f91f7cf}" description="Single-degree-of-freedom elastic-perfectly-plastic structure (UFC 3-340-02 / Biggs), integrated exactly for a pressure held constant over each step: pressure in, displacement and velocity out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sdof 0.1.0 (sdof/src/model_description.rs)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Sdof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -14,34 +14,35 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Instantiation, initialisation, yield and unloading events"/>
+    <Category name="logStatusWarning" description="Warnings, e.g. unknown categories given to fmi2SetDebugLogging (always logged)"/>
     <Category name="logStatusDiscard" description="Steps that failed and were discarded (always logged)"/>
     <Category name="logStatusError" description="Errors (always logged)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.2" stepSize="0.0001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="mass" valueReference="0" description="Mass M (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="100.0"/>
+    <ScalarVariable name="mass" valueReference="0" description="Mass M (1e-6 to 1e12 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-6" max="1e12" start="100.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="stiffness" valueReference="1" description="Elastic stiffness K (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1000000.0"/>
+    <ScalarVariable name="stiffness" valueReference="1" description="Elastic stiffness K (1e-3 to 1e15 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.001" max="1e15" start="1000000.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="damping" valueReference="2" description="Viscous damping coefficient; the total is C = damping + 2 damping_ratio sqrt(K M)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0.0" start="0.0"/>
+    <ScalarVariable name="damping" valueReference="2" description="Viscous damping coefficient (0 to 1e15 N.s/m); the total is C = damping + 2 damping_ratio sqrt(K M)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" max="1e15" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="damping_ratio" valueReference="3" description="Damping ratio zeta added to damping as 2 zeta sqrt(K M)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.0"/>
+    <ScalarVariable name="damping_ratio" valueReference="3" description="Damping ratio zeta (0 to 100) added to damping as 2 zeta sqrt(K M)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="yield_resistance" valueReference="4" description="Yield resistance R_u of the elastic-perfectly-plastic resistance (&gt; 0; a huge value gives an elastic structure)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="50000.0"/>
+    <ScalarVariable name="yield_resistance" valueReference="4" description="Yield resistance R_u of the elastic-perfectly-plastic resistance (1e-6 to 1e30 N; a huge value gives an elastic structure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="1e-6" max="1e30" start="50000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="area" valueReference="5" description="Loaded area A: force = area (pressure - ambient_pressure) (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="1.0"/>
+    <ScalarVariable name="area" valueReference="5" description="Loaded area A (1e-6 to 1e6 m2): force = area (pressure - ambient_pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-6" max="1e6" start="1.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="ambient_pressure" valueReference="6" description="Subtracted from the input pressure: 0 for an overpressure input, the ambient pressure (e.g. 101325) for an absolute one" causality="parameter" variability="fixed" initial="exact">

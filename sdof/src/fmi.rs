@@ -6,21 +6,27 @@
 //!   Co-Simulation state machine (spec. 4.2.4), the body runs inside `catch_unwind` (no panic
 //!   crosses the C boundary), and an fmi2Error makes the instance error-state until
 //!   fmi2Reset (or fmi2SetFMUstate of a state saved before).
-//! * Errors and discards are always logged, naming the function, the variable, its value and
-//!   the allowed range; `logEvents` messages only with debug logging on.
+//! * Warnings, errors and discards are always logged, naming the function, the variable, its
+//!   value and the allowed range; `logEvents` messages only with debug logging on. An unknown
+//!   category given to fmi2SetDebugLogging is ignored with fmi2Warning.
 //! * Parameters (fixed) are set in Instantiated or InitializationMode; each value is checked
-//!   on its own at fmi2SetReal (finite; > 0 or >= 0), the combination at
-//!   fmi2ExitInitializationMode (`|initial_displacement| <= yield_resistance / stiffness`).
+//!   on its own at fmi2SetReal (finite, within the `min` / `max` of the variable table), the
+//!   combination at fmi2ExitInitializationMode (`|initial_displacement| <= yield_resistance /
+//!   stiffness`), which also refuses initial outputs that are not finite.
 //!   The input `pressure` is set in those states and at communication points; a non-finite
 //!   value is an fmi2Error. It is held constant over the following fmi2DoStep.
-//! * fmi2DoStep integrates exactly ([`crate::model`]); a step whose result is not finite is
-//!   refused with fmi2Discard and leaves the state unchanged (StepFailed).
+//! * fmi2DoStep integrates exactly ([`crate::model`]); a step whose result is not finite, or
+//!   that would need more than [`crate::model::MAX_WORK`] pieces, is refused with fmi2Discard
+//!   and leaves the state unchanged (StepFailed). A step ending after the stop time of
+//!   fmi2SetupExperiment by more than round-off (relative 1e-12) is an fmi2Error.
+//! * Serialized FMU states carry an FNV-1a 64 checksum and are validated like fmi2SetReal
+//!   values before they are accepted.
 
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 
 use crate::model::{Params, State};
-use crate::model_description::{LOG_CATEGORIES, guid};
-use crate::variables::{Causality, Id, Lower, by_vr, default_params};
+use crate::model_description::{LOG_CATEGORIES, fnv1a64, guid};
+use crate::variables::{Causality, Id, VARIABLES, by_vr, default_params, num, parameter};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -81,6 +87,8 @@ pub struct fmi2CallbackFunctions {
 }
 
 const MAGIC: u64 = 0x5344_4f46_494e_5354; // "SDOFINST"
+/// The relative round-off by which a step may end after the stop time of fmi2SetupExperiment.
+pub const STOP_TIME_ROUND_OFF: f64 = 1e-12;
 const STATE_MAGIC: u64 = 0x5344_4f46_5354_4154; // "SDOFSTAT"
 
 /// States of the Co-Simulation state machine (bits for the allowed-state masks).
@@ -192,7 +200,8 @@ impl Snapshot {
         })
     }
 
-    /// The snapshot as little-endian f64s after a tag (fmi2SerializeFMUstate).
+    /// The snapshot as little-endian f64s after a tag, followed by the FNV-1a 64 checksum of
+    /// everything before it (fmi2SerializeFMUstate).
     fn to_bytes(self) -> Vec<u8> {
         let (p, s) = (&self.params, &self.state);
         let fields = [
@@ -218,18 +227,29 @@ impl Snapshot {
             s.plastic_work,
             s.damping_work,
         ];
-        let mut b = STATE_MAGIC.to_le_bytes().to_vec();
+        let mut b = SERIAL_MAGIC.to_le_bytes().to_vec();
         for f in fields {
             b.extend_from_slice(&f.to_le_bytes());
         }
+        let sum = checksum(&b);
+        b.extend_from_slice(&sum.to_le_bytes());
         b
     }
 
+    /// The snapshot of [`Snapshot::to_bytes`]: refused when the size, the tag or the checksum
+    /// differ, or when the content fails [`Snapshot::validate`].
     fn from_bytes(b: &[u8]) -> Result<Snapshot, String> {
-        if b.len() != SERIALIZED_SIZE || b[..8] != STATE_MAGIC.to_le_bytes() {
+        if b.len() != SERIALIZED_SIZE || b[..8] != SERIAL_MAGIC.to_le_bytes() {
             return Err(format!("not a serialized Sdof state ({} bytes; expected {SERIALIZED_SIZE} starting with the Sdof tag)", b.len()));
         }
-        let f: Vec<f64> = b[8..].chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
+        let (payload, tail) = b.split_at(SERIALIZED_SIZE - 8);
+        let (stored, computed) = (u64::from_le_bytes(tail.try_into().expect("8 bytes")), checksum(payload));
+        if stored != computed {
+            return Err(format!(
+                "the serialized state is corrupted: its checksum is {stored:#018x}, its content hashes to {computed:#018x} (FNV-1a 64)"
+            ));
+        }
+        let f: Vec<f64> = payload[8..].chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
         let fsm = [Fsm::Instantiated, Fsm::InitializationMode, Fsm::StepComplete, Fsm::StepFailed, Fsm::Terminated, Fsm::Error]
             .into_iter()
             .find(|s| *s as u32 as f64 == f[0])
@@ -245,23 +265,71 @@ impl Snapshot {
             initial_displacement: f[8],
             initial_velocity: f[9],
         };
+        let regime = [-1i8, 0, 1]
+            .into_iter()
+            .find(|r| *r as f64 == f[16])
+            .ok_or_else(|| format!("the serialized state has regime = {}: it must be -1, 0 or 1", f[16]))?;
         let state = State {
             time: f[12],
             plastic: f[13],
             elastic: f[14],
             velocity: f[15],
-            regime: f[16] as i8,
+            regime,
             max_abs: f[17],
             external_work: f[18],
             plastic_work: f[19],
             damping_work: f[20],
         };
-        Ok(Snapshot { fsm, params, pressure: f[10], start_time: f[11], state })
+        let snap = Snapshot { fsm, params, pressure: f[10], start_time: f[11], state };
+        snap.validate().map_err(|m| format!("the serialized state is refused: {m}"))?;
+        Ok(snap)
+    }
+
+    /// What a state of an instance always satisfies: every parameter and the input as
+    /// fmi2SetReal checks them, a finite start time and finite state; once initialised
+    /// (StepComplete, StepFailed, Terminated) also the combination of fmi2ExitInitializationMode,
+    /// `|u| <= x_e` and finite outputs.
+    fn validate(&self) -> Result<(), String> {
+        for v in &VARIABLES {
+            let x = match v.causality {
+                Causality::Parameter => parameter(&self.params, v.id).expect("a parameter"),
+                Causality::Input => self.pressure,
+                Causality::Output => continue,
+            };
+            v.check(x)?;
+        }
+        if !self.start_time.is_finite() {
+            return Err(format!("start time = {} s is not finite", self.start_time));
+        }
+        if let Some(bad) = self.state.non_finite() {
+            return Err(format!("the state is not finite: {bad}"));
+        }
+        if matches!(self.fsm, Fsm::StepComplete | Fsm::StepFailed | Fsm::Terminated) {
+            let p = &self.params;
+            p.validate()?;
+            let (u, xe) = (self.state.elastic, p.yield_displacement());
+            if u.abs() > xe {
+                return Err(format!("the elastic deformation u = {} m is beyond the yield displacement x_e = {} m", num(u), num(xe)));
+            }
+            if let Some(bad) = self.state.outputs(p).non_finite() {
+                return Err(format!("an output is not finite: {bad}"));
+            }
+        }
+        Ok(())
     }
 }
 
-/// Bytes of a serialized state: tag + 21 f64.
-pub const SERIALIZED_SIZE: usize = 8 + 21 * 8;
+/// Bytes of a serialized state: tag + 21 f64 + checksum.
+pub const SERIALIZED_SIZE: usize = 8 + 21 * 8 + 8;
+
+/// Tag of a serialized state (its format: the tag, 21 f64, the checksum).
+const SERIAL_MAGIC: u64 = 0x5344_4f46_5345_5232; // "SDOFSER2"
+
+/// The checksum of a serialized state: FNV-1a 64 (offset basis 0xcbf29ce484222325) of the
+/// bytes before it. A single changed bit always changes it (each step of FNV-1a is a bijection).
+fn checksum(payload: &[u8]) -> u64 {
+    fnv1a64(0xcbf2_9ce4_8422_2325, payload)
+}
 
 #[repr(C)]
 struct Instance {
@@ -430,8 +498,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if g != guid() {
             return fail(&format!("GUID {g:?} does not match this binary's {:?}: modelDescription.xml and binary differ", guid()));
         }
-        let inst =
-            Box::new(Instance { magic: MAGIC, name, callbacks: cb, logging: loggingOn != 0, categories: u32::MAX, stop_time: None, s: Snapshot::new() });
+        let inst = Box::new(Instance {
+            magic: MAGIC,
+            name,
+            callbacks: cb,
+            logging: loggingOn != 0,
+            categories: u32::MAX,
+            stop_time: None,
+            s: Snapshot::new(),
+        });
         inst.log(OK, "logEvents", &format!("fmi2Instantiate: Sdof {} instantiated", guid()));
         Box::into_raw(inst) as fmi2Component
     }));
@@ -461,20 +536,30 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     with(c, "fmi2SetDebugLogging", ANY, |inst| {
         let cats = unsafe { slice(categories, nCategories, "categories") }?;
         let mut mask = if cats.is_empty() { u32::MAX } else { 0 };
+        let mut unknown = Vec::new();
         for &p in cats {
             if p.is_null() {
                 return error("a category is NULL");
             }
-            let n = unsafe { CStr::from_ptr(p) }.to_string_lossy();
-            let Some(k) = LOG_CATEGORIES.iter().position(|(c, _)| *c == n) else {
-                let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
-                return error(format!("unknown log category {n:?}; the categories are {known:?}"));
-            };
-            mask |= 1 << k;
+            let n = unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+            match LOG_CATEGORIES.iter().position(|(c, _)| *c == n) {
+                Some(k) => mask |= 1 << k,
+                None => unknown.push(n),
+            }
         }
         inst.logging = loggingOn != 0;
         inst.categories = mask;
-        Ok(OK)
+        if unknown.is_empty() {
+            return Ok(OK);
+        }
+        // FMI 2.0 leaves the category names to the FMU: an unknown one is ignored, not fatal.
+        let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
+        inst.log(
+            WARNING,
+            "logStatusWarning",
+            &format!("fmi2SetDebugLogging: unknown log categories {unknown:?} ignored; the categories are {known:?}"),
+        );
+        Ok(WARNING)
     })
 }
 
@@ -517,7 +602,19 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2ExitInitializationMode", INIT, |inst| {
         inst.s.params.validate().or_else(error)?;
-        inst.s.state = State::initial(&inst.s.params, inst.s.start_time);
+        let p = &inst.s.params;
+        let state = State::initial(p, inst.s.start_time);
+        if let Some(bad) = state.outputs(p).non_finite() {
+            return error(format!(
+                "the initial {bad} is not finite (mass = {} kg, stiffness = {} N/m, yield_resistance = {} N, initial_displacement = {} m, initial_velocity = {} m/s)",
+                num(p.mass),
+                num(p.stiffness),
+                num(p.yield_resistance),
+                num(p.initial_displacement),
+                num(p.initial_velocity)
+            ));
+        }
+        inst.s.state = state;
         inst.s.fsm = Fsm::StepComplete;
         let p = &inst.s.params;
         let w = (p.stiffness / p.mass).sqrt();
@@ -577,7 +674,6 @@ pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueRefer
         let vals = unsafe { slice(value, nvr, "value") }?;
         for (r, &x) in vr.iter().zip(vals) {
             let Some(v) = by_vr(*r) else { return error(format!("unknown value reference {r}")) };
-            let unit = v.unit.unwrap_or("");
             match v.causality {
                 Causality::Output => return error(format!("{} (VR {r}) is an output and cannot be set", v.name)),
                 Causality::Parameter if inst.s.fsm == Fsm::StepComplete => {
@@ -585,15 +681,7 @@ pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueRefer
                 }
                 _ => {}
             }
-            let range = match v.lower {
-                _ if !x.is_finite() => Some("it must be finite"),
-                Lower::Positive if x <= 0.0 => Some("it must be finite and > 0"),
-                Lower::NonNegative if x < 0.0 => Some("it must be finite and >= 0"),
-                _ => None,
-            };
-            if let Some(why) = range {
-                return error(format!("{} = {x} {unit} is out of range: {why}", v.name));
-            }
+            v.check(x).or_else(error)?;
             *inst.s.slot(v.id).expect("parameters and inputs have a slot") = x;
         }
         Ok(OK)
@@ -800,18 +888,24 @@ pub unsafe extern "C" fn fmi2DoStep(
         if !(t.is_finite() && (t - now).abs() <= 1e-9 * now.abs() + 1e-6 * h) {
             return error(format!("currentCommunicationPoint = {t} s is not the FMU's time {now} s (the end of the previous step)"));
         }
-        // The same round-off allowance for the end of the step against the stop time.
-        if let Some(stop) = inst.stop_time
-            && t + h > stop + 1e-9 * stop.abs() + 1e-6 * h
-        {
-            return error(format!("the step to {} s goes past the stop time {stop} s of fmi2SetupExperiment", t + h));
+        // FMI 2.0 (fmi2SetupExperiment): "if the environment tries to compute past stopTime the
+        // FMU has to return fmi2Status = fmi2Error". Only the round-off of the master's clock is
+        // allowed: t + h <= stop + 1e-12 max(|stop|, |t + h|) + 1e-300.
+        if let Some(stop) = inst.stop_time {
+            let end = t + h;
+            if end - stop > STOP_TIME_ROUND_OFF * stop.abs().max(end.abs()) + 1e-300 {
+                return error(format!(
+                    "the step from t = {t} s with h = {h} s ends at {end} s and goes past the stop time {stop} s of fmi2SetupExperiment (by {} s; round-off of relative {STOP_TIME_ROUND_OFF:e} is allowed)",
+                    num(end - stop)
+                ));
+            }
         }
         inst.s.state.time = t;
         let f = inst.s.force();
         let before = inst.s.state.regime;
         if let Err(m) = inst.s.state.step(&inst.s.params, f, h) {
             inst.s.fsm = Fsm::StepFailed;
-            return Err(Fail::Discard(m));
+            return Err(Fail::Discard(format!("t = {t} s: {m}")));
         }
         let after = inst.s.state.regime;
         if after != before {

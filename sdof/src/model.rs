@@ -46,6 +46,13 @@
 //! continuous. The answer is therefore independent of the communication step for a
 //! piecewise-constant load up to round-off.
 //!
+//! # Bounded work
+//!
+//! Every phase, quarter-period piece and quadrature piece of one step is counted ([`Work`]); a
+//! step that would need more than [`MAX_WORK`] is refused before it runs away (a long step of a
+//! stiff or heavily damped structure), and the state is left unchanged. So is a step whose
+//! outputs are not all finite.
+//!
 //! # Energies
 //!
 //! `external_work = sum F dx` (exact for a load constant over each step: `int F v dt = F dx`),
@@ -55,26 +62,29 @@
 //! residual of the balance. With initial conditions, `external_work + E0 = kinetic + strain +
 //! dissipated`, `E0 = M v0^2/2 + K x0^2/2`.
 
-/// Parameters of the structure and its load.
+use crate::variables::{Causality, VARIABLES, num, parameter};
+
+/// Parameters of the structure and its load (ranges: [`crate::variables`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Params {
-    /// Mass `M` (kg), > 0.
+    /// Mass `M` (kg), [`crate::variables::MASS_RANGE`].
     pub mass: f64,
-    /// Stiffness `K` (N/m), > 0.
+    /// Stiffness `K` (N/m), [`crate::variables::STIFFNESS_RANGE`].
     pub stiffness: f64,
-    /// Viscous damping coefficient (N s/m), >= 0.
+    /// Viscous damping coefficient (N s/m), [`crate::variables::DAMPING_RANGE`].
     pub damping: f64,
-    /// Damping ratio added to `damping` as `2 zeta sqrt(K M)`, >= 0.
+    /// Damping ratio added to `damping` as `2 zeta sqrt(K M)`, [`crate::variables::DAMPING_RATIO_RANGE`].
     pub damping_ratio: f64,
-    /// Yield resistance `R_u` (N), > 0 (use a large value for a purely elastic structure).
+    /// Yield resistance `R_u` (N), [`crate::variables::YIELD_RESISTANCE_RANGE`] (use a large
+    /// value for a purely elastic structure).
     pub yield_resistance: f64,
-    /// Loaded area `A` (m^2), > 0.
+    /// Loaded area `A` (m^2), [`crate::variables::AREA_RANGE`].
     pub area: f64,
-    /// Pressure subtracted from the input before it is multiplied by the area (Pa).
+    /// Pressure subtracted from the input before it is multiplied by the area (Pa), finite.
     pub ambient_pressure: f64,
     /// Displacement at the start time (m), `|x0| <= R_u / K` (elastic, no permanent set).
     pub initial_displacement: f64,
-    /// Velocity at the start time (m/s).
+    /// Velocity at the start time (m/s), finite.
     pub initial_velocity: f64,
 }
 
@@ -105,34 +115,20 @@ impl Params {
         self.yield_resistance / self.stiffness
     }
 
-    /// Every parameter in its range, or a message naming the first bad one and its range.
+    /// Every parameter in its range (the ranges of [`crate::variables::VARIABLES`], as
+    /// `fmi2SetReal` checks them) and `|initial_displacement| <= R_u / K`, or a message naming
+    /// the first bad one and its range.
     pub fn validate(&self) -> Result<(), String> {
-        let pos = [
-            ("mass", self.mass, "kg"),
-            ("stiffness", self.stiffness, "N/m"),
-            ("yield_resistance", self.yield_resistance, "N"),
-            ("area", self.area, "m2"),
-        ];
-        for (n, v, u) in pos {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("{n} = {v} {u} is out of range: it must be finite and > 0"));
-            }
-        }
-        for (n, v, u) in [("damping", self.damping, "N.s/m"), ("damping_ratio", self.damping_ratio, "1")] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("{n} = {v} {u} is out of range: it must be finite and >= 0"));
-            }
-        }
-        for (n, v, u) in [("ambient_pressure", self.ambient_pressure, "Pa"), ("initial_velocity", self.initial_velocity, "m/s")] {
-            if !v.is_finite() {
-                return Err(format!("{n} = {v} {u} is out of range: it must be finite"));
-            }
+        for v in VARIABLES.iter().filter(|v| v.causality == Causality::Parameter) {
+            v.check(parameter(self, v.id).expect("a parameter"))?;
         }
         let xe = self.yield_displacement();
         let x0 = self.initial_displacement;
         if !(x0.is_finite() && x0.abs() <= xe) {
             return Err(format!(
-                "initial_displacement = {x0} m is out of range: it must lie in the elastic range [-{xe}, {xe}] m (yield_resistance / stiffness)"
+                "initial_displacement = {} m is out of range: it must lie in the elastic range [-{xe}, {xe}] m (yield_resistance / stiffness)",
+                num(x0),
+                xe = num(xe)
             ));
         }
         Ok(())
@@ -220,12 +216,15 @@ const GL: [(f64, f64); 4] = [
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
 ];
 
-/// `int_0^T f dt` by 8-point Gauss-Legendre on pieces with `rate * dt <= 1`.
-fn quad(f: impl Fn(f64) -> f64, t_end: f64, rate: f64) -> f64 {
+/// `int_0^T f dt` by 8-point Gauss-Legendre on pieces with `rate * dt <= 1`, the pieces
+/// counted in `work` (and refused before any is computed when they would pass the cap).
+fn quad(f: impl Fn(f64) -> f64, t_end: f64, rate: f64, work: &mut Work) -> Result<f64, Overrun> {
     if t_end <= 0.0 {
-        return 0.0;
+        return Ok(0.0);
     }
-    let n = (t_end * rate).ceil().max(1.0) as usize;
+    let n = (t_end * rate).ceil().max(1.0);
+    work.take(Piece::Quadrature, n, t_end / n)?;
+    let n = n as usize;
     let dt = t_end / n as f64;
     let mut s = 0.0;
     for i in 0..n {
@@ -235,7 +234,7 @@ fn quad(f: impl Fn(f64) -> f64, t_end: f64, rate: f64) -> f64 {
             s += w * h * (f(c - h * x) + f(c + h * x));
         }
     }
-    s
+    Ok(s)
 }
 
 /// First `t` in `(lo, hi]` with `pred(t)` true, given `!pred(lo)` and `pred(hi)`, to adjacent doubles.
@@ -254,8 +253,65 @@ fn bisect(mut lo: f64, mut hi: f64, pred: impl Fn(f64) -> bool) -> f64 {
     hi
 }
 
-/// Maximum number of phases (elastic / plastic) in one step before the step is refused.
-pub const MAX_PHASES: usize = 100_000;
+/// The most pieces one step may take: elastic and plastic phases, pieces of a quarter period
+/// `pi / (2 omega_d)` of an elastic phase, and quadrature pieces `1 / (omega + 2 zeta omega)`
+/// (elastic) or `1 / beta` (plastic) of the damping work, all counted together. Each piece is
+/// bounded work (a few closed-form evaluations, at most two bisections of at most 200
+/// halvings, 8 quadrature nodes), so one step is bounded; a step that would need more is
+/// refused (the FMI layer: fmi2Discard) and leaves the state unchanged.
+pub const MAX_WORK: u64 = 250_000;
+
+/// What a piece of work is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Piece {
+    /// An elastic or plastic phase (between two transitions).
+    Phase,
+    /// A quarter-period piece of an elastic phase.
+    Elastic,
+    /// A quadrature piece of the damping work.
+    Quadrature,
+}
+
+/// The pieces one step took (see [`MAX_WORK`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Work {
+    /// Elastic and plastic phases.
+    pub phases: u64,
+    /// Quarter-period pieces of elastic phases.
+    pub elastic_pieces: u64,
+    /// Quadrature pieces of the damping work.
+    pub quadrature_pieces: u64,
+}
+
+/// The cap was reached: `wanted` more pieces of the kind `piece`, each `len` seconds long
+/// (0 for phases), did not fit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Overrun {
+    piece: Piece,
+    wanted: f64,
+    len: f64,
+}
+
+impl Work {
+    /// All pieces.
+    pub fn total(&self) -> u64 {
+        self.phases + self.elastic_pieces + self.quadrature_pieces
+    }
+
+    fn take(&mut self, piece: Piece, n: f64, len: f64) -> Result<(), Overrun> {
+        // A non-finite count does not fit either.
+        if n.is_nan() || n > (MAX_WORK - self.total()) as f64 {
+            return Err(Overrun { piece, wanted: n, len });
+        }
+        let n = n as u64;
+        match piece {
+            Piece::Phase => self.phases += n,
+            Piece::Elastic => self.elastic_pieces += n,
+            Piece::Quadrature => self.quadrature_pieces += n,
+        }
+        Ok(())
+    }
+}
 
 /// The state of the structure.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -305,6 +361,29 @@ pub struct Outputs {
     pub external_work: f64,
 }
 
+impl Outputs {
+    /// The outputs with their variable names and units.
+    pub fn named(&self) -> [(&'static str, f64, &'static str); 10] {
+        [
+            ("displacement", self.displacement, " m"),
+            ("velocity", self.velocity, " m/s"),
+            ("resistance", self.resistance, " N"),
+            ("max_displacement", self.max_displacement, " m"),
+            ("ductility", self.ductility, ""),
+            ("plastic_displacement", self.plastic_displacement, " m"),
+            ("kinetic_energy", self.kinetic_energy, " J"),
+            ("strain_energy", self.strain_energy, " J"),
+            ("dissipated_energy", self.dissipated_energy, " J"),
+            ("external_work", self.external_work, " J"),
+        ]
+    }
+
+    /// The first output that is not finite, as `name = value unit`, if any.
+    pub fn non_finite(&self) -> Option<String> {
+        self.named().into_iter().find(|(_, v, _)| !v.is_finite()).map(|(n, v, u)| format!("{n} = {v}{u}"))
+    }
+}
+
 impl State {
     /// The state at the start time: elastic, no permanent set.
     pub fn initial(p: &Params, t0: f64) -> State {
@@ -347,32 +426,59 @@ impl State {
         self.max_abs = self.max_abs.max(self.displacement().abs());
     }
 
-    /// Advance by `h > 0` under the constant force `force` (N). Errors leave `self` unchanged.
-    pub fn step(&mut self, p: &Params, force: f64, h: f64) -> Result<(), String> {
+    /// The first field that is not finite, as `name = value`, if any.
+    pub fn non_finite(&self) -> Option<String> {
+        [
+            ("time", self.time),
+            ("plastic", self.plastic),
+            ("elastic", self.elastic),
+            ("velocity", self.velocity),
+            ("max_abs", self.max_abs),
+            ("external_work", self.external_work),
+            ("plastic_work", self.plastic_work),
+            ("damping_work", self.damping_work),
+        ]
+        .into_iter()
+        .find(|(_, v)| !v.is_finite())
+        .map(|(n, v)| format!("{n} = {v}"))
+    }
+
+    /// Advance by `h > 0` under the constant force `force` (N); returns the pieces it took.
+    /// Refused, leaving `self` unchanged: a non-finite or non-positive `h`, a non-finite force,
+    /// a step needing more than [`MAX_WORK`] pieces, and a result with an output (or a state
+    /// field) that is not finite.
+    pub fn step(&mut self, p: &Params, force: f64, h: f64) -> Result<Work, String> {
         if !(h.is_finite() && h > 0.0 && force.is_finite()) {
             return Err(format!("step of {h} s under {force} N: the step must be finite and > 0 and the force finite"));
         }
         let mut s = *self;
         let osc = Osc::new(p);
+        let mut work = Work::default();
         let mut done = 0.0;
-        let mut phases = 0;
         while done < h {
-            phases += 1;
-            if phases > MAX_PHASES {
-                return Err(format!("more than {MAX_PHASES} elastic/plastic transitions in one step of {h} s"));
-            }
-            s.decide(p, force);
-            let rem = h - done;
-            let dt = if s.regime == 0 { s.elastic_phase(p, &osc, force, rem) } else { s.plastic_phase(p, force, rem) };
-            done = if dt >= rem { h } else { done + dt };
+            let dt = s.phase(p, &osc, force, h - done, &mut work).map_err(|o| overrun_message(p, &osc, h, &work, o))?;
+            done = if dt >= h - done { h } else { done + dt };
         }
         s.time = self.time + h;
-        let o = s.outputs(p);
-        if ![o.displacement, o.velocity, o.external_work, o.dissipated_energy].iter().all(|v| v.is_finite()) {
-            return Err(format!("the state is no longer finite after the step of {h} s (x = {}, v = {})", o.displacement, o.velocity));
+        if let Some(bad) = s.outputs(p).non_finite().or_else(|| s.non_finite()) {
+            let o = s.outputs(p);
+            return Err(format!(
+                "the result of the step of {} s under {} N is not finite: {bad} (x = {} m, v = {} m/s)",
+                num(h),
+                num(force),
+                num(o.displacement),
+                num(o.velocity)
+            ));
         }
         *self = s;
-        Ok(())
+        Ok(work)
+    }
+
+    /// One phase (elastic or plastic) for up to `rem`; returns its duration.
+    fn phase(&mut self, p: &Params, osc: &Osc, force: f64, rem: f64, work: &mut Work) -> Result<f64, Overrun> {
+        work.take(Piece::Phase, 1.0, 0.0)?;
+        self.decide(p, force);
+        if self.regime == 0 { self.elastic_phase(p, osc, force, rem, work) } else { self.plastic_phase(p, force, rem, work) }
     }
 
     /// Enter or leave yielding at the start of a phase.
@@ -394,7 +500,7 @@ impl State {
     }
 
     /// Elastic motion for up to `rem`; returns its duration (`rem` when it does not yield).
-    fn elastic_phase(&mut self, p: &Params, osc: &Osc, f: f64, rem: f64) -> f64 {
+    fn elastic_phase(&mut self, p: &Params, osc: &Osc, f: f64, rem: f64, work: &mut Work) -> Result<f64, Overrun> {
         let xe = p.yield_displacement();
         let (u0, v0) = (self.elastic, self.velocity);
         let y0 = u0 - f / p.stiffness;
@@ -412,6 +518,7 @@ impl State {
         let mut a = 0.0;
         let (mut ua, mut va) = (u0, v0);
         'pieces: while a < rem {
+            work.take(Piece::Elastic, 1.0, piece)?;
             let b = (a + piece).min(rem);
             let (ub, vb) = at(b);
             // Monotone parts of [a, b]: split at the turning point, if any.
@@ -445,7 +552,7 @@ impl State {
         let (u1, v1) = at(end);
         let c = p.c();
         if c > 0.0 {
-            self.damping_work += c * quad(|t| at(t).1.powi(2), end, osc.rate());
+            self.damping_work += c * quad(|t| at(t).1.powi(2), end, osc.rate(), work)?;
         }
         self.external_work += f * (u1 - u0);
         self.elastic = u1;
@@ -456,11 +563,11 @@ impl State {
             self.regime = sg as i8;
         }
         self.note_position();
-        end
+        Ok(end)
     }
 
     /// Plastic motion for up to `rem`; returns its duration (`rem` when the velocity does not reverse).
-    fn plastic_phase(&mut self, p: &Params, f: f64, rem: f64) -> f64 {
+    fn plastic_phase(&mut self, p: &Params, f: f64, rem: f64, work: &mut Work) -> Result<f64, Overrun> {
         let s = self.regime as f64;
         let g = (f - s * p.yield_resistance) / p.mass;
         let beta = p.c() / p.mass;
@@ -485,7 +592,7 @@ impl State {
         let end = reverse.min(rem);
         let dx = v0 * e1(end) + g * e2(end);
         if beta > 0.0 {
-            self.damping_work += p.c() * quad(|t| vel(t).powi(2), end, beta);
+            self.damping_work += p.c() * quad(|t| vel(t).powi(2), end, beta, work)?;
         }
         self.external_work += f * dx;
         self.plastic_work += p.yield_resistance * s * dx;
@@ -497,6 +604,38 @@ impl State {
             self.velocity = vel(end);
         }
         self.note_position();
-        end
+        Ok(end)
     }
+}
+
+/// The message of a step refused at [`MAX_WORK`]: the cause, the pieces so far, the rates that
+/// set their number and the longest step that would fit.
+fn overrun_message(p: &Params, osc: &Osc, h: f64, work: &Work, o: Overrun) -> String {
+    let beta = p.c() / p.mass;
+    let wd = match osc.kind {
+        Kind::Under(wd) => wd,
+        _ => 0.0,
+    };
+    // Pieces per second: quarter periods of the elastic motion, and with damping the
+    // quadrature pieces of an elastic (omega + 2 zeta omega) or plastic (beta) phase.
+    let damped = if p.c() > 0.0 { 1.0 } else { 0.0 };
+    let per_s = 2.0 * wd / std::f64::consts::PI + damped * osc.rate().max(beta);
+    let cause = match o.piece {
+        Piece::Phase => "elastic/plastic phase (transition)".to_string(),
+        Piece::Elastic => format!("quarter period(s) pi / (2 omega_d) = {} s of elastic motion", num(o.len)),
+        Piece::Quadrature => format!("quadrature piece(s) of the damping work ({} s each)", num(o.len)),
+    };
+    let hint =
+        if per_s > 0.0 { format!("; take communication steps of at most about {} s", num(MAX_WORK as f64 / per_s)) } else { String::new() };
+    format!(
+        "the step of {} s needs more than the {MAX_WORK} pieces of work one step may take: after {} phase(s), {} quarter-period piece(s) and {} quadrature piece(s), {} more {cause} did not fit (omega = {} rad/s, zeta = {}, beta = C / M = {} 1/s){hint}",
+        num(h),
+        work.phases,
+        work.elastic_pieces,
+        work.quadrature_pieces,
+        num(o.wanted),
+        num(osc.w),
+        num(osc.zw / osc.w),
+        num(beta)
+    )
 }

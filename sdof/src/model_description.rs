@@ -3,7 +3,7 @@
 //! so an XML that does not match the binary is refused at `fmi2Instantiate`. Element order
 //! follows the FMI 2.0 XSD.
 
-use crate::variables::{Causality, Lower, UNITS, VARIABLES};
+use crate::variables::{Causality, UNITS, VARIABLES, num};
 use std::fmt::Write;
 use std::sync::OnceLock;
 
@@ -15,9 +15,10 @@ pub const DEFAULT_STOP_TIME: f64 = 0.2;
 /// Default communication step.
 pub const DEFAULT_STEP_SIZE: f64 = 1e-4;
 
-/// Log categories: name, description. Errors and discards are always logged.
-pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+/// Log categories: name, description. Warnings, errors and discards are always logged.
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ("logEvents", "Instantiation, initialisation, yield and unloading events"),
+    ("logStatusWarning", "Warnings, e.g. unknown categories given to fmi2SetDebugLogging (always logged)"),
     ("logStatusDiscard", "Steps that failed and were discarded (always logged)"),
     ("logStatusError", "Errors (always logged)"),
 ];
@@ -93,8 +94,8 @@ pub fn render(guid: &str) -> String {
         if let Some(u) = d.unit {
             let _ = write!(a, r#" unit="{}""#, esc(u));
         }
-        if d.lower == Lower::NonNegative {
-            a += r#" min="0.0""#;
+        if let Some((lo, hi)) = d.range {
+            let _ = write!(a, r#" min="{}" max="{}""#, num(lo), num(hi));
         }
         if let Some(s) = d.start {
             let _ = write!(a, r#" start="{}""#, real(s));
@@ -122,7 +123,8 @@ pub fn render(guid: &str) -> String {
     x
 }
 
-fn fnv1a64(seed: u64, bytes: &[u8]) -> u64 {
+/// FNV-1a 64 of `bytes` from `seed` (the offset basis).
+pub(crate) fn fnv1a64(seed: u64, bytes: &[u8]) -> u64 {
     bytes.iter().fold(seed, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
 }
 

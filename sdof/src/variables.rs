@@ -44,16 +44,9 @@ pub enum Id {
     ExternalWork,
 }
 
-/// Lower bound of a parameter.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Lower {
-    /// Any finite value.
-    None,
-    /// `> 0` (not expressible as an XML `min`; stated in the description).
-    Positive,
-    /// `>= 0` (`min="0"`).
-    NonNegative,
-}
+/// Smallest and largest accepted value of a parameter (inclusive; both in modelDescription.xml
+/// as `min` / `max`). Every value must also be finite.
+pub type Range = Option<(f64, f64)>;
 
 /// One variable.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,8 +61,8 @@ pub struct Var {
     pub causality: Causality,
     /// Start value (parameters and the input).
     pub start: Option<f64>,
-    /// Range of a parameter.
-    pub lower: Lower,
+    /// Range of a parameter (`None`: any finite value).
+    pub range: Range,
     /// Unit (one of [`UNITS`]), `None` for dimensionless.
     pub unit: Option<&'static str>,
     /// Description.
@@ -89,12 +82,12 @@ pub const UNITS: [(&str, [i32; 3]); 9] = [
     ("m2", [0, 2, 0]),
 ];
 
-const fn par(id: Id, name: &'static str, vr: u32, start: f64, lower: Lower, unit: Option<&'static str>, description: &'static str) -> Var {
-    Var { id, name, vr, causality: Causality::Parameter, start: Some(start), lower, unit, description }
+const fn par(id: Id, name: &'static str, vr: u32, start: f64, range: Range, unit: Option<&'static str>, description: &'static str) -> Var {
+    Var { id, name, vr, causality: Causality::Parameter, start: Some(start), range, unit, description }
 }
 
 const fn out(id: Id, name: &'static str, vr: u32, unit: Option<&'static str>, description: &'static str) -> Var {
-    Var { id, name, vr, causality: Causality::Output, start: None, lower: Lower::None, unit, description }
+    Var { id, name, vr, causality: Causality::Output, start: None, range: None, unit, description }
 }
 
 const D: Params = Params {
@@ -109,44 +102,66 @@ const D: Params = Params {
     initial_velocity: 0.0,
 };
 
+/// `mass` (kg): a milligram to a billion tonnes.
+pub const MASS_RANGE: (f64, f64) = (1e-6, 1e12);
+/// `stiffness` (N/m). With [`MASS_RANGE`]: `omega = sqrt(K/M)` from 3.2e-8 to 3.2e10 rad/s.
+pub const STIFFNESS_RANGE: (f64, f64) = (1e-3, 1e15);
+/// `damping` (N s/m).
+pub const DAMPING_RANGE: (f64, f64) = (0.0, 1e15);
+/// `damping_ratio` (structures: 0.01 to 0.2; up to 100 for heavily overdamped devices).
+pub const DAMPING_RATIO_RANGE: (f64, f64) = (0.0, 100.0);
+/// `yield_resistance` (N); the top is "never yields" for any load these masses can take.
+/// With [`STIFFNESS_RANGE`]: `x_e = R_u / K` from 1e-21 to 1e33 m (never 0 or infinite).
+pub const YIELD_RESISTANCE_RANGE: (f64, f64) = (1e-6, 1e30);
+/// `area` (m^2): a square millimetre to a square kilometre.
+pub const AREA_RANGE: (f64, f64) = (1e-6, 1e6);
+
 /// The variables, in `modelDescription.xml` order (index = position + 1).
 pub const VARIABLES: [Var; 20] = [
-    par(Id::Mass, "mass", 0, D.mass, Lower::Positive, Some("kg"), "Mass M (> 0)"),
-    par(Id::Stiffness, "stiffness", 1, D.stiffness, Lower::Positive, Some("N/m"), "Elastic stiffness K (> 0)"),
+    par(Id::Mass, "mass", 0, D.mass, Some(MASS_RANGE), Some("kg"), "Mass M (1e-6 to 1e12 kg)"),
+    par(Id::Stiffness, "stiffness", 1, D.stiffness, Some(STIFFNESS_RANGE), Some("N/m"), "Elastic stiffness K (1e-3 to 1e15 N/m)"),
     par(
         Id::Damping,
         "damping",
         2,
         D.damping,
-        Lower::NonNegative,
+        Some(DAMPING_RANGE),
         Some("N.s/m"),
-        "Viscous damping coefficient; the total is C = damping + 2 damping_ratio sqrt(K M)",
+        "Viscous damping coefficient (0 to 1e15 N.s/m); the total is C = damping + 2 damping_ratio sqrt(K M)",
     ),
     par(
         Id::DampingRatio,
         "damping_ratio",
         3,
         D.damping_ratio,
-        Lower::NonNegative,
+        Some(DAMPING_RATIO_RANGE),
         None,
-        "Damping ratio zeta added to damping as 2 zeta sqrt(K M)",
+        "Damping ratio zeta (0 to 100) added to damping as 2 zeta sqrt(K M)",
     ),
     par(
         Id::YieldResistance,
         "yield_resistance",
         4,
         D.yield_resistance,
-        Lower::Positive,
+        Some(YIELD_RESISTANCE_RANGE),
         Some("N"),
-        "Yield resistance R_u of the elastic-perfectly-plastic resistance (> 0; a huge value gives an elastic structure)",
+        "Yield resistance R_u of the elastic-perfectly-plastic resistance (1e-6 to 1e30 N; a huge value gives an elastic structure)",
     ),
-    par(Id::Area, "area", 5, D.area, Lower::Positive, Some("m2"), "Loaded area A: force = area (pressure - ambient_pressure) (> 0)"),
+    par(
+        Id::Area,
+        "area",
+        5,
+        D.area,
+        Some(AREA_RANGE),
+        Some("m2"),
+        "Loaded area A (1e-6 to 1e6 m2): force = area (pressure - ambient_pressure)",
+    ),
     par(
         Id::AmbientPressure,
         "ambient_pressure",
         6,
         D.ambient_pressure,
-        Lower::None,
+        None,
         Some("Pa"),
         "Subtracted from the input pressure: 0 for an overpressure input, the ambient pressure (e.g. 101325) for an absolute one",
     ),
@@ -155,18 +170,18 @@ pub const VARIABLES: [Var; 20] = [
         "initial_displacement",
         7,
         D.initial_displacement,
-        Lower::None,
+        None,
         Some("m"),
         "Displacement at the start time, elastic: |x0| <= yield_resistance / stiffness",
     ),
-    par(Id::InitialVelocity, "initial_velocity", 8, D.initial_velocity, Lower::None, Some("m/s"), "Velocity at the start time"),
+    par(Id::InitialVelocity, "initial_velocity", 8, D.initial_velocity, None, Some("m/s"), "Velocity at the start time"),
     Var {
         id: Id::Pressure,
         name: "pressure",
         vr: 100,
         causality: Causality::Input,
         start: Some(0.0),
-        lower: Lower::None,
+        range: None,
         unit: Some("Pa"),
         description: "Pressure on the loaded face (finite), held constant over each fmi2DoStep; positive pushes towards positive displacement (away from the blast)",
     },
@@ -191,6 +206,50 @@ pub const VARIABLES: [Var; 20] = [
 /// The variable with value reference `vr`.
 pub fn by_vr(vr: u32) -> Option<&'static Var> {
     VARIABLES.iter().find(|v| v.vr == vr)
+}
+
+/// `x` for a message: plain for moderate magnitudes, else in exponent form (`1e-6`, `1e15`).
+pub fn num(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e4).contains(&x.abs()) || !x.is_finite() { format!("{x}") } else { format!("{x:e}") }
+}
+
+impl Var {
+    /// The check of `fmi2SetReal` (and of a deserialized FMU state): finite and in the range.
+    pub fn check(&self, x: f64) -> Result<(), String> {
+        let unit = self.unit.map(|u| format!(" {u}")).unwrap_or_default();
+        let why = match self.range {
+            _ if !x.is_finite() => "it must be finite".to_string(),
+            Some((lo, hi)) if !(lo..=hi).contains(&x) => format!("it must lie in [{}, {}]{unit}", num(lo), num(hi)),
+            _ => return Ok(()),
+        };
+        Err(format!("{} = {}{unit} is out of range: {why}", self.name, num(x)))
+    }
+}
+
+/// The value of the parameter `id` in `p` (`None` for the input and the outputs).
+pub fn parameter(p: &Params, id: Id) -> Option<f64> {
+    Some(match id {
+        Id::Mass => p.mass,
+        Id::Stiffness => p.stiffness,
+        Id::Damping => p.damping,
+        Id::DampingRatio => p.damping_ratio,
+        Id::YieldResistance => p.yield_resistance,
+        Id::Area => p.area,
+        Id::AmbientPressure => p.ambient_pressure,
+        Id::InitialDisplacement => p.initial_displacement,
+        Id::InitialVelocity => p.initial_velocity,
+        Id::Pressure
+        | Id::Displacement
+        | Id::Velocity
+        | Id::Resistance
+        | Id::MaxDisplacement
+        | Id::Ductility
+        | Id::PlasticDisplacement
+        | Id::KineticEnergy
+        | Id::StrainEnergy
+        | Id::DissipatedEnergy
+        | Id::ExternalWork => return None,
+    })
 }
 
 /// The default parameters (the start values of the table).
