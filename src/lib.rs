@@ -18,7 +18,6 @@
 //! ```text
 //!   (∇·u)_i    = Σ_j v_j k_ij u*_ij   ,   (∇p)_i = Σ_j v_j k_ij p*_ij e_ij ,
 //!   (∇·(pu))_i = Σ_j v_j k_ij (pu)*_ij ,   k_ij = 2 W'(r_ij, h_ij)   ("paper" mode)
-//!                                          k_ij = (B_i + B_j) W'(r_ij, h_ij)   ("corrected" mode)
 //! ```
 //!
 //! where (u*, p*, (pu)*) is the interface flux of the Riemann problem between j (left) and

@@ -82,6 +82,15 @@ pub struct ProbeSummary {
     /// Friedlander decay coefficient b of the first positive phase, matched to its peak,
     /// duration and impulse; `None` (JSON null) until the phase has ended.
     pub decay_coefficient: Option<f64>,
+    /// Has the first positive phase ended? While it goes on (or before arrival), its duration
+    /// and impulse are those so far.
+    #[serde(default)]
+    pub positive_phase_ended: bool,
+    /// Has the negative phase ended (the pressure back up to ambient)? While it goes on, its
+    /// duration, peak underpressure and impulse are those so far: a run that ends inside it
+    /// reports a partial negative phase (rerun with a later end time for the whole of it).
+    #[serde(default)]
+    pub negative_phase_ended: bool,
 }
 
 /// Peak, arrival, positive phase and impulse at one position, tracked at every substep (see
@@ -306,6 +315,8 @@ impl BlastProbe {
             negative_duration: self.negative_duration(),
             negative_impulse: self.negative_impulse,
             decay_coefficient: self.decay_coefficient(),
+            positive_phase_ended: self.phase_ended(),
+            negative_phase_ended: self.negative_phase_ended(),
         }
     }
 }

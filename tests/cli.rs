@@ -510,16 +510,19 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
         (&["--scene", "free_air", "--charge-energy", "1e6"], &["--charge-energy applies only to --charge-model balloon"]),
         (&["--scene", "free_air", "--geometry", "conical"], &["conical", "planar", "cylindrical", "spherical"]),
         (&["--scene", "free_air", "--charge-model", "c4"], &["c4", "balloon", "tnt"]),
-        (&["--scene", "free_air", "--charge-mass", "-1"], &["charge-mass: -1", "> 0 and finite (kg)"]),
-        (&["--scene", "free_air", "--geometry", "cylindrical", "--charge-mass", "0"], &["charge-mass: 0", "(kg/m)"]),
-        (&["--scene", "free_air", "--charge-model", "balloon", "--charge-radius", "-0.1"], &["charge-radius: -0.1", "> 0"]),
+        (&["--scene", "free_air", "--charge-mass", "-1"], &["charge-mass: -1", "0 < charge.mass <= 1e12 kg"]),
+        (&["--scene", "free_air", "--geometry", "cylindrical", "--charge-mass", "0"], &["charge-mass: 0", "<= 1e12 kg/m"]),
+        (
+            &["--scene", "free_air", "--charge-model", "balloon", "--charge-radius", "-0.1"],
+            &["charge-radius: -0.1", "0 < charge.radius <= 1e7 m"],
+        ),
         (&["--scene", "free_air", "--probe-radii", "1,x"], &["--probe-radii", "'x'"]),
         (&["--scene", "sedov", "--far-spacing", "0.01"], &["--far-spacing applies only to --scene free_air", "got --scene sedov"]),
         (&["--scene", "free_air", "--far-spacing", "0.2"], &["far-spacing: 0.2", "0 < far_spacing <= 0.05"]),
-        (&["--scene", "free_air", "--probe-radii", "1,-2"], &["probe-radii: -2", "> 0"]),
-        (&["--scene", "sedov", "--charge-energy", "0"], &["charge-energy: 0", "> 0 and finite (J)"]),
-        (&["--scene", "sedov", "--geometry", "planar", "--charge-energy", "nan"], &["charge-energy: NaN", "(J/m2)"]),
-        (&["--scene", "sedov", "--ambient-density", "0"], &["ambient-density: 0", "> 0"]),
+        (&["--scene", "free_air", "--probe-radii", "1,-2"], &["probe-radii: -2", "0 < probe_radii <= 1e7 m"]),
+        (&["--scene", "sedov", "--charge-energy", "0"], &["charge-energy: 0", "0 < charge_energy <= 1e20 J"]),
+        (&["--scene", "sedov", "--geometry", "planar", "--charge-energy", "nan"], &["charge-energy: NaN", "<= 1e20 J/m2"]),
+        (&["--scene", "sedov", "--ambient-density", "0"], &["ambient-density: 0", "1e-15 <= ambient.density <= 1e15 kg/m3"]),
         (&["--scene", "sedov", "--afterburn-energy", "1e9"], &["--afterburn-energy applies only to --scene free_air", "got --scene sedov"]),
         (&["--scene", "free_air", "--afterburn-energy", "1e9"], &["--afterburn-energy needs --afterburn-end"]),
         (&["--scene", "free_air", "--afterburn-end", "1e-3"], &["--afterburn-start and --afterburn-end need --afterburn-energy"]),
@@ -826,12 +829,13 @@ fn audit_findings_stay_fixed() {
     let (r, exact) = (v["shock_radius"].as_f64().unwrap(), v["shock_radius_exact"].as_f64().unwrap());
     // Measured +0.71 %.
     assert!((r / exact - 1.0).abs() < 0.02, "pair-form Sedov shock radius {r} against {exact}");
-    // A probe a million kilometres away (t_end 6e6 s) is refused by the step budget after
-    // 100 steps instead of running for ever; `--max-steps` takes a whole number.
-    let o = sphblast(&["run", "--scene", "free_air", "--probe-radii", "1e9"]);
+    // A probe ten thousand kilometres away (t_end 6e4 s) is refused by the step budget after
+    // 100 steps instead of running for ever (one beyond 1e7 m at parsing); `--max-steps`
+    // takes a whole number.
+    let o = sphblast(&["run", "--scene", "free_air", "--probe-radii", "1e7"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("beyond the budget of 100000000"), "{}", stderr(&o));
-    let o = sphblast(&["run", "--scene", "free_air", "--probe-radii", "1e9", "--max-steps", "-3"]);
+    let o = sphblast(&["run", "--scene", "free_air", "--probe-radii", "1e7", "--max-steps", "-3"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
 
@@ -953,4 +957,27 @@ fn table_runs_hllc_in_mode_corrected_only() {
     let o = sphblast(&["table", "--scene", "sod", "--particles", "50", "--threads", "0"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("threads") && !stderr(&o).contains("sod llf"), "{}", stderr(&o));
+}
+
+/// Values that would overflow a layout, and choices that leave nothing to run, are refused
+/// with exit 2, naming the value and its range (an outside audit: 1e308 gave infinite masses
+/// or an internal panic, a sedov probe beyond the outer wall only "not arrived", `table
+/// --solver hllc --mode paper` an empty table with exit 0).
+#[test]
+fn values_beyond_the_layouts_range_are_refused_naming_them() {
+    let cases: &[(&[&str], &[&str])] = &[
+        (&["--scene", "charge", "--ambient-density", "1e308"], &["ambient-density", "1e308", "<= 1e15"]),
+        (&["--scene", "charge", "--tube-length", "1e308"], &["tube-length", "1e308"]),
+        (&["--scene", "free_air", "--charge-mass", "1e308"], &["charge-mass", "1e308", "<= 1e12"]),
+        (&["--scene", "free_air", "--wall-standoff", "1e308"], &["wall-standoff", "1e308", "at most 1e7 m"]),
+        (&["--scene", "free_air", "--charge-model", "balloon", "--charge-radius", "1e308"], &["charge-radius", "1e308"]),
+        (&["--scene", "free_air", "--ambient-pressure", "1e308"], &["ambient-pressure", "1e308"]),
+        (&["--scene", "sedov", "--probe-radii", "2"], &["probe-radii", "inside the outer wall"]),
+    ];
+    for (extra, expect) in cases {
+        refused(extra, expect);
+    }
+    let o = sphblast(&["table", "--particles", "20", "--scene", "sod", "--solver", "hllc", "--mode", "paper"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--mode corrected only"), "{}", stderr(&o));
 }

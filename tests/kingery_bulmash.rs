@@ -469,3 +469,27 @@ fn misprints_are_caught() {
     assert!(spread_u0 > 1e4 * spread_good, "u0 misprint not detected");
     assert!(slope_u1 > 1e-9, "slope misprint not detected");
 }
+
+/// Sachs scaling: at sea level the curves unchanged, bit for bit; in air at p0/8 with the
+/// same sound speed the free-air parameters at R are the sea-level ones at R/2 with the
+/// pressures /8, the times x2 and the impulses /4 (s = 1/2), and the reflected ones likewise.
+#[test]
+fn sachs_scaling_to_another_air() {
+    use sphblast::reference::kingery_bulmash::Ambient;
+    let sea = Ambient::sea_level();
+    assert!((sea.sound_speed - 340.29).abs() < 0.01, "{}", sea.sound_speed);
+    for (w, r) in [(1.0, 2.0), (8.0, 10.0), (100.0, 30.0)] {
+        assert_eq!(KingeryBulmash::free_air_in(w, r, sea).unwrap(), KingeryBulmash::free_air(w, r).unwrap());
+        assert_eq!(KingeryBulmash::reflected_in(w, r, sea).unwrap(), KingeryBulmash::reflected(w, r).unwrap());
+        let thin = Ambient { pressure: sea.pressure / 8.0, sound_speed: sea.sound_speed * (1.0 + 1e-15) };
+        let a = KingeryBulmash::free_air_in(w, r, thin).unwrap();
+        let b = KingeryBulmash::free_air(w, r / 2.0).unwrap();
+        let close = |x: f64, y: f64| (x / y - 1.0).abs() < 1e-12;
+        assert!(close(a.peak_overpressure, b.peak_overpressure / 8.0), "{a:?} {b:?}");
+        assert!(close(a.arrival_time, 2.0 * b.arrival_time) && close(a.positive_duration, 2.0 * b.positive_duration));
+        assert!(close(a.impulse, b.impulse / 4.0));
+        let (pr, ir) = KingeryBulmash::reflected_in(w, r, thin).unwrap();
+        let (pr0, ir0) = KingeryBulmash::reflected(w, r / 2.0).unwrap();
+        assert!(close(pr, pr0 / 8.0) && close(ir, ir0 / 4.0));
+    }
+}

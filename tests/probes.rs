@@ -130,3 +130,26 @@ fn positive_phase_and_history_are_consistent() {
         }
     }
 }
+
+/// 1 kg TNT in free air (N = 10), a probe at 10 m: at 31 ms its negative phase is still going
+/// on and the summary says so (its duration and impulse are those so far); at 50 ms it has
+/// ended, with a longer duration and a larger impulse.
+#[test]
+fn a_negative_phase_cut_by_the_end_time_is_reported_as_running() {
+    use sphblast::scenes::blast::BlastSpec;
+    let b = BlastSpec { probe_radii: Some(vec![10.0]), ..BlastSpec::default() };
+    let s = scenes::build(SceneKind::FreeAir, &SceneParams { particles: 10, blast: b, ..SceneParams::default() }).unwrap();
+    let mut sim = s.start(SchemeConfig::default()).unwrap();
+    let mut pr = probes::probes_at(&sim, &s.probes, s.ambient_pressure, false).unwrap();
+    probes::advance_with_gauges(&mut sim, 0.031, &mut pr, None).unwrap();
+    let early = pr[0].summary();
+    assert!(early.positive_phase_ended && !early.negative_phase_ended, "{early:?}");
+    probes::advance_with_gauges(&mut sim, 0.05, &mut pr, None).unwrap();
+    let late = pr[0].summary();
+    println!("at 31 ms {early:?}\nat 50 ms {late:?}");
+    assert!(late.positive_phase_ended && late.negative_phase_ended, "{late:?}");
+    assert!(late.negative_duration > early.negative_duration && late.negative_impulse > early.negative_impulse);
+    // The JSON carries both flags.
+    let json = serde_json::to_string(&late).unwrap();
+    assert!(json.contains("\"negative_phase_ended\":true") && json.contains("\"positive_phase_ended\":true"), "{json}");
+}

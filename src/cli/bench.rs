@@ -478,6 +478,8 @@ struct Context<'a> {
     ladder: &'a LadderResult,
     costs: Result<Vec<GroupCosts>, String>,
     pair_dir: &'a Path,
+    /// How the report links to the other reports of docs/benchmarks ([`doc_links`]).
+    links: Option<&'static str>,
     hard: Option<HardCases>,
     scaling: Option<Scaling>,
     total_seconds: f64,
@@ -513,17 +515,19 @@ fn anchor_section(md: &mut String, c: &Context) {
 
 ",
     );
-    md.push_str(
+    md.push_str(&format!(
         "The anchor: a second-order grid code (clawpack 5.14 classic, Roe solver, MC limiter, CFL 0.9) on the same problem \
          with 400 cells, one core of this 2-core machine: the minimum of 21 rounds of its time stepping, gfortran -O3, \
          timed in the VM's fast speed state (2026-12-24 14:39 UTC, the second run of \
-         [grid_anchor/results.md](grid_anchor/results.md); [grid_anchor/](grid_anchor/README.md) reproduces it). This VM \
+         {}; {} reproduces it). This VM \
          drifts between speed states by up to 1.6x: compare a report with the anchor only if both ran in the same state \
          (the load and the whole command's time below tell). Each cell: the particles N and the CPU seconds that variant needs \
          to reach the anchor's L1(ρ) (interpolated log-log between the two ladder points that bracket it; \"≤\": already \
          at the coarsest resolution; no extrapolation), and **×r**, that CPU time over the anchor's (the goal is r ≤ 2). \
          \"not reached\": the best L1(ρ) over the ladder.\n\n",
-    );
+        doc_link(c.links, "grid_anchor/results.md", "grid_anchor/results.md"),
+        doc_link(c.links, "grid_anchor/README.md", "grid_anchor/"),
+    ));
     md.push_str("| scene | anchor L1(ρ) | anchor CPU s | order | mode |");
     for &s in &solvers {
         let _ = write!(md, " {} |", s.name());
@@ -999,13 +1003,36 @@ fn throughput_section(md: &mut String, c: &Context) {
         }
         None => md.push_str("Thread scaling: not run.\n\n"),
     }
-    md.push_str(
+    let _ = write!(
+        md,
         "The fast pair loop's throughput and thread-scaling targets (one core on `sod` at N = 3200, two threads \
          at 3200 particles or more, memory per particle) are measured apart from this ladder, best of repeated \
          runs and step by step with one- and two-thread copies in lockstep: \
-         [throughput.md](throughput.md) (`scripts/throughput.py`); the pair-flux costs in \
-         [pair_flux.md](pair_flux.md).\n\n",
+         {} (`scripts/throughput.py`); the pair-flux costs in {}.\n\n",
+        doc_link(c.links, "throughput.md", "throughput.md"),
+        doc_link(c.links, "pair_flux.md", "pair_flux.md"),
     );
+}
+
+/// How a report written to `out_dir` links to the other reports of docs/benchmarks: relative
+/// links from docs/benchmarks itself (`""`) or from a folder in it (`"../"`), else `None`
+/// (the reports are named by their path, not linked).
+fn doc_links(out_dir: &Path) -> Option<&'static str> {
+    if out_dir.ends_with("docs/benchmarks") {
+        Some("")
+    } else if out_dir.parent().is_some_and(|p| p.ends_with("docs/benchmarks")) {
+        Some("../")
+    } else {
+        None
+    }
+}
+
+/// A link to the report `path` of docs/benchmarks, shown as `text` ([`doc_links`]).
+fn doc_link(links: Option<&str>, path: &str, text: &str) -> String {
+    match links {
+        Some(prefix) => format!("[{text}]({prefix}{path})"),
+        None => format!("docs/benchmarks/{path}"),
+    }
 }
 
 fn scene_sections(md: &mut String, c: &Context) {
@@ -1251,6 +1278,7 @@ pub fn bench_command(a: &BenchArgs) -> Result<(), CliError> {
         ladder: &ladder,
         costs,
         pair_dir: &a.pair_costs,
+        links: doc_links(&a.out_dir),
         hard,
         scaling,
         total_seconds: t0.elapsed().as_secs_f64(),

@@ -223,7 +223,7 @@ pub fn probe_table(probes: &[BlastProbe], geometry: Geometry) -> String {
         "underpressure [Pa]",
         "neg. impulse [Pa s]",
         "negative duration [s]",
-        "positive phase"
+        "phases (positive, negative)"
     );
     let e = |v: f64| format!("{v:.4e}");
     let dash = || "-".to_string();
@@ -238,6 +238,12 @@ pub fn probe_table(probes: &[BlastProbe], geometry: Geometry) -> String {
             (e(p.peak_underpressure()), e(p.negative_impulse()), e(p.negative_duration()))
         } else {
             (dash(), dash(), dash())
+        };
+        // The phases' state: a run that ends inside a phase reports it so far.
+        let phase = match (phase, p.phase_ended() && !p.negative_phase_ended()) {
+            ("ended", true) => "ended, negative running",
+            ("ended", false) => "ended, negative ended",
+            (other, _) => other,
         };
         out += &format!(
             "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {:>7}  {:>18}  {:>20}  {:>21}  {}\n",
@@ -380,7 +386,21 @@ mod tests {
             assert!(b1.starts_with('-'), "{b1}");
             assert_eq!(
                 cells(lines[2]),
-                ["1", "0.5", "2.0000e0", "5.0000e-1", "1.5000e0", "1.7500e0", &b1, "2.0000e0", "1.0000e0", "1.0000e0", "ended"]
+                [
+                    "1",
+                    "0.5",
+                    "2.0000e0",
+                    "5.0000e-1",
+                    "1.5000e0",
+                    "1.7500e0",
+                    &b1,
+                    "2.0000e0",
+                    "1.0000e0",
+                    "1.0000e0",
+                    "ended,",
+                    "negative",
+                    "running"
+                ]
             );
             assert_eq!(cells(lines[3]), ["2", "1", "2.0000e0", "5.0000e-1", "2.5000e0", "4.7500e0", "-", "-", "-", "-", "running"]);
             assert_eq!(cells(lines[4]), ["3", "2.5", "5.0000e-1", "-", "-", "-", "-", "-", "-", "-", "not", "arrived"]);
@@ -389,7 +409,7 @@ mod tests {
         }
 
         #[test]
-        fn json_has_exactly_the_nine_fields() {
+        fn json_has_exactly_the_eleven_fields() {
             let v = serde_json::to_value(three().iter().map(BlastProbe::summary).collect::<Vec<_>>()).unwrap();
             let a = v.as_array().unwrap();
             assert_eq!(a.len(), 3);
@@ -403,10 +423,12 @@ mod tests {
                     "impulse",
                     "negative_duration",
                     "negative_impulse",
+                    "negative_phase_ended",
                     "peak_overpressure",
                     "peak_underpressure",
                     "position",
-                    "positive_duration"
+                    "positive_duration",
+                    "positive_phase_ended"
                 ]
             );
             assert_eq!(a[0]["negative_impulse"], 1.0);

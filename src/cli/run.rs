@@ -14,7 +14,7 @@ use sphblast::diagnostics::{self, L1};
 use sphblast::geometry::Geometry;
 use sphblast::kernel::KernelKind;
 use sphblast::probes::{self, BlastProbe, ProbeSummary};
-use sphblast::reference::kingery_bulmash::KingeryBulmash;
+use sphblast::reference::kingery_bulmash::{Ambient, KingeryBulmash};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{
     self, AfterburnSpec, BlastSpec, ChargeModel, ChargeSpec, Layout, Reference, ResolvedBlast, RiemannSpec, Scene, SceneKind, SceneParams,
@@ -616,12 +616,14 @@ pub struct KbComparison {
 
 /// [`KbComparison`] rows of the probes of a spherical TNT charge of `mass` kg, and the radii
 /// of the probes the curves do not reach.
-fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> (Vec<KbComparison>, Vec<f64>) {
+fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe], air: Ambient) -> (Vec<KbComparison>, Vec<f64>) {
     let mut left_out = Vec::new();
+    let s = air.sachs_factors().0;
     let rows = probes
         .iter()
         .filter_map(|p| {
-            let (Ok(kb), Ok(z)) = (KingeryBulmash::free_air(mass, p.position()), KingeryBulmash::scaled_distance(mass, p.position()))
+            let (Ok(kb), Ok(z)) =
+                (KingeryBulmash::free_air_in(mass, p.position(), air), KingeryBulmash::scaled_distance(mass, p.position() * s))
             else {
                 left_out.push(p.position());
                 return None;
@@ -646,7 +648,7 @@ fn kingery_bulmash_rows(mass: f64, probes: &[BlastProbe]) -> (Vec<KbComparison>,
 
 /// The table of [`KbComparison`] rows printed after the probe table, and a note on the
 /// probes it leaves out (`left_out`, m).
-pub fn kingery_bulmash_table(rows: &[KbComparison], left_out: &[f64]) -> String {
+pub fn kingery_bulmash_table(rows: &[KbComparison], left_out: &[f64], air: Ambient) -> String {
     let note = if left_out.is_empty() {
         String::new()
     } else {
@@ -662,7 +664,12 @@ pub fn kingery_bulmash_table(rows: &[KbComparison], left_out: &[f64]) -> String 
         return note;
     }
     let r = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |v| format!("{v:.3}"));
-    let mut out = String::from("against Kingery-Bulmash (spherical TNT in free air; ratio = this run / KB):\n");
+    let scaled = if air == Ambient::sea_level() {
+        String::new()
+    } else {
+        format!(", Sachs-scaled from sea level to this run's air, p_a = {} Pa, c_a = {:.1} m/s", output::num(air.pressure), air.sound_speed)
+    };
+    let mut out = format!("against Kingery-Bulmash (spherical TNT in free air{scaled}; ratio = this run / KB):\n");
     out += &format!(
         "{:>10}  {:>8}  {:>12}  {:>6}  {:>10}  {:>6}  {:>10}  {:>6}  {:>12}  {:>6}\n",
         "r [m]", "Z", "P_so KB [Pa]", "ratio", "t_a KB [s]", "ratio", "t_o KB [s]", "ratio", "i_s KB [Pa s]", "ratio"
@@ -694,6 +701,8 @@ pub struct Outcome {
     pub probes: Vec<BlastProbe>,
     /// The wall gauge of a free_air run with a wall at standoff (with its history if asked for).
     pub wall: Option<BlastProbe>,
+    /// The air of the run, to which the Kingery-Bulmash comparisons are Sachs-scaled.
+    pub air: Ambient,
 }
 
 fn reference_name(r: &Reference) -> &'static str {
@@ -861,10 +870,17 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
     let stats = *sim.stats();
     let drift = sim.drift();
     let p = sim.particles();
+    // The run's air, for Sachs scaling of the Kingery-Bulmash curves (sea level: unscaled).
+    let air = match &scene.blast {
+        Some(rb) => {
+            Ambient { pressure: rb.ambient_pressure, sound_speed: (spec.params.gamma * rb.ambient_pressure / rb.ambient_density).sqrt() }
+        }
+        None => Ambient::sea_level(),
+    };
     let (kingery_bulmash, kingery_bulmash_left_out) = {
         let b = &spec.params.blast;
         let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
-        if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes) } else { Default::default() }
+        if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes, air) } else { Default::default() }
     };
     let summary = Summary {
         scene: spec.kind.name(),
@@ -924,7 +940,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
             (Some(r0), Some(g)) => {
                 let b = &spec.params.blast;
                 let tnt_sphere = b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
-                let kb = if tnt_sphere { KingeryBulmash::reflected(b.charge_mass, r0).ok() } else { None };
+                let kb = if tnt_sphere { KingeryBulmash::reflected_in(b.charge_mass, r0, air).ok() } else { None };
                 let load = sim.wall_load(true);
                 let position = match sim.boundaries().right {
                     sphblast::boundary::End::Wall { position, .. } => position,
@@ -961,7 +977,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         version: env!("CARGO_PKG_VERSION"),
         build: super::machine::build_profile(),
     };
-    Ok(Outcome { scene, sim, summary, probes, wall: gauge })
+    Ok(Outcome { scene, sim, summary, probes, wall: gauge, air })
 }
 
 /// The human summary printed by `run`.
@@ -1070,7 +1086,7 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     text += &human_summary(&outcome.summary);
     if !outcome.probes.is_empty() {
         text += &output::probe_table(&outcome.probes, outcome.sim.geometry());
-        text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash, &outcome.summary.kingery_bulmash_left_out);
+        text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash, &outcome.summary.kingery_bulmash_left_out, outcome.air);
     }
     if let Some(w) = &outcome.summary.wall {
         text += &wall_line(w);
@@ -1123,7 +1139,7 @@ mod tests {
         let probes = v["probes"].as_array().unwrap();
         assert_eq!(probes.len(), 2);
         for (p, x) in probes.iter().zip([0.5, 1.0]) {
-            assert_eq!(p.as_object().unwrap().len(), 9, "{p}");
+            assert_eq!(p.as_object().unwrap().len(), 11, "{p}");
             assert_eq!(p["position"], x);
             // Planar Sedov at 1e8 J/m2 reaches 0.5 m at 28.7 us and 1 m at 81.2 us (this run:
             // 27.9 and 80.9 us) behind a shock of 1.4e8 and 6.9e7 Pa.

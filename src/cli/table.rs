@@ -85,6 +85,10 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     let kinds = if a.scene.is_empty() { scenes_with_reference(a.particles)? } else { a.scene.clone() };
     let solvers = if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() };
     let modes = if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() };
+    // hllc runs in mode corrected only: a choice that leaves no run is refused, not ignored.
+    if solvers.iter().all(|&s| s == RiemannSolverKind::Hllc) && modes.iter().all(|&m| m == Mode::Paper) {
+        return Err(CliError::Usage("--solver hllc runs in --mode corrected only: with --mode paper the table would be empty".into()));
+    }
     let command: Vec<String> = std::iter::once("sphblast".to_string()).chain(std::env::args().skip(1)).collect();
     let mut md = format!(
         "L1 errors at t_end over each scene's evaluation window (volume-weighted mean of |f − f_ref|), \

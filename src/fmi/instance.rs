@@ -494,6 +494,11 @@ impl Body {
             let run = Run::new(&self.core.values, self.core.start_time, self.core.stop_time)?;
             self.core.outputs = run.outputs();
             self.core.run = Some(run);
+            // From now on an Enumeration reads the item its Integer twin chose (Run::new took
+            // the same resolution, so it cannot fail here).
+            if let Ok(v) = self.core.values.resolved() {
+                self.core.values = v;
+            }
         }
         Ok(())
     }
@@ -667,10 +672,12 @@ impl Body {
             ));
         }
         let target = t + h;
+        // Past a defined stop time is an error (FMI 2.0, fmi2SetupExperiment), up to the
+        // round-off of a master's time sum: 1e-12 relative.
         if let Some(stop) = self.core.stop_time
-            && target > stop + 1e-9 * stop.abs().max(1.0)
+            && target > stop + 1e-12 * stop.abs().max(target.abs())
         {
-            return err(format!("step to {target} goes past the stop time {stop}"));
+            return err(format!("step {t} + {h} = {target} goes past the stop time {stop} set in fmi2SetupExperiment"));
         }
         if target <= now {
             return err(format!("step size {h} is below the round-off of the time {now}"));
@@ -693,12 +700,15 @@ impl Body {
                 if beyond && !self.core.warned_beyond {
                     self.core.warned_beyond = true;
                     let until = self.core.run.as_ref().and_then(|r| r.modelled_until).unwrap_or(0.0);
+                    let hint = match self.core.stop_time {
+                        None => "define the stop time in fmi2SetupExperiment to size the tube",
+                        Some(_) => "the tube was sized to the stop time of fmi2SetupExperiment",
+                    };
                     header.log(
                         FMI2_WARNING,
                         Cat::Warning,
                         &format!(
-                            "time {target} is past {until}, the time up to which this shock tube models the gas its waves reach; \
-                             define the stop time in fmi2SetupExperiment to size the tube"
+                            "time {target} is past {until}, the time up to which this shock tube models the gas its waves reach; {hint}"
                         ),
                     );
                     return Ok(FMI2_WARNING);

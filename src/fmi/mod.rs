@@ -5,9 +5,10 @@
 //!
 //! ```text
 //!   exports::fmi2DoStep            C ABI; guard: null/magic check, busy flag, state table,
-//!     └ instance::Body::do_step    catch_unwind, sticky error
-//!         └ model::Run::step       time check, stop time, copy of the run (for fmi2Discard)
-//!             └ probes::advance_with_probes(sim, t + h, probes)
+//!     └ instance::Body::do_step    catch_unwind, sticky error; time check, stop time, copy of
+//!                                  the run (for fmi2Discard)
+//!         └ model::Run::step       charge-energy rise, wall velocity
+//!             └ probes::advance_with_gauges(sim, t + h, probes, wall)
 //!                                  charge-energy rise as heating over the step; every probe
 //!                                  (peak, arrival, positive phase, impulse) is updated after
 //!                                  every substep (Simulation::advance_to_with's observer)

@@ -535,6 +535,13 @@ fn communication_points_tolerate_round_off_and_refuse_mismatch() {
     assert!((last - 0.1).abs() < 1e-15);
     assert_eq!(f.step(t, 0.01), FMI2_ERROR, "past the stop time");
     assert!(f.last_error().contains("past the stop time"));
+    // Only round-off past a stop time: 1e-6 relative is refused, 1e-14 taken.
+    for (over, status) in [(1e-6, FMI2_ERROR), (1e-14, FMI2_OK)] {
+        assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+        sod(&f, 50);
+        f.init(0.0, Some(1e-4));
+        assert_eq!(f.step(0.0, 1e-4 * (1.0 + over)), status, "overshoot {over}");
+    }
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
     sod(&f, 50);
     f.init(0.0, None);
@@ -1179,6 +1186,15 @@ fn integer_twins_are_range_checked_and_must_agree() {
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
     let m = f.last_error();
     assert!(m.contains("scene_id = 2 and scene = 1 disagree"), "{m}");
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // scene_id alone: after initialisation `scene` reads the item it chose.
+    assert_eq!(f.set_int(Var::EnumId(EnumType::Scene), 2), FMI2_OK);
+    assert_eq!(f.set_int(Var::Particles, 50), FMI2_OK);
+    assert_eq!(f.setup(0.0, Some(0.1)), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_OK, "{}", f.last_error());
+    assert_eq!(f.int(Var::Scene), 2);
+    assert_eq!(f.int(Var::EnumId(EnumType::Scene)), 2);
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
 }
 

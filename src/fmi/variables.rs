@@ -112,7 +112,7 @@ impl EnumType {
         match self {
             EnumType::Scene => "Initial-value problem to run",
             EnumType::RiemannSolver => "Riemann solver of the pair interaction",
-            EnumType::Mode => "Pairwise gradient weight: corrected (first-moment renormalised) or as in the paper",
+            EnumType::Mode => "Scheme: corrected (the face form, frame independent, orders 1 and 2) or the paper's pair form (order 1)",
             EnumType::Geometry => "Symmetry of the problem: planar slabs, cylindrical rings or spherical shells",
             EnumType::ChargeModel => "Charge of the free_air scene",
             EnumType::Limiter => "Slope limiter of the second-order reconstruction (order = 2)",
@@ -132,8 +132,8 @@ impl EnumType {
                 .enumerate()
                 .map(|(i, k)| {
                     let d = match k {
-                        Mode::Corrected => "k_ij = (B_i + B_j) W'_ij, first-moment renormalised (conservative)",
-                        Mode::Paper => "k_ij = 2 W'_ij as in Sirotkin & Yoh (2013)",
+                        Mode::Corrected => "the face form: one Riemann problem per face between neighbouring particles, each particle changed by the difference of its two faces (frame independent; orders 1 and 2, every solver)",
+                        Mode::Paper => "the pair form of Sirotkin & Yoh (2013): every kernel pair, weight k_ij = 2 W'_ij (order 1; llf, hll, exact)",
                     };
                     item(i, k.name(), d.to_string())
                 })
@@ -695,7 +695,7 @@ fn build_table() -> Vec<VarDef> {
             2,
             "mode",
             Kind::Enumeration { ty: EnumType::Mode, start: mode_value(cfg.mode) },
-            "Gradient weight mode",
+            "Scheme: corrected (the face form, the default) or paper (the paper's pair form, order 1)",
         ),
         param(
             int!(particles),
@@ -923,7 +923,8 @@ fn build_table() -> Vec<VarDef> {
                  (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = {n}/8 of the farthest \
                  explicit probe radius, or without one of the scene's farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), \
                  W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); \
-                 explicit radii also size the modelled range",
+                 free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact \
+                 shock radius at the stop time",
                 n = k + 1
             ),
         ));

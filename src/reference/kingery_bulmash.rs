@@ -397,6 +397,38 @@ pub struct ScaledBlastParameters {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct KingeryBulmash;
 
+/// The air the blast runs in, for Sachs scaling of the curves ([`KingeryBulmash::free_air_in`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ambient {
+    /// Pressure p_a \[Pa\].
+    pub pressure: f64,
+    /// Sound speed c_a \[m/s\].
+    pub sound_speed: f64,
+}
+
+impl Ambient {
+    /// The sea-level air of the curves: 101 325 Pa, 1.225 kg/m³, γ = 1.4 (c = 340.3 m/s).
+    pub fn sea_level() -> Self {
+        Ambient { pressure: AMBIENT_PRESSURE, sound_speed: (1.4 * AMBIENT_PRESSURE / 1.225f64).sqrt() }
+    }
+
+    /// Sachs' factors against sea level: (s, P, t, i) with s = (p_a/p0)^(1/3) the factor of
+    /// the distance, p_a/p0 that of the pressures, (c0/c_a)/s that of the times and
+    /// (c0/c_a) s² that of the impulses. Sachs: P/p_a, t c_a (p_a/E)^(1/3) and
+    /// i c_a / (p_a^(2/3) E^(1/3)) are functions of R (p_a/E)^(1/3) alone, so the curves at
+    /// (W, R) in this air are the sea-level curves at (W, R s) scaled by these factors.
+    /// Exactly (1, 1, 1, 1) at sea level.
+    pub fn sachs_factors(&self) -> (f64, f64, f64, f64) {
+        let sea = Ambient::sea_level();
+        if *self == sea {
+            return (1.0, 1.0, 1.0, 1.0);
+        }
+        let (rp, rc) = (self.pressure / sea.pressure, sea.sound_speed / self.sound_speed);
+        let s = rp.cbrt();
+        (s, rp, rc / s, rc * s * s)
+    }
+}
+
 impl KingeryBulmash {
     /// Smallest scaled distance at which all four curves are defined [m/kg^(1/3)].
     pub const Z_MIN: f64 = 0.147;
@@ -442,6 +474,28 @@ impl KingeryBulmash {
     pub fn reflected(mass_kg: f64, distance_m: f64) -> Result<(f64, f64)> {
         let z = Self::scaled_distance(mass_kg, distance_m)?;
         Ok((REFLECTED_OVERPRESSURE.eval(z)? * 1e3, SCALED_REFLECTED_IMPULSE.eval(z)? * mass_kg.cbrt()))
+    }
+
+    /// [`KingeryBulmash::reflected`] in the air `ambient` (Sachs scaling,
+    /// [`Ambient::sachs_factors`]); the scaled distance of the curves is Z = R s / W^(1/3).
+    pub fn reflected_in(mass_kg: f64, distance_m: f64, ambient: Ambient) -> Result<(f64, f64)> {
+        let (s, fp, _, fi) = ambient.sachs_factors();
+        let (p, i) = Self::reflected(mass_kg, distance_m * s)?;
+        Ok((p * fp, i * fi))
+    }
+
+    /// [`KingeryBulmash::free_air`] in the air `ambient` (Sachs scaling,
+    /// [`Ambient::sachs_factors`]): the sea-level curves at R s, their pressures times p_a/p0,
+    /// times times (c0/c_a)/s, impulses times (c0/c_a) s².
+    pub fn free_air_in(mass_kg: f64, distance_m: f64, ambient: Ambient) -> Result<BlastParameters> {
+        let (s, fp, ft, fi) = ambient.sachs_factors();
+        let b = Self::free_air(mass_kg, distance_m * s)?;
+        Ok(BlastParameters {
+            peak_overpressure: b.peak_overpressure * fp,
+            arrival_time: b.arrival_time * ft,
+            positive_duration: b.positive_duration * ft,
+            impulse: b.impulse * fi,
+        })
     }
 
     /// Free-air blast parameters (SI units) at `distance_m` from a spherical charge of

@@ -76,7 +76,7 @@
 use super::{MAX_PARTICLES, Reference, Scene, SceneKind, SceneParams};
 use crate::boundary::{Boundaries, End};
 use crate::eos::{Jwl, Material};
-use crate::error::{Result, SolverError};
+use crate::error::{Result, SolverError, shown};
 use crate::geometry::Geometry;
 use crate::particles::{Particles, Role};
 use crate::reference::kingery_bulmash::{KingeryBulmash, TNT_SPECIFIC_ENERGY};
@@ -339,8 +339,31 @@ pub fn tnt_radius(geometry: Geometry, m: f64) -> f64 {
     }
 }
 
-fn positive(name: &str, v: f64, unit: &str) -> Result<f64> {
-    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(SolverError::invalid(name, v, format!("> 0 and finite ({unit})"))) }
+/// Largest radius (m) of a probe, a wall at standoff or a balloon charge, and the largest
+/// ambient density (and inverse smallest) and pressure: beyond them a layout's shell volumes,
+/// masses or energies overflow (a wall at 1e308 m gave shells of infinite mass).
+pub const RADIUS_LIMIT: f64 = 1e7;
+/// Largest charge mass (kg, kg/m or kg/m² by geometry; 1e12 kg of TNT is a sphere of 527 m)
+/// and largest charge energy (J, J/m or J/m²).
+pub const CHARGE_LIMITS: (f64, f64) = (1e12, 1e20);
+
+/// `v` in (0, `hi`], finite.
+fn within(name: &str, v: f64, hi: f64, unit: &str) -> Result<f64> {
+    if v.is_finite() && v > 0.0 && v <= hi {
+        Ok(v)
+    } else {
+        Err(SolverError::invalid(name, shown(v), format!("0 < {name} <= {hi:e} {unit}")))
+    }
+}
+
+/// An ambient density in [1/STATE_LIMIT, STATE_LIMIT] (kg/m³).
+fn ambient_density(v: f64) -> Result<f64> {
+    let lim = super::STATE_LIMIT;
+    if v.is_finite() && (1.0 / lim..=lim).contains(&v) {
+        Ok(v)
+    } else {
+        Err(SolverError::invalid("ambient.density", shown(v), format!("{:e} <= ambient.density <= {lim:e} kg/m3", 1.0 / lim)))
+    }
 }
 
 fn check_probes(probes: &Option<Vec<f64>>) -> Result<()> {
@@ -349,7 +372,7 @@ fn check_probes(probes: &Option<Vec<f64>>) -> Result<()> {
             return Err(SolverError::invalid("probe_radii", format!("{} values", p.len()), format!("1 to {MAX_PROBE_RADII} radii")));
         }
         for &r in p {
-            positive("probe_radii", r, "m")?;
+            within("probe_radii", r, RADIUS_LIMIT, "m")?;
         }
     }
     Ok(())
@@ -403,8 +426,8 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
     if let Some(a) = b.afterburn {
         return Err(SolverError::invalid("charge.afterburn_energy", a.energy_density, "unset for sedov (free_air tnt only)"));
     }
-    let rho0 = positive("ambient.density", b.ambient_density.unwrap_or(1.0), "kg/m3")?;
-    let energy = positive("charge_energy", b.charge_energy.unwrap_or(SEDOV_ENERGY), geometry.energy_unit())?;
+    let rho0 = ambient_density(b.ambient_density.unwrap_or(1.0))?;
+    let energy = within("charge_energy", b.charge_energy.unwrap_or(SEDOV_ENERGY), CHARGE_LIMITS.1, geometry.energy_unit())?;
     check_probes(&b.probe_radii)?;
     let t_end = params.t_end.unwrap_or(SEDOV_T_END);
     let exact = SedovSolution::new(geometry, g, rho0, energy)?;
@@ -426,6 +449,18 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
     let mut p = Particles::<1>::default();
     fill(&mut p, geometry, &edges, |_| rho0, |_| eps0, |k| if k < SEDOV_CORE_SHELLS { 0 } else { 1 });
     let ambient = exact.ambient();
+    if let Some(&r) = b.probe_radii.as_ref().and_then(|v| v.iter().find(|&&r| r >= r_out)) {
+        // A probe beyond the outer wall would only ever report "not arrived".
+        return Err(SolverError::invalid(
+            "probe_radii",
+            shown(r),
+            format!(
+                "radii inside the outer wall at {SEDOV_OUTER} R = {} (R = {} the exact shock radius at t_end)",
+                shown(r_out),
+                shown(r_shock)
+            ),
+        ));
+    }
     let probes = match &b.probe_radii {
         Some(v) => v.clone(),
         None => [0.25, 0.5, 0.75, 0.9].iter().map(|f| f * r_shock).collect(),
@@ -492,9 +527,9 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
     let n = params.particles;
     let g = params.gamma;
     let geometry = b.geometry;
-    let rho_a = positive("ambient.density", b.ambient_density.unwrap_or(AIR_DENSITY), "kg/m3")?;
-    let p_a = positive("ambient.pressure", b.ambient_pressure.unwrap_or(AIR_PRESSURE), "Pa")?;
-    let mass = positive("charge.mass", b.charge_mass, geometry.mass_unit())?;
+    let rho_a = ambient_density(b.ambient_density.unwrap_or(AIR_DENSITY))?;
+    let p_a = within("ambient.pressure", b.ambient_pressure.unwrap_or(AIR_PRESSURE), super::STATE_LIMIT, "Pa")?;
+    let mass = within("charge.mass", b.charge_mass, CHARGE_LIMITS.0, geometry.mass_unit())?;
     check_probes(&b.probe_radii)?;
     let eps_a = p_a / ((g - 1.0) * rho_a);
     let c0 = (g * p_a / rho_a).sqrt();
@@ -511,8 +546,9 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
             (tnt_radius(geometry, mass), mass * jwl.initial_specific_energy(), mass)
         }
         ChargeModel::Balloon => {
-            let r = positive("charge.radius", b.charge_radius.unwrap_or_else(|| tnt_radius(geometry, mass)), "m")?;
-            let e = positive("charge_energy", b.charge_energy.unwrap_or(mass * TNT_SPECIFIC_ENERGY), geometry.energy_unit())?;
+            let r = within("charge.radius", b.charge_radius.unwrap_or_else(|| tnt_radius(geometry, mass)), RADIUS_LIMIT, "m")?;
+            let e =
+                within("charge_energy", b.charge_energy.unwrap_or(mass * TNT_SPECIFIC_ENERGY), CHARGE_LIMITS.1, geometry.energy_unit())?;
             (r, e, e / TNT_SPECIFIC_ENERGY)
         }
     };
@@ -550,12 +586,16 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
     };
     let r_max = probes.iter().copied().fold(0.0, f64::max);
     if let Some(w) = b.wall_standoff
-        && !(w.is_finite() && w > UNIFORM_RADII * r_c && w > r_max)
+        && !(w.is_finite() && w > UNIFORM_RADII * r_c && w > r_max && w <= RADIUS_LIMIT)
     {
+        let probes = match b.probe_radii {
+            Some(_) => format!("every probe (farthest at {r_max} m)"),
+            None => "every probe (without probe radii they sit at R/4, R/2, 3R/4)".into(),
+        };
         return Err(SolverError::invalid(
             "wall_standoff",
-            w,
-            format!("beyond 2 charge radii ({} m) and beyond every probe (farthest at {r_max} m)", UNIFORM_RADII * r_c),
+            shown(w),
+            format!("beyond 2 charge radii ({} m) and beyond {probes}, at most {RADIUS_LIMIT:e} m", UNIFORM_RADII * r_c),
         ));
     }
     let r_max = r_max.max(b.wall_standoff.unwrap_or(0.0));

@@ -1116,14 +1116,27 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
 }
 
 fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
-    if !(c.ambient_density.is_finite() && c.ambient_density > 0.0) {
-        return Err(SolverError::invalid("ambient.density", c.ambient_density, "> 0 and finite"));
+    let lim = STATE_LIMIT;
+    if !(c.ambient_density.is_finite() && (1.0 / lim..=lim).contains(&c.ambient_density)) {
+        return Err(SolverError::invalid(
+            "ambient.density",
+            crate::error::shown(c.ambient_density),
+            format!("{:e} <= ambient.density <= {lim:e} kg/m3", 1.0 / lim),
+        ));
     }
-    if !(c.ambient_pressure.is_finite() && c.ambient_pressure > 0.0) {
-        return Err(SolverError::invalid("ambient.pressure", c.ambient_pressure, "> 0 and finite"));
+    if !(c.ambient_pressure.is_finite() && c.ambient_pressure > 0.0 && c.ambient_pressure <= lim) {
+        return Err(SolverError::invalid(
+            "ambient.pressure",
+            crate::error::shown(c.ambient_pressure),
+            format!("0 < ambient.pressure <= {lim:e} Pa"),
+        ));
     }
-    if !(c.tube_length.is_finite() && c.tube_length > 0.0) {
-        return Err(SolverError::invalid("tube.length", c.tube_length, "> 0 and finite"));
+    if !(c.tube_length.is_finite() && c.tube_length > 0.0 && c.tube_length * n as f64 <= MAX_PARTICLES as f64) {
+        return Err(SolverError::invalid(
+            "tube.length",
+            crate::error::shown(c.tube_length),
+            format!("> 0 and at most {MAX_PARTICLES} / particles = {:e} m (particles = {n} per metre)", MAX_PARTICLES as f64 / n as f64),
+        ));
     }
     let dx = 1.0 / n as f64;
     let n_charge = (c.width / dx).round();
