@@ -149,17 +149,20 @@ impl Snapshot {
 
     fn get(&self, id: Id) -> f64 {
         let p = &self.params;
+        if let Some(v) = parameter(p, id) {
+            return v;
+        }
         let o = self.current().outputs(p);
         match id {
-            Id::Mass => p.mass,
-            Id::Stiffness => p.stiffness,
-            Id::Damping => p.damping,
-            Id::DampingRatio => p.damping_ratio,
-            Id::YieldResistance => p.yield_resistance,
-            Id::Area => p.area,
-            Id::AmbientPressure => p.ambient_pressure,
-            Id::InitialDisplacement => p.initial_displacement,
-            Id::InitialVelocity => p.initial_velocity,
+            Id::Mass
+            | Id::Stiffness
+            | Id::Damping
+            | Id::DampingRatio
+            | Id::YieldResistance
+            | Id::Area
+            | Id::AmbientPressure
+            | Id::InitialDisplacement
+            | Id::InitialVelocity => unreachable!("a parameter, read by variables::parameter"),
             Id::Pressure => self.pressure,
             Id::Displacement => o.displacement,
             Id::Velocity => o.velocity,
