@@ -36,6 +36,18 @@ OUTPUTS = [
 ]
 
 
+def initialised(fmu, md, name, stop_time=None):
+    """A slave past fmi2ExitInitializationMode with its start values, and the value references."""
+    s = slave(fmu, md, name)
+    if stop_time is None:
+        s.setupExperiment(startTime=0.0)
+    else:
+        s.setupExperiment(startTime=0.0, stopTime=stop_time)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    return s, {v.name: v.valueReference for v in md.modelVariables}
+
+
 def start(md, name):
     return float(next(v for v in md.modelVariables if v.name == name).start)
 
@@ -223,11 +235,7 @@ def test_binary_exports_only_the_fmi2_functions(sdof_fmu):
 def test_a_step_needing_too_much_work_is_discarded(sdof_fmu, sdof_md):
     """The defaults (T = 62.8 ms) over one step of 1e6 s: 6.4e7 quarter periods, more than the
     250 000 pieces one step may take: fmi2Discard naming the cause, the state unchanged."""
-    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
-    s = slave(sdof_fmu, sdof_md, "work")
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = initialised(sdof_fmu, sdof_md, "work")
     s.setReal([vr["pressure"]], [2.0e4])
     with pytest.raises(Exception, match="status 2"):
         s.doStep(0.0, 1e6)
@@ -252,10 +260,7 @@ def test_an_unknown_log_category_is_a_warning(sdof_fmu, sdof_md):
 @pytest.mark.parametrize("rel,ok", [(0.0, True), (5e-13, True), (1e-9, False), (1e-6, False)])
 def test_a_step_past_the_stop_time_is_an_error(sdof_fmu, sdof_md, rel, ok):
     """Only round-off (relative 1e-12) past the stop time of fmi2SetupExperiment."""
-    s = slave(sdof_fmu, sdof_md, "stop")
-    s.setupExperiment(startTime=0.0, stopTime=1e-3)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, _ = initialised(sdof_fmu, sdof_md, "stop", stop_time=1e-3)
     if ok:
         s.doStep(0.0, 1e-3 * (1 + rel))
     else:
@@ -267,11 +272,7 @@ def test_a_step_past_the_stop_time_is_an_error(sdof_fmu, sdof_md, rel, ok):
 
 def test_a_corrupted_serialized_state_is_refused(sdof_fmu, sdof_md):
     """Serialized states carry an FNV-1a 64 checksum: a flipped bit is fmi2Error."""
-    vr = {v.name: v.valueReference for v in sdof_md.modelVariables}
-    s = slave(sdof_fmu, sdof_md, "state")
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = initialised(sdof_fmu, sdof_md, "state")
     s.setReal([vr["pressure"]], [8.0e4])
     for i in range(20):
         s.doStep(i * 1e-3, 1e-3)

@@ -26,7 +26,7 @@
 
 use crate::model::{Params, State};
 use crate::model_description::{LOG_CATEGORIES, fnv1a64, guid};
-use crate::variables::{Causality, Id, VARIABLES, by_vr, default_params, num, parameter};
+use crate::variables::{Causality, Id, VARIABLES, by_vr, default_params, num, parameter, parameter_mut};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -178,29 +178,10 @@ impl Snapshot {
     }
 
     fn slot(&mut self, id: Id) -> Option<&mut f64> {
-        let p = &mut self.params;
-        Some(match id {
-            Id::Mass => &mut p.mass,
-            Id::Stiffness => &mut p.stiffness,
-            Id::Damping => &mut p.damping,
-            Id::DampingRatio => &mut p.damping_ratio,
-            Id::YieldResistance => &mut p.yield_resistance,
-            Id::Area => &mut p.area,
-            Id::AmbientPressure => &mut p.ambient_pressure,
-            Id::InitialDisplacement => &mut p.initial_displacement,
-            Id::InitialVelocity => &mut p.initial_velocity,
-            Id::Pressure => &mut self.pressure,
-            Id::Displacement
-            | Id::Velocity
-            | Id::Resistance
-            | Id::MaxDisplacement
-            | Id::Ductility
-            | Id::PlasticDisplacement
-            | Id::KineticEnergy
-            | Id::StrainEnergy
-            | Id::DissipatedEnergy
-            | Id::ExternalWork => return None,
-        })
+        match id {
+            Id::Pressure => Some(&mut self.pressure),
+            _ => parameter_mut(&mut self.params, id),
+        }
     }
 
     /// The snapshot as little-endian f64s after a tag, followed by the FNV-1a 64 checksum of

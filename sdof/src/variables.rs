@@ -228,16 +228,22 @@ impl Var {
 
 /// The value of the parameter `id` in `p` (`None` for the input and the outputs).
 pub fn parameter(p: &Params, id: Id) -> Option<f64> {
+    let mut q = *p;
+    parameter_mut(&mut q, id).map(|v| *v)
+}
+
+/// The storage of the parameter `id` in `p` (`None` for the input and the outputs).
+pub fn parameter_mut(p: &mut Params, id: Id) -> Option<&mut f64> {
     Some(match id {
-        Id::Mass => p.mass,
-        Id::Stiffness => p.stiffness,
-        Id::Damping => p.damping,
-        Id::DampingRatio => p.damping_ratio,
-        Id::YieldResistance => p.yield_resistance,
-        Id::Area => p.area,
-        Id::AmbientPressure => p.ambient_pressure,
-        Id::InitialDisplacement => p.initial_displacement,
-        Id::InitialVelocity => p.initial_velocity,
+        Id::Mass => &mut p.mass,
+        Id::Stiffness => &mut p.stiffness,
+        Id::Damping => &mut p.damping,
+        Id::DampingRatio => &mut p.damping_ratio,
+        Id::YieldResistance => &mut p.yield_resistance,
+        Id::Area => &mut p.area,
+        Id::AmbientPressure => &mut p.ambient_pressure,
+        Id::InitialDisplacement => &mut p.initial_displacement,
+        Id::InitialVelocity => &mut p.initial_velocity,
         Id::Pressure
         | Id::Displacement
         | Id::Velocity

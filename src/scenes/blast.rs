@@ -73,7 +73,7 @@
 //! Both scenes set `Setup::active_front` with the ambient state: the gas ahead of the blast is
 //! not computed until the blast comes near.
 
-use super::{MAX_PARTICLES, Reference, Scene, SceneKind, SceneParams};
+use super::{MAX_PARTICLES, Reference, Scene, SceneKind, SceneParams, ambient_density, within};
 use crate::boundary::{Boundaries, End};
 use crate::eos::{Jwl, Material};
 use crate::error::{Result, SolverError, shown};
@@ -339,32 +339,13 @@ pub fn tnt_radius(geometry: Geometry, m: f64) -> f64 {
     }
 }
 
-/// Largest radius (m) of a probe, a wall at standoff or a balloon charge, and the largest
-/// ambient density (and inverse smallest) and pressure: beyond them a layout's shell volumes,
-/// masses or energies overflow (a wall at 1e308 m gave shells of infinite mass).
+/// Largest radius (m) of a probe, a wall at standoff or a balloon charge: beyond it a
+/// layout's shell volumes and masses overflow (a wall at 1e308 m gave shells of infinite
+/// mass).
 pub const RADIUS_LIMIT: f64 = 1e7;
 /// Largest charge mass (kg, kg/m or kg/m² by geometry; 1e12 kg of TNT is a sphere of 527 m)
 /// and largest charge energy (J, J/m or J/m²).
 pub const CHARGE_LIMITS: (f64, f64) = (1e12, 1e20);
-
-/// `v` in (0, `hi`], finite.
-fn within(name: &str, v: f64, hi: f64, unit: &str) -> Result<f64> {
-    if v.is_finite() && v > 0.0 && v <= hi {
-        Ok(v)
-    } else {
-        Err(SolverError::invalid(name, shown(v), format!("0 < {name} <= {hi:e} {unit}")))
-    }
-}
-
-/// An ambient density in [1/STATE_LIMIT, STATE_LIMIT] (kg/m³).
-fn ambient_density(v: f64) -> Result<f64> {
-    let lim = super::STATE_LIMIT;
-    if v.is_finite() && (1.0 / lim..=lim).contains(&v) {
-        Ok(v)
-    } else {
-        Err(SolverError::invalid("ambient.density", shown(v), format!("{:e} <= ambient.density <= {lim:e} kg/m3", 1.0 / lim)))
-    }
-}
 
 fn check_probes(probes: &Option<Vec<f64>>) -> Result<()> {
     if let Some(p) = probes {

@@ -611,6 +611,25 @@ fn check_gamma(gamma: f64) -> Result<()> {
 /// beyond 1e147).
 pub const STATE_LIMIT: f64 = 1e15;
 
+/// `v` in (0, `hi`], finite; the error names `name`, the value and the range in `unit`.
+fn within(name: &str, v: f64, hi: f64, unit: &str) -> Result<f64> {
+    if v.is_finite() && v > 0.0 && v <= hi {
+        Ok(v)
+    } else {
+        Err(SolverError::invalid(name, crate::error::shown(v), format!("0 < {name} <= {hi:e} {unit}")))
+    }
+}
+
+/// An ambient density in [1/STATE_LIMIT, STATE_LIMIT] (kg/m³).
+fn ambient_density(v: f64) -> Result<f64> {
+    let lim = STATE_LIMIT;
+    if v.is_finite() && (1.0 / lim..=lim).contains(&v) {
+        Ok(v)
+    } else {
+        Err(SolverError::invalid("ambient.density", crate::error::shown(v), format!("{:e} <= ambient.density <= {lim:e} kg/m3", 1.0 / lim)))
+    }
+}
+
 fn check_state(name: &str, s: [f64; 3]) -> Result<()> {
     let [rho, u, p] = s;
     let lim = STATE_LIMIT;
@@ -1116,21 +1135,8 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
 }
 
 fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
-    let lim = STATE_LIMIT;
-    if !(c.ambient_density.is_finite() && (1.0 / lim..=lim).contains(&c.ambient_density)) {
-        return Err(SolverError::invalid(
-            "ambient.density",
-            crate::error::shown(c.ambient_density),
-            format!("{:e} <= ambient.density <= {lim:e} kg/m3", 1.0 / lim),
-        ));
-    }
-    if !(c.ambient_pressure.is_finite() && c.ambient_pressure > 0.0 && c.ambient_pressure <= lim) {
-        return Err(SolverError::invalid(
-            "ambient.pressure",
-            crate::error::shown(c.ambient_pressure),
-            format!("0 < ambient.pressure <= {lim:e} Pa"),
-        ));
-    }
+    ambient_density(c.ambient_density)?;
+    within("ambient.pressure", c.ambient_pressure, STATE_LIMIT, "Pa")?;
     if !(c.tube_length.is_finite() && c.tube_length > 0.0 && c.tube_length * n as f64 <= MAX_PARTICLES as f64) {
         return Err(SolverError::invalid(
             "tube.length",
@@ -1147,14 +1153,8 @@ fn charge(n: usize, gamma: f64, c: &ChargeSpec, t_end: f64) -> Result<Scene> {
             format!("0 < width < tube.length = {} and at least 2 particles wide (>= {:.3e} m at particles = {n})", c.tube_length, 2.0 * dx),
         ));
     }
+    // At most MAX_PARTICLES: tube.length × particles is (checked above).
     let total = (c.tube_length / dx).round();
-    if total > MAX_PARTICLES as f64 {
-        return Err(SolverError::invalid(
-            "particles",
-            n,
-            format!("a value giving at most {MAX_PARTICLES} particles in the tube (would be {total})"),
-        ));
-    }
     let (n_charge, total) = (n_charge as usize, total as usize);
     // Equal spacing; the charge is exactly n_charge particles, the rest ambient.
     let dx = c.tube_length / total as f64;
