@@ -1,12 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{a476cffe-659a-27c5-455c-20a61e3a5e5c}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{139f6ba1-5ed7-cb76-7022-debfd27da4c1}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
-    <Unit name="kg/m2"><BaseUnit kg="1" m="-2"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="Pa.s"><BaseUnit kg="1" m="-1" s="-1"/></Unit>
     <Unit name="J/m2"><BaseUnit kg="1" s="-2"/></Unit>
@@ -211,449 +210,452 @@
       <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
     <!-- index 30 -->
+    <ScalarVariable name="max_steps" valueReference="51" description="Step budget of the run, as the command line&apos;s --max-steps: a fmi2DoStep whose substeps, added to those of the steps before it, would exceed it (projected from the current substep, checked every 100 substeps) stops and returns fmi2Discard, the instance unchanged, instead of computing for hours (a tiny hot charge takes tiny steps); the log names the projected count. Raise it for very long or very fine runs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="100000000"/>
+    </ScalarVariable>
+    <!-- index 31 -->
     <ScalarVariable name="probe[1].position" valueReference="31" description="Position of probe 1; -1 = automatic: a + (1 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 1/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="probe[2].position" valueReference="32" description="Position of probe 2; -1 = automatic: a + (2 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 2/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="probe[3].position" valueReference="33" description="Position of probe 3; -1 = automatic: a + (3 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 3/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="probe[4].position" valueReference="34" description="Position of probe 4; -1 = automatic: a + (4 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 4/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="probe[5].position" valueReference="35" description="Position of probe 5; -1 = automatic: a + (5 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 5/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="probe[6].position" valueReference="36" description="Position of probe 6; -1 = automatic: a + (6 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 6/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="probe[7].position" valueReference="37" description="Position of probe 7; -1 = automatic: a + (7 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 7/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="probe[8].position" valueReference="38" description="Position of probe 8; -1 = automatic: a + (8 - 0.5)(b - a)/8 over the scene&apos;s window (a, b) (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window (in [0, tube.length] for charge). sedov and free_air: the radius r; automatic = 8/8 of the farthest explicit probe radius, or without one of the scene&apos;s farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact shock radius at the stop time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="scene_id" valueReference="40" description="Integer twin of the Enumeration scene, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use scene; else the item number (1=sod, 2=sjogreen, 3=blast_left, 4=blast_right, 5=collision, 6=woodward_colella, 7=riemann, 8=charge, 9=leblanc, 10=vacuum, 11=noh, 12=blast_1e10, 13=mach100, 14=sedov, 15=free_air), which is then used; with scene also set away from its start value (8) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="15" start="0"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="riemann_solver_id" valueReference="41" description="Integer twin of the Enumeration riemann_solver, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use riemann_solver; else the item number (1=llf, 2=hll, 3=exact, 4=hllc), which is then used; with riemann_solver also set away from its start value (4) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="mode_id" valueReference="42" description="Integer twin of the Enumeration mode, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use mode; else the item number (1=corrected, 2=paper), which is then used; with mode also set away from its start value (1) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="geometry_id" valueReference="43" description="Integer twin of the Enumeration geometry, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use geometry; else the item number (1=planar, 2=cylindrical, 3=spherical), which is then used; with geometry also set away from its start value (0) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="charge_model_id" valueReference="44" description="Integer twin of the Enumeration charge.model, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use charge.model; else the item number (1=balloon, 2=tnt), which is then used; with charge.model also set away from its start value (2) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="limiter_id" valueReference="45" description="Integer twin of the Enumeration limiter, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use limiter; else the item number (1=minmod, 2=van_leer, 3=mc, 4=hybrid), which is then used; with limiter also set away from its start value (4) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="charge_energy" valueReference="100" description="charge, sedov and free_air balloon: energy released by the charge so far, in J (spherical), J/m (cylindrical), J/m2 (planar, per unit cross-section in x &gt;= 0) (cumulative; a value below what the steps have released so far is an error, except a round-off jitter of at most 1e-12 relative, which is ignored; before a step it may be set again, lower too). Its value at the end of initialisation is deposited at the start time as internal energy of the charge gas (sedov: the 4 innermost shells; it also sizes the scene and its exact reference, so it must be &gt; 0 there; the command line&apos;s default E for sedov is 1, the start value is the charge scene&apos;s); a rise during a step is deposited uniformly over that step. Ignored by the other scenes and by free_air tnt (the energy comes from the JWL products; logged at initialisation)" causality="input" variability="continuous">
       <Real min="0.0" start="100000000.0"/>
     </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="wall_velocity" valueReference="101" description="Velocity of the right wall (charge, woodward_colella, and free_air with wall.standoff &gt; 0), positive away from the charge (+x), applied over the next step; must stay 0 for scenes with a free right end; at most 1e6 m/s away from the gas (faster, the vacuum it opens only costs steps; into the gas a wall far faster than its sound makes the step fail: fmi2Discard)" causality="input" variability="continuous">
+    <!-- index 46 -->
+    <ScalarVariable name="wall_velocity" valueReference="101" description="Velocity of the right wall (charge, woodward_colella, and free_air with wall.standoff &gt; 0), positive away from the charge (+x), applied over the next step; must stay 0 for every other scene (sedov&apos;s and free_air&apos;s outer walls without wall.standoff only bound the modelled range); at most 1e6 m/s away from the gas (faster, the vacuum it opens only costs steps; into the gas a wall far faster than its sound makes the step fail: fmi2Discard)" causality="input" variability="continuous">
       <Real unit="m/s" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="total_mass" valueReference="200" description="Total mass of the active particles: kg/m2 (planar), kg/m (cylindrical), kg (spherical)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="total_momentum" valueReference="201" description="Total momentum of the active particles: Pa.s (planar); in radial geometry the sum of m u along r (not a conserved quantity)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="total_energy" valueReference="202" description="Total (internal + kinetic) energy of the active particles: J/m2 (planar), J/m (cylindrical), J (spherical); for charge = initial gas energy + charge energy deposited so far + wall work" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="interface_position" valueReference="203" description="Position of the first material interface (charge: charge gas | ambient; tubes: the contact), -1 if none" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="particle_count" valueReference="204" description="Number of particles (active and buffer)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="step_count" valueReference="205" description="Solver substeps taken so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="clipped_pairs" valueReference="206" description="Pair interactions whose p* was clipped at 0 so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="wall_pressure" valueReference="207" description="Pressure on the right wall (charge, woodward_colella, free_air with wall.standoff &gt; 0): the face pressure p* of the Riemann problem between the particle next to the wall and its mirror that the last substep applied to the wall (the pressure wall_work uses; 0 across a vacuum gap), at the start the pressure of that particle; scenes with a free right end: the kernel-interpolated pressure at the last particle" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="wall_peak_pressure" valueReference="208" description="Largest wall_pressure so far (absolute, tracked at every substep); 0 for scenes with a free right end" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="wall_impulse" valueReference="209" description="Positive-phase impulse on the right wall: integral of (wall_pressure - p_ambient) dt over its first positive phase, as for the probes (p_ambient = ambient.pressure for charge and free_air); 0 for scenes with a free right end" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="wall_arrival_time" valueReference="210" description="First time wall_pressure - p_ambient exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before and for scenes with a free right end" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="wall_position" valueReference="211" description="Position of the right wall (x; the radius for free_air): its start (tube.length, wall.standoff) plus the integral of wall_velocity dt; 0 for scenes with a free right end" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="wall_work" valueReference="212" description="Work of the gas on the right wall per unit wall area, W = sum of p* u_w dt over the substeps (u_w = wall_velocity; 0 for a wall at rest); 0 for scenes with a free right end" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/m2"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="wall_mean_pressure" valueReference="213" description="Mean of wall_pressure over the last communication step, (sum of p* dt over its substeps) / h: the pressure whose product with the step&apos;s wall_velocity is the step&apos;s wall_work; a master that extrapolates it (centred at the step&apos;s midpoint) couples at second order in h. Before the first step, wall_pressure; 0 for scenes with a free right end" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="probe[1].pressure" valueReference="1010" description="Kernel-interpolated pressure at probe 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="probe[1].density" valueReference="1011" description="Kernel-interpolated density at probe 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="probe[1].velocity" valueReference="1012" description="Kernel-interpolated velocity at probe 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="probe[1].peak_pressure" valueReference="1013" description="Largest pressure at probe 1 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="probe[1].impulse" valueReference="1014" description="Positive-phase impulse at probe 1: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="probe[1].arrival_time" valueReference="1015" description="First time the overpressure at probe 1 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="probe[1].positive_duration" valueReference="1016" description="Duration of the first positive phase at probe 1: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="probe[1].peak_underpressure" valueReference="1017" description="Peak underpressure at probe 1: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="probe[1].negative_impulse" valueReference="1018" description="Negative-phase impulse at probe 1: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="probe[1].negative_duration" valueReference="1019" description="Duration of the negative phase at probe 1 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="probe[2].pressure" valueReference="1020" description="Kernel-interpolated pressure at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="probe[2].density" valueReference="1021" description="Kernel-interpolated density at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="probe[2].velocity" valueReference="1022" description="Kernel-interpolated velocity at probe 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="probe[2].peak_pressure" valueReference="1023" description="Largest pressure at probe 2 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="probe[2].impulse" valueReference="1024" description="Positive-phase impulse at probe 2: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="probe[2].arrival_time" valueReference="1025" description="First time the overpressure at probe 2 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="probe[2].positive_duration" valueReference="1026" description="Duration of the first positive phase at probe 2: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="probe[2].peak_underpressure" valueReference="1027" description="Peak underpressure at probe 2: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="probe[2].negative_impulse" valueReference="1028" description="Negative-phase impulse at probe 2: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="probe[2].negative_duration" valueReference="1029" description="Duration of the negative phase at probe 2 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="probe[3].pressure" valueReference="1030" description="Kernel-interpolated pressure at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="probe[3].density" valueReference="1031" description="Kernel-interpolated density at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="probe[3].velocity" valueReference="1032" description="Kernel-interpolated velocity at probe 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="probe[3].peak_pressure" valueReference="1033" description="Largest pressure at probe 3 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="probe[3].impulse" valueReference="1034" description="Positive-phase impulse at probe 3: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="probe[3].arrival_time" valueReference="1035" description="First time the overpressure at probe 3 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="probe[3].positive_duration" valueReference="1036" description="Duration of the first positive phase at probe 3: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="probe[3].peak_underpressure" valueReference="1037" description="Peak underpressure at probe 3: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="probe[3].negative_impulse" valueReference="1038" description="Negative-phase impulse at probe 3: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="probe[3].negative_duration" valueReference="1039" description="Duration of the negative phase at probe 3 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 91 -->
     <ScalarVariable name="probe[4].pressure" valueReference="1040" description="Kernel-interpolated pressure at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 92 -->
     <ScalarVariable name="probe[4].density" valueReference="1041" description="Kernel-interpolated density at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 93 -->
     <ScalarVariable name="probe[4].velocity" valueReference="1042" description="Kernel-interpolated velocity at probe 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 94 -->
     <ScalarVariable name="probe[4].peak_pressure" valueReference="1043" description="Largest pressure at probe 4 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 95 -->
     <ScalarVariable name="probe[4].impulse" valueReference="1044" description="Positive-phase impulse at probe 4: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 96 -->
     <ScalarVariable name="probe[4].arrival_time" valueReference="1045" description="First time the overpressure at probe 4 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 97 -->
     <ScalarVariable name="probe[4].positive_duration" valueReference="1046" description="Duration of the first positive phase at probe 4: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 98 -->
     <ScalarVariable name="probe[4].peak_underpressure" valueReference="1047" description="Peak underpressure at probe 4: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 99 -->
     <ScalarVariable name="probe[4].negative_impulse" valueReference="1048" description="Negative-phase impulse at probe 4: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 100 -->
     <ScalarVariable name="probe[4].negative_duration" valueReference="1049" description="Duration of the negative phase at probe 4 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 101 -->
     <ScalarVariable name="probe[5].pressure" valueReference="1050" description="Kernel-interpolated pressure at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 102 -->
     <ScalarVariable name="probe[5].density" valueReference="1051" description="Kernel-interpolated density at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 103 -->
     <ScalarVariable name="probe[5].velocity" valueReference="1052" description="Kernel-interpolated velocity at probe 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 104 -->
     <ScalarVariable name="probe[5].peak_pressure" valueReference="1053" description="Largest pressure at probe 5 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 105 -->
     <ScalarVariable name="probe[5].impulse" valueReference="1054" description="Positive-phase impulse at probe 5: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 106 -->
     <ScalarVariable name="probe[5].arrival_time" valueReference="1055" description="First time the overpressure at probe 5 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 107 -->
     <ScalarVariable name="probe[5].positive_duration" valueReference="1056" description="Duration of the first positive phase at probe 5: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 108 -->
     <ScalarVariable name="probe[5].peak_underpressure" valueReference="1057" description="Peak underpressure at probe 5: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 109 -->
     <ScalarVariable name="probe[5].negative_impulse" valueReference="1058" description="Negative-phase impulse at probe 5: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 110 -->
     <ScalarVariable name="probe[5].negative_duration" valueReference="1059" description="Duration of the negative phase at probe 5 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 111 -->
     <ScalarVariable name="probe[6].pressure" valueReference="1060" description="Kernel-interpolated pressure at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 112 -->
     <ScalarVariable name="probe[6].density" valueReference="1061" description="Kernel-interpolated density at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 113 -->
     <ScalarVariable name="probe[6].velocity" valueReference="1062" description="Kernel-interpolated velocity at probe 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 114 -->
     <ScalarVariable name="probe[6].peak_pressure" valueReference="1063" description="Largest pressure at probe 6 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 115 -->
     <ScalarVariable name="probe[6].impulse" valueReference="1064" description="Positive-phase impulse at probe 6: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 116 -->
     <ScalarVariable name="probe[6].arrival_time" valueReference="1065" description="First time the overpressure at probe 6 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 117 -->
     <ScalarVariable name="probe[6].positive_duration" valueReference="1066" description="Duration of the first positive phase at probe 6: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 118 -->
     <ScalarVariable name="probe[6].peak_underpressure" valueReference="1067" description="Peak underpressure at probe 6: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 119 -->
     <ScalarVariable name="probe[6].negative_impulse" valueReference="1068" description="Negative-phase impulse at probe 6: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 120 -->
     <ScalarVariable name="probe[6].negative_duration" valueReference="1069" description="Duration of the negative phase at probe 6 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 121 -->
     <ScalarVariable name="probe[7].pressure" valueReference="1070" description="Kernel-interpolated pressure at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 122 -->
     <ScalarVariable name="probe[7].density" valueReference="1071" description="Kernel-interpolated density at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 123 -->
     <ScalarVariable name="probe[7].velocity" valueReference="1072" description="Kernel-interpolated velocity at probe 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 124 -->
     <ScalarVariable name="probe[7].peak_pressure" valueReference="1073" description="Largest pressure at probe 7 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 125 -->
     <ScalarVariable name="probe[7].impulse" valueReference="1074" description="Positive-phase impulse at probe 7: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 126 -->
     <ScalarVariable name="probe[7].arrival_time" valueReference="1075" description="First time the overpressure at probe 7 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 127 -->
     <ScalarVariable name="probe[7].positive_duration" valueReference="1076" description="Duration of the first positive phase at probe 7: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 128 -->
     <ScalarVariable name="probe[7].peak_underpressure" valueReference="1077" description="Peak underpressure at probe 7: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 129 -->
     <ScalarVariable name="probe[7].negative_impulse" valueReference="1078" description="Negative-phase impulse at probe 7: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 130 -->
     <ScalarVariable name="probe[7].negative_duration" valueReference="1079" description="Duration of the negative phase at probe 7 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 131 -->
     <ScalarVariable name="probe[8].pressure" valueReference="1080" description="Kernel-interpolated pressure at probe 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 132 -->
     <ScalarVariable name="probe[8].density" valueReference="1081" description="Kernel-interpolated density at probe 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 133 -->
     <ScalarVariable name="probe[8].velocity" valueReference="1082" description="Kernel-interpolated velocity at probe 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 134 -->
     <ScalarVariable name="probe[8].peak_pressure" valueReference="1083" description="Largest pressure at probe 8 so far (tracked at every substep)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 135 -->
     <ScalarVariable name="probe[8].impulse" valueReference="1084" description="Positive-phase impulse at probe 8: integral of the overpressure (p - p_ambient) dt from the arrival time to the end of the first positive phase (the first later time p - p_ambient falls to &lt;= 0), up to now while that phase goes on, 0 before arrival (trapezoid over substeps, the crossings interpolated; p_ambient = ambient.pressure for charge, the lower initial pressure otherwise). It differs from the integral of max(p - p_ambient, 0) over the whole run only after the first positive phase has ended: later positive phases (reflections) are not counted" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 136 -->
     <ScalarVariable name="probe[8].arrival_time" valueReference="1085" description="First time the overpressure at probe 8 exceeds 0.1 % of p_ambient (interpolated within the substep), -1 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 137 -->
     <ScalarVariable name="probe[8].positive_duration" valueReference="1086" description="Duration of the first positive phase at probe 8: from the arrival time to the first later time p - p_ambient falls to &lt;= 0 (interpolated within the substep); while that phase goes on, the time since arrival (it then grows with time; constant once the phase has ended); -1 before arrival" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 138 -->
     <ScalarVariable name="probe[8].peak_underpressure" valueReference="1087" description="Peak underpressure at probe 8: max(p_ambient - p) over the negative phase that follows the first positive phase (a magnitude, &gt;= 0), 0 before that phase starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 139 -->
     <ScalarVariable name="probe[8].negative_impulse" valueReference="1088" description="Negative-phase impulse at probe 8: integral of (p_ambient - p) dt from the end of the first positive phase to the first later time p rises back to &gt;= p_ambient (a magnitude, &gt;= 0; up to now while the negative phase goes on; trapezoid over substeps, the crossings interpolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 140 -->
     <ScalarVariable name="probe[8].negative_duration" valueReference="1089" description="Duration of the negative phase at probe 8 (from the end of the first positive phase until p rises back to &gt;= p_ambient); while it goes on, the time since its start; -1 before it starts" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
@@ -747,9 +749,9 @@
       <Unknown index="137" dependencies=""/>
       <Unknown index="138" dependencies=""/>
       <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
@@ -843,6 +845,7 @@
       <Unknown index="137"/>
       <Unknown index="138"/>
       <Unknown index="139"/>
+      <Unknown index="140"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

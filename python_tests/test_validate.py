@@ -97,6 +97,21 @@ def _so(fmu, tmp):
     return f"{tmp}/binaries/linux64/SphBlast.so"
 
 
+@pytest.mark.parametrize("which", ["fmu", "sdof_fmu"])
+def test_the_documentation_has_its_index_html(which, request):
+    # FMI 2.0 section 2.3: documentation/index.html is the entry point of the documentation.
+    path = request.getfixturevalue(which)
+    with zipfile.ZipFile(path) as z:
+        names = z.namelist()
+        assert "documentation/index.html" in names and "documentation/variables.md" in names
+        html = z.read("documentation/index.html").decode()
+        md = z.read("documentation/variables.md").decode()
+    assert html.startswith("<!DOCTYPE html>") and 'href="variables.md"' in html
+    # Every variable row of the table is in the page (escaped).
+    first = next(line for line in md.splitlines() if line.startswith("| ") and "---" not in line)
+    assert first.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;") in html
+
+
 def test_only_fmi2_symbols_are_exported(fmu):
     with tempfile.TemporaryDirectory() as tmp:
         so = _so(fmu, tmp)

@@ -88,6 +88,10 @@ pub struct ProgrammedBurn {
 
 /// Substeps between two checks of the step budget ([`Simulation::set_step_budget`]).
 pub const BUDGET_CHECK: u64 = 100;
+/// The step budget of the command line's and the FMU's runs unless set (`--max-steps`,
+/// `max_steps`): some 300 times the steps of the longest default run (planar free_air,
+/// about 3e5).
+pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 
 /// Width of the programmed burn's lighting front in initial shells ([`ProgrammedBurn`]).
 pub const BURN_WIDTH: f64 = 1.5;

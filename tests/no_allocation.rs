@@ -6,33 +6,49 @@
 //! that changed order is not reached by these cases: the face form never reorders, and the
 //! pair form does not here.)
 //!
-//! One test function only: the allocator counts every thread of the process, so no other
-//! test may run beside it.
+//! One test function only: the allocator counts the calls of the threads of the case being
+//! measured (the test's thread and the pool it builds for that case, tagged by a case number;
+//! the pool threads of an earlier case may still be winding down), and no other test may run
+//! beside it.
 
 use sphblast::config::{Mode, SchemeConfig};
 use sphblast::riemann::RiemannSolverKind;
 use sphblast::scenes::{SceneKind, SceneParams, build};
 use sphblast::simulation::Simulation;
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
 
 struct Counting;
 
 static CALLS: AtomicU64 = AtomicU64::new(0);
+/// The case being measured (0: none yet).
+static CASE: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// The case this thread works for.
+    static MY_CASE: Cell<u64> = const { Cell::new(0) };
+}
+
+fn count() {
+    if MY_CASE.with(Cell::get) == CASE.load(Relaxed) {
+        CALLS.fetch_add(1, Relaxed);
+    }
+}
 
 // SAFETY: forwards to the system allocator; only counts the calls.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        CALLS.fetch_add(1, Relaxed);
+        count();
         unsafe { System.alloc(l) }
     }
     unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        CALLS.fetch_add(1, Relaxed);
+        count();
         unsafe { System.alloc_zeroed(l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
-        CALLS.fetch_add(1, Relaxed);
+        count();
         unsafe { System.realloc(p, l, new) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
@@ -59,7 +75,11 @@ fn calls_per_step(
         // The scene's own energy (sedov), or the command line's default charge (1e6 J/m2).
         sim.deposit_energy(m, scene.charge_energy.unwrap_or(1e6)).unwrap();
     }
-    sim.set_thread_pool(Some(Arc::new(rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap())));
+    let case = CASE.load(Relaxed) + 1;
+    MY_CASE.with(|c| c.set(case));
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).start_handler(move |_| MY_CASE.with(|c| c.set(case))).build().unwrap();
+    CASE.store(case, Relaxed);
+    sim.set_thread_pool(Some(Arc::new(pool)));
     sim.set_parallel_always(true);
     let t_end = scene.t_end;
     sim.advance_to(0.5 * t_end).unwrap();

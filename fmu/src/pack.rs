@@ -27,8 +27,21 @@ pub fn library_suffix() -> &'static str {
     }
 }
 
+/// `documentation/index.html`, the entry point FMI 2.0 (§2.3) names for an FMU's
+/// documentation: the variable table (the same text as `variables.md`) in a `<pre>` block.
+pub fn index_html(model_identifier: &str, variables_md: &str) -> String {
+    let esc = |t: &str| t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{id} FMU</title></head>\n<body>\n\
+         <h1>{id}</h1>\n<p>FMI 2.0 Co-Simulation FMU. The variables (also in <a href=\"variables.md\">variables.md</a>):</p>\n\
+         <pre>\n{body}</pre>\n</body>\n</html>\n",
+        id = esc(model_identifier),
+        body = esc(variables_md)
+    )
+}
+
 /// The bytes of an .fmu: `modelDescription.xml`, `binaries/<platform>/<id>.<suffix>`,
-/// `resources/` and `documentation/variables.md`, with this machine's platform folder.
+/// `resources/` and `documentation/` (`index.html`, `variables.md`), with this machine's platform folder.
 pub fn fmu_bytes(xml: &str, library: &[u8], model_identifier: &str, variables_md: &str) -> std::io::Result<Vec<u8>> {
     fmu_bytes_multi(xml, &[(platform_folder(), library_suffix(), library)], model_identifier, variables_md)
 }
@@ -58,6 +71,8 @@ pub fn fmu_bytes_multi(
         z.write_all(library)?;
     }
     z.add_directory("documentation/", dir)?;
+    z.start_file("documentation/index.html", file)?;
+    z.write_all(index_html(model_identifier, variables_md).as_bytes())?;
     z.start_file("documentation/variables.md", file)?;
     z.write_all(variables_md.as_bytes())?;
     z.add_directory("resources/", dir)?;

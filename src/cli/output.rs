@@ -248,7 +248,7 @@ pub fn probe_table(probes: &[BlastProbe], geometry: Geometry) -> String {
         out += &format!(
             "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {:>7}  {:>18}  {:>20}  {:>21}  {}\n",
             k + 1,
-            num(p.position()),
+            sphblast::error::compact(p.position()),
             e(p.peak_overpressure()),
             arrival,
             duration,

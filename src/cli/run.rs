@@ -26,9 +26,8 @@ use std::time::Instant;
 
 /// Largest number of rows `--probe-dt` may ask for.
 pub const MAX_PROBE_ROWS: f64 = 1.0e7;
-/// Default of `--max-steps`: some 300 times the steps of the longest default run (planar
-/// free_air, about 3e5).
-pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
+/// Default of `--max-steps`.
+pub use sphblast::simulation::DEFAULT_MAX_STEPS;
 
 /// A run shows the progress bar once it has taken this long (s).
 pub const PROGRESS_AFTER: f64 = 2.0;
@@ -677,7 +676,7 @@ pub fn kingery_bulmash_table(rows: &[KbComparison], left_out: &[f64], air: Ambie
     for k in rows {
         out += &format!(
             "{:>10}  {:>8.3}  {:>12.4e}  {:>6}  {:>10.4e}  {:>6}  {:>10.4e}  {:>6}  {:>12.4e}  {:>6}\n",
-            output::num(k.position),
+            sphblast::error::compact(k.position),
             k.scaled_distance,
             k.peak_overpressure,
             r(k.peak_ratio),
@@ -849,6 +848,11 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
     if let Some(e) = spec.charge_energy.or(scene.charge_energy) {
         let material = scene.charge_material.ok_or_else(|| CliError::Failed(format!("scene {} has no charge", spec.kind.name())))?;
         sim.deposit_energy(material, e)?;
+    }
+    if matches!(spec.kind, SceneKind::FreeAir | SceneKind::Charge) {
+        for m in probes::inside_charge(&sim, scene.charge_material, &scene.probes) {
+            eprintln!("warning: {m}");
+        }
     }
     let mut probes = probes::probes_at(&sim, &scene.probes, scene.ambient_pressure, probe_history)?;
     let standoff = spec.params.blast.wall_standoff.filter(|_| spec.kind == SceneKind::FreeAir);

@@ -9,11 +9,13 @@
 
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
 
-use super::instance::{Body, Cat, Fail, Fsm, Func, Header, INSTANCE_MAGIC, Instance, Op, file_uri_to_path};
+use super::instance::{Body, Cat, Fail, Fsm, Func, Header, INSTANCE_MAGIC, Instance, Op, file_uri_to_path, status_kind_name};
 use super::model_description::guid;
 use super::types::*;
+use std::cell::{Cell, RefCell};
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Once;
 use std::sync::atomic::Ordering;
 
 use crate::error::panic_message;
@@ -40,9 +42,57 @@ impl Drop for Busy<'_> {
     }
 }
 
+thread_local! {
+    /// Is this thread inside [`guard`]'s `catch_unwind`?
+    static IN_GUARD: Cell<bool> = const { Cell::new(false) };
+    /// Where the last panic inside the guard happened (for the log).
+    static PANIC_AT: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Route the panics inside [`guard`] to the master's logger instead of the host's stderr:
+/// the panic hook of this library's own runtime (a cdylib carries its own std, so the host's
+/// hook is untouched) records where a panic inside the guard happened and prints nothing;
+/// any other panic goes to the hook that was there before.
+fn quiet_panics_in_guard() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let before = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_GUARD.with(Cell::get) {
+                // The crate's own files only (relative paths): a dependency's path is absolute.
+                let at = info.location().filter(|l| !l.file().starts_with('/') && !l.file().contains(':'));
+                PANIC_AT.with(|p| *p.borrow_mut() = at.map(|l| format!("{}:{}", l.file(), l.line())));
+            } else {
+                before(info)
+            }
+        }));
+    });
+}
+
+/// Marks the thread as inside the guard while alive (restoring the mark of an outer guard:
+/// a logger callback may call into another instance).
+struct InGuard(bool);
+impl InGuard {
+    fn enter() -> Self {
+        PANIC_AT.with(|p| p.borrow_mut().take());
+        InGuard(IN_GUARD.with(|g| g.replace(true)))
+    }
+}
+impl Drop for InGuard {
+    fn drop(&mut self) {
+        IN_GUARD.with(|g| g.set(self.0));
+    }
+}
+
+/// " at FILE:LINE" of the last panic inside the guard, if it was in the crate's own files.
+fn panic_location() -> String {
+    PANIC_AT.with(|p| p.borrow().as_ref().map(|at| format!(" at {at}")).unwrap_or_default())
+}
+
 /// The single guard around every instance function.
 pub fn guard(c: fmi2Component, f: Func, body: impl FnOnce(&mut Body, &Instance) -> Op) -> fmi2Status {
     let Some(inst) = instance(c) else { return FMI2_ERROR };
+    quiet_panics_in_guard();
     let header = &inst.header;
     if header.busy.swap(true, Ordering::Acquire) {
         header.log(
@@ -67,7 +117,11 @@ pub fn guard(c: fmi2Component, f: Func, body: impl FnOnce(&mut Body, &Instance) 
         b.core.fsm = Fsm::Error;
         return FMI2_ERROR;
     }
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *b, inst))) {
+    let caught = {
+        let _in = InGuard::enter();
+        catch_unwind(AssertUnwindSafe(|| body(&mut *b, inst)))
+    };
+    match caught {
         Ok(Ok(s)) => s,
         Ok(Err(Fail::Discard(m))) => {
             header.log(FMI2_DISCARD, Cat::Discard, &format!("{name}: {m}"));
@@ -79,7 +133,7 @@ pub fn guard(c: fmi2Component, f: Func, body: impl FnOnce(&mut Body, &Instance) 
             FMI2_ERROR
         }
         Err(p) => {
-            header.log(FMI2_ERROR, Cat::Error, &format!("{name}: internal panic: {}", panic_message(&*p)));
+            header.log(FMI2_ERROR, Cat::Error, &format!("{name}: internal panic{}: {}", panic_location(), panic_message(&*p)));
             b.core.fsm = Fsm::Error;
             FMI2_ERROR
         }
@@ -91,7 +145,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fai
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
-        Err(Fail::Error(format!("{what} is NULL but nvr = {n}")))
+        Err(Fail::Error(format!("{what} is NULL but {} = {n}", if what == "categories" { "nCategories" } else { "nvr" })))
     } else {
         // SAFETY: the master promises n elements.
         Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -102,7 +156,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
-        Err(Fail::Error(format!("{what} is NULL but nvr = {n}")))
+        Err(Fail::Error(format!("{what} is NULL but {} = {n}", if what == "categories" { "nCategories" } else { "nvr" })))
     } else {
         // SAFETY: the master promises n elements.
         Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -491,7 +545,9 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
     let _ = value;
-    guard(c, Func::GetStatus, |_, _| Err(Fail::Discard(format!("status kind {s} is not available (fmi2DoStep never returns fmi2Pending)"))))
+    guard(c, Func::GetStatus, |_, _| {
+        Err(Fail::Discard(format!("status kind {} is not available (fmi2DoStep never returns fmi2Pending)", status_kind_name(s))))
+    })
 }
 
 /// `fmi2GetRealStatus` (fmi2LastSuccessfulTime).
@@ -511,7 +567,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
     let _ = value;
-    guard(c, Func::GetIntegerStatus, |_, _| Err(Fail::Discard(format!("status kind {s} is not available"))))
+    guard(c, Func::GetIntegerStatus, |_, _| {
+        Err(Fail::Discard(format!("status kind {} is not available (no Integer status is defined)", status_kind_name(s))))
+    })
 }
 
 /// `fmi2GetBooleanStatus` (fmi2Terminated: always false).
@@ -532,7 +590,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
     let _ = value;
     guard(c, Func::GetStringStatus, |_, _| {
-        Err(Fail::Discard(format!("status kind {s} is not available (fmi2DoStep never returns fmi2Pending)")))
+        Err(Fail::Discard(format!("status kind {} is not available (fmi2DoStep never returns fmi2Pending)", status_kind_name(s))))
     })
 }
 

@@ -14,7 +14,7 @@ use super::model::{Outputs, Run, Values, check_int, check_real, fmi_message, is_
 use super::model_description::{LOG_CATEGORIES, guid};
 use super::types::*;
 use super::variables::{BaseType, Causality, Var, by_vr};
-use crate::error::SolverError;
+use crate::error::{SolverError, shown};
 use serde::{Deserialize, Serialize};
 use std::cell::UnsafeCell;
 use std::collections::HashSet;
@@ -620,12 +620,15 @@ impl Body {
                     // the step that uses it (FMI 2.0; Simulink's minor steps, an iterating
                     // master), so 3e8 then 2.5e8 after a step at 2e8 is a rise to 2.5e8.
                     let released = me.core.run.as_ref().map_or(v.charge_energy, |r| r.released);
-                    if d.var == Var::ChargeEnergy && x < released && released - x <= ROUND_OFF_FALL * released {
+                    // Only a run that uses the input holds it to being cumulative (the other
+                    // scenes and free_air tnt ignore it: any value in range is taken).
+                    let used = me.core.run.as_ref().is_none_or(|r| r.charge_material.is_some());
+                    if used && d.var == Var::ChargeEnergy && x < released && released - x <= ROUND_OFF_FALL * released {
                         // Masters interpolating the input may jitter by an ulp: not a fall.
                         *d.access.real_mut(v).expect("settable Real") = released;
                         continue;
                     }
-                    if d.var == Var::ChargeEnergy && x < released {
+                    if used && d.var == Var::ChargeEnergy && x < released {
                         return err(format!(
                             "charge_energy must not fall: {x} < {released} released by the steps so far (J/m2, J/m or J by geometry; it is the cumulative energy released); nothing was applied"
                         ));
@@ -633,9 +636,9 @@ impl Body {
                     if d.var == Var::WallVelocity
                         && x != 0.0
                         && let Some(run) = &me.core.run
-                        && !run.right_wall
+                        && !run.movable_wall
                     {
-                        return err(format!("wall_velocity = {x} but scene {} has no right wall (it must stay 0)", run.kind.name()));
+                        return err(super::model::no_wall_to_move(x, run.kind));
                     }
                 }
                 *d.access.real_mut(v).expect("settable Real") = x;
@@ -662,13 +665,19 @@ impl Body {
     /// on success, so that a failed step (fmi2Discard) leaves the instance unchanged.
     pub fn do_step(&mut self, header: &Header, t: f64, h: f64) -> Op {
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
-            return err(format!("currentCommunicationPoint = {t}, communicationStepSize = {h}: need finite values and a step size > 0"));
+            return err(format!(
+                "currentCommunicationPoint = {}, communicationStepSize = {}: need finite values and a step size > 0",
+                shown(t),
+                shown(h)
+            ));
         }
         let now = self.core.time;
         let tol = 1e-9 * now.abs().max(1.0);
         if (t - now).abs() > tol {
             return err(format!(
-                "currentCommunicationPoint = {t} does not match the FMU's time {now} (tolerance {tol:e}); to go back in time use fmi2SetFMUstate"
+                "currentCommunicationPoint = {} does not match the FMU's time {} (tolerance {tol:e}); to go back in time use fmi2SetFMUstate",
+                shown(t),
+                shown(now)
             ));
         }
         let target = t + h;
@@ -677,10 +686,16 @@ impl Body {
         if let Some(stop) = self.core.stop_time
             && target > stop + 1e-12 * stop.abs().max(target.abs())
         {
-            return err(format!("step {t} + {h} = {target} goes past the stop time {stop} set in fmi2SetupExperiment"));
+            return err(format!(
+                "step {} + {} = {} goes past the stop time {} set in fmi2SetupExperiment",
+                shown(t),
+                shown(h),
+                shown(target),
+                shown(stop)
+            ));
         }
         if target <= now {
-            return err(format!("step size {h} is below the round-off of the time {now}"));
+            return err(format!("step size {} is below the round-off of the time {}", shown(h), shown(now)));
         }
         let Some(run) = self.core.run.as_ref() else { return err("no simulation (ExitInitializationMode was not completed)") };
         let mut trial = run.clone();
@@ -688,7 +703,8 @@ impl Body {
         match trial.step(target, e, w) {
             Ok(rep) => {
                 let outputs = trial.outputs();
-                let beyond = trial.modelled_until.is_some_and(|u| target > u * (1.0 + 1e-12));
+                // (Up to the round-off of the time sum, 1e-12 relative, whatever the sign of the time.)
+                let beyond = trial.modelled_until.is_some_and(|u| target > u + 1e-12 * u.abs().max(target.abs()));
                 self.core.run = Some(trial);
                 self.core.outputs = outputs;
                 self.core.time = target;
@@ -717,8 +733,12 @@ impl Body {
             }
             Err(e) if is_step_failure(&e) => {
                 self.core.fsm = Fsm::StepFailed;
+                let retry = match e {
+                    SolverError::StepBudget { .. } => "with a larger max_steps (a parameter: set it before initialisation)",
+                    _ => "e.g. with a smaller step",
+                };
                 Err(Fail::Discard(format!(
-                    "step {t} -> {target} failed and was discarded ({}); the instance is unchanged at t = {now}: restore a state with fmi2SetFMUstate to retry, e.g. with a smaller step",
+                    "step {t} -> {target} failed and was discarded ({}); the instance is unchanged at t = {now}: restore a state with fmi2SetFMUstate to retry, or start again {retry}",
                     fmi_message(&e)
                 )))
             }
@@ -886,7 +906,7 @@ impl Body {
         if kind == FMI2_LAST_SUCCESSFUL_TIME {
             Ok(self.core.time)
         } else {
-            Err(Fail::Discard(format!("fmi2GetRealStatus: status kind {kind} is not available (only fmi2LastSuccessfulTime)")))
+            Err(Fail::Discard(format!("status kind {} is not available here (only fmi2LastSuccessfulTime)", status_kind_name(kind))))
         }
     }
 
@@ -895,8 +915,19 @@ impl Body {
         if kind == FMI2_TERMINATED {
             Ok(false)
         } else {
-            Err(Fail::Discard(format!("fmi2GetBooleanStatus: status kind {kind} is not available (only fmi2Terminated)")))
+            Err(Fail::Discard(format!("status kind {} is not available here (only fmi2Terminated)", status_kind_name(kind))))
         }
+    }
+}
+
+/// `fmi2StatusKind` by name, for the log (an unknown value by number).
+pub fn status_kind_name(kind: fmi2StatusKind) -> String {
+    match kind {
+        0 => "fmi2DoStepStatus".into(),
+        1 => "fmi2PendingStatus".into(),
+        2 => "fmi2LastSuccessfulTime".into(),
+        3 => "fmi2Terminated".into(),
+        k => format!("{k} (not an fmi2StatusKind)"),
     }
 }
 

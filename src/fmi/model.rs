@@ -84,6 +84,9 @@ pub struct Values {
     /// the products at rest, −1 = the scene's default (the burn for tnt).
     #[serde(default = "auto_burn")]
     pub programmed_burn: i32,
+    /// Step budget of the run, as the command line's `--max-steps`.
+    #[serde(default = "default_max_steps")]
+    pub max_steps: i32,
     /// Integer twins of the Enumeration parameters, by position in [`EnumType::ALL`]
     /// (0 = use the Enumeration).
     #[serde(default)]
@@ -94,6 +97,10 @@ pub struct Values {
     pub charge_energy: f64,
     /// Input: right wall velocity.
     pub wall_velocity: f64,
+}
+
+fn default_max_steps() -> i32 {
+    variables::DEFAULT_MAX_STEPS
 }
 
 fn planar_value() -> i32 {
@@ -148,6 +155,7 @@ impl Values {
             afterburn_start: 0.0,
             afterburn_end: 0.0,
             programmed_burn: -1,
+            max_steps: 0,
             enum_ids: [0; EnumType::ALL.len()],
             probe_position: [0.0; PROBES],
             charge_energy: 0.0,
@@ -296,6 +304,7 @@ pub fn fmi_message(e: &SolverError) -> String {
                 format!("{name} = {value}{unit} is out of range (allowed: {allowed})")
             }
         }
+        SolverError::StepBudget { .. } => e.to_string().replace("raise the budget", "raise the parameter max_steps"),
         e => e.to_string(),
     }
 }
@@ -425,6 +434,11 @@ pub struct Run {
     pub released: f64,
     /// Has the scene a right wall?
     pub right_wall: bool,
+    /// May the input `wall_velocity` move that wall? Only where it stands for a structure:
+    /// charge, woodward_colella, free_air with a wall at standoff. The outer walls of sedov
+    /// and of free_air without one bound the modelled range, which no wave reaches.
+    #[serde(default)]
+    pub movable_wall: bool,
     /// The gauge on the right wall (scenes with one), fed the face pressure every substep.
     #[serde(default)]
     pub wall_gauge: Option<BlastProbe>,
@@ -520,6 +534,12 @@ impl Run {
                 crate::config::PAPER_CFL
             ));
         }
+        if order == 1 && v.limiter != start.limiter {
+            notes.push(format!(
+                "limiter = {} has no effect at order = 1 (no reconstruction to limit; the command line refuses --limiter with --order 1)",
+                limiter.name()
+            ));
+        }
         let blast = if kind.is_radial() {
             let free_air = kind == SceneKind::FreeAir;
             let tnt = free_air && charge_model == ChargeModel::Tnt;
@@ -559,8 +579,15 @@ impl Run {
                     v.ambient_density, v.ambient_pressure
                 ));
             }
-            if free_air && !tnt && !(v.charge_radius == AUTO_RADIUS || (v.charge_radius.is_finite() && v.charge_radius > 0.0)) {
+            // Range-checked whatever the model (tnt ignores it, with a note), as every value is.
+            if free_air && !(v.charge_radius == AUTO_RADIUS || (v.charge_radius.is_finite() && v.charge_radius > 0.0)) {
                 return Err(SolverError::invalid("charge.radius", v.charge_radius, "> 0, or -1 for automatic"));
+            }
+            if tnt && v.charge_radius != AUTO_RADIUS {
+                notes.push(format!(
+                    "charge.radius = {} is ignored by charge.model = tnt (its radius follows from charge.mass); the command line refuses --charge-radius unless the model is balloon",
+                    v.charge_radius
+                ));
             }
             for (k, g) in given.iter().enumerate() {
                 if let Some(x) = *g
@@ -623,22 +650,27 @@ impl Run {
         let mut scene = scenes::build(kind, &params)?;
         let xs = scenes::probe_positions(kind, &params, &scene, &given)?;
         let right_wall = matches!(scene.setup.boundaries.right, crate::boundary::End::Wall { .. });
-        if v.wall_velocity != 0.0 && !right_wall {
-            return Err(SolverError::Conflict(format!(
-                "wall_velocity = {} but scene {} has no right wall (it must stay 0)",
-                v.wall_velocity,
-                kind.name()
-            )));
+        let movable_wall = (right_wall && !matches!(kind, SceneKind::Sedov | SceneKind::FreeAir)) || params.blast.wall_standoff.is_some();
+        if v.wall_velocity != 0.0 && !movable_wall {
+            return Err(SolverError::Conflict(no_wall_to_move(v.wall_velocity, kind)));
         }
         scene.setup.time = start_time;
         let mut sim = Simulation::new(scene.setup, config)?;
-        if right_wall && v.wall_velocity != 0.0 {
+        sim.set_step_budget(Some(u64::try_from(v.max_steps.max(1)).unwrap_or(1)));
+        if movable_wall && v.wall_velocity != 0.0 {
             sim.set_wall_velocity(false, v.wall_velocity)?;
         }
         if let Some(m) = scene.charge_material
             && v.charge_energy > 0.0
         {
             sim.deposit_energy(m, v.charge_energy)?;
+        }
+        if matches!(kind, SceneKind::FreeAir | SceneKind::Charge) {
+            notes.extend(
+                crate::probes::inside_charge(&sim, scene.charge_material, &xs)
+                    .into_iter()
+                    .map(|m| m.replacen("probe ", "probe[", 1).replacen(" at ", "].position = ", 1)),
+            );
         }
         let ambient = scene.ambient_pressure;
         let probes: [BlastProbe; PROBES] = crate::probes::probes_at(&sim, &xs, ambient, false)?
@@ -654,6 +686,7 @@ impl Run {
             probes,
             released: v.charge_energy,
             right_wall,
+            movable_wall,
             wall_gauge,
             notes,
             wall_mean_pressure: None,
@@ -671,7 +704,7 @@ impl Run {
         {
             self.sim.set_heating(Some(Heating { material: m, power: rise / h }))?;
         }
-        if self.right_wall {
+        if self.movable_wall {
             self.sim.set_wall_velocity(false, wall_velocity)?;
         }
         let impulse = self.sim.wall_load(true).impulse;
@@ -720,7 +753,20 @@ impl Run {
     }
 }
 
+/// Why `wall_velocity = w` is refused for `kind`.
+pub fn no_wall_to_move(w: f64, kind: SceneKind) -> String {
+    let why = match kind {
+        SceneKind::FreeAir => "has no wall to move without wall.standoff > 0 (its outer boundary only bounds the modelled range)",
+        SceneKind::Sedov => "has no wall to move (its outer wall only bounds the modelled range)",
+        _ => "has no right wall",
+    };
+    format!(
+        "wall_velocity = {w} but scene {} {why}; it must stay 0 (allowed: charge, woodward_colella, free_air with wall.standoff > 0)",
+        kind.name()
+    )
+}
+
 /// Is this solver error a failed step (→ fmi2Discard) rather than a usage error?
 pub fn is_step_failure(e: &SolverError) -> bool {
-    matches!(e, SolverError::NonPhysicalState { .. } | SolverError::StepSizeTooSmall { .. })
+    matches!(e, SolverError::NonPhysicalState { .. } | SolverError::StepSizeTooSmall { .. } | SolverError::StepBudget { .. })
 }

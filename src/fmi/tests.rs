@@ -462,7 +462,9 @@ fn a_panic_is_an_error_and_the_instance_stays_resettable() {
     let f = Fmu::new("panic");
     let s = guard(f.c, Func::Reset, |_, _| panic!("boom 100%"));
     assert_eq!(s, FMI2_ERROR);
-    assert!(f.last_error().contains("internal panic: boom 100%"), "{}", f.last_error());
+    // The log says where (the crate's file, not the host's stderr) and what.
+    let m = f.last_error();
+    assert!(m.contains("internal panic at src/fmi/tests.rs:") && m.ends_with(": boom 100%"), "{m}");
     assert_eq!(f.fsm(), Fsm::Error);
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
     sod(&f, 50);
@@ -1080,6 +1082,37 @@ fn a_bad_wall_standoff_is_an_error_naming_it() {
     );
 }
 
+/// wall_velocity moves only a wall that stands for a structure: free_air without a wall at
+/// standoff (and sedov) refuse it, naming wall.standoff, at initialisation and in a run; with
+/// a wall at standoff it moves the wall.
+#[test]
+fn wall_velocity_needs_a_wall_at_standoff_in_free_air() {
+    let f = Fmu::new("no-wall-to-move");
+    // In a run: refused, the input keeps its old value and the far boundary does not move.
+    free_air_wall(&f, 10, 0.0);
+    f.init(0.0, Some(1e-3));
+    assert_eq!(f.set_real(Var::WallVelocity, 5.0), FMI2_ERROR);
+    let m = f.last_error();
+    assert!(m.contains("wall_velocity = 5 but scene free_air") && m.contains("wall.standoff > 0"), "{m}");
+    assert_eq!(f.real(Var::WallVelocity), 0.0);
+    // At initialisation.
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    free_air_wall(&f, 10, 0.0);
+    assert_eq!(f.set_real(Var::WallVelocity, 5.0), FMI2_OK);
+    assert_eq!(f.setup(0.0, Some(1e-3)), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+    assert!(f.last_error().contains("wall.standoff > 0"), "{}", f.last_error());
+    // With a wall at 3 m it moves the wall: 5 m/s for 1 ms.
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    free_air_wall(&f, 10, 3.0);
+    f.init(0.0, Some(1e-3));
+    assert_eq!(f.set_real(Var::WallVelocity, 5.0), FMI2_OK);
+    assert_eq!(f.step(0.0, 1e-3), FMI2_OK, "{:?}", f.messages());
+    let x = f.real(Var::WallPosition);
+    assert!((x - 3.005).abs() < 1e-12, "{x}");
+}
+
 // --- Integer twins of the Enumeration parameters -------------------------------------------
 
 /// All outputs after one step of `h` with the given Integer settings.
@@ -1211,4 +1244,147 @@ fn a_warning_is_told_whatever_the_logging_switch() {
         let told = log.iter().filter(|(s, _, m)| *s == FMI2_WARNING && m.contains("bogusCategory")).count();
         assert_eq!(told, if on == 1 { 1 } else { 2 }, "loggingOn = {on}: {log:?}");
     }
+}
+
+// --- the step budget ---------------------------------------------------------------------
+
+/// max_steps bounds the work of a run: a doStep that would take the run past it is discarded
+/// (fmi2Discard, the instance unchanged, the log naming max_steps); with room to spare the
+/// same step succeeds, bitwise as with the default budget.
+#[test]
+fn a_run_past_max_steps_is_discarded_unchanged() {
+    let f = Fmu::new("budget");
+    sod(&f, 400);
+    assert_eq!(f.set_int(Var::MaxSteps, 50), FMI2_OK);
+    f.init(0.0, Some(0.25));
+    let before = f.outputs();
+    assert_eq!(f.step(0.0, 0.25), FMI2_DISCARD);
+    let m = f.messages().join("\n");
+    assert!(m.contains("beyond the budget of 50") && m.contains("larger max_steps"), "{m}");
+    let mut last = -1.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) }, FMI2_OK);
+    assert_eq!(last, 0.0);
+    assert_eq!(f.outputs(), before);
+    // Room to spare: the step is taken, as with the default budget.
+    let run = |budget: Option<i32>| {
+        let g = Fmu::new("budget-ok");
+        sod(&g, 400);
+        if let Some(b) = budget {
+            assert_eq!(g.set_int(Var::MaxSteps, b), FMI2_OK);
+        }
+        g.init(0.0, Some(0.25));
+        assert_eq!(g.step(0.0, 0.25), FMI2_OK, "{:?}", g.messages());
+        (g.int(Var::StepCount), g.outputs())
+    };
+    let (steps, out) = run(Some(2_000));
+    assert!(steps > 100 && steps < 2_000, "{steps}");
+    assert_eq!(out, run(None).1);
+    assert_eq!(f.set_int(Var::MaxSteps, 0), FMI2_ERROR);
+}
+
+/// A status kind that is not provided is fmi2Discard, logged once by name.
+#[test]
+fn an_unavailable_status_kind_is_named_in_the_log() {
+    let f = Fmu::new("status");
+    sod(&f, 50);
+    f.init(0.0, None);
+    let mut x = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, 0, &mut x) }, FMI2_DISCARD);
+    let m = f.messages().join("\n");
+    assert!(m.contains("fmi2GetRealStatus: status kind fmi2DoStepStatus is not available here"), "{m}");
+    assert!(!m.contains("fmi2GetRealStatus: fmi2GetRealStatus"), "{m}");
+    let mut b = 0;
+    assert_eq!(unsafe { fmi2GetBooleanStatus(f.c, 7, &mut b) }, FMI2_DISCARD);
+    let m = f.messages().join("\n");
+    assert!(m.contains("fmi2GetBooleanStatus: status kind 7 (not an fmi2StatusKind) is not available here"), "{m}");
+}
+
+/// A run that starts and stops at negative times ends on its stop time with fmi2OK: the
+/// round-off allowance of "past the modelled time" holds whatever the sign of the time.
+#[test]
+fn negative_times_reach_the_stop_time_without_a_warning() {
+    for (t0, t1) in [(-0.5, -0.25), (-10.0, -9.97), (-0.04, -0.01), (0.1, 0.13)] {
+        let f = Fmu::new("negative-time");
+        sod(&f, 50);
+        f.init(t0, Some(t1));
+        assert_eq!(f.step(t0, t1 - t0), FMI2_OK, "{t0} -> {t1}: {:?}", f.messages());
+    }
+}
+
+/// charge_energy is free in the scenes that ignore it (sod, free_air tnt): lowering it after
+/// initialisation is taken and changes nothing; where it is used (charge) a fall is an error.
+#[test]
+fn an_ignored_charge_energy_may_fall() {
+    let run = |lower: bool| {
+        let f = Fmu::new("ignored-energy");
+        sod(&f, 50);
+        f.init(0.0, Some(0.2));
+        assert_eq!(f.step(0.0, 0.1), FMI2_OK);
+        if lower {
+            assert_eq!(f.set_real(Var::ChargeEnergy, 0.0), FMI2_OK, "{}", f.last_error());
+            assert_eq!(f.real(Var::ChargeEnergy), 0.0);
+        }
+        assert_eq!(f.step(0.1, 0.1), FMI2_OK);
+        f.outputs()
+    };
+    assert_eq!(run(true), run(false));
+    let f = Fmu::new("used-energy");
+    small_charge(&f);
+    f.init(0.0, Some(1e-4));
+    assert_eq!(f.step(0.0, 5e-5), FMI2_OK);
+    assert_eq!(f.set_real(Var::ChargeEnergy, 0.0), FMI2_ERROR);
+    assert!(f.last_error().contains("charge_energy must not fall"), "{}", f.last_error());
+}
+
+/// A NULL array with a count names the count of that function.
+#[test]
+fn a_null_category_list_names_n_categories() {
+    let f = Fmu::new("categories");
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, std::ptr::null()) }, FMI2_ERROR);
+    assert!(f.last_error().contains("categories is NULL but nCategories = 1"), "{}", f.last_error());
+}
+
+/// A limiter at order 1 is logged as having no effect; a charge.radius out of range is an
+/// error with tnt too (which ignores any valid one, with a note).
+#[test]
+fn settings_without_effect_are_logged_and_bad_radii_refused() {
+    use crate::config::Limiter;
+    let f = Fmu::new("no-effect");
+    sod(&f, 50);
+    assert_eq!(f.set_int(Var::Order, 1), FMI2_OK);
+    assert_eq!(f.set_int(Var::Limiter, variables::limiter_value(Limiter::Minmod)), FMI2_OK);
+    f.init(0.0, Some(0.1));
+    let m = f.messages().join("\n");
+    assert!(m.contains("limiter = minmod has no effect at order = 1"), "{m}");
+    for (radius, ok) in [(-5.0, false), (0.0, false), (0.2, true)] {
+        assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+        free_air_wall(&f, 10, 0.0);
+        assert_eq!(f.set_real(Var::ChargeRadius, radius), FMI2_OK);
+        assert_eq!(f.setup(0.0, Some(1e-4)), FMI2_OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+        let s = unsafe { fmi2ExitInitializationMode(f.c) };
+        let m = f.messages().join("\n");
+        if ok {
+            assert_eq!(s, FMI2_OK, "{m}");
+            assert!(m.contains("charge.radius = 0.2 is ignored by charge.model = tnt"), "{m}");
+        } else {
+            assert_eq!(s, FMI2_ERROR, "{radius}");
+            assert!(f.last_error().contains(&format!("charge.radius = {radius}")), "{}", f.last_error());
+        }
+    }
+}
+
+/// Every unit of the UnitDefinitions is some variable's, and every variable's unit is defined.
+#[test]
+fn the_unit_definitions_are_exactly_the_units_used() {
+    use std::collections::BTreeSet;
+    let used: BTreeSet<&str> = variables::variables()
+        .iter()
+        .filter_map(|d| match d.kind {
+            variables::Kind::Real { unit, .. } => unit,
+            _ => None,
+        })
+        .collect();
+    let defined: BTreeSet<&str> = variables::UNITS.iter().map(|(n, _)| *n).collect();
+    assert_eq!(used, defined);
 }

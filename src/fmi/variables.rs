@@ -409,6 +409,7 @@ pub enum Var {
     AfterburnStart,
     AfterburnEnd,
     ProgrammedBurn,
+    MaxSteps,
     /// The Integer twin of the Enumeration parameter of this type.
     EnumId(EnumType),
     ProbePosition(usize),
@@ -578,13 +579,13 @@ pub struct VarDef {
     pub description: String,
 }
 
-/// Units used by the variables: name and SI base-unit exponents (kg, m, s).
-pub const UNITS: [(&str, [i32; 3]); 9] = [
+/// Units used by the variables: name and SI base-unit exponents (kg, m, s). Each is used by
+/// some variable (a test checks it: FMI 2.0 allows unused ones, but a master lists them).
+pub const UNITS: [(&str, [i32; 3]); 8] = [
     ("m", [0, 1, 0]),
     ("s", [0, 0, 1]),
     ("m/s", [0, 1, -1]),
     ("kg/m3", [1, -3, 0]),
-    ("kg/m2", [1, -2, 0]),
     ("Pa", [1, -1, -2]),
     ("Pa.s", [1, -1, -1]),
     ("J/m2", [1, 0, -2]),
@@ -600,6 +601,9 @@ fn start_scene() -> scenes::SceneDefaults {
 /// ([`SceneKind::defaults`]: 400 per unit length for the tubes and `charge`, 20 shells across
 /// the charge radius for `free_air`).
 pub const AUTO_PARTICLES: i32 = -1;
+/// Start value of `max_steps`: the command line's default `--max-steps`.
+pub const DEFAULT_MAX_STEPS: i32 = 100_000_000;
+const _: () = assert!(DEFAULT_MAX_STEPS as u64 == crate::simulation::DEFAULT_MAX_STEPS);
 /// The Integer values inside `[min, max]` that a variable refuses, as (first, last): FMI 2.0
 /// has no way to say so but this table and the vendor annotation ([`super::model_description`]).
 pub fn integer_gap(var: Var) -> Option<(i32, i32)> {
@@ -909,6 +913,17 @@ fn build_table() -> Vec<VarDef> {
              0 = release the products at rest at once (a constant-volume detonation), -1 = automatic: 1 for tnt (the default), \
              none for balloon and the other scenes, which allow -1 or 0",
         ),
+        param(
+            int!(max_steps),
+            Var::MaxSteps,
+            51,
+            "max_steps",
+            Kind::Integer { start: Some(DEFAULT_MAX_STEPS), min: Some(1), max: None },
+            "Step budget of the run, as the command line's --max-steps: a fmi2DoStep whose substeps, added to those of the \
+             steps before it, would exceed it (projected from the current substep, checked every 100 substeps) stops and \
+             returns fmi2Discard, the instance unchanged, instead of computing for hours (a tiny hot charge takes tiny \
+             steps); the log names the projected count. Raise it for very long or very fine runs",
+        ),
     ];
     for k in 0..PROBES {
         v.push(param(
@@ -975,7 +990,7 @@ fn build_table() -> Vec<VarDef> {
         "wall_velocity",
         real(Some(0.0), none, false, Some(WALL_SPEED_MAX), Some("m/s")),
         "Velocity of the right wall (charge, woodward_colella, and free_air with wall.standoff > 0), positive away from the charge (+x), \
-         applied over the next step; must stay 0 for scenes with a free right end; at most 1e6 m/s away from the gas (faster, \
+         applied over the next step; must stay 0 for every other scene (sedov's and free_air's outer walls without wall.standoff only bound the modelled range); at most 1e6 m/s away from the gas (faster, \
          the vacuum it opens only costs steps; into the gas a wall far faster than its sound makes the step fail: fmi2Discard)",
     ));
     let outputs: [(Access, Var, u32, &str, Kind, &str); 14] = [
