@@ -348,3 +348,173 @@ def test_console_script_runs_a_toml_grid(fmu, cluster, tmp_path):
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 1 and "failed" in p.stderr and "planar" in p.stderr, (p.returncode, p.stderr)
     assert "2 cases, 1 ok, 1 failed" in p.stdout, p.stdout
+
+
+# --- Findings of the audit: files collecting several sweeps, integer columns, checks made
+# before anything runs, one-line errors of the console script. ---
+
+
+class _Untouchable:
+    """A `client` that must never be used: every check below happens before the sweep
+    reaches for its client (sweep would raise TypeError on this object)."""
+
+
+def test_a_file_collecting_several_sweeps_holds_defaults_both_ways_and_integers(fmu, cluster, tmp_path):
+    out = tmp_path / "r.parquet"
+    kw = dict(client=cluster.address, out=out, fmu=fmu, stop_time=STOP, step=STEP)
+    first = sphblast.sweep({"scene": "sod", "particles": [100, 200]}, **kw)
+    sphblast.sweep({"scene": "sod", "cfl": [0.3]}, **kw)
+    with pytest.warns(UserWarning, match="1 of 1 cases failed"):
+        bad = sphblast.sweep({"scene": "sod", "geometry": ["spherical"]}, **kw)  # refused by the FMU
+    md = sphblast.model(fmu)
+    saved = pd.read_parquet(out)
+    assert len(saved) == 4 and saved["status"].tolist().count("error") == 1
+    # Every parameter column is filled in every row: the FMU's default where a grid did not set it.
+    for col in ("particles", "cfl", "geometry"):
+        assert not saved[col].isna().any(), (col, saved[col].tolist())
+    by_key = saved.set_index("case")
+    assert by_key.loc[first["case"], "cfl"].tolist() == [md.default("cfl")] * 2
+    assert by_key.loc[first["case"], "geometry"].tolist() == [md.default("geometry")] * 2
+    cfl_row = saved[saved["cfl"] == 0.3]
+    assert cfl_row["particles"].tolist() == [md.default("particles")]
+    assert by_key.loc[bad["case"], "particles"].tolist() == [md.default("particles")]
+    # Integer columns stay integers, nullable where the failed case has no value.
+    ints = ["particles", "step_count", "particle_count", "clipped_pairs"]
+    assert all(md.variables[n].type == "Integer" for n in ints)
+    for frame in (saved, bad):
+        for n in [n for n in ints if n in frame.columns]:  # the last grid does not set particles
+            assert pd.api.types.is_integer_dtype(frame[n].dtype), (n, frame[n].dtype)
+    assert str(bad["step_count"].dtype) == "Int64" and bad["step_count"].isna().all()
+    csv = saved[["particles", "step_count"]].to_csv(index=False)
+    assert ".0" not in csv, csv
+
+
+def test_documented_special_values_are_checked_before_anything_runs(fmu, cluster):
+    # charge.radius: > 0, or -1 (automatic); FMI's min/max cannot say so, the FMU documents it.
+    md = sphblast.model(fmu)
+    assert md.canonical("charge.radius", -1) == -1.0 and md.canonical("charge.radius", 0.05) == 0.05
+    for bad in (0.0, -2.0):
+        with pytest.raises(sphblast.ParameterError, match=rf"charge.radius = {bad!r} is not accepted.*\(0, inf\).*-1"):
+            sphblast.simulate(fmu, stop_time=STOP, step=STEP, **{"charge.radius": bad})
+    grid = {"scene": "free_air", "charge.model": "balloon", "charge.radius": [0.0, 0.05]}
+    with pytest.raises(sphblast.ParameterError, match=r"(?s)nothing run.*charge.radius = 0.0"):
+        sphblast.sweep(grid, client=cluster.address, fmu=fmu, stop_time=1e-5, step=1e-5)
+
+
+def test_an_unusable_out_is_refused_before_anything_runs(fmu, tmp_path):
+    out = tmp_path / "no-such-dir" / "x.parquet"
+    with pytest.raises(FileNotFoundError, match=r"out = .*no-such-dir.*x\.parquet.*does not exist"):
+        sphblast.sweep({"scene": "sod", "particles": [100]}, client=_Untouchable(), out=out, fmu=fmu,
+                       stop_time=STOP, step=STEP)
+    with pytest.raises(IsADirectoryError, match="is a directory"):
+        sphblast.sweep({"scene": "sod", "particles": [100]}, client=_Untouchable(), out=tmp_path, fmu=fmu,
+                       stop_time=STOP, step=STEP)
+    not_parquet = tmp_path / "notes.parquet"
+    not_parquet.write_text("not a parquet file")
+    with pytest.raises(ValueError, match="notes.parquet.*is not a Parquet file"):
+        sphblast.sweep({"scene": "sod", "particles": [100]}, client=_Untouchable(), out=not_parquet, fmu=fmu,
+                       stop_time=STOP, step=STEP)
+    if os.geteuid() != 0:  # root writes anywhere
+        ro = tmp_path / "ro"
+        ro.mkdir(mode=0o500)
+        with pytest.raises(PermissionError, match="not writable"):
+            sphblast.sweep({"scene": "sod", "particles": [100]}, client=_Untouchable(), out=ro / "x.parquet",
+                           fmu=fmu, stop_time=STOP, step=STEP)
+
+
+@pytest.mark.parametrize("grid, match", [
+    ({"scene": "sod", "particles": []}, r"particles = \[\] is an empty list"),
+    ([], "an empty list of cases"),
+    ("scene=sod", "grid = 'scene=sod' is not accepted: a grid is a dict"),
+    ([{"scene": "sod"}, "particles=100"], "case 1 = 'particles=100' is not accepted"),
+    ({"particles": {200, 100}}, "a set has no order; give a list"),
+])
+def test_grids_that_mean_no_cases_or_are_no_grids_are_refused(fmu, grid, match):
+    with pytest.raises(sphblast.ParameterError, match=match):
+        sphblast.sweep(grid, client=_Untouchable(), fmu=fmu, stop_time=STOP, step=STEP)
+
+
+def test_any_iterable_is_a_list_of_values_and_an_empty_grid_warns(fmu, cluster):
+    assert expand({"scene": "sod", "particles": (n for n in (100, 200))}) == expand({"scene": "sod", "particles": [100, 200]})
+    assert expand({"particles": np.array([100, 200]), "cfl": 0.3}) == [{"particles": 100, "cfl": 0.3},
+                                                                      {"particles": 200, "cfl": 0.3}]
+    with pytest.warns(UserWarning, match="sets no parameter"):
+        df = sphblast.sweep({}, client=cluster.address, fmu=fmu, stop_time=1e-5, step=1e-5)
+    assert len(df) == 1 and df["status"].tolist() == ["ok"]
+
+
+def test_simulate_messages_and_an_unzipped_fmu_directory(fmu, cluster, tmp_path):
+    with pytest.raises(sphblast.ParameterError, match=r"stop_time = 'abc' is not accepted.*\(0, inf\)"):
+        sphblast.simulate(fmu, stop_time="abc")
+    with pytest.raises(sphblast.ParameterError, match=r"step = 'x' is not accepted.*\(0, inf\)"):
+        sphblast.simulate(fmu, stop_time=STOP, step="x")
+    junk = tmp_path / "junk.fmu"
+    junk.write_text("not a zip archive")
+    with pytest.raises(sphblast.FmuError, match=r"junk\.fmu is not an FMU: not a zip archive"):
+        sphblast.simulate(junk)
+    with pytest.raises(sphblast.FmuError, match="without modelDescription.xml"):
+        sphblast.simulate(tmp_path)
+    # An unzipped FMU: accepted by simulate, model and sweep alike, the same bits as the .fmu.
+    import zipfile
+
+    d = tmp_path / "unzipped"
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(d)
+    for p in (d / "binaries").rglob("*"):
+        p.chmod(0o755)
+    case = {"scene": "sod", "particles": 100}
+    a = sphblast.simulate(d, stop_time=STOP, step=STEP, **case)
+    b = sphblast.simulate(fmu, stop_time=STOP, step=STEP, **case)
+    assert a.attrs["final"] == b.attrs["final"]
+    assert sphblast.model(d).outputs == sphblast.model(fmu).outputs
+    s = sphblast.sweep([case], client=cluster.address, fmu=d, stop_time=STOP, step=STEP)
+    _assert_same_bits(s, _serial(fmu, [case]), _outputs(fmu))
+    # The units of the model description ride along.
+    assert b.attrs["units"]["probe[1].peak_pressure"] == sphblast.model(fmu).variables["probe[1].peak_pressure"].unit
+    assert s.attrs["units"]["stop_time"] == "s"
+
+
+def _cli(argv: list[str], capsys) -> tuple[int, str, str]:
+    from sphblast import cli
+
+    rc = cli.main(argv)
+    o = capsys.readouterr()
+    return rc, o.out, o.err
+
+
+def test_console_script_bad_values_are_one_line_exit_2(fmu, tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("SPHBLAST_FMU", fmu)
+    g = tmp_path / "g.toml"
+    for text, words in [('stop_time = "abc"\nscene = "sod"\n', ["stop_time = 'abc'", "(0, inf)"]),
+                        ('stop_time = 0.2\nstep = 0.02\nscene = "sod"\nparticles = []\n', ["particles = []", "empty"]),
+                        ("cases = 5\n", ["cases = 5"]),
+                        ("particles = [\n", ["g.toml"])]:
+        g.write_text(text)
+        rc, out, err = _cli([str(g), "--scheduler", "tcp://127.0.0.1:1"], capsys)
+        assert rc == 2 and len(err.strip().splitlines()) == 1, (text, rc, err)
+        assert all(w in err for w in words), (text, err)
+    g.write_text('stop_time = 0.2\nstep = 0.02\nscene = "sod"\nparticles = [100]\n')
+    rc, out, err = _cli([str(g), "--out", str(tmp_path / "nonexist" / "x.parquet"), "--scheduler", "tcp://127.0.0.1:1"],
+                        capsys)
+    assert rc == 2 and "nonexist" in err and "does not exist" in err and len(err.strip().splitlines()) == 1, err
+    junk = tmp_path / "junk.fmu"
+    junk.write_text("no")
+    rc, out, err = _cli([str(g), "--fmu", str(junk)], capsys)
+    assert rc == 2 and "not an FMU" in err, err
+    with pytest.raises(SystemExit):
+        _cli(["--help"], capsys)
+    text = capsys.readouterr().out
+    assert "exit status" in text and "stdout" in text and "--connect-timeout" in text, text
+
+
+def test_console_script_unreachable_scheduler_is_one_line(fmu, tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("SPHBLAST_FMU", fmu)
+    g = tmp_path / "g.toml"
+    g.write_text('stop_time = 0.2\nstep = 0.02\nscene = "sod"\nparticles = [100]\n')
+    t0 = time.monotonic()
+    rc, out, err = _cli([str(g), "--scheduler", "tcp://127.0.0.1:1", "--connect-timeout", "1"], capsys)
+    assert rc == 3 and "tcp://127.0.0.1:1" in err and len(err.strip().splitlines()) == 1, (rc, err)
+    assert time.monotonic() - t0 < 15
+    with pytest.raises(ConnectionError, match="tcp://127.0.0.1:1 not reachable within 1 s"):
+        sphblast.sweep({"scene": "sod", "particles": [100]}, client="tcp://127.0.0.1:1", connect_timeout=1, fmu=fmu,
+                       stop_time=STOP, step=STEP)

@@ -190,3 +190,41 @@ def test_segments_keep_the_impulse_and_the_front():
         assert dts[0] == pytest.approx(1e-3) and ps[0] == 0.0
         # (native: the sharp front's own 1e-6-short interval at half the peak, then the peak)
         assert max(ps[1:3]) > (0.9 if m > 10 else 0.5) * 2.0e5
+
+
+class _Untouchable:
+    """A `client` that must never be used: the checks below come before any run (sweep
+    would raise TypeError on this object)."""
+
+
+@pytest.mark.parametrize("kw, match", [
+    ({"structure": {**PANEL, "ambient_pressure": 0.0}}, "ambient_pressure = 0.0 is not accepted"),
+    ({"w_range": (1e3, 1e-3)}, r"w_range = \(1000.0, 0.001\): needs low < high"),
+    ({"w_range": (0.0, 1.0)}, "w_range low = 0.0: must be a finite number > 0"),
+    ({"w_range": 5.0}, "w_range = 5.0: give \\(low, high\\)"),
+    ({"rtol": 0}, "rtol = 0: must be a finite number > 0"),
+    ({"max_segments": 0}, "max_segments = 0: must be an integer >= 1"),
+    ({"structure": {**PANEL, "damping_ratio": -1.0}}, "damping_ratio = -1.0 is not accepted"),
+])
+def test_pi_diagram_checks_its_inputs_before_anything_runs(sdof_fmu, kw, match):
+    load = friedlander_load(5.0, 2.0e5, 2.0e-3)
+    args = {"structure": PANEL, **kw}
+    with pytest.raises(ValueError, match=match):
+        pi.pi_diagram([5.0], [2.0], args.pop("structure"), sdof_fmu=sdof_fmu, loads=[load], client=_Untouchable(),
+                      **args)
+
+
+def test_pi_diagram_takes_single_numbers_and_keeps_the_documented_column_order(sdof_fmu):
+    from dask.distributed import Client
+
+    load = friedlander_load(5.0, 2.0e5, 2.0e-3)
+    with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=":0") as c:
+        one = pi.pi_diagram(5.0, 2.0, PANEL, sdof_fmu=sdof_fmu, loads=[load], client=c)
+        listed = pi.pi_diagram([5.0], [2.0], PANEL, sdof_fmu=sdof_fmu, loads=[load], client=c)
+    assert one.equals(listed) and len(one) == 1 and one["status"].tolist() == ["ok"]
+    # The order docs/python.md gives.
+    assert list(one.columns) == ["z", "mu", "charge_mass", "standoff", "impulse", "peak_pressure", "ductility",
+                                 "evaluations", "bracketed", "status", "error"]
+    assert one.attrs["units"]["peak_pressure"] == "Pa" and one.attrs["units"]["charge_mass"] == "kg"
+    with pytest.raises(ValueError, match="mu = '2': give a number or a list"):
+        pi.pi_diagram(5.0, "2", PANEL, sdof_fmu=sdof_fmu, loads=[load], client=_Untouchable())

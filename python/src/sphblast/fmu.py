@@ -38,17 +38,55 @@ class FmuError(RuntimeError):
     """An FMU call failed; the message carries the FMU's own error log lines."""
 
 
+def check_fmu(path: str | os.PathLike[str], what: str = "FMU") -> Path:
+    """Return `path` resolved if it is an FMU: a .fmu file (a zip archive holding
+    modelDescription.xml) or an unzipped FMU directory (holding modelDescription.xml).
+    Raises FileNotFoundError when nothing is there, FmuError when it is not an FMU."""
+    p = Path(path)
+    if p.is_dir():
+        if not (p / "modelDescription.xml").is_file():
+            raise FmuError(f"{what} {p} is a directory without modelDescription.xml: "
+                           "give a .fmu file or an unzipped FMU directory")
+        return p.resolve()
+    if not p.is_file():
+        raise FileNotFoundError(f"{what} {p} not found")
+    if not zipfile.is_zipfile(p):
+        raise FmuError(f"{what} {p} is not an FMU: not a zip archive (give a .fmu file or an unzipped FMU directory)")
+    with zipfile.ZipFile(p) as z:
+        if "modelDescription.xml" not in z.namelist():
+            raise FmuError(f"{what} {p} is not an FMU: the archive holds no modelDescription.xml")
+    return p.resolve()
+
+
+def fmu_bytes(path: str | os.PathLike[str]) -> bytes:
+    """Return the FMU at `path` as the bytes of a .fmu archive: the file's own bytes, or for
+    an unzipped FMU directory a zip of its files (sorted, fixed timestamps: the same bytes
+    for the same contents, so the unzipped cache of `unzipped` is shared)."""
+    p = Path(path)
+    if not p.is_dir():
+        return p.read_bytes()
+    import io
+
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        for f in sorted(x for x in p.rglob("*") if x.is_file()):
+            info = zipfile.ZipInfo(f.relative_to(p).as_posix(), date_time=(1980, 1, 1, 0, 0, 0))
+            info.external_attr = (f.stat().st_mode & 0o777) << 16
+            info.compress_type = zipfile.ZIP_DEFLATED
+            z.writestr(info, f.read_bytes())
+    return buf.getvalue()
+
+
 def find_fmu(fmu: str | os.PathLike[str] | None = None) -> Path:
     """Return the path of the FMU to run: `fmu` if given, else $SPHBLAST_FMU, else
     target/fmu/SphBlast.fmu (what `cargo fmu` builds) in the first parent directory of the
-    current directory (then of this package) that holds a Cargo.toml. Raises FileNotFoundError."""
+    current directory (then of this package) that holds a Cargo.toml. `fmu` (or
+    $SPHBLAST_FMU) may be a .fmu file or an unzipped FMU directory. Raises FileNotFoundError
+    when it is not there, FmuError when it is not an FMU."""
     if fmu is None and os.environ.get(ENV_FMU):
         fmu = os.environ[ENV_FMU]
     if fmu is not None:
-        path = Path(fmu)
-        if not path.is_file():
-            raise FileNotFoundError(f"FMU {path} not found")
-        return path.resolve()
+        return check_fmu(fmu)
     for start in (Path.cwd(), Path(__file__).resolve().parent):
         for d in (start, *start.parents):
             if (d / "Cargo.toml").is_file() and (d / FMU_RELPATH).is_file():
@@ -73,6 +111,8 @@ class Variable:
     items: dict[str, int] = field(default_factory=dict)  # Enumeration: item name -> value
     min_exclusive: bool = False  # min itself refused (x > min), from the FMU's vendor annotation
     gap: tuple[int, int] | None = None  # Integer values first..last refused inside [min, max] (vendor annotation)
+    unit: str | None = None  # the variable's unit (or its declared type's), e.g. "Pa"; None if it has none
+    special: tuple[float, ...] = ()  # values accepted outside [min, max] (e.g. -1 = automatic; see DOCUMENTED_DOMAINS)
 
     def allowed(self) -> str:
         """Return a human-readable statement of the values this variable accepts."""
@@ -87,7 +127,10 @@ class Variable:
             if self.gap is not None:  # e.g. particles: -1 (the scene's default) or [2, 10000000]
                 below = ", ".join(str(k) for k in range(int(self.min), self.gap[0])) if self.min is not None else ""
                 return f"an integer: {below} or in [{self.gap[1] + 1}, {hi}{right}"
-            return f"{'a real' if self.type == 'Real' else 'an integer'} in {left}{lo}, {hi}{right}"
+            text = f"{'a real' if self.type == 'Real' else 'an integer'} in {left}{lo}, {hi}{right}"
+            if self.special:
+                text += ", or " + " or ".join(fmt(x) for x in self.special) + " (automatic)"
+            return text
         return "a bool" if self.type == "Boolean" else "a string"
 
 
@@ -96,6 +139,13 @@ def _num(x: Any) -> float | None:
 
 
 VENDOR_TOOL = "sphblast"
+
+# Domains that the FMU documents in a variable's description but that neither FMI 2.0's
+# min/max nor its vendor annotation can state: name -> (exclusive lower bound, special values
+# accepted besides). charge.radius: "> 0; -1 = automatic" (the FMU refuses anything else at
+# initialisation, with a balloon charge). Applied only to a Real variable for which the FMU
+# gives no min of its own.
+DOCUMENTED_DOMAINS: dict[str, tuple[float, tuple[float, ...]]] = {"charge.radius": (0.0, (-1.0,))}
 
 
 def _bounds(path: str | os.PathLike[str]) -> tuple[dict[str, float], dict[str, tuple[int, int]]]:
@@ -121,7 +171,11 @@ class Model:
     """The variables of one FMU (read once from its modelDescription.xml)."""
 
     def __init__(self, path: str | os.PathLike[str]):
-        md = read_model_description(str(path))
+        try:
+            md = read_model_description(str(path))
+        except (zipfile.BadZipFile, KeyError, ElementTree.ParseError, IsADirectoryError, NotADirectoryError) as e:
+            raise FmuError(f"{path} is not an FMU ({type(e).__name__}: {e}): give a .fmu file or an unzipped "
+                           "FMU directory") from None
         self.path = str(path)
         self.description = md
         self.guid: str = md.guid
@@ -139,13 +193,27 @@ class Model:
                 items = {it.name: int(it.value) for it in v.declaredType.items}
             lo = v.min if v.min is not None else getattr(v.declaredType, "min", None)
             hi = v.max if v.max is not None else getattr(v.declaredType, "max", None)
+            unit = v.unit if v.unit else getattr(v.declaredType, "unit", None) or None
+            min_exclusive = v.name in exclusive and _num(lo) == exclusive[v.name]
+            special: tuple[float, ...] = ()
+            if v.name in DOCUMENTED_DOMAINS and v.type == "Real" and lo is None:
+                lo, special = DOCUMENTED_DOMAINS[v.name]
+                min_exclusive = True
             self.variables[v.name] = Variable(v.name, int(v.valueReference), v.type, v.causality, v.variability,
                                               v.start, _num(lo), _num(hi), items,
-                                              min_exclusive=v.name in exclusive and _num(lo) == exclusive[v.name],
-                                              gap=gaps.get(v.name) if v.type == "Integer" else None)
+                                              min_exclusive=min_exclusive,
+                                              gap=gaps.get(v.name) if v.type == "Integer" else None,
+                                              unit=unit, special=special)
         self.parameters = [n for n, v in self.variables.items()
                            if v.causality in ("parameter", "input") and v.variability != "constant"]
         self.outputs = [n for n, v in self.variables.items() if v.causality == "output"]
+
+    def units(self, names: Any = None) -> dict[str, str | None]:
+        """Return {name: unit} of the variables `names` (default: every variable) as the model
+        description gives them ("Pa", "s", "Pa.s", ...; None where it gives none, e.g. counts and
+        the outputs whose unit depends on the geometry)."""
+        names = self.variables if names is None else names
+        return {n: self.variables[n].unit for n in names if n in self.variables}
 
     def canonical(self, name: str, value: Any) -> Any:
         """Return `value` checked and in canonical form for parameter `name`: the item name for
@@ -185,6 +253,8 @@ class Model:
             x = float(value)
             if not math.isfinite(x):
                 raise bad
+            if x in v.special:
+                return x
         if (v.min is not None and (x < v.min or (v.min_exclusive and x == v.min))) or (v.max is not None and x > v.max):
             raise bad
         if v.gap is not None and v.gap[0] <= x <= v.gap[1]:
@@ -205,14 +275,15 @@ class Model:
         stop = self.stop_time if stop_time is None else stop_time
         if stop is None:
             raise ParameterError("stop_time: the FMU has no DefaultExperiment stopTime; give one")
+        if isinstance(stop, bool) or not isinstance(stop, numbers.Real) or not math.isfinite(float(stop)) \
+                or float(stop) <= self.start_time:
+            raise ParameterError(f"stop_time = {stop!r} is not accepted: stop_time takes a real in "
+                                 f"({self.start_time:g}, inf) (after the start time)")
         stop = float(stop)
-        if not math.isfinite(stop) or stop <= self.start_time:
-            raise ParameterError(f"stop_time = {stop!r} must be finite and > start time {self.start_time}")
         h = step if step is not None else (self.step if self.step is not None else (stop - self.start_time) / 500)
-        h = float(h)
-        if not math.isfinite(h) or h <= 0:
-            raise ParameterError(f"step = {h!r} must be finite and > 0")
-        return stop, h
+        if isinstance(h, bool) or not isinstance(h, numbers.Real) or not math.isfinite(float(h)) or float(h) <= 0:
+            raise ParameterError(f"step = {h!r} is not accepted: step takes a real in (0, inf)")
+        return stop, float(h)
 
 
 # Caches: one parsed model per FMU file and process; one unzipped directory per FMU content and
@@ -356,18 +427,26 @@ def simulate(fmu: str | os.PathLike[str] | None = None, stop_time: float | None 
     """Run the FMU once with the given parameters (FMU variable names: pass dotted or indexed
     names as `**{"charge.mass": 2.0}`; Enumerations by item name or integer).
 
+    fmu: a .fmu file or an unzipped FMU directory (default: see find_fmu).
+
     Returns a DataFrame indexed by time (the communication points start + n * step up to
     stop_time; default: the FMU's DefaultExperiment), one column per output. Its attrs hold
     "final" (dict: every output at stop_time, e.g. probe[k].peak_pressure, .impulse,
-    .arrival_time), "parameters" (the canonical parameters), "stop_time" and "step".
-    Raises ParameterError for a bad name or value (before running), FmuError if the FMU fails."""
+    .arrival_time), "parameters" (the canonical parameters), "stop_time", "step" and "units"
+    ({column: unit} from the model description, None where it gives none). Pressures
+    (probe[k].pressure, .peak_pressure, wall_pressure, wall_peak_pressure) are absolute:
+    subtract ambient.pressure for the overpressure; impulses are of the overpressure.
+    Raises ParameterError for a bad name or value (before running), FmuError if the FMU fails
+    or `fmu` is not an FMU."""
     import pandas as pd
 
     path = find_fmu(fmu)
     mdl = model(path)
     params = {k: mdl.canonical(k, v) for k, v in parameters.items()}
     stop, h = mdl.experiment(stop_time, step)
-    times, rows = run(mdl, unzipped(path.read_bytes()), params, stop, h, record=True)
+    unzipdir = str(path) if path.is_dir() else unzipped(path.read_bytes())
+    times, rows = run(mdl, unzipdir, params, stop, h, record=True)
     df = pd.DataFrame(rows, columns=mdl.outputs, index=pd.Index(times, name="time"))
-    df.attrs.update(final=dict(zip(mdl.outputs, rows[-1])), parameters=params, stop_time=stop, step=h)
+    df.attrs.update(final=dict(zip(mdl.outputs, rows[-1])), parameters=params, stop_time=stop, step=h,
+                    units={"time": "s", **mdl.units(mdl.outputs)})
     return df

@@ -40,6 +40,7 @@ import csv
 import hashlib
 import json
 import math
+import numbers
 import os
 import shutil
 import subprocess
@@ -73,9 +74,7 @@ def find_sdof(fmu: str | os.PathLike[str] | None = None) -> Path:
     repository (what `cargo fmu` builds). Raises FileNotFoundError."""
     fmu = fmu if fmu is not None else os.environ.get(ENV_SDOF) or None
     if fmu is not None:
-        if not Path(fmu).is_file():
-            raise FileNotFoundError(f"Sdof FMU {fmu} not found")
-        return Path(fmu).resolve()
+        return _fmu.check_fmu(fmu, "Sdof FMU")  # a .fmu file or an unzipped FMU directory
     p = _in_repo(SDOF_RELPATH)
     if p is None:
         raise FileNotFoundError(f"Sdof.fmu not found: build it with `cargo fmu` ({SDOF_RELPATH}) or set {ENV_SDOF}")
@@ -98,9 +97,45 @@ def find_cli(cli: str | os.PathLike[str] | None = None) -> Path:
 
 
 def _positive(name: str, x: Any) -> float:
-    if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) or x <= 0:
+    if isinstance(x, bool) or not isinstance(x, numbers.Real) or not math.isfinite(x) or x <= 0:
         raise ValueError(f"{name} = {x!r}: must be a finite number > 0")
     return float(x)
+
+
+def _values(name: str, x: Any) -> list[Any]:
+    """Return `x` as a list of values: a number is one value, any non-string iterable its values."""
+    if isinstance(x, (str, bytes)) or not isinstance(x, Iterable) or getattr(x, "ndim", None) == 0:
+        if isinstance(x, (str, bytes)):
+            raise ValueError(f"{name} = {x!r}: give a number or a list of numbers")
+        return [x]
+    return list(x)
+
+
+def _bisection_settings(w_range: Any, rtol: Any, max_segments: Any) -> tuple[tuple[float, float], float, int]:
+    """Return (w_range, rtol, max_segments) checked: 0 < low < high, rtol > 0, max_segments an
+    integer >= 1; raise ValueError naming the bad one and what it takes."""
+    try:
+        lo, hi = w_range
+    except (TypeError, ValueError):
+        raise ValueError(f"w_range = {w_range!r}: give (low, high) charge masses in kg, 0 < low < high") from None
+    lo, hi = _positive("w_range low", lo), _positive("w_range high", hi)
+    if not lo < hi:
+        raise ValueError(f"w_range = {w_range!r}: needs low < high (charge masses in kg, 0 < low < high)")
+    rtol = _positive("rtol", rtol)
+    if isinstance(max_segments, bool) or not isinstance(max_segments, numbers.Integral) or max_segments < 1:
+        raise ValueError(f"max_segments = {max_segments!r}: must be an integer >= 1")
+    return (lo, hi), rtol, int(max_segments)
+
+
+def _sdof_parameters(mdl: Any, structure: Mapping[str, Any]) -> dict[str, Any]:
+    """Return the Sdof parameters of `structure` checked against the FMU (ParameterError
+    naming a bad one); ambient_pressure is refused: the load given to the FMU is an
+    overpressure, so it stays at 0."""
+    if "ambient_pressure" in structure:
+        raise ValueError(f"structure: ambient_pressure = {structure['ambient_pressure']!r} is not accepted: "
+                         "ambient_pressure is set here (the load is an overpressure, ambient_pressure stays 0); "
+                         "leave it out")
+    return {k: mdl.canonical(k, v) for k, v in structure.items()}
 
 
 def _structure(s: Mapping[str, Any]) -> tuple[float, float, float, float]:
@@ -281,11 +316,9 @@ def sdof_ductility(t: Sequence[float], q: Sequence[float], structure: Mapping[st
     _structure(structure)
     path = str(find_sdof(fmu)) if unzipdir is None else unzipdir
     mdl = _fmu.model(path)
-    params = {k: mdl.canonical(k, v) for k, v in structure.items()}
-    if "ambient_pressure" in params:
-        raise ValueError("structure: ambient_pressure is set here (the load is an overpressure)")
+    params = _sdof_parameters(mdl, structure)
     if unzipdir is None:
-        unzipdir = _fmu.unzipped(Path(path).read_bytes())
+        unzipdir = path if Path(path).is_dir() else _fmu.unzipped(Path(path).read_bytes())
     dts, ps = _segments(t, q, max_segments)
     tail = 2 * natural_period(structure) if tail is None else _positive("tail", tail)
     dts.append(tail)
@@ -329,12 +362,10 @@ def charge_for_ductility(load: WallLoad, mu: float, structure: Mapping[str, Any]
     asymptote) charge_mass and impulse are NaN and bracketed False. Stops when the bracket
     is within rtol (relative) in W."""
     mu = _positive("mu", mu)
-    lo, hi = (_positive("w_range", x) for x in w_range)
-    if not lo < hi:
-        raise ValueError(f"w_range = {w_range!r}: needs low < high")
-    rtol = _positive("rtol", rtol)
+    (lo, hi), rtol, max_segments = _bisection_settings(w_range, rtol, max_segments)
     if unzipdir is None:
-        unzipdir = _fmu.unzipped(find_sdof(fmu).read_bytes())
+        path = find_sdof(fmu)
+        unzipdir = str(path) if path.is_dir() else _fmu.unzipped(path.read_bytes())
 
     def duct(w: float) -> float:
         t, q = load.scaled(w)
@@ -407,13 +438,27 @@ class PiTask:
     def columns(self) -> list[str]:
         return ["charge_mass", "ductility", "impulse", "peak_pressure", "evaluations", "bracketed"]
 
+    def integer_columns(self) -> list[str]:
+        return ["evaluations"]
+
+    def units(self) -> dict[str, str | None]:
+        return dict(PI_UNITS)
+
     def run(self, case: Mapping[str, Any], dirs: Mapping[str, str]) -> dict[str, Any]:
         r = charge_for_ductility(self._load(case["z"]), case["mu"], dict(self.structure), w_range=self.w_range,
                                  rtol=self.rtol, unzipdir=dirs["sdof"], max_segments=self.max_segments)
         return {k: r[k] for k in self.columns()}
 
 
-def pi_diagram(z: Sequence[float], mu: Sequence[float], structure: Mapping[str, Any], *,
+# The columns of a pi_diagram frame and their units (attrs["units"] of the frame).
+PI_UNITS: dict[str, str | None] = {"z": "m/kg^(1/3)", "mu": None, "charge_mass": "kg", "standoff": "m",
+                                   "impulse": "Pa.s", "peak_pressure": "Pa", "ductility": None,
+                                   "evaluations": None, "bracketed": None}
+PI_COLUMNS = ["z", "mu", "charge_mass", "standoff", "impulse", "peak_pressure", "ductility", "evaluations",
+              "bracketed", "status", "error"]
+
+
+def pi_diagram(z: Sequence[float] | float, mu: Sequence[float] | float, structure: Mapping[str, Any], *,
                particles: int = 10, sdof_fmu: str | os.PathLike[str] | None = None,
                cli: str | os.PathLike[str] | None = None, client: Any = None,
                w_range: tuple[float, float] = (1e-6, 1e6), rtol: float = 1e-3, max_segments: int = 2000,
@@ -424,23 +469,29 @@ def pi_diagram(z: Sequence[float], mu: Sequence[float], structure: Mapping[str, 
     For every scaled standoff in `z` (m/kg^(1/3)): one SphBlast run of 1 kg with a rigid wall
     at z m (`particles` per charge radius; see wall_load), or the given `loads`; then for
     every (z, mu) the bisection on the charge mass (charge_for_ductility) on dask through
-    sphblast.sweep's task hook (`client` as in sweep: None = a local cluster). Returns one
-    row per (z, mu): z, mu, charge_mass (kg; NaN if out of reach in w_range), standoff
-    (m, z W^(1/3)), impulse (Pa s), peak_pressure (Pa), ductility (reached), evaluations,
-    bracketed, status, error. sharp_front, positive_phase: idealise each 1 kg load first
+    sphblast.sweep's task hook (`client` as in sweep: None = a local cluster). z and mu are
+    lists of values or single numbers. Returns one row per (z, mu), in this column order:
+    z, mu, charge_mass (kg; NaN if out of reach in w_range), standoff (m, z W^(1/3)), impulse
+    (positive-phase reflected impulse, Pa s), peak_pressure (peak reflected OVERpressure,
+    Pa), ductility (reached), evaluations, bracketed, status, error; attrs["units"] gives
+    the units. Every input (z, mu, structure, w_range: 0 < low < high, rtol > 0,
+    max_segments, particles) is checked before anything runs (ValueError / ParameterError). sharp_front, positive_phase: idealise each 1 kg load first
     (WallLoad.sharp_front, WallLoad.positive_phase; the impulse and peak reported are those of
     the load applied). With `plot` (a .png path) or `ax` draws the curves in the
     (impulse, peak pressure) plane with the asymptotes (see plot_pi)."""
     from .sweeps import sweep
 
-    zs = [_positive("z", x) for x in z]
-    mus = [_positive("mu", x) for x in mu]
+    zs = [_positive("z", x) for x in _values("z", z)]
+    mus = [_positive("mu", x) for x in _values("mu", mu)]
     if not zs or not mus:
         raise ValueError("z and mu must each hold at least one value")
     _structure(structure)
+    w_range, rtol, max_segments = _bisection_settings(w_range, rtol, max_segments)
+    if loads is None and (isinstance(particles, bool) or not isinstance(particles, int) or particles < 2):
+        raise ValueError(f"particles = {particles!r}: must be an integer >= 2")
     sdof = find_sdof(sdof_fmu)
     mdl = _fmu.model(sdof)
-    canon = tuple((k, float(mdl.canonical(k, v))) for k, v in structure.items())
+    canon = tuple((k, float(v)) for k, v in _sdof_parameters(mdl, structure).items())
     if loads is None:
         loads = [wall_load(x, particles=particles, cli=cli) for x in zs]
     else:
@@ -449,10 +500,11 @@ def pi_diagram(z: Sequence[float], mu: Sequence[float], structure: Mapping[str, 
             raise ValueError(f"loads lack z = {sorted(set(zs) - have)}")
     loads = [ld.sharp_front() if sharp_front else ld for ld in loads]
     loads = [ld.positive_phase() if positive_phase else ld for ld in loads]
-    task = PiTask(str(sdof), canon, tuple(loads), (float(w_range[0]), float(w_range[1])), float(rtol), int(max_segments))
+    task = PiTask(str(sdof), canon, tuple(loads), w_range, rtol, max_segments)
     df = sweep({"z": zs, "mu": mus}, client=client, task=task)
     df["standoff"] = df["z"] * df["charge_mass"] ** (1 / 3)
-    df = df.drop(columns=["case"])
+    df = df[PI_COLUMNS]  # the documented order (and no "case" column)
+    df.attrs["units"] = dict(PI_UNITS)
     if plot is not None or ax is not None:
         plot_pi(df, structure, ax=ax, out=plot)
     return df

@@ -11,6 +11,8 @@ from __future__ import annotations
 import hashlib
 import itertools
 import json
+import math
+import numbers
 import os
 import sys
 import warnings
@@ -59,6 +61,11 @@ class Task(Protocol):
         """Run a canonical case with the FMUs unzipped in dirs[role]; return its scalar results."""
         ...
 
+    # Optional (a task without them still works): integer_columns() -> the parameters and
+    # results that are integers (kept as int64 in the frame, as pandas' nullable Int64 when a
+    # failed case leaves them empty, whatever the values); units() -> {column: unit or None},
+    # stored in the frame's attrs["units"].
+
 
 @dataclass(frozen=True)
 class FmuTask:
@@ -103,6 +110,15 @@ class FmuTask:
         """Return the names of the results run() returns (the FMU's outputs)."""
         return list(_fmu.model(self.fmu).outputs)
 
+    def integer_columns(self) -> list[str]:
+        """Return the Integer parameters and outputs of the FMU."""
+        return [n for n, v in _fmu.model(self.fmu).variables.items() if v.type == "Integer"]
+
+    def units(self) -> dict[str, str | None]:
+        """Return {column: unit} of the settings, parameters and outputs (None: no unit given)."""
+        mdl = _fmu.model(self.fmu)
+        return {"stop_time": "s", "step": "s", **mdl.units(mdl.parameters), **mdl.units(mdl.outputs)}
+
     def run(self, case: Mapping[str, Any], dirs: Mapping[str, str]) -> dict[str, Any]:
         d = dirs["fmu"]
         mdl = _fmu.model(d)
@@ -110,15 +126,43 @@ class FmuTask:
         return dict(zip(mdl.outputs, rows[-1]))
 
 
+def _values(name: str, v: Any) -> list[Any]:
+    """Return the values of grid entry `name`: a string, a number or any other non-iterable is
+    one value; a list, tuple, range, array, generator or other iterable is its values in order.
+    Raises ParameterError for a set (it has no order, so the cases would have none)."""
+    if isinstance(v, (str, bytes, Mapping)) or getattr(v, "ndim", None) == 0:  # a numpy scalar is one value
+        return [v]
+    if isinstance(v, (set, frozenset)):
+        raise _fmu.ParameterError(f"{name} = {v!r} is not accepted: a set has no order; give a list "
+                                  f"(e.g. sorted(...))")
+    if isinstance(v, Iterable):
+        return list(v)
+    return [v]
+
+
+def _cases_of(grid: Any) -> list[Any]:
+    """Return the cases of a list grid; raise ParameterError if `grid` is not a grid at all."""
+    if isinstance(grid, (str, bytes)) or not isinstance(grid, Iterable):
+        raise _fmu.ParameterError(f"grid = {grid!r} is not accepted: a grid is a dict of value lists "
+                                  "({'particles': [100, 200]}) or a list of dicts, one per case")
+    cases = list(grid)
+    for i, c in enumerate(cases):
+        if not isinstance(c, Mapping):
+            raise _fmu.ParameterError(f"case {i} = {c!r} is not accepted: a list grid holds one dict of "
+                                      "parameter values per case")
+    return cases
+
+
 def expand(grid: Grid) -> list[dict[str, Any]]:
     """Return the cases of `grid`: a dict of value lists -> their cartesian product (the last
-    key varying fastest; a scalar is a one-value list), or a list of dicts -> the dicts."""
+    key varying fastest; a scalar is a one-value list; any non-string iterable, e.g. a tuple,
+    range, array or generator, is a list of values; a set is refused, it has no order), or a
+    list of dicts -> the dicts. Raises ParameterError when `grid` is neither."""
     if isinstance(grid, Mapping):
         keys = list(grid)
-        lists = [list(v) if isinstance(v, (list, tuple, range)) or hasattr(v, "__array__") else [v]
-                 for v in grid.values()]
+        lists = [_values(k, v) for k, v in grid.items()]
         return [dict(zip(keys, combo)) for combo in itertools.product(*lists)]
-    return [dict(c) for c in grid]
+    return [dict(c) for c in _cases_of(grid)]
 
 
 def _execute(task: Task, blobs: Mapping[str, tuple[str, bytes]], case: Mapping[str, Any]) -> dict[str, Any]:
@@ -162,14 +206,25 @@ def local_cluster(n_workers: int | None = None) -> tuple[Any, list[Any]]:
     return c, [c, cluster]
 
 
-def _client(client: Any) -> tuple[Any, list[Any]]:
-    """Return (dask Client, things to close afterwards) for `client` (see sweep)."""
+# How long sweep waits for a scheduler given by address (dask's own default is 30 s).
+CONNECT_TIMEOUT = 10.0
+
+
+def _client(client: Any, connect_timeout: float | None = None) -> tuple[Any, list[Any]]:
+    """Return (dask Client, things to close afterwards) for `client` (see sweep). Raises
+    ConnectionError naming the address when a scheduler address cannot be reached within
+    `connect_timeout` seconds (default CONNECT_TIMEOUT)."""
     from dask.distributed import Client
 
     if isinstance(client, Client):
         return client, []
     if isinstance(client, str):
-        c = Client(client)
+        t = CONNECT_TIMEOUT if connect_timeout is None else connect_timeout
+        try:
+            c = Client(client, timeout=t)
+        except (OSError, TimeoutError, ValueError) as e:
+            raise ConnectionError(f"dask scheduler {client} not reachable within {t:g} s "
+                                  f"({type(e).__name__}: {e})") from None
         return c, [c]
     if client is not None:
         raise TypeError(f"client must be a dask.distributed.Client, an address string or None, not {client!r}")
@@ -180,31 +235,111 @@ def _show_progress() -> bool:
     return sys.stderr.isatty() and "PYTEST_CURRENT_TEST" not in os.environ
 
 
+def _missing(v: Any) -> bool:
+    """Whether a frame cell holds no value (None, NaN, pandas.NA)."""
+    import pandas as pd
+
+    return v is None or v is pd.NA or (isinstance(v, float) and math.isnan(v))
+
+
+def _column(values: list[Any], integer: bool) -> Any:
+    """Return the values of one frame column as a pandas array: integers (all the present
+    values ints, or `integer` and all of them integral) as int64, or as nullable Int64 when
+    some are missing (a failed case); anything else as pandas infers it."""
+    import pandas as pd
+
+    present = [v for v in values if not _missing(v)]
+    ints = bool(present) and all(isinstance(v, numbers.Integral) and not isinstance(v, bool) for v in present)
+    if not ints and integer:
+        ints = all(isinstance(v, numbers.Real) and not isinstance(v, bool) and float(v).is_integer() for v in present)
+    if ints:
+        if len(present) == len(values):
+            return pd.array([int(v) for v in values], dtype="int64")
+        return pd.array([None if _missing(v) else int(v) for v in values], dtype="Int64")
+    return pd.Series(values, dtype=object if not present else None).array
+
+
+def _check_out(out: str | os.PathLike[str]) -> Path:
+    """Return Path(out) if a Parquet file can be written there (its directory exists);
+    raise FileNotFoundError / IsADirectoryError naming `out` otherwise."""
+    p = Path(out)
+    if p.is_dir():
+        raise IsADirectoryError(f"out = {str(out)!r} is a directory: give the path of a Parquet file")
+    if not p.parent.is_dir():
+        raise FileNotFoundError(f"out = {str(out)!r}: the directory {str(p.parent)!r} does not exist")
+    return p
+
+
+def _writable(out: Path, given: str | os.PathLike[str]) -> None:
+    """Raise PermissionError naming `given` when the directory of `out` is not writable (the
+    results are written to a temporary file beside it, then renamed)."""
+    if not os.access(out.parent, os.W_OK | os.X_OK):
+        raise PermissionError(f"out = {str(given)!r}: the directory {str(out.parent)!r} is not writable")
+
+
+def _read_old(out: Path, given: str | os.PathLike[str]) -> pd.DataFrame:
+    import pandas as pd
+
+    try:
+        old = pd.read_parquet(out)
+    except Exception as e:  # noqa: BLE001 -- pyarrow raises several kinds
+        raise ValueError(f"out = {str(given)!r} is not a Parquet file of a sweep ({type(e).__name__}: {e})") from None
+    lack = [c for c in (KEY, STATUS) if c not in old.columns]
+    if lack:
+        raise ValueError(f"out = {str(given)!r} is not the file of a sweep: it has no {', '.join(lack)} column")
+    return old
+
+
 def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = None,
           fmu: str | os.PathLike[str] | None = None, stop_time: float | None = None, step: float | None = None,
-          task: Task | None = None, progress: bool | None = None) -> pd.DataFrame:
+          task: Task | None = None, progress: bool | None = None,
+          connect_timeout: float | None = None) -> pd.DataFrame:
     """Run every case of `grid` (see expand) in its own FMU instance on dask.
 
+    grid: a dict of value lists (their cartesian product; a scalar is one value) or a list of
+    dicts (one per case). An empty list of values, or an empty list of cases, is refused (it
+    means no cases); {} is one case with every parameter at the FMU's default (warned about).
     client: a dask.distributed.Client, a scheduler address ("tcp://host:8786"), or None for a
     LocalCluster with one single-threaded worker process per core (closed afterwards).
+    connect_timeout: seconds to wait for a scheduler given by address (default
+    CONNECT_TIMEOUT, 10 s); ConnectionError naming the address after that.
     out: a Parquet file; cases already in it with status "ok" are not rerun (matched by key),
-    and it is rewritten atomically after every batch of finished cases.
+    and it is rewritten atomically after every batch of finished cases. Rows of other grids
+    in it are kept, each parameter column filled with the FMU's default where a grid did not
+    set it. Its directory must exist and be writable (checked before anything runs).
     fmu, stop_time, step: the run (default: fmu.find_fmu() and the DefaultExperiment);
     task: instead of them, what a case runs (see Task), e.g. a chain of two FMUs.
+    progress: show a tqdm progress bar on stderr; None (default): only when stderr is a
+    terminal and not under pytest.
 
     Returns one row per case in grid order: "case" (the stable key), every parameter of the
     grid (unset ones at the FMU's default), stop_time and step, every result (the outputs at
     stop_time), "status" ("ok" or "error") and "error" (the message of a failed case, which is
-    also warned about). Raises fmu.ParameterError for a bad grid before submitting anything."""
+    also warned about). Integer parameters and results are int64 (nullable Int64 when a
+    failed case leaves them empty). attrs["units"]: {column: unit} (None: no unit given).
+    Raises fmu.ParameterError for a bad grid, FileNotFoundError / PermissionError for an
+    unusable `out`, ConnectionError for an unreachable scheduler, all before submitting
+    anything."""
     import pandas as pd
 
     if task is None:
         task = FmuTask.of(fmu, stop_time, step)
     elif fmu is not None or stop_time is not None or step is not None:
         raise TypeError("give either task or fmu/stop_time/step")
+    if isinstance(grid, Mapping):
+        grid = {k: _values(k, v) for k, v in grid.items()}
+        empty = [k for k, v in grid.items() if not v]
+        if empty:
+            raise _fmu.ParameterError(f"bad grid, nothing run: {empty[0]} = [] is an empty list of values, "
+                                      "which means no cases; give at least one value")
+        if not grid:
+            warnings.warn("the grid sets no parameter: one case with every parameter at the FMU's default",
+                          stacklevel=2)
+    else:
+        grid = _cases_of(grid)
+        if not grid:
+            raise _fmu.ParameterError("bad grid, nothing run: an empty list of cases; give at least one case")
     raw = expand(grid)
-    if not raw:
-        return pd.DataFrame(columns=[KEY, STATUS, ERROR])
     names = list(dict.fromkeys(k for c in raw for k in c))
     errors: dict[str, list[int]] = {}
     cases: list[dict[str, Any]] = []
@@ -222,9 +357,11 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
     keys = [task.key(c) for c in cases]
     extra = task.settings()
     result_cols = task.columns()
+    int_cols = set(task.integer_columns()) if hasattr(task, "integer_columns") else set()
+    units = dict(task.units()) if hasattr(task, "units") else {}
 
-    out_path = Path(out) if out is not None else None
-    old = pd.read_parquet(out_path) if out_path is not None and out_path.exists() else None
+    out_path = _check_out(out) if out is not None else None
+    old = _read_old(out_path, out) if out_path is not None and out_path.exists() else None
     done: dict[str, dict[str, Any]] = {}
     if old is not None:
         for rec in old[old[STATUS] == "ok"].to_dict("records"):
@@ -242,30 +379,46 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
                              STATUS: r[STATUS], ERROR: r.get(ERROR)})
             elif not only_finished:
                 raise RuntimeError(f"case {k} has no result")
-        df = pd.DataFrame(rows)
-        return _tidy(df) if rows else df
+        df = _tidy(rows, int_cols)
+        df.attrs["units"] = {c: units.get(c) for c in df.columns if c in units}
+        return df
 
     def save() -> None:
         if out_path is None:
             return
         cur = frame(only_finished=True)
         if old is not None:
-            rest = old[~old[KEY].isin(set(keys))].copy()
-            for k in names:
-                if k not in rest.columns:
-                    rest[k] = defaults[k]
-            cur = pd.concat([rest, cur], ignore_index=True) if len(rest) else cur
+            rest = old[~old[KEY].isin(set(keys))]
+            if len(rest):
+                # One file, several grids: every parameter column holds a value in every row,
+                # the FMU's default where a grid did not set it (both ways: the older rows get
+                # this grid's new parameters, this grid's rows the older ones').
+                fill = {k: defaults[k] for k in names}
+                known = set(cur.columns) | set(extra) | set(result_cols)
+                for k in [c for c in rest.columns if c not in known]:
+                    try:
+                        fill[k] = task.defaults([k])[k]
+                    except Exception:  # noqa: BLE001 -- not a parameter of this task: left as it is
+                        pass
+                records = rest.to_dict("records") + cur.to_dict("records")
+                for r in records:
+                    for k, d in fill.items():
+                        if _missing(r.get(k)):
+                            r[k] = d
+                cur = _tidy(records, int_cols, order=list(dict.fromkeys([*rest.columns, *cur.columns])))
         _write(cur, out_path)
 
     if todo:
         from dask.distributed import as_completed
         from tqdm import tqdm
 
-        c, to_close = _client(client)
+        if out_path is not None:
+            _writable(out_path, out)
+        c, to_close = _client(client, connect_timeout)
         try:
             blobs = {}
             for role, path in task.fmus.items():
-                data = Path(path).read_bytes()
+                data = _fmu.fmu_bytes(path)
                 blobs[role] = (hashlib.sha256(data).hexdigest(), data)
             # A fresh key per sweep (hash=False): a content-hashed key, released by the previous
             # sweep while this one scatters it again, would drop the data and cancel the cases.
@@ -298,20 +451,22 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
     return df
 
 
-def _tidy(df: pd.DataFrame) -> pd.DataFrame:
-    """Return df with status and error last and integer columns that hold missing values of a
-    failed case as pandas' nullable Int64 (float otherwise)."""
-    cols = [c for c in df.columns if c not in (STATUS, ERROR)] + [STATUS, ERROR]
-    df = df.reindex(columns=cols)
-    for c in df.columns:
-        col = df[c]
-        if col.dtype == object and col.isna().any():
-            vals = col.dropna()
-            if len(vals) and all(isinstance(v, int) and not isinstance(v, bool) for v in vals):
-                df[c] = col.astype("Int64")
-            elif len(vals) and all(isinstance(v, float) for v in vals):
-                df[c] = col.astype("float64")
-    return df
+def _tidy(rows: Sequence[Mapping[str, Any]], integer: Iterable[str] = (),
+          order: Sequence[str] | None = None) -> pd.DataFrame:
+    """Return the frame of `rows` (dicts; a missing key is a missing value) with its columns
+    in `order` (default: first appearance), status and error last; integer columns (all the
+    present values ints, or named in `integer`) as int64, or pandas' nullable Int64 where a
+    failed case left them empty, instead of float64."""
+    import pandas as pd
+
+    cols = list(order) if order is not None else list(dict.fromkeys(k for r in rows for k in r))
+    for c in (STATUS, ERROR):
+        if c not in cols:
+            cols.append(c)
+    cols = [c for c in cols if c not in (STATUS, ERROR)] + [STATUS, ERROR]
+    ints = set(integer)
+    return pd.DataFrame({c: _column([r.get(c) for r in rows], c in ints) for c in cols}, columns=cols,
+                        index=pd.RangeIndex(len(rows)))
 
 
 def failed(df: pd.DataFrame) -> pd.DataFrame:
