@@ -22,6 +22,7 @@ See docs/coupled.md for the physics, the figures and the energy balance.
 """
 
 import argparse
+import math
 import pathlib
 import xml.etree.ElementTree as ET
 import zipfile
@@ -446,7 +447,11 @@ def main():
     write_csv(out / "rigid_fmpy.csv", rigid)
     png = pathlib.Path(a.png or out / "coupled_blast_sdof.png")
     scheme = "Jacobi" if a.coupling == "jacobi" else "extrapolated Jacobi"
-    plot(png, coupled, rigid, f"1 kg TNT, wall at 5 m, panel T = 3 ms ({a.master}, {scheme}, h = {a.step * 1e6:g} us)", parameters(overrides)["panel.ambient_pressure"])
+    p = parameters(overrides)
+    period = 2.0 * math.pi * math.sqrt(p["panel.mass"] / p["panel.stiffness"])
+    title = (f"{p['blast.charge.mass']:g} kg TNT, wall at {p['blast.wall.standoff']:g} m, panel T = {period * 1e3:.3g} ms "
+             f"({a.master}, {scheme}, h = {a.step * 1e6:g} us)")
+    plot(png, coupled, rigid, title, p["panel.ambient_pressure"])
     gas, panel = energy_balance(coupled, overrides)
     print(f"{a.master}, {scheme}, h = {a.step:g} s, to {stop:g} s; CSV in {out}, plot {png}")
     print(f"{'':22s}{'coupled':>14s}{'rigid':>14s}{'ratio':>8s}")

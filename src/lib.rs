@@ -42,6 +42,38 @@
 //! the half step (`scheme`'s face module; docs/method.md). Mass is exact and momentum and
 //! total energy telescope, conserved to round-off.
 //!
+//! ## Example
+//!
+//! Sod's shock tube at the defaults (order 2, hllc), scored against its exact solution, then
+//! 1 kg of TNT in free air with a probe at 2 m (docs/library.md has more):
+//!
+//! ```
+//! use sphblast::config::SchemeConfig;
+//! use sphblast::diagnostics::l1_errors;
+//! use sphblast::probes::{BlastProbe, advance_with_probes};
+//! use sphblast::scenes::{self, SceneKind, SceneParams};
+//!
+//! # fn main() -> Result<(), sphblast::SolverError> {
+//! let scene = scenes::build(SceneKind::Sod, &SceneParams { particles: 200, ..SceneParams::for_scene(SceneKind::Sod) })?;
+//! let mut sim = scene.start(SchemeConfig::default())?;
+//! sim.advance_to(scene.t_end)?; // CFL substeps, landing exactly on t_end
+//! let l1 = l1_errors(&sim, &scene.reference, scene.window).expect("sod has an exact reference");
+//! assert!(l1.rho < 5e-3, "L1 rho {}", l1.rho);
+//!
+//! // Free air: SceneParams::for_scene gives the scene's own defaults (20 shells across the
+//! // charge radius here; the tubes' 400 would cost 400x more), as the command line does.
+//! let mut params = SceneParams { particles: 10, ..SceneParams::for_scene(SceneKind::FreeAir) };
+//! params.blast.probe_radii = Some(vec![2.0]); // sizes the modelled range and the end time
+//! let scene = scenes::build(SceneKind::FreeAir, &params)?;
+//! let mut sim = scene.start(SchemeConfig::default())?;
+//! let mut probes = vec![BlastProbe::new(&sim, 2.0, scene.ambient_pressure, false)?];
+//! advance_with_probes(&mut sim, scene.t_end, &mut probes)?;
+//! let peak = probes[0].peak_overpressure(); // Pa above ambient
+//! assert!(peak > 1e5 && peak < 4e5, "peak {peak} Pa"); // Kingery-Bulmash: 2.3e5 Pa at 2 m
+//! # Ok(())
+//! # }
+//! ```
+//!
 //! The crate is a plain library; the command line (`sphblast`, feature `cli`, with the
 //! benchmark and plotting tooling in its own modules) and the FMI 2.0 FMU (`src/fmi/`,
 //! feature `fmi`) are thin layers over [`simulation::Simulation`] and [`scenes`]. Without

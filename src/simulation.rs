@@ -440,7 +440,57 @@ pub struct AdvanceReport {
     pub dt_max: f64,
 }
 
-/// A running 1D simulation.
+/// Serde of an `f64` that may be ±∞ or NaN (the burn's sentinels −∞ and +∞ when there is no
+/// burn): a human-readable format (JSON, which has no infinities) writes a non-finite value as
+/// the string "inf", "-inf" or "NaN"; a binary one (postcard: the FMU's states) writes the
+/// f64 as it is.
+mod nonfinite {
+    use serde::de::Error;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
+        if s.is_human_readable() && !x.is_finite() {
+            s.serialize_str(if x.is_nan() {
+                "NaN"
+            } else if *x > 0.0 {
+                "inf"
+            } else {
+                "-inf"
+            })
+        } else {
+            s.serialize_f64(*x)
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        if !d.is_human_readable() {
+            return f64::deserialize(d);
+        }
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Num {
+            Finite(f64),
+            Text(String),
+        }
+        match Num::deserialize(d)? {
+            Num::Finite(x) => Ok(x),
+            Num::Text(t) => match t.as_str() {
+                "inf" => Ok(f64::INFINITY),
+                "-inf" => Ok(f64::NEG_INFINITY),
+                "NaN" => Ok(f64::NAN),
+                other => Err(D::Error::custom(format!("{other:?} is not a number, \"inf\", \"-inf\" or \"NaN\""))),
+            },
+        }
+    }
+}
+
+/// A running 1D simulation: the particles, their materials and boundaries, the scheme, the
+/// time, the statistics and the conservation ledger. [`Simulation::advance_to`] and
+/// [`Simulation::step`] advance it; it is `Clone` (a trial step on a copy) and serde
+/// `Serialize`/`Deserialize` (binary formats and JSON; continuing a restored copy gives the
+/// same bits; a JSON reader must parse floats exactly, e.g. serde_json with its
+/// `float_roundtrip` feature, without which the last bit of some numbers changes). Not serialised: the thread pool ([`Simulation::set_thread_pool`]) and the step
+/// budget ([`Simulation::set_step_budget`]), which a restored copy must be given again.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Simulation {
     particles: Particles<1>,
@@ -457,9 +507,9 @@ pub struct Simulation {
     burn: Option<ProgrammedBurn>,
     /// While the burn goes on: the time every explosive particle is lit through (F = 1 from
     /// the lighting alone) and the thinnest explosive shell Δr0 (bounds the step).
-    #[serde(default)]
+    #[serde(default, with = "nonfinite")]
     burn_end: f64,
-    #[serde(default)]
+    #[serde(default, with = "nonfinite")]
     burn_dr_min: f64,
     /// The burn fraction F of every particle at the current time and state while the burn
     /// goes on (1 for the other materials); empty once it is over.
@@ -543,6 +593,19 @@ impl Simulation {
         if n < 2 {
             return Err(SolverError::invalid("particle count", n, ">= 2"));
         }
+        // Particles has public vectors: one length for all of them (the mass vector's).
+        for (field, len) in [
+            ("x", particles.x.len()),
+            ("u", particles.u.len()),
+            ("rho", particles.rho.len()),
+            ("energy", particles.energy.len()),
+            ("material", particles.material.len()),
+            ("role", particles.role.len()),
+        ] {
+            if len != n {
+                return Err(SolverError::invalid(format!("particles.{field} length"), len, format!("{n}, the length of particles.m")));
+            }
+        }
         if !time.is_finite() {
             return Err(SolverError::invalid("start time", time, "finite"));
         }
@@ -566,8 +629,17 @@ impl Simulation {
             }
         }
         for m in &materials {
-            if let crate::eos::Eos::Ideal(g) = &m.eos {
-                crate::eos::IdealGas::check_gamma(format!("material '{}' gamma", m.name), g.gamma)?;
+            match &m.eos {
+                crate::eos::Eos::Ideal(g) => crate::eos::IdealGas::check_gamma(format!("material '{}' gamma", m.name), g.gamma)?,
+                // Jwl's fields are public: the checks of Jwl::new again, naming the material.
+                crate::eos::Eos::Jwl(j) => {
+                    crate::eos::Jwl::new(j.rho0, j.a, j.b, j.r1, j.r2, j.omega, j.e0).map_err(|e| match e {
+                        SolverError::InvalidConfig { field, value, allowed } => {
+                            SolverError::InvalidConfig { field: format!("material '{}' {field}", m.name), value, allowed }
+                        }
+                        e => e,
+                    })?;
+                }
             }
         }
         // A γ-law gas's internal energy is ≥ 0 (up to the round-off of E − u²/2).
@@ -1023,12 +1095,13 @@ impl Simulation {
         }
     }
 
-    /// Add `amount` of energy (per unit area in planar 1D) at once to the particles of
-    /// `material`, as internal energy in proportion to their mass.
+    /// Add `amount` of energy (per unit area in planar 1D; finite and ≥ 0: a deposit, never an
+    /// extraction that could leave ε < 0) at once to the particles of `material`, as internal
+    /// energy in proportion to their mass.
     pub fn deposit_energy(&mut self, material: u16, amount: f64) -> Result<()> {
         let mass = self.material_mass(material)?;
-        if !amount.is_finite() {
-            return Err(SolverError::invalid("deposited energy", amount, "finite"));
+        if !(amount.is_finite() && amount >= 0.0) {
+            return Err(SolverError::invalid("deposited energy", amount, "finite and >= 0"));
         }
         let de = amount / mass;
         let p = &mut self.particles;

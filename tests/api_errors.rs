@@ -103,3 +103,85 @@ fn an_l1_window_that_is_no_interval_gives_none() {
         assert!(l1_errors(&sim, &scene.reference, w).is_none(), "{w:?}");
     }
 }
+
+/// Particles has public vectors: vectors of unequal lengths are refused, not a panic.
+#[test]
+fn particle_vectors_of_unequal_lengths_are_refused() {
+    let (_, scene) = sod(50);
+    for (field, cut) in [("x", 0), ("rho", 1), ("energy", 2), ("role", 3)] {
+        let mut setup = scene.setup.clone();
+        let p = &mut setup.particles;
+        match cut {
+            0 => drop(p.x.pop()),
+            1 => drop(p.rho.pop()),
+            2 => drop(p.energy.pop()),
+            _ => drop(p.role.pop()),
+        }
+        match Simulation::new(setup, SchemeConfig::default()) {
+            Err(SolverError::InvalidConfig { field: f, allowed, .. }) => {
+                assert_eq!(f, format!("particles.{field} length"));
+                assert!(allowed.contains("the length of particles.m"), "{allowed}");
+            }
+            other => panic!("{field}: {:?}", other.map(|_| ())),
+        }
+    }
+}
+
+/// JWL parameters built as a struct literal (skipping Jwl::new) are checked by Simulation::new.
+#[test]
+fn jwl_parameters_are_checked_by_the_simulation() {
+    use sphblast::eos::{Eos, Jwl};
+    let scene = build(SceneKind::FreeAir, &SceneParams { particles: 10, ..SceneParams::for_scene(SceneKind::FreeAir) }).unwrap();
+    for (bad, field) in [(Jwl { omega: 0.0, ..Jwl::tnt() }, "JWL omega"), (Jwl { a: f64::NAN, ..Jwl::tnt() }, "JWL A")] {
+        let mut setup = scene.setup.clone();
+        let k = setup.materials.iter().position(|m| matches!(m.eos, Eos::Jwl(_))).expect("TNT products");
+        setup.materials[k].eos = Eos::Jwl(bad);
+        let name = setup.materials[k].name.clone();
+        match Simulation::new(setup, SchemeConfig::default()) {
+            Err(SolverError::InvalidConfig { field: f, .. }) => assert_eq!(f, format!("material '{name}' {field}")),
+            other => panic!("{field}: {:?}", other.map(|_| ())),
+        }
+    }
+}
+
+/// A negative deposit (it could leave ε < 0) is refused and changes nothing.
+#[test]
+fn a_negative_energy_deposit_is_refused() {
+    let scene = build(SceneKind::Charge, &SceneParams { particles: 100, ..SceneParams::for_scene(SceneKind::Charge) }).unwrap();
+    let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig::default()).unwrap();
+    let m = scene.charge_material.expect("the charge");
+    let before = bits(&sim);
+    for e in [-1e6, f64::NAN] {
+        match sim.deposit_energy(m, e) {
+            Err(SolverError::InvalidConfig { field, .. }) => assert_eq!(field, "deposited energy"),
+            other => panic!("{e}: {other:?}"),
+        }
+    }
+    assert_eq!(bits(&sim), before);
+    sim.deposit_energy(m, 1e6).unwrap();
+}
+
+/// A Simulation goes through JSON and back (its no-burn sentinels ±inf are written as text,
+/// JSON having no infinities) and continues with the same bits; postcard too.
+#[test]
+fn a_simulation_round_trips_through_json_and_postcard() {
+    for kind in [SceneKind::Sod, SceneKind::Sedov, SceneKind::Charge, SceneKind::FreeAir, SceneKind::Noh] {
+        let params = SceneParams { particles: if kind == SceneKind::FreeAir { 10 } else { 100 }, ..SceneParams::for_scene(kind) };
+        let scene = build(kind, &params).unwrap();
+        let mut sim = scene.start(SchemeConfig::default()).unwrap();
+        for _ in 0..5 {
+            sim.step(f64::INFINITY).unwrap();
+        }
+        let json = serde_json::to_string(&sim).unwrap();
+        let mut from_json: Simulation = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{kind:?}: {e}"));
+        let mut from_bin: Simulation = postcard::from_bytes(&postcard::to_allocvec(&sim).unwrap()).unwrap();
+        for _ in 0..20 {
+            sim.step(f64::INFINITY).unwrap();
+            from_json.step(f64::INFINITY).unwrap();
+            from_bin.step(f64::INFINITY).unwrap();
+        }
+        assert_eq!(bits(&from_json), bits(&sim), "{kind:?} from JSON");
+        assert_eq!(bits(&from_bin), bits(&sim), "{kind:?} from postcard");
+        assert_eq!(from_json.time().to_bits(), sim.time().to_bits());
+    }
+}

@@ -981,3 +981,44 @@ fn values_beyond_the_layouts_range_are_refused_naming_them() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("--mode corrected only"), "{}", stderr(&o));
 }
+
+/// Two outputs naming one file are refused however the path is spelled: through `..`, or a
+/// symbolic link to it.
+#[test]
+fn one_file_named_twice_is_refused_through_dot_dot_and_links() {
+    let d = scratch("same-file");
+    let a = d.join("a.csv");
+    std::fs::write(&a, "keep").unwrap();
+    let dotdot = d.join("..").join(d.file_name().unwrap()).join("a.csv");
+    let link = d.join("link.csv");
+    std::os::unix::fs::symlink(&a, &link).unwrap();
+    for other in [&dotdot, &link] {
+        refused(&["--scene", "sod", "--out", a.to_str().unwrap(), "--probe-csv", other.to_str().unwrap()], &["is also the path of --out"]);
+    }
+    assert_eq!(std::fs::read_to_string(&a).unwrap(), "keep", "nothing was written");
+}
+
+/// `--max-steps` takes the notation the docs use (1e8) and refuses 0 with its range.
+#[test]
+fn max_steps_takes_exponent_notation_and_refuses_zero() {
+    ok(&["run", "--scene", "sod", "--particles", "20", "--max-steps", "1e8"]);
+    for bad in ["0", "-3", "0.5", "x"] {
+        refused(&["--scene", "sod", "--max-steps", bad], &["--max-steps", "a whole number >= 1"]);
+    }
+}
+
+/// `table` and `bench` score errors against a reference: a scene without one is refused at
+/// once (exit 2), naming the scenes that have one.
+#[test]
+fn table_and_bench_refuse_a_scene_without_a_reference() {
+    let d = scratch("no-reference");
+    for args in [
+        vec!["table", "--scene", "free_air", "--particles", "5"],
+        vec!["bench", "--quick", "--scene", "free_air", "--no-scaling", "--out-dir", d.to_str().unwrap()],
+    ] {
+        let o = sphblast(&args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("--scene free_air: the scene has no reference") && err.contains("sod,"), "{err}");
+    }
+}

@@ -88,6 +88,14 @@ pub fn parse_particles(s: &str) -> Result<usize, String> {
     }
 }
 
+/// `--max-steps`: a whole number >= 1 (`1e8` is accepted, as the docs write the default).
+pub fn parse_max_steps(s: &str) -> Result<u64, String> {
+    match parse_count(s) {
+        Ok(n) if n >= 1 => Ok(n as u64),
+        _ => Err("expected a whole number >= 1 (e.g. 1e8, the default)".into()),
+    }
+}
+
 /// `--threads`: a whole number 1 ..= [`super::run::MAX_THREADS`].
 pub fn parse_threads(s: &str) -> Result<usize, String> {
     let max = super::run::MAX_THREADS;

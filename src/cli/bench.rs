@@ -104,6 +104,7 @@ pub struct BenchArgs {
 }
 
 fn spec_from_args(a: &BenchArgs) -> Result<LadderSpec, CliError> {
+    super::table::require_references(&a.scene, "bench", &[SceneKind::Charge])?;
     let particles = if !a.particles.is_empty() {
         a.particles.clone()
     } else if a.quick {

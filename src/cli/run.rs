@@ -24,6 +24,20 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
+/// The file an output path names, so that `o/../o/a.csv` and a symbolic link to `o/a.csv`
+/// are seen as `o/a.csv`: an existing file resolved (links followed), else its resolved
+/// directory joined with its name, else the absolute path as given.
+fn output_identity(path: &std::path::Path) -> PathBuf {
+    if let Ok(p) = std::fs::canonicalize(path) {
+        return p;
+    }
+    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    match (abs.parent(), abs.file_name()) {
+        (Some(dir), Some(name)) => std::fs::canonicalize(dir).map(|d| d.join(name)).unwrap_or(abs),
+        _ => abs,
+    }
+}
+
 /// Largest number of rows `--probe-dt` may ask for.
 pub const MAX_PROBE_ROWS: f64 = 1.0e7;
 /// Default of `--max-steps`.
@@ -197,7 +211,7 @@ pub struct RunArgs {
     /// Refuse to go on once the run would take more steps than this (the steps taken plus the
     /// time left over the last step, checked every 100 steps): an end time or a distance
     /// far beyond what the resolution can reach stops in seconds instead of running for days.
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_STEPS)]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_STEPS, value_parser = super::args::parse_max_steps, allow_hyphen_values = true)]
     pub max_steps: u64,
     /// `free_air` tnt: `true` detonates the charge from its centre (a programmed burn at
     /// D = 6930 m/s), `false` releases the products at rest at once (a constant-volume
@@ -261,7 +275,7 @@ impl RunSpec {
                 }
                 return Err(CliError::Usage(format!("{flag} -: {flag} writes a file; only --summary-json takes - (stdout)")));
             }
-            let full = std::path::absolute(path).unwrap_or_else(|_| path.clone());
+            let full = output_identity(path);
             if let Some((other, _)) = seen.iter().find(|(_, p)| *p == full) {
                 return Err(CliError::Usage(format!(
                     "{flag} {} is also the path of {other}: give each output its own file",

@@ -78,10 +78,29 @@ fn scenes_with_reference(particles: usize) -> Result<Vec<SceneKind>, CliError> {
     Ok(out)
 }
 
+/// Refuse a scene without a reference for a command that scores errors against one (`table`,
+/// `bench`), naming the scenes that have one (riemann's is exact for any states; `also`: the
+/// scenes the command scores against a reference of its own, bench's refined charge run).
+pub fn require_references(kinds: &[SceneKind], command: &str, also: &[SceneKind]) -> Result<(), CliError> {
+    let mut with = scenes_with_reference(50)?;
+    with.push(SceneKind::Riemann);
+    with.extend_from_slice(also);
+    if let Some(k) = kinds.iter().find(|k| !with.contains(k)) {
+        let names: Vec<&str> = with.iter().map(|k| k.name()).collect();
+        return Err(CliError::Usage(format!(
+            "{command} --scene {}: the scene has no reference solution to score errors against (allowed: {})",
+            k.name(),
+            names.join(", ")
+        )));
+    }
+    Ok(())
+}
+
 pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
     if let Some(p) = &a.out {
         super::output::check_output_path(p)?;
     }
+    require_references(&a.scene, "table", &[])?;
     let kinds = if a.scene.is_empty() { scenes_with_reference(a.particles)? } else { a.scene.clone() };
     let solvers = if a.solver.is_empty() { RiemannSolverKind::PAPER.to_vec() } else { a.solver.clone() };
     let modes = if a.mode.is_empty() { Mode::ALL.to_vec() } else { a.mode.clone() };

@@ -699,6 +699,8 @@ impl Body {
         }
         let Some(run) = self.core.run.as_ref() else { return err("no simulation (ExitInitializationMode was not completed)") };
         let mut trial = run.clone();
+        // The budget is configuration, not state: a deserialized FMU state has none of its own.
+        trial.sim.set_step_budget(Some(u64::try_from(self.core.values.max_steps.max(1)).unwrap_or(1)));
         let (e, w) = (self.core.values.charge_energy, self.core.values.wall_velocity);
         match trial.step(target, e, w) {
             Ok(rep) => {
