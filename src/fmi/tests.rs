@@ -1103,7 +1103,7 @@ fn wall_velocity_needs_a_wall_at_standoff_in_free_air() {
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
     assert!(f.last_error().contains("wall.standoff > 0"), "{}", f.last_error());
-    // With a wall at 3 m it moves the wall: 5 m/s for 1 ms.
+    // With a wall at 3 m it moves the wall: 5 m/s over a step of 1e-3 s, to 3.005 m.
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
     free_air_wall(&f, 10, 3.0);
     f.init(0.0, Some(1e-3));
