@@ -518,3 +518,24 @@ def test_console_script_unreachable_scheduler_is_one_line(fmu, tmp_path, capsys,
     with pytest.raises(ConnectionError, match="tcp://127.0.0.1:1 not reachable within 1 s"):
         sphblast.sweep({"scene": "sod", "particles": [100]}, client="tcp://127.0.0.1:1", connect_timeout=1, fmu=fmu,
                        stop_time=STOP, step=STEP)
+
+
+def test_a_failure_after_the_cases_started_is_a_sweep_aborted(cluster, fmu, tmp_path, monkeypatch, capsys):
+    # A full disk while the results are written: not "nothing run" (exit 2) but a sweep that
+    # stopped once started (exit 1), saying how far it got.
+    import sphblast.sweeps as sw
+    from sphblast import cli
+
+    def full_disk(df, path):
+        raise OSError("No space left on device")
+
+    monkeypatch.setattr(sw, "_write", full_disk)
+    out = tmp_path / "r.parquet"
+    with pytest.raises(sphblast.SweepAborted, match=r"stopped after 1 of 1 cases: OSError: No space left on device"):
+        sphblast.sweep({"scene": "sod", "particles": [60]}, client=cluster.address, out=out, fmu=fmu,
+                       stop_time=STOP, step=STEP)
+    g = tmp_path / "g.toml"
+    g.write_text('scene = "sod"\nparticles = [60]\nstop_time = 0.2\nstep = 0.02\n')
+    rc = cli.main([str(g), "--out", str(out), "--scheduler", cluster.address, "--fmu", str(fmu)])
+    err = capsys.readouterr().err
+    assert rc == 1 and "stopped after 1 of 1 cases" in err and len(err.strip().splitlines()) == 1, (rc, err)

@@ -109,7 +109,8 @@ def test_the_documentation_has_its_index_html(which, request):
     assert html.startswith("<!DOCTYPE html>") and 'href="variables.md"' in html
     # Every variable row of the table is in the page (escaped).
     first = next(line for line in md.splitlines() if line.startswith("| ") and "---" not in line)
-    assert first.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;") in html
+    escaped = first.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;").replace("'", "&apos;")
+    assert escaped in html
 
 
 def test_only_fmi2_symbols_are_exported(fmu):

@@ -58,7 +58,7 @@
 //! let mut sim = scene.start(SchemeConfig::default())?;
 //! sim.advance_to(scene.t_end)?; // CFL substeps, landing exactly on t_end
 //! let l1 = l1_errors(&sim, &scene.reference, scene.window).expect("sod has an exact reference");
-//! assert!(l1.rho < 5e-3, "L1 rho {}", l1.rho);
+//! assert!(l1.rho < 4e-3, "L1 rho {}", l1.rho); // 2.64e-3 at N = 200
 //!
 //! // Free air: SceneParams::for_scene gives the scene's own defaults (20 shells across the
 //! // charge radius here; the tubes' 400 would cost 400x more), as the command line does.
@@ -69,7 +69,8 @@
 //! let mut probes = vec![BlastProbe::new(&sim, 2.0, scene.ambient_pressure, false)?];
 //! advance_with_probes(&mut sim, scene.t_end, &mut probes)?;
 //! let peak = probes[0].peak_overpressure(); // Pa above ambient
-//! assert!(peak > 1e5 && peak < 4e5, "peak {peak} Pa"); // Kingery-Bulmash: 2.3e5 Pa at 2 m
+//! // 1.65e5 Pa at this coarse N = 10 (0.72 of Kingery-Bulmash's 2.30e5; 0.86 at N = 20).
+//! assert!((peak / 1.65e5 - 1.0).abs() < 0.1, "peak {peak} Pa");
 //! # Ok(())
 //! # }
 //! ```

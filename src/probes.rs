@@ -356,27 +356,13 @@ pub fn friedlander_decay(ratio: f64) -> Option<f64> {
     Some(0.5 * (lo + hi))
 }
 
-/// One warning for each of `positions` that lies inside the charge at the start: the gas
-/// of material `charge` when it is the first material from the left (free_air, charge),
-/// up to its first interface. Such a probe reads the charge's own gas, not a blast that
-/// arrives through the air (its arrival time is 0).
-pub fn inside_charge(sim: &Simulation, charge: Option<u16>, positions: &[f64]) -> Vec<String> {
-    let p = sim.particles();
-    let edge = match (charge, sim.interface_positions().first()) {
-        (Some(m), Some(&edge)) if !p.is_empty() && p.material[0] == m => edge,
-        _ => return Vec::new(),
-    };
-    positions
-        .iter()
-        .enumerate()
-        .filter(|&(_, &x)| x < edge)
-        .map(|(k, &x)| {
-            format!(
-                "probe {} at {x:.4e} m lies inside the charge, whose edge is at {edge:.4e} m at the start: it reads the charge's own gas, not a blast arriving through the air",
-                k + 1
-            )
-        })
-        .collect()
+/// The positions that lie inside the charge at the start, as (index, position, the charge's
+/// edge): for scenes whose first material from the left is the charge (`free_air`, TNT
+/// products or a balloon, and `charge`), up to its first interface. Such a probe reads the
+/// charge's own gas, not a blast that arrives through the air (its arrival time is 0).
+pub fn inside_charge(sim: &Simulation, positions: &[f64]) -> Vec<(usize, f64, f64)> {
+    let Some(&edge) = sim.interface_positions().first() else { return Vec::new() };
+    positions.iter().enumerate().filter(|&(_, &x)| x < edge).map(|(k, &x)| (k, x, edge)).collect()
 }
 
 /// Probes at `positions` in `sim`, first sample now.

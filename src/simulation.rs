@@ -1417,8 +1417,11 @@ impl Simulation {
             rep.dt_min = rep.dt_min.min(info.dt);
             rep.dt_max = rep.dt_max.max(info.dt);
             observer(self, &info);
+            // Every BUDGET_CHECK steps of the run (not of this advance: a caller that
+            // advances in short pieces, an FMU master's communication steps, is held to the
+            // same cumulative budget).
             if let Some(budget) = self.step_budget
-                && rep.substeps.is_multiple_of(BUDGET_CHECK)
+                && self.stats.steps.is_multiple_of(BUDGET_CHECK)
             {
                 let projected = self.stats.steps as f64 + (t - self.time) / info.dt;
                 if projected > budget as f64 {
@@ -1430,7 +1433,7 @@ impl Simulation {
     }
 
     /// Stop an advance with [`SolverError::StepBudget`] once the steps taken plus the time left
-    /// over the last step exceed `budget` (checked every [`BUDGET_CHECK`] substeps; `None`: no
+    /// over the last step exceed `budget` (checked at every [`BUDGET_CHECK`]-th step of the run; `None`: no
     /// limit, the default). A caller that would rather refuse a run of 1e12 steps (a probe a
     /// million kilometres away) than start it sets one; the command line sets 1e8.
     pub fn set_step_budget(&mut self, budget: Option<u64>) {

@@ -1022,3 +1022,13 @@ fn table_and_bench_refuse_a_scene_without_a_reference() {
         assert!(err.contains("--scene free_air: the scene has no reference") && err.contains("sod,"), "{err}");
     }
 }
+
+/// A probe inside the charge (TNT, the default model) is run but warned about: it reads the
+/// products, not a blast arriving through the air.
+#[test]
+fn a_probe_inside_the_charge_is_warned_about() {
+    let o = ok(&["run", "--scene", "free_air", "--particles", "5", "--probe-radii", "0.01,1", "--t-end", "1e-5"]);
+    let err = stderr(&o);
+    assert!(err.contains("warning: probe 1 at 0.01 m lies inside the charge, whose edge is at 0.0527118 m"), "{err}");
+    assert!(!err.contains("probe 2"), "{err}");
+}

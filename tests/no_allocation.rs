@@ -8,8 +8,8 @@
 //!
 //! One test function only: the allocator counts the calls of the threads of the case being
 //! measured (the test's thread and the pool it builds for that case, tagged by a case number;
-//! the pool threads of an earlier case may still be winding down), and no other test may run
-//! beside it.
+//! the pool threads of an earlier case may still be winding down); one test function, so
+//! that the harness runs nothing else in the process while it counts.
 
 use sphblast::config::{Mode, SchemeConfig};
 use sphblast::riemann::RiemannSolverKind;
@@ -78,6 +78,9 @@ fn calls_per_step(
     let case = CASE.load(Relaxed) + 1;
     MY_CASE.with(|c| c.set(case));
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).start_handler(move |_| MY_CASE.with(|c| c.set(case))).build().unwrap();
+    // Every worker started and through its start-up (a loaded machine may start one late,
+    // inside the measured half) before this case's calls count.
+    pool.broadcast(|_| ());
     CASE.store(case, Relaxed);
     sim.set_thread_pool(Some(Arc::new(pool)));
     sim.set_parallel_always(true);

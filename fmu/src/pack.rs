@@ -30,7 +30,7 @@ pub fn library_suffix() -> &'static str {
 /// `documentation/index.html`, the entry point FMI 2.0 (§2.3) names for an FMU's
 /// documentation: the variable table (the same text as `variables.md`) in a `<pre>` block.
 pub fn index_html(model_identifier: &str, variables_md: &str) -> String {
-    let esc = |t: &str| t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+    use sphblast::fmi::model_description::esc;
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{id} FMU</title></head>\n<body>\n\
          <h1>{id}</h1>\n<p>FMI 2.0 Co-Simulation FMU. The variables (also in <a href=\"variables.md\">variables.md</a>):</p>\n\

@@ -411,11 +411,16 @@ fn with(c: fmi2Component, name: &str, allowed: u32, body: impl FnOnce(&mut Insta
     }
 }
 
+/// The name of the count argument that goes with the array argument `what`.
+fn count_name(what: &str) -> &'static str {
+    if what == "categories" { "nCategories" } else { "nvr" }
+}
+
 /// A C array: `(NULL, 0)` is empty; NULL with n > 0 is an error.
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
     match (n, p.is_null()) {
         (0, _) => Ok(&[]),
-        (_, true) => error(format!("{what} is NULL but {} = {n}", if what == "categories" { "nCategories" } else { "nvr" })),
+        (_, true) => error(format!("{what} is NULL but {} = {n}", count_name(what))),
         // SAFETY: the master promises n elements.
         _ => Ok(unsafe { std::slice::from_raw_parts(p, n) }),
     }
@@ -424,7 +429,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fai
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
     match (n, p.is_null()) {
         (0, _) => Ok(&mut []),
-        (_, true) => error(format!("{what} is NULL but {} = {n}", if what == "categories" { "nCategories" } else { "nvr" })),
+        (_, true) => error(format!("{what} is NULL but {} = {n}", count_name(what))),
         // SAFETY: the master promises n elements.
         _ => Ok(unsafe { std::slice::from_raw_parts_mut(p, n) }),
     }

@@ -20,6 +20,25 @@ pub fn num(v: f64) -> String {
     sphblast::error::shown(v)
 }
 
+/// A number for a table column: 6 significant digits, trailing zeros dropped, in exponent
+/// form below 1e-4 or from 1e6 on (an automatic probe at 0.6205871442264471 m shows as
+/// 0.620587; what was computed stays in the JSON and CSV outputs at full precision).
+pub fn compact(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    if !(1e-4..1e6).contains(&a) {
+        let s = format!("{v:.5e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+        return format!("{m}e{e}");
+    }
+    let decimals = (5 - a.log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+}
+
 /// Fail early if `path` cannot be created (missing directory, or a directory itself).
 pub fn check_output_path(path: &Path) -> Result<(), CliError> {
     if path.is_dir() {
@@ -248,7 +267,7 @@ pub fn probe_table(probes: &[BlastProbe], geometry: Geometry) -> String {
         out += &format!(
             "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {:>7}  {:>18}  {:>20}  {:>21}  {}\n",
             k + 1,
-            sphblast::error::compact(p.position()),
+            compact(p.position()),
             e(p.peak_overpressure()),
             arrival,
             duration,
@@ -330,7 +349,24 @@ pub fn write_wall_csv(path: &Path, gauge: &BlastProbe, grid: Option<(f64, f64)>)
 
 #[cfg(test)]
 mod tests {
-    use super::num;
+    #[test]
+    fn compact_numbers_keep_six_significant_digits() {
+        for (v, s) in [
+            (0.6205871442264471, "0.620587"),
+            (1.2411742884528942, "1.24117"),
+            (10.0, "10"),
+            (2.5, "2.5"),
+            (123456.7, "123457"),
+            (1234567.0, "1.23457e6"),
+            (5e-5, "5e-5"),
+            (-0.03, "-0.03"),
+            (0.0, "0"),
+        ] {
+            assert_eq!(compact(v), s, "{v}");
+        }
+    }
+
+    use super::{compact, num};
 
     #[test]
     fn numbers() {

@@ -690,7 +690,7 @@ pub fn kingery_bulmash_table(rows: &[KbComparison], left_out: &[f64], air: Ambie
     for k in rows {
         out += &format!(
             "{:>10}  {:>8.3}  {:>12.4e}  {:>6}  {:>10.4e}  {:>6}  {:>10.4e}  {:>6}  {:>12.4e}  {:>6}\n",
-            sphblast::error::compact(k.position),
+            output::compact(k.position),
             k.scaled_distance,
             k.peak_overpressure,
             r(k.peak_ratio),
@@ -864,8 +864,13 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         sim.deposit_energy(material, e)?;
     }
     if matches!(spec.kind, SceneKind::FreeAir | SceneKind::Charge) {
-        for m in probes::inside_charge(&sim, scene.charge_material, &scene.probes) {
-            eprintln!("warning: {m}");
+        for (k, x, edge) in probes::inside_charge(&sim, &scene.probes) {
+            eprintln!(
+                "warning: probe {} at {} m lies inside the charge, whose edge is at {} m at the start: it reads the charge's own gas, not a blast arriving through the air",
+                k + 1,
+                output::compact(x),
+                output::compact(edge)
+            );
         }
     }
     let mut probes = probes::probes_at(&sim, &scene.probes, scene.ambient_pressure, probe_history)?;

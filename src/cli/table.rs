@@ -78,14 +78,24 @@ fn scenes_with_reference(particles: usize) -> Result<Vec<SceneKind>, CliError> {
     Ok(out)
 }
 
+/// Has `kind` a reference at its default end time? (Built at N = 50: cheap.)
+fn has_reference(kind: SceneKind) -> Result<bool, CliError> {
+    let scene = scenes::build(kind, &SceneParams { particles: 50, ..SceneParams::default() })?;
+    Ok(!matches!(scene.reference, Reference::None))
+}
+
 /// Refuse a scene without a reference for a command that scores errors against one (`table`,
 /// `bench`), naming the scenes that have one (riemann's is exact for any states; `also`: the
 /// scenes the command scores against a reference of its own, bench's refined charge run).
+/// Only the scenes asked for are built, unless one is refused.
 pub fn require_references(kinds: &[SceneKind], command: &str, also: &[SceneKind]) -> Result<(), CliError> {
-    let mut with = scenes_with_reference(50)?;
-    with.push(SceneKind::Riemann);
-    with.extend_from_slice(also);
-    if let Some(k) = kinds.iter().find(|k| !with.contains(k)) {
+    for &k in kinds {
+        if k == SceneKind::Riemann || also.contains(&k) || has_reference(k)? {
+            continue;
+        }
+        let mut with = scenes_with_reference(50)?;
+        with.push(SceneKind::Riemann);
+        with.extend_from_slice(also);
         let names: Vec<&str> = with.iter().map(|k| k.name()).collect();
         return Err(CliError::Usage(format!(
             "{command} --scene {}: the scene has no reference solution to score errors against (allowed: {})",

@@ -12,11 +12,11 @@
 use super::instance::{Body, Cat, Fail, Fsm, Func, Header, INSTANCE_MAGIC, Instance, Op, file_uri_to_path, status_kind_name};
 use super::model_description::guid;
 use super::types::*;
-use std::cell::{Cell, RefCell};
+use std::cell::Cell;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::Once;
 use std::sync::atomic::Ordering;
+use std::sync::{Mutex, Once};
 
 use crate::error::panic_message;
 
@@ -43,10 +43,18 @@ impl Drop for Busy<'_> {
 }
 
 thread_local! {
-    /// Is this thread inside [`guard`]'s `catch_unwind`?
+    /// Is this thread inside [`guard`]'s `catch_unwind`, or one of an instance's pool threads
+    /// (which only run work of a guarded call)?
     static IN_GUARD: Cell<bool> = const { Cell::new(false) };
-    /// Where the last panic inside the guard happened (for the log).
-    static PANIC_AT: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Where the last panic of guarded work happened, for the log: process-wide, since a step's
+/// panic may happen on a pool thread and reach the guard through rayon (which runs no hook).
+static PANIC_AT: Mutex<Option<String>> = Mutex::new(None);
+
+/// Mark this thread as running guarded work only (an instance's pool threads, at their start).
+pub fn guarded_thread() {
+    IN_GUARD.with(|g| g.set(true));
 }
 
 /// Route the panics inside [`guard`] to the master's logger instead of the host's stderr:
@@ -61,7 +69,7 @@ fn quiet_panics_in_guard() {
             if IN_GUARD.with(Cell::get) {
                 // The crate's own files only (relative paths): a dependency's path is absolute.
                 let at = info.location().filter(|l| !l.file().starts_with('/') && !l.file().contains(':'));
-                PANIC_AT.with(|p| *p.borrow_mut() = at.map(|l| format!("{}:{}", l.file(), l.line())));
+                *PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()) = at.map(|l| format!("{}:{}", l.file(), l.line()));
             } else {
                 before(info)
             }
@@ -74,7 +82,6 @@ fn quiet_panics_in_guard() {
 struct InGuard(bool);
 impl InGuard {
     fn enter() -> Self {
-        PANIC_AT.with(|p| p.borrow_mut().take());
         InGuard(IN_GUARD.with(|g| g.replace(true)))
     }
 }
@@ -86,7 +93,7 @@ impl Drop for InGuard {
 
 /// " at FILE:LINE" of the last panic inside the guard, if it was in the crate's own files.
 fn panic_location() -> String {
-    PANIC_AT.with(|p| p.borrow().as_ref().map(|at| format!(" at {at}")).unwrap_or_default())
+    PANIC_AT.lock().unwrap_or_else(|e| e.into_inner()).take().map(|at| format!(" at {at}")).unwrap_or_default()
 }
 
 /// The single guard around every instance function.
@@ -140,12 +147,17 @@ pub fn guard(c: fmi2Component, f: Func, body: impl FnOnce(&mut Body, &Instance) 
     }
 }
 
+/// The name of the count argument that goes with the array argument `what`.
+fn count_name(what: &str) -> &'static str {
+    if what == "categories" { "nCategories" } else { "nvr" }
+}
+
 /// A slice from a C array: `(NULL, 0)` is empty, NULL with n > 0 is an error.
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
-        Err(Fail::Error(format!("{what} is NULL but {} = {n}", if what == "categories" { "nCategories" } else { "nvr" })))
+        Err(Fail::Error(format!("{what} is NULL but {} = {n}", count_name(what))))
     } else {
         // SAFETY: the master promises n elements.
         Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -156,7 +168,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
-        Err(Fail::Error(format!("{what} is NULL but {} = {n}", if what == "categories" { "nCategories" } else { "nvr" })))
+        Err(Fail::Error(format!("{what} is NULL but {} = {n}", count_name(what))))
     } else {
         // SAFETY: the master promises n elements.
         Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })

@@ -267,7 +267,11 @@ impl Pool {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .spawn_handler(move |t| {
-                let h = std::thread::Builder::new().name(tname.clone()).spawn(move || t.run())?;
+                let h = std::thread::Builder::new().name(tname.clone()).spawn(move || {
+                    // Its panics go to the master's logger, as the calling thread's do.
+                    super::exports::guarded_thread();
+                    t.run()
+                })?;
                 h2.lock().unwrap_or_else(|e| e.into_inner()).push(h);
                 Ok(())
             })
@@ -437,15 +441,19 @@ impl Body {
         Ok(())
     }
 
-    /// Give the run this instance's pool (after init or a restore).
+    /// Give the run this instance's pool and the step budget `max_steps` (configuration, not
+    /// state, so neither is in a saved or serialized state: after init or a restore).
     fn attach_pool(&mut self, header: &Header) -> Result<(), Fail> {
         if self.core.run.is_none() {
             return Ok(());
         }
         self.ensure_pool(header)?;
         let h = self.pool.as_ref().map(|p| p.handle());
+        // (max_steps >= 1: its range is checked when set.)
+        let budget = u64::try_from(self.core.values.max_steps).unwrap_or(1);
         if let Some(run) = self.core.run.as_mut() {
             run.sim.set_thread_pool(h);
+            run.sim.set_step_budget(Some(budget));
         }
         Ok(())
     }
@@ -699,8 +707,6 @@ impl Body {
         }
         let Some(run) = self.core.run.as_ref() else { return err("no simulation (ExitInitializationMode was not completed)") };
         let mut trial = run.clone();
-        // The budget is configuration, not state: a deserialized FMU state has none of its own.
-        trial.sim.set_step_budget(Some(u64::try_from(self.core.values.max_steps.max(1)).unwrap_or(1)));
         let (e, w) = (self.core.values.charge_energy, self.core.values.wall_velocity);
         match trial.step(target, e, w) {
             Ok(rep) => {
@@ -735,16 +741,20 @@ impl Body {
             }
             Err(e) if is_step_failure(&e) => {
                 self.core.fsm = Fsm::StepFailed;
+                // The budget counts the run's steps: a retry from a saved state meets it again.
                 let retry = match e {
-                    SolverError::StepBudget { .. } => "with a larger max_steps (a parameter: set it before initialisation)",
-                    _ => "e.g. with a smaller step",
+                    SolverError::StepBudget { .. } => "start again (fmi2Reset) with a larger max_steps",
+                    _ => "restore a state with fmi2SetFMUstate to retry, e.g. with a smaller step",
                 };
                 Err(Fail::Discard(format!(
-                    "step {t} -> {target} failed and was discarded ({}); the instance is unchanged at t = {now}: restore a state with fmi2SetFMUstate to retry, or start again {retry}",
-                    fmi_message(&e)
+                    "step {} -> {} failed and was discarded ({}); the instance is unchanged at t = {}: {retry}",
+                    shown(t),
+                    shown(target),
+                    fmi_message(&e),
+                    shown(now)
                 )))
             }
-            Err(e) => err(format!("step {t} -> {target}: {}", fmi_message(&e))),
+            Err(e) => err(format!("step {} -> {}: {}", shown(t), shown(target), fmi_message(&e))),
         }
     }
 

@@ -10,7 +10,7 @@ use super::variables::{
     mode_of, scene_of, solver_of,
 };
 use crate::config::SchemeConfig;
-use crate::error::SolverError;
+use crate::error::{SolverError, shown};
 use crate::geometry::Geometry;
 use crate::probes::BlastProbe;
 use crate::riemann::RiemannSolverKind;
@@ -85,7 +85,6 @@ pub struct Values {
     #[serde(default = "auto_burn")]
     pub programmed_burn: i32,
     /// Step budget of the run, as the command line's `--max-steps`.
-    #[serde(default = "default_max_steps")]
     pub max_steps: i32,
     /// Integer twins of the Enumeration parameters, by position in [`EnumType::ALL`]
     /// (0 = use the Enumeration).
@@ -97,10 +96,6 @@ pub struct Values {
     pub charge_energy: f64,
     /// Input: right wall velocity.
     pub wall_velocity: f64,
-}
-
-fn default_max_steps() -> i32 {
-    variables::DEFAULT_MAX_STEPS
 }
 
 fn planar_value() -> i32 {
@@ -432,12 +427,9 @@ pub struct Run {
     pub probes: [BlastProbe; PROBES],
     /// Charge energy released into the gas so far (J/m²).
     pub released: f64,
-    /// Has the scene a right wall?
-    pub right_wall: bool,
-    /// May the input `wall_velocity` move that wall? Only where it stands for a structure:
-    /// charge, woodward_colella, free_air with a wall at standoff. The outer walls of sedov
-    /// and of free_air without one bound the modelled range, which no wave reaches.
-    #[serde(default)]
+    /// May the input `wall_velocity` move the right wall? Only where it stands for a
+    /// structure: charge, woodward_colella, free_air with a wall at standoff. The outer walls
+    /// of sedov and of free_air without one bound the modelled range, which no wave reaches.
     pub movable_wall: bool,
     /// The gauge on the right wall (scenes with one), fed the face pressure every substep.
     #[serde(default)]
@@ -656,7 +648,6 @@ impl Run {
         }
         scene.setup.time = start_time;
         let mut sim = Simulation::new(scene.setup, config)?;
-        sim.set_step_budget(Some(u64::try_from(v.max_steps.max(1)).unwrap_or(1)));
         if movable_wall && v.wall_velocity != 0.0 {
             sim.set_wall_velocity(false, v.wall_velocity)?;
         }
@@ -666,11 +657,13 @@ impl Run {
             sim.deposit_energy(m, v.charge_energy)?;
         }
         if matches!(kind, SceneKind::FreeAir | SceneKind::Charge) {
-            notes.extend(
-                crate::probes::inside_charge(&sim, scene.charge_material, &xs)
-                    .into_iter()
-                    .map(|m| m.replacen("probe ", "probe[", 1).replacen(" at ", "].position = ", 1)),
-            );
+            notes.extend(crate::probes::inside_charge(&sim, &xs).into_iter().map(|(k, x, edge)| {
+                format!(
+                    "probe[{}].position = {} m lies inside the charge, whose edge is at {edge:.6} m at the start: it reads the charge's own gas, not a blast arriving through the air",
+                    k + 1,
+                    shown(x)
+                )
+            }));
         }
         let ambient = scene.ambient_pressure;
         let probes: [BlastProbe; PROBES] = crate::probes::probes_at(&sim, &xs, ambient, false)?
@@ -685,7 +678,6 @@ impl Run {
             modelled_until: kind.sized_by_end_time().then_some(start_time + scene.t_end),
             probes,
             released: v.charge_energy,
-            right_wall,
             movable_wall,
             wall_gauge,
             notes,

@@ -51,7 +51,8 @@ pub fn fmt_real(x: f64) -> String {
     }
 }
 
-fn esc(s: &str) -> String {
+/// `s` escaped for XML (and HTML) text and attributes.
+pub fn esc(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
     for c in s.chars() {
         match c {

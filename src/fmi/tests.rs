@@ -465,6 +465,14 @@ fn a_panic_is_an_error_and_the_instance_stays_resettable() {
     // The log says where (the crate's file, not the host's stderr) and what.
     let m = f.last_error();
     assert!(m.contains("internal panic at src/fmi/tests.rs:") && m.ends_with(": boom 100%"), "{m}");
+    // A panic on one of an instance's pool threads (a step with threads >= 2) reaches the
+    // guard through rayon and is logged with its place too.
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    let pool = super::instance::Pool::new(2, "panic").unwrap();
+    let s = guard(f.c, Func::Reset, |_, _| pool.handle().install(|| panic!("pool boom")));
+    assert_eq!(s, FMI2_ERROR);
+    let m = f.last_error();
+    assert!(m.contains("internal panic at src/fmi/tests.rs:") && m.ends_with(": pool boom"), "{m}");
     assert_eq!(f.fsm(), Fsm::Error);
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
     sod(&f, 50);
@@ -1280,6 +1288,31 @@ fn a_run_past_max_steps_is_discarded_unchanged() {
     assert!(steps > 100 && steps < 2_000, "{steps}");
     assert_eq!(out, run(None).1);
     assert_eq!(f.set_int(Var::MaxSteps, 0), FMI2_ERROR);
+    // The budget is the run's, not a step's: communication steps of a substep or two each
+    // are stopped at the run's 100th substep (the first check past 50), and again after a
+    // restored state (the budget is not part of it).
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    sod(&f, 400);
+    assert_eq!(f.set_int(Var::MaxSteps, 50), FMI2_OK);
+    f.init(0.0, Some(0.25));
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut state) }, FMI2_OK);
+    let h = 1e-3;
+    for _round in 0..2 {
+        let mut k = 0;
+        let status = loop {
+            let s = f.step(k as f64 * h, h);
+            if s != FMI2_OK || k == 249 {
+                break s;
+            }
+            k += 1;
+        };
+        assert_eq!(status, FMI2_DISCARD, "after {k} steps");
+        let steps = f.int(Var::StepCount);
+        assert!((50..100).contains(&steps), "{steps} substeps when the budget stopped the run");
+        assert_eq!(unsafe { fmi2SetFMUstate(f.c, state) }, FMI2_OK);
+    }
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut state) }, FMI2_OK);
 }
 
 /// A status kind that is not provided is fmi2Discard, logged once by name.
@@ -1387,4 +1420,18 @@ fn the_unit_definitions_are_exactly_the_units_used() {
         .collect();
     let defined: BTreeSet<&str> = variables::UNITS.iter().map(|(n, _)| *n).collect();
     assert_eq!(used, defined);
+}
+
+/// A probe inside the charge (free_air tnt) is noted in the log at initialisation.
+#[test]
+fn a_probe_inside_the_charge_is_noted() {
+    let f = Fmu::new("probe-in-charge");
+    free_air_wall(&f, 10, 0.0);
+    assert_eq!(f.set_real(Var::ProbePosition(0), 0.01), FMI2_OK);
+    // (The automatic ones then lie at k/8 of the farthest explicit one, 2 m: outside.)
+    assert_eq!(f.set_real(Var::ProbePosition(7), 2.0), FMI2_OK);
+    f.init(0.0, Some(1e-5));
+    let m = f.messages().join("\n");
+    assert!(m.contains("probe[1].position = 0.01 m lies inside the charge, whose edge is at 0.052712 m"), "{m}");
+    assert!(!m.contains("probe[2].position ="), "{m}");
 }

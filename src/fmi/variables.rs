@@ -601,8 +601,8 @@ fn start_scene() -> scenes::SceneDefaults {
 /// ([`SceneKind::defaults`]: 400 per unit length for the tubes and `charge`, 20 shells across
 /// the charge radius for `free_air`).
 pub const AUTO_PARTICLES: i32 = -1;
-/// Start value of `max_steps`: the command line's default `--max-steps`.
-pub const DEFAULT_MAX_STEPS: i32 = 100_000_000;
+/// Start value of `max_steps`: the command line's default `--max-steps` (it fits an i32).
+pub const DEFAULT_MAX_STEPS: i32 = crate::simulation::DEFAULT_MAX_STEPS as i32;
 const _: () = assert!(DEFAULT_MAX_STEPS as u64 == crate::simulation::DEFAULT_MAX_STEPS);
 /// The Integer values inside `[min, max]` that a variable refuses, as (first, last): FMI 2.0
 /// has no way to say so but this table and the vendor annotation ([`super::model_description`]).

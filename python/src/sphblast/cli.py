@@ -16,7 +16,7 @@ import warnings
 from typing import Any, Mapping, Sequence
 
 from .fmu import FmuError, ParameterError
-from .sweeps import CONNECT_TIMEOUT, Grid, failed, sweep
+from .sweeps import CONNECT_TIMEOUT, Grid, SweepAborted, failed, sweep
 
 EPILOG = f"""output:
   without --out the results table goes to stdout as CSV (one row per case); with --out it is
@@ -25,7 +25,9 @@ EPILOG = f"""output:
 
 exit status:
   0  every case ran ok
-  1  some case failed (each printed on stderr with its message; the others are in the results)
+  1  some case failed (each printed on stderr with its message; the others are in the results),
+     or the sweep stopped after its cases had started (a lost scheduler, a full disk; with --out
+     the results so far are in the file and a rerun resumes)
   2  nothing run: a bad grid, TOML file, option, FMU or --out path (one message on stderr)
   3  nothing run: the dask scheduler of --scheduler was not reachable within --connect-timeout
      seconds (default {CONNECT_TIMEOUT:g})
@@ -59,7 +61,7 @@ def read_grid(path: str) -> tuple[Grid, float | None, float | None]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the sweep of a TOML grid; print a summary (or the table without --out).
-    Returns the exit status: 0 all cases ok, 1 some failed, 2 nothing run for a bad grid,
+    Returns the exit status: 0 all cases ok, 1 some failed or the sweep stopped once started, 2 nothing run for a bad grid,
     TOML value, option, FMU or --out path, 3 the scheduler was not reachable (see EPILOG)."""
     ap = argparse.ArgumentParser(prog="sphblast-sweep", description=__doc__, epilog=EPILOG,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -82,6 +84,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             warnings.simplefilter("ignore")
             df = sweep(grid, client=a.scheduler, out=a.out, fmu=a.fmu, stop_time=stop, step=step,
                        connect_timeout=a.connect_timeout)
+    except SweepAborted as e:
+        print(f"sphblast-sweep: {e}", file=sys.stderr)
+        return 1
     except ConnectionError as e:  # before OSError: it is one
         print(f"sphblast-sweep: {e}", file=sys.stderr)
         return 3

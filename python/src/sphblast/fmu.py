@@ -143,7 +143,7 @@ VENDOR_TOOL = "sphblast"
 # Domains that the FMU documents in a variable's description but that neither FMI 2.0's
 # min/max nor its vendor annotation can state: name -> (exclusive lower bound, special values
 # accepted besides). charge.radius: "> 0; -1 = automatic" (the FMU refuses anything else at
-# initialisation, with a balloon charge). Applied only to a Real variable for which the FMU
+# initialisation, whatever the charge model). Applied only to a Real variable for which the FMU
 # gives no min of its own.
 DOCUMENTED_DOMAINS: dict[str, tuple[float, tuple[float, ...]]] = {"charge.radius": (0.0, (-1.0,))}
 

@@ -383,16 +383,20 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
         df.attrs["units"] = {c: units.get(c) for c in df.columns if c in units}
         return df
 
+    # The rows of the file that belong to other grids, filled once (see save()).
+    earlier: dict[str, Any] = {}
+
     def save() -> None:
         if out_path is None:
             return
         cur = frame(only_finished=True)
         if old is not None:
-            rest = old[~old[KEY].isin(set(keys))]
-            if len(rest):
+            if not earlier:
                 # One file, several grids: every parameter column holds a value in every row,
                 # the FMU's default where a grid did not set it (both ways: the older rows get
-                # this grid's new parameters, this grid's rows the older ones').
+                # this grid's new parameters, this grid's rows the older ones'). The older rows
+                # and the defaults do not change during the sweep: computed at the first save.
+                rest = old[~old[KEY].isin(set(keys))]
                 fill = {k: defaults[k] for k in names}
                 known = set(cur.columns) | set(extra) | set(result_cols)
                 for k in [c for c in rest.columns if c not in known]:
@@ -400,12 +404,20 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
                         fill[k] = task.defaults([k])[k]
                     except Exception:  # noqa: BLE001 -- not a parameter of this task: left as it is
                         pass
-                records = rest.to_dict("records") + cur.to_dict("records")
+                records = rest.to_dict("records")
                 for r in records:
                     for k, d in fill.items():
                         if _missing(r.get(k)):
                             r[k] = d
-                cur = _tidy(records, int_cols, order=list(dict.fromkeys([*rest.columns, *cur.columns])))
+                earlier.update(records=records, fill=fill, columns=list(rest.columns))
+            if earlier["records"]:
+                mine = cur.to_dict("records")
+                for r in mine:
+                    for k, d in earlier["fill"].items():
+                        if _missing(r.get(k)):
+                            r[k] = d
+                cur = _tidy(earlier["records"] + mine, int_cols,
+                            order=list(dict.fromkeys([*earlier["columns"], *cur.columns])))
         _write(cur, out_path)
 
     if todo:
@@ -415,6 +427,7 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
         if out_path is not None:
             _writable(out_path, out)
         c, to_close = _client(client, connect_timeout)
+        started = False
         try:
             blobs = {}
             for role, path in task.fmus.items():
@@ -424,6 +437,7 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
             # sweep while this one scatters it again, would drop the data and cancel the cases.
             [blob_future] = c.scatter([blobs], broadcast=True, hash=False)
             tag = os.urandom(4).hex()
+            started = True
             futures = {c.submit(_execute, task, blob_future, case_of[k], key=f"sphblast-{k}-{tag}"): k for k in todo}
             show = _show_progress() if progress is None else progress
             bar = tqdm(total=len(todo), unit="case", disable=not show)
@@ -441,6 +455,12 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
                         results[futures[fut]] = res
                     bar.update(len(batch))
                     save()
+        except Exception as e:
+            if not started:
+                raise
+            kept = f"; the {len(results)} results so far are in {out_path}" if out_path is not None else ""
+            raise SweepAborted(f"the sweep stopped after {len(results)} of {len(keys)} cases: "
+                               f"{type(e).__name__}: {e}{kept}") from e
         finally:
             for x in to_close:
                 x.close()
@@ -449,6 +469,12 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
     if len(failed):
         warnings.warn(f"{len(failed)} of {len(df)} cases failed; first: {failed[ERROR].iloc[0]}", stacklevel=2)
     return df
+
+
+class SweepAborted(RuntimeError):
+    """A sweep that stopped after its cases had started (a lost scheduler, a full disk):
+    unlike the errors raised before anything runs, some cases may have run; with `out` their
+    results are in the file, and a rerun resumes from it."""
 
 
 def _tidy(rows: Sequence[Mapping[str, Any]], integer: Iterable[str] = (),
