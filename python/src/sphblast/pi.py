@@ -50,6 +50,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
 
 from . import fmu as _fmu
+from . import sweeps as _sweeps
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -103,12 +104,11 @@ def _positive(name: str, x: Any) -> float:
 
 
 def _values(name: str, x: Any) -> list[Any]:
-    """Return `x` as a list of values: a number is one value, any non-string iterable its values."""
-    if isinstance(x, (str, bytes)) or not isinstance(x, Iterable) or getattr(x, "ndim", None) == 0:
-        if isinstance(x, (str, bytes)):
-            raise ValueError(f"{name} = {x!r}: give a number or a list of numbers")
-        return [x]
-    return list(x)
+    """Return `x` as a list of values, as a sweep's grid entry is read (`sweeps._values`: a
+    number is one value, any non-string iterable its values), but a string is refused."""
+    if isinstance(x, (str, bytes)):
+        raise ValueError(f"{name} = {x!r}: give a number or a list of numbers")
+    return _sweeps._values(name, x)
 
 
 def _bisection_settings(w_range: Any, rtol: Any, max_segments: Any) -> tuple[tuple[float, float], float, int]:
