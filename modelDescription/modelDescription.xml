@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{139f6ba1-5ed7-cb76-7022-debfd27da4c1}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{e37b1dff-ab2d-953d-c482-c4def0054cc0}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -47,7 +47,7 @@
     </SimpleType>
     <SimpleType name="Geometry" description="Symmetry of the problem: planar slabs, cylindrical rings or spherical shells">
       <Enumeration>
-        <Item name="default" value="0" description="the scene&apos;s own, as on the command line: spherical for sedov and free_air, planar for every other scene (the start value)"/>
+        <Item name="default" value="0" description="the scene&apos;s own, as on the command line: spherical for sedov and free_air, planar for noh and every other scene (the start value)"/>
         <Item name="planar" value="1" description="plane symmetry (x &gt;= 0 next to a wall or the centre plane); energies J/m2, masses kg/m2"/>
         <Item name="cylindrical" value="2" description="line symmetry, r = distance from the axis; energies J/m, masses kg/m"/>
         <Item name="spherical" value="3" description="point symmetry, r = distance from the centre; energies J, masses kg"/>
@@ -122,7 +122,7 @@
       <Real min="1.0" max="10.0" start="1.4"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="geometry" valueReference="7" description="Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point); default (the start value) = the scene&apos;s own, as on the command line: spherical for sedov and free_air, planar for every other scene, which requires planar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="geometry" valueReference="7" description="Symmetry of sedov, free_air and noh (x is then the radius r from the centre plane, axis or point); default (the start value) = the scene&apos;s own, as on the command line: spherical for sedov and free_air, planar for noh and every other scene, which requires planar" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Geometry" start="0"/>
     </ScalarVariable>
     <!-- index 9 -->

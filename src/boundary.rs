@@ -45,4 +45,42 @@ impl Boundaries {
     pub fn free() -> Self {
         Boundaries { left: End::Free, right: End::Free }
     }
+
+    /// The end on `side`.
+    pub fn end(&self, side: Side) -> End {
+        match side {
+            Side::Left => self.left,
+            Side::Right => self.right,
+        }
+    }
+
+    /// The end on `side`, to change.
+    pub fn end_mut(&mut self, side: Side) -> &mut End {
+        match side {
+            Side::Left => &mut self.left,
+            Side::Right => &mut self.right,
+        }
+    }
+}
+
+/// Which end of the domain a wall query or command is about: the left (smallest x; in radial
+/// geometry the centre r = 0, which cannot move) or the right (largest x or r: the charge
+/// tube's far wall, the free-air wall at standoff, the piston scene's wall is the left one).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Side {
+    /// The end at the smallest x (or r).
+    Left,
+    /// The end at the largest x (or r).
+    Right,
+}
+
+impl Side {
+    /// 0 for the left end, 1 for the right: the index of the end in the two-element arrays of
+    /// [`crate::simulation::Simulation::end_fluxes`].
+    pub fn index(self) -> usize {
+        match self {
+            Side::Left => 0,
+            Side::Right => 1,
+        }
+    }
 }

@@ -106,6 +106,20 @@ pub mod state;
 mod team;
 
 pub use error::{Result, SolverError};
+/// The names most programs need, in one `use sphblast::prelude::*;`: the simulation and its
+/// configuration, the scenes, probes and L1 scoring, the wall sides and the error type.
+pub mod prelude {
+    pub use crate::boundary::{End, Side};
+    pub use crate::config::{Limiter, Mode, SchemeConfig};
+    pub use crate::diagnostics::{L1, l1_errors};
+    pub use crate::error::{Result, SolverError};
+    pub use crate::geometry::Geometry;
+    pub use crate::probes::{BlastProbe, advance_with_probes};
+    pub use crate::riemann::RiemannSolverKind;
+    pub use crate::scenes::{self, Scene, SceneKind, SceneParams};
+    pub use crate::simulation::{Simulation, WallLoad};
+}
+
 /// The linear-algebra crate of the particle vectors ([`particles::Particles`] holds
 /// `nalgebra::SVector<f64, D>`), re-exported so that a hand-made [`simulation::Setup`] needs no
 /// dependency of its own on a matching version.

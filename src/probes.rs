@@ -35,6 +35,7 @@
 //! [`Simulation`] and updates every probe after every substep. The command line and the FMU
 //! both call it.
 
+use crate::boundary::Side;
 use crate::error::{Result, SolverError};
 use crate::simulation::{AdvanceReport, Simulation};
 use crate::state::Primitive;
@@ -426,7 +427,7 @@ pub fn advance_with_gauges_observed(
             p.update(s);
         }
         if let Some(g) = wall.as_deref_mut() {
-            g.observe(s.time(), wall_state(s, s.wall_load(true).pressure));
+            g.observe(s.time(), wall_state(s, s.wall_load(Side::Right).pressure));
         }
         after(s);
     })

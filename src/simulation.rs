@@ -7,7 +7,7 @@
 //! and work, buffer fluxes) and through energy deposition, so that the drifts it reports are
 //! pure round-off.
 
-use crate::boundary::{Boundaries, End};
+use crate::boundary::{Boundaries, End, Side};
 use crate::config::SchemeConfig;
 use crate::eos::Material;
 use crate::error::{Result, SolverError};
@@ -489,9 +489,14 @@ mod nonfinite {
 /// [`Simulation::step`] advance it; it is `Clone` (a trial step on a copy) and serde
 /// `Serialize`/`Deserialize` (binary formats and JSON; continuing a restored copy gives the
 /// same bits; a JSON reader must parse floats exactly, e.g. serde_json with its
-/// `float_roundtrip` feature, without which the last bit of some numbers changes). Not serialised: the thread pool ([`Simulation::set_thread_pool`]) and the step
-/// budget ([`Simulation::set_step_budget`]), which a restored copy must be given again.
+/// `float_roundtrip` feature, without which the last bit of some numbers changes). Not
+/// serialised: the thread pool ([`Simulation::set_thread_pool`]) and the step budget
+/// ([`Simulation::set_step_budget`]), which a restored copy must be given again. A
+/// deserialised simulation is checked as [`Simulation::new`] checks its setup (lengths,
+/// finite values, materials, configuration, particle order, walls outside the particles):
+/// an edited file that fails is refused with the field it got wrong.
 #[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(remote = "Self")]
 pub struct Simulation {
     particles: Particles<1>,
     materials: Vec<Material>,
@@ -538,6 +543,20 @@ pub struct Simulation {
     pool: Option<Arc<rayon::ThreadPool>>,
 }
 
+impl Serialize for Simulation {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        Simulation::serialize(self, s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Simulation {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let sim = Simulation::deserialize(d)?;
+        sim.check_restored().map_err(serde::de::Error::custom)?;
+        Ok(sim)
+    }
+}
+
 impl PartialEq for Simulation {
     fn eq(&self, o: &Self) -> bool {
         self.particles == o.particles
@@ -559,15 +578,31 @@ impl PartialEq for Simulation {
     }
 }
 
-impl Simulation {
-    /// Create a simulation, checking the setup and the configuration.
-    pub fn new(setup: Setup, config: SchemeConfig) -> Result<Self> {
+/// The parts of a simulation that [`Simulation::new`] checks, and a deserialised simulation
+/// again (a hand-edited JSON file must not reach the scheme unchecked).
+#[derive(Clone, Copy)]
+struct Parts<'a> {
+    particles: &'a Particles<1>,
+    materials: &'a [Material],
+    boundaries: &'a Boundaries,
+    config: &'a SchemeConfig,
+    time: f64,
+    geometry: Geometry,
+    active_front: &'a Option<ActiveFront>,
+    merge: &'a Option<MergeRule>,
+    afterburn: &'a Option<Afterburn>,
+    burn: &'a Option<ProgrammedBurn>,
+}
+
+impl Parts<'_> {
+    /// The configuration, the materials and every particle's data, in any order.
+    fn check(&self) -> Result<()> {
+        let Parts { particles, materials, boundaries, config, time, geometry, active_front, merge, afterburn, burn } = *self;
         config.validate()?;
-        let Setup { mut particles, materials, boundaries, time, geometry, active_front, merge, afterburn, burn } = setup;
-        if let Some(b) = &burn {
+        if let Some(b) = burn {
             b.validate(materials.len())?;
         }
-        if let Some(a) = &afterburn {
+        if let Some(a) = afterburn {
             if a.material as usize >= materials.len() {
                 return Err(SolverError::invalid("afterburn material", a.material, format!("< {}", materials.len())));
             }
@@ -578,7 +613,7 @@ impl Simulation {
                 return Err(SolverError::invalid("afterburn window", format!("[{}, {}]", a.start, a.end), "finite, with end > start"));
             }
         }
-        if let Some(r) = &merge
+        if let Some(r) = merge
             && !(r.dr0 > 0.0
                 && r.dr0.is_finite()
                 && r.growth >= 0.0
@@ -628,7 +663,7 @@ impl Simulation {
                 ));
             }
         }
-        for m in &materials {
+        for m in materials {
             match &m.eos {
                 crate::eos::Eos::Ideal(g) => crate::eos::IdealGas::check_gamma(format!("material '{}' gamma", m.name), g.gamma)?,
                 // Jwl's fields are public: the checks of Jwl::new again, naming the material.
@@ -640,15 +675,6 @@ impl Simulation {
                         e => e,
                     })?;
                 }
-            }
-        }
-        // A γ-law gas's internal energy is ≥ 0 (up to the round-off of E − u²/2).
-        for i in 0..n {
-            let kinetic = 0.5 * particles.u[i][0] * particles.u[i][0];
-            let eps = particles.energy[i] - kinetic;
-            let ideal = matches!(materials.get(particles.material[i] as usize).map(|m| &m.eos), Some(crate::eos::Eos::Ideal(_)));
-            if ideal && eps < -1e-12 * kinetic {
-                return Err(SolverError::invalid(format!("particle {i} internal energy"), eps, ">= 0 (E >= u^2/2)"));
             }
         }
         // The paper's pair form does not hold the JWL products of a charge against the centre:
@@ -670,7 +696,6 @@ impl Simulation {
                 m.eos.as_dyn().name()
             )));
         }
-        particles.sort_by_position();
         if geometry.is_radial() && boundaries.left != End::wall(0.0) {
             return Err(SolverError::invalid(
                 "left boundary",
@@ -678,7 +703,7 @@ impl Simulation {
                 format!("a wall at rest at r = 0 (the centre) in {geometry} geometry"),
             ));
         }
-        if let Some(f) = &active_front {
+        if let Some(f) = active_front {
             let a = &f.ambient;
             if !(a.rho > 0.0 && a.rho.is_finite() && a.eps.is_finite() && a.u == 0.0) {
                 return Err(SolverError::invalid("active front ambient", format!("{a:?}"), "rho > 0, finite eps, u = 0"));
@@ -691,6 +716,28 @@ impl Simulation {
                 ));
             }
         }
+        Ok(())
+    }
+
+    /// A γ-law gas's internal energy is ≥ 0 at the start (up to the round-off of E − u²/2).
+    fn check_initial_energy(&self) -> Result<()> {
+        let (particles, materials) = (self.particles, self.materials);
+        for i in 0..particles.len() {
+            let kinetic = 0.5 * particles.u[i][0] * particles.u[i][0];
+            let eps = particles.energy[i] - kinetic;
+            let ideal = matches!(materials.get(particles.material[i] as usize).map(|m| &m.eos), Some(crate::eos::Eos::Ideal(_)));
+            if ideal && eps < -1e-12 * kinetic {
+                return Err(SolverError::invalid(format!("particle {i} internal energy"), eps, ">= 0 (E >= u^2/2)"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The walls lie outside the particles, which are in the order of their positions.
+fn check_ends(particles: &Particles<1>, boundaries: &Boundaries) -> Result<()> {
+    {
+        let n = particles.len();
         let xmin = particles.x[0][0];
         let xmax = particles.x[n - 1][0];
         if let End::Wall { position, velocity } = boundaries.left
@@ -703,6 +750,31 @@ impl Simulation {
         {
             return Err(SolverError::invalid("right wall position", position, format!("finite and > last particle at {xmax}")));
         }
+        Ok(())
+    }
+}
+
+impl Simulation {
+    /// Create a simulation, checking the setup and the configuration.
+    pub fn new(setup: Setup, config: SchemeConfig) -> Result<Self> {
+        let Setup { mut particles, materials, boundaries, time, geometry, active_front, merge, afterburn, burn } = setup;
+        let parts = Parts {
+            particles: &particles,
+            materials: &materials,
+            boundaries: &boundaries,
+            config: &config,
+            time,
+            geometry,
+            active_front: &active_front,
+            merge: &merge,
+            afterburn: &afterburn,
+            burn: &burn,
+        };
+        parts.check()?;
+        parts.check_initial_energy()?;
+        particles.sort_by_position();
+        check_ends(&particles, &boundaries)?;
+        let n = particles.len();
         let mut sim = Simulation {
             particles,
             materials,
@@ -745,6 +817,48 @@ impl Simulation {
         Ok(sim)
     }
 
+    /// The checks of [`Simulation::new`] on a deserialised state (not the initial-energy one:
+    /// a running γ-law gas may sit at round-off below ε = 0), and that its particles are in
+    /// the order of their positions, its live end and burn fractions fit them.
+    fn check_restored(&self) -> Result<()> {
+        Parts {
+            particles: &self.particles,
+            materials: &self.materials,
+            boundaries: &self.boundaries,
+            config: &self.config,
+            time: self.time,
+            geometry: self.geometry,
+            active_front: &self.active_front,
+            merge: &self.merge,
+            afterburn: &self.afterburn,
+            burn: &self.burn,
+        }
+        .check()?;
+        let x = &self.particles.x;
+        if let Some(i) = (1..x.len()).find(|&i| !(x[i][0] >= x[i - 1][0])) {
+            return Err(SolverError::invalid(
+                format!("particle {i} position"),
+                x[i][0],
+                format!(">= particle {}'s {} (the particles are in the order of their positions)", i - 1, x[i - 1][0]),
+            ));
+        }
+        check_ends(&self.particles, &self.boundaries)?;
+        let n = self.particles.len();
+        if self.live > n {
+            return Err(SolverError::invalid("live", self.live, format!("<= {n}, the particle count")));
+        }
+        if !(self.burn_frac.is_empty() || self.burn_frac.len() == n) {
+            return Err(SolverError::invalid("burn_frac length", self.burn_frac.len(), format!("0 or {n}, the particle count")));
+        }
+        if let Some(f) = self.burn_frac.iter().find(|f| !(0.0..=1.0).contains(*f)) {
+            return Err(SolverError::invalid("burn fraction", f, "in [0, 1]"));
+        }
+        if !(self.h_max >= 0.0) {
+            return Err(SolverError::invalid("h_max", self.h_max, ">= 0"));
+        }
+        Ok(())
+    }
+
     /// Run every step of the face form that is large enough to split on the whole team,
     /// instead of choosing between the team and its leader alone by the measured time of the
     /// steps (the default; the results are the same bits either way). For tests of the split.
@@ -783,9 +897,11 @@ impl Simulation {
         &self.boundaries
     }
 
-    /// Set the velocity of a wall (`left == true` for the left end). Errors if that end is
-    /// not a wall or the value is not finite.
-    pub fn set_wall_velocity(&mut self, left: bool, v: f64) -> Result<()> {
+    /// Set the velocity of the wall at the `side` end (positive: towards larger x or r).
+    /// Errors if that end is not a wall, is the centre of a radial geometry, or the value is
+    /// not finite.
+    pub fn set_wall_velocity(&mut self, side: Side, v: f64) -> Result<()> {
+        let left = side == Side::Left;
         if !v.is_finite() {
             return Err(SolverError::invalid("wall velocity", v, "finite"));
         }
@@ -795,8 +911,7 @@ impl Simulation {
                 self.geometry
             )));
         }
-        let end = if left { &mut self.boundaries.left } else { &mut self.boundaries.right };
-        match end {
+        match self.boundaries.end_mut(side) {
             End::Wall { velocity, .. } => {
                 *velocity = v;
                 // A moving right wall disturbs the gas next to it: the active front's dormant
@@ -816,19 +931,18 @@ impl Simulation {
     }
 
     /// Momentum and energy that entered the active gas through the left and the right end so
-    /// far ([`EndFlux`]).
+    /// far ([`EndFlux`]; indexed by [`Side::index`]).
     pub fn end_fluxes(&self) -> [EndFlux; 2] {
         self.ledger.ends
     }
 
-    /// The pressure the wall at the left (`left == true`) or right end exerted on the gas in
-    /// the last step ([`WallLoad::pressure`]); `None` for a free end or before the first step.
-    pub fn wall_pressure(&self, left: bool) -> Option<f64> {
-        let end = if left { self.boundaries.left } else { self.boundaries.right };
-        if !matches!(end, End::Wall { .. }) || self.stats.steps == 0 {
+    /// The pressure the wall at the `side` end exerted on the gas in the last step
+    /// ([`WallLoad::pressure`]); `None` for a free end or before the first step.
+    pub fn wall_pressure(&self, side: Side) -> Option<f64> {
+        if !matches!(self.boundaries.end(side), End::Wall { .. }) || self.stats.steps == 0 {
             return None;
         }
-        Some(self.walls[usize::from(!left)].pressure)
+        Some(self.walls[side.index()].pressure)
     }
 
     /// Pressure of particle i from its EOS (floored at 0).
@@ -900,9 +1014,9 @@ impl Simulation {
         self.live
     }
 
-    /// The load of the gas on the left (`right = false`) or right end ([`WallLoad`]).
-    pub fn wall_load(&self, right: bool) -> WallLoad {
-        self.walls[usize::from(right)]
+    /// The load of the gas on the `side` end ([`WallLoad`]; all zeros for a free end).
+    pub fn wall_load(&self, side: Side) -> WallLoad {
+        self.walls[side.index()]
     }
 
     /// Move the live end of the active front (no-op without one).

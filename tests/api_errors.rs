@@ -161,6 +161,35 @@ fn a_negative_energy_deposit_is_refused() {
     sim.deposit_energy(m, 1e6).unwrap();
 }
 
+/// An edited JSON state is checked as a setup is: each broken field is refused with its name,
+/// and the unedited file still loads.
+#[test]
+fn an_edited_json_state_is_refused_with_the_field_it_got_wrong() {
+    let (mut sim, _) = sod(50);
+    sim.step(f64::INFINITY).unwrap();
+    let good: serde_json::Value = serde_json::to_value(&sim).unwrap();
+    let load = |v: &serde_json::Value| serde_json::from_value::<Simulation>(v.clone()).map(|_| ()).map_err(|e| e.to_string());
+    assert_eq!(load(&good), Ok(()));
+    type Edit = fn(&mut serde_json::Value);
+    let edits: [(&str, Edit); 7] = [
+        ("particle 3 density", |v| v["particles"]["rho"][3] = (-1.0).into()),
+        ("particles.u length", |v| {
+            v["particles"]["u"].as_array_mut().unwrap().pop();
+        }),
+        ("particle 7 material", |v| v["particles"]["material"][7] = 9.into()),
+        ("particle 10 position", |v| v["particles"]["x"][10] = serde_json::json!([-5.0])),
+        ("live", |v| v["live"] = 100_000.into()),
+        ("cfl", |v| v["config"]["cfl"] = 7.0.into()),
+        ("material 'left' gamma", |v| v["materials"][0]["eos"]["Ideal"]["gamma"] = 0.5.into()),
+    ];
+    for (field, edit) in edits {
+        let mut v = good.clone();
+        edit(&mut v);
+        let e = load(&v).expect_err(field);
+        assert!(e.contains(field), "{field}: {e}");
+    }
+}
+
 /// A Simulation goes through JSON and back (its no-burn sentinels ±inf are written as text,
 /// JSON having no infinities) and continues with the same bits; postcard too.
 #[test]

@@ -495,7 +495,7 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
     let cases: &[(&[&str], &[&str])] = &[
         (
             &["--scene", "sod", "--geometry", "spherical"],
-            &["--geometry applies only to --scene sedov or --scene free_air", "got --scene sod"],
+            &["--geometry applies only to --scene sedov or --scene free_air or --scene noh", "got --scene sod"],
         ),
         (&["--scene", "charge", "--probe-radii", "1,2"], &["--probe-radii applies only to --scene sedov or --scene free_air"]),
         (&["--scene", "sedov", "--charge-model", "tnt"], &["--charge-model applies only to --scene free_air", "got --scene sedov"]),

@@ -175,7 +175,7 @@ fn noh_plateau_shock_position_and_wall_heating() {
 fn noh_reference_matches_the_mirrored_riemann_problem() {
     // The wall is the mirror plane of (ρ0, +1, p0) | (ρ0, -1, p0): two shocks, u* = 0.
     let g = 5.0 / 3.0;
-    let noh = Noh { gamma: g, rho0: 1.0, speed: 1.0, p0: scenes::NOH_P0, wall: 0.0 };
+    let noh = Noh { gamma: g, rho0: 1.0, speed: 1.0, p0: scenes::NOH_P0, wall: 0.0, geometry: sphblast::geometry::Geometry::Planar };
     let r = ExactRiemann::new(GasSide::new(1.0, 1.0, noh.p0, g), GasSide::new(1.0, -1.0, noh.p0, g), 0.0);
     let sol = r.solution();
     let post = noh.post_shock();

@@ -7,6 +7,7 @@
 //! N = 400 figure, per variable; the observed order between N = 200 and 400 where the
 //! solution has converged into its asymptotic range.
 
+use sphblast::boundary::Side;
 use sphblast::config::SchemeConfig;
 use sphblast::diagnostics::{self, L1};
 use sphblast::reference::piston::Piston;
@@ -39,7 +40,7 @@ fn run(v: f64, solver: RiemannSolverKind, order: u8, n: usize) -> Run {
     let mut sim = Simulation::new(scene.setup.clone(), SchemeConfig { solver, order, ..SchemeConfig::default() }).unwrap();
     sim.advance_to(scene.t_end).unwrap();
     let l1 = diagnostics::l1_errors(&sim, &scene.reference, scene.window).unwrap();
-    let wall = sim.wall_pressure(true).unwrap();
+    let wall = sim.wall_pressure(Side::Left).unwrap();
     Run { sim, scene, l1, wall }
 }
 

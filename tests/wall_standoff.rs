@@ -3,7 +3,7 @@
 //! Kingery-Bulmash normally reflected curves, the wall's work, and the refusals.
 
 use sphblast::SolverError;
-use sphblast::boundary::End;
+use sphblast::boundary::{End, Side};
 use sphblast::config::SchemeConfig;
 use sphblast::geometry::Geometry;
 use sphblast::probes::{self, BlastProbe};
@@ -22,7 +22,7 @@ fn params(blast: BlastSpec) -> SceneParams {
 fn run(blast: BlastSpec, wall_velocity: f64) -> (Simulation, Vec<BlastProbe>, BlastProbe) {
     let s = scenes::build(SceneKind::FreeAir, &params(blast)).unwrap();
     let mut sim = s.start(SchemeConfig::default()).unwrap();
-    sim.set_wall_velocity(false, wall_velocity).unwrap();
+    sim.set_wall_velocity(Side::Right, wall_velocity).unwrap();
     let mut pr = probes::probes_at(&sim, &s.probes, s.ambient_pressure, false).unwrap();
     let mut gauge = probes::wall_gauge(&sim, s.ambient_pressure, false).unwrap();
     probes::advance_with_gauges(&mut sim, s.t_end, &mut pr, Some(&mut gauge)).unwrap();
@@ -90,7 +90,7 @@ fn reflection_at_a_wall_follows_the_normal_shock_reflection_and_kingery_bulmash(
     // The arrival is the incident one's (the wall is where the free probe was), to 1 %.
     assert!((wall.arrival_time() / free[0].arrival_time() - 1.0).abs() < 0.01);
     // A wall at rest does no work; energy to round-off.
-    assert_eq!(sim.wall_load(true).work, 0.0);
+    assert_eq!(sim.wall_load(Side::Right).work, 0.0);
     assert!(sim.drift().energy.abs() < 1e-12, "{:e}", sim.drift().energy);
 }
 
@@ -107,7 +107,7 @@ fn a_moving_wall_takes_the_work_the_gas_loses() {
         ..BlastSpec::default()
     };
     let (sim, _, wall) = run(b, 20.0);
-    let w = sim.wall_load(true).work;
+    let w = sim.wall_load(Side::Right).work;
     let (_, inflow) = sim.boundary_inflow();
     println!("work on the wall {w:.6e} J/m2, energy booked through the boundaries {inflow:.6e}, peak {:.4e} Pa", wall.peak_overpressure());
     assert!(w > 0.0 && wall.peak_overpressure() > 0.1 * P0);

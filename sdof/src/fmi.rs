@@ -27,8 +27,10 @@
 use crate::model::{Params, State};
 use crate::model_description::{LOG_CATEGORIES, fnv1a64, guid};
 use crate::variables::{Causality, Id, VARIABLES, by_vr, default_params, num, parameter, parameter_mut};
+use std::cell::{Cell, RefCell};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Once;
 
 /// `fmi2Component`.
 pub type fmi2Component = *mut c_void;
@@ -357,6 +359,48 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "(non-string panic)".into())
 }
 
+thread_local! {
+    /// Is this thread inside [`with`]'s `catch_unwind`? Then a panic's place is kept here for
+    /// the log, instead of being printed on the host's stderr. (The model runs on the
+    /// caller's thread only, so thread-local state suffices.)
+    static IN_GUARD: Cell<bool> = const { Cell::new(false) };
+    static PANIC_AT: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Route the panics inside [`with`] to the master's logger: this library's own panic hook (a
+/// cdylib carries its own std, so the host's hook is untouched) records where a guarded panic
+/// happened and prints nothing; any other panic goes to the hook that was there before.
+fn quiet_panics_in_guard() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let before = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_GUARD.with(Cell::get) {
+                // The crate's own files only (relative paths): a dependency's path is absolute.
+                let at = info.location().filter(|l| !l.file().starts_with('/') && !l.file().contains(':'));
+                PANIC_AT.with(|p| *p.borrow_mut() = at.map(|l| format!(" at {}:{}", l.file(), l.line())));
+            } else {
+                before(info)
+            }
+        }));
+    });
+}
+
+/// Runs `f` inside `catch_unwind` with the thread marked as guarded (restoring an outer mark:
+/// a logger callback may call into another instance).
+fn guarded<T>(f: impl FnOnce() -> T) -> std::thread::Result<T> {
+    quiet_panics_in_guard();
+    let outer = IN_GUARD.with(|g| g.replace(true));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_GUARD.with(|g| g.set(outer));
+    r
+}
+
+/// " at FILE:LINE" of the last guarded panic on this thread, if it was in the crate's files.
+fn panic_location() -> String {
+    PANIC_AT.with(|p| p.borrow_mut().take()).unwrap_or_default()
+}
+
 /// A failure: fmi2Discard or fmi2Error, with the message to log.
 enum Fail {
     Discard(String),
@@ -392,7 +436,7 @@ fn with(c: fmi2Component, name: &str, allowed: u32, body: impl FnOnce(&mut Insta
         inst.s.fsm = Fsm::Error;
         return ERROR;
     }
-    match catch_unwind(AssertUnwindSafe(|| body(inst))) {
+    match guarded(|| body(inst)) {
         Ok(Ok(s)) => s,
         Ok(Err(Fail::Discard(m))) => {
             inst.log(DISCARD, "logStatusDiscard", &format!("{name}: {m}"));
@@ -404,7 +448,8 @@ fn with(c: fmi2Component, name: &str, allowed: u32, body: impl FnOnce(&mut Insta
             ERROR
         }
         Err(p) => {
-            inst.log(ERROR, "logStatusError", &format!("{name}: internal error (panic): {}", panic_message(&*p)));
+            let at = panic_location();
+            inst.log(ERROR, "logStatusError", &format!("{name}: internal panic{at}: {}", panic_message(&*p)));
             inst.s.fsm = Fsm::Error;
             ERROR
         }
@@ -466,7 +511,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let _ = (fmuResourceLocation, visible);
-    let r = catch_unwind(AssertUnwindSafe(|| {
+    let r = guarded(|| {
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -498,20 +543,20 @@ pub unsafe extern "C" fn fmi2Instantiate(
         });
         inst.log(OK, "logEvents", &format!("fmi2Instantiate: Sdof {} instantiated", guid()));
         Box::into_raw(inst) as fmi2Component
-    }));
+    });
     r.unwrap_or(std::ptr::null_mut())
 }
 
 /// `fmi2FreeInstance`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
+    let _ = guarded(|| {
         if let Some(inst) = instance(c) {
             inst.magic = 0;
             // SAFETY: ours (magic matched), from Box::into_raw.
             drop(unsafe { Box::from_raw(inst as *mut Instance) });
         }
-    }));
+    });
 }
 
 /// `fmi2SetDebugLogging`: `nCategories = 0` enables (or disables) all categories.
@@ -967,4 +1012,51 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind
     with(c, "fmi2GetStringStatus", STATUS, |_| {
         Err(Fail::Discard(format!("status kind {s} is not available (fmi2DoStep never returns fmi2Pending)")))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Mutex;
+
+    static LOG: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+    unsafe extern "C" fn logger(
+        _env: *mut c_void,
+        _name: fmi2String,
+        _status: fmi2Status,
+        _category: fmi2String,
+        _fmt: fmi2String,
+        arg: *const c_char,
+    ) {
+        LOG.lock().unwrap().push(unsafe { CStr::from_ptr(arg) }.to_string_lossy().into());
+    }
+
+    type Fixed = unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+
+    #[test]
+    fn a_panic_is_logged_with_its_place_and_the_instance_resets() {
+        // SAFETY: as in the integration tests, the fixed-argument logger is called through
+        // the variadic type with exactly "%s" and one string.
+        let l = unsafe {
+            std::mem::transmute::<Fixed, unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(logger)
+        };
+        let cb = fmi2CallbackFunctions {
+            logger: Some(l),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        let g = CString::new(guid()).unwrap();
+        let c = unsafe { fmi2Instantiate(c"panic".as_ptr(), 1, g.as_ptr(), c"file:///nowhere".as_ptr(), &cb, 0, 0) };
+        assert!(!c.is_null());
+        assert_eq!(with(c, "fmi2Test", ANY, |_| panic!("boom 100%")), ERROR);
+        let m = LOG.lock().unwrap().last().cloned().unwrap();
+        assert!(m.starts_with("fmi2Test: internal panic at src/fmi.rs:") && m.ends_with(": boom 100%"), "{m}");
+        assert_eq!(instance(c).unwrap().s.fsm, Fsm::Error);
+        assert_eq!(unsafe { fmi2Reset(c) }, OK);
+        assert_eq!(instance(c).unwrap().s.fsm, Fsm::Instantiated);
+        unsafe { fmi2FreeInstance(c) };
+    }
 }

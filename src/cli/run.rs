@@ -9,6 +9,7 @@ use super::output;
 use clap::Args;
 use serde::Serialize;
 use sphblast::SolverError;
+use sphblast::boundary::Side;
 use sphblast::config::{Limiter, Mode, SchemeConfig};
 use sphblast::diagnostics::{self, L1};
 use sphblast::geometry::Geometry;
@@ -169,8 +170,8 @@ pub struct RunArgs {
     /// charge_energy); sedov 1; balloon charge-mass x 4.184e6].
     #[arg(long, value_name = "J", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub charge_energy: Option<f64>,
-    /// `sedov`, `free_air`: symmetry; r is the distance from the centre plane, axis or point
-    /// [default: spherical].
+    /// `sedov`, `free_air`, `noh`: symmetry; r is the distance from the centre plane, axis or
+    /// point [default: spherical; noh: planar].
     #[arg(long, value_parser = geometry_parser(), help_heading = "Scenes sedov, free_air")]
     pub geometry: Option<Geometry>,
     /// `free_air`: the charge, JWL TNT products or an ideal-gas balloon [default: tnt].
@@ -254,7 +255,7 @@ impl RunSpec {
                 _ => Ok(()),
             }
         };
-        use SceneKind::{Charge, FreeAir, Piston, Riemann, Sedov};
+        use SceneKind::{Charge, FreeAir, Noh, Piston, Riemann, Sedov};
         used(&[("--piston-velocity", a.piston_velocity.is_some())], &[Piston])?;
         let tubes: Vec<SceneKind> = SceneKind::ALL.iter().copied().filter(|k| k.takes_layout()).collect();
         used(&[("--layout", a.layout.is_some())], &tubes)?;
@@ -289,7 +290,8 @@ impl RunSpec {
         used(&[("--ambient-density", a.ambient_density.is_some())], &[Charge, Sedov, FreeAir])?;
         used(&[("--ambient-pressure", a.ambient_pressure.is_some())], &[Charge, FreeAir])?;
         used(&[("--charge-energy", a.charge_energy.is_some())], &[Charge, Sedov, FreeAir])?;
-        used(&[("--geometry", a.geometry.is_some()), ("--probe-radii", a.probe_radii.is_some())], &[Sedov, FreeAir])?;
+        used(&[("--geometry", a.geometry.is_some())], &[Sedov, FreeAir, Noh])?;
+        used(&[("--probe-radii", a.probe_radii.is_some())], &[Sedov, FreeAir])?;
         used(&[("--far-spacing", a.far_spacing.is_some()), ("--wall-standoff", a.wall_standoff.is_some())], &[FreeAir])?;
         used(
             &[
@@ -387,9 +389,10 @@ impl RunSpec {
                 tube_length: a.tube_length.unwrap_or(cd.tube_length),
             },
             eta: a.eta,
-            blast,
+            blast: blast.clone(),
             layout: a.layout,
             piston_velocity: a.piston_velocity,
+            noh_geometry: if a.scene == Noh { blast.geometry } else { Geometry::Planar },
         };
         let charge_energy = if a.scene == SceneKind::Charge { a.charge_energy.or(sd.charge_energy) } else { None };
         Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, max_steps: Some(a.max_steps), charge_energy })
@@ -949,7 +952,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
             _ => None,
         },
         wall_pressure: match &scene.reference {
-            Reference::Piston(_) => sim.wall_pressure(true),
+            Reference::Piston(_) => sim.wall_pressure(Side::Left),
             _ => None,
         },
         wall_pressure_exact: match &scene.reference {
@@ -964,7 +967,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
                 let b = &spec.params.blast;
                 let tnt_sphere = b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
                 let kb = if tnt_sphere { KingeryBulmash::reflected_in(b.charge_mass, r0, air).ok() } else { None };
-                let load = sim.wall_load(true);
+                let load = sim.wall_load(Side::Right);
                 let position = match sim.boundaries().right {
                     sphblast::boundary::End::Wall { position, .. } => position,
                     sphblast::boundary::End::Free => f64::NAN,

@@ -9,6 +9,7 @@ use super::variables::{
     self, AUTO_PROBE, AUTO_RADIUS, BaseType, Causality, EnumType, Kind, PROBES, Var, VarDef, charge_model_of, geometry_of, limiter_of,
     mode_of, scene_of, solver_of,
 };
+use crate::boundary::Side;
 use crate::config::SchemeConfig;
 use crate::error::{SolverError, shown};
 use crate::geometry::Geometry;
@@ -488,7 +489,7 @@ impl Run {
         config.validate()?;
         if scenes::check_geometry(kind, geometry).is_err() {
             return Err(SolverError::Conflict(format!(
-                "geometry = {} ({}) but scene {} is planar: set geometry = {} (planar); only sedov and free_air take other geometries",
+                "geometry = {} ({}) but scene {} is planar: set geometry = {} (planar); only sedov, free_air and noh take other geometries",
                 v.geometry,
                 geometry.name(),
                 kind.name(),
@@ -638,6 +639,7 @@ impl Run {
             blast,
             layout: None,
             piston_velocity: None,
+            noh_geometry: if kind == SceneKind::Noh { geometry } else { Geometry::Planar },
         };
         let mut scene = scenes::build(kind, &params)?;
         let xs = scenes::probe_positions(kind, &params, &scene, &given)?;
@@ -649,7 +651,7 @@ impl Run {
         scene.setup.time = start_time;
         let mut sim = Simulation::new(scene.setup, config)?;
         if movable_wall && v.wall_velocity != 0.0 {
-            sim.set_wall_velocity(false, v.wall_velocity)?;
+            sim.set_wall_velocity(Side::Right, v.wall_velocity)?;
         }
         if let Some(m) = scene.charge_material
             && v.charge_energy > 0.0
@@ -697,11 +699,11 @@ impl Run {
             self.sim.set_heating(Some(Heating { material: m, power: rise / h }))?;
         }
         if self.movable_wall {
-            self.sim.set_wall_velocity(false, wall_velocity)?;
+            self.sim.set_wall_velocity(Side::Right, wall_velocity)?;
         }
-        let impulse = self.sim.wall_load(true).impulse;
+        let impulse = self.sim.wall_load(Side::Right).impulse;
         let rep = crate::probes::advance_with_gauges(&mut self.sim, target, &mut self.probes, self.wall_gauge.as_mut())?;
-        self.wall_mean_pressure = Some((self.sim.wall_load(true).impulse - impulse) / h);
+        self.wall_mean_pressure = Some((self.sim.wall_load(Side::Right).impulse - impulse) / h);
         self.sim.set_heating(None)?;
         self.released = charge_energy;
         Ok(rep)
@@ -721,7 +723,7 @@ impl Run {
         let wall_pressure = match wall {
             // Before the first substep there is no face pressure yet: that of the particle
             // next to the wall (the gas is at rest there).
-            Some(_) => sim.wall_pressure(false).unwrap_or_else(|| if n > 0 { sim.pressure(n - 1) } else { 0.0 }),
+            Some(_) => sim.wall_pressure(Side::Right).unwrap_or_else(|| if n > 0 { sim.pressure(n - 1) } else { 0.0 }),
             None if n > 0 => sample(sim, sim.particles().x[n - 1][0]).p,
             None => 0.0,
         };
@@ -735,7 +737,7 @@ impl Run {
             wall_impulse: wall.map_or(0.0, |(_, g)| g.impulse()),
             wall_arrival_time: wall.map_or(-1.0, |(_, g)| g.arrival_time()),
             wall_position: wall.map_or(0.0, |(x, _)| x),
-            wall_work: wall.map_or(0.0, |_| sim.wall_load(true).work),
+            wall_work: wall.map_or(0.0, |_| sim.wall_load(Side::Right).work),
             wall_mean_pressure: wall.map_or(0.0, |_| self.wall_mean_pressure.unwrap_or(wall_pressure)),
             particle_count: clamp(n as u64),
             step_count: clamp(st.steps),

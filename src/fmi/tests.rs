@@ -846,6 +846,40 @@ fn initial_outputs_are_available_in_initialization_mode() {
     assert!((x - 0.05).abs() < 1e-12, "{x}");
 }
 
+/// The Noh problem in spherical symmetry through the FMU (geometry is a noh parameter too):
+/// at the stop time 0.6 the probes inside the shocked core read its pressure 64/3, and a
+/// planar-only scene still refuses a spherical geometry.
+#[test]
+fn spherical_noh_runs_through_the_fmu() {
+    use crate::geometry::Geometry;
+    let f = Fmu::new("noh");
+    assert_eq!(f.set_int(Var::Scene, variables::scene_value(SceneKind::Noh)), FMI2_OK);
+    assert_eq!(f.set_int(Var::Geometry, variables::geometry_value(Geometry::Spherical)), FMI2_OK);
+    assert_eq!(f.set_int(Var::Particles, 400), FMI2_OK);
+    // Probes in the core (r < 0.2 at t = 0.6), away from the centre's wall heating.
+    let xs = [0.05, 0.08, 0.11, 0.14, 0.17];
+    for (k, x) in xs.iter().enumerate() {
+        assert_eq!(f.set_real(Var::ProbePosition(k), *x), FMI2_OK);
+    }
+    f.init(0.0, Some(0.6));
+    for k in 0..6 {
+        assert_eq!(f.step(k as f64 * 0.1, 0.1), FMI2_OK, "{:?}", f.messages());
+    }
+    // Measured at N = 400: p 2.0-2.1 % and rho 1.9-3.8 % below the exact 64/3 and 64 (the
+    // plateau's start-up deficit; at N = 200: 3.7-3.9 % and 3.9-7.3 %); bounds 3 % and 5 %.
+    for (k, x) in xs.iter().enumerate() {
+        let (p, rho) = (f.real(Var::Probe(k, ProbeField::Pressure)), f.real(Var::Probe(k, ProbeField::Density)));
+        assert!((p / (64.0 / 3.0) - 1.0).abs() < 0.03 && (rho / 64.0 - 1.0).abs() < 0.05, "probe at {x}: p = {p}, rho = {rho}");
+    }
+    let g = Fmu::new("sod-spherical");
+    sod(&g, 50);
+    assert_eq!(g.set_int(Var::Geometry, variables::geometry_value(Geometry::Spherical)), FMI2_OK);
+    assert_eq!(g.setup(0.0, None), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(g.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(g.c) }, FMI2_ERROR);
+    assert!(g.last_error().contains("only sedov, free_air and noh take other geometries"), "{}", g.last_error());
+}
+
 // --- the wall at standoff (free_air) ------------------------------------------------------
 
 /// free_air, 1 kg TNT sphere at `particles` shells per charge radius, a wall at `standoff`.

@@ -141,7 +141,7 @@ impl EnumType {
             EnumType::Geometry => std::iter::once(EnumItem {
                 name: "default",
                 value: DEFAULT_GEOMETRY,
-                description: "the scene's own, as on the command line: spherical for sedov and free_air, planar for every other scene (the start value)".to_string(),
+                description: "the scene's own, as on the command line: spherical for sedov and free_air, planar for noh and every other scene (the start value)".to_string(),
             })
             .chain(Geometry::ALL.iter().enumerate().map(|(i, g)| {
                 let d = match g {
@@ -732,7 +732,7 @@ fn build_table() -> Vec<VarDef> {
             7,
             "geometry",
             Kind::Enumeration { ty: EnumType::Geometry, start: DEFAULT_GEOMETRY },
-            "Symmetry of sedov and free_air (x is then the radius r from the centre plane, axis or point); default (the start value) = the scene's own, as on the command line: spherical for sedov and free_air, planar for every other scene, which requires planar",
+            "Symmetry of sedov, free_air and noh (x is then the radius r from the centre plane, axis or point); default (the start value) = the scene's own, as on the command line: spherical for sedov and free_air, planar for noh and every other scene, which requires planar",
         ),
         param(
             int!(order),

@@ -253,6 +253,12 @@ impl SceneKind {
         matches!(self, SceneKind::Sedov | SceneKind::FreeAir)
     }
 
+    /// Does the scene take a geometry other than planar: the radial blasts and `noh` (the
+    /// Noh problem in cylindrical and spherical symmetry; planar by default)?
+    pub fn takes_geometry(self) -> bool {
+        self.is_radial() || self == SceneKind::Noh
+    }
+
     /// The defaults of this scene where scenes differ: the one table that the command line
     /// (for every value not given) and the FMU (its start values are those of
     /// [`DEFAULT_SCENE`]; docs/cli.md lists what a master sees for the other scenes) read.
@@ -415,6 +421,10 @@ pub struct SceneParams {
     /// `None` takes [`DEFAULT_PISTON_VELOCITY`].
     #[serde(default)]
     pub piston_velocity: Option<f64>,
+    /// Symmetry of the `noh` scene: planar (the default), or the Noh problem converging on
+    /// the axis (cylindrical) or the centre (spherical).
+    #[serde(default)]
+    pub noh_geometry: Geometry,
 }
 
 impl SceneParams {
@@ -440,6 +450,7 @@ impl Default for SceneParams {
             blast: BlastSpec::default(),
             layout: None,
             piston_velocity: None,
+            noh_geometry: Geometry::Planar,
         }
     }
 }
@@ -486,22 +497,26 @@ impl Reference {
     }
 }
 
-/// The analytic solution of the planar Noh problem (Noh 1987, J. Comput. Phys. 72, 78-120):
-/// an ideal gas (γ) of density ρ0 and pressure p0 streams with speed `speed` = |u0| into a
-/// reflecting wall at `wall` (the gas lies at x > wall and moves towards it). In the limit
-/// p0 → 0 a shock leaves the wall at
+/// The analytic solution of the Noh problem (Noh 1987, J. Comput. Phys. 72, 78-120) in
+/// planar, cylindrical or spherical symmetry (j = 1, 2, 3): an ideal gas (γ) of density ρ0 and
+/// pressure p0 streams with speed `speed` = |u0| into a reflecting wall at `wall` (planar; the
+/// gas lies at x > wall and moves towards it) or into the axis or centre r = 0 (radial; `wall`
+/// is then 0). In the limit p0 → 0 a shock leaves the wall at
 ///
 /// ```text
-///   D = (γ − 1)/2 · |u0|              (1/3 for γ = 5/3, |u0| = 1)
-///   behind it (wall ≤ x < wall + D t):  ρ = ρ0 (γ + 1)/(γ − 1),  u = 0,
-///                                       p = ρ0 |u0| (D + |u0|) = ρ0 u0² (γ + 1)/2,  ε = u0²/2
-///   ahead of it:                        ρ = ρ0, u = −|u0|, p = p0, ε = p0/((γ − 1) ρ0)
+///   D = (γ − 1)/2 · |u0|                 (1/3 for γ = 5/3, |u0| = 1)
+///   behind it (r < D t):   ρ = ρ0 ((γ + 1)/(γ − 1))^j,   u = 0,   ε = u0²/2,
+///                          p = (γ − 1) ρ ε = ρ0 u0² (γ + 1)/2 · ((γ + 1)/(γ − 1))^(j−1)
+///   ahead of it:           ρ = ρ0 (1 + |u0| t / r)^(j−1),   u = −|u0|,
+///                          p = p0 (ρ/ρ0)^γ,   ε = p/((γ − 1) ρ)
 /// ```
 ///
-/// (γ = 5/3, ρ0 = 1, |u0| = 1: ρ = 4, p = 4/3, ε = 1/2.) The post-shock state is the p0 = 0
-/// limit; with p0 > 0 the exact jump differs by O(p0/(ρ0 u0²)) (1e-6 in the `noh` scene; the
-/// test `noh_reference_matches_the_mirrored_riemann_problem` measures it against the exact
-/// Riemann solution of the mirrored problem).
+/// (γ = 5/3, ρ0 = 1, |u0| = 1: ρ = 4, 16, 64 and p = 4/3, 16/3, 64/3 behind the shock.)
+/// Ahead of the shock the cold gas moves ballistically, so the radial flow converges: each
+/// shell keeps its mass while its area shrinks. The post-shock state is the p0 = 0 limit;
+/// with p0 > 0 the exact jump differs by O(p0/(ρ0 u0²)) (1e-6 in the `noh` scene; the test
+/// `noh_reference_matches_the_mirrored_riemann_problem` measures it in the planar case
+/// against the exact Riemann solution of the mirrored problem).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Noh {
     /// Ratio of specific heats.
@@ -512,8 +527,11 @@ pub struct Noh {
     pub speed: f64,
     /// Upstream pressure p0 (≈ 0).
     pub p0: f64,
-    /// Wall position.
+    /// Wall position (0 in radial geometry: the axis or centre).
     pub wall: f64,
+    /// Symmetry (planar by default).
+    #[serde(default)]
+    pub geometry: Geometry,
 }
 
 impl Noh {
@@ -525,20 +543,39 @@ impl Noh {
     pub fn shock_position(&self, t: f64) -> f64 {
         self.wall + self.shock_speed() * t.max(0.0)
     }
+    /// The compression of the shock beyond the planar one, ((γ + 1)/(γ − 1))^(j−1).
+    fn radial_compression(&self) -> f64 {
+        let g = self.gamma;
+        ((g + 1.0) / (g - 1.0)).powi(self.geometry.dimension() as i32 - 1)
+    }
     /// The post-shock (stagnation) state.
     pub fn post_shock(&self) -> Primitive {
         let g = self.gamma;
-        let rho = self.rho0 * (g + 1.0) / (g - 1.0);
-        let p = self.rho0 * self.speed * (self.shock_speed() + self.speed);
+        let k = self.radial_compression();
+        let rho = self.rho0 * (g + 1.0) / (g - 1.0) * k;
+        let p = self.rho0 * self.speed * (self.shock_speed() + self.speed) * k;
         Primitive { rho, u: 0.0, p, eps: 0.5 * self.speed * self.speed }
     }
-    /// The upstream state.
+    /// The upstream state at t = 0 (and everywhere upstream in planar geometry).
     pub fn upstream(&self) -> Primitive {
         Primitive { rho: self.rho0, u: -self.speed, p: self.p0, eps: self.p0 / ((self.gamma - 1.0) * self.rho0) }
     }
+    /// The upstream state at (r, t): compressed by the convergence (1 + |u0| t/r)^(j−1) in
+    /// radial geometry, adiabatically.
+    fn upstream_at(&self, x: f64, t: f64) -> Primitive {
+        let j = self.geometry.dimension() as i32;
+        let r = x - self.wall;
+        if j == 1 || t <= 0.0 || !(r > 0.0) {
+            return self.upstream();
+        }
+        let f = (1.0 + self.speed * t / r).powi(j - 1);
+        let rho = self.rho0 * f;
+        let p = self.p0 * f.powf(self.gamma);
+        Primitive { rho, u: -self.speed, p, eps: p / ((self.gamma - 1.0) * rho) }
+    }
     /// The state at (x, t) (t ≤ 0: the upstream state everywhere).
     pub fn sample(&self, x: f64, t: f64) -> Primitive {
-        if t > 0.0 && x < self.shock_position(t) { self.post_shock() } else { self.upstream() }
+        if t > 0.0 && x < self.shock_position(t) { self.post_shock() } else { self.upstream_at(x, t) }
     }
 }
 
@@ -734,15 +771,15 @@ pub fn probe_positions(kind: SceneKind, params: &SceneParams, scene: &Scene, giv
     Ok(xs)
 }
 
-/// A scene's geometry must be planar unless the scene is radial ([`SceneKind::is_radial`]).
+/// A scene's geometry must be planar unless the scene takes one ([`SceneKind::takes_geometry`]).
 pub fn check_geometry(kind: SceneKind, geometry: crate::geometry::Geometry) -> Result<()> {
-    if kind.is_radial() || geometry == crate::geometry::Geometry::Planar {
+    if kind.takes_geometry() || geometry == crate::geometry::Geometry::Planar {
         Ok(())
     } else {
         Err(SolverError::invalid(
             "geometry",
             geometry.name(),
-            format!("planar for scene {} (only sedov and free_air take other geometries)", kind.name()),
+            format!("planar for scene {} (only sedov, free_air and noh take other geometries)", kind.name()),
         ))
     }
 }
@@ -825,7 +862,7 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             riemann_tube(kind, l, r, g, LEBLANC_X0, t_end, n, params.eta, params.layout.unwrap_or(kind.defaults().layout), LEBLANC_MARGIN)
         }
         SceneKind::Vacuum => tube([1.0, -4.0, 0.4], [1.0, 4.0, 0.4], 0.1, 0.5),
-        SceneKind::Noh => noh(n, g, params.t_end.unwrap_or(0.6), params.eta),
+        SceneKind::Noh => noh(n, g, params.t_end.unwrap_or(0.6), params.eta, params.noh_geometry),
         SceneKind::Blast1e10 => tube([1.0, 0.0, 1e4], [1.0, 0.0, 1e-6], 0.0038, 0.5),
         SceneKind::Mach100 => {
             let ahead = [1.0, 0.0, 1.0];
@@ -1093,15 +1130,17 @@ fn woodward_colella(n: usize, gamma: f64, t_end: f64) -> Result<Scene> {
 /// Upstream pressure of the `noh` scene (the problem is posed for cold gas, p0 = 0).
 pub const NOH_P0: f64 = 1e-6;
 
-/// Planar Noh: gas (ρ0 = 1, u = −1, p0 = [`NOH_P0`]) on x > 0 against a wall at x = 0. Gas that
-/// starts at X meets the shock (at t/3 for γ = 5/3) at t = X/(1 + D), so by t_end the particles
-/// with X ≤ (1 + D) t_end have been shocked; the active range covers that plus the margin of
-/// the tube scenes (10 % of it, three kernel supports, three diffusion lengths
-/// sqrt(c h t_end) with the post-shock c), followed by two supports of frozen upstream gas.
-fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
-    let noh = Noh { gamma, rho0: 1.0, speed: 1.0, p0: NOH_P0, wall: 0.0 };
+/// Noh: gas (ρ0 = 1, u = −1, p0 = [`NOH_P0`]) on x > 0 against a wall at x = 0 (planar), or
+/// on r > 0 streaming into the axis or centre (cylindrical, spherical: shells of equal width
+/// dr = 1/n, each of mass ρ0 times its volume). Gas that starts at X meets the shock (at t/3
+/// for γ = 5/3) at t = X/(1 + D), so by t_end the particles with X ≤ (1 + D) t_end have been
+/// shocked; the active range covers that plus the margin of the tube scenes (10 % of it, three
+/// kernel supports, three diffusion lengths sqrt(c h t_end) with the post-shock c), followed
+/// by two supports of frozen upstream gas (in radial geometry its density lags the
+/// convergence, which only matters at the free end, where p ≈ 0).
+fn noh(n: usize, gamma: f64, t_end: f64, eta: f64, geometry: Geometry) -> Result<Scene> {
+    let noh = Noh { gamma, rho0: 1.0, speed: 1.0, p0: NOH_P0, wall: 0.0, geometry };
     let dx = 1.0 / n as f64;
-    let m = noh.rho0 * dx;
     let travel = (1.0 + noh.shock_speed()) * t_end;
     let post = noh.post_shock();
     let c_post = (gamma * post.p / post.rho).sqrt();
@@ -1117,13 +1156,20 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64) -> Result<Scene> {
     let mut p = Particles::<1>::default();
     for k in 0..n_act + n_buf {
         let role = if k >= n_act { Role::Frozen } else { Role::Active };
+        let m = match geometry {
+            Geometry::Planar => noh.rho0 * dx,
+            _ => noh.rho0 * geometry.shell_volume(k as f64 * dx, (k + 1) as f64 * dx),
+        };
         p.push(SVector::from([(k as f64 + 0.5) * dx]), SVector::from([up.u]), m, up.rho, up.eps, 0, role);
     }
     Ok(Scene {
         kind: SceneKind::Noh,
-        setup: Setup::planar(p, materials, Boundaries { left: End::wall(0.0), right: End::Free }),
+        setup: Setup { geometry, ..Setup::planar(p, materials, Boundaries { left: End::wall(0.0), right: End::Free }) },
         t_end,
-        window: (0.0, 1.0),
+        // Radial: the shocked core and the converging gas just ahead of the shock, up to 1.2
+        // shock radii (the active gas ends beyond 1.4 shock radii at t_end, where the frozen
+        // buffer's density lags the convergence); planar: the unit interval.
+        window: if geometry == Geometry::Planar { (0.0, 1.0) } else { (0.0, 1.2 * noh.shock_position(t_end)) },
         reference: Reference::Noh(noh),
         charge_material: None,
         charge_energy: None,
