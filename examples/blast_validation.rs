@@ -14,7 +14,7 @@
 //!   with κ = 0.0125/N) with a Richardson estimate of the converged value; and the far-field
 //!   spacing κ at N = 20.
 //!
-//! `cargo run --release --example blast_validation` (about 30 minutes on the project's 2-core VM;
+//! `cargo run --release --example blast_validation` (about 2 minutes on the project's 2-core VM;
 //! `-- --quick` runs the two coarsest resolutions only and writes nothing).
 
 use sphblast::config::SchemeConfig;
@@ -178,7 +178,7 @@ fn main() {
 
     // ---------------------------------------------------------------- free-air TNT
     writeln!(md, "## 1 kg TNT in free air against Kingery-Bulmash (`free_air` scene)\n").unwrap();
-    writeln!(md, "Spherical, TNT (JWL products, LLNL set, 1630 kg/m³, E0 = 7 GJ/m³) detonated from its centre by the default programmed burn (D = 6930 m/s, p_CJ = 21 GPa), air γ = 1.4, 1.225 kg/m³, 101325 Pa; probes at R = Z m (W = 1 kg); N shells across the charge radius (5.27 cm), growing spacing beyond 2 r_c; t_end = KB t_a + 2 t_o at Z = 40. Ratios are simulation / KB (UFC 3-340-02 curves, `reference::kingery_bulmash`). The exact solver cannot run the JWL products. What the model itself converges to was computed independently (a staggered von Neumann-Richtmyer Lagrangian code with the same burn, JWL products and ideal air, [benchmarks/blast_reference/](benchmarks/blast_reference/README.md)): the default N = 20 is within 2.3-3.7 % of its converged peaks at Z = 1, 2, 5, 10, 0.14 % of its arrivals and 0.07 % of its impulses, and the converged model is itself 8-13 % below KB in peak at Z = 1.5-3 and 20-30 % below in impulse, so those deficits are the model's (no afterburning, ideal air), not the discretisation's (`tests/blast_reference.rs`). Near the charge (Z < 1) the detonation matters: docs/benchmarks/blast_reference/README.md, \"The near field\".\n").unwrap();
+    writeln!(md, "Spherical, TNT (JWL products, LLNL set, 1630 kg/m³, E0 = 7 GJ/m³) detonated from its centre by the default programmed burn (D = 6930 m/s, p_CJ = 21 GPa), air γ = 1.4, 1.225 kg/m³, 101325 Pa; probes at R = Z m (W = 1 kg); N shells across the charge radius (5.27 cm), growing spacing beyond 2 r_c; t_end = KB t_a + 2 t_o at Z = 40. Ratios are simulation / KB (UFC 3-340-02 curves, `reference::kingery_bulmash`). The exact solver cannot run the JWL products. What the model itself converges to was computed independently (a staggered von Neumann-Richtmyer Lagrangian code with the same burn, JWL products and ideal air, [benchmarks/blast_reference/](benchmarks/blast_reference/README.md)): the default N = 20 is within 2.3-3.7 % of its converged peaks at Z = 1, 2, 5, 10, 0.14 % of its arrivals and 0.07 % of its impulses, and the converged model is itself 8-11 % below KB in peak at Z = 1.5-3 (detonated; 6-11 % released at rest) and 20-30 % below in impulse, so those deficits are the model's (no afterburning, ideal air), not the discretisation's (`tests/blast_reference.rs`). Near the charge (Z < 1) the detonation matters: docs/benchmarks/blast_reference/README.md, \"The near field\".\n").unwrap();
     let nc: &[usize] = if quick { &[10, 20] } else { &[10, 20, 40] };
     let mut peak_series = Vec::new();
     let mut ratio_series = Vec::new();
