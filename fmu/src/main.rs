@@ -156,11 +156,32 @@ fn win64_or_warn(r: Result<PathBuf, String>, id: &str) -> Result<Option<PathBuf>
     }
 }
 
+/// Set the link time of a PE image (the COFF header's TimeDateStamp, 4 bytes at e_lfanew + 8)
+/// to 0, so that the packed DLL, like the .so, is the same bytes on every build of the same
+/// sources. The Windows loader does not read it (only bound imports would, and the DLL has
+/// none); the optional header's CheckSum stays as the linker wrote it (0: not checked for a
+/// user-mode DLL).
+fn clear_pe_timestamp(image: &mut [u8]) -> Result<(), String> {
+    if image.len() < 0x40 || &image[..2] != b"MZ" {
+        return Err("not a PE image (no MZ header)".into());
+    }
+    let e_lfanew = u32::from_le_bytes([image[0x3c], image[0x3d], image[0x3e], image[0x3f]]) as usize;
+    if image.len() < e_lfanew + 12 || &image[e_lfanew..e_lfanew + 4] != b"PE\0\0" {
+        return Err(format!("not a PE image (no PE signature at e_lfanew = {e_lfanew:#x})"));
+    }
+    image[e_lfanew + 8..e_lfanew + 12].fill(0);
+    Ok(())
+}
+
 /// Zip `target/fmu/<id>.fmu` and write its build record `target/fmu/<id>.build.txt`.
 fn write_fmu(root: &Path, id: &str, xml: &str, lib: &Path, builder: &str, win64: Option<&Path>, variables_md: &str) -> Result<(), String> {
     let so = std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
     let dll = match win64 {
-        Some(p) => Some(std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?),
+        Some(p) => {
+            let mut d = std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+            clear_pe_timestamp(&mut d).map_err(|e| format!("{}: {e}", p.display()))?;
+            Some(d)
+        }
         None => None,
     };
     let mut libs: Vec<(&str, &str, &[u8])> = vec![("linux64", "so", &so)];

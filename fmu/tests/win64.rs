@@ -79,6 +79,11 @@ fn check_dll(id: &str) {
     assert!(pe.is_64(), "{id}.dll is PE32+");
     assert_eq!(pe.architecture(), Architecture::X86_64, "{id}.dll is x86-64");
     assert!(matches!(pe, object::File::Pe64(_)));
+    // The link time is cleared (`cargo fmu`), so every build of the same sources packs the
+    // same bytes: the COFF header's TimeDateStamp, 4 bytes after the PE signature's 4.
+    let e_lfanew = u32::from_le_bytes(dll[0x3c..0x40].try_into().unwrap()) as usize;
+    assert_eq!(&dll[e_lfanew..e_lfanew + 4], b"PE\0\0");
+    assert_eq!(&dll[e_lfanew + 8..e_lfanew + 12], &[0u8; 4], "{id}.dll carries a link time");
 
     let linux: BTreeSet<String> = exports(&so).into_iter().filter(|n| n.starts_with("fmi2")).collect();
     let win = exports(&dll);
