@@ -389,6 +389,38 @@ def test_a_file_collecting_several_sweeps_holds_defaults_both_ways_and_integers(
     assert ".0" not in csv, csv
 
 
+def test_a_bad_grid_lists_every_problem_with_all_the_cases_it_affects(fmu):
+    # Cases (grid order, from 0): (1, 0.5) (1, 2.0) (400, 0.5) (400, 2.0) (0, 0.5) (0, 2.0). The bad
+    # cfl is in cases 1, 3 and 5, even though cases 1 and 5 also have a bad particle count.
+    grid = {"particles": [1, 400, 0], "cfl": [0.5, 2.0]}
+    with pytest.raises(sphblast.ParameterError) as e:
+        sphblast.sweep(grid, client=_Untouchable(), fmu=fmu, stop_time=STOP, step=STEP)
+    lines = str(e.value).splitlines()
+    assert lines[0] == "bad grid, nothing run:", lines
+    problems = {ln.strip().split(" is not accepted")[0]: ln.rsplit("(", 1)[1] for ln in lines[1:]}
+    assert problems == {"particles = 1": "cases 0, 1)", "cfl = 2.0": "cases 1, 3, 5)",
+                        "particles = 0": "cases 4, 5)"}, lines
+    # All the numbers, however many, compactly: runs as a-b, progressions as a, b, ..., z.
+    many = [{"particles": 1 if i % 7 == 0 else 100, "cfl": 2.0 if 10 <= i < 20 else 0.5} for i in range(30)]
+    with pytest.raises(sphblast.ParameterError) as e:
+        sphblast.sweep(many, client=_Untouchable(), fmu=fmu, stop_time=STOP, step=STEP)
+    msg = str(e.value)
+    assert "particles = 1 is not accepted" in msg and "(cases 0, 7, ..., 28)" in msg, msg
+    assert "cfl = 2.0 is not accepted" in msg and "(cases 10-19)" in msg, msg
+    with pytest.raises(sphblast.ParameterError, match=r"cfl = 2\.0 is not accepted.*\(case 1\)$"):
+        sphblast.sweep({"particles": 100, "cfl": [0.5, 2.0]}, client=_Untouchable(), fmu=fmu,
+                       stop_time=STOP, step=STEP)
+
+
+def test_columns_whose_unit_depends_on_the_geometry_have_none(fmu):
+    # docs/python.md: charge.mass (kg, kg/m or kg/m2), charge_energy and total_* have no single
+    # unit, since one sweep column may hold cases of different geometries: attrs["units"] says None.
+    units = sphblast.FmuTask.of(fmu, STOP, STEP).units()
+    for c in ("charge.mass", "charge_energy", "total_mass", "total_momentum", "total_energy"):
+        assert c in units and units[c] is None, (c, units.get(c))
+    assert units["ambient.pressure"] == "Pa" and units["charge.radius"] == "m" and units["stop_time"] == "s"
+
+
 def test_documented_special_values_are_checked_before_anything_runs(fmu, cluster):
     # charge.radius: > 0, or -1 (automatic); FMI's min/max cannot say so, the FMU documents it.
     md = sphblast.model(fmu)

@@ -49,7 +49,7 @@ def main():
     stop = a.stop if a.stop is not None else float(md.defaultExperiment.stopTime)
     interval = a.interval if a.interval is not None else float(md.defaultExperiment.stepSize)
     kinds = ("pressure", "peak_pressure", "impulse", "arrival_time")
-    outputs = [f"probe[{k}].{f}" for k in range(1, 9) for f in kinds] + ["total_energy", "step_count", "wall_pressure"]
+    outputs = [f"probe[{k}].{f}" for k in range(1, 9) for f in kinds] + ["total_energy", "step_count", "wall_pressure", "particle_count"]
 
     t0 = time.perf_counter()
     r = simulate_fmu(str(fmu), start_values=start, stop_time=stop, output_interval=interval, output=outputs)
@@ -66,8 +66,9 @@ def main():
         x = val(f"probe[{k}].position")
         xs.append(x if x != -1.0 else width + (k - 0.5) * (length - width) / 8)
 
+    count = int(r["particle_count"][-1])
     print(f"charge scene: E = {energy:.4g} J/m2, rho0 = {rho0} kg/m3, charge width {width} m, tube {length} m, "
-          f"{val('particles', start.get('particles', int(by['particles'].start))):.0f} particles/m")
+          f"{count} particles ({count / length:.0f} per metre)")
     print(f"simulated 0 .. {stop:.4g} s in {len(r) - 1} communication steps ({int(r['step_count'][-1])} solver substeps, {wall:.2f} s wall)")
     print()
     print(f"{'probe':>5} {'x [m]':>8} {'peak p [Pa]':>12} {'impulse [Pa s]':>15} {'arrival [ms]':>13} {'Sedov [ms]':>11}")
@@ -78,7 +79,10 @@ def main():
         sedov = (x / XI0) ** 1.5 * (rho0 / energy) ** 0.5  # R(t) = xi0 (E t^2/rho0)^(1/3) solved for t
         arr_s = f"{arr * 1e3:13.4f}" if arr >= 0 else f"{'-':>13}"
         print(f"{k:>5} {x:8.4f} {peak:12.4e} {imp:15.4e} {arr_s} {sedov * 1e3:11.4f}")
-    print(f"\ntotal energy {r['total_energy'][-1]:.6e} J/m2; peak wall pressure {r['wall_pressure'].max():.4e} Pa")
+    print(f"\ntotal energy {r['total_energy'][-1]:.6e} J/m2; peak wall pressure {r['wall_pressure'].max():.4e} Pa"
+          " (the largest at a communication point)")
+    print(f"(peak p, impulse and arrival are the FMU's own figures over every solver substep; the CSV and the plot"
+          f" sample p at the {interval:.3g} s communication points and can miss a peak between them)")
 
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)

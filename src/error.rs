@@ -13,6 +13,12 @@ pub fn shown(v: f64) -> String {
     if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&a) { format!("{v}") } else { format!("{v:e}") }
 }
 
+/// A derived value (a limit computed from the user's input, not the input itself) for a
+/// message: six significant digits, in the form of [`shown`].
+pub fn rounded(v: f64) -> String {
+    shown(format!("{v:.5e}").parse().unwrap_or(v))
+}
+
 /// Everything that can go wrong in the solver library.
 #[derive(Debug, Clone, Error, PartialEq)]
 #[non_exhaustive]

@@ -960,6 +960,28 @@ impl Simulation {
         }
     }
 
+    /// The largest Mach number |u|/c of the active particles in the simulation's frame, with
+    /// the particle that has it (`None` if every particle is at rest). The pair form (`mode
+    /// paper`) depends on the frame: where this exceeds 1 its results can be O(1) wrong
+    /// (docs/method.md §3.4); the face form does not care.
+    pub fn max_mach(&self) -> Option<(usize, f64)> {
+        let p = &self.particles;
+        let mut best: Option<(usize, f64)> = None;
+        for i in 0..p.len() {
+            let u = p.u[i][0].abs();
+            if u == 0.0 || p.role[i] != Role::Active {
+                continue;
+            }
+            let eos = self.materials[p.material[i] as usize].eos.as_dyn();
+            let c = eos.sound_speed(p.rho[i], p.eps(i), self.pressure(i));
+            let m = if c > 0.0 { u / c } else { f64::INFINITY };
+            if best.is_none_or(|(_, b)| m > b) {
+                best = Some((i, m));
+            }
+        }
+        best
+    }
+
     /// The burn fraction F of particle i of a programmed burn ([`ProgrammedBurn`]): 1 without
     /// one, once it is over, and for the other materials.
     pub fn burn_fraction(&self, i: usize) -> f64 {

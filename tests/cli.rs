@@ -996,6 +996,15 @@ fn one_file_named_twice_is_refused_through_dot_dot_and_links() {
         refused(&["--scene", "sod", "--out", a.to_str().unwrap(), "--probe-csv", other.to_str().unwrap()], &["is also the path of --out"]);
     }
     assert_eq!(std::fs::read_to_string(&a).unwrap(), "keep", "nothing was written");
+    // A link to a file that does not exist yet (writing through it would create it), in a
+    // chain of two links with a relative target.
+    let (b, dangling, chain) = (d.join("b.csv"), d.join("dangling.csv"), d.join("chain.csv"));
+    std::os::unix::fs::symlink("b.csv", &dangling).unwrap();
+    std::os::unix::fs::symlink("dangling.csv", &chain).unwrap();
+    for other in [&dangling, &chain] {
+        refused(&["--scene", "sod", "--out", b.to_str().unwrap(), "--probe-csv", other.to_str().unwrap()], &["is also the path of --out"]);
+    }
+    assert!(!b.exists() && std::fs::symlink_metadata(&dangling).unwrap().file_type().is_symlink());
 }
 
 /// `--max-steps` takes the notation the docs use (1e8) and refuses 0 with its range.
@@ -1031,4 +1040,14 @@ fn a_probe_inside_the_charge_is_warned_about() {
     let err = stderr(&o);
     assert!(err.contains("warning: probe 1 at 0.01 m lies inside the charge, whose edge is at 0.0527118 m"), "{err}");
     assert!(!err.contains("probe 2"), "{err}");
+}
+
+/// `--mode paper` on a flow that starts supersonic in the scene's frame (sjogreen: |u|/c =
+/// 2.67) warns that the pair form depends on the frame; subsonic sod and the face form do not.
+#[test]
+fn mode_paper_warns_on_a_supersonic_start() {
+    let warned = |args: &[&str]| stderr(&ok(args)).contains("mode paper depends on the frame");
+    assert!(warned(&["run", "--scene", "sjogreen", "--mode", "paper", "--particles", "50"]));
+    assert!(!warned(&["run", "--scene", "sod", "--mode", "paper", "--particles", "50"]));
+    assert!(!warned(&["run", "--scene", "sjogreen", "--particles", "50"]));
 }

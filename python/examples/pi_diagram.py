@@ -1,11 +1,13 @@
 """P-I diagram of a 1 m2 cladding panel (Sdof.fmu) under the reflected blast of TNT on a rigid
 wall (SphBlast command line), iso-damage curves mu = 1, 2, 5 for Z = 2 ... 20 m/kg^(1/3).
 
-    python python/examples/pi_diagram.py [--particles 20] [--out-dir docs]
+    python python/examples/pi_diagram.py [--particles 20] [--out-dir out]
 
-Writes OUT_DIR/pi_diagram.png and OUT_DIR/pi_diagram.csv. Needs target/release/sphblast
-(`cargo build --release`, or $SPHBLAST_CLI) and target/fmu/Sdof.fmu (`cargo fmu`, or
-$SDOF_FMU). One SphBlast run of 1 kg per Z (Hopkinson-Cranz scaling gives every other charge
+Writes OUT_DIR/pi_diagram.png and OUT_DIR/pi_diagram.csv (OUT_DIR: default out/ in the current
+directory, created if missing). The committed docs/pi_diagram.* are regenerated from the
+repository root with `python python/examples/pi_diagram.py --out-dir docs`. Needs
+target/release/sphblast (`cargo build --release`, or $SPHBLAST_CLI) and target/fmu/Sdof.fmu
+(`cargo fmu`, or $SDOF_FMU). One SphBlast run of 1 kg per Z (Hopkinson-Cranz scaling gives every other charge
 at that Z), then the bisections on the charge mass on a local dask cluster.
 """
 
@@ -28,7 +30,9 @@ MU = [1.0, 2.0, 5.0]
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--particles", type=int, default=20, help="SphBlast particles per charge radius (default 20, the committed docs/pi_diagram.*)")
-    ap.add_argument("--out-dir", default="docs", help="where pi_diagram.png/.csv go (default docs)")
+    ap.add_argument("--out-dir", default="out",
+                    help="where pi_diagram.png/.csv go (default out, created if missing; "
+                         "--out-dir docs regenerates the committed docs/pi_diagram.*)")
     a = ap.parse_args()
     out = Path(a.out_dir)
     out.mkdir(parents=True, exist_ok=True)

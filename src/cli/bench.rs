@@ -72,8 +72,9 @@ pub struct BenchArgs {
     /// Threads of the pair loop (recorded with every run).
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = parse_count, allow_hyphen_values = true)]
     pub threads: usize,
-    /// Directory of the report (created if missing).
-    #[arg(long, value_name = "DIR", default_value = "docs/benchmarks")]
+    /// Directory of the report (created if missing). The committed report is regenerated
+    /// with `--out-dir docs/benchmarks`; the default keeps a trial run out of the tracked files.
+    #[arg(long, value_name = "DIR", default_value = "out/bench")]
     pub out_dir: PathBuf,
     /// A small ladder (100,200,400, one timed run) for a quick look.
     #[arg(long)]

@@ -26,17 +26,40 @@ use std::sync::Arc;
 use std::time::Instant;
 
 /// The file an output path names, so that `o/../o/a.csv` and a symbolic link to `o/a.csv`
-/// are seen as `o/a.csv`: an existing file resolved (links followed), else its resolved
-/// directory joined with its name, else the absolute path as given.
+/// are seen as `o/a.csv`: an existing file resolved (links followed); a link whose target does
+/// not exist yet (writing through it creates the target) followed to that target (up to 40
+/// links, the usual limit); else its resolved directory joined with its name, else the
+/// absolute path as given.
 fn output_identity(path: &std::path::Path) -> PathBuf {
-    if let Ok(p) = std::fs::canonicalize(path) {
-        return p;
+    let mut p = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    for _ in 0..40 {
+        if let Ok(c) = std::fs::canonicalize(&p) {
+            return c;
+        }
+        match std::fs::read_link(&p) {
+            Ok(t) if t.is_absolute() => p = t,
+            Ok(t) => p = p.parent().map_or(t.clone(), |d| d.join(&t)),
+            Err(_) => break,
+        }
     }
-    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
-    match (abs.parent(), abs.file_name()) {
-        (Some(dir), Some(name)) => std::fs::canonicalize(dir).map(|d| d.join(name)).unwrap_or(abs),
-        _ => abs,
+    match (p.parent(), p.file_name()) {
+        (Some(dir), Some(name)) => std::fs::canonicalize(dir).map(|d| d.join(name)).unwrap_or(p),
+        _ => p,
     }
+}
+
+/// The pair form (`--mode paper`) on a flow that is supersonic in the scene's frame: its
+/// results depend on the frame and can be O(1) wrong there (docs/method.md §3.4).
+pub fn paper_frame_warning(sim: &Simulation) -> Option<String> {
+    if sim.config().mode != Mode::Paper {
+        return None;
+    }
+    let (i, m) = sim.max_mach().filter(|(_, m)| *m > 1.0)?;
+    Some(format!(
+        "mode paper depends on the frame, and the flow at the start is supersonic in the scene's frame (|u|/c = {} at particle {i}, x = {}): its results can be O(1) wrong here and need not converge; mode corrected is frame independent",
+        output::compact(m),
+        output::compact(sim.particles().x[i][0])
+    ))
 }
 
 /// Largest number of rows `--probe-dt` may ask for.
@@ -865,6 +888,9 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
     if let Some(e) = spec.charge_energy.or(scene.charge_energy) {
         let material = scene.charge_material.ok_or_else(|| CliError::Failed(format!("scene {} has no charge", spec.kind.name())))?;
         sim.deposit_energy(material, e)?;
+    }
+    if let Some(w) = paper_frame_warning(&sim) {
+        eprintln!("warning: {w}");
     }
     if matches!(spec.kind, SceneKind::FreeAir | SceneKind::Charge) {
         for (k, x, edge) in probes::inside_charge(&sim, &scene.probes) {

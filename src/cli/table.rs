@@ -52,8 +52,8 @@ pub struct TableArgs {
     /// Only these modes [default: both].
     #[arg(long, value_parser = mode_parser(), value_delimiter = ',')]
     pub mode: Vec<Mode>,
-    /// Order of the mode-corrected runs (mode paper is always first order) [default: 1, the
-    /// paper's comparison].
+    /// Order of the mode-corrected runs (mode paper is always first order; 1, the default, is
+    /// the paper's comparison).
     #[arg(long, value_name = "1|2", default_value_t = 1, value_parser = parse_order, allow_hyphen_values = true)]
     pub order: u8,
     /// Threads of the pair loop [default: rayon's global pool].

@@ -76,7 +76,7 @@
 use super::{MAX_PARTICLES, Reference, Scene, SceneKind, SceneParams, ambient_density, within};
 use crate::boundary::{Boundaries, End};
 use crate::eos::{Jwl, Material};
-use crate::error::{Result, SolverError, shown};
+use crate::error::{Result, SolverError, rounded, shown};
 use crate::geometry::Geometry;
 use crate::particles::{Particles, Role};
 use crate::reference::kingery_bulmash::{KingeryBulmash, TNT_SPECIFIC_ENERGY};
@@ -437,8 +437,8 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
             shown(r),
             format!(
                 "radii inside the outer wall at {SEDOV_OUTER} R = {} (R = {} the exact shock radius at t_end)",
-                shown(r_out),
-                shown(r_shock)
+                rounded(r_out),
+                rounded(r_shock)
             ),
         ));
     }
@@ -576,7 +576,7 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
         return Err(SolverError::invalid(
             "wall_standoff",
             shown(w),
-            format!("beyond 2 charge radii ({} m) and beyond {probes}, at most {RADIUS_LIMIT:e} m", UNIFORM_RADII * r_c),
+            format!("beyond 2 charge radii ({} m) and beyond {probes}, at most {RADIUS_LIMIT:e} m", rounded(UNIFORM_RADII * r_c)),
         ));
     }
     let r_max = r_max.max(b.wall_standoff.unwrap_or(0.0));

@@ -813,6 +813,18 @@ fn too_many_for(n: usize, total: f64, t_end: f64) -> SolverError {
     )
 }
 
+/// [`too_many_for`] for a shock tube, whose length follows its waves: it names their speed,
+/// since the states (not N) are what a user changes when that speed is absurd.
+fn too_many_for_waves(n: usize, total: f64, t_end: f64, speed: f64) -> SolverError {
+    SolverError::invalid(
+        "particles",
+        n,
+        format!(
+            "a value giving at most {MAX_PARTICLES} particles (this scene would need {total:.4e} by t_end = {t_end} s, its fastest wave running at {speed:.4e} per unit time: lower N or t_end, or check the states)"
+        ),
+    )
+}
+
 /// Build a scene.
 pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
     let n = params.particles;
@@ -1059,7 +1071,7 @@ fn riemann_tube(
     let counts = [(travel_l + margin_l) / dx_l, (travel_r + margin_r) / dx_r, buffer_l / dx_l, buffer_r / dx_r].map(f64::ceil);
     let total: f64 = counts.iter().sum();
     if !(total <= MAX_PARTICLES as f64) {
-        return Err(too_many_for(n, total, t_end));
+        return Err(too_many_for_waves(n, total, t_end, smin.abs().max(smax.abs())));
     }
     let [n_act_l, n_act_r, n_buf_l, n_buf_r] = counts.map(|c| c as usize);
     // Two materials with the same EOS, so that the contact is tracked as an interface.

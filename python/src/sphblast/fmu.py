@@ -18,7 +18,7 @@ import threading
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 from xml.etree import ElementTree
 
 from fmpy import extract, read_model_description
@@ -31,7 +31,16 @@ if TYPE_CHECKING:
 
 
 class ParameterError(ValueError):
-    """A parameter name or value the FMU does not accept (the message names it and what is allowed)."""
+    """A parameter name or value the FMU does not accept (the message names it and what is allowed).
+
+    An error made by of() reports several problems: their messages are in `problems`."""
+
+    @classmethod
+    def of(cls, problems: Sequence[str]) -> "ParameterError":
+        """Return one ParameterError reporting every message of `problems` (joined by "; ")."""
+        e = cls("; ".join(problems))
+        e.problems = list(problems)
+        return e
 
 
 class FmuError(RuntimeError):
@@ -211,7 +220,7 @@ class Model:
     def units(self, names: Any = None) -> dict[str, str | None]:
         """Return {name: unit} of the variables `names` (default: every variable) as the model
         description gives them ("Pa", "s", "Pa.s", ...; None where it gives none, e.g. counts and
-        the outputs whose unit depends on the geometry)."""
+        the variables whose unit depends on the geometry: charge.mass, charge_energy, total_*)."""
         names = self.variables if names is None else names
         return {n: self.variables[n].unit for n in names if n in self.variables}
 

@@ -416,11 +416,17 @@ class PiTask:
     def validate(self, case: Mapping[str, Any]) -> dict[str, Any]:
         if set(case) != {"z", "mu"}:
             raise _fmu.ParameterError(f"a P-I case is {{z, mu}}, got {sorted(case)}")
-        self._load(case["z"])
+        problems = []
+        try:
+            self._load(case["z"])
+        except _fmu.ParameterError as e:
+            problems.append(str(e))
         try:
             mu = _positive("mu", case["mu"])
         except ValueError as e:
-            raise _fmu.ParameterError(str(e)) from None
+            problems.append(str(e))
+        if problems:  # both, when both are bad: sweep lists each problem with all its cases
+            raise _fmu.ParameterError.of(problems)
         return {"z": float(case["z"]), "mu": mu}
 
     def defaults(self, names: Iterable[str]) -> dict[str, Any]:

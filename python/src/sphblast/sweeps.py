@@ -38,7 +38,9 @@ class Task(Protocol):
 
     def validate(self, case: Mapping[str, Any]) -> dict[str, Any]:
         """Return the case's parameters in canonical form, every parameter the sweep may set
-        filled in; raise fmu.ParameterError naming a bad parameter and what it accepts."""
+        filled in; raise fmu.ParameterError naming a bad parameter and what it accepts (with
+        several bad parameters, preferably fmu.ParameterError.of(messages), one per problem:
+        sweep lists each problem with every case it affects)."""
         ...
 
     def defaults(self, names: Iterable[str]) -> dict[str, Any]:
@@ -89,8 +91,20 @@ class FmuTask:
         return {"fmu": self.fmu}
 
     def validate(self, case: Mapping[str, Any]) -> dict[str, Any]:
+        """Check every parameter of the case, not only up to the first bad one: the
+        ParameterError raised lists each problem (one per bad parameter, also in its
+        `problems` attribute), so that sweep can attribute each to all its cases."""
         mdl = _fmu.model(self.fmu)
-        return {k: mdl.canonical(k, v) for k, v in case.items()}
+        out: dict[str, Any] = {}
+        problems: list[str] = []
+        for k, v in case.items():
+            try:
+                out[k] = mdl.canonical(k, v)
+            except _fmu.ParameterError as e:
+                problems.append(str(e))
+        if problems:
+            raise _fmu.ParameterError.of(problems)
+        return out
 
     def defaults(self, names: Iterable[str]) -> dict[str, Any]:
         mdl = _fmu.model(self.fmu)
@@ -151,6 +165,32 @@ def _cases_of(grid: Any) -> list[Any]:
             raise _fmu.ParameterError(f"case {i} = {c!r} is not accepted: a list grid holds one dict of "
                                       "parameter values per case")
     return cases
+
+
+def _case_numbers(ix: Sequence[int]) -> str:
+    """Return every case number of the increasing `ix`, compactly: "case 3", "cases 1, 3, 5",
+    a run of 3 or more consecutive numbers as "4-9", an arithmetic progression of 4 or more
+    with a step above 1 as "1, 3, ..., 11" (its first two and last terms)."""
+    parts: list[str] = []
+    i, n = 0, len(ix)
+    while i < n:
+        j = i + 1
+        if j < n:
+            d = ix[j] - ix[i]
+            while j + 1 < n and ix[j + 1] - ix[j] == d:
+                j += 1
+            length = j - i + 1
+            if d == 1 and length >= 3:
+                parts.append(f"{ix[i]}-{ix[j]}")
+                i = j + 1
+                continue
+            if d > 1 and length >= 4:
+                parts.append(f"{ix[i]}, {ix[i + 1]}, ..., {ix[j]}")
+                i = j + 1
+                continue
+        parts.append(str(ix[i]))
+        i += 1
+    return ("case " if n == 1 else "cases ") + ", ".join(parts)
 
 
 def expand(grid: Grid) -> list[dict[str, Any]]:
@@ -341,16 +381,17 @@ def sweep(grid: Grid, client: Any = None, out: str | os.PathLike[str] | None = N
             raise _fmu.ParameterError("bad grid, nothing run: an empty list of cases; give at least one case")
     raw = expand(grid)
     names = list(dict.fromkeys(k for c in raw for k in c))
+    # Every problem of every case: a case with two bad parameters counts under both.
     errors: dict[str, list[int]] = {}
     cases: list[dict[str, Any]] = []
     for i, c in enumerate(raw):
         try:
             cases.append(task.validate(c))
         except _fmu.ParameterError as e:
-            errors.setdefault(str(e), []).append(i)
+            for m in getattr(e, "problems", None) or [str(e)]:
+                errors.setdefault(m, []).append(i)
     if errors:
-        lines = [f"{m} (case {', '.join(map(str, ix[:5]))}{', ...' if len(ix) > 5 else ''})"
-                 for m, ix in errors.items()]
+        lines = [f"{m} ({_case_numbers(ix)})" for m, ix in errors.items()]
         raise _fmu.ParameterError("bad grid, nothing run:\n  " + "\n  ".join(lines))
     defaults = task.defaults(names)
     cases = [{**defaults, **c} for c in cases]
