@@ -100,8 +100,10 @@ impl SolverError {
     }
 }
 
-/// Result alias of the library.
-pub type Result<T> = std::result::Result<T, SolverError>;
+/// Result alias of the library (the error defaults to [`SolverError`], so that
+/// `Result<T, E>` with another error still reads as the standard one after
+/// `use sphblast::prelude::*`).
+pub type Result<T, E = SolverError> = std::result::Result<T, E>;
 
 /// The message of a caught panic's payload (`&str` or `String`, as `panic!` makes them), or
 /// "(non-string panic payload)"; for the places that turn a panic into an error.

@@ -551,8 +551,14 @@ impl Serialize for Simulation {
 
 impl<'de> Deserialize<'de> for Simulation {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        let sim = Simulation::deserialize(d)?;
+        let mut sim = Simulation::deserialize(d)?;
         sim.check_restored().map_err(serde::de::Error::custom)?;
+        // h_max bounds the neighbour scan: never below the state's largest smoothing length
+        // (a saved file has exactly that, and keeps its bits; an edited one may not).
+        let h = (0..sim.particles.len()).map(|i| sim.smoothing_length(i)).fold(0.0, f64::max);
+        if !(sim.h_max >= h) {
+            sim.h_max = h;
+        }
         Ok(sim)
     }
 }
@@ -819,7 +825,8 @@ impl Simulation {
 
     /// The checks of [`Simulation::new`] on a deserialised state (not the initial-energy one:
     /// a running γ-law gas may sit at round-off below ε = 0), and that its particles are in
-    /// the order of their positions, its live end and burn fractions fit them.
+    /// the order of their positions, its live end (all of them without an active front) and
+    /// burn fractions fit them, its heating is one [`Simulation::set_heating`] accepts.
     fn check_restored(&self) -> Result<()> {
         Parts {
             particles: &self.particles,
@@ -844,17 +851,28 @@ impl Simulation {
         }
         check_ends(&self.particles, &self.boundaries)?;
         let n = self.particles.len();
-        if self.live > n {
-            return Err(SolverError::invalid("live", self.live, format!("<= {n}, the particle count")));
+        if self.live > n || (self.active_front.is_none() && self.live != n) {
+            let allowed = if self.active_front.is_some() {
+                format!("<= {n}, the particle count")
+            } else {
+                format!("{n}, every particle (no active front)")
+            };
+            return Err(SolverError::invalid("live", self.live, allowed));
+        }
+        if let Some(h) = self.heating {
+            if self.afterburn.is_some() {
+                return Err(SolverError::Unsupported("heating and an afterburn cannot be combined in one simulation".into()));
+            }
+            self.material_mass(h.material)?;
+            if !h.power.is_finite() {
+                return Err(SolverError::invalid("heating power", h.power, "finite"));
+            }
         }
         if !(self.burn_frac.is_empty() || self.burn_frac.len() == n) {
             return Err(SolverError::invalid("burn_frac length", self.burn_frac.len(), format!("0 or {n}, the particle count")));
         }
         if let Some(f) = self.burn_frac.iter().find(|f| !(0.0..=1.0).contains(*f)) {
             return Err(SolverError::invalid("burn fraction", f, "in [0, 1]"));
-        }
-        if !(self.h_max >= 0.0) {
-            return Err(SolverError::invalid("h_max", self.h_max, ">= 0"));
         }
         Ok(())
     }
@@ -960,15 +978,17 @@ impl Simulation {
         }
     }
 
-    /// The largest Mach number |u|/c of the active particles in the simulation's frame, with
-    /// the particle that has it (`None` if every particle is at rest). The pair form (`mode
-    /// paper`) depends on the frame: where this exceeds 1 its results can be O(1) wrong
-    /// (docs/method.md §3.4); the face form does not care.
+    /// The largest Mach number |u − V|/c of the active particles in the frame the pair form
+    /// solves its pairs in (V = 0, or the velocity of a retreating planar left wall:
+    /// docs/method.md §3.5), with the particle that has it (`None` if every particle is at
+    /// rest in it). The pair form (`mode paper`) depends on the frame: where this exceeds 1
+    /// its results can be O(1) wrong (§3.4); the face form does not care.
     pub fn max_mach(&self) -> Option<(usize, f64)> {
         let p = &self.particles;
+        let frame = crate::scheme::wall_frame(&self.boundaries, self.geometry, p, &self.materials);
         let mut best: Option<(usize, f64)> = None;
         for i in 0..p.len() {
-            let u = p.u[i][0].abs();
+            let u = (p.u[i][0] - frame).abs();
             if u == 0.0 || p.role[i] != Role::Active {
                 continue;
             }
@@ -980,6 +1000,22 @@ impl Simulation {
             }
         }
         best
+    }
+
+    /// A warning for a run of the pair form (`mode paper`) whose flow starts supersonic in the
+    /// frame it solves in ([`Simulation::max_mach`] above 1), where its results can be O(1)
+    /// wrong and need not converge; `None` for the face form or a subsonic start. The command
+    /// line prints it, the FMU logs it at initialisation.
+    pub fn paper_frame_warning(&self) -> Option<String> {
+        if self.config.mode != crate::config::Mode::Paper {
+            return None;
+        }
+        let (i, m) = self.max_mach().filter(|(_, m)| *m > 1.0)?;
+        Some(format!(
+            "mode paper (the pair form) depends on the frame, and the flow at the start is supersonic in the frame it solves in (|u - V|/c = {} at particle {i}, x = {}; V = 0, or a retreating left wall's velocity): its results can be O(1) wrong here and need not converge; mode corrected is frame independent",
+            crate::error::rounded(m),
+            crate::error::rounded(self.particles.x[i][0])
+        ))
     }
 
     /// The burn fraction F of particle i of a programmed burn ([`ProgrammedBurn`]): 1 without

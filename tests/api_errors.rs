@@ -171,7 +171,7 @@ fn an_edited_json_state_is_refused_with_the_field_it_got_wrong() {
     let load = |v: &serde_json::Value| serde_json::from_value::<Simulation>(v.clone()).map(|_| ()).map_err(|e| e.to_string());
     assert_eq!(load(&good), Ok(()));
     type Edit = fn(&mut serde_json::Value);
-    let edits: [(&str, Edit); 7] = [
+    let edits: [(&str, Edit); 9] = [
         ("particle 3 density", |v| v["particles"]["rho"][3] = (-1.0).into()),
         ("particles.u length", |v| {
             v["particles"]["u"].as_array_mut().unwrap().pop();
@@ -179,6 +179,9 @@ fn an_edited_json_state_is_refused_with_the_field_it_got_wrong() {
         ("particle 7 material", |v| v["particles"]["material"][7] = 9.into()),
         ("particle 10 position", |v| v["particles"]["x"][10] = serde_json::json!([-5.0])),
         ("live", |v| v["live"] = 100_000.into()),
+        // Without an active front every particle is live.
+        ("invalid value for live", |v| v["live"] = (v["live"].as_u64().unwrap() - 1).into()),
+        ("invalid value for material: 9", |v| v["heating"] = serde_json::json!({"material": 9, "power": 1.0})),
         ("cfl", |v| v["config"]["cfl"] = 7.0.into()),
         ("material 'left' gamma", |v| v["materials"][0]["eos"]["Ideal"]["gamma"] = 0.5.into()),
     ];

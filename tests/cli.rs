@@ -1046,8 +1046,11 @@ fn a_probe_inside_the_charge_is_warned_about() {
 /// 2.67) warns that the pair form depends on the frame; subsonic sod and the face form do not.
 #[test]
 fn mode_paper_warns_on_a_supersonic_start() {
-    let warned = |args: &[&str]| stderr(&ok(args)).contains("mode paper depends on the frame");
+    let warned = |args: &[&str]| stderr(&ok(args)).contains("mode paper (the pair form) depends on the frame");
     assert!(warned(&["run", "--scene", "sjogreen", "--mode", "paper", "--particles", "50"]));
+    // In a retreating piston's frame (the pair form's), the gas at rest moves at 3 > c = 1.18.
+    assert!(warned(&["run", "--scene", "piston", "--piston-velocity", "-3", "--mode", "paper", "--particles", "50"]));
+    assert!(!warned(&["run", "--scene", "piston", "--piston-velocity", "-1", "--mode", "paper", "--particles", "50"]));
     assert!(!warned(&["run", "--scene", "sod", "--mode", "paper", "--particles", "50"]));
     assert!(!warned(&["run", "--scene", "sjogreen", "--particles", "50"]));
 }

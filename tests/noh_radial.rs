@@ -112,3 +112,12 @@ fn radial_noh_converges_with_its_plateau_and_shock_in_place() {
         assert!(dm == 0.0 && de < 1e-13, "{geometry:?}: drifts mass {dm}, energy {de}");
     }
 }
+
+/// `noh_geometry` belongs to noh: another scene refuses anything but planar there, by name.
+#[test]
+fn another_scene_refuses_a_noh_geometry() {
+    let params = SceneParams { noh_geometry: Geometry::Spherical, ..SceneParams::for_scene(SceneKind::Sod) };
+    let Err(e) = scenes::build(SceneKind::Sod, &params) else { panic!("sod refuses it") };
+    let e = e.to_string();
+    assert!(e.contains("noh_geometry") && e.contains("spherical") && e.contains("planar for scene sod"), "{e}");
+}

@@ -166,7 +166,7 @@ fn clear_pe_timestamp(image: &mut [u8]) -> Result<(), String> {
         return Err("not a PE image (no MZ header)".into());
     }
     let e_lfanew = u32::from_le_bytes([image[0x3c], image[0x3d], image[0x3e], image[0x3f]]) as usize;
-    if image.len() < e_lfanew + 12 || &image[e_lfanew..e_lfanew + 4] != b"PE\0\0" {
+    if e_lfanew.checked_add(12).is_none_or(|end| image.len() < end) || &image[e_lfanew..e_lfanew + 4] != b"PE\0\0" {
         return Err(format!("not a PE image (no PE signature at e_lfanew = {e_lfanew:#x})"));
     }
     image[e_lfanew + 8..e_lfanew + 12].fill(0);

@@ -375,10 +375,11 @@ fn quiet_panics_in_guard() {
     ONCE.call_once(|| {
         let before = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if IN_GUARD.with(Cell::get) {
+            // try_with: a panic while the thread's locals are torn down is not guarded.
+            if IN_GUARD.try_with(Cell::get).unwrap_or(false) {
                 // The crate's own files only (relative paths): a dependency's path is absolute.
                 let at = info.location().filter(|l| !l.file().starts_with('/') && !l.file().contains(':'));
-                PANIC_AT.with(|p| *p.borrow_mut() = at.map(|l| format!(" at {}:{}", l.file(), l.line())));
+                let _ = PANIC_AT.try_with(|p| *p.borrow_mut() = at.map(|l| format!(" at {}:{}", l.file(), l.line())));
             } else {
                 before(info)
             }

@@ -48,20 +48,6 @@ fn output_identity(path: &std::path::Path) -> PathBuf {
     }
 }
 
-/// The pair form (`--mode paper`) on a flow that is supersonic in the scene's frame: its
-/// results depend on the frame and can be O(1) wrong there (docs/method.md §3.4).
-pub fn paper_frame_warning(sim: &Simulation) -> Option<String> {
-    if sim.config().mode != Mode::Paper {
-        return None;
-    }
-    let (i, m) = sim.max_mach().filter(|(_, m)| *m > 1.0)?;
-    Some(format!(
-        "mode paper depends on the frame, and the flow at the start is supersonic in the scene's frame (|u|/c = {} at particle {i}, x = {}): its results can be O(1) wrong here and need not converge; mode corrected is frame independent",
-        output::compact(m),
-        output::compact(sim.particles().x[i][0])
-    ))
-}
-
 /// Largest number of rows `--probe-dt` may ask for.
 pub const MAX_PROBE_ROWS: f64 = 1.0e7;
 /// Default of `--max-steps`.
@@ -195,7 +181,7 @@ pub struct RunArgs {
     pub charge_energy: Option<f64>,
     /// `sedov`, `free_air`, `noh`: symmetry; r is the distance from the centre plane, axis or
     /// point [default: spherical; noh: planar].
-    #[arg(long, value_parser = geometry_parser(), help_heading = "Scenes sedov, free_air")]
+    #[arg(long, value_parser = geometry_parser(), help_heading = "Scenes sedov, free_air, noh")]
     pub geometry: Option<Geometry>,
     /// `free_air`: the charge, JWL TNT products or an ideal-gas balloon [default: tnt].
     #[arg(long, value_parser = charge_model_parser(), help_heading = "Scenes sedov, free_air")]
@@ -889,7 +875,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         let material = scene.charge_material.ok_or_else(|| CliError::Failed(format!("scene {} has no charge", spec.kind.name())))?;
         sim.deposit_energy(material, e)?;
     }
-    if let Some(w) = paper_frame_warning(&sim) {
+    if let Some(w) = sim.paper_frame_warning() {
         eprintln!("warning: {w}");
     }
     if matches!(spec.kind, SceneKind::FreeAir | SceneKind::Charge) {

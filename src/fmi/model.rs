@@ -658,13 +658,7 @@ impl Run {
         {
             sim.deposit_energy(m, v.charge_energy)?;
         }
-        if config.mode == crate::config::Mode::Paper
-            && let Some((i, m)) = sim.max_mach().filter(|(_, m)| *m > 1.0)
-        {
-            notes.push(format!(
-                "mode = paper depends on the frame, and the flow at the start is supersonic in the scene's frame (|u|/c = {m:.4} at particle {i}): its results can be O(1) wrong here and need not converge; mode = corrected is frame independent"
-            ));
-        }
+        notes.extend(sim.paper_frame_warning());
         if matches!(kind, SceneKind::FreeAir | SceneKind::Charge) {
             notes.extend(crate::probes::inside_charge(&sim, &xs).into_iter().map(|(k, x, edge)| {
                 format!(

@@ -1202,6 +1202,29 @@ fn integer_twins_select_the_same_items_as_the_enumerations() {
     assert_eq!(twin_outputs("mode-enum", &m_enum, 0.1), twin_outputs("mode-twin", &m_twin, 0.1));
 }
 
+/// Mode paper on a flow that starts supersonic (sjogreen, |u|/c = 2.67) is logged at
+/// initialisation as frame dependent; on subsonic sod it is not.
+#[test]
+fn mode_paper_on_a_supersonic_start_is_logged() {
+    let paper = variables::mode_value(crate::config::Mode::Paper);
+    let hll = variables::solver_value(RiemannSolverKind::Hll);
+    for (scene, warned) in [(SceneKind::Sjogreen, true), (SceneKind::Sod, false)] {
+        let f = Fmu::new("paper");
+        for (v, x) in [
+            (Var::Scene, variables::scene_value(scene)),
+            (Var::Particles, 50),
+            (Var::Order, 1),
+            (Var::RiemannSolver, hll),
+            (Var::Mode, paper),
+        ] {
+            assert_eq!(f.set_int(v, x), FMI2_OK);
+        }
+        f.init(0.0, None);
+        let logged = f.messages().iter().any(|m| m.contains("mode paper (the pair form) depends on the frame"));
+        assert_eq!(logged, warned, "{scene:?}: {:?}", f.messages());
+    }
+}
+
 /// The start values of `particles` (-1) and `geometry` (default) are each scene's own
 /// defaults, as on the command line: free_air with nothing else set runs spherical at 20
 /// shells per charge radius, bitwise as with both set; the tubes run planar at 400; 0 and 1

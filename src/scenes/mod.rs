@@ -226,7 +226,7 @@ impl SceneKind {
                 "double rarefaction opening a vacuum: (1, -4, 0.4) | (1, 4, 0.4), x0 = 0.5, t_end = 0.1; exact (vacuum between x0 -/+ 0.26 t)"
             }
             SceneKind::Noh => {
-                "planar Noh, gamma = 5/3: rho = 1, u = -1, p = 1e-6 into a wall at x = 0, t_end = 0.6; analytic: shock at x = t/3, behind it rho = 4, u = 0, p = 4/3, eps = 1/2"
+                "Noh, gamma = 5/3: rho = 1, u = -1, p = 1e-6 into a wall at x = 0 (planar; --geometry cylindrical|spherical: into the axis or centre), t_end = 0.6; analytic: shock at x = t/3, behind it rho = 4, 16 or 64, u = 0, p = 4/3, 16/3 or 64/3, eps = 1/2"
             }
             SceneKind::Blast1e10 => "planar blast, pressure ratio 1e10: (1, 0, 1e4) | (1, 0, 1e-6), x0 = 0.5, t_end = 0.0038; exact",
             SceneKind::Mach100 => {
@@ -422,7 +422,8 @@ pub struct SceneParams {
     #[serde(default)]
     pub piston_velocity: Option<f64>,
     /// Symmetry of the `noh` scene: planar (the default), or the Noh problem converging on
-    /// the axis (cylindrical) or the centre (spherical).
+    /// the axis (cylindrical) or the centre (spherical). The other scenes refuse anything but
+    /// planar here ([`BlastSpec::geometry`] is the radial blasts' own and noh ignores it).
     #[serde(default)]
     pub noh_geometry: Geometry,
 }
@@ -467,7 +468,7 @@ pub enum Reference {
         /// The solution.
         solution: Arc<FvSolution>,
     },
-    /// The analytic planar Noh solution.
+    /// The analytic Noh solution (planar, cylindrical or spherical).
     Noh(Noh),
     /// The exact piston problem.
     Piston(Piston),
@@ -827,6 +828,13 @@ fn too_many_for_waves(n: usize, total: f64, t_end: f64, speed: f64) -> SolverErr
 
 /// Build a scene.
 pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
+    if kind != SceneKind::Noh && params.noh_geometry != Geometry::Planar {
+        return Err(SolverError::invalid(
+            "noh_geometry",
+            params.noh_geometry.name(),
+            format!("planar for scene {} (the geometry of the noh scene only)", kind.name()),
+        ));
+    }
     let n = params.particles;
     check_resolution(n)?;
     check_gamma(params.gamma)?;
