@@ -1,15 +1,30 @@
 #!/usr/bin/env bash
 # Create .venv (python3 -m venv; installs Debian's python3-venv first if python3 lacks
 # ensurepip, scripts/system_deps.sh) with the pinned packages of python_tests/requirements.txt
-# on first use; afterwards only re-install when the requirements changed.
+# (the tests'; it includes requirements-main.txt) on first use, or with those of
+# python_tests/requirements-main.txt alone (the main job's: fmpy, zig, cargo-zigbuild,
+# matplotlib) under SPHBLAST_VENV=main; afterwards only re-install when they changed.
 # Usage: scripts/fmu_env.sh            set up, print the venv's python
 #        scripts/fmu_env.sh CMD ARGS   set up, then run CMD with .venv/bin first on PATH
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv="$root/.venv"
-req="$root/python_tests/requirements.txt"
-stamp="$venv/.requirements.sha256"
-want="$(sha256sum "$req" | cut -d' ' -f1)"
+main_req="$root/python_tests/requirements-main.txt"
+full_req="$root/python_tests/requirements.txt"
+# The full set's stamp covers both files (it includes the main one).
+full_want="$(cat "$full_req" "$main_req" | sha256sum | cut -d' ' -f1)"
+main_want="$(sha256sum "$main_req" | cut -d' ' -f1)"
+full_stamp="$venv/.requirements.sha256"
+main_stamp="$venv/.requirements-main.sha256"
+if [[ "${SPHBLAST_VENV:-full}" == main ]]; then
+    req="$main_req" stamp="$main_stamp" want="$main_want"
+    # A venv with the full set has the main one too.
+    if [[ -f "$full_stamp" && "$(cat "$full_stamp")" == "$full_want" ]]; then
+        stamp="$full_stamp" want="$full_want"
+    fi
+else
+    req="$full_req" stamp="$full_stamp" want="$full_want"
+fi
 # (Re)create it when it is missing or has no pip (a `python3 -m venv` that failed half-way,
 # e.g. without Debian's python3-venv, leaves a bin/python behind).
 if ! { [[ -x "$venv/bin/python" ]] && "$venv/bin/python" -m pip --version; } >/dev/null 2>&1; then

@@ -4,7 +4,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-scripts/fmu_env.sh >/dev/null
+# The main job's Python packages only (fmpy, zig, cargo-zigbuild, matplotlib): scripts/test.sh
+# adds the tests' (libcosimpy, ecos, dask, pytest, ...).
+SPHBLAST_VENV=main scripts/fmu_env.sh >/dev/null
 export PATH="$root/.venv/bin:$PATH"
 cargo fmu
 python scripts/run_charge.py target/fmu/SphBlast.fmu --out-dir out "$@"

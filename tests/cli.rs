@@ -1042,6 +1042,17 @@ fn a_probe_inside_the_charge_is_warned_about() {
     assert!(!err.contains("probe 2"), "{err}");
 }
 
+/// A shock tube whose layout leaves the lighter gas's particles far apart says so (riemann
+/// with a density ratio 3.4e-5: 171x with the geometric layout); equal spacing and sod do not.
+#[test]
+fn a_coarse_light_side_is_warned_about() {
+    let warned = |args: &[&str]| stderr(&ok(args)).contains("farther apart than those of the denser one");
+    let riemann = ["run", "--scene", "riemann", "--left", "1,0,1", "--right", "3.4e-5,0,0.1", "--particles", "50"];
+    assert!(warned(&riemann));
+    assert!(!warned(&[&riemann[..], &["--layout", "equal_spacing"]].concat()));
+    assert!(!warned(&["run", "--scene", "sod", "--particles", "50"]));
+}
+
 /// `--mode paper` on a flow that starts supersonic in the scene's frame (sjogreen: |u|/c =
 /// 2.67) warns that the pair form depends on the frame; subsonic sod and the face form do not.
 #[test]

@@ -875,7 +875,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         let material = scene.charge_material.ok_or_else(|| CliError::Failed(format!("scene {} has no charge", spec.kind.name())))?;
         sim.deposit_energy(material, e)?;
     }
-    if let Some(w) = sim.paper_frame_warning() {
+    for w in sim.paper_frame_warning().into_iter().chain(scene.spacing_warning()) {
         eprintln!("warning: {w}");
     }
     if matches!(spec.kind, SceneKind::FreeAir | SceneKind::Charge) {

@@ -649,6 +649,8 @@ impl Run {
             return Err(SolverError::Conflict(no_wall_to_move(v.wall_velocity, kind)));
         }
         scene.setup.time = start_time;
+        // (The FMU has no layout parameter: its tubes take the scene's own.)
+        notes.extend(scene.spacing_warning());
         let mut sim = Simulation::new(scene.setup, config)?;
         if movable_wall && v.wall_velocity != 0.0 {
             sim.set_wall_velocity(Side::Right, v.wall_velocity)?;

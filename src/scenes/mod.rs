@@ -610,7 +610,32 @@ pub struct Scene {
     pub layout: Option<Layout>,
 }
 
+/// Largest ratio of the initial particle spacings in a shock tube ([`Scene::spacing_warning`])
+/// before the coarse side's waves are said to be under-resolved.
+pub const SPACING_RATIO_WARN: f64 = 30.0;
+
 impl Scene {
+    /// For a shock tube whose layout leaves one side's particles far apart (the largest over
+    /// the smallest initial spacing above [`SPACING_RATIO_WARN`]: a density ratio above 900
+    /// with the geometric layout, above 30 with equal masses), a warning that the waves in
+    /// that gas get few particles and that `equal_spacing` gives both sides N per unit length;
+    /// `None` otherwise (and for the other scenes, whose layouts are their own).
+    pub fn spacing_warning(&self) -> Option<String> {
+        let layout = self.layout.filter(|l| *l != Layout::EqualSpacing)?;
+        let p = &self.setup.particles;
+        let spacing = |i: usize| p.m[i] / p.rho[i];
+        let active = (0..p.len()).filter(|&i| p.role[i] == crate::particles::Role::Active);
+        let (lo, hi) = active.fold((f64::INFINITY, 0.0f64), |(lo, hi), i| (lo.min(spacing(i)), hi.max(spacing(i))));
+        let ratio = hi / lo;
+        (ratio > SPACING_RATIO_WARN).then(|| {
+            format!(
+                "with layout {} the particles of the lighter gas start {}x farther apart than those of the denser one: the waves in it get few particles; the equal_spacing layout (command line: --layout equal_spacing; the library: SceneParams::layout) gives both sides N per unit length",
+                layout.name(),
+                crate::error::rounded(ratio)
+            )
+        })
+    }
+
     /// A simulation of this scene with `config`, ready to run: its initial data and, where the
     /// scene has an energy of its own ([`Scene::charge_energy`]: `sedov`, the `free_air`
     /// balloon), that energy deposited into its charge. A caller that chooses the energy
