@@ -66,6 +66,18 @@ pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) ->
     Some(L1 { rho: e.rho / len, u: e.u / len, p: e.p / len, eps: e.eps / len })
 }
 
+/// The mean density Σ m_i / Σ v_i of the particles with centres strictly inside (a, b) (a
+/// plateau's density, away from the particles at its edges), or `None` if there is none.
+pub fn mean_density(sim: &Simulation, a: f64, b: f64) -> Option<f64> {
+    let p = sim.particles();
+    let (mut m, mut v) = (0.0, 0.0);
+    for i in (0..p.len()).filter(|&i| p.x[i][0] > a && p.x[i][0] < b) {
+        m += p.m[i];
+        v += p.volume(i);
+    }
+    (v > 0.0).then(|| m / v)
+}
+
 /// The ε overshoot at the contact of a Riemann problem (the "spike" of SY13):
 ///
 /// ```text

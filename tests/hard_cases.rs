@@ -149,14 +149,7 @@ fn noh_plateau_shock_position_and_wall_heating() {
     // Plateau density away from the wall and the shock: total mass / total volume of the
     // particles in [xs/4, 3xs/4]. Measured 3.625 at N = 400 (the cold inflow clumps before it
     // is shocked, see docs/benchmarks/hard_cases.md); bound 0.6 around 4.
-    let (mut m, mut v) = (0.0, 0.0);
-    for i in 0..p.len() {
-        if p.x[i][0] > 0.25 * xs && p.x[i][0] < 0.75 * xs {
-            m += p.m[i];
-            v += p.volume(i);
-        }
-    }
-    let plateau = m / v;
+    let plateau = sphblast::diagnostics::mean_density(&sim, 0.25 * xs, 0.75 * xs).unwrap();
     assert!((plateau - 4.0).abs() < 0.6, "plateau density {plateau} (exact 4)");
     // Shock position: midway between the last particle slowed below |u| = 1/2 and the next
     // (the inflow keeps u = -1 exactly until the shock). Measured 0.20145 at N = 400 (exact

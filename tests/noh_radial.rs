@@ -73,21 +73,15 @@ fn run(geometry: Geometry, n: usize) -> (f64, f64, f64, f64, f64) {
     sim.advance_to(scene.t_end).unwrap();
     let l1 = l1_errors(&sim, &scene.reference, scene.window).unwrap();
     let xs = exact.shock_position(sim.time());
-    let p = sim.particles();
     // Plateau: mass over volume of the particles in [xs/4, 3 xs/4] (away from the centre's
     // wall heating and from the shock).
-    let (mut m, mut v) = (0.0, 0.0);
-    for i in 0..p.len() {
-        if p.x[i][0] > 0.25 * xs && p.x[i][0] < 0.75 * xs {
-            m += p.m[i];
-            v += p.volume(i);
-        }
-    }
+    let plateau = sphblast::diagnostics::mean_density(&sim, 0.25 * xs, 0.75 * xs).unwrap();
+    let p = sim.particles();
     // Shock: midway between the last particle slowed below |u| = 1/2 and the next.
     let k = (0..p.len()).rev().find(|&i| p.u[i][0] > -0.5).unwrap();
     let x_num = 0.5 * (p.x[k][0] + p.x[k + 1][0]);
     let d = sim.drift();
-    (l1.rho, m / v, x_num - xs, d.mass.abs(), d.energy.abs())
+    (l1.rho, plateau, x_num - xs, d.mass.abs(), d.energy.abs())
 }
 
 #[test]
