@@ -223,25 +223,31 @@ pub fn write_plot(path: &Path, o: &Outcome) -> Result<(), CliError> {
 }
 
 /// The probe table printed after a run: one row per probe, SI units in the header.
-pub fn probe_table(probes: &[BlastProbe], geometry: Geometry) -> String {
+///
+/// `si`: the scene is in SI units (charge, free_air), so the columns name them; the
+/// dimensionless scenes' columns are in the units of their inputs and name none.
+pub fn probe_table(probes: &[BlastProbe], geometry: Geometry, si: bool) -> String {
     let Some(first) = probes.first() else { return String::new() };
-    let pos = if geometry.is_radial() { "r [m]" } else { "x [m]" };
+    let u = |name: &str, unit: &str| if si { format!("{name} [{unit}]") } else { name.to_string() };
+    let pos = u(if geometry.is_radial() { "r" } else { "x" }, "m");
     let mut out = format!(
-        "probes (overpressure = p - p_ambient, p_ambient = {} Pa; positive phase: the first one, up to the end time if still going on):\n",
-        num(first.ambient())
+        "probes (overpressure = p - p_ambient, p_ambient = {}{}; positive phase: the first one, up to the end time if still going on{}):\n",
+        num(first.ambient()),
+        if si { " Pa" } else { "" },
+        if si { "" } else { "; a dimensionless scene: values in the units of its inputs" }
     );
     out += &format!(
         "{:>5}  {:>10}  {:>22}  {:>16}  {:>21}  {:>14}  {:>7}  {:>18}  {:>20}  {:>21}  {}\n",
         "probe",
         pos,
-        "peak overpressure [Pa]",
-        "arrival time [s]",
-        "positive duration [s]",
-        "impulse [Pa s]",
+        u("peak overpressure", "Pa"),
+        u("arrival time", "s"),
+        u("positive duration", "s"),
+        u("impulse", "Pa s"),
         "decay b",
-        "underpressure [Pa]",
-        "neg. impulse [Pa s]",
-        "negative duration [s]",
+        u("underpressure", "Pa"),
+        u("neg. impulse", "Pa s"),
+        u("negative duration", "s"),
         "phases (positive, negative)"
     );
     let e = |v: f64| format!("{v:.4e}");
@@ -407,7 +413,7 @@ mod tests {
 
         #[test]
         fn table_has_one_row_per_probe_with_si_units() {
-            let t = probe_table(&three(), Geometry::Spherical);
+            let t = probe_table(&three(), Geometry::Spherical, true);
             let lines: Vec<&str> = t.lines().collect();
             assert_eq!(lines.len(), 5, "{t}");
             assert!(lines[0].contains("p_ambient = 1000 Pa"), "{t}");
@@ -440,8 +446,11 @@ mod tests {
             );
             assert_eq!(cells(lines[3]), ["2", "1", "2.0000e0", "5.0000e-1", "2.5000e0", "4.7500e0", "-", "-", "-", "-", "running"]);
             assert_eq!(cells(lines[4]), ["3", "2.5", "5.0000e-1", "-", "-", "-", "-", "-", "-", "-", "not", "arrived"]);
-            assert!(probe_table(&three(), Geometry::Planar).lines().nth(1).unwrap().contains("x [m]"));
-            assert_eq!(probe_table(&[], Geometry::Planar), "");
+            assert!(probe_table(&three(), Geometry::Planar, true).lines().nth(1).unwrap().contains("x [m]"));
+            // A dimensionless scene names no units.
+            let t = probe_table(&three(), Geometry::Planar, false);
+            assert!(!t.contains("[Pa]") && !t.contains("[m]") && t.contains("units of its inputs"), "{t}");
+            assert_eq!(probe_table(&[], Geometry::Planar, true), "");
         }
 
         #[test]

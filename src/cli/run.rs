@@ -1123,7 +1123,8 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     let mut text = String::new();
     text += &human_summary(&outcome.summary);
     if !outcome.probes.is_empty() {
-        text += &output::probe_table(&outcome.probes, outcome.sim.geometry());
+        let si = matches!(spec.kind, SceneKind::Charge | SceneKind::FreeAir);
+        text += &output::probe_table(&outcome.probes, outcome.sim.geometry(), si);
         text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash, &outcome.summary.kingery_bulmash_left_out, outcome.air);
     }
     if let Some(w) = &outcome.summary.wall {
@@ -1189,7 +1190,7 @@ mod tests {
         }
         assert!(probes[0]["arrival_time"].as_f64() < probes[1]["arrival_time"].as_f64());
         assert_eq!(o.probes[0].history().len() as u64, o.summary.steps + 1);
-        let table = output::probe_table(&o.probes, o.sim.geometry());
+        let table = output::probe_table(&o.probes, o.sim.geometry(), true);
         assert_eq!(table.lines().count(), 4, "{table}");
         assert!(table.contains("running"), "{table}");
     }
