@@ -8,5 +8,5 @@ cd "$root"
 # adds the tests' (libcosimpy, ecos, dask, pytest, ...).
 SPHBLAST_VENV=main scripts/fmu_env.sh >/dev/null
 export PATH="$root/.venv/bin:$PATH"
-cargo fmu
+cargo fmu >&2  # its stdout (the .fmu paths) to stderr: stdout is the probe table
 python scripts/run_charge.py target/fmu/SphBlast.fmu --out-dir out "$@"
