@@ -538,6 +538,12 @@ impl Body {
             for note in &run.notes {
                 header.log(FMI2_OK, Cat::Events, note);
             }
+            for w in &run.warnings {
+                header.log(FMI2_WARNING, Cat::Warning, &format!("fmi2ExitInitializationMode: {w}"));
+            }
+            if !run.warnings.is_empty() {
+                return Ok(FMI2_WARNING);
+            }
         }
         Ok(FMI2_OK)
     }

@@ -438,6 +438,12 @@ pub struct Run {
     /// Messages for the log at initialisation (info).
     #[serde(default)]
     pub notes: Vec<String>,
+    /// Warnings for the log at initialisation: the run goes on but may not measure what it
+    /// seems to (a probe inside the charge, mode paper on a supersonic start, a coarse light
+    /// side); fmi2ExitInitializationMode logs them with status fmi2Warning in
+    /// logStatusWarning and returns fmi2Warning.
+    #[serde(default)]
+    pub warnings: Vec<String>,
     /// Mean face pressure on the right wall over the last communication step (Pa):
     /// ΔI / h with I = Σ p* dt ([`crate::simulation::WallLoad::impulse`]); before the first
     /// step, the wall pressure at the start.
@@ -650,7 +656,7 @@ impl Run {
         }
         scene.setup.time = start_time;
         // (The FMU has no layout parameter: its tubes take the scene's own.)
-        notes.extend(scene.spacing_warning());
+        let mut warnings: Vec<String> = scene.spacing_warning().into_iter().collect();
         let mut sim = Simulation::new(scene.setup, config)?;
         if movable_wall && v.wall_velocity != 0.0 {
             sim.set_wall_velocity(Side::Right, v.wall_velocity)?;
@@ -660,9 +666,9 @@ impl Run {
         {
             sim.deposit_energy(m, v.charge_energy)?;
         }
-        notes.extend(sim.paper_frame_warning());
+        warnings.extend(sim.paper_frame_warning());
         if matches!(kind, SceneKind::FreeAir | SceneKind::Charge) {
-            notes.extend(crate::probes::inside_charge(&sim, &xs).into_iter().map(|(k, x, edge)| {
+            warnings.extend(crate::probes::inside_charge(&sim, &xs).into_iter().map(|(k, x, edge)| {
                 format!(
                     "probe[{}].position = {} m lies inside the charge, whose edge is at {edge:.6} m at the start: it reads the charge's own gas, not a blast arriving through the air",
                     k + 1,
@@ -686,6 +692,7 @@ impl Run {
             movable_wall,
             wall_gauge,
             notes,
+            warnings,
             wall_mean_pressure: None,
         })
     }

@@ -194,9 +194,24 @@ impl Fmu {
         unsafe { fmi2SetupExperiment(self.c, 0, 0.0, t0, stop.is_some() as i32, stop.unwrap_or(0.0)) }
     }
     pub fn init(&self, t0: f64, stop: Option<f64>) {
+        assert_eq!(self.init_status(t0, stop), FMI2_OK, "{:?}", self.messages());
+    }
+    /// Set up and enter initialisation; the status of fmi2ExitInitializationMode.
+    pub fn init_status(&self, t0: f64, stop: Option<f64>) -> fmi2Status {
         assert_eq!(self.setup(t0, stop), FMI2_OK);
         assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, FMI2_OK);
-        assert_eq!(unsafe { fmi2ExitInitializationMode(self.c) }, FMI2_OK, "{:?}", self.messages());
+        unsafe { fmi2ExitInitializationMode(self.c) }
+    }
+    /// The messages logged with status fmi2Warning in the category logStatusWarning.
+    pub fn warnings(&self) -> Vec<String> {
+        self.env
+            .log
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|(s, c, _)| *s == FMI2_WARNING && c == "logStatusWarning")
+            .map(|(_, _, m)| m.clone())
+            .collect()
     }
     pub fn step(&self, t: f64, h: f64) -> fmi2Status {
         unsafe { fmi2DoStep(self.c, t, h, 1) }
@@ -1202,8 +1217,8 @@ fn integer_twins_select_the_same_items_as_the_enumerations() {
     assert_eq!(twin_outputs("mode-enum", &m_enum, 0.1), twin_outputs("mode-twin", &m_twin, 0.1));
 }
 
-/// Mode paper on a flow that starts supersonic (sjogreen, |u|/c = 2.67) is logged at
-/// initialisation as frame dependent; on subsonic sod it is not.
+/// Mode paper on a flow that starts supersonic (sjogreen, |u|/c = 2.67) is a warning at
+/// initialisation (fmi2Warning, logStatusWarning); on subsonic sod it is not.
 #[test]
 fn mode_paper_on_a_supersonic_start_is_logged() {
     let paper = variables::mode_value(crate::config::Mode::Paper);
@@ -1219,8 +1234,9 @@ fn mode_paper_on_a_supersonic_start_is_logged() {
         ] {
             assert_eq!(f.set_int(v, x), FMI2_OK);
         }
-        f.init(0.0, None);
-        let logged = f.messages().iter().any(|m| m.contains("mode paper (the pair form) depends on the frame"));
+        let status = f.init_status(0.0, None);
+        assert_eq!(status, if warned { FMI2_WARNING } else { FMI2_OK }, "{scene:?}");
+        let logged = f.warnings().iter().any(|m| m.contains("mode paper (the pair form) depends on the frame"));
         assert_eq!(logged, warned, "{scene:?}: {:?}", f.messages());
     }
 }
@@ -1479,7 +1495,9 @@ fn the_unit_definitions_are_exactly_the_units_used() {
     assert_eq!(used, defined);
 }
 
-/// A probe inside the charge (free_air tnt) is noted in the log at initialisation.
+/// A probe inside the charge (free_air tnt) is a warning at initialisation: logged with
+/// status fmi2Warning in logStatusWarning, and fmi2ExitInitializationMode returns fmi2Warning
+/// (the run goes on).
 #[test]
 fn a_probe_inside_the_charge_is_noted() {
     let f = Fmu::new("probe-in-charge");
@@ -1487,8 +1505,10 @@ fn a_probe_inside_the_charge_is_noted() {
     assert_eq!(f.set_real(Var::ProbePosition(0), 0.01), FMI2_OK);
     // (The automatic ones then lie at k/8 of the farthest explicit one, 2 m: outside.)
     assert_eq!(f.set_real(Var::ProbePosition(7), 2.0), FMI2_OK);
-    f.init(0.0, Some(1e-5));
-    let m = f.messages().join("\n");
+    assert_eq!(f.init_status(0.0, Some(1e-5)), FMI2_WARNING);
+    assert_eq!(f.warnings().len(), 1, "{:?}", f.messages());
+    assert_eq!(f.step(0.0, 1e-5), FMI2_OK);
+    let m = f.warnings().join("\n");
     assert!(m.contains("probe[1].position = 0.01 m lies inside the charge, whose edge is at 0.052712 m"), "{m}");
     assert!(!m.contains("probe[2].position ="), "{m}");
 }

@@ -785,7 +785,13 @@ pub fn probe_positions(kind: SceneKind, params: &SceneParams, scene: &Scene, giv
                     return Err(SolverError::invalid(
                         field(),
                         g,
-                        format!("inside the {} domain [{lo}, {hi}], or -1 for automatic", kind.name()),
+                        format!(
+                            "inside the {} {} [{lo}, {hi}], or -1 for automatic",
+                            kind.name(),
+                            // Radial noh is scored (and probed) near its shock, not over the
+                            // whole gas.
+                            if kind == SceneKind::Noh && params.noh_geometry != Geometry::Planar { "scored window" } else { "domain" }
+                        ),
                     ));
                 }
                 g
