@@ -168,6 +168,17 @@ def test_bad_parameters_name_the_parameter_and_what_it_takes(fmu, params, words)
         assert w in str(e.value), (w, str(e.value))
 
 
+def test_a_warning_of_the_fmu_is_a_python_warning(fmu):
+    """The FMU's fmi2Warning messages (here a shock tube whose light side starts 171x coarser)
+    reach the caller as FmuWarning after the run, which is not changed by them."""
+    with pytest.warns(sphblast.FmuWarning, match="171.499x farther apart"):
+        df = sphblast.simulate(fmu, stop_time=0.05, step=0.05, scene="riemann", particles=50, **{"right.density": 3.4e-5})
+    assert np.isfinite(df["total_energy"]).all()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", sphblast.FmuWarning)
+        sphblast.simulate(fmu, stop_time=0.05, step=0.05, scene="sod", particles=50)
+
+
 def test_find_fmu(fmu, monkeypatch, tmp_path):
     monkeypatch.setenv("SPHBLAST_FMU", str(tmp_path / "none.fmu"))
     with pytest.raises(FileNotFoundError, match="none.fmu"):

@@ -16,6 +16,10 @@ full_want="$(cat "$full_req" "$main_req" | sha256sum | cut -d' ' -f1)"
 main_want="$(sha256sum "$main_req" | cut -d' ' -f1)"
 full_stamp="$venv/.requirements.sha256"
 main_stamp="$venv/.requirements-main.sha256"
+case "${SPHBLAST_VENV:-full}" in
+    main | full) ;;
+    *) echo "fmu_env: SPHBLAST_VENV=${SPHBLAST_VENV} is not main or full" >&2; exit 2 ;;
+esac
 if [[ "${SPHBLAST_VENV:-full}" == main ]]; then
     req="$main_req" stamp="$main_stamp" want="$main_want"
     # A venv with the full set has the main one too.
@@ -36,6 +40,9 @@ if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$want" ]]; then
     echo "fmu_env: installing $req" >&2
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r "$req"
     echo "$want" > "$stamp"
+    # Keep the two stamps true together: a full install holds the main set; a main-only
+    # install may have changed pins the full set's stamp vouched for.
+    if [[ "$stamp" == "$full_stamp" ]]; then echo "$main_want" > "$main_stamp"; else rm -f "$full_stamp"; fi
 fi
 # The Rust target of the win64 DLLs that `cargo fmu` cross-links with zig (docs/windows.md).
 # Idempotent; where it cannot be installed `cargo fmu` writes linux64-only .fmu files with a

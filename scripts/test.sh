@@ -14,7 +14,7 @@ scripts/system_deps.sh libclang libtbb venv
 export SPHBLAST_REQUIRE_ECOS=1
 # The Python environment: `cargo fmu` builds with cargo-zigbuild from it (fmu_env.sh also adds
 # the Rust target x86_64-pc-windows-gnu). Every .fmu must carry its win64 DLL here.
-scripts/fmu_env.sh >/dev/null
+SPHBLAST_VENV=full scripts/fmu_env.sh >/dev/null
 export SPHBLAST_REQUIRE_WIN64=1
 export PATH="$root/.venv/bin:$PATH"
 # The sphblast Python package (python/) into the venv, re-installed on every run so that the

@@ -1048,9 +1048,17 @@ fn a_probe_inside_the_charge_is_warned_about() {
 fn a_coarse_light_side_is_warned_about() {
     let warned = |args: &[&str]| stderr(&ok(args)).contains("farther apart than those of the denser one");
     let riemann = ["run", "--scene", "riemann", "--left", "1,0,1", "--right", "3.4e-5,0,0.1", "--particles", "50"];
-    assert!(warned(&riemann));
+    assert!(stderr(&ok(&riemann)).contains("start 171.499x farther apart"));
     assert!(!warned(&[&riemann[..], &["--layout", "equal_spacing"]].concat()));
     assert!(!warned(&["run", "--scene", "sod", "--particles", "50"]));
+    // The threshold (30x): leblanc's 1000:1 in the geometric layout (31.6x) warns, a density
+    // ratio of 800 (28.3x) does not; equal masses warn from a ratio of 30 on.
+    assert!(warned(&["run", "--scene", "leblanc", "--layout", "geometric", "--particles", "50"]));
+    let tube = |right: &'static str, layout: &'static str| {
+        ["run", "--scene", "riemann", "--left", "1,0,1", "--right", right, "--layout", layout, "--particles", "50"]
+    };
+    assert!(!warned(&tube("1.25e-3,0,0.1", "geometric")));
+    assert!(warned(&tube("0.025,0,0.1", "equal_mass")));
 }
 
 /// `--mode paper` on a flow that starts supersonic in the scene's frame (sjogreen: |u|/c =

@@ -12,7 +12,7 @@
 //!
 //! The shared library is built with `cargo zigbuild --release --lib --target
 //! x86_64-unknown-linux-gnu.2.17` so that it loads on any Linux with glibc >= 2.17
-//! (docs/fmi.md §9). cargo-zigbuild and ziglang are Python packages (python_tests/requirements.txt): the tool looks for
+//! (docs/fmi.md §9). cargo-zigbuild and ziglang are Python packages (python_tests/requirements-main.txt): the tool looks for
 //! `cargo-zigbuild` on PATH and in `.venv/bin` (made by `scripts/fmu_env.sh`). Without it
 //! the tool falls back to a native `cargo build --release --lib` and says so loudly.
 //! The XML comes from the same table as the binary (`sphblast::fmi`), linked in as a library.

@@ -878,7 +878,7 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
     for w in sim.paper_frame_warning().into_iter().chain(scene.spacing_warning()) {
         eprintln!("warning: {w}");
     }
-    if matches!(spec.kind, SceneKind::FreeAir | SceneKind::Charge) {
+    if spec.kind.is_si() {
         for (k, x, edge) in probes::inside_charge(&sim, &scene.probes) {
             eprintln!(
                 "warning: probe {} at {} m lies inside the charge, whose edge is at {} m at the start: it reads the charge's own gas, not a blast arriving through the air",
@@ -1123,7 +1123,7 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     let mut text = String::new();
     text += &human_summary(&outcome.summary);
     if !outcome.probes.is_empty() {
-        let si = matches!(spec.kind, SceneKind::Charge | SceneKind::FreeAir);
+        let si = spec.kind.is_si();
         text += &output::probe_table(&outcome.probes, outcome.sim.geometry(), si);
         text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash, &outcome.summary.kingery_bulmash_left_out, outcome.air);
     }

@@ -667,7 +667,7 @@ impl Run {
             sim.deposit_energy(m, v.charge_energy)?;
         }
         warnings.extend(sim.paper_frame_warning());
-        if matches!(kind, SceneKind::FreeAir | SceneKind::Charge) {
+        if kind.is_si() {
             warnings.extend(crate::probes::inside_charge(&sim, &xs).into_iter().map(|(k, x, edge)| {
                 format!(
                     "probe[{}].position = {} m lies inside the charge, whose edge is at {edge:.6} m at the start: it reads the charge's own gas, not a blast arriving through the air",

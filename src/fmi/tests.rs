@@ -1241,6 +1241,21 @@ fn mode_paper_on_a_supersonic_start_is_logged() {
     }
 }
 
+/// A shock tube whose lighter gas starts coarse (riemann, densities 1 | 3.4e-5) is a warning
+/// at initialisation, told even with logging off (a status other than fmi2OK always is).
+#[test]
+fn a_coarse_light_side_is_a_warning_even_with_logging_off() {
+    let f = Fmu::new("coarse");
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, std::ptr::null()) }, FMI2_OK);
+    assert_eq!(f.set_int(Var::Scene, variables::scene_value(SceneKind::Riemann)), FMI2_OK);
+    assert_eq!(f.set_int(Var::Particles, 50), FMI2_OK);
+    assert_eq!(f.set_real(Var::RightDensity, 3.4e-5), FMI2_OK);
+    assert_eq!(f.init_status(0.0, None), FMI2_WARNING);
+    let w = f.warnings();
+    assert!(w.len() == 1 && w[0].contains("171.499x farther apart"), "{w:?}");
+    assert!(f.messages().iter().all(|m| !m.contains("scene riemann (")), "the info lines stay off: {:?}", f.messages());
+}
+
 /// The start values of `particles` (-1) and `geometry` (default) are each scene's own
 /// defaults, as on the command line: free_air with nothing else set runs spherical at 20
 /// shells per charge radius, bitwise as with both set; the tubes run planar at 400; 0 and 1

@@ -253,6 +253,12 @@ impl SceneKind {
         matches!(self, SceneKind::Sedov | SceneKind::FreeAir)
     }
 
+    /// Is the scene in SI units with a charge of its own (`charge`, `free_air`)? The others
+    /// are dimensionless (docs/cli.md, "Units").
+    pub fn is_si(self) -> bool {
+        matches!(self, SceneKind::Charge | SceneKind::FreeAir)
+    }
+
     /// Does the scene take a geometry other than planar: the radial blasts and `noh` (the
     /// Noh problem in cylindrical and spherical symmetry; planar by default)?
     pub fn takes_geometry(self) -> bool {
@@ -611,7 +617,9 @@ pub struct Scene {
 }
 
 /// Largest ratio of the initial particle spacings in a shock tube ([`Scene::spacing_warning`])
-/// before the coarse side's waves are said to be under-resolved.
+/// before the coarse side's waves are said to be under-resolved: below Leblanc's 1000:1 tube
+/// in the geometric layout (31.6x), which needs equal spacing (docs/benchmarks/
+/// second_order.md, "Particle layout": its low-density side is where the waves are).
 pub const SPACING_RATIO_WARN: f64 = 30.0;
 
 impl Scene {
@@ -629,7 +637,7 @@ impl Scene {
         let ratio = hi / lo;
         (ratio > SPACING_RATIO_WARN).then(|| {
             format!(
-                "with layout {} the particles of the lighter gas start {}x farther apart than those of the denser one: the waves in it get few particles; the equal_spacing layout (command line: --layout equal_spacing; the library: SceneParams::layout) gives both sides N per unit length",
+                "with layout {} the particles of the lighter gas start {}x farther apart than those of the denser one: the waves in it get few particles; the equal_spacing layout (command line: --layout equal_spacing; library: SceneParams::layout; not settable in the FMU, whose tubes take their own layout) gives both sides N per unit length",
                 layout.name(),
                 crate::error::rounded(ratio)
             )

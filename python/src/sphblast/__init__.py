@@ -5,12 +5,12 @@ sweep(grid)    many runs on dask -> one row per case, optionally a Parquet file,
 pi_diagram(z, mu, structure)  P-I iso-damage curves of the Sdof FMU under SphBlast wall loads
 """
 
-from .fmu import FmuError, Model, ParameterError, find_fmu, model, simulate
+from .fmu import FmuError, FmuWarning, Model, ParameterError, find_fmu, model, simulate
 from .pi import (WallLoad, charge_for_ductility, impulsive_asymptote, pi_diagram, plot_pi,
                  quasi_static_asymptote, sdof_ductility, wall_load)
 from .sweeps import FmuTask, Task, expand, failed, sweep, SweepAborted
 
 __all__ = ["simulate", "sweep", "expand", "failed", "find_fmu", "model", "Model", "FmuTask", "Task",
-           "ParameterError", "FmuError", "SweepAborted", "pi_diagram", "plot_pi", "wall_load", "WallLoad",
+           "ParameterError", "FmuError", "FmuWarning", "SweepAborted", "pi_diagram", "plot_pi", "wall_load", "WallLoad",
            "charge_for_ductility", "sdof_ductility", "impulsive_asymptote", "quasi_static_asymptote"]
 __version__ = "0.1.0"

@@ -15,6 +15,7 @@ import os
 import shutil
 import tempfile
 import threading
+import warnings
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,6 +46,12 @@ class ParameterError(ValueError):
 
 class FmuError(RuntimeError):
     """An FMU call failed; the message carries the FMU's own error log lines."""
+
+
+class FmuWarning(UserWarning):
+    """The FMU logged a warning (status fmi2Warning): the run went on but may not measure what
+    it seems to (a probe inside the charge, mode paper on a supersonic start, a coarse light
+    side of a shock tube). Emitted through Python's `warnings` after the run."""
 
 
 def check_fmu(path: str | os.PathLike[str], what: str = "FMU") -> Path:
@@ -355,10 +362,13 @@ def run(mdl: Model, unzipdir: str, parameters: Mapping[str, Any], stop_time: flo
     from fmpy.logging import addLoggerProxy
 
     log: list[str] = []
+    warned: list[str] = []
 
     def logger(env: Any, name: Any, status: int, category: Any, message: Any) -> None:
         if status >= 2:  # discard, error, fatal
             log.append(message.decode(errors="replace"))
+        elif status == 1:  # warning: told once the run is over
+            warned.append(message.decode(errors="replace"))
 
     cb = fmi2CallbackFunctions()
     cb.logger = fmi2CallbackLoggerTYPE(logger)
@@ -428,6 +438,8 @@ def run(mdl: Model, unzipdir: str, parameters: Mapping[str, Any], stop_time: flo
             slave.freeInstance()
         else:
             slave.freeLibrary()
+    for w in warned:
+        warnings.warn(w, FmuWarning, stacklevel=2)
     return times, rows
 
 
