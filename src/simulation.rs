@@ -555,9 +555,8 @@ impl<'de> Deserialize<'de> for Simulation {
         sim.check_restored().map_err(serde::de::Error::custom)?;
         // h_max bounds the neighbour scan: never below the state's largest smoothing length
         // (a saved file has exactly that, and keeps its bits; an edited one may not).
-        let h = (0..sim.particles.len()).map(|i| sim.smoothing_length(i)).fold(0.0, f64::max);
-        if !(sim.h_max >= h) {
-            sim.h_max = h;
+        if !(sim.h_max >= sim.largest_smoothing_length()) {
+            sim.update_h_max();
         }
         Ok(sim)
     }
@@ -860,13 +859,7 @@ impl Simulation {
             return Err(SolverError::invalid("live", self.live, allowed));
         }
         if let Some(h) = self.heating {
-            if self.afterburn.is_some() {
-                return Err(SolverError::Unsupported("heating and an afterburn cannot be combined in one simulation".into()));
-            }
-            self.material_mass(h.material)?;
-            if !h.power.is_finite() {
-                return Err(SolverError::invalid("heating power", h.power, "finite"));
-            }
+            self.check_heating(h)?;
         }
         if !(self.burn_frac.is_empty() || self.burn_frac.len() == n) {
             return Err(SolverError::invalid("burn_frac length", self.burn_frac.len(), format!("0 or {n}, the particle count")));
@@ -1289,15 +1282,22 @@ impl Simulation {
     /// Set (or clear) a continuous energy source, applied in every substep.
     pub fn set_heating(&mut self, heating: Option<Heating>) -> Result<()> {
         if let Some(h) = heating {
-            if self.afterburn.is_some() {
-                return Err(SolverError::Unsupported("heating and an afterburn cannot be combined in one simulation".into()));
-            }
-            self.material_mass(h.material)?;
-            if !h.power.is_finite() {
-                return Err(SolverError::invalid("heating power", h.power, "finite"));
-            }
+            self.check_heating(h)?;
         }
         self.heating = heating;
+        Ok(())
+    }
+
+    /// A heating this simulation can take: no afterburn beside it, a material with active
+    /// particles, a finite power.
+    fn check_heating(&self, h: Heating) -> Result<()> {
+        if self.afterburn.is_some() {
+            return Err(SolverError::Unsupported("heating and an afterburn cannot be combined in one simulation".into()));
+        }
+        self.material_mass(h.material)?;
+        if !h.power.is_finite() {
+            return Err(SolverError::invalid("heating power", h.power, "finite"));
+        }
         Ok(())
     }
 
@@ -1537,8 +1537,13 @@ impl Simulation {
     }
 
     fn update_h_max(&mut self) {
-        self.h_max = (0..self.particles.len()).map(|i| self.smoothing_length(i)).fold(0.0, f64::max);
+        self.h_max = self.largest_smoothing_length();
         self.h_suffix.clear();
+    }
+
+    /// The largest smoothing length of the current state.
+    fn largest_smoothing_length(&self) -> f64 {
+        (0..self.particles.len()).map(|i| self.smoothing_length(i)).fold(0.0, f64::max)
     }
 
     fn check_walls(&self) -> Result<()> {

@@ -631,7 +631,7 @@ impl Scene {
     pub fn spacing_warning(&self) -> Option<String> {
         let layout = self.layout.filter(|l| *l != Layout::EqualSpacing)?;
         let p = &self.setup.particles;
-        let spacing = |i: usize| p.m[i] / p.rho[i];
+        let spacing = |i: usize| p.volume(i);
         let active = (0..p.len()).filter(|&i| p.role[i] == crate::particles::Role::Active);
         let (lo, hi) = active.fold((f64::INFINITY, 0.0f64), |(lo, hi), i| (lo.min(spacing(i)), hi.max(spacing(i))));
         let ratio = hi / lo;
