@@ -395,7 +395,7 @@ pub fn base_of(d: &VarDef) -> BaseType {
 pub use crate::probes::{ARRIVAL_FRACTION, sample};
 
 /// The FMU outputs of one library probe.
-fn probe_outputs(p: &BlastProbe) -> ProbeOutputs {
+fn probe_outputs(p: &BlastProbe, start_time: f64) -> ProbeOutputs {
     let last = p.last();
     ProbeOutputs {
         pressure: last.p,
@@ -403,7 +403,7 @@ fn probe_outputs(p: &BlastProbe) -> ProbeOutputs {
         velocity: last.u,
         peak_pressure: p.peak_pressure(),
         impulse: p.impulse(),
-        arrival_time: p.arrival_time(),
+        arrival_time: absolute_arrival(p.arrival_time(), start_time),
         positive_duration: p.positive_duration(),
         peak_underpressure: p.peak_underpressure(),
         negative_impulse: p.negative_impulse(),
@@ -411,11 +411,34 @@ fn probe_outputs(p: &BlastProbe) -> ProbeOutputs {
     }
 }
 
+/// A solver error whose times are the run's clock, with the master's times instead.
+fn master_clock(mut e: SolverError, start_time: f64) -> SolverError {
+    match &mut e {
+        SolverError::NonPhysicalState { time, .. } | SolverError::StepSizeTooSmall { time, .. } => *time += start_time,
+        SolverError::StepBudget { time, target, .. } | SolverError::TimeBeforeCurrent { time, target } => {
+            *time += start_time;
+            *target += start_time;
+        }
+        _ => {}
+    }
+    e
+}
+
+/// An arrival time of the run's own clock (time since the start; −1: not arrived) as the
+/// master's time: `start_time` + τ, the −1 marker kept.
+fn absolute_arrival(tau: f64, start_time: f64) -> f64 {
+    if tau < 0.0 { tau } else { start_time + tau }
+}
+
 /// A running scene: the simulation, its probes and the energy bookkeeping of the charge.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Run {
-    /// The simulation.
+    /// The simulation. Its clock is the time since the experiment's start,
+    /// τ = t − `start_time`: the programmed burn and the afterburn window are timed from the
+    /// detonation at τ = 0, and substeps are added to τ, not to a large absolute time.
     pub sim: Simulation,
+    /// The start time of fmi2SetupExperiment (s): master time t = `start_time` + τ.
+    pub start_time: f64,
     /// Which scene.
     pub kind: SceneKind,
     /// Material of the charge (charge scene).
@@ -647,14 +670,13 @@ impl Run {
             piston_velocity: None,
             noh_geometry: if kind == SceneKind::Noh { geometry } else { Geometry::Planar },
         };
-        let mut scene = scenes::build(kind, &params)?;
+        let scene = scenes::build(kind, &params)?;
         let xs = scenes::probe_positions(kind, &params, &scene, &given)?;
         let right_wall = matches!(scene.setup.boundaries.right, crate::boundary::End::Wall { .. });
         let movable_wall = (right_wall && !matches!(kind, SceneKind::Sedov | SceneKind::FreeAir)) || params.blast.wall_standoff.is_some();
         if v.wall_velocity != 0.0 && !movable_wall {
             return Err(SolverError::Conflict(no_wall_to_move(v.wall_velocity, kind)));
         }
-        scene.setup.time = start_time;
         // (The FMU has no layout parameter: its tubes take the scene's own.)
         let mut warnings: Vec<String> = scene.spacing_warning().into_iter().collect();
         let mut sim = Simulation::new(scene.setup, config)?;
@@ -683,6 +705,7 @@ impl Run {
         let wall_gauge = if right_wall { Some(crate::probes::wall_gauge(&sim, ambient, false)?) } else { None };
         Ok(Run {
             sim,
+            start_time,
             kind,
             charge_material: scene.charge_material,
             ambient,
@@ -697,11 +720,12 @@ impl Run {
         })
     }
 
-    /// Advance to `target`, releasing the charge energy rise up to `charge_energy` uniformly
+    /// Advance to the master time `target` (the run's clock to `target` − `start_time`), releasing the charge energy rise up to `charge_energy` uniformly
     /// over the step and moving the right wall at `wall_velocity`. On error the run is left
     /// part-way: callers step a clone.
     pub fn step(&mut self, target: f64, charge_energy: f64, wall_velocity: f64) -> Result<AdvanceReport, SolverError> {
-        let h = target - self.sim.time();
+        let tau = target - self.start_time;
+        let h = tau - self.sim.time();
         let rise = charge_energy - self.released;
         if let Some(m) = self.charge_material
             && rise > 0.0
@@ -712,7 +736,8 @@ impl Run {
             self.sim.set_wall_velocity(Side::Right, wall_velocity)?;
         }
         let impulse = self.sim.wall_load(Side::Right).impulse;
-        let rep = crate::probes::advance_with_gauges(&mut self.sim, target, &mut self.probes, self.wall_gauge.as_mut())?;
+        let rep = crate::probes::advance_with_gauges(&mut self.sim, tau, &mut self.probes, self.wall_gauge.as_mut())
+            .map_err(|e| master_clock(e, self.start_time))?;
         self.wall_mean_pressure = Some((self.sim.wall_load(Side::Right).impulse - impulse) / h);
         self.sim.set_heating(None)?;
         self.released = charge_energy;
@@ -745,14 +770,14 @@ impl Run {
             wall_pressure,
             wall_peak_pressure: wall.map_or(0.0, |(_, g)| g.peak_pressure().max(wall_pressure)),
             wall_impulse: wall.map_or(0.0, |(_, g)| g.impulse()),
-            wall_arrival_time: wall.map_or(-1.0, |(_, g)| g.arrival_time()),
+            wall_arrival_time: wall.map_or(-1.0, |(_, g)| absolute_arrival(g.arrival_time(), self.start_time)),
             wall_position: wall.map_or(0.0, |(x, _)| x),
             wall_work: wall.map_or(0.0, |_| sim.wall_load(Side::Right).work),
             wall_mean_pressure: wall.map_or(0.0, |_| self.wall_mean_pressure.unwrap_or(wall_pressure)),
             particle_count: clamp(n as u64),
             step_count: clamp(st.steps),
             clipped_pairs: clamp(st.clipped_pairs),
-            probes: std::array::from_fn(|k| probe_outputs(&self.probes[k])),
+            probes: std::array::from_fn(|k| probe_outputs(&self.probes[k], self.start_time)),
         }
     }
 }

@@ -15,7 +15,7 @@ use super::instance::Core;
 /// Magic bytes of a serialized state.
 pub const MAGIC: &[u8; 8] = b"SPHBFMU2";
 /// Format version.
-pub const VERSION: u16 = 2;
+pub const VERSION: u16 = 3;
 
 fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;

@@ -1527,3 +1527,54 @@ fn a_probe_inside_the_charge_is_noted() {
     assert!(m.contains("probe[1].position = 0.01 m lies inside the charge, whose edge is at 0.052712 m"), "{m}");
     assert!(!m.contains("probe[2].position ="), "{m}");
 }
+
+/// The start time of fmi2SetupExperiment only shifts the clock: the programmed burn and the
+/// afterburn window count from the detonation at the start, substeps are added to the time
+/// since the start (not to a large absolute time), and arrival times come out as master
+/// times. Runs started at 0.75 s and 1000 s give the outputs of the run started at 0, up to
+/// the round-off of the master's communication points t0 + k h (the arrivals less t0).
+#[test]
+fn a_start_time_only_shifts_the_clock() {
+    let h = 1e-5;
+    let steps = 40;
+    let run = |t0: f64| {
+        let f = Fmu::new("start-time");
+        free_air_wall(&f, 10, 0.6);
+        assert_eq!(f.set_real(Var::AfterburnEnergy, 2e9), FMI2_OK);
+        assert_eq!(f.set_real(Var::AfterburnStart, 2e-5), FMI2_OK);
+        assert_eq!(f.set_real(Var::AfterburnEnd, 1e-4), FMI2_OK);
+        f.init(t0, Some(t0 + steps as f64 * h));
+        let mut t = t0;
+        for k in 1..=steps {
+            let next = t0 + k as f64 * h;
+            assert_eq!(f.step(t, next - t), FMI2_OK, "t0 = {t0}: {:?}", f.messages());
+            t = next;
+        }
+        let probes: Vec<[f64; 4]> = (0..3)
+            .map(|k| {
+                let at = |field| f.real(Var::Probe(k, field));
+                [at(ProbeField::PeakPressure), at(ProbeField::Impulse), at(ProbeField::Pressure), at(ProbeField::ArrivalTime) - t0]
+            })
+            .collect();
+        let wall = [f.real(Var::WallPeakPressure), f.real(Var::WallImpulse), f.real(Var::WallArrivalTime) - t0];
+        (probes, wall, f.real(Var::TotalEnergy))
+    };
+    let (p0, w0, e0) = run(0.0);
+    assert!(p0.iter().all(|p| p[3] > 0.0), "the blast reaches every probe: {p0:?}");
+    assert!(w0[2] > 0.0, "and the wall: {w0:?}");
+    for t0 in [0.75, 1e3] {
+        let (p, w, e) = run(t0);
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+        let mut worst = rel(e, e0);
+        for (a, b) in p.iter().zip(&p0) {
+            for j in 0..4 {
+                worst = worst.max(rel(a[j], b[j]));
+            }
+        }
+        for j in 0..3 {
+            worst = worst.max(rel(w[j], w0[j]));
+        }
+        println!("start time {t0}: largest relative difference from the run started at 0: {worst:.2e}");
+        assert!(worst < 1e-6, "start time {t0}: {worst:e}");
+    }
+}
