@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{8ed3ddb9-ee74-57c6-deb2-fefc021419ff}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SphBlast" guid="{2ea8581f-73b4-af00-f610-c3e4bbaba451}" description="Godunov-type SPH (Sirotkin &amp; Yoh 2013) blast-wave and shock-tube solver, planar, cylindrical or spherical: charge_energy in, probe pressure histories out" author="sphblast contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="sphblast 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SphBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -246,27 +246,27 @@
       <Real unit="m" start="-1.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="scene_id" valueReference="40" description="Integer twin of the Enumeration scene, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use scene; else the item number (1=sod, 2=sjogreen, 3=blast_left, 4=blast_right, 5=collision, 6=woodward_colella, 7=riemann, 8=charge, 9=leblanc, 10=vacuum, 11=noh, 12=blast_1e10, 13=mach100, 14=sedov, 15=free_air), which is then used; with scene also set away from its start value (8) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="scene_id" valueReference="40" description="Integer twin of the Enumeration scene, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use scene; else the item number (1=sod, 2=sjogreen, 3=blast_left, 4=blast_right, 5=collision, 6=woodward_colella, 7=riemann, 8=charge, 9=leblanc, 10=vacuum, 11=noh, 12=blast_1e10, 13=mach100, 14=sedov, 15=free_air), which is then used; with scene also set (fmi2SetInteger, even to its start value 8) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="15" start="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="riemann_solver_id" valueReference="41" description="Integer twin of the Enumeration riemann_solver, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use riemann_solver; else the item number (1=llf, 2=hll, 3=exact, 4=hllc), which is then used; with riemann_solver also set away from its start value (4) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="riemann_solver_id" valueReference="41" description="Integer twin of the Enumeration riemann_solver, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use riemann_solver; else the item number (1=llf, 2=hll, 3=exact, 4=hllc), which is then used; with riemann_solver also set (fmi2SetInteger, even to its start value 4) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="mode_id" valueReference="42" description="Integer twin of the Enumeration mode, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use mode; else the item number (1=corrected, 2=paper), which is then used; with mode also set away from its start value (1) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mode_id" valueReference="42" description="Integer twin of the Enumeration mode, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use mode; else the item number (1=corrected, 2=paper), which is then used; with mode also set (fmi2SetInteger, even to its start value 1) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="geometry_id" valueReference="43" description="Integer twin of the Enumeration geometry, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use geometry; else the item number (1=planar, 2=cylindrical, 3=spherical), which is then used; with geometry also set away from its start value (0) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="geometry_id" valueReference="43" description="Integer twin of the Enumeration geometry, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use geometry; else the item number (1=planar, 2=cylindrical, 3=spherical), which is then used; with geometry also set (fmi2SetInteger, even to its start value 0) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="charge_model_id" valueReference="44" description="Integer twin of the Enumeration charge.model, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use charge.model; else the item number (1=balloon, 2=tnt), which is then used; with charge.model also set away from its start value (2) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="charge_model_id" valueReference="44" description="Integer twin of the Enumeration charge.model, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use charge.model; else the item number (1=balloon, 2=tnt), which is then used; with charge.model also set (fmi2SetInteger, even to its start value 2) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="limiter_id" valueReference="45" description="Integer twin of the Enumeration limiter, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use limiter; else the item number (1=minmod, 2=van_leer, 3=mc, 4=hybrid), which is then used; with limiter also set away from its start value (4) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="limiter_id" valueReference="45" description="Integer twin of the Enumeration limiter, for masters that ignore Enumeration variables (libcosim, ecos): 0 = use limiter; else the item number (1=minmod, 2=van_leer, 3=mc, 4=hybrid), which is then used; with limiter also set (fmi2SetInteger, even to its start value 4) to a different item, an error" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
     <!-- index 45 -->

@@ -13,7 +13,7 @@
 use super::model::{Outputs, Run, Values, check_int, check_real, fmi_message, is_step_failure};
 use super::model_description::{LOG_CATEGORIES, guid};
 use super::types::*;
-use super::variables::{BaseType, Causality, Var, by_vr};
+use super::variables::{BaseType, Causality, EnumType, Var, by_vr};
 use crate::error::{SolverError, shown};
 use serde::{Deserialize, Serialize};
 use std::cell::UnsafeCell;
@@ -668,6 +668,9 @@ impl Body {
                 let d = me.check_settable(vr, BaseType::Integer)?;
                 check_int(d, x)?;
                 *d.access.int_mut(v).expect("settable Integer") = x;
+                if let Some(ty) = EnumType::ALL.iter().find(|t| t.var() == d.var) {
+                    v.enum_set[ty.index()] = true;
+                }
             }
             Ok(())
         })
@@ -686,7 +689,10 @@ impl Body {
             ));
         }
         let now = self.core.time;
-        let tol = 1e-9 * now.abs().max(1.0);
+        // A master's sum of steps is off by round-off of t (1e-9 relative holds ~1e6 steps'
+        // worth); 1e-6 of the step allows for a master that computes t from a coarser clock
+        // (integer nanoseconds) without letting a step skip part of the time at any scale.
+        let tol = 1e-9 * now.abs() + 1e-6 * h;
         if (t - now).abs() > tol {
             return err(format!(
                 "currentCommunicationPoint = {} does not match the FMU's time {} (tolerance {tol:e}); to go back in time use fmi2SetFMUstate",

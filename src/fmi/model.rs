@@ -91,6 +91,11 @@ pub struct Values {
     /// (0 = use the Enumeration).
     #[serde(default)]
     pub enum_ids: [i32; EnumType::ALL.len()],
+    /// Which Enumeration parameters the master set (fmi2SetInteger), by position in
+    /// [`EnumType::ALL`]: one set to its start value still disagrees with a twin set to
+    /// another item.
+    #[serde(default)]
+    pub enum_set: [bool; EnumType::ALL.len()],
     /// Probe positions (−1 = automatic).
     pub probe_position: [f64; PROBES],
     /// Input: cumulative charge energy.
@@ -153,6 +158,7 @@ impl Values {
             programmed_burn: -1,
             max_steps: 0,
             enum_ids: [0; EnumType::ALL.len()],
+            enum_set: [false; EnumType::ALL.len()],
             probe_position: [0.0; PROBES],
             charge_energy: 0.0,
             wall_velocity: 0.0,
@@ -180,8 +186,8 @@ impl Values {
     }
 
     /// The values with every Integer twin that is set (≠ 0) in place of its Enumeration. A
-    /// twin and its Enumeration that are both set (the Enumeration away from its start value)
-    /// to different items are an error naming both.
+    /// twin and its Enumeration that are both set (the Enumeration by fmi2SetInteger, or away
+    /// from its start value) to different items are an error naming both.
     pub fn resolved(&self) -> Result<Values, SolverError> {
         let mut out = self.clone();
         for ty in EnumType::ALL {
@@ -192,9 +198,9 @@ impl Values {
             let d = variables::variables().iter().find(|d| d.var == ty.var()).expect("the Enumeration parameter is in the table");
             let Kind::Enumeration { start, .. } = d.kind else { unreachable!("an Enumeration") };
             let slot = out.int_mut(ty.var()).expect("a settable Enumeration");
-            if *slot != start && *slot != id {
+            if (*slot != start || self.enum_set[ty.index()]) && *slot != id {
                 return Err(SolverError::Conflict(format!(
-                    "{} = {id} and {} = {} disagree: set one of them (leave {} = 0 or {} = {start}, its start value) or both to the same item",
+                    "{} = {id} and {} = {} disagree: set one of them (leave {} = 0, or do not set {}) or both to the same item",
                     ty.twin_name(),
                     d.name,
                     *slot,
@@ -671,6 +677,21 @@ impl Run {
             noh_geometry: if kind == SceneKind::Noh { geometry } else { Geometry::Planar },
         };
         let scene = scenes::build(kind, &params)?;
+        if kind == SceneKind::Sedov {
+            // Sedov is defined by its end time: the shock radius R at t_end sets the shell
+            // width R/N and p0 = 1e-6 E/R^j, so a master that gives no stop time (libcosim,
+            // ecos) runs another problem than one that does (fmpy).
+            let how = match duration {
+                Some(d) if d > 0.0 => "the experiment's duration",
+                _ => "the scene's own end time: no stop time was given",
+            };
+            notes.push(format!(
+                "sedov is sized for t_end = {} ({how}): shells of width R/{} with R the shock radius then, outer wall at {} and p0 = 1e-6 E/R^j; another duration gives another resolution and p0, so its probe loads differ",
+                scene.t_end,
+                params.particles,
+                crate::error::rounded(scene.window.1)
+            ));
+        }
         let xs = scenes::probe_positions(kind, &params, &scene, &given)?;
         let right_wall = matches!(scene.setup.boundaries.right, crate::boundary::End::Wall { .. });
         let movable_wall = (right_wall && !matches!(kind, SceneKind::Sedov | SceneKind::FreeAir)) || params.blast.wall_standoff.is_some();

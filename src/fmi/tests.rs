@@ -572,6 +572,14 @@ fn communication_points_tolerate_round_off_and_refuse_mismatch() {
     f.init(0.0, None);
     assert_eq!(f.step(0.5, 0.01), FMI2_ERROR);
     assert!(f.last_error().contains("does not match"));
+    // The tolerance scales with the time and the step, not with 1 s: at t = 1e-10 a
+    // communication point 8e-10 ahead is refused.
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    sod(&f, 50);
+    f.init(0.0, None);
+    assert_eq!(f.step(0.0, 1e-10), FMI2_OK);
+    assert_eq!(f.step(9e-10, 1e-10), FMI2_ERROR);
+    assert!(f.last_error().contains("does not match"), "{}", f.last_error());
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
     f.init(0.0, None);
     assert_eq!(f.step(0.0, -1.0), FMI2_ERROR);
@@ -1315,6 +1323,22 @@ fn integer_twins_are_range_checked_and_must_agree() {
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
     let m = f.last_error();
     assert!(m.contains("scene_id = 2 and scene = 1 disagree"), "{m}");
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // Setting the Enumeration to its start value is setting it too.
+    let start = variables::scene_value(crate::scenes::DEFAULT_SCENE);
+    assert_eq!(f.set_int(Var::Scene, start), FMI2_OK);
+    assert_eq!(f.set_int(Var::EnumId(EnumType::Scene), 1), FMI2_OK);
+    assert_eq!(f.setup(0.0, Some(0.1)), FMI2_OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
+    let m = f.last_error();
+    assert!(m.contains(&format!("scene_id = 1 and scene = {start} disagree")), "{m}");
+    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
+    // After fmi2Reset nothing counts as set.
+    assert_eq!(f.set_int(Var::EnumId(EnumType::Scene), 1), FMI2_OK);
+    assert_eq!(f.set_int(Var::Particles, 50), FMI2_OK);
+    f.init(0.0, Some(0.1));
+    assert_eq!(f.int(Var::Scene), 1);
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
     // scene_id alone: after initialisation `scene` reads the item it chose.
     assert_eq!(f.set_int(Var::EnumId(EnumType::Scene), 2), FMI2_OK);

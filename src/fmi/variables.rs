@@ -961,8 +961,8 @@ fn build_table() -> Vec<VarDef> {
             Kind::Integer { start: Some(0), min: Some(0), max: Some(ty.max_value()) },
             &format!(
                 "Integer twin of the Enumeration {name}, for masters that ignore Enumeration variables (libcosim, ecos): \
-                 0 = use {name}; else the item number ({}), which is then used; with {name} also set away from its start \
-                 value ({start}) to a different item, an error",
+                 0 = use {name}; else the item number ({}), which is then used; with {name} also set (fmi2SetInteger, even \
+                 to its start value {start}) to a different item, an error",
                 list.join(", ")
             ),
         ));
