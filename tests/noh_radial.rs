@@ -64,7 +64,7 @@ fn the_radial_noh_reference_has_the_textbook_states_and_conserves_mass_and_energ
 /// L1 ρ of the default scheme at N = 100, 200, 400, the plateau density and the shock
 /// position at 400, the conservation drifts.
 fn run(geometry: Geometry, n: usize) -> (f64, f64, f64, f64, f64) {
-    let params = SceneParams { particles: n, noh_geometry: geometry, ..SceneParams::for_scene(SceneKind::Noh) };
+    let params = SceneParams { particles: n, tube_geometry: geometry, ..SceneParams::for_scene(SceneKind::Noh) };
     let scene = scenes::build(SceneKind::Noh, &params).unwrap();
     let Reference::Noh(exact) = scene.reference else { panic!("noh has the analytic reference") };
     assert_eq!(exact.geometry, geometry);
@@ -107,11 +107,11 @@ fn radial_noh_converges_with_its_plateau_and_shock_in_place() {
     }
 }
 
-/// `noh_geometry` belongs to noh: another scene refuses anything but planar there, by name.
+/// `tube_geometry` belongs to noh: another scene refuses anything but planar there, by name.
 #[test]
-fn another_scene_refuses_a_noh_geometry() {
-    let params = SceneParams { noh_geometry: Geometry::Spherical, ..SceneParams::for_scene(SceneKind::Sod) };
+fn another_scene_refuses_a_tube_geometry() {
+    let params = SceneParams { tube_geometry: Geometry::Spherical, ..SceneParams::for_scene(SceneKind::Sod) };
     let Err(e) = scenes::build(SceneKind::Sod, &params) else { panic!("sod refuses it") };
     let e = e.to_string();
-    assert!(e.contains("noh_geometry") && e.contains("spherical") && e.contains("planar for scene sod"), "{e}");
+    assert!(e.contains("tube_geometry") && e.contains("spherical") && e.contains("planar for scene sod"), "{e}");
 }

@@ -179,9 +179,11 @@ pub struct RunArgs {
     /// charge_energy); sedov 1; balloon charge-mass x 4.184e6].
     #[arg(long, value_name = "J", allow_hyphen_values = true, help_heading = "Scene charge")]
     pub charge_energy: Option<f64>,
-    /// `sedov`, `free_air`, `noh`: symmetry; r is the distance from the centre plane, axis or
-    /// point [default: spherical; noh: planar].
-    #[arg(long, value_parser = geometry_parser(), help_heading = "Scenes sedov, free_air, noh")]
+    /// `sedov`, `free_air`, `noh`, `riemann`: symmetry; r is the distance from the centre
+    /// plane, axis or point (riemann cylindrical or spherical: both states at rest, the jump at
+    /// r = x0, a wall at the centre; Toro's explosion test is --left 1,0,1 --right 0.125,0,0.1
+    /// --x0 0.4 --t-end 0.25) [default: spherical; noh and riemann: planar].
+    #[arg(long, value_parser = geometry_parser(), help_heading = "Scenes sedov, free_air, noh, riemann")]
     pub geometry: Option<Geometry>,
     /// `free_air`: the charge, JWL TNT products or an ideal-gas balloon [default: tnt].
     #[arg(long, value_parser = charge_model_parser(), help_heading = "Scenes sedov, free_air")]
@@ -299,7 +301,7 @@ impl RunSpec {
         used(&[("--ambient-density", a.ambient_density.is_some())], &[Charge, Sedov, FreeAir])?;
         used(&[("--ambient-pressure", a.ambient_pressure.is_some())], &[Charge, FreeAir])?;
         used(&[("--charge-energy", a.charge_energy.is_some())], &[Charge, Sedov, FreeAir])?;
-        used(&[("--geometry", a.geometry.is_some())], &[Sedov, FreeAir, Noh])?;
+        used(&[("--geometry", a.geometry.is_some())], &[Sedov, FreeAir, Noh, Riemann])?;
         used(&[("--probe-radii", a.probe_radii.is_some())], &[Sedov, FreeAir])?;
         used(&[("--far-spacing", a.far_spacing.is_some()), ("--wall-standoff", a.wall_standoff.is_some())], &[FreeAir])?;
         used(
@@ -401,7 +403,7 @@ impl RunSpec {
             blast: blast.clone(),
             layout: a.layout,
             piston_velocity: a.piston_velocity,
-            noh_geometry: if a.scene == Noh { blast.geometry } else { Geometry::Planar },
+            tube_geometry: if matches!(a.scene, Noh | Riemann) { blast.geometry } else { Geometry::Planar },
         };
         let charge_energy = if a.scene == SceneKind::Charge { a.charge_energy.or(sd.charge_energy) } else { None };
         Ok(RunSpec { kind: a.scene, params, config, threads: a.threads, max_steps: Some(a.max_steps), charge_energy })
@@ -735,6 +737,7 @@ fn reference_name(r: &Reference) -> &'static str {
         Reference::Riemann(_) => "exact_riemann",
         Reference::Table { .. } => "table",
         Reference::Noh(_) => "noh",
+        Reference::Radial(_) => "radial_fine_grid",
         Reference::Sedov(_) => "sedov",
         Reference::Piston(_) => "piston",
         Reference::None => "none",

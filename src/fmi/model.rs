@@ -524,7 +524,7 @@ impl Run {
         config.validate()?;
         if scenes::check_geometry(kind, geometry).is_err() {
             return Err(SolverError::Conflict(format!(
-                "geometry = {} ({}) but scene {} is planar: set geometry = {} (planar); only sedov, free_air and noh take other geometries",
+                "geometry = {} ({}) but scene {} is planar: set geometry = {} (planar); only sedov, free_air, noh and riemann take other geometries",
                 v.geometry,
                 geometry.name(),
                 kind.name(),
@@ -674,7 +674,7 @@ impl Run {
             blast,
             layout: None,
             piston_velocity: None,
-            noh_geometry: if kind == SceneKind::Noh { geometry } else { Geometry::Planar },
+            tube_geometry: if matches!(kind, SceneKind::Noh | SceneKind::Riemann) { geometry } else { Geometry::Planar },
         };
         let scene = scenes::build(kind, &params)?;
         if kind == SceneKind::Sedov {

@@ -873,7 +873,7 @@ fn initial_outputs_are_available_in_initialization_mode() {
 /// at the stop time 0.6 the probes inside the shocked core read its pressure 64/3, and a
 /// planar-only scene still refuses a spherical geometry.
 #[test]
-fn spherical_noh_runs_through_the_fmu() {
+fn radial_noh_and_riemann_run_through_the_fmu() {
     use crate::geometry::Geometry;
     let f = Fmu::new("noh");
     assert_eq!(f.set_int(Var::Scene, variables::scene_value(SceneKind::Noh)), FMI2_OK);
@@ -894,13 +894,50 @@ fn spherical_noh_runs_through_the_fmu() {
         let (p, rho) = (f.real(Var::Probe(k, ProbeField::Pressure)), f.real(Var::Probe(k, ProbeField::Density)));
         assert!((p / (64.0 / 3.0) - 1.0).abs() < 0.03 && (rho / 64.0 - 1.0).abs() < 0.05, "probe at {x}: p = {p}, rho = {rho}");
     }
+    drop(f);
+    // Toro's spherical explosion through the FMU: riemann with geometry = spherical. The
+    // probes (auto: spread over the scored window) read the radial fine-grid reference's p
+    // at t = 0.25 within 3 % (measured at N = 200: at most 1.5 %, the probe nearest the
+    // contact, where the reference jumps).
+    let e = Fmu::new("explosion");
+    assert_eq!(e.set_int(Var::Scene, variables::scene_value(SceneKind::Riemann)), FMI2_OK);
+    assert_eq!(e.set_int(Var::Geometry, variables::geometry_value(Geometry::Spherical)), FMI2_OK);
+    assert_eq!(e.set_int(Var::Particles, 200), FMI2_OK);
+    for (var, x) in [
+        (Var::LeftDensity, 1.0),
+        (Var::LeftVelocity, 0.0),
+        (Var::LeftPressure, 1.0),
+        (Var::RightDensity, 0.125),
+        (Var::RightVelocity, 0.0),
+        (Var::RightPressure, 0.1),
+        (Var::DiaphragmPosition, 0.4),
+    ] {
+        assert_eq!(e.set_real(var, x), FMI2_OK);
+    }
+    e.init(0.0, Some(0.25));
+    assert_eq!(e.step(0.0, 0.25), FMI2_OK, "{:?}", e.messages());
+    let mut params = crate::scenes::SceneParams::for_scene(SceneKind::Riemann);
+    params.particles = 200;
+    params.tube_geometry = Geometry::Spherical;
+    params.t_end = Some(0.25);
+    params.riemann = crate::scenes::RiemannSpec { left: [1.0, 0.0, 1.0], right: [0.125, 0.0, 0.1], x0: 0.4 };
+    let scene = crate::scenes::build(SceneKind::Riemann, &params).unwrap();
+    let xs = crate::scenes::probe_positions(SceneKind::Riemann, &params, &scene, &[None; crate::fmi::variables::PROBES]).unwrap();
+    let mut worst: f64 = 0.0;
+    for (k, &x) in xs.iter().enumerate() {
+        let exact = scene.reference.sample(x, 0.25).expect("the reference at t_end");
+        let p = e.real(Var::Probe(k, ProbeField::Pressure));
+        worst = worst.max((p / exact.p - 1.0).abs());
+    }
+    println!("spherical explosion through the FMU: probe pressures within {worst:.2e} of the reference");
+    assert!(worst < 0.03, "{worst}");
     let g = Fmu::new("sod-spherical");
     sod(&g, 50);
     assert_eq!(g.set_int(Var::Geometry, variables::geometry_value(Geometry::Spherical)), FMI2_OK);
     assert_eq!(g.setup(0.0, None), FMI2_OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(g.c) }, FMI2_OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(g.c) }, FMI2_ERROR);
-    assert!(g.last_error().contains("only sedov, free_air and noh take other geometries"), "{}", g.last_error());
+    assert!(g.last_error().contains("only sedov, free_air, noh and riemann take other geometries"), "{}", g.last_error());
 }
 
 // --- the wall at standoff (free_air) ------------------------------------------------------

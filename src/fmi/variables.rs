@@ -141,7 +141,7 @@ impl EnumType {
             EnumType::Geometry => std::iter::once(EnumItem {
                 name: "default",
                 value: DEFAULT_GEOMETRY,
-                description: "the scene's own, as on the command line: spherical for sedov and free_air, planar for noh and every other scene (the start value)".to_string(),
+                description: "the scene's own, as on the command line: spherical for sedov and free_air, planar for noh, riemann and every other scene (the start value)".to_string(),
             })
             .chain(Geometry::ALL.iter().enumerate().map(|(i, g)| {
                 let d = match g {
@@ -732,7 +732,7 @@ fn build_table() -> Vec<VarDef> {
             7,
             "geometry",
             Kind::Enumeration { ty: EnumType::Geometry, start: DEFAULT_GEOMETRY },
-            "Symmetry of sedov, free_air and noh (x is then the radius r from the centre plane, axis or point); default (the start value) = the scene's own, as on the command line: spherical for sedov and free_air, planar for noh and the other scenes; those others take planar only",
+            "Symmetry of sedov, free_air, noh and riemann (x is then the radius r from the centre plane, axis or point; radial riemann: both states at rest, the jump at r = diaphragm_position); default (the start value) = the scene's own, as on the command line: spherical for sedov and free_air, planar for noh, riemann and the other scenes; those others take planar only",
         ),
         param(
             int!(order),
@@ -935,7 +935,7 @@ fn build_table() -> Vec<VarDef> {
             &format!(
                 "Position of probe {n}; -1 = automatic: a + ({n} - 0.5)(b - a)/8 over the scene's window (a, b) \
                  (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window \
-                 (in [0, tube.length] for charge; radial noh: the radius r in [0, 1.2 x the shock radius at the stop time]). sedov and free_air: the radius r; automatic = {n}/8 of the farthest \
+                 (in [0, tube.length] for charge; radial noh: the radius r in [0, 1.2 x the shock radius at the stop time]; radial riemann: r in [0, diaphragm_position + 0.5]). sedov and free_air: the radius r; automatic = {n}/8 of the farthest \
                  explicit probe radius, or without one of the scene's farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), \
                  W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); \
                  free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact \

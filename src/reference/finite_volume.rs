@@ -58,6 +58,22 @@
 //! A **transmissive** end copies the interior state (zero gradient), so the face flux is the
 //! physical flux of the interior face state.
 //!
+//! # Radial symmetry ([`FvGrid::new_radial`])
+//!
+//! In cylindrical (j = 1) or spherical (j = 2) symmetry with r = x on `[0, r_max]`,
+//!
+//! ```text
+//!   ∂(r^j U)/∂t + ∂(r^j F)/∂r = [0, j r^(j−1) p, 0]
+//! ```
+//!
+//! is discretised on shells of volume V_i between faces of area A_{i±½} = A(r_{i±½}):
+//! `U_i ← U_i − (Δt/V_i) (A_{i+½} F_{i+½} − A_{i−½} F_{i−½}) + (Δt/V_i) [0, p̄_i (A_{i+½} − A_{i−½}), 0]`
+//! with p̄_i the mean pressure of cell i's two half-step face states, so mass and total energy
+//! Σ U_i V_i are conserved to round-off and a gas at rest in uniform pressure stays at rest.
+//! The Hancock half step adds the geometric source of the non-conservative form,
+//! ½ Δt (−j/r_i) [ρu, ρu², u(E + p)] at the cell centre. The centre is a wall (its face area is
+//! 0). Used for the radial `riemann` scene's reference ([`radial_riemann`]).
+//!
 //! # Output
 //!
 //! [`FvSolution`] holds the cell centres and the primitive cell values, with point sampling
@@ -71,6 +87,7 @@
 //! needed at run time.
 
 use crate::error::{Result, SolverError};
+use crate::geometry::Geometry;
 use crate::state::Primitive;
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, OnceLock};
@@ -252,6 +269,11 @@ pub struct FvGrid {
     left: FvBoundary,
     right: FvBoundary,
     options: FvOptions,
+    /// Symmetry: planar, or radial with the cells as shells and r = x ([`FvGrid::new_radial`]).
+    geometry: Geometry,
+    /// Radial: face areas A(r_j) (j = 0..=n) and cell volumes V_i; empty when planar.
+    area: Vec<f64>,
+    volume: Vec<f64>,
     time: f64,
     steps: usize,
     fallback_cells: usize,
@@ -327,6 +349,9 @@ impl FvGrid {
             left,
             right,
             options,
+            geometry: Geometry::Planar,
+            area: Vec::new(),
+            volume: Vec::new(),
             time: 0.0,
             steps: 0,
             fallback_cells: 0,
@@ -339,6 +364,46 @@ impl FvGrid {
             q_new: vec![[0.0; 3]; cells],
             first_order: vec![false; cells],
         })
+    }
+
+    /// A grid of `cells` shells on `[0, r_max]` in cylindrical or spherical symmetry (r = x):
+    /// a wall at the centre (the axis or the point), `right` at r_max, cell averages of
+    /// `initial` weighted by the volume element (8 sub-points per cell, weights r^j). The
+    /// equations are those of the module documentation with the geometric terms (see
+    /// [`FvGrid::try_step`]); mass and total energy are conserved to round-off, Σ U_i V_i.
+    pub fn new_radial(
+        geometry: Geometry,
+        r_max: f64,
+        cells: usize,
+        initial: impl Fn(f64) -> Primitive,
+        gamma: f64,
+        right: FvBoundary,
+        options: FvOptions,
+    ) -> Result<Self> {
+        if !geometry.is_radial() {
+            return Err(SolverError::invalid("geometry", geometry.name(), "cylindrical or spherical (planar: FvGrid::new)"));
+        }
+        let mut grid = FvGrid::new(0.0, r_max, cells, &initial, gamma, FvBoundary::Wall, right, options)?;
+        let dx = grid.dx;
+        let j = geometry.dimension() as i32 - 1;
+        for i in 0..cells {
+            let (mut acc, mut wsum) = ([0.0; 3], 0.0);
+            for k in 0..INITIAL_SUBPOINTS {
+                let r = (i as f64 + (k as f64 + 0.5) / INITIAL_SUBPOINTS as f64) * dx;
+                let s = initial(r);
+                let c = to_cons([s.rho, s.u, s.p], gamma);
+                let wgt = r.powi(j);
+                for m in 0..3 {
+                    acc[m] += wgt * c[m];
+                }
+                wsum += wgt;
+            }
+            grid.q[i] = acc.map(|a| a / wsum);
+        }
+        grid.area = (0..=cells).map(|f| geometry.area(f as f64 * dx)).collect();
+        grid.volume = (0..cells).map(|i| geometry.shell_volume(i as f64 * dx, (i + 1) as f64 * dx)).collect();
+        grid.geometry = geometry;
+        Ok(grid)
     }
 
     /// Number of cells.
@@ -371,8 +436,18 @@ impl FvGrid {
     pub fn centre(&self, i: usize) -> f64 {
         self.x_min + (i as f64 + 0.5) * self.dx
     }
-    /// Totals [mass, momentum, total energy] = Σ U_i Δx.
+    /// Totals [mass, momentum, total energy] = Σ U_i Δx (radial: Σ U_i V_i, whose momentum
+    /// is the radial momentum, not conserved).
     pub fn totals(&self) -> [f64; 3] {
+        if self.geometry.is_radial() {
+            let mut t = [0.0; 3];
+            for (q, v) in self.q.iter().zip(&self.volume) {
+                for m in 0..3 {
+                    t[m] += q[m] * v;
+                }
+            }
+            return t;
+        }
         let mut t = [0.0; 3];
         for q in &self.q {
             for m in 0..3 {
@@ -441,6 +516,8 @@ impl FvGrid {
         let n = self.cells();
         let g = self.gamma;
         let half = 0.5 * dt / self.dx;
+        let radial = self.geometry.is_radial();
+        let j = self.geometry.dimension() as f64 - 1.0;
         for i in 0..n {
             let w = self.w[i + 1];
             let mut done = false;
@@ -452,7 +529,14 @@ impl FvGrid {
                     if physical(wl) && physical(wr) {
                         let fl = phys_flux(wl, g);
                         let fr = phys_flux(wr, g);
-                        let du = [half * (fl[0] - fr[0]), half * (fl[1] - fr[1]), half * (fl[2] - fr[2])];
+                        let mut du = [half * (fl[0] - fr[0]), half * (fl[1] - fr[1]), half * (fl[2] - fr[2])];
+                        if radial {
+                            // Radial: ∂U/∂t + ∂F/∂r = −(j/r) [ρu, ρu², u(E + p)], the source
+                            // taken at the cell centre for the half step.
+                            let k = -0.5 * dt * j / self.centre(i);
+                            let f = phys_flux(w, g);
+                            du = [du[0] + k * f[0], du[1] + k * (f[1] - w[2]), du[2] + k * f[2]];
+                        }
                         let ql = to_cons(wl, g);
                         let qr = to_cons(wr, g);
                         let el = to_prim([ql[0] + du[0], ql[1] + du[1], ql[2] + du[2]], g);
@@ -502,7 +586,21 @@ impl FvGrid {
         for i in 0..n {
             let q = self.q[i];
             let (fm, fp) = (self.flux[i], self.flux[i + 1]);
-            let qn = [q[0] - r * (fp[0] - fm[0]), q[1] - r * (fp[1] - fm[1]), q[2] - r * (fp[2] - fm[2])];
+            let qn = if radial {
+                // V_i dU_i/dt = −(A_{i+½} F_{i+½} − A_{i−½} F_{i−½}) + [0, p̄_i (A_{i+½} − A_{i−½}), 0],
+                // p̄_i the mean of the two half-step face pressures (time-centred); a state
+                // at rest in uniform pressure stays so up to round-off.
+                let (am, ap, v) = (self.area[i], self.area[i + 1], self.volume[i]);
+                let p_bar = 0.5 * (self.face_l[i][2] + self.face_r[i][2]);
+                let c = dt / v;
+                [
+                    q[0] - c * (ap * fp[0] - am * fm[0]),
+                    q[1] - c * (ap * fp[1] - am * fm[1] - p_bar * (ap - am)),
+                    q[2] - c * (ap * fp[2] - am * fm[2]),
+                ]
+            } else {
+                [q[0] - r * (fp[0] - fm[0]), q[1] - r * (fp[1] - fm[1]), q[2] - r * (fp[2] - fm[2])]
+            };
             if bad.is_none() && !physical(to_prim(qn, g)) {
                 bad = Some(i);
             }
@@ -986,4 +1084,74 @@ pub fn solve_shu_osher(cells: usize, options: FvOptions) -> Result<FvSolution> {
 pub fn shu_osher_reference() -> Arc<FvSolution> {
     static TABLE: OnceLock<Arc<FvSolution>> = OnceLock::new();
     embedded(&TABLE, include_str!("../../data/reference/shu_osher.csv"))
+}
+
+/// The solution of the Riemann problem `left` | `right` (ρ, u, p) with the jump at r = `x0`
+/// in cylindrical or spherical symmetry at time `t`, on `cells` shells of `[0, r_max]` (a
+/// wall at the centre and at r_max), with the default options (MUSCL-Hancock, van Leer on the
+/// characteristic variables, HLLC, CFL 0.8).
+#[allow(clippy::too_many_arguments)]
+pub fn radial_riemann(
+    geometry: Geometry,
+    left: [f64; 3],
+    right: [f64; 3],
+    x0: f64,
+    gamma: f64,
+    t: f64,
+    r_max: f64,
+    cells: usize,
+) -> Result<FvSolution> {
+    let state = |w: [f64; 3]| Primitive { rho: w[0], u: w[1], p: w[2], eps: w[2] / ((gamma - 1.0) * w[0]) };
+    let initial = |r: f64| if r < x0 { state(left) } else { state(right) };
+    let mut grid = FvGrid::new_radial(geometry, r_max, cells, initial, gamma, FvBoundary::Wall, FvOptions::default())?;
+    grid.advance_to(t)?;
+    Ok(grid.solution())
+}
+
+#[cfg(test)]
+mod radial_tests {
+    use super::*;
+
+    /// A gas at rest in uniform pressure stays at rest (the momentum source balances the
+    /// pressure's face fluxes), and a radial explosion conserves mass and energy to round-off.
+    #[test]
+    fn radial_grid_is_well_balanced_and_conservative() {
+        for geometry in [Geometry::Cylindrical, Geometry::Spherical] {
+            let rest = |_r: f64| Primitive { rho: 1.3, u: 0.0, p: 0.7, eps: 0.7 / (0.4 * 1.3) };
+            let mut g = FvGrid::new_radial(geometry, 1.0, 200, rest, 1.4, FvBoundary::Wall, FvOptions::default()).unwrap();
+            g.advance_to(0.5).unwrap();
+            let s = g.solution();
+            let worst = s.u.iter().map(|u| u.abs()).fold(0.0, f64::max);
+            assert!(worst < 1e-13, "{geometry:?}: |u| up to {worst:e}");
+            let sod = |r: f64| {
+                if r < 0.4 { Primitive { rho: 1.0, u: 0.0, p: 1.0, eps: 2.5 } } else { Primitive { rho: 0.125, u: 0.0, p: 0.1, eps: 2.0 } }
+            };
+            let mut g = FvGrid::new_radial(geometry, 1.0, 400, sod, 1.4, FvBoundary::Wall, FvOptions::default()).unwrap();
+            let t0 = g.totals();
+            g.advance_to(0.25).unwrap();
+            let t1 = g.totals();
+            for m in [0, 2] {
+                assert!(((t1[m] - t0[m]) / t0[m]).abs() < 1e-13, "{geometry:?}: total {m} {} -> {}", t0[m], t1[m]);
+            }
+        }
+    }
+
+    /// Self-convergence of Toro's explosion test (ρ, p = 1, 1 inside r = 0.4, 0.125, 0.1
+    /// outside, t = 0.25): the L1 difference between successive doublings falls at order
+    /// ≥ 0.8 (measured 0.93-1.02 in ρ: the shock and the contact are first-order features in
+    /// L1), so the finest grid's error is about its last difference.
+    #[test]
+    fn radial_explosion_converges() {
+        for geometry in [Geometry::Cylindrical, Geometry::Spherical] {
+            let run = |n| radial_riemann(geometry, [1.0, 0.0, 1.0], [0.125, 0.0, 0.1], 0.4, 1.4, 0.25, 1.0, n).unwrap();
+            let (a, b, c) = (run(400), run(800), run(1600));
+            let d1 = a.l1_difference(&b).unwrap();
+            let d2 = b.l1_difference(&c).unwrap();
+            for k in 0..3 {
+                let order = (d1[k] / d2[k]).log2();
+                println!("{geometry:?} variable {k}: L1 differences {:.3e} {:.3e}, order {order:.2}", d1[k], d2[k]);
+                assert!(order > 0.8, "{geometry:?} variable {k}: order {order}");
+            }
+        }
+    }
 }

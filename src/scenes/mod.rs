@@ -215,7 +215,9 @@ impl SceneKind {
             SceneKind::WoodwardColella => {
                 "Woodward-Colella interacting blasts: rho = 1, p = 1000 | 0.01 | 100 on [0,0.1] [0.1,0.9] [0.9,1], walls at 0 and 1, t_end = 0.038; fine-grid MUSCL-Hancock reference"
             }
-            SceneKind::Riemann => "any Riemann problem: left/right (rho, u, p), gamma, x0 (default 0.5), t_end (default 0.2); exact",
+            SceneKind::Riemann => {
+                "any Riemann problem: left/right (rho, u, p), gamma, x0 (default 0.5), t_end (default 0.2); exact (planar; --geometry cylindrical|spherical: both states at rest, the jump at r = x0, a radial fine-grid reference)"
+            }
             SceneKind::Charge => {
                 "planar charge: wall at x = 0, charge gas on [0, width] heated by charge_energy, ambient gas to the wall at tube length; planar Sedov law"
             }
@@ -259,10 +261,11 @@ impl SceneKind {
         matches!(self, SceneKind::Charge | SceneKind::FreeAir)
     }
 
-    /// Does the scene take a geometry other than planar: the radial blasts and `noh` (the
-    /// Noh problem in cylindrical and spherical symmetry; planar by default)?
+    /// Does the scene take a geometry other than planar: the radial blasts, `noh` (the Noh
+    /// problem in cylindrical and spherical symmetry) and `riemann` (a radial Riemann problem,
+    /// e.g. Toro's explosion test), both planar by default?
     pub fn takes_geometry(self) -> bool {
-        self.is_radial() || self == SceneKind::Noh
+        self.is_radial() || matches!(self, SceneKind::Noh | SceneKind::Riemann)
     }
 
     /// The defaults of this scene where scenes differ: the one table that the command line
@@ -427,11 +430,12 @@ pub struct SceneParams {
     /// `None` takes [`DEFAULT_PISTON_VELOCITY`].
     #[serde(default)]
     pub piston_velocity: Option<f64>,
-    /// Symmetry of the `noh` scene: planar (the default), or the Noh problem converging on
-    /// the axis (cylindrical) or the centre (spherical). The other scenes refuse anything but
-    /// planar here ([`BlastSpec::geometry`] is the radial blasts' own and noh ignores it).
-    #[serde(default)]
-    pub noh_geometry: Geometry,
+    /// Symmetry of the `noh` and `riemann` scenes: planar (the default), or the problem
+    /// about the axis (cylindrical) or the centre (spherical): Noh's converging flow, a
+    /// radial Riemann problem. The other scenes refuse anything but planar here
+    /// ([`BlastSpec::geometry`] is the radial blasts' own, and these two ignore it).
+    #[serde(default, alias = "noh_geometry")]
+    pub tube_geometry: Geometry,
 }
 
 impl SceneParams {
@@ -457,7 +461,7 @@ impl Default for SceneParams {
             blast: BlastSpec::default(),
             layout: None,
             piston_velocity: None,
-            noh_geometry: Geometry::Planar,
+            tube_geometry: Geometry::Planar,
         }
     }
 }
@@ -476,6 +480,8 @@ pub enum Reference {
     },
     /// The analytic Noh solution (planar, cylindrical or spherical).
     Noh(Noh),
+    /// The radial Riemann problem's fine-grid finite-volume solution, computed on first use.
+    Radial(Arc<RadialReference>),
     /// The exact piston problem.
     Piston(Piston),
     /// The exact Sedov-Taylor blast (r is the radius).
@@ -490,6 +496,7 @@ impl Reference {
         match self {
             Reference::Riemann(r) => Some(r.sample(x, t)),
             Reference::Noh(n) => Some(n.sample(x, t)),
+            Reference::Radial(r) => r.sample(x, t),
             Reference::Piston(p) => Some(p.sample(x, t)),
             Reference::Sedov(s) => Some(s.sample(x, t)),
             Reference::Table { t: tt, solution } => {
@@ -501,6 +508,73 @@ impl Reference {
             }
             Reference::None => None,
         }
+    }
+}
+
+/// The reference of the radial `riemann` scene: the fine-grid finite-volume solution
+/// ([`crate::reference::finite_volume::radial_riemann`], MUSCL-Hancock + HLLC on
+/// `cells_per_unit` shells per unit radius, [`RadialReference::cells_for`]) at `t`, computed
+/// the first time it is sampled (a run that is not scored, e.g. in the FMU, never computes it)
+/// and shared by the clones of the scene.
+#[derive(Debug)]
+pub struct RadialReference {
+    /// Symmetry (cylindrical or spherical).
+    pub geometry: Geometry,
+    /// Inner state (ρ, u, p), r < `x0`.
+    pub left: [f64; 3],
+    /// Outer state.
+    pub right: [f64; 3],
+    /// Radius of the jump.
+    pub x0: f64,
+    /// Ratio of specific heats.
+    pub gamma: f64,
+    /// Time of the solution.
+    pub t: f64,
+    /// Outer end of the grid (a wall no wave reaches by `t`).
+    pub r_max: f64,
+    /// Shells per unit radius of the grid.
+    pub cells_per_unit: f64,
+    solution: std::sync::OnceLock<Option<Arc<FvSolution>>>,
+}
+
+impl RadialReference {
+    /// Shells per unit radius of the reference of a run at N particles per unit radius:
+    /// 10 N, at least 2000 and at most 20 000. On Toro's explosion test both converge at
+    /// order ~1 in L1(ρ), the grid's error about 0.5/cells (`radial_explosion_converges`:
+    /// 3.3e-4 between 800 and 1600 cells in cylindrical symmetry) and the particles' about
+    /// 0.5/N (6.1e-4 at N = 800), so the reference's error is a tenth of the run's up to
+    /// N = 2000. Its cost, ~1 CPU s per 5000 shells at t = 0.25, is the run's largest part.
+    pub fn cells_for(n: usize) -> f64 {
+        (10.0 * n as f64).clamp(2000.0, 20_000.0)
+    }
+
+    /// The solution (computed now if not yet); `None` if the reference solver failed.
+    pub fn solution(&self) -> Option<Arc<FvSolution>> {
+        self.solution
+            .get_or_init(|| {
+                let cells = ((self.r_max * self.cells_per_unit).ceil() as usize).max(64);
+                crate::reference::finite_volume::radial_riemann(
+                    self.geometry,
+                    self.left,
+                    self.right,
+                    self.x0,
+                    self.gamma,
+                    self.t,
+                    self.r_max,
+                    cells,
+                )
+                .ok()
+                .map(Arc::new)
+            })
+            .clone()
+    }
+
+    /// The reference state at radius `r` and time `t` (only at the reference's own time).
+    pub fn sample(&self, r: f64, t: f64) -> Option<Primitive> {
+        if (t - self.t).abs() > 1e-9 * self.t.abs().max(1.0) {
+            return None;
+        }
+        self.solution().map(|s| s.sample(r))
     }
 }
 
@@ -798,7 +872,7 @@ pub fn probe_positions(kind: SceneKind, params: &SceneParams, scene: &Scene, giv
                             kind.name(),
                             // Radial noh is scored (and probed) near its shock, not over the
                             // whole gas.
-                            if kind == SceneKind::Noh && params.noh_geometry != Geometry::Planar { "scored window" } else { "domain" }
+                            if kind == SceneKind::Noh && params.tube_geometry != Geometry::Planar { "scored window" } else { "domain" }
                         ),
                     ));
                 }
@@ -819,7 +893,7 @@ pub fn check_geometry(kind: SceneKind, geometry: crate::geometry::Geometry) -> R
         Err(SolverError::invalid(
             "geometry",
             geometry.name(),
-            format!("planar for scene {} (only sedov, free_air and noh take other geometries)", kind.name()),
+            format!("planar for scene {} (only sedov, free_air, noh and riemann take other geometries)", kind.name()),
         ))
     }
 }
@@ -867,11 +941,11 @@ fn too_many_for_waves(n: usize, total: f64, t_end: f64, speed: f64) -> SolverErr
 
 /// Build a scene.
 pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
-    if kind != SceneKind::Noh && params.noh_geometry != Geometry::Planar {
+    if !matches!(kind, SceneKind::Noh | SceneKind::Riemann) && params.tube_geometry != Geometry::Planar {
         return Err(SolverError::invalid(
-            "noh_geometry",
-            params.noh_geometry.name(),
-            format!("planar for scene {} (the geometry of the noh scene only)", kind.name()),
+            "tube_geometry",
+            params.tube_geometry.name(),
+            format!("planar for scene {} (the geometry of the noh and riemann scenes only)", kind.name()),
         ));
     }
     let n = params.particles;
@@ -911,7 +985,11 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             if !(s.x0.is_finite() && s.x0.abs() <= 1e6) {
                 return Err(SolverError::invalid("diaphragm_position", crate::error::shown(s.x0), "finite, |x0| <= 1e6"));
             }
-            tube(s.left, s.right, 0.2, s.x0)
+            if params.tube_geometry.is_radial() {
+                radial_riemann(s.left, s.right, s.x0, g, params.t_end.unwrap_or(0.2), n, params.eta, params.tube_geometry, params.layout)
+            } else {
+                tube(s.left, s.right, 0.2, s.x0)
+            }
         }
         SceneKind::WoodwardColella => woodward_colella(n, g, params.t_end.unwrap_or(0.038)),
         SceneKind::Leblanc => {
@@ -921,7 +999,7 @@ pub fn build(kind: SceneKind, params: &SceneParams) -> Result<Scene> {
             riemann_tube(kind, l, r, g, LEBLANC_X0, t_end, n, params.eta, params.layout.unwrap_or(kind.defaults().layout), LEBLANC_MARGIN)
         }
         SceneKind::Vacuum => tube([1.0, -4.0, 0.4], [1.0, 4.0, 0.4], 0.1, 0.5),
-        SceneKind::Noh => noh(n, g, params.t_end.unwrap_or(0.6), params.eta, params.noh_geometry),
+        SceneKind::Noh => noh(n, g, params.t_end.unwrap_or(0.6), params.eta, params.tube_geometry),
         SceneKind::Blast1e10 => tube([1.0, 0.0, 1e4], [1.0, 0.0, 1e-6], 0.0038, 0.5),
         SceneKind::Mach100 => {
             let ahead = [1.0, 0.0, 1.0];
@@ -1233,6 +1311,105 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64, geometry: Geometry) -> Result
         charge_material: None,
         charge_energy: None,
         ambient_pressure: noh.p0,
+        blast: None,
+        probes: Vec::new(),
+        layout: None,
+    })
+}
+
+/// The Riemann problem in cylindrical or spherical symmetry (Toro 2009, §17.1: the
+/// explosion test is (1, 0, 1) inside r = 0.4 and (0.125, 0, 0.1) outside at t = 0.25): the
+/// gas at rest, `left` for r < `x0` and `right` beyond, a wall at the centre. Both states must
+/// be at rest (a flow through the centre is singular, and an outer state in motion would need
+/// an inflow boundary). Shells of equal width 1/N (masses ρ × shell volume; the tubes'
+/// layouts do not apply), two materials so that the contact is tracked. The active shells
+/// reach beyond the fastest outgoing wave of the planar problem (an outgoing wave in radial
+/// symmetry is no faster) by the tubes' margin, then two kernel supports of frozen gas and a
+/// free end. Scored along r over [0, x0 + 0.5] (the radial analogue of the tubes' unit window
+/// around x0), clipped to the active range. Reference: [`RadialReference`], fine-grid
+/// MUSCL-Hancock on the active range.
+#[allow(clippy::too_many_arguments)]
+fn radial_riemann(
+    l: [f64; 3],
+    r: [f64; 3],
+    x0: f64,
+    gamma: f64,
+    t_end: f64,
+    n: usize,
+    eta: f64,
+    geometry: Geometry,
+    layout: Option<Layout>,
+) -> Result<Scene> {
+    if let Some(lay) = layout {
+        return Err(SolverError::invalid(
+            "layout",
+            lay.name(),
+            format!("unset for riemann in {} geometry (its shells have equal widths 1/N)", geometry.name()),
+        ));
+    }
+    for (name, w) in [("left", l), ("right", r)] {
+        if w[1] != 0.0 {
+            return Err(SolverError::invalid(
+                format!("{name}.velocity"),
+                crate::error::shown(w[1]),
+                format!("0 for riemann in {} geometry (both states at rest)", geometry.name()),
+            ));
+        }
+    }
+    if !(x0.is_finite() && x0 > 0.0 && x0 <= 1e6) {
+        return Err(SolverError::invalid(
+            "diaphragm_position",
+            crate::error::shown(x0),
+            format!("a radius 0 < x0 <= 1e6 for riemann in {} geometry", geometry.name()),
+        ));
+    }
+    if !(t_end.is_finite() && t_end > 0.0) {
+        return Err(SolverError::invalid("t_end", t_end, "> 0"));
+    }
+    let left = GasSide { rho: l[0], u: 0.0, p: l[2], gamma };
+    let right = GasSide { rho: r[0], u: 0.0, p: r[2], gamma };
+    let (_, smax) = ExactRiemann::new(left, right, x0).extreme_wave_speeds();
+    let dx = 1.0 / n as f64;
+    let travel = (smax * t_end).max(0.0);
+    let diff = (right.sound_speed().max(left.sound_speed()) * eta * dx * t_end).sqrt();
+    let margin = 0.1 * travel + 3.0 * SUPPORT * eta * dx + 3.0 * diff;
+    let n_act = ((x0 + travel + margin) / dx).ceil();
+    let n_buf = (2.0 * SUPPORT * eta).ceil();
+    if !(n_act + n_buf <= MAX_PARTICLES as f64) {
+        return Err(too_many_for_waves(n, n_act + n_buf, t_end, smax));
+    }
+    let (n_act, n_buf) = (n_act as usize, n_buf as usize);
+    let r_act = n_act as f64 * dx;
+    let materials = vec![Material::ideal("left", gamma), Material::ideal("right", gamma)];
+    let mut p = Particles::<1>::default();
+    let eps = |w: [f64; 3]| w[2] / ((gamma - 1.0) * w[0]);
+    for k in 0..n_act + n_buf {
+        let role = if k >= n_act { Role::Frozen } else { Role::Active };
+        let (a, b) = (k as f64 * dx, (k + 1) as f64 * dx);
+        // A shell straddling x0 takes the side of its centre (x0 on a face when N x0 is whole).
+        let (w, mat) = if 0.5 * (a + b) < x0 { (l, 0) } else { (r, 1) };
+        p.push(SVector::from([0.5 * (a + b)]), SVector::from([0.0]), w[0] * geometry.shell_volume(a, b), w[0], eps(w), mat, role);
+    }
+    let reference = RadialReference {
+        geometry,
+        left: l,
+        right: r,
+        x0,
+        gamma,
+        t: t_end,
+        r_max: r_act,
+        cells_per_unit: RadialReference::cells_for(n),
+        solution: std::sync::OnceLock::new(),
+    };
+    Ok(Scene {
+        kind: SceneKind::Riemann,
+        setup: Setup { geometry, ..Setup::planar(p, materials, Boundaries { left: End::wall(0.0), right: End::Free }) },
+        t_end,
+        window: (0.0, (x0 + 0.5).min(r_act)),
+        reference: Reference::Radial(Arc::new(reference)),
+        charge_material: None,
+        charge_energy: None,
+        ambient_pressure: r[2],
         blast: None,
         probes: Vec::new(),
         layout: None,

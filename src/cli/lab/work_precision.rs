@@ -474,6 +474,7 @@ fn reference_name(r: &Reference, self_convergence: bool) -> &'static str {
         Reference::Table { .. } if self_convergence => "self_convergence",
         Reference::Table { .. } => "table",
         Reference::Noh(_) => "noh",
+        Reference::Radial(_) => "radial_fine_grid",
         Reference::Sedov(_) => "sedov",
         Reference::Piston(_) => "piston",
         Reference::None => "none",
