@@ -8,6 +8,12 @@
 //! ```
 //!
 //! Gas the scene does not model is undisturbed and exact, so it adds nothing to the sum.
+//!
+//! One exception: L1(ε) against the Sedov solution is NaN (`null` in the JSON summaries).
+//! Its exact ε = p/((γ − 1) ρ) grows like r^(−j/(γ−1)) towards the centre (ρ → 0 with p
+//! finite), which is not integrable for any γ < 1 + j, so L1(ε) is infinite. The sum above
+//! would be finite only because the first particle's centre stays off r = 0, and its size
+//! would be set by that one sample (1.5e7 for the default spherical run at N = 100).
 
 use crate::scenes::Reference;
 use crate::simulation::Simulation;
@@ -63,7 +69,8 @@ pub fn l1_errors(sim: &Simulation, reference: &Reference, window: (f64, f64)) ->
         return None;
     }
     let len = b - a;
-    Some(L1 { rho: e.rho / len, u: e.u / len, p: e.p / len, eps: e.eps / len })
+    let eps = if matches!(reference, Reference::Sedov(_)) { f64::NAN } else { e.eps / len };
+    Some(L1 { rho: e.rho / len, u: e.u / len, p: e.p / len, eps })
 }
 
 /// The mean density Σ m_i / Σ v_i of the particles with centres strictly inside (a, b) (a

@@ -50,7 +50,8 @@ fn gas_front(sim: &Simulation) -> f64 {
 }
 
 /// Measured L1 (ρ, u, p) at N = 400 (docs/benchmarks/piston.md; the order-2 rows with the
-/// characteristic face states of src/scheme/face.rs, from `convergence_table`).
+/// characteristic face states of src/scheme/face.rs, from `convergence_table`; the vacuum
+/// gap's rows over the window that starts at the gas's edge, 2026-12-25).
 fn measured(v: f64, solver: RiemannSolverKind, order: u8) -> [f64; 3] {
     let table: &[(f64, RiemannSolverKind, u8, [f64; 3])] = &[
         (SHOCK, Llf, 2, [1.192e-3, 9.391e-4, 1.818e-3]),
@@ -69,14 +70,14 @@ fn measured(v: f64, solver: RiemannSolverKind, order: u8) -> [f64; 3] {
         (FAN, Hll, 1, [5.973e-3, 9.583e-3, 5.924e-3]),
         (FAN, Exact, 1, [5.814e-3, 9.081e-3, 5.696e-3]),
         (FAN, Hllc, 1, [5.835e-3, 9.371e-3, 5.794e-3]),
-        (VACUUM, Llf, 2, [3.093e-4, 1.018e-2, 2.253e-4]),
-        (VACUUM, Hll, 2, [3.077e-4, 1.033e-2, 2.163e-4]),
-        (VACUUM, Exact, 2, [2.510e-4, 1.066e-2, 1.567e-4]),
-        (VACUUM, Hllc, 2, [2.640e-4, 9.595e-3, 2.018e-4]),
-        (VACUUM, Llf, 1, [1.440e-3, 2.410e-2, 1.968e-3]),
-        (VACUUM, Hll, 1, [1.438e-3, 2.419e-2, 1.964e-3]),
-        (VACUUM, Exact, 1, [1.394e-3, 2.739e-2, 1.862e-3]),
-        (VACUUM, Hllc, 1, [1.356e-3, 2.224e-2, 1.894e-3]),
+        (VACUUM, Llf, 2, [3.802e-4, 1.272e-2, 2.745e-4]),
+        (VACUUM, Hll, 2, [3.822e-4, 1.287e-2, 2.651e-4]),
+        (VACUUM, Exact, 2, [3.042e-4, 1.227e-2, 1.712e-4]),
+        (VACUUM, Hllc, 2, [3.237e-4, 1.161e-2, 2.272e-4]),
+        (VACUUM, Llf, 1, [1.510e-3, 2.992e-2, 2.067e-3]),
+        (VACUUM, Hll, 1, [1.507e-3, 3.000e-2, 2.062e-3]),
+        (VACUUM, Exact, 1, [1.453e-3, 3.303e-2, 1.912e-3]),
+        (VACUUM, Hllc, 1, [1.410e-3, 2.692e-2, 1.955e-3]),
     ];
     table
         .iter()

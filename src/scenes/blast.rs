@@ -421,7 +421,9 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
     }
     let count = count as usize;
     if count < SEDOV_CORE_SHELLS + 8 {
-        return Err(SolverError::invalid("particles", n, "particles >= 8 for sedov"));
+        // The smallest N whose ceil(SEDOV_OUTER N) shells leave 8 beyond the energy core.
+        let n_min = (1..).find(|&k: &usize| (SEDOV_OUTER * k as f64).ceil() as usize >= SEDOV_CORE_SHELLS + 8).unwrap_or(usize::MAX);
+        return Err(SolverError::invalid("particles", n, format!("particles >= {n_min} for sedov")));
     }
     let dr = r_shock / n as f64;
     let edges: Vec<f64> = (0..=count).map(|k| k as f64 * dr).collect();

@@ -730,15 +730,17 @@ impl Scene {
         Ok(sim)
     }
 
-    /// The evaluation window at time t: [`Scene::window`], moved by U t for a `riemann`
-    /// problem whose two states share the velocity U (a boosted problem: the window stays
-    /// on the waves in the gas's own frame, as the exact solution moves by U t; a window left
-    /// behind would hold no particle and score a false L1 of 0).
+    /// The evaluation window at time t: [`Scene::window`], moved by U t for a planar
+    /// `riemann` problem, U = (u_L + u_R)/2 the mean of its two velocities. U is a velocity
+    /// (a boost by u0 adds u0 to it), so the window follows the waves in every frame and
+    /// the L1 of a boosted problem is that of the problem at rest; a window left behind would
+    /// hold no particle and score a false L1 of 0. Problems with U = 0 (e.g. the double
+    /// rarefaction) and the named tubes keep their fixed windows.
     pub fn window_at(&self, t: f64) -> (f64, f64) {
         let (a, b) = self.window;
         match &self.reference {
-            Reference::Riemann(r) if self.kind == SceneKind::Riemann && r.left.u == r.right.u && r.left.u != 0.0 => {
-                let shift = r.left.u * t;
+            Reference::Riemann(r) if self.kind == SceneKind::Riemann && r.left.u + r.right.u != 0.0 => {
+                let shift = 0.5 * (r.left.u + r.right.u) * t;
                 (a + shift, b + shift)
             }
             _ => (a, b),
@@ -1476,7 +1478,10 @@ pub const PISTON_TRAVEL: f64 = 0.8;
 /// the fan head c0) at x = [`PISTON_TRAVEL`]; L covers that travel plus the margin of the tube
 /// scenes (10 % of it, three kernel supports and three diffusion lengths sqrt(c h t_end), c
 /// the larger of c0 and the star sound speed), so that no wave reaches the right wall by
-/// t_end. The L1 window is [min(0, V t_end), max(1, 1.1 × travel)] (independent of N).
+/// t_end. The L1 window is [max(min(0, V t_end), −2 c0 t_end/(γ − 1)), max(1, 1.1 × travel)]
+/// (independent of N): it starts at the piston, or, when the piston outruns the gas (a vacuum
+/// gap, V ≤ −2 c0/(γ − 1)), at the gas's edge, so that the empty gap does not dilute the norm
+/// and every V past the gap scores the same gas alike.
 fn piston(n: usize, gamma: f64, v: f64, t_end: Option<f64>, eta: f64) -> Result<Scene> {
     if !(v.is_finite() && v.abs() <= MAX_PISTON_SPEED) {
         return Err(SolverError::invalid("piston_velocity", v, format!("finite, -{MAX_PISTON_SPEED} <= V <= {MAX_PISTON_SPEED}")));
@@ -1505,7 +1510,7 @@ fn piston(n: usize, gamma: f64, v: f64, t_end: Option<f64>, eta: f64) -> Result<
         kind: SceneKind::Piston,
         setup: Setup::planar(p, materials, Boundaries { left, right: End::wall(total as f64 * dx) }),
         t_end,
-        window: ((v * t_end).min(0.0), (1.1 * travel).max(1.0)),
+        window: ((v * t_end).min(0.0).max(-2.0 * c0 / (gamma - 1.0) * t_end), (1.1 * travel).max(1.0)),
         reference: Reference::Piston(exact),
         charge_material: None,
         charge_energy: None,
