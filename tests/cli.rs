@@ -543,6 +543,10 @@ fn blast_flags_are_usage_errors_elsewhere_and_check_their_values() {
             &["--scene", "free_air", "--charge-model", "balloon", "--programmed-burn", "true"],
             &["--programmed-burn applies only to --charge-model tnt"],
         ),
+        (
+            &["--scene", "free_air", "--charge-model", "balloon", "--programmed-burn", "false"],
+            &["--programmed-burn false: --programmed-burn applies only to --charge-model tnt"],
+        ),
         (&["--scene", "free_air", "--programmed-burn", "maybe"], &["invalid value 'maybe' for '--programmed-burn [<BOOL>]'"]),
     ];
     for (extra, expect) in cases {

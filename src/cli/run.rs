@@ -338,8 +338,13 @@ impl RunSpec {
                 Some(AfterburnSpec { energy_density: q, start: start.unwrap_or(0.0), end })
             }
         };
-        if a.programmed_burn == Some(true) && charge_model != ChargeModel::Tnt {
-            return Err(CliError::Usage("--programmed-burn applies only to --charge-model tnt (the detonation of the charge)".into()));
+        if let Some(b) = a.programmed_burn
+            && charge_model != ChargeModel::Tnt
+        {
+            // (false would change nothing: a balloon has no detonation to switch off.)
+            return Err(CliError::Usage(format!(
+                "--programmed-burn {b}: --programmed-burn applies only to --charge-model tnt (the detonation of the charge; a balloon has none)"
+            )));
         }
         if a.scene == FreeAir && charge_model == ChargeModel::Tnt {
             if a.charge_radius.is_some() {
@@ -542,14 +547,14 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub probes: Vec<ProbeSummary>,
     /// free_air with a spherical TNT charge: each probe against the Kingery-Bulmash free-air
-    /// curves at its scaled distance (probes outside 0.147 ≤ Z ≤ 40 m/kg^(1/3) are left out);
-    /// absent otherwise.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub kingery_bulmash: Vec<KbComparison>,
-    /// The probe radii (m) that [`Summary::kingery_bulmash`] leaves out (Z outside the curves),
-    /// for the printed table's note; not in the JSON.
-    #[serde(skip)]
-    pub kingery_bulmash_left_out: Vec<f64>,
+    /// curves at its scaled distance (probes outside 0.147 ≤ Z ≤ 40 m/kg^(1/3) are left out:
+    /// an empty list when all are); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kingery_bulmash: Option<Vec<KbComparison>>,
+    /// With [`Summary::kingery_bulmash`]: the probe radii (m) it leaves out (Z outside the
+    /// curves).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kingery_bulmash_left_out: Option<Vec<f64>>,
     /// free_air with a wall at standoff: its load.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub wall: Option<WallSummary>,
@@ -921,7 +926,12 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
     let (kingery_bulmash, kingery_bulmash_left_out) = {
         let b = &spec.params.blast;
         let tnt_sphere = spec.kind == SceneKind::FreeAir && b.geometry == Geometry::Spherical && b.charge_model == ChargeModel::Tnt;
-        if tnt_sphere { kingery_bulmash_rows(b.charge_mass, &probes, air) } else { Default::default() }
+        if tnt_sphere {
+            let (rows, out) = kingery_bulmash_rows(b.charge_mass, &probes, air);
+            (Some(rows), Some(out))
+        } else {
+            (None, None)
+        }
     };
     let summary = Summary {
         scene: spec.kind.name(),
@@ -1128,7 +1138,11 @@ pub fn run_command(a: &RunArgs) -> Result<(), CliError> {
     if !outcome.probes.is_empty() {
         let si = spec.kind.is_si();
         text += &output::probe_table(&outcome.probes, outcome.sim.geometry(), si);
-        text += &kingery_bulmash_table(&outcome.summary.kingery_bulmash, &outcome.summary.kingery_bulmash_left_out, outcome.air);
+        text += &kingery_bulmash_table(
+            outcome.summary.kingery_bulmash.as_deref().unwrap_or_default(),
+            outcome.summary.kingery_bulmash_left_out.as_deref().unwrap_or_default(),
+            outcome.air,
+        );
     }
     if let Some(w) = &outcome.summary.wall {
         text += &wall_line(w);

@@ -64,8 +64,9 @@
 //!
 //! **Default t_end**: spherical charges with the farthest probe at Z = r/W^(1/3) in the
 //! Kingery-Bulmash range (W = the TNT mass, or E/4.184 MJ for a balloon): KB t_a + 2 t_o at
-//! that probe, the whole positive phase plus as much again; otherwise 2 r_max/c0 (the shock
-//! arrives before r/c0).
+//! that probe, the whole positive phase plus as much again; beyond Z = 40 that time at
+//! Z = 40 plus (r_max − r_40)/c0, the nearly acoustic blast's travel on; otherwise (the
+//! other geometries, Z < 0.147) 2 r_max/c0 (the shock arrives before r/c0).
 //!
 //! **Probes** ([`Scene::probes`]): `probe_radii`, default 1, 2, 5, 10 m × (W/1 kg)^(1/3)
 //! (spherical; 1, 2, 5, 10 m in the other geometries); sedov: 0.25, 0.5, 0.75, 0.9 R.
@@ -180,8 +181,14 @@ pub struct ResolvedBlast {
     pub geometry: Geometry,
     /// `free_air`: the charge; `None` for sedov.
     pub charge_model: Option<ChargeModel>,
-    /// `free_air`: charge mass (kg, kg/m or kg/m² by geometry); `None` for sedov.
+    /// `free_air`: charge mass (kg, kg/m or kg/m² by geometry); `None` for sedov. A balloon
+    /// uses it only for the default radius and energy.
     pub charge_mass: Option<f64>,
+    /// `free_air`: the TNT mass the defaults (probe radii, end time) scale with: the charge
+    /// mass (tnt), the energy over 4.184 MJ/kg (balloon, which differs from `charge_mass`
+    /// when the energy was given); `None` for sedov.
+    #[serde(default)]
+    pub tnt_equivalent_mass: Option<f64>,
     /// Radius of the charge (`free_air`; tnt: from its mass at 1630 kg/m³) or of sedov's
     /// energy core (its first shells), m.
     pub charge_radius: f64,
@@ -471,6 +478,7 @@ pub(super) fn sedov(params: &SceneParams) -> Result<Scene> {
             geometry,
             charge_model: None,
             charge_mass: None,
+            tnt_equivalent_mass: None,
             charge_radius: edges[SEDOV_CORE_SHELLS],
             charge_energy: energy,
             ambient_density: rho0,
@@ -496,10 +504,18 @@ pub fn shock_radius_bound(geometry: Geometry, gamma: f64, rho_a: f64, p_a: f64, 
 
 /// Default end time of `free_air` for the farthest probe `r_max` (see the module docs).
 pub fn free_air_default_t_end(geometry: Geometry, tnt_mass: f64, r_max: f64, c0: f64) -> f64 {
-    if geometry == Geometry::Spherical
-        && let Ok(kb) = KingeryBulmash::free_air(tnt_mass, r_max)
-    {
-        return kb.arrival_time + 2.0 * kb.positive_duration;
+    if geometry == Geometry::Spherical {
+        if let Ok(kb) = KingeryBulmash::free_air(tnt_mass, r_max) {
+            return kb.arrival_time + 2.0 * kb.positive_duration;
+        }
+        // Beyond the curves' far end Z = 40 the blast is nearly acoustic: the end time there
+        // plus the sound's travel from it, so the default does not jump at Z = 40.
+        let r40 = 40.0 * tnt_mass.cbrt();
+        if r_max > r40
+            && let Ok(kb) = KingeryBulmash::free_air(tnt_mass, r40)
+        {
+            return kb.arrival_time + 2.0 * kb.positive_duration + (r_max - r40) / c0;
+        }
     }
     2.0 * r_max / c0
 }
@@ -674,6 +690,7 @@ pub(super) fn free_air(params: &SceneParams) -> Result<Scene> {
             geometry,
             charge_model: Some(b.charge_model),
             charge_mass: Some(mass),
+            tnt_equivalent_mass: Some(w_tnt),
             charge_radius: r_c,
             charge_energy: energy,
             ambient_density: rho_a,
