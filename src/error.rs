@@ -59,7 +59,7 @@ pub enum SolverError {
     },
     /// The run would take more steps than its budget ([`crate::simulation::Simulation::set_step_budget`]).
     #[error(
-        "at its current step ({dt:.3e} s at t = {time:.6e}) the run would take about {projected:.2e} steps to t = {target}, beyond the budget of {budget} (steps usually grow as a blast spreads, so this may overstate it): lower the end time, the distances or the resolution, or raise the budget"
+        "at its current step ({dt:.3e} s at t = {time:.6e}{setter}) the run would take about {projected:.2e} steps to t = {target}, beyond the budget of {budget} (steps usually grow as a blast spreads, so this may overstate it): lower the end time, the distances or the resolution, or raise the budget"
     )]
     StepBudget {
         /// Steps taken plus the time left over the last step.
@@ -72,6 +72,9 @@ pub enum SolverError {
         time: f64,
         /// The last step.
         dt: f64,
+        /// Which criterion and particle set that step, and the particle's state (empty
+        /// without particles): where a step collapsed, this names the gas that did it.
+        setter: String,
     },
     /// The requested target time lies before the current time.
     #[error("target time {target} lies before the current time {time}")]

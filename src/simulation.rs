@@ -408,6 +408,8 @@ pub struct StepInfo {
     pub dt_stable: f64,
     /// The criterion that set `dt_stable` ("cfl", "volume", "dissipation").
     pub limit: &'static str,
+    /// The particle that set it (its index in [`Simulation::particles`] before the step).
+    pub particle: usize,
 }
 
 /// The load of the gas on one end of the particles.
@@ -1417,6 +1419,7 @@ impl Simulation {
         let Evaluated { rates, floors, updated } = self.work.evaluate(&mut self.particles, &input, &self.config, team);
         let dt_stable = rates.dt;
         let culprit = |w: &Work, s: usize| w.st[s].slot.particle();
+        let limit_particle = culprit(&self.work, rates.limit_slot);
         let Some((dt, mut bad)) = updated else {
             // The step stops (the particles are as they were): say why.
             if !(dt_stable > 0.0) || dt_stable.is_nan() {
@@ -1533,7 +1536,7 @@ impl Simulation {
         if burning {
             self.update_burn();
         }
-        Ok(StepInfo { dt, dt_stable, limit: rates.limit })
+        Ok(StepInfo { dt, dt_stable, limit: rates.limit, particle: limit_particle })
     }
 
     fn update_h_max(&mut self) {
@@ -1602,7 +1605,23 @@ impl Simulation {
             {
                 let projected = self.stats.steps as f64 + (t - self.time) / info.dt;
                 if projected > budget as f64 {
-                    return Err(SolverError::StepBudget { projected, budget, target: t, time: self.time, dt: info.dt });
+                    let i = info.particle.min(self.particles.len().saturating_sub(1));
+                    let p = &self.particles;
+                    let setter = if p.is_empty() {
+                        String::new()
+                    } else {
+                        let eos = self.materials[usize::from(p.material[i])].eos.as_dyn();
+                        let c = eos.sound_speed(p.rho[i], p.eps(i), self.pressure(i));
+                        format!(
+                            "; the step is set by the {} limit at particle {i}, x = {:.6e}: thickness {:.3e}, density {:.3e}, sound speed {:.3e}",
+                            info.limit,
+                            p.x[i][0],
+                            self.thickness(i),
+                            p.rho[i],
+                            c
+                        )
+                    };
+                    return Err(SolverError::StepBudget { projected, budget, target: t, time: self.time, dt: info.dt, setter });
                 }
             }
         }
