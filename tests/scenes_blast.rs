@@ -238,26 +238,32 @@ fn free_air_merges_the_expanded_fireball_without_touching_the_blast() {
 /// sweep of r = 0.01 … 1 m × E = 1e3 … 1e9 J has five distinct cases, E / r³ = 1e3 … 1e15
 /// J/m³; the first four run here (N = 10). The hottest, 1e15 (r = 1 cm with 1 GJ), is out of
 /// reach without local time steps: its core's sound speed would take ~5e6 steps. Also a
-/// small hot charge, r = 5 cm with 4.184 MJ, with llf and hll at both orders.
+/// small hot charge, r = 5 cm with 4.184 MJ, with llf and hll at both orders, and E / r³ =
+/// 1e12 at the command line's N = 20 with hll at order 2: its fireball's hot rarefied edge
+/// collapsed the step (1e-9 s to 6e-11 s, 1.2e8 steps projected) until a face density below a
+/// tenth of its particle's falls back to first order (115 264 steps for r = 1 cm). Each run
+/// has the command line's budget of 1e8 steps (the projection from the first, short steps is
+/// up to 2.8e7), so a collapse fails instead of running for hours.
 #[test]
 fn balloons_from_weak_to_hot_reach_their_end_time() {
-    let mut cases: Vec<(f64, f64, SchemeConfig)> = Vec::new();
+    let mut cases: Vec<(f64, f64, SchemeConfig, usize)> = Vec::new();
     for (r, e) in [(1.0, 1e3), (1.0, 1e6), (1.0, 1e9), (0.1, 1e9)] {
         for solver in RiemannSolverKind::ALL {
-            cases.push((r, e, SchemeConfig { solver, ..SchemeConfig::default() }));
+            cases.push((r, e, SchemeConfig { solver, ..SchemeConfig::default() }, 10));
         }
     }
     for solver in [RiemannSolverKind::Llf, RiemannSolverKind::Hll] {
         for order in [1, 2] {
-            cases.push((0.05, 4.184e6, SchemeConfig { solver, order, ..SchemeConfig::first_order() }));
+            cases.push((0.05, 4.184e6, SchemeConfig { solver, order, ..SchemeConfig::first_order() }, 20));
         }
     }
-    for (r, e, cfg) in cases {
+    cases.push((0.1, 1e9, SchemeConfig { solver: RiemannSolverKind::Hll, ..SchemeConfig::default() }, 20));
+    for (r, e, cfg, n) in cases {
         let b = BlastSpec { charge_model: ChargeModel::Balloon, charge_radius: Some(r), charge_energy: Some(e), ..BlastSpec::default() };
-        let n = if r == 0.05 { 20 } else { 10 };
         let s = scenes::build(SceneKind::FreeAir, &params(n, b)).unwrap();
         let mut sim = s.start(cfg).unwrap();
-        let what = format!("r = {r} m, E = {e} J, {} order {}", cfg.solver.name(), cfg.order);
+        sim.set_step_budget(Some(100_000_000));
+        let what = format!("r = {r} m, E = {e} J, N = {n}, {} order {}", cfg.solver.name(), cfg.order);
         sim.advance_to(s.t_end).unwrap_or_else(|err| panic!("{what}: {err}"));
         assert_eq!(sim.time(), s.t_end, "{what}");
         let p = sim.particles();

@@ -369,8 +369,8 @@ impl FvGrid {
     /// A grid of `cells` shells on `[0, r_max]` in cylindrical or spherical symmetry (r = x):
     /// a wall at the centre (the axis or the point), `right` at r_max, cell averages of
     /// `initial` weighted by the volume element (8 sub-points per cell, weights r^j). The
-    /// equations are those of the module documentation with the geometric terms (see
-    /// [`FvGrid::try_step`]); mass and total energy are conserved to round-off, Σ U_i V_i.
+    /// equations are those of the module documentation with the geometric terms (its
+    /// "Radial symmetry"); mass and total energy are conserved to round-off, Σ U_i V_i.
     pub fn new_radial(
         geometry: Geometry,
         r_max: f64,

@@ -103,7 +103,7 @@
 //! A slot without a sound speed (ρc = 0, a cold gas) takes the primitive slopes lim(g1, g2)
 //! and the MUSCL-Hancock predictor ρ_f = ρ ± g_ρ δ − ½Δt ρ g_u, u_f = u ± g_u δ − ½Δt g_p/ρ,
 //! p_f = p ± g_p δ − ½Δt ρc² g_u. ε_f and c_f come from the material's EOS. If either face
-//! state has ρ_f ≤ 0, p_f < 0 or is not finite, the face uses the first-order states (counted
+//! state has ρ_f ≤ [`FACE_DENSITY_FLOOR`] ρ, p_f < 0 or is not finite, the face uses the first-order states (counted
 //! in [`Rates::fallbacks`]). The predictor needs Δt before the fluxes: it is the CFL step of
 //! the pairs (which reads only the states), and if the volume or dissipation limit of the
 //! fluxes is stricter the fluxes are evaluated again with that step.
@@ -194,6 +194,17 @@ pub(crate) const FACE_PAR_MIN: usize = crate::team::PAR_MIN;
 /// Kernel pairs of the end slots that a block's list has room for from the start (a few
 /// supports' worth; the list grows between steps when it fills).
 const KEEP_PAIRS: usize = 64;
+
+/// A reconstructed face density below this fraction of its particle's density is taken as
+/// non-physical: the face falls back to first order. Slopes limited within the neighbours'
+/// values keep ρ_f above the lower neighbour's density, more than a sixth of ρ even behind the
+/// strongest ideal-gas shock ((γ − 1)/(γ + 1) = 1/6 at γ = 1.4); a face state far below it
+/// comes from the characteristic projection or the half step across a steep density
+/// gradient at uniform pressure (a fireball's hot rarefied edge), where its tiny impedance
+/// ρ_f c_f turns a round-off pressure difference into a face velocity of 1e8 m/s and the
+/// volume limit collapses the step (a 1e6 J balloon of radius 1 cm in air with hll: from
+/// 1e-9 s to 6e-11 s at 11 ms before this floor).
+const FACE_DENSITY_FLOOR: f64 = 0.1;
 
 /// What one block of a face-form step keeps besides its slots, alone on its cache lines.
 #[derive(Debug, Clone)]
@@ -368,7 +379,7 @@ impl FluxCtx<'_> {
                 st.p + sl[2] * half - hdt * st.rho * st.c * st.c * sl[1],
             )
         };
-        if !(rho > 0.0 && p >= 0.0 && u.is_finite() && rho.is_finite() && p.is_finite()) {
+        if !(rho > FACE_DENSITY_FLOOR * st.rho && p >= 0.0 && u.is_finite() && rho.is_finite() && p.is_finite()) {
             return None;
         }
         let (eps, c) = match &self.materials[self.mat[s] as usize].eos {
