@@ -11,9 +11,10 @@
 //!
 //! One exception: L1(ε) against the Sedov solution is NaN (`null` in the JSON summaries).
 //! Its exact ε = p/((γ − 1) ρ) grows like r^(−j/(γ−1)) towards the centre (ρ → 0 with p
-//! finite), which is not integrable for any γ < 1 + j, so L1(ε) is infinite. The sum above
-//! would be finite only because the first particle's centre stays off r = 0, and its size
-//! would be set by that one sample (1.5e7 for the default spherical run at N = 100).
+//! finite), which is not integrable for γ ≤ 1 + j (every γ the scene is run with but planar
+//! γ > 2), so L1(ε) is infinite; and where it is integrable the sum above is still set by
+//! the first particle's sample next to the singularity (1.5e7 for the default spherical run
+//! at N = 100, 24 for planar γ = 1.4): it is not reported for any γ.
 
 use crate::scenes::Reference;
 use crate::simulation::Simulation;
@@ -28,8 +29,22 @@ pub struct L1 {
     pub u: f64,
     /// Pressure.
     pub p: f64,
-    /// Specific internal energy.
+    /// Specific internal energy (NaN against Sedov, see the module docs; `null` in JSON, and
+    /// `null` reads back as NaN).
+    #[serde(deserialize_with = "null_as_nan")]
     pub eps: f64,
+}
+
+impl L1 {
+    /// The four errors as bits, for comparisons in which NaN equals NaN (the same run twice).
+    pub fn bits(&self) -> [u64; 4] {
+        [self.rho, self.u, self.p, self.eps].map(f64::to_bits)
+    }
+}
+
+/// A number, or `null` (serde_json's NaN) as NaN.
+fn null_as_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 /// L1 errors of the simulation's current state against `reference` over `window`,

@@ -107,7 +107,8 @@ fn radial_noh_converges_with_its_plateau_and_shock_in_place() {
     }
 }
 
-/// `tube_geometry` belongs to noh: another scene refuses anything but planar there, by name.
+/// `tube_geometry` belongs to noh and riemann: another scene refuses anything but planar
+/// there, by name.
 #[test]
 fn another_scene_refuses_a_tube_geometry() {
     let params = SceneParams { tube_geometry: Geometry::Spherical, ..SceneParams::for_scene(SceneKind::Sod) };

@@ -43,7 +43,7 @@ fn the_radial_explosion_converges_and_conserves() {
     // Measured (2026-12-25, default scheme: order 2, hllc, window [0, 0.9] clipped to the
     // active range), L1 ρ at N = 100, 200, 400:
     //   cylindrical 5.545e-3, 2.525e-3, 1.288e-3 (orders 1.13, 0.97);
-    //   spherical   6.889e-3, 3.075e-3, 1.464e-3 (orders 1.16, 1.07);
+    //   spherical   6.876e-3, 3.075e-3, 1.464e-3 (orders 1.16, 1.07);
     // u and p converge alike (orders 0.9-1.3). Bounds: 1.15 x the N = 400 figure, an order of
     // at least 0.85 on each doubling, in ρ, u and p.
     for (geometry, l1_400) in [(Geometry::Cylindrical, 1.288e-3), (Geometry::Spherical, 1.464e-3)] {

@@ -207,3 +207,32 @@ fn print_uniform_flow_deviation() {
         }
     }
 }
+
+/// The riemann scene scores a boosted problem like the problem at rest, also when its two
+/// states move at different velocities: its window moves by (u_L + u_R)/2 t. The double
+/// rarefaction (1, −2, 0.4) | (1, 2, 0.4) boosted by 5 and 20 gives the L1 of the run at rest
+/// to round-off (measured ≤ 1.2e-13 relative at N = 200) with the same step count; before the
+/// window moved only for equal velocities, and the boost by 20 had no particle in it.
+#[test]
+fn a_boosted_riemann_problem_is_scored_like_the_one_at_rest() {
+    let run = |u0: f64| {
+        let mut params = SceneParams::for_scene(SceneKind::Riemann);
+        params.particles = 200;
+        params.t_end = Some(0.15);
+        params.riemann.left = [1.0, -2.0 + u0, 0.4];
+        params.riemann.right = [1.0, 2.0 + u0, 0.4];
+        let scene = build(SceneKind::Riemann, &params).unwrap();
+        let mut sim = scene.start(SchemeConfig::default()).unwrap();
+        sim.advance_to(scene.t_end).unwrap();
+        let l1 = sphblast::diagnostics::l1_errors(&sim, &scene.reference, scene.window_at(sim.time())).expect("particles in the window");
+        (l1, sim.stats().steps)
+    };
+    let (rest, steps) = run(0.0);
+    for u0 in [5.0, 20.0] {
+        let (l1, s) = run(u0);
+        assert_eq!(s, steps, "u0 = {u0}: steps");
+        for (a, b) in [(l1.rho, rest.rho), (l1.u, rest.u), (l1.p, rest.p)] {
+            assert!((a / b - 1.0).abs() < 1e-9, "u0 = {u0}: L1 {a} against {b} at rest");
+        }
+    }
+}

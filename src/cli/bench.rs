@@ -359,7 +359,7 @@ fn thread_scaling(a: &BenchArgs, spec: &LadderSpec, ladder: &LadderResult) -> Re
         let (r, sim) = wp::run_single(base.scene, base.variant(), base.particles, t, spec.charge_energy)?;
         // The same L1, steps and drifts as the ladder's run, and the same final state, bit for
         // bit, as the first thread count's run.
-        let identical = r.l1 == base.l1
+        let identical = r.l1.map(|l| l.bits()) == base.l1.map(|l| l.bits())
             && r.steps == base.steps
             && r.drift == base.drift
             && r.error == base.error

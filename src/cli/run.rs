@@ -502,6 +502,10 @@ pub struct Summary {
     pub wall_seconds: f64,
     /// L1 errors over the evaluation window; null without a reference.
     pub l1: Option<L1>,
+    /// Why the scene's reference could not be computed (the radial riemann problem's
+    /// finite-volume solver failed), when `l1` is null for that reason.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reference_failure: Option<String>,
     /// ε overshoot at the contact, max ε_i / max(ε*_L, ε*_R) − 1 near it (≤ 0: no spike); null
     /// without a Riemann reference.
     pub eps_overshoot: Option<f64>,
@@ -950,6 +954,10 @@ fn run_scene_with(spec: &RunSpec, scene: Scene, rec: Recording) -> Result<Outcom
         time: sim.time(),
         wall_seconds,
         l1: diagnostics::l1_errors(&sim, &scene.reference, scene.window_at(sim.time())),
+        reference_failure: match &scene.reference {
+            Reference::Radial(r) => r.failure(),
+            _ => None,
+        },
         eps_overshoot: diagnostics::contact_eps_overshoot(&sim, &scene.reference),
         contact_particles: diagnostics::contact_width(&sim, &scene.reference),
         mass_drift: drift.mass,
@@ -1048,13 +1056,18 @@ pub fn human_summary(s: &Summary) -> String {
     );
     match &s.l1 {
         Some(l) => {
-            out += &format!("L1 ({}): rho {:.4e}  u {:.4e}  p {:.4e}  eps {:.4e}", s.reference, l.rho, l.u, l.p, l.eps);
+            // (NaN: no L1 of that variable, e.g. ε against Sedov.)
+            let e4 = |x: f64| if x.is_finite() { format!("{x:.4e}") } else { "–".to_string() };
+            out += &format!("L1 ({}): rho {}  u {}  p {}  eps {}", s.reference, e4(l.rho), e4(l.u), e4(l.p), e4(l.eps));
             if let Some(o) = s.eps_overshoot {
                 out += &format!("  | eps overshoot {:.2} %", 100.0 * o);
             }
             out += "\n";
         }
         None if s.reference == "none" => out += "L1: no reference for this scene\n",
+        None if s.reference_failure.is_some() => {
+            out += &format!("L1: none (the reference solver failed: {})\n", s.reference_failure.as_deref().unwrap_or_default())
+        }
         None => {
             out += &format!("L1: none (no reference at this end time, or no particle in the window [{}, {}])\n", s.window.0, s.window.1)
         }

@@ -152,8 +152,11 @@ pub fn table_command(a: &TableArgs) -> Result<(), CliError> {
                     Ok(Ok(o)) => {
                         let s = &o.summary;
                         eprintln!("{:.2} s", s.wall_seconds);
-                        let l1 =
-                            |f: fn(&sphblast::diagnostics::L1) -> f64| s.l1.as_ref().map_or("–".to_string(), |l| format!("{:.3e}", f(l)));
+                        let l1 = |f: fn(&sphblast::diagnostics::L1) -> f64| match s.l1.as_ref().map(f) {
+                            // (NaN: no L1 of that variable, e.g. ε against Sedov.)
+                            Some(x) if x.is_finite() => format!("{x:.3e}"),
+                            _ => "–".to_string(),
+                        };
                         format!(
                             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} |",
                             s.scene,

@@ -13,7 +13,7 @@
 use super::model::{Outputs, Run, Values, check_int, check_real, fmi_message, is_step_failure};
 use super::model_description::{LOG_CATEGORIES, guid};
 use super::types::*;
-use super::variables::{BaseType, Causality, EnumType, Var, by_vr};
+use super::variables::{BaseType, Causality, Var, by_vr};
 use crate::error::{SolverError, shown};
 use serde::{Deserialize, Serialize};
 use std::cell::UnsafeCell;
@@ -668,9 +668,6 @@ impl Body {
                 let d = me.check_settable(vr, BaseType::Integer)?;
                 check_int(d, x)?;
                 *d.access.int_mut(v).expect("settable Integer") = x;
-                if let Some(ty) = EnumType::ALL.iter().find(|t| t.var() == d.var) {
-                    v.enum_set[ty.index()] = true;
-                }
             }
             Ok(())
         })
@@ -691,7 +688,9 @@ impl Body {
         let now = self.core.time;
         // A master's sum of steps is off by round-off of t (1e-9 relative holds ~1e6 steps'
         // worth); 1e-6 of the step allows for a master that computes t from a coarser clock
-        // (integer nanoseconds) without letting a step skip part of the time at any scale.
+        // (integer nanoseconds). Near t = 0 the step term rules, so a point a whole step off
+        // is refused at any step size; far from 0 (1e-9 |t| > h, e.g. t = 1e9 s, h = 1e-5 s)
+        // the time itself has only that many digits, and a mismatch below 1e-9 |t| is taken.
         let tol = 1e-9 * now.abs() + 1e-6 * h;
         if (t - now).abs() > tol {
             return err(format!(

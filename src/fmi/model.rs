@@ -91,11 +91,6 @@ pub struct Values {
     /// (0 = use the Enumeration).
     #[serde(default)]
     pub enum_ids: [i32; EnumType::ALL.len()],
-    /// Which Enumeration parameters the master set (fmi2SetInteger), by position in
-    /// [`EnumType::ALL`]: one set to its start value still disagrees with a twin set to
-    /// another item.
-    #[serde(default)]
-    pub enum_set: [bool; EnumType::ALL.len()],
     /// Probe positions (−1 = automatic).
     pub probe_position: [f64; PROBES],
     /// Input: cumulative charge energy.
@@ -158,7 +153,6 @@ impl Values {
             programmed_burn: -1,
             max_steps: 0,
             enum_ids: [0; EnumType::ALL.len()],
-            enum_set: [false; EnumType::ALL.len()],
             probe_position: [0.0; PROBES],
             charge_energy: 0.0,
             wall_velocity: 0.0,
@@ -186,8 +180,11 @@ impl Values {
     }
 
     /// The values with every Integer twin that is set (≠ 0) in place of its Enumeration. A
-    /// twin and its Enumeration that are both set (the Enumeration by fmi2SetInteger, or away
-    /// from its start value) to different items are an error naming both.
+    /// twin and its Enumeration that are both set (the Enumeration away from its start value)
+    /// to different items are an error naming both. An Enumeration written with its start
+    /// value counts as not set: masters that write every start value (Simulink's parameter
+    /// dialog, fmpy's `apply_default_start_values`) must still be able to choose through the
+    /// twin.
     pub fn resolved(&self) -> Result<Values, SolverError> {
         let mut out = self.clone();
         for ty in EnumType::ALL {
@@ -198,9 +195,9 @@ impl Values {
             let d = variables::variables().iter().find(|d| d.var == ty.var()).expect("the Enumeration parameter is in the table");
             let Kind::Enumeration { start, .. } = d.kind else { unreachable!("an Enumeration") };
             let slot = out.int_mut(ty.var()).expect("a settable Enumeration");
-            if (*slot != start || self.enum_set[ty.index()]) && *slot != id {
+            if *slot != start && *slot != id {
                 return Err(SolverError::Conflict(format!(
-                    "{} = {id} and {} = {} disagree: set one of them (leave {} = 0, or do not set {}) or both to the same item",
+                    "{} = {id} and {} = {} disagree: set one of them (leave {} = 0 or {} = {start}, its start value) or both to the same item",
                     ty.twin_name(),
                     d.name,
                     *slot,
@@ -683,7 +680,7 @@ impl Run {
             // ecos) runs another problem than one that does (fmpy).
             let how = match duration {
                 Some(d) if d > 0.0 => "the experiment's duration",
-                _ => "the scene's own end time: no stop time was given",
+                _ => "the scene's own end time: no stop time after the start time was given",
             };
             notes.push(format!(
                 "sedov is sized for t_end = {} ({how}): shells of width R/{} with R the shock radius then, outer wall at {} and p0 = 1e-6 E/R^j; another duration gives another resolution and p0, so its probe loads differ",

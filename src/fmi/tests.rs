@@ -1361,17 +1361,10 @@ fn integer_twins_are_range_checked_and_must_agree() {
     let m = f.last_error();
     assert!(m.contains("scene_id = 2 and scene = 1 disagree"), "{m}");
     assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
-    // Setting the Enumeration to its start value is setting it too.
+    // The Enumeration written with its start value (a master that writes every start value)
+    // counts as not set: the twin chooses.
     let start = variables::scene_value(crate::scenes::DEFAULT_SCENE);
     assert_eq!(f.set_int(Var::Scene, start), FMI2_OK);
-    assert_eq!(f.set_int(Var::EnumId(EnumType::Scene), 1), FMI2_OK);
-    assert_eq!(f.setup(0.0, Some(0.1)), FMI2_OK);
-    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, FMI2_ERROR);
-    let m = f.last_error();
-    assert!(m.contains(&format!("scene_id = 1 and scene = {start} disagree")), "{m}");
-    assert_eq!(unsafe { fmi2Reset(f.c) }, FMI2_OK);
-    // After fmi2Reset nothing counts as set.
     assert_eq!(f.set_int(Var::EnumId(EnumType::Scene), 1), FMI2_OK);
     assert_eq!(f.set_int(Var::Particles, 50), FMI2_OK);
     f.init(0.0, Some(0.1));

@@ -935,7 +935,7 @@ fn build_table() -> Vec<VarDef> {
             &format!(
                 "Position of probe {n}; -1 = automatic: a + ({n} - 0.5)(b - a)/8 over the scene's window (a, b) \
                  (for charge (a, b) = (charge.width, tube.length)); an explicit position must lie in the window \
-                 (in [0, tube.length] for charge; radial noh: the radius r in [0, 1.2 x the shock radius at the stop time]; radial riemann: r in [0, diaphragm_position + 0.5]). sedov and free_air: the radius r; automatic = {n}/8 of the farthest \
+                 (in [0, tube.length] for charge; radial noh: the radius r in [0, 1.2 x the shock radius at the stop time]; radial riemann: r in [0, diaphragm_position + 0.5], clipped to the modelled shells). sedov and free_air: the radius r; automatic = {n}/8 of the farthest \
                  explicit probe radius, or without one of the scene's farthest default probe (free_air: 10 m x (W/1 kg)^(1/3), \
                  W the TNT mass or charge_energy/4.184 MJ, or 0.75 x wall.standoff with a wall; sedov: 0.9 x the exact shock radius at the stop time); \
                  free_air: explicit radii also size the modelled range; sedov: they must lie inside its outer wall at 1.25 x the exact \
@@ -961,8 +961,8 @@ fn build_table() -> Vec<VarDef> {
             Kind::Integer { start: Some(0), min: Some(0), max: Some(ty.max_value()) },
             &format!(
                 "Integer twin of the Enumeration {name}, for masters that ignore Enumeration variables (libcosim, ecos): \
-                 0 = use {name}; else the item number ({}), which is then used; with {name} also set (fmi2SetInteger, even \
-                 to its start value {start}) to a different item, an error",
+                 0 = use {name}; else the item number ({}), which is then used; with {name} also set away from its start \
+                 value ({start}) to a different item, an error ({name} at its start value counts as not set)",
                 list.join(", ")
             ),
         ));

@@ -1114,6 +1114,8 @@ mod radial_tests {
 
     /// A gas at rest in uniform pressure stays at rest (the momentum source balances the
     /// pressure's face fluxes), and a radial explosion conserves mass and energy to round-off.
+    /// Measured: |u| at rest up to 5.5e-16 (cylindrical) and 3.5e-14 (spherical) after
+    /// t = 0.5 on 200 shells; mass and energy drifts ≤ 5.3e-16 on 400. Bounds 1e-13.
     #[test]
     fn radial_grid_is_well_balanced_and_conservative() {
         for geometry in [Geometry::Cylindrical, Geometry::Spherical] {
@@ -1122,6 +1124,7 @@ mod radial_tests {
             g.advance_to(0.5).unwrap();
             let s = g.solution();
             let worst = s.u.iter().map(|u| u.abs()).fold(0.0, f64::max);
+            println!("{geometry:?}: |u| at rest up to {worst:.2e}");
             assert!(worst < 1e-13, "{geometry:?}: |u| up to {worst:e}");
             let sod = |r: f64| {
                 if r < 0.4 { Primitive { rho: 1.0, u: 0.0, p: 1.0, eps: 2.5 } } else { Primitive { rho: 0.125, u: 0.0, p: 0.1, eps: 2.0 } }
@@ -1131,14 +1134,16 @@ mod radial_tests {
             g.advance_to(0.25).unwrap();
             let t1 = g.totals();
             for m in [0, 2] {
+                println!("{geometry:?}: total {m} drift {:.2e}", (t1[m] - t0[m]) / t0[m]);
                 assert!(((t1[m] - t0[m]) / t0[m]).abs() < 1e-13, "{geometry:?}: total {m} {} -> {}", t0[m], t1[m]);
             }
         }
     }
 
     /// Self-convergence of Toro's explosion test (ρ, p = 1, 1 inside r = 0.4, 0.125, 0.1
-    /// outside, t = 0.25): the L1 difference between successive doublings falls at order
-    /// ≥ 0.8 (measured 0.93-1.02 in ρ: the shock and the contact are first-order features in
+    /// outside, t = 0.25): the L1 difference between successive doublings (400-800-1600
+    /// shells) falls at order ≥ 0.8 in ρ, u and p (measured 0.94 / 0.91 / 1.03 cylindrical,
+    /// 0.98 / 1.10 / 1.08 spherical: the shock and the contact are first-order features in
     /// L1), so the finest grid's error is about its last difference.
     #[test]
     fn radial_explosion_converges() {

@@ -510,7 +510,8 @@ pub fn free_air_default_t_end(geometry: Geometry, tnt_mass: f64, r_max: f64, c0:
         }
         // Beyond the curves' far end Z = 40 the blast is nearly acoustic: the end time there
         // plus the sound's travel from it, so the default does not jump at Z = 40.
-        let r40 = 40.0 * tnt_mass.cbrt();
+        // (Just inside Z = 40: r40 / W^(1/3) may round to one ulp above 40 and out of range.)
+        let r40 = 40.0 * tnt_mass.cbrt() * (1.0 - 1e-12);
         if r_max > r40
             && let Ok(kb) = KingeryBulmash::free_air(tnt_mass, r40)
         {

@@ -534,7 +534,7 @@ pub struct RadialReference {
     pub r_max: f64,
     /// Shells per unit radius of the grid.
     pub cells_per_unit: f64,
-    solution: std::sync::OnceLock<Option<Arc<FvSolution>>>,
+    solution: std::sync::OnceLock<std::result::Result<Arc<FvSolution>, String>>,
 }
 
 impl RadialReference {
@@ -543,30 +543,44 @@ impl RadialReference {
     /// order ~1 in L1(ρ), the grid's error about 0.5/cells (`radial_explosion_converges`:
     /// 3.3e-4 between 800 and 1600 cells in cylindrical symmetry) and the particles' about
     /// 0.5/N (6.1e-4 at N = 800), so the reference's error is a tenth of the run's up to
-    /// N = 2000. Its cost, ~1 CPU s per 5000 shells at t = 0.25, is the run's largest part.
+    /// N = 2000. Its cost grows like the square of the shells per unit radius (shells times
+    /// steps); at t = 0.25 and 7 200 shells on [0, 0.9] it takes ~6 CPU s, the run's largest
+    /// part.
     pub fn cells_for(n: usize) -> f64 {
         (10.0 * n as f64).clamp(2000.0, 20_000.0)
     }
 
-    /// The solution (computed now if not yet); `None` if the reference solver failed.
+    /// Most shells of a reference grid (memory ~150 MB): a wide domain (x0 = 1e4) gets
+    /// fewer per unit radius instead of a grid of 1e8 shells.
+    pub const MAX_CELLS: usize = 1_000_000;
+
+    /// The solution (computed now if not yet); `None` if the reference solver failed
+    /// ([`RadialReference::failure`] says why).
     pub fn solution(&self) -> Option<Arc<FvSolution>> {
-        self.solution
-            .get_or_init(|| {
-                let cells = ((self.r_max * self.cells_per_unit).ceil() as usize).max(64);
-                crate::reference::finite_volume::radial_riemann(
-                    self.geometry,
-                    self.left,
-                    self.right,
-                    self.x0,
-                    self.gamma,
-                    self.t,
-                    self.r_max,
-                    cells,
-                )
-                .ok()
-                .map(Arc::new)
-            })
-            .clone()
+        self.computed().as_ref().ok().cloned()
+    }
+
+    /// Why the reference solver failed, if it was run and did.
+    pub fn failure(&self) -> Option<String> {
+        self.solution.get().and_then(|r| r.as_ref().err().cloned())
+    }
+
+    fn computed(&self) -> &std::result::Result<Arc<FvSolution>, String> {
+        self.solution.get_or_init(|| {
+            let cells = ((self.r_max * self.cells_per_unit).ceil().min(Self::MAX_CELLS as f64) as usize).max(64);
+            crate::reference::finite_volume::radial_riemann(
+                self.geometry,
+                self.left,
+                self.right,
+                self.x0,
+                self.gamma,
+                self.t,
+                self.r_max,
+                cells,
+            )
+            .map(Arc::new)
+            .map_err(|e| e.to_string())
+        })
     }
 
     /// The reference state at radius `r` and time `t` (only at the reference's own time).
@@ -874,7 +888,11 @@ pub fn probe_positions(kind: SceneKind, params: &SceneParams, scene: &Scene, giv
                             kind.name(),
                             // Radial noh is scored (and probed) near its shock, not over the
                             // whole gas.
-                            if kind == SceneKind::Noh && params.tube_geometry != Geometry::Planar { "scored window" } else { "domain" }
+                            if matches!(kind, SceneKind::Noh | SceneKind::Riemann) && params.tube_geometry != Geometry::Planar {
+                                "scored window"
+                            } else {
+                                "domain"
+                            }
                         ),
                     ));
                 }
@@ -1325,9 +1343,11 @@ fn noh(n: usize, gamma: f64, t_end: f64, eta: f64, geometry: Geometry) -> Result
 /// be at rest (a flow through the centre is singular, and an outer state in motion would need
 /// an inflow boundary). Shells of equal width 1/N (masses ρ × shell volume; the tubes'
 /// layouts do not apply), two materials so that the contact is tracked. The active shells
-/// reach beyond the fastest outgoing wave of the planar problem (an outgoing wave in radial
-/// symmetry is no faster) by the tubes' margin, then two kernel supports of frozen gas and a
-/// free end. Scored along r over [0, x0 + 0.5] (the radial analogue of the tubes' unit window
+/// reach beyond the fastest outgoing wave of the planar problem by 25 % of its travel plus
+/// the tubes' other margins, then two kernel supports of frozen gas and a free end. (An
+/// outgoing shock weakens as it spreads, so it is slower than the planar one; but the shock
+/// that an implosion reflects from the centre runs into gas already set moving and could,
+/// given a long enough t_end, overtake the leading wave; the 25 % is a margin, not a bound.) Scored along r over [0, x0 + 0.5] (the radial analogue of the tubes' unit window
 /// around x0), clipped to the active range. Reference: [`RadialReference`], fine-grid
 /// MUSCL-Hancock on the active range.
 #[allow(clippy::too_many_arguments)]
@@ -1374,7 +1394,7 @@ fn radial_riemann(
     let dx = 1.0 / n as f64;
     let travel = (smax * t_end).max(0.0);
     let diff = (right.sound_speed().max(left.sound_speed()) * eta * dx * t_end).sqrt();
-    let margin = 0.1 * travel + 3.0 * SUPPORT * eta * dx + 3.0 * diff;
+    let margin = 0.25 * travel + 3.0 * SUPPORT * eta * dx + 3.0 * diff;
     let n_act = ((x0 + travel + margin) / dx).ceil();
     let n_buf = (2.0 * SUPPORT * eta).ceil();
     if !(n_act + n_buf <= MAX_PARTICLES as f64) {

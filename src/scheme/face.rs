@@ -196,14 +196,16 @@ pub(crate) const FACE_PAR_MIN: usize = crate::team::PAR_MIN;
 const KEEP_PAIRS: usize = 64;
 
 /// A reconstructed face density below this fraction of its particle's density is taken as
-/// non-physical: the face falls back to first order. Slopes limited within the neighbours'
-/// values keep ρ_f above the lower neighbour's density, more than a sixth of ρ even behind the
-/// strongest ideal-gas shock ((γ − 1)/(γ + 1) = 1/6 at γ = 1.4); a face state far below it
-/// comes from the characteristic projection or the half step across a steep density
-/// gradient at uniform pressure (a fireball's hot rarefied edge), where its tiny impedance
-/// ρ_f c_f turns a round-off pressure difference into a face velocity of 1e8 m/s and the
-/// volume limit collapses the step (a 1e6 J balloon of radius 1 cm in air with hll: from
-/// 1e-9 s to 6e-11 s at 11 ms before this floor).
+/// non-physical: the face falls back to first order. A face density between the two
+/// neighbours' stays above it wherever they differ by less than 10x: behind the strongest
+/// ideal-gas shock of γ = 1.4 (compression 6) and across most contacts. The characteristic
+/// projection and the half step can go below both neighbours across a steep density
+/// gradient at uniform pressure (a fireball's hot rarefied edge); there the face's tiny
+/// impedance ρ_f c_f turns a round-off pressure difference into a face velocity of 1e8 m/s
+/// and the volume limit collapses the step (a 1e6 J balloon of radius 1 cm in air with hll:
+/// from 1e-9 s to 6e-11 s at 11 ms before this floor). Jumps of more than 10x (shocks of
+/// γ < 1.22, contacts of density ratio > 10) may put their faces at first order: a little
+/// accuracy at those faces, no loss of conservation.
 const FACE_DENSITY_FLOOR: f64 = 0.1;
 
 /// What one block of a face-form step keeps besides its slots, alone on its cache lines.
