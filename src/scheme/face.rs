@@ -202,8 +202,8 @@ const KEEP_PAIRS: usize = 64;
 /// projection and the half step can go below both neighbours across a steep density
 /// gradient at uniform pressure (a fireball's hot rarefied edge); there the face's tiny
 /// impedance ρ_f c_f turns a round-off pressure difference into a face velocity of 1e8 m/s
-/// and the volume limit collapses the step (a 1e6 J balloon of radius 1 cm in air with hll:
-/// from 1e-9 s to 6e-11 s at 11 ms before this floor). Jumps of more than 10x (shocks of
+/// and the volume limit collapses the step (docs/method.md §6.4 has the case that showed it:
+/// a hot balloon in air). Jumps of more than 10x (shocks of
 /// γ < 1.22, contacts of density ratio > 10) may put their faces at first order: a little
 /// accuracy at those faces, no loss of conservation.
 const FACE_DENSITY_FLOOR: f64 = 0.1;
