@@ -308,6 +308,23 @@ impl FvGrid {
         right: FvBoundary,
         options: FvOptions,
     ) -> Result<Self> {
+        Self::weighted(x_min, x_max, cells, initial, |_| 1.0, gamma, left, right, options)
+    }
+
+    /// [`FvGrid::new`] with the sub-points of a cell weighted by `weight(x)` (1 planar, r^j
+    /// radial: the volume element) in its average.
+    #[allow(clippy::too_many_arguments)]
+    fn weighted(
+        x_min: f64,
+        x_max: f64,
+        cells: usize,
+        initial: impl Fn(f64) -> Primitive,
+        weight: impl Fn(f64) -> f64,
+        gamma: f64,
+        left: FvBoundary,
+        right: FvBoundary,
+        options: FvOptions,
+    ) -> Result<Self> {
         if !(x_min.is_finite() && x_max.is_finite() && x_max > x_min) {
             return Err(SolverError::invalid("x_max", x_max, format!("finite and > x_min = {x_min}")));
         }
@@ -323,9 +340,11 @@ impl FvGrid {
         let dx = (x_max - x_min) / cells as f64;
         let mut q = Vec::with_capacity(cells);
         for i in 0..cells {
-            let mut acc = [0.0; 3];
+            let (mut acc, mut wsum) = ([0.0; 3], 0.0);
             for k in 0..INITIAL_SUBPOINTS {
                 let x = x_min + (i as f64 + (k as f64 + 0.5) / INITIAL_SUBPOINTS as f64) * dx;
+                let wgt = weight(x);
+                wsum += wgt;
                 let s = initial(x);
                 let w = [s.rho, s.u, s.p];
                 if !physical(w) {
@@ -336,10 +355,11 @@ impl FvGrid {
                 }
                 let c = to_cons(w, gamma);
                 for m in 0..3 {
-                    acc[m] += c[m];
+                    acc[m] += wgt * c[m];
                 }
             }
-            q.push(acc.map(|a| a / INITIAL_SUBPOINTS as f64));
+            // (Weights 1: the plain mean, bit for bit, wsum being 8 exactly.)
+            q.push(acc.map(|a| a / wsum));
         }
         Ok(FvGrid {
             x_min,
@@ -383,23 +403,9 @@ impl FvGrid {
         if !geometry.is_radial() {
             return Err(SolverError::invalid("geometry", geometry.name(), "cylindrical or spherical (planar: FvGrid::new)"));
         }
-        let mut grid = FvGrid::new(0.0, r_max, cells, &initial, gamma, FvBoundary::Wall, right, options)?;
-        let dx = grid.dx;
         let j = geometry.dimension() as i32 - 1;
-        for i in 0..cells {
-            let (mut acc, mut wsum) = ([0.0; 3], 0.0);
-            for k in 0..INITIAL_SUBPOINTS {
-                let r = (i as f64 + (k as f64 + 0.5) / INITIAL_SUBPOINTS as f64) * dx;
-                let s = initial(r);
-                let c = to_cons([s.rho, s.u, s.p], gamma);
-                let wgt = r.powi(j);
-                for m in 0..3 {
-                    acc[m] += wgt * c[m];
-                }
-                wsum += wgt;
-            }
-            grid.q[i] = acc.map(|a| a / wsum);
-        }
+        let mut grid = FvGrid::weighted(0.0, r_max, cells, initial, |r| r.powi(j), gamma, FvBoundary::Wall, right, options)?;
+        let dx = grid.dx;
         grid.area = (0..=cells).map(|f| geometry.area(f as f64 * dx)).collect();
         grid.volume = (0..cells).map(|i| geometry.shell_volume(i as f64 * dx, (i + 1) as f64 * dx)).collect();
         grid.geometry = geometry;

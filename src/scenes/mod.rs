@@ -499,16 +499,16 @@ impl Reference {
             Reference::Radial(r) => r.sample(x, t),
             Reference::Piston(p) => Some(p.sample(x, t)),
             Reference::Sedov(s) => Some(s.sample(x, t)),
-            Reference::Table { t: tt, solution } => {
-                if (t - tt).abs() <= 1e-9 * tt.abs().max(1.0) {
-                    Some(solution.sample(x))
-                } else {
-                    None
-                }
-            }
+            Reference::Table { t: tt, solution } => at_time(t, *tt).then(|| solution.sample(x)),
             Reference::None => None,
         }
     }
+}
+
+/// Is `t` the time `t_ref` of a reference that holds at one time only (a table), up to the
+/// round-off of a time sum: 1e-9 relative to max(|t_ref|, 1)?
+fn at_time(t: f64, t_ref: f64) -> bool {
+    (t - t_ref).abs() <= 1e-9 * t_ref.abs().max(1.0)
 }
 
 /// The reference of the radial `riemann` scene: the fine-grid finite-volume solution
@@ -585,7 +585,7 @@ impl RadialReference {
 
     /// The reference state at radius `r` and time `t` (only at the reference's own time).
     pub fn sample(&self, r: f64, t: f64) -> Option<Primitive> {
-        if (t - self.t).abs() > 1e-9 * self.t.abs().max(1.0) {
+        if !at_time(t, self.t) {
             return None;
         }
         self.solution().map(|s| s.sample(r))
